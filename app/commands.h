@@ -1,0 +1,16 @@
+// Subcommand registration: each adds its flags to the CLI11 app and returns the action to run.
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace campelo::cli {
+
+using Action = std::function<int()>;
+
+Action AddInfoCommand(CLI::App& app);
+Action AddRenderCommand(CLI::App& app);
+Action AddStyleCommand(CLI::App& app);
+
+}  // namespace campelo::cli

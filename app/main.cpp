@@ -1,0 +1,34 @@
+// campelo: 3D sculpture scans drawn in the manner of António Campelo's "Alegoria à Prudência".
+// Subcommands parse flags and call one library function each; errors in the user's input are
+// reported in one line with exit code 2.
+#include <iostream>
+#include <map>
+
+#include <CLI/CLI.hpp>
+
+#include "app/commands.h"
+#include "render/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"campelo — scans of sculptures drawn as quill pen, sepia wash and white gouache on blue paper"};
+  app.require_subcommand(1);
+  std::map<std::string, campelo::cli::Action> actions;
+  actions["info"] = campelo::cli::AddInfoCommand(app);
+  actions["render"] = campelo::cli::AddRenderCommand(app);
+  actions["style"] = campelo::cli::AddStyleCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    for (CLI::App* sub : app.get_subcommands()) return actions.at(sub->get_name())();
+  } catch (const campelo::InputError& e) {
+    std::cerr << "campelo: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "campelo: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,80 @@
+// `campelo render [MESH] -o OUT` and `campelo style defaults`.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli_parse.h"
+#include "app/commands.h"
+#include "render/error.h"
+#include "render/render_job.h"
+
+namespace campelo::cli {
+
+Action AddRenderCommand(CLI::App& app) {
+  struct Flags {
+    RenderJobOptions job;
+    std::string size = "1024x1024", eye, target, up, light, model_up = "+y";
+    float azimuth = 0, elevation = 0;
+  };
+  auto f = std::make_shared<Flags>();
+  CLI::App* sub = app.add_subcommand("render", "Render a mesh (or the built-in scene) in the Campelo style");
+  sub->add_option("MESH", f->job.mesh_path, "mesh file (.ply, .obj, .stl); none: the built-in scene");
+  sub->add_option("-o,--output", f->job.output_path, "output image (.png .jpg .tif .exr)")->capture_default_str();
+  sub->add_option("--passes", f->job.passes_dir, "folder for every pass (lines, shading, shadow, mask, depth, normal)");
+  sub->add_option("--svg", f->job.svg_path, "SVG of the visible object-space lines");
+  sub->add_option("--style", f->job.style_path, "style JSON (see `campelo style defaults`)");
+  sub->add_option("--preset", f->job.preset, "campelo | phong | toon | lines")
+      ->check(CLI::IsMember({"campelo", "phong", "toon", "lines"}));
+  sub->add_option("--size", f->size, "WIDTHxHEIGHT")->capture_default_str();
+  auto* az = sub->add_option("--azimuth", f->azimuth, "orbit about the up axis, degrees");
+  auto* el = sub->add_option("--elevation", f->elevation, "orbit up/down, degrees");
+  sub->add_option("--eye", f->eye, "explicit camera position x,y,z (replaces framing)");
+  sub->add_option("--target", f->target, "camera target x,y,z (default: the model's centre)");
+  sub->add_option("--up", f->up, "camera up x,y,z (default 0,1,0)");
+  sub->add_option("--fov", f->job.camera.fov_deg, "vertical field of view, degrees")->capture_default_str();
+  sub->add_option("--ortho", f->job.camera.ortho_height, "orthographic view of this height (world units)");
+  sub->add_option("--model-up", f->model_up, "the model's up axis for framing: +y, +z, -x, ...")->capture_default_str();
+  sub->add_option("--light", f->light, "direction toward the light x,y,z in the camera frame (x right, y up, z to the viewer)");
+  return [sub, f, az, el]() {
+    RenderJobOptions job = f->job;
+    ParseSize("--size", f->size, &job.camera.width, &job.camera.height);
+    if (az->count()) job.camera.azimuth_deg = f->azimuth;
+    if (el->count()) job.camera.elevation_deg = f->elevation;
+    job.camera.eye = ParseOptionalVec3("--eye", f->eye);
+    job.camera.target = ParseOptionalVec3("--target", f->target);
+    job.camera.up = ParseOptionalVec3("--up", f->up);
+    job.light_direction = ParseOptionalVec3("--light", f->light);
+    if (!ParseAxis(f->model_up, &job.camera.model_up)) {
+      throw InputError("--model-up: '" + f->model_up + "' is not an axis (+x, -y, +z, ...)");
+    }
+    const RenderJobSummary s = RunRenderJob(job);
+    const StageTimings& t = s.timings;
+    std::printf("rendered %s (%zu triangles) at %dx%d\n", s.mesh_name.c_str(), s.triangles,
+                job.camera.width, job.camera.height);
+    std::printf("  load %.1f ms, BVH + adjacency %.1f ms, frame %.1f ms\n", s.load_ms, s.bvh_ms, t.total_ms);
+    std::printf("  stages: gbuffer %.1f, shadow map %.1f, pcf %.1f, shading %.1f, object lines %.1f, "
+                "image lines %.1f, composite %.1f ms\n",
+                t.gbuffer_ms, t.shadow_map_ms, t.pcf_ms, t.shading_ms, t.object_lines_ms, t.image_lines_ms,
+                t.composite_ms);
+    std::printf("  %zu visible line segments\n", s.visible_segments);
+    for (const std::string& path : s.written) std::printf("  wrote %s\n", path.c_str());
+    return 0;
+  };
+}
+
+Action AddStyleCommand(CLI::App& app) {
+  auto preset = std::make_shared<std::string>("campelo");
+  CLI::App* sub = app.add_subcommand("style", "Style files");
+  CLI::App* defaults = sub->add_subcommand("defaults", "Print the full default style JSON");
+  defaults->add_option("--preset", *preset, "campelo | phong | toon | lines")
+      ->check(CLI::IsMember({"campelo", "phong", "toon", "lines"}));
+  sub->require_subcommand(1);
+  return [preset]() {
+    std::cout << StyleToJson(PresetStyle(*preset)).dump(2) << "\n";
+    return 0;
+  };
+}
+
+}  // namespace campelo::cli

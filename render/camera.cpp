@@ -1,0 +1,88 @@
+#include "render/camera.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace campelo {
+
+Ray Camera::PrimaryRay(float px, float py) const {
+  const glm::vec3 f = Forward(), r = Right(), u = TrueUp();
+  const float aspect = float(width) / float(height);
+  const float sx = (2.0f * px / float(width) - 1.0f) * aspect;  // [-aspect, aspect]
+  const float sy = 1.0f - 2.0f * py / float(height);           // [-1, 1], up positive
+  if (IsOrtho()) {
+    const float half = 0.5f * ortho_height;
+    return {eye + r * (sx * half) + u * (sy * half), f};
+  }
+  const float t = std::tan(glm::radians(fov_deg) * 0.5f);
+  return {eye, glm::normalize(f + r * (sx * t) + u * (sy * t))};
+}
+
+glm::vec3 Camera::Project(const glm::vec3& world) const {
+  const glm::vec3 d = world - eye;
+  const float x = glm::dot(d, Right()), y = glm::dot(d, TrueUp()), z = glm::dot(d, Forward());
+  const float aspect = float(width) / float(height);
+  float sx, sy;
+  if (IsOrtho()) {
+    sx = x / (0.5f * ortho_height);
+    sy = y / (0.5f * ortho_height);
+  } else {
+    const float t = std::tan(glm::radians(fov_deg) * 0.5f);
+    sx = x / (z * t);
+    sy = y / (z * t);
+  }
+  return {(sx / aspect + 1.0f) * 0.5f * float(width), (1.0f - sy) * 0.5f * float(height), z};
+}
+
+float Camera::PixelWorldSize(float depth) const {
+  if (IsOrtho()) return ortho_height / float(height);
+  return 2.0f * depth * std::tan(glm::radians(fov_deg) * 0.5f) / float(height);
+}
+
+glm::vec3 Camera::CameraToWorld(const glm::vec3& v) const {
+  return Right() * v.x + TrueUp() * v.y - Forward() * v.z;
+}
+
+bool ParseAxis(const std::string& text, glm::vec3* axis) {
+  std::string s = text;
+  float sign = 1.0f;
+  if (!s.empty() && (s[0] == '+' || s[0] == '-')) {
+    sign = s[0] == '-' ? -1.0f : 1.0f;
+    s = s.substr(1);
+  }
+  if (s == "x" || s == "X") *axis = glm::vec3(sign, 0, 0);
+  else if (s == "y" || s == "Y") *axis = glm::vec3(0, sign, 0);
+  else if (s == "z" || s == "Z") *axis = glm::vec3(0, 0, sign);
+  else return false;
+  return true;
+}
+
+Camera FrameModel(const Bounds3& bounds, float azimuth_deg, float elevation_deg, int width,
+                  int height, float fov_deg, const glm::vec3& model_up) {
+  Camera camera;
+  camera.width = width;
+  camera.height = height;
+  camera.fov_deg = fov_deg;
+  const glm::vec3 center = bounds.Center();
+  const float radius = std::max(bounds.Radius(), 1e-6f);
+  // Fit the bounding sphere into the narrower of the two fields of view, with a small margin.
+  const float half_v = glm::radians(fov_deg) * 0.5f;
+  const float half_h = std::atan(std::tan(half_v) * float(width) / float(height));
+  const float distance = 1.05f * radius / std::sin(std::min(half_v, half_h));
+  const float az = glm::radians(azimuth_deg), el = glm::radians(elevation_deg);
+  // The model frame: `up` and a front axis perpendicular to it (+Z for a Y-up model, -Y for a
+  // Z-up one, as 3D scanners and modelling tools store them).
+  const glm::vec3 up = glm::normalize(model_up);
+  const glm::vec3 front = std::abs(up.y) > 0.5f ? glm::vec3(0, 0, 1) * (up.y > 0 ? 1.0f : -1.0f)
+                                                 : (std::abs(up.z) > 0.5f ? glm::vec3(0, -1, 0) * (up.z > 0 ? 1.0f : -1.0f)
+                                                                          : glm::vec3(0, 0, 1));
+  const glm::vec3 right = glm::cross(up, front);
+  const glm::vec3 horizontal = front * std::cos(az) + right * std::sin(az);
+  const glm::vec3 offset = horizontal * std::cos(el) + up * std::sin(el);
+  camera.target = center;
+  camera.eye = center + offset * distance;
+  camera.up = std::abs(std::cos(el)) < 1e-4f ? -horizontal * std::sin(el) : up;
+  return camera;
+}
+
+}  // namespace campelo

@@ -1,0 +1,53 @@
+// Pinhole or orthographic camera, auto-framing and orbiting (issue 2, "Camera and light").
+// Pixel coordinates: origin at the top-left corner of the image, x right, y down, pixel (i, j)
+// covers [i, i+1) × [j, j+1). View depth: distance along the viewing axis, world units.
+#pragma once
+
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "render/mesh.h"
+
+namespace campelo {
+
+struct Ray {
+  glm::vec3 origin;
+  glm::vec3 direction;  // unit length
+};
+
+struct Camera {
+  glm::vec3 eye{0.0f, 0.0f, 5.0f};
+  glm::vec3 target{0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  float fov_deg = 30.0f;      // vertical field of view (perspective)
+  float ortho_height = 0.0f;  // > 0: orthographic with this view height in world units
+  int width = 1024;
+  int height = 1024;
+
+  bool IsOrtho() const { return ortho_height > 0.0f; }
+  glm::vec3 Forward() const { return glm::normalize(target - eye); }
+  glm::vec3 Right() const { return glm::normalize(glm::cross(Forward(), up)); }
+  glm::vec3 TrueUp() const { return glm::cross(Right(), Forward()); }
+
+  // The ray through image point (px, py).
+  Ray PrimaryRay(float px, float py) const;
+  // World point → (px, py, view depth).
+  glm::vec3 Project(const glm::vec3& world) const;
+  // World size of one pixel at the given view depth.
+  float PixelWorldSize(float depth) const;
+  // Camera-frame vector (x right, y up, z toward the viewer) → world.
+  glm::vec3 CameraToWorld(const glm::vec3& v) const;
+};
+
+// The whole model in view: looks along -Z with +Y up, then orbits by azimuth (about the up
+// axis, positive = camera moves to the right) and elevation (positive = camera moves up).
+// model_up: the model's up axis (scans differ: +Y for Igea, +Z for Nefertiti); the reference
+// view then looks at the model's front, perpendicular to that axis.
+Camera FrameModel(const Bounds3& bounds, float azimuth_deg, float elevation_deg, int width,
+                  int height, float fov_deg = 30.0f, const glm::vec3& model_up = {0, 1, 0});
+
+// Parses "+y", "-z", "x", ... into a unit axis; false when the text is not an axis.
+bool ParseAxis(const std::string& text, glm::vec3* axis);
+
+}  // namespace campelo

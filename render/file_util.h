@@ -1,0 +1,25 @@
+// File helpers shared by every reader and writer: whole-file reads with clear errors, and
+// atomic writes (temporary file in the same folder, then rename) so that a failure never leaves
+// partial output behind.
+#pragma once
+
+#include <functional>
+#include <string>
+
+namespace campelo {
+
+// Throws InputError naming the file when it cannot be read.
+std::string ReadWholeFile(const std::string& path);
+
+// Calls write(temp_path) and renames temp_path onto path. The temporary name keeps the
+// extension so that format-by-extension writers (OpenImageIO) pick the right format. If write
+// throws, the temporary file is removed and the exception propagates.
+void WriteAtomically(const std::string& path, const std::function<void(const std::string&)>& write);
+
+// Writes text atomically.
+void WriteTextAtomically(const std::string& path, const std::string& text);
+
+// Lower-case extension with the dot ("".ply"), or "" when there is none.
+std::string LowerExtension(const std::string& path);
+
+}  // namespace campelo

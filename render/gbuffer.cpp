@@ -1,0 +1,55 @@
+#include "render/gbuffer.h"
+
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <limits>
+
+namespace campelo {
+
+GBuffer RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera,
+                      float smooth_angle_deg) {
+  const float cos_smooth = std::cos(glm::radians(smooth_angle_deg));
+  GBuffer g;
+  g.width = camera.width;
+  g.height = camera.height;
+  const size_t n = size_t(g.width) * g.height;
+  std::vector<RayHit> hits;
+  scene.TraceCamera(camera, &hits);
+  g.depth.assign(n, std::numeric_limits<float>::infinity());
+  g.normal.assign(n, glm::vec3(0.0f));
+  g.position.assign(n, glm::vec3(0.0f));
+  g.prim.assign(n, kNoFace);
+  g.coverage.assign(n, 0.0f);
+  const auto& vertex_normals = mesh.VertexNormals();
+  const auto& face_normals = mesh.FaceNormals();
+  const glm::vec3 forward = camera.Forward();
+  tbb::parallel_for(0, g.height, [&](int y) {
+    for (int x = 0; x < g.width; ++x) {
+      const size_t i = g.Index(x, y);
+      const RayHit& hit = hits[i];
+      if (hit.prim == kNoFace) continue;
+      const Ray ray = camera.PrimaryRay(float(x) + 0.5f, float(y) + 0.5f);
+      const glm::uvec3 t = mesh.triangles[hit.prim];
+      // Auto-smooth: a corner whose vertex normal strays past the crease angle from its face
+      // normal (the corner of a box) uses the face normal, so hard edges stay hard.
+      const glm::vec3 fn = face_normals[hit.prim];
+      auto corner = [&](uint32_t v) {
+        const glm::vec3& vn = vertex_normals[v];
+        return glm::dot(vn, fn) >= cos_smooth ? vn : fn;
+      };
+      glm::vec3 n = (1.0f - hit.u - hit.v) * corner(t.x) + hit.u * corner(t.y) + hit.v * corner(t.z);
+      n = glm::length(n) > 1e-12f ? glm::normalize(n) : face_normals[hit.prim];
+      // Seen from behind (open meshes): shade the side that faces the viewer.
+      if (glm::dot(face_normals[hit.prim], ray.direction) > 0.0f) n = -n;
+      g.position[i] = ray.origin + hit.t * ray.direction;
+      g.depth[i] = glm::dot(g.position[i] - camera.eye, forward);
+      g.normal[i] = n;
+      g.prim[i] = hit.prim;
+      g.coverage[i] = 1.0f;
+    }
+  });
+  return g;
+}
+
+}  // namespace campelo

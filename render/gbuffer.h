@@ -1,0 +1,28 @@
+// Stage 1 (§3.3 visibility, §3.5 shadow receivers): the G-buffer of primary-ray hits.
+#pragma once
+
+#include <vector>
+
+#include "render/camera.h"
+#include "render/mesh.h"
+#include "render/ray_scene.h"
+
+namespace campelo {
+
+struct GBuffer {
+  int width = 0, height = 0;
+  std::vector<float> depth;        // H×W, view depth along the camera axis; +inf = background
+  std::vector<glm::vec3> normal;   // H×W, unit world-space shading normal, turned toward the eye
+  std::vector<glm::vec3> position; // H×W, world-space hit point
+  std::vector<uint32_t> prim;      // H×W, triangle index; kNoFace = background
+  std::vector<float> coverage;     // H×W, 1 where the object covers the pixel centre, else 0
+
+  size_t Index(int x, int y) const { return size_t(y) * width + x; }
+  bool Covered(int x, int y) const { return prim[Index(x, y)] != kNoFace; }
+};
+
+// smooth_angle_deg: vertex normals further than this from a face's normal are replaced by it.
+GBuffer RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera,
+                      float smooth_angle_deg);
+
+}  // namespace campelo

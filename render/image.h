@@ -1,0 +1,39 @@
+// Float images (row-major, origin top-left, interleaved channels) and their OpenImageIO I/O.
+// Values are encoded brightness 0..1 unless a pass says otherwise (depth.exr: view depth).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace campelo {
+
+struct Image {
+  int width = 0, height = 0, channels = 1;
+  std::vector<float> pixels;
+
+  Image() = default;
+  Image(int w, int h, int c, float fill = 0.0f)
+      : width(w), height(h), channels(c), pixels(size_t(w) * h * c, fill) {}
+  float& At(int x, int y, int c = 0) { return pixels[(size_t(y) * width + x) * channels + c]; }
+  float At(int x, int y, int c = 0) const { return pixels[(size_t(y) * width + x) * channels + c]; }
+  glm::vec3 Rgb(int x, int y) const {
+    const float* p = &pixels[(size_t(y) * width + x) * channels];
+    return channels >= 3 ? glm::vec3(p[0], p[1], p[2]) : glm::vec3(p[0]);
+  }
+  void SetRgb(int x, int y, const glm::vec3& c) {
+    float* p = &pixels[(size_t(y) * width + x) * channels];
+    p[0] = c.r, p[1] = c.g, p[2] = c.b;
+  }
+};
+
+// Writes through OpenImageIO (format from the extension: png, jpg, tif, exr), atomically.
+// 8-bit formats are quantised from [0, 1]; EXR keeps float values. Throws InputError.
+void WriteImage(const Image& image, const std::string& path);
+Image ReadImage(const std::string& path);
+
+// Separable Gaussian blur of every channel, edges clamped.
+Image GaussianBlur(const Image& image, float sigma);
+
+}  // namespace campelo

@@ -1,0 +1,72 @@
+// Triangle mesh and its derived data (paper §3.3 needs face normals and edge adjacency).
+// Derived data is computed lazily, once, in one place (trimesh2 style); call
+// InvalidateDerived() after editing positions or triangles.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace campelo {
+
+inline constexpr uint32_t kNoFace = 0xffffffffu;
+
+// An undirected mesh edge and the (up to two) triangles that share it.
+struct MeshEdge {
+  uint32_t v0 = 0, v1 = 0;       // vertex indices, v0 < v1
+  uint32_t f0 = kNoFace;         // first adjacent triangle
+  uint32_t f1 = kNoFace;         // second adjacent triangle; kNoFace on a border edge
+  bool non_manifold = false;     // more than two triangles share this edge
+};
+
+struct EdgeTopology {
+  std::vector<MeshEdge> edges;
+  size_t border_edges = 0;
+  size_t non_manifold_edges = 0;
+};
+
+struct Bounds3 {
+  glm::vec3 lo{0.0f}, hi{0.0f};
+  glm::vec3 Center() const { return 0.5f * (lo + hi); }
+  glm::vec3 Extent() const { return hi - lo; }
+  float Radius() const { return 0.5f * glm::length(hi - lo); }
+};
+
+class Mesh {
+ public:
+  std::vector<glm::vec3> positions;   // world units, as stored in the file
+  std::vector<glm::uvec3> triangles;  // counter-clockwise = front (right-handed)
+  size_t degenerate_dropped = 0;      // triangles with a repeated vertex, dropped on load
+
+  Mesh() = default;
+  Mesh(const Mesh& other) : positions(other.positions), triangles(other.triangles),
+                            degenerate_dropped(other.degenerate_dropped) {}
+  Mesh& operator=(const Mesh& other);
+  Mesh(Mesh&&) = default;
+  Mesh& operator=(Mesh&&) = default;
+
+  // Unit face normals, one per triangle (zero for zero-area triangles).
+  const std::vector<glm::vec3>& FaceNormals() const;
+  // Area-weighted unit vertex normals, one per position.
+  const std::vector<glm::vec3>& VertexNormals() const;
+  const EdgeTopology& Edges() const;
+  Bounds3 Bounds() const;
+
+  void InvalidateDerived() { derived_ = std::make_unique<Derived>(); }
+
+ private:
+  struct Derived {
+    std::once_flag face_normals_once, vertex_normals_once, edges_once;
+    std::vector<glm::vec3> face_normals, vertex_normals;
+    EdgeTopology edges;
+  };
+  std::unique_ptr<Derived> derived_ = std::make_unique<Derived>();
+};
+
+// Appends `other` to `mesh` (used to build analytic test scenes).
+void AppendMesh(Mesh& mesh, const Mesh& other);
+
+}  // namespace campelo

@@ -1,0 +1,42 @@
+#include "render/mesh_builder.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/error.h"
+
+namespace campelo {
+
+void MeshBuilder::AddTriangle(uint32_t a, uint32_t b, uint32_t c) {
+  if (a == b || b == c || a == c) {
+    ++mesh_.degenerate_dropped;
+    return;
+  }
+  mesh_.triangles.emplace_back(a, b, c);
+}
+
+void MeshBuilder::AddPolygon(const uint32_t* indices, size_t count) {
+  for (size_t i = 1; i + 1 < count; ++i) AddTriangle(indices[0], indices[i], indices[i + 1]);
+}
+
+Mesh MeshBuilder::Finish() {
+  const size_t n = mesh_.positions.size();
+  for (size_t i = 0; i < n; ++i) {
+    const glm::vec3& p = mesh_.positions[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      throw FileError(path_, "vertex " + std::to_string(i) + " has a non-finite coordinate (NaN or inf)");
+    }
+  }
+  for (size_t f = 0; f < mesh_.triangles.size(); ++f) {
+    const glm::uvec3& t = mesh_.triangles[f];
+    if (t.x >= n || t.y >= n || t.z >= n) {
+      throw FileError(path_, "triangle " + std::to_string(f) + " refers to vertex " +
+                                 std::to_string(std::max({t.x, t.y, t.z})) + " but the file has " +
+                                 std::to_string(n) + " vertices");
+    }
+  }
+  if (mesh_.triangles.empty()) throw FileError(path_, "the mesh has no triangles");
+  return std::move(mesh_);
+}
+
+}  // namespace campelo

@@ -1,0 +1,28 @@
+// Loading meshes by extension (.ply, .obj, .stl) and the statistics `campelo info` prints.
+#pragma once
+
+#include <string>
+
+#include "render/mesh.h"
+
+namespace campelo {
+
+// Throws InputError naming the file and the problem.
+Mesh LoadMesh(const std::string& path);
+
+struct MeshStats {
+  size_t vertices = 0;
+  size_t triangles = 0;
+  size_t degenerate_dropped = 0;  // triangles with a repeated vertex index
+  size_t edges = 0;
+  size_t border_edges = 0;        // edges with one adjacent triangle
+  size_t non_manifold_edges = 0;  // edges with three or more adjacent triangles
+  Bounds3 bbox;
+};
+
+MeshStats ComputeMeshStats(const Mesh& mesh);
+
+// Writes a binary little-endian PLY, atomically.
+void WritePly(const Mesh& mesh, const std::string& path);
+
+}  // namespace campelo

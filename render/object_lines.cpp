@@ -1,0 +1,131 @@
+#include "render/object_lines.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace campelo {
+
+const char* LineKindName(LineKind kind) {
+  switch (kind) {
+    case LineKind::kSilhouette: return "silhouette";
+    case LineKind::kBorder: return "border";
+    case LineKind::kCrease: return "crease";
+  }
+  return "line";
+}
+
+std::vector<FeatureEdge> FindFeatureEdges(const Mesh& mesh, const Camera& camera, const LineStyle& style) {
+  const EdgeTopology& topo = mesh.Edges();
+  const auto& normals = mesh.FaceNormals();
+  // Eq. 1: n · (p - eye) < 0 means the face looks at the camera (p: the face's centroid).
+  std::vector<uint8_t> front(mesh.triangles.size());
+  const glm::vec3 forward = camera.Forward();
+  tbb::parallel_for(size_t(0), mesh.triangles.size(), [&](size_t f) {
+    const glm::uvec3 t = mesh.triangles[f];
+    const glm::vec3 centroid = (mesh.positions[t.x] + mesh.positions[t.y] + mesh.positions[t.z]) / 3.0f;
+    const glm::vec3 view = camera.IsOrtho() ? forward : centroid - camera.eye;
+    front[f] = glm::dot(normals[f], view) < 0.0f;
+  });
+  const float cos_crease = std::cos(glm::radians(style.crease_angle_deg));
+  std::vector<FeatureEdge> features;
+  for (uint32_t e = 0; e < topo.edges.size(); ++e) {
+    const MeshEdge& edge = topo.edges[e];
+    if (edge.f1 == kNoFace) {
+      if (style.borders) features.push_back({e, LineKind::kBorder});
+      continue;
+    }
+    if (style.silhouettes && front[edge.f0] != front[edge.f1]) {
+      features.push_back({e, LineKind::kSilhouette});
+    } else if (style.creases && glm::dot(normals[edge.f0], normals[edge.f1]) < cos_crease) {
+      features.push_back({e, LineKind::kCrease});
+    }
+  }
+  return features;
+}
+
+namespace {
+
+// Item-buffer test of one sample (§2.1.3, Markosian): visible when a pixel of the 3×3
+// neighbourhood is background, belongs to one of the edge's faces, or is not in front of the
+// sample by more than the tolerance.
+bool SampleVisible(const GBuffer& g, float px, float py, float depth, float tolerance,
+                   uint32_t f0, uint32_t f1) {
+  const int cx = int(std::floor(px)), cy = int(std::floor(py));
+  if (cx < 0 || cy < 0 || cx >= g.width || cy >= g.height) return false;
+  for (int dy = -1; dy <= 1; ++dy) {
+    const int y = cy + dy;
+    if (y < 0 || y >= g.height) continue;
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int x = cx + dx;
+      if (x < 0 || x >= g.width) continue;
+      const size_t i = g.Index(x, y);
+      if (g.prim[i] == kNoFace || g.prim[i] == f0 || g.prim[i] == f1) return true;
+      if (depth <= g.depth[i] + tolerance) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+LineSet VisibleSegments(const Mesh& mesh, const std::vector<FeatureEdge>& features,
+                        const Camera& camera, const GBuffer& gbuffer, const LineStyle& style) {
+  const EdgeTopology& topo = mesh.Edges();
+  const float near_depth = 1e-5f * std::max(mesh.Bounds().Radius(), 1e-6f);
+  std::vector<std::vector<LineSegment>> per_feature(features.size());
+  tbb::parallel_for(size_t(0), features.size(), [&](size_t k) {
+    const MeshEdge& edge = topo.edges[features[k].edge];
+    const glm::vec3 wa = mesh.positions[edge.v0], wb = mesh.positions[edge.v1];
+    const glm::vec3 pa = camera.Project(wa), pb = camera.Project(wb);
+    if (pa.z <= near_depth || pb.z <= near_depth) return;  // behind the eye: not drawn
+    const float length_px = glm::length(glm::vec2(pb) - glm::vec2(pa));
+    const int samples = std::max(2, int(std::ceil(length_px / 0.5f)));
+    int run_start = -1;
+    auto close_run = [&](int end) {
+      const glm::vec3 a = camera.Project(glm::mix(wa, wb, float(run_start) / samples));
+      const glm::vec3 b = camera.Project(glm::mix(wa, wb, float(end) / samples));
+      per_feature[k].push_back({glm::vec2(a), glm::vec2(b), features[k].kind, features[k].edge});
+      run_start = -1;
+    };
+    for (int s = 0; s < samples; ++s) {
+      const glm::vec3 p = camera.Project(glm::mix(wa, wb, (float(s) + 0.5f) / samples));
+      const float tolerance = style.visibility_tolerance_px * camera.PixelWorldSize(p.z);
+      const bool visible = SampleVisible(gbuffer, p.x, p.y, p.z, tolerance, edge.f0, edge.f1);
+      if (visible && run_start < 0) run_start = s;
+      if (!visible && run_start >= 0) close_run(s);
+    }
+    if (run_start >= 0) close_run(samples);
+  });
+  LineSet lines;
+  for (auto& v : per_feature) lines.segments.insert(lines.segments.end(), v.begin(), v.end());
+  return lines;
+}
+
+Image RasterizeLines(const LineSet& lines, int width, int height, float width_px) {
+  Image coverage(width, height, 1, 0.0f);
+  const float half = 0.5f * width_px;
+  for (const LineSegment& s : lines.segments) {
+    const glm::vec2 d = s.b - s.a;
+    const float len2 = glm::dot(d, d);
+    const int x0 = std::max(0, int(std::floor(std::min(s.a.x, s.b.x) - half - 1)));
+    const int x1 = std::min(width - 1, int(std::ceil(std::max(s.a.x, s.b.x) + half + 1)));
+    const int y0 = std::max(0, int(std::floor(std::min(s.a.y, s.b.y) - half - 1)));
+    const int y1 = std::min(height - 1, int(std::ceil(std::max(s.a.y, s.b.y) + half + 1)));
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        const glm::vec2 p(float(x) + 0.5f, float(y) + 0.5f);
+        const float t = len2 > 0.0f ? std::clamp(glm::dot(p - s.a, d) / len2, 0.0f, 1.0f) : 0.0f;
+        const float dist = glm::length(p - (s.a + t * d));
+        // Box-filtered coverage of a capsule of radius `half`.
+        const float c = std::clamp(half + 0.5f - dist, 0.0f, 1.0f);
+        float& dst = coverage.At(x, y);
+        dst = std::max(dst, c);
+      }
+    }
+  }
+  return coverage;
+}
+
+}  // namespace campelo

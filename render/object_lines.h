@@ -1,0 +1,44 @@
+// Stage 3 (§3.3, eq. 1; §2.1.3): object-space feature edges — silhouettes, borders, ridge/valley
+// creases — and their hidden-line removal against the G-buffer in the item-buffer manner:
+// each edge is cut into sub-pixel samples, each tested, and visible runs kept as segments.
+#pragma once
+
+#include <vector>
+
+#include "render/camera.h"
+#include "render/gbuffer.h"
+#include "render/image.h"
+#include "render/mesh.h"
+#include "render/style.h"
+
+namespace campelo {
+
+enum class LineKind : uint8_t { kSilhouette, kBorder, kCrease };
+const char* LineKindName(LineKind kind);
+
+struct FeatureEdge {
+  uint32_t edge;  // index into mesh.Edges().edges
+  LineKind kind;  // silhouette wins over border over crease
+};
+
+// Every feature edge of the mesh for this camera, visible or not.
+std::vector<FeatureEdge> FindFeatureEdges(const Mesh& mesh, const Camera& camera, const LineStyle& style);
+
+struct LineSegment {
+  glm::vec2 a, b;   // image pixels (origin top-left, y down)
+  LineKind kind;
+  uint32_t edge;    // mesh edge it came from
+};
+
+struct LineSet {
+  std::vector<LineSegment> segments;  // visible pieces only
+};
+
+// Keeps the visible pieces of each feature edge.
+LineSet VisibleSegments(const Mesh& mesh, const std::vector<FeatureEdge>& features,
+                        const Camera& camera, const GBuffer& gbuffer, const LineStyle& style);
+
+// Anti-aliased coverage of the segments drawn `width_px` wide: H×W, 0..1.
+Image RasterizeLines(const LineSet& lines, int width, int height, float width_px);
+
+}  // namespace campelo

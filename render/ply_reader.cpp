@@ -1,0 +1,287 @@
+// PLY reader: ascii, binary_little_endian and binary_big_endian; `face` lists of any arity
+// (fan-triangulated) and `tristrips` (restart at -1, alternating winding). Unknown elements and
+// properties are parsed and skipped. Errors name the file and the byte offset or line.
+#include <bit>
+#include <charconv>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "render/error.h"
+#include "render/file_util.h"
+#include "render/mesh_builder.h"
+#include "render/mesh_readers.h"
+
+namespace campelo {
+namespace {
+
+enum class PlyType { kInt8, kUint8, kInt16, kUint16, kInt32, kUint32, kFloat32, kFloat64 };
+
+bool ParsePlyType(const std::string& name, PlyType* type) {
+  static const std::pair<const char*, PlyType> kNames[] = {
+      {"char", PlyType::kInt8},     {"int8", PlyType::kInt8},      {"uchar", PlyType::kUint8},
+      {"uint8", PlyType::kUint8},   {"short", PlyType::kInt16},    {"int16", PlyType::kInt16},
+      {"ushort", PlyType::kUint16}, {"uint16", PlyType::kUint16},  {"int", PlyType::kInt32},
+      {"int32", PlyType::kInt32},   {"uint", PlyType::kUint32},    {"uint32", PlyType::kUint32},
+      {"float", PlyType::kFloat32}, {"float32", PlyType::kFloat32}, {"double", PlyType::kFloat64},
+      {"float64", PlyType::kFloat64}};
+  for (const auto& [n, t] : kNames) {
+    if (name == n) {
+      *type = t;
+      return true;
+    }
+  }
+  return false;
+}
+
+size_t PlyTypeSize(PlyType t) {
+  switch (t) {
+    case PlyType::kInt8: case PlyType::kUint8: return 1;
+    case PlyType::kInt16: case PlyType::kUint16: return 2;
+    case PlyType::kInt32: case PlyType::kUint32: case PlyType::kFloat32: return 4;
+    case PlyType::kFloat64: return 8;
+  }
+  return 0;
+}
+
+struct PlyProperty {
+  std::string name;
+  bool is_list = false;
+  PlyType count_type = PlyType::kUint8;
+  PlyType value_type = PlyType::kFloat32;
+};
+
+struct PlyElement {
+  std::string name;
+  size_t count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+enum class PlyFormat { kAscii, kBinaryLittle, kBinaryBig };
+
+// Reads values of the body, binary or ascii, with positions for error messages.
+class PlyBody {
+ public:
+  PlyBody(const std::string& path, const std::string& data, size_t start, PlyFormat format)
+      : path_(path), data_(data), pos_(start), format_(format) {}
+
+  double Read(PlyType type, const std::string& what) {
+    return format_ == PlyFormat::kAscii ? ReadAscii(what) : ReadBinary(type, what);
+  }
+
+ private:
+  double ReadBinary(PlyType type, const std::string& what) {
+    const size_t size = PlyTypeSize(type);
+    if (pos_ + size > data_.size()) {
+      throw FileError(path_, "unexpected end of file at byte " + std::to_string(pos_) +
+                                 " while reading " + what + " (the header declares more data than the file holds)");
+    }
+    unsigned char bytes[8];
+    std::memcpy(bytes, data_.data() + pos_, size);
+    pos_ += size;
+    const bool file_little = format_ == PlyFormat::kBinaryLittle;
+    if (file_little != (std::endian::native == std::endian::little)) {
+      for (size_t i = 0; i < size / 2; ++i) std::swap(bytes[i], bytes[size - 1 - i]);
+    }
+    switch (type) {
+      case PlyType::kInt8: { int8_t v; std::memcpy(&v, bytes, 1); return v; }
+      case PlyType::kUint8: { uint8_t v; std::memcpy(&v, bytes, 1); return v; }
+      case PlyType::kInt16: { int16_t v; std::memcpy(&v, bytes, 2); return v; }
+      case PlyType::kUint16: { uint16_t v; std::memcpy(&v, bytes, 2); return v; }
+      case PlyType::kInt32: { int32_t v; std::memcpy(&v, bytes, 4); return v; }
+      case PlyType::kUint32: { uint32_t v; std::memcpy(&v, bytes, 4); return v; }
+      case PlyType::kFloat32: { float v; std::memcpy(&v, bytes, 4); return v; }
+      case PlyType::kFloat64: { double v; std::memcpy(&v, bytes, 8); return v; }
+    }
+    return 0.0;
+  }
+
+  double ReadAscii(const std::string& what) {
+    while (pos_ < data_.size() && std::isspace(static_cast<unsigned char>(data_[pos_]))) {
+      if (data_[pos_] == '\n') ++line_;
+      ++pos_;
+    }
+    if (pos_ >= data_.size()) {
+      throw FileError(path_, "unexpected end of file at line " + std::to_string(line_) +
+                                 " while reading " + what + " (the header declares more data than the file holds)");
+    }
+    size_t end = pos_;
+    while (end < data_.size() && !std::isspace(static_cast<unsigned char>(data_[end]))) ++end;
+    double value = 0.0;
+    auto [ptr, ec] = std::from_chars(data_.data() + pos_, data_.data() + end, value);
+    if (ec != std::errc() || ptr != data_.data() + end) {
+      // from_chars rejects "nan"/"inf" spellings like "-nan(ind)"; accept the common ones so
+      // that the finite-coordinate check can name them.
+      std::string token = data_.substr(pos_, end - pos_);
+      if (token == "nan" || token == "-nan" || token == "NaN") {
+        value = std::nan("");
+      } else if (token == "inf" || token == "-inf") {
+        value = token[0] == '-' ? -HUGE_VAL : HUGE_VAL;
+      } else {
+        throw FileError(path_, "line " + std::to_string(line_) + ": '" + token +
+                                   "' is not a number (reading " + what + ")");
+      }
+    }
+    pos_ = end;
+    return value;
+  }
+
+ public:
+  void SetLine(size_t line) { line_ = line; }
+
+ private:
+  const std::string& path_;
+  const std::string& data_;
+  size_t pos_;
+  PlyFormat format_;
+  size_t line_ = 1;
+};
+
+}  // namespace
+
+Mesh ReadPly(const std::string& path) {
+  const std::string data = ReadWholeFile(path);
+  if (data.compare(0, 3, "ply") != 0) throw FileError(path, "not a PLY file (no 'ply' magic)");
+  const size_t header_end = data.find("end_header");
+  if (header_end == std::string::npos) throw FileError(path, "PLY header has no 'end_header'");
+  size_t body_start = data.find('\n', header_end);
+  if (body_start == std::string::npos) throw FileError(path, "PLY file ends right after its header");
+  ++body_start;
+
+  std::istringstream header(data.substr(0, header_end));
+  std::string line;
+  size_t line_no = 0;
+  PlyFormat format = PlyFormat::kAscii;
+  bool have_format = false;
+  std::vector<PlyElement> elements;
+  while (std::getline(header, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    auto fail = [&](const std::string& why) {
+      return FileError(path, "header line " + std::to_string(line_no) + ": " + why);
+    };
+    if (keyword == "format") {
+      std::string name;
+      words >> name;
+      if (name == "ascii") format = PlyFormat::kAscii;
+      else if (name == "binary_little_endian") format = PlyFormat::kBinaryLittle;
+      else if (name == "binary_big_endian") format = PlyFormat::kBinaryBig;
+      else throw fail("unknown format '" + name + "'");
+      have_format = true;
+    } else if (keyword == "element") {
+      PlyElement element;
+      long long count = -1;
+      words >> element.name >> count;
+      if (!words || count < 0) throw fail("element needs a name and a non-negative count");
+      element.count = size_t(count);
+      elements.push_back(element);
+    } else if (keyword == "property") {
+      if (elements.empty()) throw fail("property before any element");
+      PlyProperty property;
+      std::string type;
+      words >> type;
+      if (type == "list") {
+        std::string count_type, value_type;
+        words >> count_type >> value_type >> property.name;
+        property.is_list = true;
+        if (!ParsePlyType(count_type, &property.count_type) ||
+            !ParsePlyType(value_type, &property.value_type)) {
+          throw fail("unknown list type '" + count_type + " " + value_type + "'");
+        }
+      } else {
+        words >> property.name;
+        if (!ParsePlyType(type, &property.value_type)) throw fail("unknown type '" + type + "'");
+      }
+      elements.back().properties.push_back(property);
+    } else if (keyword == "ply" || keyword == "comment" || keyword == "obj_info" || keyword.empty()) {
+      continue;
+    } else {
+      throw fail("unknown header keyword '" + keyword + "'");
+    }
+  }
+  if (!have_format) throw FileError(path, "PLY header has no format line");
+
+  // Binary bodies can be checked against the file size up front when all rows have fixed size,
+  // which catches a lying vertex count before anything is parsed.
+  MeshBuilder builder(path);
+  PlyBody body(path, data, body_start, format);
+  body.SetLine(line_no + 2);
+  std::vector<uint32_t> list;
+  size_t declared_vertices = 0;
+  for (const PlyElement& element : elements) {
+    const bool is_vertex = element.name == "vertex";
+    const bool is_face = element.name == "face";
+    const bool is_strip = element.name == "tristrips";
+    if (is_vertex) declared_vertices = element.count;
+    int ix = -1, iy = -1, iz = -1;
+    for (size_t p = 0; p < element.properties.size(); ++p) {
+      const std::string& n = element.properties[p].name;
+      if (n == "x") ix = int(p);
+      if (n == "y") iy = int(p);
+      if (n == "z") iz = int(p);
+    }
+    if (is_vertex && (ix < 0 || iy < 0 || iz < 0)) {
+      throw FileError(path, "element 'vertex' lacks an x, y or z property");
+    }
+    for (size_t row = 0; row < element.count; ++row) {
+      glm::vec3 position(0.0f);
+      for (size_t p = 0; p < element.properties.size(); ++p) {
+        const PlyProperty& property = element.properties[p];
+        const std::string what = "element '" + element.name + "' #" + std::to_string(row);
+        if (!property.is_list) {
+          double v = body.Read(property.value_type, what);
+          if (int(p) == ix) position.x = float(v);
+          if (int(p) == iy) position.y = float(v);
+          if (int(p) == iz) position.z = float(v);
+          continue;
+        }
+        double count = body.Read(property.count_type, what);
+        if (count < 0 || count != std::floor(count)) {
+          throw FileError(path, what + ": invalid list length " + std::to_string(count));
+        }
+        const bool indices = (is_face && (property.name == "vertex_indices" || property.name == "vertex_index")) ||
+                             (is_strip && property.name == "vertex_indices");
+        list.clear();
+        for (size_t k = 0; k < size_t(count); ++k) {
+          double v = body.Read(property.value_type, what);
+          if (!indices) continue;
+          if (is_strip && v == -1.0) {
+            list.push_back(kNoFace);  // strip restart marker
+            continue;
+          }
+          if (v < 0 || v >= double(declared_vertices) || v != std::floor(v)) {
+            throw FileError(path, what + ": vertex index " + std::to_string((long long)v) +
+                                      " is out of range (the file declares " +
+                                      std::to_string(declared_vertices) + " vertices)");
+          }
+          list.push_back(uint32_t(v));
+        }
+        if (!indices) continue;
+        if (is_face) {
+          builder.AddPolygon(list.data(), list.size());
+        } else {
+          // Triangle strips: triangle k of a strip is (s[k], s[k+1], s[k+2]), with every odd
+          // triangle flipped to keep a consistent winding.
+          size_t strip_start = 0;
+          for (size_t k = 0; k <= list.size(); ++k) {
+            if (k < list.size() && list[k] != kNoFace) continue;
+            for (size_t t = strip_start; t + 2 < k; ++t) {
+              if ((t - strip_start) % 2 == 0) builder.AddTriangle(list[t], list[t + 1], list[t + 2]);
+              else builder.AddTriangle(list[t + 1], list[t], list[t + 2]);
+            }
+            strip_start = k + 1;
+          }
+        }
+      }
+      if (is_vertex) builder.AddVertex(position);
+    }
+  }
+  return builder.Finish();
+}
+
+}  // namespace campelo

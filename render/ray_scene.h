@@ -1,0 +1,38 @@
+// The one owner of Embree's device and scene (the only file that includes <embree3/rtcore.h>).
+// Used for the G-buffer's primary rays (§3.3 visibility) and the light's shadow map (§3.5).
+#pragma once
+
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "render/camera.h"
+#include "render/mesh.h"
+
+namespace campelo {
+
+struct RayHit {
+  float t = std::numeric_limits<float>::infinity();  // distance along the unit ray; inf = miss
+  uint32_t prim = kNoFace;                            // triangle index
+  float u = 0.0f, v = 0.0f;                           // barycentrics of corners 1 and 2
+};
+
+class RayScene {
+ public:
+  // Builds the BVH over the mesh (copied into Embree's buffers). Throws std::runtime_error when
+  // Embree fails.
+  explicit RayScene(const Mesh& mesh);
+  ~RayScene();
+  RayScene(const RayScene&) = delete;
+  RayScene& operator=(const RayScene&) = delete;
+
+  // One ray through the centre of every pixel of the camera; hits: width*height, row-major.
+  // Traced as 4×4 coherent packets in parallel tiles.
+  void TraceCamera(const Camera& camera, std::vector<RayHit>* hits) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace campelo

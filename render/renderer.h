@@ -1,0 +1,68 @@
+// The pipeline (paper §3.1, Fig. 7) as explicit stages over plain data:
+// Mesh → GBuffer → ShadowMap → shading + shadows → LineSet / normal-depth lines → composite.
+// Renderer owns the BVH and reuses the shadow map while the light and size do not change.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "render/camera.h"
+#include "render/gbuffer.h"
+#include "render/image.h"
+#include "render/mesh.h"
+#include "render/object_lines.h"
+#include "render/ray_scene.h"
+#include "render/shadow_map.h"
+#include "render/style.h"
+
+namespace campelo {
+
+struct StageTimings {
+  double gbuffer_ms = 0, shadow_map_ms = 0, pcf_ms = 0, shading_ms = 0, object_lines_ms = 0,
+         image_lines_ms = 0, composite_ms = 0, total_ms = 0;
+};
+
+struct RenderPasses {
+  GBuffer gbuffer;
+  LineSet visible_lines;      // object-space lines that passed hidden-line removal
+  Image lines_geometry;       // H×W, 1 - geometry line coverage (before weighting)
+  Image lines_normal_depth;   // H×W, 1 - normal-depth line strength
+  Image lines;                // H×W, the composite line tone in [brightness_dark, 1]
+  Image shadow;               // H×W, filtered failure map, 0 lit .. 1 shadow
+  Image shading;              // H×W×3, shaded and shadowed, before lines
+  Image mask;                 // H×W, object coverage
+  Image final_image;          // H×W×3
+  StageTimings timings;
+};
+
+class Renderer {
+ public:
+  explicit Renderer(const Mesh& mesh);  // builds the BVH (the mesh must outlive the renderer)
+
+  // to_light_world: unit direction toward the light in world space.
+  RenderPasses Render(const Camera& camera, const glm::vec3& to_light_world, const Style& style);
+
+  const Mesh& mesh() const { return mesh_; }
+  const Bounds3& bounds() const { return bounds_; }
+
+ private:
+  const ShadowMap& ShadowMapFor(const glm::vec3& to_light, const Camera& camera, const ShadowStyle& style, double* ms);
+
+  const Mesh& mesh_;
+  Bounds3 bounds_;
+  RayScene scene_;
+  std::optional<ShadowMap> shadow_map_;
+  glm::vec3 shadow_light_{0.0f};
+  int shadow_w_ = 0, shadow_h_ = 0;
+  float shadow_scale_ = 0.0f;
+};
+
+// The light direction of a style (reference camera frame) in world space. The reference camera
+// is the auto-framed view at azimuth 0, elevation 0 (looking along -Z, +Y up), or the explicit
+// camera when one is given, so orbiting moves the camera while the light stays put.
+glm::vec3 LightToWorld(const Style& style, const Camera& reference);
+
+// Line width in pixels at this image height.
+float ScaledLineWidth(const LineStyle& style, int image_height);
+
+}  // namespace campelo

@@ -1,0 +1,64 @@
+#include "render/shadow_map.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace campelo {
+
+ShadowMap BuildShadowMap(const RayScene& scene, const Bounds3& bounds, const glm::vec3& to_light,
+                         int viewport_width, int viewport_height, const ShadowStyle& style) {
+  ShadowMap map;
+  map.to_light = glm::normalize(to_light);
+  const glm::vec3 center = bounds.Center();
+  const float radius = std::max(bounds.Radius(), 1e-6f) * 1.01f;
+  Camera& view = map.light_view;
+  view.width = std::max(1, int(std::lround(viewport_width * style.map_scale)));
+  view.height = std::max(1, int(std::lround(viewport_height * style.map_scale)));
+  const float aspect = float(view.width) / float(view.height);
+  view.ortho_height = 2.0f * radius * std::max(1.0f, 1.0f / aspect);
+  view.target = center;
+  view.eye = center + map.to_light * (2.0f * radius);
+  view.up = std::abs(map.to_light.y) < 0.99f ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1);
+  map.texel_world = view.ortho_height / float(view.height);
+  std::vector<RayHit> hits;
+  scene.TraceCamera(view, &hits);
+  map.depth.resize(hits.size());
+  for (size_t i = 0; i < hits.size(); ++i) map.depth[i] = hits[i].t;  // ortho: t is the depth
+  return map;
+}
+
+std::vector<float> FilteredShadow(const GBuffer& g, const ShadowMap& map, const ShadowStyle& style) {
+  std::vector<float> shadow(size_t(g.width) * g.height, 0.0f);
+  const Camera& view = map.light_view;
+  const int r = style.pcf_radius;
+  const float taps = float((2 * r + 1) * (2 * r + 1));
+  tbb::parallel_for(0, g.height, [&](int y) {
+    for (int x = 0; x < g.width; ++x) {
+      const size_t i = g.Index(x, y);
+      if (g.prim[i] == kNoFace) continue;
+      const glm::vec3 p = view.Project(g.position[i]);
+      // Slope-scaled bias: a surface at a grazing angle to the light spans many depth units per
+      // texel, and the PCF taps reach further from the receiver point.
+      const float cos_theta = std::clamp(glm::dot(g.normal[i], map.to_light), 0.05f, 1.0f);
+      const float tan_theta = std::min(std::sqrt(1.0f - cos_theta * cos_theta) / cos_theta, 10.0f);
+      const float bias = map.texel_world * (style.bias_texels + style.slope_bias * tan_theta * (1.0f + r));
+      const int cx = int(std::floor(p.x)), cy = int(std::floor(p.y));
+      int failed = 0;
+      for (int dy = -r; dy <= r; ++dy) {
+        const int sy = cy + dy;
+        if (sy < 0 || sy >= view.height) continue;
+        for (int dx = -r; dx <= r; ++dx) {
+          const int sx = cx + dx;
+          if (sx < 0 || sx >= view.width) continue;
+          failed += p.z - bias > map.depth[size_t(sy) * view.width + sx];
+        }
+      }
+      shadow[i] = float(failed) / taps;
+    }
+  });
+  return shadow;
+}
+
+}  // namespace campelo

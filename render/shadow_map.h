@@ -1,0 +1,28 @@
+// Stage 2 (§3.5): orthographic shadow map from the directional light (32-bit depth, twice the
+// viewport in both directions), the depth-biased failure test and percentage-closer filtering.
+#pragma once
+
+#include <vector>
+
+#include "render/camera.h"
+#include "render/gbuffer.h"
+#include "render/ray_scene.h"
+#include "render/style.h"
+
+namespace campelo {
+
+struct ShadowMap {
+  Camera light_view;          // orthographic camera looking along -light direction
+  std::vector<float> depth;   // light_view.height × light_view.width, depth along the light; inf = empty
+  float texel_world = 0.0f;   // world size of one texel
+  glm::vec3 to_light{0.0f};   // unit world direction toward the light
+};
+
+// bounds: the scene's bounds (the map covers its bounding sphere). width/height: viewport pixels.
+ShadowMap BuildShadowMap(const RayScene& scene, const Bounds3& bounds, const glm::vec3& to_light,
+                         int viewport_width, int viewport_height, const ShadowStyle& style);
+
+// The filtered failure map: H×W, 0 = fully lit, 1 = fully in shadow, 0 on background pixels.
+std::vector<float> FilteredShadow(const GBuffer& gbuffer, const ShadowMap& map, const ShadowStyle& style);
+
+}  // namespace campelo

@@ -1,0 +1,105 @@
+// The style: every constant of the paper's pipeline (§3.3 lines, §3.4 shading, §3.5 shadows,
+// §3.6 composition) in one plain struct. Its JSON form is the contract between calibrate/ and
+// render/. Brightness everywhere is Rec.601 luma of the encoded value, 0 black .. 1 white.
+#pragma once
+
+#include <string>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json_fwd.hpp>
+
+namespace campelo {
+
+enum class ShadingModel {
+  kCampelo,  // §3.4: ambient = paper at the darkest tone, diffuse intensity and specular as white
+  kPhong,    // plain Phong with a white diffuse colour
+  kToon,     // bi-tonal: paper or wash (the manner of "Sacrifício Pagão", the paper's Fig. 24)
+  kFlat,     // paper colour only (line drawings)
+};
+
+struct LineStyle {
+  bool enabled = true;
+  // Object-space feature edges (§3.3, eq. 1).
+  bool silhouettes = true;
+  bool borders = true;
+  bool creases = true;
+  float crease_angle_deg = 60.0f;  // dihedral angle between face normals above which an edge is a crease
+  // Item-buffer visibility (§3.3): a sample is visible when within this many pixel footprints of
+  // the G-buffer depth (or on its own face, or next to the background).
+  float visibility_tolerance_px = 2.0f;
+  // Image-space normal-depth lines (§3.3): strength = depth_gain * Δdepth / model size +
+  // normal_gain * (1 - cos Δnormal), cut below `threshold`, clamped to 1.
+  float depth_gain = 40.0f;
+  float normal_gain = 1.2f;
+  float threshold = 0.12f;
+  // Composition (§3.3, Fig. 11e): 30% geometry + 70% normal-depth.
+  float geometry_weight = 0.3f;
+  float normal_depth_weight = 0.7f;
+  float geometry_blur_px = 0.6f;  // Gaussian sigma of the slight blur on geometry lines
+  // Tone (§3.3.1): the strongest line has brightness `brightness_dark`; lines proper lie in
+  // [brightness_dark, brightness_light]; lighter values are the anti-aliased fringe.
+  float brightness_dark = 0.4f;
+  float brightness_light = 0.8f;
+  // Width (§3.3.1: one or two pixels at 1024 px, scaled with the image height).
+  float width_px = 1.5f;
+  float reference_height_px = 1024.0f;
+  glm::vec3 ink_color{1.0f, 1.0f, 1.0f};  // per-channel darkening weight: 1 = neutral multiply
+};
+
+struct ShadingStyle {
+  ShadingModel model = ShadingModel::kCampelo;
+  float ambient_brightness = 0.55f;  // §3.4.1: the darkest tone of the drawing
+  float diffuse = 0.22f;             // white added at N·L = 1 (lit regions mostly 0.6–0.8)
+  float specular = 0.25f;            // white gouache highlight strength
+  float shininess = 24.0f;           // Phong exponent
+  float toon_threshold = 0.35f;      // N·L below which the toon model uses the wash tone
+  glm::vec3 toon_wash_color{0.62f, 0.49f, 0.35f};
+  glm::vec3 object_color{1.0f, 1.0f, 1.0f};  // diffuse colour of the plain Phong model
+  float smooth_angle_deg = 40.0f;  // vertex normals further than this from the face normal: faceted
+};
+
+struct ShadowStyle {
+  bool enabled = true;
+  float map_scale = 2.0f;      // §3.5: the shadow map is twice the viewport in both directions
+  float bias_texels = 1.5f;    // constant depth bias, in shadow-map texels
+  float slope_bias = 1.0f;     // extra bias × tan(angle to the light)
+  int pcf_radius = 2;          // percentage-closer filter radius in shadow-map texels (kernel 2r+1)
+};
+
+struct PaperStyle {
+  glm::vec3 color{0.42f, 0.51f, 0.62f};  // the blue prepared paper; also the background
+  glm::vec3 background{0.42f, 0.51f, 0.62f};
+};
+
+struct LightStyle {
+  // Direction toward the light in the reference camera frame (x right, y up, z toward the
+  // viewer). Default §3.4.1: 45° above the horizontal, from the upper left and in front.
+  glm::vec3 direction{-0.5f, 0.70710678f, 0.5f};
+};
+
+struct Style {
+  std::string name = "campelo";
+  LineStyle lines;
+  ShadingStyle shading;
+  ShadowStyle shadows;
+  PaperStyle paper;
+  LightStyle light;
+
+  // False and an explanation naming the key when a value is out of range.
+  bool IsValid(std::string* why) const;
+};
+
+// Presets: "campelo" (the paper's style), "phong", "toon", "lines". Throws InputError otherwise.
+Style PresetStyle(const std::string& name);
+
+// Reads a style file: an optional "preset" key picks the base, every other key overrides it.
+// Unknown keys and out-of-range values are InputErrors naming the file and the key.
+Style LoadStyle(const std::string& path);
+Style StyleFromJson(const nlohmann::json& json, const std::string& source);
+nlohmann::json StyleToJson(const Style& style);
+void SaveStyle(const Style& style, const std::string& path);
+
+// Rec.601 luma of an encoded RGB value.
+inline float Luma(const glm::vec3& c) { return 0.299f * c.r + 0.587f * c.g + 0.114f * c.b; }
+
+}  // namespace campelo

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs campelo's Debian 12 dependencies (idempotent, as root) and builds Release in build/.
+# Usage: scripts/setup.sh            # install + configure + build
+#        CAMPELO_SKIP_APT=1 scripts/setup.sh   # build only
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config
+  libembree-dev libopenimageio-dev openimageio-tools libopencv-dev libceres-dev
+  libglm-dev libtbb-dev libcli11-dev nlohmann-json3-dev libgtest-dev
+)
+
+if [[ "${CAMPELO_SKIP_APT:-0}" != 1 ]]; then
+  missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if ((${#missing[@]})); then
+    echo "setup: installing ${missing[*]}"
+    SUDO=""
+    [[ $(id -u) -ne 0 ]] && SUDO=sudo
+    $SUDO apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  fi
+fi
+
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build build --parallel "$(nproc)"
