@@ -80,8 +80,21 @@ Camera FrameModel(const Bounds3& bounds, float azimuth_deg, float elevation_deg,
   const glm::vec3 horizontal = front * std::cos(az) + right * std::sin(az);
   const glm::vec3 offset = horizontal * std::cos(el) + up * std::sin(el);
   camera.target = center;
-  camera.eye = center + offset * distance;
   camera.up = std::abs(std::cos(el)) < 1e-4f ? -horizontal * std::sin(el) : up;
+  // Tighter than the bounding sphere: the nearest distance at which every corner of the box
+  // projects inside the frame (with a 6% margin).
+  camera.eye = center + offset * distance;
+  const glm::vec3 f = camera.Forward(), r = camera.Right(), u = camera.TrueUp();
+  const float tan_v = std::tan(half_v) * 0.94f, tan_h = std::tan(half_h) * 0.94f;
+  float fit = 0.0f;
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 corner(i & 1 ? bounds.hi.x : bounds.lo.x, i & 2 ? bounds.hi.y : bounds.lo.y,
+                           i & 4 ? bounds.hi.z : bounds.lo.z);
+    const glm::vec3 d = corner - center;
+    const float z = -glm::dot(d, f);  // toward the camera
+    fit = std::max({fit, z + std::abs(glm::dot(d, r)) / tan_h, z + std::abs(glm::dot(d, u)) / tan_v});
+  }
+  camera.eye = center + offset * std::min(distance, fit);
   return camera;
 }
 

@@ -15,4 +15,8 @@ Image CompositeLines(const Image& geometry_coverage, const Image& normal_depth_s
 // final = shaded × line darkening (per channel, weighted by the ink colour). shaded: H×W×3.
 Image DarkenByLines(const Image& shaded, const Image& lines, const LineStyle& style);
 
+// Multiplies the image by 1 + grain × noise (noise in [-1, 1], deterministic value noise of the
+// given feature size in pixels): the tooth of the prepared paper.
+void ApplyPaperGrain(const PaperStyle& paper, float scale, Image* image);
+
 }  // namespace campelo

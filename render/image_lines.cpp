@@ -7,9 +7,11 @@
 
 namespace campelo {
 
-Image NormalDepthLines(const GBuffer& g, float model_size, const LineStyle& style, int step) {
+Image NormalDepthLines(const GBuffer& g, const Camera& camera, float model_size,
+                       const LineStyle& style, int step) {
   Image strength(g.width, g.height, 1, 0.0f);
   const float inv_size = 1.0f / std::max(model_size, 1e-12f);
+  const float diagonal = 1.41421356f * float(step);
   // Difference between two pixels: a covered/background pair is a full-strength depth jump.
   auto difference = [&](int xa, int ya, int xb, int yb) {
     xa = std::clamp(xa, 0, g.width - 1), xb = std::clamp(xb, 0, g.width - 1);
@@ -18,7 +20,15 @@ Image NormalDepthLines(const GBuffer& g, float model_size, const LineStyle& styl
     const bool ca = g.prim[a] != kNoFace, cb = g.prim[b] != kNoFace;
     if (!ca && !cb) return 0.0f;
     if (ca != cb) return 1e6f;
-    const float depth = std::abs(g.depth[a] - g.depth[b]) * inv_size;
+    // tan θ of each surface to its view ray, from the shading normal.
+    auto tan_view = [&](size_t i) {
+      const glm::vec3 view = camera.IsOrtho() ? camera.Forward() : glm::normalize(g.position[i] - camera.eye);
+      const float c = std::clamp(std::abs(glm::dot(g.normal[i], view)), 1e-3f, 1.0f);
+      return std::sqrt(1.0f - c * c) / c;
+    };
+    const float footprint = diagonal * camera.PixelWorldSize(0.5f * (g.depth[a] + g.depth[b]));
+    const float explained = style.depth_slope_compensation * footprint * std::min(tan_view(a), tan_view(b));
+    const float depth = std::max(0.0f, std::abs(g.depth[a] - g.depth[b]) - explained) * inv_size;
     const float normal = 1.0f - glm::dot(g.normal[a], g.normal[b]);
     return style.depth_gain * depth + style.normal_gain * normal;
   };

@@ -93,13 +93,14 @@ RenderPasses Renderer::Render(const Camera& camera, const glm::vec3& to_light, c
     geometry = RasterizeLines(passes.visible_lines, w, h, ScaledLineWidth(style.lines, h));
     t.object_lines_ms = clock.Lap();
     const int step = std::max(1, int(std::lround(float(h) / style.lines.reference_height_px)));
-    normal_depth = NormalDepthLines(g, glm::length(bounds_.Extent()), style.lines, step);
+    normal_depth = NormalDepthLines(g, camera, glm::length(bounds_.Extent()), style.lines, step);
     t.image_lines_ms = clock.Lap();
   }
   passes.lines_geometry = Inverted(geometry);
   passes.lines_normal_depth = Inverted(normal_depth);
   passes.lines = CompositeLines(geometry, normal_depth, style.lines);
   passes.final_image = DarkenByLines(passes.shading, passes.lines, style.lines);
+  ApplyPaperGrain(style.paper, float(h) / style.lines.reference_height_px, &passes.final_image);
   t.composite_ms = clock.Lap();
   t.total_ms = total.Lap();
   return passes;

@@ -44,6 +44,7 @@ Image ShadeImage(const GBuffer& g, const Camera& camera, const glm::vec3& to_lig
       const glm::vec3 v = camera.IsOrtho() ? -camera.Forward() : glm::normalize(camera.eye - g.position[i]);
       const float n_dot_l = glm::dot(n, l);
       const float diffuse = std::max(n_dot_l, 0.0f);
+      const float gouache = std::pow(diffuse, s.diffuse_exponent);
       float specular = 0.0f;
       if (n_dot_l > 0.0f) {
         const glm::vec3 r = glm::reflect(-l, n);
@@ -52,7 +53,7 @@ Image ShadeImage(const GBuffer& g, const Camera& camera, const glm::vec3& to_lig
       glm::vec3 c;
       switch (s.model) {
         case ShadingModel::kCampelo:
-          c = ambient + glm::vec3(s.diffuse * diffuse + s.specular * specular);
+          c = ambient + glm::vec3(s.diffuse * gouache + s.specular * specular);
           break;
         case ShadingModel::kPhong:
           c = s.object_color * (s.ambient_brightness + s.diffuse * diffuse) + glm::vec3(s.specular * specular);

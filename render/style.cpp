@@ -143,6 +143,7 @@ Style PresetStyle(const std::string& name) {
     style.shading.shininess = 32.0f;
     style.paper.color = glm::vec3(1.0f);
     style.paper.background = glm::vec3(0.0f);
+    style.paper.grain = 0.0f;
     return style;
   }
   if (name == "toon") {
@@ -156,6 +157,8 @@ Style PresetStyle(const std::string& name) {
     style.shadows.enabled = false;
     style.paper.color = glm::vec3(1.0f);
     style.paper.background = glm::vec3(1.0f);
+    style.paper.grain = 0.0f;
+    style.lines.ink_color = glm::vec3(1.0f);
     return style;
   }
   throw InputError("unknown preset '" + name + "' (use campelo, phong, toon or lines)");
@@ -207,6 +210,7 @@ Style StyleFromJson(const json& root, const std::string& source) {
   lines.Number("depth_gain", &l.depth_gain, 0.0f, 1e4f);
   lines.Number("normal_gain", &l.normal_gain, 0.0f, 100.0f);
   lines.Number("threshold", &l.threshold, 0.0f, 0.99f);
+  lines.Number("depth_slope_compensation", &l.depth_slope_compensation, 0.0f, 100.0f);
   lines.Number("geometry_weight", &l.geometry_weight, 0.0f, 1.0f);
   lines.Number("normal_depth_weight", &l.normal_depth_weight, 0.0f, 1.0f);
   lines.Number("geometry_blur_px", &l.geometry_blur_px, 0.0f, 20.0f);
@@ -222,6 +226,7 @@ Style StyleFromJson(const json& root, const std::string& source) {
   shading.Model("model", &s.model);
   shading.Number("ambient_brightness", &s.ambient_brightness, 0.0f, 1.0f);
   shading.Number("diffuse", &s.diffuse, 0.0f, 2.0f);
+  shading.Number("diffuse_exponent", &s.diffuse_exponent, 0.1f, 16.0f);
   shading.Number("specular", &s.specular, 0.0f, 2.0f);
   shading.Number("shininess", &s.shininess, 1.0f, 10000.0f);
   shading.Number("toon_threshold", &s.toon_threshold, -1.0f, 1.0f);
@@ -244,6 +249,8 @@ Style StyleFromJson(const json& root, const std::string& source) {
   paper.Vec3("color", &style.paper.color, 0.0f, 1.0f);
   if (!background_given) style.paper.background = style.paper.color;
   paper.Vec3("background", &style.paper.background, 0.0f, 1.0f);
+  paper.Number("grain", &style.paper.grain, 0.0f, 0.5f);
+  paper.Number("grain_scale_px", &style.paper.grain_scale_px, 0.25f, 100.0f);
   paper.CheckAllUsed();
 
   Section light = top.Child("light");
@@ -278,19 +285,21 @@ json StyleToJson(const Style& style) {
         {"creases", l.creases}, {"crease_angle_deg", l.crease_angle_deg},
         {"visibility_tolerance_px", l.visibility_tolerance_px}, {"depth_gain", l.depth_gain},
         {"normal_gain", l.normal_gain}, {"threshold", l.threshold},
+        {"depth_slope_compensation", l.depth_slope_compensation},
         {"geometry_weight", l.geometry_weight}, {"normal_depth_weight", l.normal_depth_weight},
         {"geometry_blur_px", l.geometry_blur_px}, {"brightness_dark", l.brightness_dark},
         {"brightness_light", l.brightness_light}, {"width_px", l.width_px},
         {"reference_height_px", l.reference_height_px}, {"ink_color", Vec(l.ink_color)}}},
       {"shading",
        {{"model", ModelName(s.model)}, {"ambient_brightness", s.ambient_brightness},
-        {"diffuse", s.diffuse}, {"specular", s.specular}, {"shininess", s.shininess},
+        {"diffuse", s.diffuse}, {"diffuse_exponent", s.diffuse_exponent}, {"specular", s.specular}, {"shininess", s.shininess},
         {"toon_threshold", s.toon_threshold}, {"toon_wash_color", Vec(s.toon_wash_color)},
         {"object_color", Vec(s.object_color)}, {"smooth_angle_deg", s.smooth_angle_deg}}},
       {"shadows",
        {{"enabled", sh.enabled}, {"map_scale", sh.map_scale}, {"bias_texels", sh.bias_texels},
         {"slope_bias", sh.slope_bias}, {"pcf_radius", sh.pcf_radius}}},
-      {"paper", {{"color", Vec(style.paper.color)}, {"background", Vec(style.paper.background)}}},
+      {"paper", {{"color", Vec(style.paper.color)}, {"background", Vec(style.paper.background)},
+                 {"grain", style.paper.grain}, {"grain_scale_px", style.paper.grain_scale_px}}},
       {"light", {{"direction", Vec(style.light.direction)}}},
   };
 }

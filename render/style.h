@@ -29,9 +29,10 @@ struct LineStyle {
   float visibility_tolerance_px = 2.0f;
   // Image-space normal-depth lines (§3.3): strength = depth_gain * Δdepth / model size +
   // normal_gain * (1 - cos Δnormal), cut below `threshold`, clamped to 1.
-  float depth_gain = 40.0f;
-  float normal_gain = 1.2f;
-  float threshold = 0.12f;
+  float depth_gain = 150.0f;
+  float normal_gain = 16.0f;
+  float threshold = 0.15f;
+  float depth_slope_compensation = 1.5f;  // see NormalDepthLines; 0 = the paper's plain difference
   // Composition (§3.3, Fig. 11e): 30% geometry + 70% normal-depth.
   float geometry_weight = 0.3f;
   float normal_depth_weight = 0.7f;
@@ -41,17 +42,22 @@ struct LineStyle {
   float brightness_dark = 0.4f;
   float brightness_light = 0.8f;
   // Width (§3.3.1: one or two pixels at 1024 px, scaled with the image height).
-  float width_px = 1.5f;
+  float width_px = 1.75f;
   float reference_height_px = 1024.0f;
-  glm::vec3 ink_color{1.0f, 1.0f, 1.0f};  // per-channel darkening weight: 1 = neutral multiply
+  // Per-channel darkening weight of the ink: (1,1,1) is a neutral multiply; less red
+  // absorption reads as sepia / bistre.
+  glm::vec3 ink_color{0.8f, 0.95f, 1.0f};
 };
 
 struct ShadingStyle {
   ShadingModel model = ShadingModel::kCampelo;
   float ambient_brightness = 0.55f;  // §3.4.1: the darkest tone of the drawing
-  float diffuse = 0.22f;             // white added at N·L = 1 (lit regions mostly 0.6–0.8)
-  float specular = 0.25f;            // white gouache highlight strength
-  float shininess = 24.0f;           // Phong exponent
+  float diffuse = 0.24f;             // white added at N·L = 1 (lit regions mostly 0.6–0.8)
+  // White gouache is laid where the light is strong: diffuse white = diffuse × (N·L)^exponent.
+  // 1 is the paper's plain Phong diffuse; larger keeps half-lit parts near the paper tone.
+  float diffuse_exponent = 1.6f;
+  float specular = 0.2f;             // white gouache highlight strength
+  float shininess = 40.0f;           // Phong exponent
   float toon_threshold = 0.35f;      // N·L below which the toon model uses the wash tone
   glm::vec3 toon_wash_color{0.62f, 0.49f, 0.35f};
   glm::vec3 object_color{1.0f, 1.0f, 1.0f};  // diffuse colour of the plain Phong model
@@ -67,8 +73,11 @@ struct ShadowStyle {
 };
 
 struct PaperStyle {
-  glm::vec3 color{0.42f, 0.51f, 0.62f};  // the blue prepared paper; also the background
-  glm::vec3 background{0.42f, 0.51f, 0.62f};
+  glm::vec3 color{0.49f, 0.565f, 0.64f};  // the blue prepared paper; also the background
+  glm::vec3 background{0.49f, 0.565f, 0.64f};
+  // Amplitude of the paper's grain (multiplicative value noise on the final image); 0 = none.
+  float grain = 0.035f;
+  float grain_scale_px = 2.5f;  // feature size of the grain at the reference height
 };
 
 struct LightStyle {

@@ -1,1 +1,15 @@
+find_package(GTest REQUIRED)
 
+add_executable(campelo_tests
+  test_util.cpp mesh_io_test.cpp object_lines_test.cpp shadow_test.cpp passes_test.cpp
+  style_test.cpp golden_test.cpp)
+target_link_libraries(campelo_tests PRIVATE campelo_render GTest::gtest GTest::gtest_main)
+target_compile_definitions(campelo_tests PRIVATE
+  CAMPELO_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  CAMPELO_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+include(GoogleTest)
+gtest_discover_tests(campelo_tests DISCOVERY_TIMEOUT 60)
+
+# End-to-end checks of the executable: exit codes, messages, no partial output.
+add_test(NAME cli_end_to_end
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:campelo> ${PROJECT_SOURCE_DIR}/../shared)

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# End-to-end checks of the campelo executable: outputs, exit codes, messages naming the file
+# and the problem, and no partial output on failure. Usage: cli_test.sh CAMPELO SHARED_DIR
+set -u
+campelo=$1
+shared=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+passed=0
+failed=0
+check() {  # check NAME CONDITION...
+  local name=$1
+  shift
+  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $name"; fi
+}
+expect_error() {  # expect_error NAME NEEDLE OUTPUT_THAT_MUST_NOT_EXIST -- ARGS...
+  local name=$1 needle=$2 out=$3
+  shift 4
+  "$campelo" "$@" >"$tmp/stdout" 2>"$tmp/stderr"
+  local rc=$?
+  check "$name: non-zero exit" test $rc -ne 0
+  check "$name: message" grep -qF -- "$needle" "$tmp/stderr"
+  check "$name: no output" test ! -e "$out"
+  [ $rc -ne 0 ] && grep -qF -- "$needle" "$tmp/stderr" || cat "$tmp/stderr"
+  ls -a "$(dirname "$out")" | grep -q '\.tmp' && { echo "FAIL: $name: temporary file left"; failed=$((failed + 1)); }
+}
+
+# The default job renders the built-in scene.
+"$campelo" render --size 200x150 -o "$tmp/default.png" --passes "$tmp/passes" --svg "$tmp/lines.svg" >"$tmp/log"
+check "render default exits 0" test $? -eq 0
+check "render default writes the image" test -s "$tmp/default.png"
+for pass in lines_geometry.png lines_normal_depth.png lines.png shading.png shadow.png mask.png depth.exr normal.exr; do
+  check "pass $pass" test -s "$tmp/passes/$pass"
+done
+check "svg has polylines of each kind" grep -q 'class="border"' "$tmp/lines.svg"
+check "svg has silhouettes" grep -q 'class="silhouette"' "$tmp/lines.svg"
+check "svg has creases" grep -q 'class="crease"' "$tmp/lines.svg"
+for preset in phong toon lines; do
+  "$campelo" render --size 96x96 --preset $preset -o "$tmp/$preset.jpg" >/dev/null
+  check "preset $preset" test -s "$tmp/$preset.jpg"
+done
+
+# Style defaults are a complete style that render accepts.
+"$campelo" style defaults >"$tmp/style.json"
+check "style defaults" grep -q '"ambient_brightness"' "$tmp/style.json"
+"$campelo" render --size 64x64 --style "$tmp/style.json" -o "$tmp/styled.tif" >/dev/null
+check "render --style" test -s "$tmp/styled.tif"
+
+# Bad input.
+printf 'v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n' >"$tmp/nan.obj"
+printf 'v 0 0 0\nv 1 0 0\n' >"$tmp/empty.obj"
+printf 'ply\nformat binary_little_endian 1.0\nelement vertex 100\nproperty float x\nproperty float y\nproperty float z\nend_header\nabc' >"$tmp/short.ply"
+printf '{"lines": {"widht_px": 2}}' >"$tmp/typo.json"
+printf '{"shading": {"ambient_brightness": 3}}' >"$tmp/range.json"
+expect_error "missing mesh" "$tmp/none.ply: no such file" "$tmp/o1.png" -- render "$tmp/none.ply" -o "$tmp/o1.png"
+expect_error "NaN vertex" "$tmp/nan.obj: line 2" "$tmp/o2.png" -- render "$tmp/nan.obj" -o "$tmp/o2.png"
+expect_error "empty mesh" "no triangles" "$tmp/o3.png" -- render "$tmp/empty.obj" -o "$tmp/o3.png"
+expect_error "truncated ply" "unexpected end of file at byte" "$tmp/o4.png" -- render "$tmp/short.ply" -o "$tmp/o4.png"
+expect_error "unknown style key" "unknown style key 'lines.widht_px'" "$tmp/o5.png" -- render --style "$tmp/typo.json" -o "$tmp/o5.png"
+expect_error "style out of range" "'shading.ambient_brightness'" "$tmp/o6.png" -- render --style "$tmp/range.json" -o "$tmp/o6.png"
+expect_error "bad size" "--size" "$tmp/o7.png" -- render --size 10by10 -o "$tmp/o7.png"
+expect_error "bad format" "unsupported image format" "$tmp/o8.bmp" -- render -o "$tmp/o8.bmp"
+expect_error "missing folder" "output folder does not exist" "$tmp/no/dir/o9.png" -- render -o "$tmp/no/dir/o9.png"
+expect_error "info missing" "$tmp/none.stl: no such file" "$tmp/none.stl" -- info "$tmp/none.stl"
+
+if [ -f "$shared/models/igea.ply" ]; then
+  "$campelo" info "$shared/models/igea.ply" --json >"$tmp/igea.json"
+  check "igea vertices" grep -q '"vertices": 134345' "$tmp/igea.json"
+  check "igea triangles" grep -q '"triangles": 268686' "$tmp/igea.json"
+  "$campelo" info "$shared/models/nefertiti.obj" --json >"$tmp/nef.json"
+  check "nefertiti triangles" grep -q '"triangles": 99938' "$tmp/nef.json"
+  "$campelo" info "$shared/models/stanford-bunny.obj" --json >"$tmp/bunny.json"
+  check "bunny triangles" grep -q '"triangles": 69451' "$tmp/bunny.json"
+fi
+
+echo "$passed passed, $failed failed"
+[ $failed -eq 0 ]

@@ -1,0 +1,39 @@
+// Golden-image regression of the default scene, with a tolerance: catches unintended changes to
+// any stage. Regenerate (after an intended change, and after looking at it) with
+//   build/campelo render --size 256x256 -o tests/golden/default_256.png
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/image.h"
+#include "render/render_job.h"
+#include "tests/test_util.h"
+
+namespace campelo {
+namespace {
+
+TEST(Golden, DefaultSceneMatchesWithinTolerance) {
+  testing::TempDir dir;
+  RenderJobOptions options;
+  options.camera.width = options.camera.height = 256;
+  options.output_path = dir.File("default.png");
+  RunRenderJob(options);
+  const Image got = ReadImage(options.output_path);
+  const Image golden = ReadImage(std::string(CAMPELO_GOLDEN_DIR) + "/default_256.png");
+  ASSERT_EQ(got.width, golden.width);
+  ASSERT_EQ(got.height, golden.height);
+  ASSERT_EQ(got.channels, golden.channels);
+  double sum = 0.0;
+  size_t large = 0;
+  for (size_t i = 0; i < got.pixels.size(); ++i) {
+    const float d = std::abs(got.pixels[i] - golden.pixels[i]);
+    sum += d;
+    large += d > 0.1f;
+  }
+  EXPECT_LT(sum / got.pixels.size(), 0.004) << "mean absolute difference";
+  EXPECT_LT(double(large) / got.pixels.size(), 0.003) << "fraction of values off by more than 0.1";
+}
+
+}  // namespace
+}  // namespace campelo

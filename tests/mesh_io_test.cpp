@@ -1,0 +1,208 @@
+// Mesh readers (issue 2, "Meshes"): formats, topology counts, the shared scans, bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "render/error.h"
+#include "render/mesh_io.h"
+#include "tests/test_util.h"
+
+namespace campelo {
+namespace {
+
+using testing::TempDir;
+using testing::WriteFile;
+
+std::string Binary(const void* data, size_t size) { return std::string(static_cast<const char*>(data), size); }
+
+template <typename T>
+std::string Bytes(T value, bool big_endian) {
+  std::string s = Binary(&value, sizeof(T));
+  if (big_endian) std::reverse(s.begin(), s.end());
+  return s;
+}
+
+// A unit square as two triangles, written as a PLY quad face (tests the fan triangulation).
+std::string SquarePly(const std::string& format, bool big_endian) {
+  std::string header = "ply\nformat " + format +
+                       " 1.0\ncomment unit square\nelement vertex 4\nproperty float x\nproperty float y\n"
+                       "property float z\nproperty uchar red\nelement face 1\nproperty list uchar int "
+                       "vertex_indices\nelement extra 1\nproperty double foo\nend_header\n";
+  const float v[4][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  if (format == "ascii") {
+    return header + "0 0 0 255\n1 0 0 255\n1 1 0 255\n0 1 0 255\n4 0 1 2 3\n3.5\n";
+  }
+  std::string body;
+  for (const auto& p : v) {
+    for (float c : p) body += Bytes(c, big_endian);
+    body += char(255);
+  }
+  body += char(4);
+  for (int32_t i : {0, 1, 2, 3}) body += Bytes(i, big_endian);
+  body += Bytes(3.5, big_endian);
+  return header + body;
+}
+
+TEST(MeshIo, PlyAsciiAndBinaryBothEndiansAgree) {
+  TempDir dir;
+  for (auto [format, big] : {std::pair{"ascii", false}, {"binary_little_endian", false}, {"binary_big_endian", true}}) {
+    const std::string path = dir.File(std::string(format) + ".ply");
+    WriteFile(path, SquarePly(format, big));
+    const Mesh mesh = LoadMesh(path);
+    ASSERT_EQ(mesh.positions.size(), 4u) << format;
+    ASSERT_EQ(mesh.triangles.size(), 2u) << format;
+    EXPECT_EQ(mesh.positions[2], glm::vec3(1, 1, 0)) << format;
+    const MeshStats stats = ComputeMeshStats(mesh);
+    EXPECT_EQ(stats.border_edges, 4u) << format;
+    EXPECT_EQ(stats.edges, 5u) << format;
+  }
+}
+
+TEST(MeshIo, PlyTristripsRestartAlternateAndDropDegenerates) {
+  TempDir dir;
+  // Strip 0 1 2 3 gives (0,1,2) and (2,1,3); "-1" restarts; 4 4 5 is degenerate (dropped).
+  const std::string path = dir.File("strip.ply");
+  WriteFile(path,
+            "ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\nproperty float z\n"
+            "element tristrips 1\nproperty list int int vertex_indices\nend_header\n"
+            "0 0 0\n1 0 0\n0 1 0\n1 1 0\n2 0 0\n2 1 0\n"
+            "8 0 1 2 3 -1 4 4 5\n");
+  const Mesh mesh = LoadMesh(path);
+  ASSERT_EQ(mesh.triangles.size(), 2u);
+  EXPECT_EQ(mesh.triangles[0], glm::uvec3(0, 1, 2));
+  EXPECT_EQ(mesh.triangles[1], glm::uvec3(2, 1, 3));  // odd triangle flipped: same winding as the first
+  EXPECT_EQ(mesh.degenerate_dropped, 1u);
+  // Both triangles face the same way (+z).
+  EXPECT_GT(mesh.FaceNormals()[0].z, 0.9f);
+  EXPECT_GT(mesh.FaceNormals()[1].z, 0.9f);
+}
+
+TEST(MeshIo, ObjFormsNegativeIndicesAndPolygons) {
+  TempDir dir;
+  const std::string path = dir.File("quad.obj");
+  WriteFile(path,
+            "# comment\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n"
+            "f 1/1/1 2/1/1 3/1/1\nf -4//1 -2//1 -1//1\nf 1/1 3/1 4/1 2/1\n");
+  const Mesh mesh = LoadMesh(path);
+  EXPECT_EQ(mesh.positions.size(), 4u);
+  ASSERT_EQ(mesh.triangles.size(), 4u);
+  EXPECT_EQ(mesh.triangles[1], glm::uvec3(0, 2, 3));
+}
+
+TEST(MeshIo, StlAsciiAndBinaryWeldCorners) {
+  TempDir dir;
+  const std::string ascii = dir.File("a.stl");
+  WriteFile(ascii,
+            "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\nendfacet\n"
+            "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n");
+  Mesh a = LoadMesh(ascii);
+  EXPECT_EQ(a.positions.size(), 4u);
+  EXPECT_EQ(a.triangles.size(), 2u);
+  EXPECT_EQ(ComputeMeshStats(a).border_edges, 4u);
+
+  std::string bin(80, ' ');
+  const uint32_t n = 2;
+  bin += Binary(&n, 4);
+  const float tris[2][4][3] = {{{0, 0, 1}, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}}, {{0, 0, 1}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}}};
+  for (const auto& t : tris) {
+    bin += Binary(t, sizeof(t));
+    bin += std::string(2, '\0');
+  }
+  const std::string binary = dir.File("b.stl");
+  WriteFile(binary, bin);
+  Mesh b = LoadMesh(binary);
+  EXPECT_EQ(b.positions.size(), 4u);
+  EXPECT_EQ(b.triangles.size(), 2u);
+}
+
+// Each bad input fails with a message naming the file and the problem.
+void ExpectError(const std::string& path, const std::string& needle) {
+  try {
+    LoadMesh(path);
+    ADD_FAILURE() << "no error for " << path;
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path), std::string::npos) << what;
+    EXPECT_NE(what.find(needle), std::string::npos) << "expected '" << needle << "' in: " << what;
+  }
+}
+
+TEST(MeshIo, BadInputsNameFileAndProblem) {
+  TempDir dir;
+  ExpectError(dir.File("missing.ply"), "no such file");
+
+  const std::string full = SquarePly("binary_little_endian", false);
+  WriteFile(dir.File("truncated.ply"), full.substr(0, full.size() - 20));
+  ExpectError(dir.File("truncated.ply"), "unexpected end of file at byte");
+
+  std::string lying = full;
+  lying.replace(lying.find("element vertex 4"), 16, "element vertex 9");
+  WriteFile(dir.File("lying.ply"), lying);
+  ExpectError(dir.File("lying.ply"), "unexpected end of file");
+
+  WriteFile(dir.File("noend.ply"), "ply\nformat ascii 1.0\nelement vertex 1\n");
+  ExpectError(dir.File("noend.ply"), "end_header");
+
+  WriteFile(dir.File("token.obj"), "v 0 0 0\nv 1 zero 0\nv 0 1 0\nf 1 2 3\n");
+  ExpectError(dir.File("token.obj"), "line 2: 'zero' is not a number");
+
+  WriteFile(dir.File("range.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");
+  ExpectError(dir.File("range.obj"), "line 4: vertex index 7 is out of range");
+
+  WriteFile(dir.File("nan.obj"), "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+  ExpectError(dir.File("nan.obj"), "non-finite");
+
+  WriteFile(dir.File("empty.obj"), "v 0 0 0\nv 1 0 0\n");
+  ExpectError(dir.File("empty.obj"), "no triangles");
+
+  WriteFile(dir.File("range.ply"),
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+            "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n");
+  ExpectError(dir.File("range.ply"), "vertex index 5 is out of range");
+
+  WriteFile(dir.File("nan.ply"),
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+            "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n");
+  ExpectError(dir.File("nan.ply"), "vertex 1 has a non-finite coordinate");
+
+  WriteFile(dir.File("short.stl"), std::string(84, '\0').replace(80, 1, "\x05"));
+  ExpectError(dir.File("short.stl"), "declares 5 triangles");
+
+  WriteFile(dir.File("mesh.xyz"), "1 2 3\n");
+  ExpectError(dir.File("mesh.xyz"), "unsupported mesh format");
+}
+
+TEST(MeshIo, SharedModelsLoadWithDeclaredCounts) {
+  if (!testing::SharedAvailable()) GTEST_SKIP() << "../shared not present";
+  const Mesh igea = LoadMesh(testing::SharedPath("models/igea.ply"));
+  EXPECT_EQ(igea.positions.size(), 134345u);
+  EXPECT_EQ(igea.triangles.size(), 268686u);
+  const Mesh nefertiti = LoadMesh(testing::SharedPath("models/nefertiti.obj"));
+  EXPECT_EQ(nefertiti.positions.size(), 49971u);
+  EXPECT_EQ(nefertiti.triangles.size(), 99938u);
+  const Mesh bunny = LoadMesh(testing::SharedPath("models/stanford-bunny.obj"));
+  EXPECT_EQ(bunny.positions.size(), 35947u);
+  EXPECT_EQ(bunny.triangles.size(), 69451u);
+  // Property: every loaded edge has one or two faces, and a closed scan has no border.
+  for (const Mesh* m : {&igea, &nefertiti, &bunny}) {
+    const MeshStats s = ComputeMeshStats(*m);
+    EXPECT_EQ(s.non_manifold_edges, 0u);
+    EXPECT_GT(s.edges, s.triangles);
+    for (int k = 0; k < 3; ++k) EXPECT_LT(s.bbox.lo[k], s.bbox.hi[k]);
+  }
+  EXPECT_EQ(ComputeMeshStats(igea).border_edges, 0u);
+}
+
+TEST(MeshIo, WritePlyRoundTrips) {
+  TempDir dir;
+  WriteFile(dir.File("q.obj"), "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  const Mesh a = LoadMesh(dir.File("q.obj"));
+  WritePly(a, dir.File("q.ply"));
+  const Mesh b = LoadMesh(dir.File("q.ply"));
+  EXPECT_EQ(a.positions, b.positions);
+  EXPECT_EQ(a.triangles, b.triangles);
+}
+
+}  // namespace
+}  // namespace campelo

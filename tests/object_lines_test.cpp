@@ -1,0 +1,143 @@
+// Known answers for §3.3's lines on analytic scenes: a cube's visible edges, a sphere's
+// silhouette radius, an open square's border, a hidden cube that adds nothing.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "render/image_lines.h"
+#include "render/procedural.h"
+#include "render/renderer.h"
+
+namespace campelo {
+namespace {
+
+Camera LookAt(glm::vec3 eye, glm::vec3 target, int size, float ortho_height = 0.0f, glm::vec3 up = {0, 1, 0}) {
+  Camera c;
+  c.eye = eye;
+  c.target = target;
+  c.up = up;
+  c.width = c.height = size;
+  c.fov_deg = 30.0f;
+  c.ortho_height = ortho_height;
+  return c;
+}
+
+struct LinesOnly {
+  LineSet lines;
+  std::vector<FeatureEdge> features;
+  GBuffer gbuffer;
+};
+
+LinesOnly TraceLines(const Mesh& mesh, const Camera& camera, const LineStyle& style = {}) {
+  RayScene scene(mesh);
+  LinesOnly out;
+  out.gbuffer = RenderGBuffer(scene, mesh, camera, 40.0f);
+  out.features = FindFeatureEdges(mesh, camera, style);
+  out.lines = VisibleSegments(mesh, out.features, camera, out.gbuffer, style);
+  return out;
+}
+
+// Visible length in pixels per mesh edge.
+std::map<uint32_t, float> VisibleLengthByEdge(const LineSet& lines) {
+  std::map<uint32_t, float> length;
+  for (const LineSegment& s : lines.segments) length[s.edge] += glm::length(s.b - s.a);
+  return length;
+}
+
+TEST(ObjectLines, CubeFromACornerShowsNineEdgesAndHidesThree) {
+  const Mesh cube = MakeBox(glm::vec3(-0.5f), glm::vec3(0.5f));
+  const Camera camera = LookAt({3.0f, 2.6f, 3.4f}, {0, 0, 0}, 512);
+  const LinesOnly result = TraceLines(cube, camera);
+  // The 12 cube edges are features (creases or silhouettes); face diagonals are flat.
+  ASSERT_EQ(result.features.size(), 12u);
+  const auto visible = VisibleLengthByEdge(result.lines);
+  const EdgeTopology& topo = cube.Edges();
+  int shown = 0, hidden = 0;
+  for (const FeatureEdge& f : result.features) {
+    const MeshEdge& e = topo.edges[f.edge];
+    const glm::vec3 a = camera.Project(cube.positions[e.v0]), b = camera.Project(cube.positions[e.v1]);
+    const float full = glm::length(glm::vec2(b) - glm::vec2(a));
+    const float seen = visible.count(f.edge) ? visible.at(f.edge) : 0.0f;
+    // Edges touching the far corner (-,-,-) are the hidden ones.
+    const bool touches_far_corner = cube.positions[e.v0] == glm::vec3(-0.5f) || cube.positions[e.v1] == glm::vec3(-0.5f);
+    if (touches_far_corner) {
+      EXPECT_LT(seen, 2.5f) << "hidden edge " << f.edge << " shows " << seen << " of " << full << " px";
+      ++hidden;
+    } else {
+      EXPECT_GT(seen, 0.97f * full) << "visible edge " << f.edge << " shows " << seen << " of " << full << " px";
+      ++shown;
+    }
+  }
+  EXPECT_EQ(shown, 9);
+  EXPECT_EQ(hidden, 3);
+}
+
+TEST(ObjectLines, SphereSilhouetteHasTheProjectedRadius) {
+  const float radius = 1.0f;
+  const Mesh sphere = MakeSphere(glm::vec3(0.0f), radius, 96, 192);
+  const int size = 300;
+  const float ortho = 3.0f;  // world units across the image: 100 px per unit
+  const Camera camera = LookAt({0.3f, 0.4f, 5.0f}, {0, 0, 0}, size, ortho);
+  const LinesOnly result = TraceLines(sphere, camera);
+  const float expected_px = radius * size / ortho;
+  ASSERT_FALSE(result.lines.segments.empty());
+  double total = 0.0, sum_r = 0.0;
+  const glm::vec2 center = glm::vec2(camera.Project(glm::vec3(0.0f)));
+  for (const LineSegment& s : result.lines.segments) {
+    EXPECT_EQ(s.kind, LineKind::kSilhouette);
+    const float len = glm::length(s.b - s.a);
+    const float r = glm::length(0.5f * (s.a + s.b) - center);
+    EXPECT_NEAR(r, expected_px, 1.0f);
+    total += len;
+    sum_r += r * len;
+  }
+  EXPECT_NEAR(sum_r / total, expected_px, 0.5);
+  EXPECT_NEAR(total, 2.0 * 3.14159265 * expected_px, 0.03 * 2.0 * 3.14159265 * expected_px);
+
+  // The image-space pass finds the same outline: a closed ring of line pixels whose outer edge
+  // is the projected radius (depth changes steeply just inside a silhouette, so the ring has
+  // some width inward, never outward).
+  const Image nd = NormalDepthLines(result.gbuffer, camera, 2.0f * radius, LineStyle{}, 1);
+  int outer_ring = 0;
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x)
+      if (nd.At(x, y) > 0.5f) {
+        const float r = glm::length(glm::vec2(x + 1.0f, y + 1.0f) - center);  // corner of the 2×2 block
+        EXPECT_LT(r, expected_px + 1.5f);
+        EXPECT_GT(r, expected_px - 6.0f);
+        outer_ring += r > expected_px - 1.5f;
+      }
+  EXPECT_GT(outer_ring, int(2.0 * 3.14159265 * expected_px));
+}
+
+TEST(ObjectLines, OpenSquareBorderIsFound) {
+  const Mesh square = MakeGroundSquare(0.0f, 1.0f, 4);
+  // Looking down at the square, which spans 2 units = 200 px of a 300 px image.
+  const Camera camera = LookAt({0, 5, 0}, {0, 0, 0}, 300, 3.0f, {0, 0, -1});
+  const LinesOnly result = TraceLines(square, camera);
+  float border = 0.0f;
+  for (const LineSegment& s : result.lines.segments) {
+    EXPECT_EQ(s.kind, LineKind::kBorder);
+    border += glm::length(s.b - s.a);
+  }
+  EXPECT_NEAR(border, 4 * 200.0f, 4.0f);
+  EXPECT_EQ(square.Edges().border_edges, 16u);
+}
+
+TEST(ObjectLines, CubeHiddenBehindAnotherAddsNoLinePixel) {
+  const Mesh front = MakeBox(glm::vec3(-1.0f), glm::vec3(1.0f));
+  Mesh both = front;
+  AppendMesh(both, MakeBox(glm::vec3(-0.3f, -0.3f, -3.0f), glm::vec3(0.3f, 0.3f, -2.4f)));
+  const Camera camera = LookAt({0.5f, 0.6f, 6.0f}, {0, 0, 0}, 256);
+  const Style style;
+  Renderer r_front(front), r_both(both);
+  const glm::vec3 light = glm::normalize(glm::vec3(-0.5f, 0.7f, 0.5f));
+  const RenderPasses a = r_front.Render(camera, light, style);
+  const RenderPasses b = r_both.Render(camera, light, style);
+  EXPECT_EQ(a.visible_lines.segments.size(), b.visible_lines.segments.size());
+  EXPECT_EQ(a.lines_geometry.pixels, b.lines_geometry.pixels);
+  EXPECT_EQ(a.lines.pixels, b.lines.pixels);
+}
+
+}  // namespace
+}  // namespace campelo

@@ -1,0 +1,89 @@
+// Known answers for §3.5: a box on a plane under a 45° light casts a shadow as long as the box
+// is high; percentage-closer filtering widens the penumbra monotonically with its kernel.
+#include <gtest/gtest.h>
+
+#include "render/procedural.h"
+#include "render/renderer.h"
+
+namespace campelo {
+namespace {
+
+struct BoxScene {
+  Mesh mesh;
+  Camera camera;
+  glm::vec3 to_light;
+  float height = 1.0f;
+  float face_x = 0.25f;  // the box's +x face; the shadow falls toward +x
+};
+
+BoxScene MakeBoxScene(int size) {
+  BoxScene s;
+  s.mesh = MakeGroundSquare(0.0f, 3.0f, 6);
+  AppendMesh(s.mesh, MakeBox(glm::vec3(-0.25f, 0.0f, -0.25f), glm::vec3(s.face_x, s.height, 0.25f)));
+  s.camera.eye = glm::vec3(0, 10, 0);
+  s.camera.target = glm::vec3(0, 0, 0);
+  s.camera.up = glm::vec3(0, 0, -1);
+  s.camera.ortho_height = 4.0f;  // 4 world units across
+  s.camera.width = s.camera.height = size;
+  s.to_light = glm::normalize(glm::vec3(-1.0f, 1.0f, 0.0f));  // 45° above the horizontal, from -x
+  return s;
+}
+
+// Where the shadow ends along the row through the box's centre, in world x.
+float ShadowEndX(const RenderPasses& passes, const Camera& camera) {
+  const int y = camera.height / 2;
+  float end = -1e9f;
+  for (int x = 0; x < camera.width; ++x) {
+    if (passes.gbuffer.Covered(x, y) && passes.shadow.At(x, y) > 0.5f) {
+      end = std::max(end, passes.gbuffer.position[passes.gbuffer.Index(x, y)].x);
+    }
+  }
+  return end;
+}
+
+int PenumbraPixels(const RenderPasses& passes, const Camera& camera) {
+  const int y = camera.height / 2;
+  int count = 0;
+  for (int x = camera.width / 2; x < camera.width; ++x) {
+    const float s = passes.shadow.At(x, y);
+    count += s > 0.02f && s < 0.98f;
+  }
+  return count;
+}
+
+TEST(Shadows, BoxUnder45DegreeLightCastsShadowAsLongAsItIsHigh) {
+  const BoxScene scene = MakeBoxScene(400);  // 100 px per world unit
+  Renderer renderer(scene.mesh);
+  Style style;
+  style.shadows.pcf_radius = 1;
+  const RenderPasses passes = renderer.Render(scene.camera, scene.to_light, style);
+  const float length = ShadowEndX(passes, scene.camera) - scene.face_x;
+  const float pixel = scene.camera.ortho_height / scene.camera.height;
+  EXPECT_NEAR(length, scene.height, 3.0f * pixel) << "shadow length " << length;
+  // In front of the box (toward the light) the ground is lit.
+  const int y = scene.camera.height / 2;
+  EXPECT_LT(passes.shadow.At(scene.camera.width / 2 - 60, y), 0.01f);
+  // Shadowed ground takes the ambient tone (§3.5): brightness 0.55.
+  const int x_in = int((scene.face_x + 0.5f * scene.height) / pixel) + scene.camera.width / 2;
+  EXPECT_NEAR(Luma(passes.shading.Rgb(x_in, y)), style.shading.ambient_brightness, 0.01f);
+}
+
+TEST(Shadows, PcfWidensPenumbraMonotonically) {
+  const BoxScene scene = MakeBoxScene(400);
+  Renderer renderer(scene.mesh);
+  int previous = -1, first = 0, last = 0;
+  for (int radius : {0, 1, 2, 4, 6}) {
+    Style style;
+    style.shadows.pcf_radius = radius;
+    const int penumbra = PenumbraPixels(renderer.Render(scene.camera, scene.to_light, style), scene.camera);
+    EXPECT_GE(penumbra, previous) << "radius " << radius;
+    if (radius == 0) first = penumbra;
+    last = penumbra;
+    previous = penumbra;
+  }
+  EXPECT_LE(first, 1);  // a hard shadow without filtering
+  EXPECT_GE(last, 4);
+}
+
+}  // namespace
+}  // namespace campelo

@@ -1,0 +1,84 @@
+// The style file (the calibrate/ → render/ contract): defaults round-trip, presets, and every
+// unknown key or out-of-range value is an error naming the key.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "render/error.h"
+#include "render/style.h"
+#include "tests/test_util.h"
+
+namespace campelo {
+namespace {
+
+using nlohmann::json;
+
+std::string ErrorOf(const json& j) {
+  try {
+    StyleFromJson(j, "style.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Style, DefaultsRoundTripThroughJson) {
+  for (const char* preset : {"campelo", "phong", "toon", "lines"}) {
+    const Style a = PresetStyle(preset);
+    const json dumped = StyleToJson(a);
+    const Style b = StyleFromJson(dumped, "roundtrip");
+    EXPECT_EQ(StyleToJson(b), dumped) << preset;
+  }
+}
+
+TEST(Style, PaperDefaultsFollowThePaper) {
+  const Style s = PresetStyle("campelo");
+  EXPECT_FLOAT_EQ(s.lines.geometry_weight, 0.3f);
+  EXPECT_FLOAT_EQ(s.lines.normal_depth_weight, 0.7f);
+  EXPECT_FLOAT_EQ(s.lines.brightness_dark, 0.4f);
+  EXPECT_FLOAT_EQ(s.lines.brightness_light, 0.8f);
+  EXPECT_FLOAT_EQ(s.shading.ambient_brightness, 0.55f);
+  EXPECT_FLOAT_EQ(s.shadows.map_scale, 2.0f);
+  // Light 45° above the horizontal (the camera's x–z plane), from the upper left.
+  const glm::vec3 d = glm::normalize(s.light.direction);
+  EXPECT_NEAR(glm::degrees(std::asin(d.y)), 45.0f, 0.01f);
+  EXPECT_LT(d.x, 0.0f);
+}
+
+TEST(Style, UnknownKeysAreErrorsNamingTheKey) {
+  EXPECT_NE(ErrorOf({{"lines", {{"widht_px", 2}}}}).find("unknown style key 'lines.widht_px'"), std::string::npos);
+  EXPECT_NE(ErrorOf({{"colour", 1}}).find("unknown style key 'colour'"), std::string::npos);
+  EXPECT_NE(ErrorOf({{"shadows", {{"pcf", 2}}}}).find("'shadows.pcf'"), std::string::npos);
+}
+
+TEST(Style, OutOfRangeAndWrongTypesAreErrors) {
+  EXPECT_NE(ErrorOf({{"lines", {{"brightness_dark", 1.5}}}}).find("'lines.brightness_dark'"), std::string::npos);
+  EXPECT_NE(ErrorOf({{"shadows", {{"pcf_radius", -1}}}}).find("'shadows.pcf_radius'"), std::string::npos);
+  EXPECT_NE(ErrorOf({{"shadows", {{"pcf_radius", 1.5}}}}).find("must be an integer"), std::string::npos);
+  EXPECT_NE(ErrorOf({{"paper", {{"color", {1, 2}}}}}).find("'paper.color'"), std::string::npos);
+  EXPECT_NE(ErrorOf({{"light", {{"direction", {0, 0, 0}}}}}).find("zero vector"), std::string::npos);
+  EXPECT_NE(ErrorOf({{"shading", {{"model", "gouraud"}}}}).find("'shading.model'"), std::string::npos);
+  EXPECT_NE(ErrorOf({{"preset", "cubist"}}).find("unknown preset"), std::string::npos);
+  EXPECT_NE(ErrorOf({{"lines", {{"brightness_dark", 0.9}}}}).find("must not exceed"), std::string::npos);
+}
+
+TEST(Style, PresetKeyPicksTheBaseAndKeysOverride) {
+  const Style s = StyleFromJson({{"preset", "toon"}, {"lines", {{"width_px", 2.0}}}}, "s");
+  EXPECT_EQ(s.shading.model, ShadingModel::kToon);
+  EXPECT_FLOAT_EQ(s.lines.width_px, 2.0f);
+  // Paper colour without an explicit background: the background follows the paper.
+  const Style p = StyleFromJson({{"paper", {{"color", {0.2, 0.3, 0.4}}}}}, "s");
+  EXPECT_EQ(p.paper.background, glm::vec3(0.2f, 0.3f, 0.4f));
+}
+
+TEST(Style, LoadStyleReportsFileProblems) {
+  testing::TempDir dir;
+  testing::WriteFile(dir.File("bad.json"), "{ not json");
+  EXPECT_THROW(LoadStyle(dir.File("bad.json")), InputError);
+  EXPECT_THROW(LoadStyle(dir.File("missing.json")), InputError);
+  SaveStyle(PresetStyle("toon"), dir.File("toon.json"));
+  EXPECT_EQ(LoadStyle(dir.File("toon.json")).shading.model, ShadingModel::kToon);
+}
+
+}  // namespace
+}  // namespace campelo
