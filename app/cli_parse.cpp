@@ -36,7 +36,8 @@ void ParseSize(const std::string& flag, const std::string& text, int* width, int
     auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), *out);
     return ec == std::errc() && ptr == s.data() + s.size() && *out > 0;
   };
-  if (x == std::string::npos || !parse(text.substr(0, x), width) || !parse(text.substr(x + 1), height)) {
+  if (x == std::string::npos || !parse(text.substr(0, x), width) ||
+      !parse(text.substr(x + 1), height)) {
     throw InputError(flag + ": '" + text + "' is not WIDTHxHEIGHT (e.g. 1024x1024)");
   }
 }

@@ -1,10 +1,9 @@
 // Flag value parsers shared by the subcommands ("x,y,z", "WxH").
 #pragma once
 
+#include <glm/glm.hpp>
 #include <optional>
 #include <string>
-
-#include <glm/glm.hpp>
 
 namespace campelo::cli {
 

@@ -1,9 +1,8 @@
 // Subcommand registration: each adds its flags to the CLI11 app and returns the action to run.
 #pragma once
 
-#include <functional>
-
 #include <CLI/CLI.hpp>
+#include <functional>
 
 namespace campelo::cli {
 

@@ -1,7 +1,6 @@
 // `campelo info MESH [--json]`: mesh counts and topology.
 #include <iostream>
 #include <memory>
-
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
@@ -29,8 +28,9 @@ Action AddInfoCommand(CLI::App& app) {
                        {"edges", s.edges},
                        {"border_edges", s.border_edges},
                        {"non_manifold_edges", s.non_manifold_edges},
-                       {"bbox", {{"min", {s.bbox.lo.x, s.bbox.lo.y, s.bbox.lo.z}},
-                                 {"max", {s.bbox.hi.x, s.bbox.hi.y, s.bbox.hi.z}}}}};
+                       {"bbox",
+                        {{"min", {s.bbox.lo.x, s.bbox.lo.y, s.bbox.lo.z}},
+                         {"max", {s.bbox.hi.x, s.bbox.hi.y, s.bbox.hi.z}}}}};
       std::cout << j.dump(2) << "\n";
     } else {
       std::cout << options->mesh << "\n"
@@ -40,8 +40,9 @@ Action AddInfoCommand(CLI::App& app) {
                 << "  edges               " << s.edges << "\n"
                 << "  border edges        " << s.border_edges << "\n"
                 << "  non-manifold edges  " << s.non_manifold_edges << "\n"
-                << "  bbox                [" << s.bbox.lo.x << ", " << s.bbox.lo.y << ", " << s.bbox.lo.z
-                << "] .. [" << s.bbox.hi.x << ", " << s.bbox.hi.y << ", " << s.bbox.hi.z << "]\n";
+                << "  bbox                [" << s.bbox.lo.x << ", " << s.bbox.lo.y << ", "
+                << s.bbox.lo.z << "] .. [" << s.bbox.hi.x << ", " << s.bbox.hi.y << ", "
+                << s.bbox.hi.z << "]\n";
     }
     return 0;
   };

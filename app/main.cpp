@@ -1,16 +1,17 @@
 // campelo: 3D sculpture scans drawn in the manner of António Campelo's "Alegoria à Prudência".
 // Subcommands parse flags and call one library function each; errors in the user's input are
 // reported in one line with exit code 2.
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <map>
-
-#include <CLI/CLI.hpp>
 
 #include "app/commands.h"
 #include "render/error.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"campelo — scans of sculptures drawn as quill pen, sepia wash and white gouache on blue paper"};
+  CLI::App app{
+      "campelo — scans of sculptures drawn as quill pen, sepia wash and white gouache on blue "
+      "paper"};
   app.require_subcommand(1);
   std::map<std::string, campelo::cli::Action> actions;
   actions["info"] = campelo::cli::AddInfoCommand(app);

@@ -2,7 +2,6 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-
 #include <nlohmann/json.hpp>
 
 #include "app/cli_parse.h"
@@ -19,10 +18,14 @@ Action AddRenderCommand(CLI::App& app) {
     float azimuth = 0, elevation = 0;
   };
   auto f = std::make_shared<Flags>();
-  CLI::App* sub = app.add_subcommand("render", "Render a mesh (or the built-in scene) in the Campelo style");
-  sub->add_option("MESH", f->job.mesh_path, "mesh file (.ply, .obj, .stl); none: the built-in scene");
-  sub->add_option("-o,--output", f->job.output_path, "output image (.png .jpg .tif .exr)")->capture_default_str();
-  sub->add_option("--passes", f->job.passes_dir, "folder for every pass (lines, shading, shadow, mask, depth, normal)");
+  CLI::App* sub =
+      app.add_subcommand("render", "Render a mesh (or the built-in scene) in the Campelo style");
+  sub->add_option("MESH", f->job.mesh_path,
+                  "mesh file (.ply, .obj, .stl); none: the built-in scene");
+  sub->add_option("-o,--output", f->job.output_path, "output image (.png .jpg .tif .exr)")
+      ->capture_default_str();
+  sub->add_option("--passes", f->job.passes_dir,
+                  "folder for every pass (lines, shading, shadow, mask, depth, normal)");
   sub->add_option("--svg", f->job.svg_path, "SVG of the visible object-space lines");
   sub->add_option("--style", f->job.style_path, "style JSON (see `campelo style defaults`)");
   sub->add_option("--preset", f->job.preset, "campelo | phong | toon | lines")
@@ -33,10 +36,15 @@ Action AddRenderCommand(CLI::App& app) {
   sub->add_option("--eye", f->eye, "explicit camera position x,y,z (replaces framing)");
   sub->add_option("--target", f->target, "camera target x,y,z (default: the model's centre)");
   sub->add_option("--up", f->up, "camera up x,y,z (default 0,1,0)");
-  sub->add_option("--fov", f->job.camera.fov_deg, "vertical field of view, degrees")->capture_default_str();
-  sub->add_option("--ortho", f->job.camera.ortho_height, "orthographic view of this height (world units)");
-  sub->add_option("--model-up", f->model_up, "the model's up axis for framing: +y, +z, -x, ...")->capture_default_str();
-  sub->add_option("--light", f->light, "direction toward the light x,y,z in the camera frame (x right, y up, z to the viewer)");
+  sub->add_option("--fov", f->job.camera.fov_deg, "vertical field of view, degrees")
+      ->capture_default_str();
+  sub->add_option("--ortho", f->job.camera.ortho_height,
+                  "orthographic view of this height (world units)");
+  sub->add_option("--model-up", f->model_up, "the model's up axis for framing: +y, +z, -x, ...")
+      ->capture_default_str();
+  sub->add_option(
+      "--light", f->light,
+      "direction toward the light x,y,z in the camera frame (x right, y up, z to the viewer)");
   return [sub, f, az, el]() {
     RenderJobOptions job = f->job;
     ParseSize("--size", f->size, &job.camera.width, &job.camera.height);
@@ -53,11 +61,13 @@ Action AddRenderCommand(CLI::App& app) {
     const StageTimings& t = s.timings;
     std::printf("rendered %s (%zu triangles) at %dx%d\n", s.mesh_name.c_str(), s.triangles,
                 job.camera.width, job.camera.height);
-    std::printf("  load %.1f ms, BVH + adjacency %.1f ms, frame %.1f ms\n", s.load_ms, s.bvh_ms, t.total_ms);
-    std::printf("  stages: gbuffer %.1f, shadow map %.1f, pcf %.1f, shading %.1f, object lines %.1f, "
-                "image lines %.1f, composite %.1f ms\n",
-                t.gbuffer_ms, t.shadow_map_ms, t.pcf_ms, t.shading_ms, t.object_lines_ms, t.image_lines_ms,
-                t.composite_ms);
+    std::printf("  load %.1f ms, BVH + adjacency %.1f ms, frame %.1f ms\n", s.load_ms, s.bvh_ms,
+                t.total_ms);
+    std::printf(
+        "  stages: gbuffer %.1f, shadow map %.1f, pcf %.1f, shading %.1f, object lines %.1f, "
+        "image lines %.1f, composite %.1f ms\n",
+        t.gbuffer_ms, t.shadow_map_ms, t.pcf_ms, t.shading_ms, t.object_lines_ms, t.image_lines_ms,
+        t.composite_ms);
     std::printf("  %zu visible line segments\n", s.visible_segments);
     for (const std::string& path : s.written) std::printf("  wrote %s\n", path.c_str());
     return 0;

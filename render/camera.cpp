@@ -9,7 +9,7 @@ Ray Camera::PrimaryRay(float px, float py) const {
   const glm::vec3 f = Forward(), r = Right(), u = TrueUp();
   const float aspect = float(width) / float(height);
   const float sx = (2.0f * px / float(width) - 1.0f) * aspect;  // [-aspect, aspect]
-  const float sy = 1.0f - 2.0f * py / float(height);           // [-1, 1], up positive
+  const float sy = 1.0f - 2.0f * py / float(height);            // [-1, 1], up positive
   if (IsOrtho()) {
     const float half = 0.5f * ortho_height;
     return {eye + r * (sx * half) + u * (sy * half), f};
@@ -50,10 +50,14 @@ bool ParseAxis(const std::string& text, glm::vec3* axis) {
     sign = s[0] == '-' ? -1.0f : 1.0f;
     s = s.substr(1);
   }
-  if (s == "x" || s == "X") *axis = glm::vec3(sign, 0, 0);
-  else if (s == "y" || s == "Y") *axis = glm::vec3(0, sign, 0);
-  else if (s == "z" || s == "Z") *axis = glm::vec3(0, 0, sign);
-  else return false;
+  if (s == "x" || s == "X")
+    *axis = glm::vec3(sign, 0, 0);
+  else if (s == "y" || s == "Y")
+    *axis = glm::vec3(0, sign, 0);
+  else if (s == "z" || s == "Z")
+    *axis = glm::vec3(0, 0, sign);
+  else
+    return false;
   return true;
 }
 
@@ -73,9 +77,11 @@ Camera FrameModel(const Bounds3& bounds, float azimuth_deg, float elevation_deg,
   // The model frame: `up` and a front axis perpendicular to it (+Z for a Y-up model, -Y for a
   // Z-up one, as 3D scanners and modelling tools store them).
   const glm::vec3 up = glm::normalize(model_up);
-  const glm::vec3 front = std::abs(up.y) > 0.5f ? glm::vec3(0, 0, 1) * (up.y > 0 ? 1.0f : -1.0f)
-                                                 : (std::abs(up.z) > 0.5f ? glm::vec3(0, -1, 0) * (up.z > 0 ? 1.0f : -1.0f)
-                                                                          : glm::vec3(0, 0, 1));
+  const glm::vec3 front =
+      std::abs(up.y) > 0.5f
+          ? glm::vec3(0, 0, 1) * (up.y > 0 ? 1.0f : -1.0f)
+          : (std::abs(up.z) > 0.5f ? glm::vec3(0, -1, 0) * (up.z > 0 ? 1.0f : -1.0f)
+                                   : glm::vec3(0, 0, 1));
   const glm::vec3 right = glm::cross(up, front);
   const glm::vec3 horizontal = front * std::cos(az) + right * std::sin(az);
   const glm::vec3 offset = horizontal * std::cos(el) + up * std::sin(el);
@@ -92,7 +98,8 @@ Camera FrameModel(const Bounds3& bounds, float azimuth_deg, float elevation_deg,
                            i & 4 ? bounds.hi.z : bounds.lo.z);
     const glm::vec3 d = corner - center;
     const float z = -glm::dot(d, f);  // toward the camera
-    fit = std::max({fit, z + std::abs(glm::dot(d, r)) / tan_h, z + std::abs(glm::dot(d, u)) / tan_v});
+    fit =
+        std::max({fit, z + std::abs(glm::dot(d, r)) / tan_h, z + std::abs(glm::dot(d, u)) / tan_v});
   }
   camera.eye = center + offset * std::min(distance, fit);
   return camera;

@@ -3,9 +3,8 @@
 // covers [i, i+1) × [j, j+1). View depth: distance along the viewing axis, world units.
 #pragma once
 
-#include <string>
-
 #include <glm/glm.hpp>
+#include <string>
 
 #include "render/mesh.h"
 

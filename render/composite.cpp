@@ -11,7 +11,8 @@ Image CompositeLines(const Image& geometry, const Image& normal_depth, const Lin
   const Image blurred = GaussianBlur(geometry, style.geometry_blur_px);
   for (size_t i = 0; i < lines.pixels.size(); ++i) {
     const float strength = std::clamp(style.geometry_weight * blurred.pixels[i] +
-                                          style.normal_depth_weight * normal_depth.pixels[i], 0.0f, 1.0f);
+                                          style.normal_depth_weight * normal_depth.pixels[i],
+                                      0.0f, 1.0f);
     lines.pixels[i] = 1.0f - (1.0f - style.brightness_dark) * strength;
   }
   return lines;
@@ -54,7 +55,8 @@ void ApplyPaperGrain(const PaperStyle& paper, float scale, Image* image) {
   for (int y = 0; y < image->height; ++y) {
     for (int x = 0; x < image->width; ++x) {
       // Two octaves: fibres along x, and a finer tooth.
-      const float n = 0.65f * ValueNoise(x * inv * 0.5f, y * inv * 1.5f) + 0.35f * ValueNoise(x * inv * 2.0f + 17.0f, y * inv * 2.0f);
+      const float n = 0.65f * ValueNoise(x * inv * 0.5f, y * inv * 1.5f) +
+                      0.35f * ValueNoise(x * inv * 2.0f + 17.0f, y * inv * 2.0f);
       image->SetRgb(x, y, glm::clamp(image->Rgb(x, y) * (1.0f + paper.grain * n), 0.0f, 1.0f));
     }
   }

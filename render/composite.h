@@ -10,7 +10,8 @@ namespace campelo {
 
 // geometry_coverage, normal_depth_strength: H×W in [0, 1]. Returns the line image L: H×W,
 // 1 = no line, brightness_dark = the strongest line.
-Image CompositeLines(const Image& geometry_coverage, const Image& normal_depth_strength, const LineStyle& style);
+Image CompositeLines(const Image& geometry_coverage, const Image& normal_depth_strength,
+                     const LineStyle& style);
 
 // final = shaded × line darkening (per channel, weighted by the ink colour). shaded: H×W×3.
 Image DarkenByLines(const Image& shaded, const Image& lines, const LineStyle& style);

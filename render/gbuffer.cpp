@@ -38,7 +38,8 @@ GBuffer RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& cam
         const glm::vec3& vn = vertex_normals[v];
         return glm::dot(vn, fn) >= cos_smooth ? vn : fn;
       };
-      glm::vec3 n = (1.0f - hit.u - hit.v) * corner(t.x) + hit.u * corner(t.y) + hit.v * corner(t.z);
+      glm::vec3 n =
+          (1.0f - hit.u - hit.v) * corner(t.x) + hit.u * corner(t.y) + hit.v * corner(t.z);
       n = glm::length(n) > 1e-12f ? glm::normalize(n) : face_normals[hit.prim];
       // Seen from behind (open meshes): shade the side that faces the viewer.
       if (glm::dot(face_normals[hit.prim], ray.direction) > 0.0f) n = -n;

@@ -1,8 +1,8 @@
 #include "render/image.h"
 
-#include <cmath>
-
 #include <OpenImageIO/imageio.h>
+
+#include <cmath>
 
 #include "render/error.h"
 #include "render/file_util.h"
@@ -11,7 +11,8 @@ namespace campelo {
 
 void WriteImage(const Image& image, const std::string& path) {
   const std::string ext = LowerExtension(path);
-  if (ext != ".png" && ext != ".jpg" && ext != ".jpeg" && ext != ".tif" && ext != ".tiff" && ext != ".exr") {
+  if (ext != ".png" && ext != ".jpg" && ext != ".jpeg" && ext != ".tif" && ext != ".tiff" &&
+      ext != ".exr") {
     throw FileError(path, "unsupported image format '" + ext + "' (use .png, .jpg, .tif or .exr)");
   }
   WriteAtomically(path, [&](const std::string& temp) {
@@ -20,7 +21,8 @@ void WriteImage(const Image& image, const std::string& path) {
     const bool is_float = ext == ".exr";
     OIIO::ImageSpec spec(image.width, image.height, image.channels,
                          is_float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
-    if (!out->open(temp, spec)) throw FileError(path, "cannot open for writing: " + out->geterror());
+    if (!out->open(temp, spec))
+      throw FileError(path, "cannot open for writing: " + out->geterror());
     bool ok;
     if (is_float) {
       ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
@@ -55,22 +57,26 @@ Image GaussianBlur(const Image& image, float sigma) {
   const int radius = std::max(1, int(std::ceil(3.0f * sigma)));
   std::vector<float> kernel(2 * radius + 1);
   float sum = 0.0f;
-  for (int k = -radius; k <= radius; ++k) sum += kernel[k + radius] = std::exp(-0.5f * k * k / (sigma * sigma));
+  for (int k = -radius; k <= radius; ++k)
+    sum += kernel[k + radius] = std::exp(-0.5f * k * k / (sigma * sigma));
   for (float& k : kernel) k /= sum;
-  Image tmp(image.width, image.height, image.channels), out(image.width, image.height, image.channels);
+  Image tmp(image.width, image.height, image.channels),
+      out(image.width, image.height, image.channels);
   const int w = image.width, h = image.height, c = image.channels;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       for (int ch = 0; ch < c; ++ch) {
         float acc = 0.0f;
-        for (int k = -radius; k <= radius; ++k) acc += kernel[k + radius] * image.At(std::clamp(x + k, 0, w - 1), y, ch);
+        for (int k = -radius; k <= radius; ++k)
+          acc += kernel[k + radius] * image.At(std::clamp(x + k, 0, w - 1), y, ch);
         tmp.At(x, y, ch) = acc;
       }
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       for (int ch = 0; ch < c; ++ch) {
         float acc = 0.0f;
-        for (int k = -radius; k <= radius; ++k) acc += kernel[k + radius] * tmp.At(x, std::clamp(y + k, 0, h - 1), ch);
+        for (int k = -radius; k <= radius; ++k)
+          acc += kernel[k + radius] * tmp.At(x, std::clamp(y + k, 0, h - 1), ch);
         out.At(x, y, ch) = acc;
       }
   return out;

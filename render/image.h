@@ -2,10 +2,9 @@
 // Values are encoded brightness 0..1 unless a pass says otherwise (depth.exr: view depth).
 #pragma once
 
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 namespace campelo {
 

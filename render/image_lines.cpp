@@ -22,12 +22,14 @@ Image NormalDepthLines(const GBuffer& g, const Camera& camera, float model_size,
     if (ca != cb) return 1e6f;
     // tan θ of each surface to its view ray, from the shading normal.
     auto tan_view = [&](size_t i) {
-      const glm::vec3 view = camera.IsOrtho() ? camera.Forward() : glm::normalize(g.position[i] - camera.eye);
+      const glm::vec3 view =
+          camera.IsOrtho() ? camera.Forward() : glm::normalize(g.position[i] - camera.eye);
       const float c = std::clamp(std::abs(glm::dot(g.normal[i], view)), 1e-3f, 1.0f);
       return std::sqrt(1.0f - c * c) / c;
     };
     const float footprint = diagonal * camera.PixelWorldSize(0.5f * (g.depth[a] + g.depth[b]));
-    const float explained = style.depth_slope_compensation * footprint * std::min(tan_view(a), tan_view(b));
+    const float explained =
+        style.depth_slope_compensation * footprint * std::min(tan_view(a), tan_view(b));
     const float depth = std::max(0.0f, std::abs(g.depth[a] - g.depth[b]) - explained) * inv_size;
     const float normal = 1.0f - glm::dot(g.normal[a], g.normal[b]);
     return style.depth_gain * depth + style.normal_gain * normal;
@@ -36,7 +38,8 @@ Image NormalDepthLines(const GBuffer& g, const Camera& camera, float model_size,
   tbb::parallel_for(0, g.height, [&](int y) {
     for (int x = 0; x < g.width; ++x) {
       // The pixel's four corners: its 2×2 block, compared along both diagonals.
-      const float raw = std::max(difference(x, y, x + step, y + step), difference(x + step, y, x, y + step));
+      const float raw =
+          std::max(difference(x, y, x + step, y + step), difference(x + step, y, x, y + step));
       strength.At(x, y) = std::clamp((raw - threshold) / (1.0f - threshold), 0.0f, 1.0f);
     }
   });

@@ -4,11 +4,10 @@
 #pragma once
 
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <memory>
 #include <mutex>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 namespace campelo {
 
@@ -16,10 +15,10 @@ inline constexpr uint32_t kNoFace = 0xffffffffu;
 
 // An undirected mesh edge and the (up to two) triangles that share it.
 struct MeshEdge {
-  uint32_t v0 = 0, v1 = 0;       // vertex indices, v0 < v1
-  uint32_t f0 = kNoFace;         // first adjacent triangle
-  uint32_t f1 = kNoFace;         // second adjacent triangle; kNoFace on a border edge
-  bool non_manifold = false;     // more than two triangles share this edge
+  uint32_t v0 = 0, v1 = 0;    // vertex indices, v0 < v1
+  uint32_t f0 = kNoFace;      // first adjacent triangle
+  uint32_t f1 = kNoFace;      // second adjacent triangle; kNoFace on a border edge
+  bool non_manifold = false;  // more than two triangles share this edge
 };
 
 struct EdgeTopology {
@@ -42,8 +41,10 @@ class Mesh {
   size_t degenerate_dropped = 0;      // triangles with a repeated vertex, dropped on load
 
   Mesh() = default;
-  Mesh(const Mesh& other) : positions(other.positions), triangles(other.triangles),
-                            degenerate_dropped(other.degenerate_dropped) {}
+  Mesh(const Mesh& other)
+      : positions(other.positions),
+        triangles(other.triangles),
+        degenerate_dropped(other.degenerate_dropped) {}
   Mesh& operator=(const Mesh& other);
   Mesh(Mesh&&) = default;
   Mesh& operator=(Mesh&&) = default;

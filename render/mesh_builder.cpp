@@ -24,7 +24,8 @@ Mesh MeshBuilder::Finish() {
   for (size_t i = 0; i < n; ++i) {
     const glm::vec3& p = mesh_.positions[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-      throw FileError(path_, "vertex " + std::to_string(i) + " has a non-finite coordinate (NaN or inf)");
+      throw FileError(path_,
+                      "vertex " + std::to_string(i) + " has a non-finite coordinate (NaN or inf)");
     }
   }
   for (size_t f = 0; f < mesh_.triangles.size(); ++f) {

@@ -30,11 +30,12 @@ MeshStats ComputeMeshStats(const Mesh& mesh) {
 }
 
 void WritePly(const Mesh& mesh, const std::string& path) {
-  std::string out = "ply\nformat binary_little_endian 1.0\ncomment written by campelo\nelement vertex " +
-                    std::to_string(mesh.positions.size()) +
-                    "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
-                    std::to_string(mesh.triangles.size()) +
-                    "\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string out =
+      "ply\nformat binary_little_endian 1.0\ncomment written by campelo\nelement vertex " +
+      std::to_string(mesh.positions.size()) +
+      "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+      std::to_string(mesh.triangles.size()) +
+      "\nproperty list uchar int vertex_indices\nend_header\n";
   const size_t header = out.size();
   out.resize(header + mesh.positions.size() * 12 + mesh.triangles.size() * 13);
   char* p = out.data() + header;

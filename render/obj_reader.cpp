@@ -18,7 +18,8 @@ bool ParseFloat(std::string_view token, float* value) {
   auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), *value);
   if (ec == std::errc() && ptr == token.data() + token.size()) return true;
   if (token == "nan" || token == "-nan" || token == "NaN") return *value = std::nanf(""), true;
-  if (token == "inf" || token == "-inf") return *value = token[0] == '-' ? -INFINITY : INFINITY, true;
+  if (token == "inf" || token == "-inf")
+    return *value = token[0] == '-' ? -INFINITY : INFINITY, true;
   return false;
 }
 
@@ -58,10 +59,12 @@ Mesh ReadObj(const std::string& path) {
       if (words.size() < 4) throw fail("a vertex needs three coordinates");
       glm::vec3 p;
       for (int k = 0; k < 3; ++k) {
-        if (!ParseFloat(words[1 + k], &p[k])) throw fail("'" + std::string(words[1 + k]) + "' is not a number");
+        if (!ParseFloat(words[1 + k], &p[k]))
+          throw fail("'" + std::string(words[1 + k]) + "' is not a number");
       }
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-        throw fail("vertex " + std::to_string(builder.VertexCount() + 1) + " has a non-finite coordinate (NaN or inf)");
+        throw fail("vertex " + std::to_string(builder.VertexCount() + 1) +
+                   " has a non-finite coordinate (NaN or inf)");
       }
       builder.AddVertex(p);
     } else if (words[0] == "f") {

@@ -9,14 +9,18 @@ namespace campelo {
 
 const char* LineKindName(LineKind kind) {
   switch (kind) {
-    case LineKind::kSilhouette: return "silhouette";
-    case LineKind::kBorder: return "border";
-    case LineKind::kCrease: return "crease";
+    case LineKind::kSilhouette:
+      return "silhouette";
+    case LineKind::kBorder:
+      return "border";
+    case LineKind::kCrease:
+      return "crease";
   }
   return "line";
 }
 
-std::vector<FeatureEdge> FindFeatureEdges(const Mesh& mesh, const Camera& camera, const LineStyle& style) {
+std::vector<FeatureEdge> FindFeatureEdges(const Mesh& mesh, const Camera& camera,
+                                          const LineStyle& style) {
   const EdgeTopology& topo = mesh.Edges();
   const auto& normals = mesh.FaceNormals();
   // Eq. 1: n · (p - eye) < 0 means the face looks at the camera (p: the face's centroid).
@@ -24,7 +28,8 @@ std::vector<FeatureEdge> FindFeatureEdges(const Mesh& mesh, const Camera& camera
   const glm::vec3 forward = camera.Forward();
   tbb::parallel_for(size_t(0), mesh.triangles.size(), [&](size_t f) {
     const glm::uvec3 t = mesh.triangles[f];
-    const glm::vec3 centroid = (mesh.positions[t.x] + mesh.positions[t.y] + mesh.positions[t.z]) / 3.0f;
+    const glm::vec3 centroid =
+        (mesh.positions[t.x] + mesh.positions[t.y] + mesh.positions[t.z]) / 3.0f;
     const glm::vec3 view = camera.IsOrtho() ? forward : centroid - camera.eye;
     front[f] = glm::dot(normals[f], view) < 0.0f;
   });
@@ -50,8 +55,8 @@ namespace {
 // Item-buffer test of one sample (§2.1.3, Markosian): visible when a pixel of the 3×3
 // neighbourhood is background, belongs to one of the edge's faces, or is not in front of the
 // sample by more than the tolerance.
-bool SampleVisible(const GBuffer& g, float px, float py, float depth, float tolerance,
-                   uint32_t f0, uint32_t f1) {
+bool SampleVisible(const GBuffer& g, float px, float py, float depth, float tolerance, uint32_t f0,
+                   uint32_t f1) {
   const int cx = int(std::floor(px)), cy = int(std::floor(py));
   if (cx < 0 || cy < 0 || cx >= g.width || cy >= g.height) return false;
   for (int dy = -1; dy <= 1; ++dy) {

@@ -22,12 +22,13 @@ struct FeatureEdge {
 };
 
 // Every feature edge of the mesh for this camera, visible or not.
-std::vector<FeatureEdge> FindFeatureEdges(const Mesh& mesh, const Camera& camera, const LineStyle& style);
+std::vector<FeatureEdge> FindFeatureEdges(const Mesh& mesh, const Camera& camera,
+                                          const LineStyle& style);
 
 struct LineSegment {
-  glm::vec2 a, b;   // image pixels (origin top-left, y down)
+  glm::vec2 a, b;  // image pixels (origin top-left, y down)
   LineKind kind;
-  uint32_t edge;    // mesh edge it came from
+  uint32_t edge;  // mesh edge it came from
 };
 
 struct LineSet {

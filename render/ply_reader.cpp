@@ -21,11 +21,11 @@ enum class PlyType { kInt8, kUint8, kInt16, kUint16, kInt32, kUint32, kFloat32, 
 
 bool ParsePlyType(const std::string& name, PlyType* type) {
   static const std::pair<const char*, PlyType> kNames[] = {
-      {"char", PlyType::kInt8},     {"int8", PlyType::kInt8},      {"uchar", PlyType::kUint8},
-      {"uint8", PlyType::kUint8},   {"short", PlyType::kInt16},    {"int16", PlyType::kInt16},
-      {"ushort", PlyType::kUint16}, {"uint16", PlyType::kUint16},  {"int", PlyType::kInt32},
-      {"int32", PlyType::kInt32},   {"uint", PlyType::kUint32},    {"uint32", PlyType::kUint32},
-      {"float", PlyType::kFloat32}, {"float32", PlyType::kFloat32}, {"double", PlyType::kFloat64},
+      {"char", PlyType::kInt8},      {"int8", PlyType::kInt8},       {"uchar", PlyType::kUint8},
+      {"uint8", PlyType::kUint8},    {"short", PlyType::kInt16},     {"int16", PlyType::kInt16},
+      {"ushort", PlyType::kUint16},  {"uint16", PlyType::kUint16},   {"int", PlyType::kInt32},
+      {"int32", PlyType::kInt32},    {"uint", PlyType::kUint32},     {"uint32", PlyType::kUint32},
+      {"float", PlyType::kFloat32},  {"float32", PlyType::kFloat32}, {"double", PlyType::kFloat64},
       {"float64", PlyType::kFloat64}};
   for (const auto& [n, t] : kNames) {
     if (name == n) {
@@ -38,10 +38,18 @@ bool ParsePlyType(const std::string& name, PlyType* type) {
 
 size_t PlyTypeSize(PlyType t) {
   switch (t) {
-    case PlyType::kInt8: case PlyType::kUint8: return 1;
-    case PlyType::kInt16: case PlyType::kUint16: return 2;
-    case PlyType::kInt32: case PlyType::kUint32: case PlyType::kFloat32: return 4;
-    case PlyType::kFloat64: return 8;
+    case PlyType::kInt8:
+    case PlyType::kUint8:
+      return 1;
+    case PlyType::kInt16:
+    case PlyType::kUint16:
+      return 2;
+    case PlyType::kInt32:
+    case PlyType::kUint32:
+    case PlyType::kFloat32:
+      return 4;
+    case PlyType::kFloat64:
+      return 8;
   }
   return 0;
 }
@@ -76,7 +84,8 @@ class PlyBody {
     const size_t size = PlyTypeSize(type);
     if (pos_ + size > data_.size()) {
       throw FileError(path_, "unexpected end of file at byte " + std::to_string(pos_) +
-                                 " while reading " + what + " (the header declares more data than the file holds)");
+                                 " while reading " + what +
+                                 " (the header declares more data than the file holds)");
     }
     unsigned char bytes[8];
     std::memcpy(bytes, data_.data() + pos_, size);
@@ -86,14 +95,46 @@ class PlyBody {
       for (size_t i = 0; i < size / 2; ++i) std::swap(bytes[i], bytes[size - 1 - i]);
     }
     switch (type) {
-      case PlyType::kInt8: { int8_t v; std::memcpy(&v, bytes, 1); return v; }
-      case PlyType::kUint8: { uint8_t v; std::memcpy(&v, bytes, 1); return v; }
-      case PlyType::kInt16: { int16_t v; std::memcpy(&v, bytes, 2); return v; }
-      case PlyType::kUint16: { uint16_t v; std::memcpy(&v, bytes, 2); return v; }
-      case PlyType::kInt32: { int32_t v; std::memcpy(&v, bytes, 4); return v; }
-      case PlyType::kUint32: { uint32_t v; std::memcpy(&v, bytes, 4); return v; }
-      case PlyType::kFloat32: { float v; std::memcpy(&v, bytes, 4); return v; }
-      case PlyType::kFloat64: { double v; std::memcpy(&v, bytes, 8); return v; }
+      case PlyType::kInt8: {
+        int8_t v;
+        std::memcpy(&v, bytes, 1);
+        return v;
+      }
+      case PlyType::kUint8: {
+        uint8_t v;
+        std::memcpy(&v, bytes, 1);
+        return v;
+      }
+      case PlyType::kInt16: {
+        int16_t v;
+        std::memcpy(&v, bytes, 2);
+        return v;
+      }
+      case PlyType::kUint16: {
+        uint16_t v;
+        std::memcpy(&v, bytes, 2);
+        return v;
+      }
+      case PlyType::kInt32: {
+        int32_t v;
+        std::memcpy(&v, bytes, 4);
+        return v;
+      }
+      case PlyType::kUint32: {
+        uint32_t v;
+        std::memcpy(&v, bytes, 4);
+        return v;
+      }
+      case PlyType::kFloat32: {
+        float v;
+        std::memcpy(&v, bytes, 4);
+        return v;
+      }
+      case PlyType::kFloat64: {
+        double v;
+        std::memcpy(&v, bytes, 8);
+        return v;
+      }
     }
     return 0.0;
   }
@@ -105,7 +146,8 @@ class PlyBody {
     }
     if (pos_ >= data_.size()) {
       throw FileError(path_, "unexpected end of file at line " + std::to_string(line_) +
-                                 " while reading " + what + " (the header declares more data than the file holds)");
+                                 " while reading " + what +
+                                 " (the header declares more data than the file holds)");
     }
     size_t end = pos_;
     while (end < data_.size() && !std::isspace(static_cast<unsigned char>(data_[end]))) ++end;
@@ -147,7 +189,8 @@ Mesh ReadPly(const std::string& path) {
   const size_t header_end = data.find("end_header");
   if (header_end == std::string::npos) throw FileError(path, "PLY header has no 'end_header'");
   size_t body_start = data.find('\n', header_end);
-  if (body_start == std::string::npos) throw FileError(path, "PLY file ends right after its header");
+  if (body_start == std::string::npos)
+    throw FileError(path, "PLY file ends right after its header");
   ++body_start;
 
   std::istringstream header(data.substr(0, header_end));
@@ -168,10 +211,14 @@ Mesh ReadPly(const std::string& path) {
     if (keyword == "format") {
       std::string name;
       words >> name;
-      if (name == "ascii") format = PlyFormat::kAscii;
-      else if (name == "binary_little_endian") format = PlyFormat::kBinaryLittle;
-      else if (name == "binary_big_endian") format = PlyFormat::kBinaryBig;
-      else throw fail("unknown format '" + name + "'");
+      if (name == "ascii")
+        format = PlyFormat::kAscii;
+      else if (name == "binary_little_endian")
+        format = PlyFormat::kBinaryLittle;
+      else if (name == "binary_big_endian")
+        format = PlyFormat::kBinaryBig;
+      else
+        throw fail("unknown format '" + name + "'");
       have_format = true;
     } else if (keyword == "element") {
       PlyElement element;
@@ -198,7 +245,8 @@ Mesh ReadPly(const std::string& path) {
         if (!ParsePlyType(type, &property.value_type)) throw fail("unknown type '" + type + "'");
       }
       elements.back().properties.push_back(property);
-    } else if (keyword == "ply" || keyword == "comment" || keyword == "obj_info" || keyword.empty()) {
+    } else if (keyword == "ply" || keyword == "comment" || keyword == "obj_info" ||
+               keyword.empty()) {
       continue;
     } else {
       throw fail("unknown header keyword '" + keyword + "'");
@@ -244,8 +292,9 @@ Mesh ReadPly(const std::string& path) {
         if (count < 0 || count != std::floor(count)) {
           throw FileError(path, what + ": invalid list length " + std::to_string(count));
         }
-        const bool indices = (is_face && (property.name == "vertex_indices" || property.name == "vertex_index")) ||
-                             (is_strip && property.name == "vertex_indices");
+        const bool indices =
+            (is_face && (property.name == "vertex_indices" || property.name == "vertex_index")) ||
+            (is_strip && property.name == "vertex_indices");
         list.clear();
         for (size_t k = 0; k < size_t(count); ++k) {
           double v = body.Read(property.value_type, what);
@@ -271,8 +320,10 @@ Mesh ReadPly(const std::string& path) {
           for (size_t k = 0; k <= list.size(); ++k) {
             if (k < list.size() && list[k] != kNoFace) continue;
             for (size_t t = strip_start; t + 2 < k; ++t) {
-              if ((t - strip_start) % 2 == 0) builder.AddTriangle(list[t], list[t + 1], list[t + 2]);
-              else builder.AddTriangle(list[t + 1], list[t], list[t + 2]);
+              if ((t - strip_start) % 2 == 0)
+                builder.AddTriangle(list[t], list[t + 1], list[t + 2]);
+              else
+                builder.AddTriangle(list[t + 1], list[t], list[t + 2]);
             }
             strip_start = k + 1;
           }

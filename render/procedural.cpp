@@ -27,18 +27,24 @@ Mesh MakeSphere(const glm::vec3& center, float radius, int rings, int segments) 
     const float theta = pi * float(r) / float(rings);
     for (int s = 0; s < segments; ++s) {
       const float phi = 2.0f * pi * float(s) / float(segments);
-      mesh.positions.push_back(center + radius * glm::vec3(std::sin(theta) * std::cos(phi), std::cos(theta),
+      mesh.positions.push_back(center + radius * glm::vec3(std::sin(theta) * std::cos(phi),
+                                                           std::cos(theta),
                                                            -std::sin(theta) * std::sin(phi)));
     }
   }
   mesh.positions.push_back(center - glm::vec3(0, radius, 0));
   const uint32_t south = uint32_t(mesh.positions.size() - 1);
-  auto ring_vertex = [&](int r, int s) { return uint32_t(1 + (r - 1) * segments + (s % segments)); };
-  for (int s = 0; s < segments; ++s) mesh.triangles.emplace_back(0, ring_vertex(1, s), ring_vertex(1, s + 1));
+  auto ring_vertex = [&](int r, int s) {
+    return uint32_t(1 + (r - 1) * segments + (s % segments));
+  };
+  for (int s = 0; s < segments; ++s)
+    mesh.triangles.emplace_back(0, ring_vertex(1, s), ring_vertex(1, s + 1));
   for (int r = 1; r + 1 < rings; ++r) {
     for (int s = 0; s < segments; ++s) {
-      mesh.triangles.emplace_back(ring_vertex(r, s), ring_vertex(r + 1, s), ring_vertex(r + 1, s + 1));
-      mesh.triangles.emplace_back(ring_vertex(r, s), ring_vertex(r + 1, s + 1), ring_vertex(r, s + 1));
+      mesh.triangles.emplace_back(ring_vertex(r, s), ring_vertex(r + 1, s),
+                                  ring_vertex(r + 1, s + 1));
+      mesh.triangles.emplace_back(ring_vertex(r, s), ring_vertex(r + 1, s + 1),
+                                  ring_vertex(r, s + 1));
     }
   }
   for (int s = 0; s < segments; ++s) {

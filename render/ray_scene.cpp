@@ -24,7 +24,8 @@ namespace {
 void ThrowOnError(RTCDevice device, const char* what) {
   const RTCError error = rtcGetDeviceError(device);
   if (error != RTC_ERROR_NONE) {
-    throw std::runtime_error(std::string("Embree error ") + std::to_string(int(error)) + " in " + what);
+    throw std::runtime_error(std::string("Embree error ") + std::to_string(int(error)) + " in " +
+                             what);
   }
 }
 
@@ -36,10 +37,12 @@ RayScene::RayScene(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
   impl_->device = rtcNewDevice(nullptr);
   if (!impl_->device) throw std::runtime_error("Embree: cannot create a device");
   RTCGeometry geometry = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions.size()));
-  auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), mesh.triangles.size()));
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                               RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                               mesh.positions.size()));
+  auto* indices = static_cast<uint32_t*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                              3 * sizeof(uint32_t), mesh.triangles.size()));
   ThrowOnError(impl_->device, "buffer allocation");
   std::memcpy(vertices, mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
   std::memcpy(indices, mesh.triangles.data(), mesh.triangles.size() * sizeof(glm::uvec3));
@@ -59,46 +62,47 @@ void RayScene::TraceCamera(const Camera& camera, std::vector<RayHit>* hits) cons
   hits->assign(size_t(w) * h, RayHit{});
   const int tiles_x = (w + kPacket - 1) / kPacket, tiles_y = (h + kPacket - 1) / kPacket;
   RTCScene scene = impl_->scene;
-  tbb::parallel_for(tbb::blocked_range2d<int>(0, tiles_y, 0, tiles_x), [&](const tbb::blocked_range2d<int>& r) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    alignas(64) RTCRayHit16 packet;
-    alignas(64) int valid[16];
-    for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty) {
-      for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {
-        for (int k = 0; k < 16; ++k) {
-          const int x = tx * kPacket + k % kPacket, y = ty * kPacket + k / kPacket;
-          valid[k] = (x < w && y < h) ? -1 : 0;
-          const Ray ray = camera.PrimaryRay(float(x) + 0.5f, float(y) + 0.5f);
-          packet.ray.org_x[k] = ray.origin.x;
-          packet.ray.org_y[k] = ray.origin.y;
-          packet.ray.org_z[k] = ray.origin.z;
-          packet.ray.dir_x[k] = ray.direction.x;
-          packet.ray.dir_y[k] = ray.direction.y;
-          packet.ray.dir_z[k] = ray.direction.z;
-          packet.ray.tnear[k] = 0.0f;
-          packet.ray.tfar[k] = std::numeric_limits<float>::infinity();
-          packet.ray.time[k] = 0.0f;
-          packet.ray.mask[k] = 0xffffffffu;
-          packet.ray.id[k] = unsigned(k);
-          packet.ray.flags[k] = 0;
-          packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-          packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+  tbb::parallel_for(
+      tbb::blocked_range2d<int>(0, tiles_y, 0, tiles_x), [&](const tbb::blocked_range2d<int>& r) {
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
+        context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+        alignas(64) RTCRayHit16 packet;
+        alignas(64) int valid[16];
+        for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty) {
+          for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {
+            for (int k = 0; k < 16; ++k) {
+              const int x = tx * kPacket + k % kPacket, y = ty * kPacket + k / kPacket;
+              valid[k] = (x < w && y < h) ? -1 : 0;
+              const Ray ray = camera.PrimaryRay(float(x) + 0.5f, float(y) + 0.5f);
+              packet.ray.org_x[k] = ray.origin.x;
+              packet.ray.org_y[k] = ray.origin.y;
+              packet.ray.org_z[k] = ray.origin.z;
+              packet.ray.dir_x[k] = ray.direction.x;
+              packet.ray.dir_y[k] = ray.direction.y;
+              packet.ray.dir_z[k] = ray.direction.z;
+              packet.ray.tnear[k] = 0.0f;
+              packet.ray.tfar[k] = std::numeric_limits<float>::infinity();
+              packet.ray.time[k] = 0.0f;
+              packet.ray.mask[k] = 0xffffffffu;
+              packet.ray.id[k] = unsigned(k);
+              packet.ray.flags[k] = 0;
+              packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+              packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+            }
+            rtcIntersect16(valid, scene, &context, &packet);
+            for (int k = 0; k < 16; ++k) {
+              if (!valid[k] || packet.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+              const int x = tx * kPacket + k % kPacket, y = ty * kPacket + k / kPacket;
+              RayHit& hit = (*hits)[size_t(y) * w + x];
+              hit.t = packet.ray.tfar[k];
+              hit.prim = packet.hit.primID[k];
+              hit.u = packet.hit.u[k];
+              hit.v = packet.hit.v[k];
+            }
+          }
         }
-        rtcIntersect16(valid, scene, &context, &packet);
-        for (int k = 0; k < 16; ++k) {
-          if (!valid[k] || packet.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
-          const int x = tx * kPacket + k % kPacket, y = ty * kPacket + k / kPacket;
-          RayHit& hit = (*hits)[size_t(y) * w + x];
-          hit.t = packet.ray.tfar[k];
-          hit.prim = packet.hit.primID[k];
-          hit.u = packet.hit.u[k];
-          hit.v = packet.hit.v[k];
-        }
-      }
-    }
-  });
+      });
 }
 
 }  // namespace campelo

@@ -13,8 +13,8 @@ namespace campelo {
 
 struct RayHit {
   float t = std::numeric_limits<float>::infinity();  // distance along the unit ray; inf = miss
-  uint32_t prim = kNoFace;                            // triangle index
-  float u = 0.0f, v = 0.0f;                           // barycentrics of corners 1 and 2
+  uint32_t prim = kNoFace;                           // triangle index
+  float u = 0.0f, v = 0.0f;                          // barycentrics of corners 1 and 2
 };
 
 class RayScene {

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <filesystem>
-
 #include <nlohmann/json.hpp>
 
 #include "render/error.h"
@@ -14,11 +13,13 @@ namespace campelo {
 namespace {
 
 double MsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 
 bool IsImageExtension(const std::string& ext) {
-  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tif" || ext == ".tiff" || ext == ".exr";
+  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tif" || ext == ".tiff" ||
+         ext == ".exr";
 }
 
 void CheckOutputFolder(const std::string& path) {
@@ -56,8 +57,9 @@ bool CameraOptions::IsValid(std::string* why) const {
 }
 
 Camera MakeCamera(const CameraOptions& o, const Bounds3& bounds, float default_elevation_deg) {
-  Camera camera = FrameModel(bounds, o.azimuth_deg.value_or(0.0f), o.elevation_deg.value_or(default_elevation_deg),
-                             o.width, o.height, o.fov_deg, o.model_up);
+  Camera camera = FrameModel(bounds, o.azimuth_deg.value_or(0.0f),
+                             o.elevation_deg.value_or(default_elevation_deg), o.width, o.height,
+                             o.fov_deg, o.model_up);
   if (o.eye) {
     camera.eye = *o.eye;
     camera.target = o.target.value_or(bounds.Center());
@@ -117,7 +119,8 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
   auto start = std::chrono::steady_clock::now();
   const bool builtin = options.mesh_path.empty();
   const Mesh mesh = builtin ? MakeDefaultScene() : LoadMesh(options.mesh_path);
-  summary.mesh_name = builtin ? "built-in scene (box and sphere on a ground square)" : options.mesh_path;
+  summary.mesh_name =
+      builtin ? "built-in scene (box and sphere on a ground square)" : options.mesh_path;
   summary.triangles = mesh.triangles.size();
   summary.load_ms = MsSince(start);
 
@@ -126,8 +129,10 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
   mesh.Edges();  // adjacency is part of the scene set-up, like the BVH
   summary.bvh_ms = MsSince(start);
 
-  const Camera camera = MakeCamera(options.camera, renderer.bounds(), builtin ? kDefaultSceneElevationDeg : 0.0f);
-  const glm::vec3 to_light = LightToWorld(style, MakeLightReference(options.camera, renderer.bounds()));
+  const Camera camera =
+      MakeCamera(options.camera, renderer.bounds(), builtin ? kDefaultSceneElevationDeg : 0.0f);
+  const glm::vec3 to_light =
+      LightToWorld(style, MakeLightReference(options.camera, renderer.bounds()));
   const RenderPasses passes = renderer.Render(camera, to_light, style);
   summary.timings = passes.timings;
   summary.visible_segments = passes.visible_lines.segments.size();
@@ -156,8 +161,8 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
     write(normal, "normal.exr");
   }
   if (!options.svg_path.empty()) {
-    WriteSvg(passes.visible_lines, camera.width, camera.height, ScaledLineWidth(style.lines, camera.height),
-             options.svg_path);
+    WriteSvg(passes.visible_lines, camera.width, camera.height,
+             ScaledLineWidth(style.lines, camera.height), options.svg_path);
     summary.written.push_back(options.svg_path);
   }
   WriteImage(passes.final_image, options.output_path);

@@ -16,8 +16,8 @@ struct CameraOptions {
   std::optional<float> azimuth_deg, elevation_deg;  // orbit of the auto-framed view
   std::optional<glm::vec3> eye, target, up;         // explicit camera (replaces framing)
   float fov_deg = 30.0f;
-  float ortho_height = 0.0f;                        // > 0: orthographic
-  glm::vec3 model_up{0.0f, 1.0f, 0.0f};             // the model's up axis for framing
+  float ortho_height = 0.0f;             // > 0: orthographic
+  glm::vec3 model_up{0.0f, 1.0f, 0.0f};  // the model's up axis for framing
   bool IsValid(std::string* why) const;
 };
 
@@ -26,12 +26,12 @@ Camera MakeCamera(const CameraOptions& options, const Bounds3& bounds, float def
 Camera MakeLightReference(const CameraOptions& options, const Bounds3& bounds);
 
 struct RenderJobOptions {
-  std::string mesh_path;                   // empty: the built-in default scene
-  std::string output_path = "campelo.png"; // .png .jpg .tif .exr
-  std::string passes_dir;                  // optional: every pass as an image
-  std::string svg_path;                    // optional: visible object-space lines
-  std::string style_path;                  // optional style JSON
-  std::string preset;                      // optional preset (the style file's own preset wins)
+  std::string mesh_path;                     // empty: the built-in default scene
+  std::string output_path = "campelo.png";   // .png .jpg .tif .exr
+  std::string passes_dir;                    // optional: every pass as an image
+  std::string svg_path;                      // optional: visible object-space lines
+  std::string style_path;                    // optional style JSON
+  std::string preset;                        // optional preset (the style file's own preset wins)
   std::optional<glm::vec3> light_direction;  // optional override, reference camera frame
   CameraOptions camera;
   bool IsValid(std::string* why) const;

@@ -24,14 +24,14 @@ struct StageTimings {
 
 struct RenderPasses {
   GBuffer gbuffer;
-  LineSet visible_lines;      // object-space lines that passed hidden-line removal
-  Image lines_geometry;       // H×W, 1 - geometry line coverage (before weighting)
-  Image lines_normal_depth;   // H×W, 1 - normal-depth line strength
-  Image lines;                // H×W, the composite line tone in [brightness_dark, 1]
-  Image shadow;               // H×W, filtered failure map, 0 lit .. 1 shadow
-  Image shading;              // H×W×3, shaded and shadowed, before lines
-  Image mask;                 // H×W, object coverage
-  Image final_image;          // H×W×3
+  LineSet visible_lines;     // object-space lines that passed hidden-line removal
+  Image lines_geometry;      // H×W, 1 - geometry line coverage (before weighting)
+  Image lines_normal_depth;  // H×W, 1 - normal-depth line strength
+  Image lines;               // H×W, the composite line tone in [brightness_dark, 1]
+  Image shadow;              // H×W, filtered failure map, 0 lit .. 1 shadow
+  Image shading;             // H×W×3, shaded and shadowed, before lines
+  Image mask;                // H×W, object coverage
+  Image final_image;         // H×W×3
   StageTimings timings;
 };
 
@@ -46,7 +46,8 @@ class Renderer {
   const Bounds3& bounds() const { return bounds_; }
 
  private:
-  const ShadowMap& ShadowMapFor(const glm::vec3& to_light, const Camera& camera, const ShadowStyle& style, double* ms);
+  const ShadowMap& ShadowMapFor(const glm::vec3& to_light, const Camera& camera,
+                                const ShadowStyle& style, double* ms);
 
   const Mesh& mesh_;
   Bounds3 bounds_;

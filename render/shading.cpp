@@ -20,15 +20,20 @@ glm::vec3 AtBrightness(const glm::vec3& color, float brightness) {
 glm::vec3 ShadowColor(const Style& style) {
   const ShadingStyle& s = style.shading;
   switch (s.model) {
-    case ShadingModel::kCampelo: return AtBrightness(style.paper.color, s.ambient_brightness);
-    case ShadingModel::kPhong: return s.object_color * s.ambient_brightness;
-    case ShadingModel::kToon: return s.toon_wash_color;
-    case ShadingModel::kFlat: return style.paper.color;
+    case ShadingModel::kCampelo:
+      return AtBrightness(style.paper.color, s.ambient_brightness);
+    case ShadingModel::kPhong:
+      return s.object_color * s.ambient_brightness;
+    case ShadingModel::kToon:
+      return s.toon_wash_color;
+    case ShadingModel::kFlat:
+      return style.paper.color;
   }
   return style.paper.color;
 }
 
-Image ShadeImage(const GBuffer& g, const Camera& camera, const glm::vec3& to_light, const Style& style) {
+Image ShadeImage(const GBuffer& g, const Camera& camera, const glm::vec3& to_light,
+                 const Style& style) {
   Image image(g.width, g.height, 3);
   const ShadingStyle& s = style.shading;
   const glm::vec3 ambient = ShadowColor(style);
@@ -41,7 +46,8 @@ Image ShadeImage(const GBuffer& g, const Camera& camera, const glm::vec3& to_lig
         continue;
       }
       const glm::vec3 n = g.normal[i];
-      const glm::vec3 v = camera.IsOrtho() ? -camera.Forward() : glm::normalize(camera.eye - g.position[i]);
+      const glm::vec3 v =
+          camera.IsOrtho() ? -camera.Forward() : glm::normalize(camera.eye - g.position[i]);
       const float n_dot_l = glm::dot(n, l);
       const float diffuse = std::max(n_dot_l, 0.0f);
       const float gouache = std::pow(diffuse, s.diffuse_exponent);
@@ -56,7 +62,8 @@ Image ShadeImage(const GBuffer& g, const Camera& camera, const glm::vec3& to_lig
           c = ambient + glm::vec3(s.diffuse * gouache + s.specular * specular);
           break;
         case ShadingModel::kPhong:
-          c = s.object_color * (s.ambient_brightness + s.diffuse * diffuse) + glm::vec3(s.specular * specular);
+          c = s.object_color * (s.ambient_brightness + s.diffuse * diffuse) +
+              glm::vec3(s.specular * specular);
           break;
         case ShadingModel::kToon:
           c = n_dot_l > s.toon_threshold ? style.paper.color : s.toon_wash_color;
@@ -71,7 +78,8 @@ Image ShadeImage(const GBuffer& g, const Camera& camera, const glm::vec3& to_lig
   return image;
 }
 
-void ApplyShadows(const GBuffer& g, const std::vector<float>& shadow, const Style& style, Image* shaded) {
+void ApplyShadows(const GBuffer& g, const std::vector<float>& shadow, const Style& style,
+                  Image* shaded) {
   const glm::vec3 dark = ShadowColor(style);
   tbb::parallel_for(0, g.height, [&](int y) {
     for (int x = 0; x < g.width; ++x) {

@@ -29,7 +29,8 @@ ShadowMap BuildShadowMap(const RayScene& scene, const Bounds3& bounds, const glm
   return map;
 }
 
-std::vector<float> FilteredShadow(const GBuffer& g, const ShadowMap& map, const ShadowStyle& style) {
+std::vector<float> FilteredShadow(const GBuffer& g, const ShadowMap& map,
+                                  const ShadowStyle& style) {
   std::vector<float> shadow(size_t(g.width) * g.height, 0.0f);
   const Camera& view = map.light_view;
   const int r = style.pcf_radius;
@@ -43,7 +44,8 @@ std::vector<float> FilteredShadow(const GBuffer& g, const ShadowMap& map, const 
       // texel, and the PCF taps reach further from the receiver point.
       const float cos_theta = std::clamp(glm::dot(g.normal[i], map.to_light), 0.05f, 1.0f);
       const float tan_theta = std::min(std::sqrt(1.0f - cos_theta * cos_theta) / cos_theta, 10.0f);
-      const float bias = map.texel_world * (style.bias_texels + style.slope_bias * tan_theta * (1.0f + r));
+      const float bias =
+          map.texel_world * (style.bias_texels + style.slope_bias * tan_theta * (1.0f + r));
       const int cx = int(std::floor(p.x)), cy = int(std::floor(p.y));
       int failed = 0;
       for (int dy = -r; dy <= r; ++dy) {

@@ -12,10 +12,11 @@
 namespace campelo {
 
 struct ShadowMap {
-  Camera light_view;          // orthographic camera looking along -light direction
-  std::vector<float> depth;   // light_view.height × light_view.width, depth along the light; inf = empty
-  float texel_world = 0.0f;   // world size of one texel
-  glm::vec3 to_light{0.0f};   // unit world direction toward the light
+  Camera light_view;  // orthographic camera looking along -light direction
+  std::vector<float>
+      depth;  // light_view.height × light_view.width, depth along the light; inf = empty
+  float texel_world = 0.0f;  // world size of one texel
+  glm::vec3 to_light{0.0f};  // unit world direction toward the light
 };
 
 // bounds: the scene's bounds (the map covers its bounding sphere). width/height: viewport pixels.
@@ -23,6 +24,7 @@ ShadowMap BuildShadowMap(const RayScene& scene, const Bounds3& bounds, const glm
                          int viewport_width, int viewport_height, const ShadowStyle& style);
 
 // The filtered failure map: H×W, 0 = fully lit, 1 = fully in shadow, 0 on background pixels.
-std::vector<float> FilteredShadow(const GBuffer& gbuffer, const ShadowMap& map, const ShadowStyle& style);
+std::vector<float> FilteredShadow(const GBuffer& gbuffer, const ShadowMap& map,
+                                  const ShadowStyle& style);
 
 }  // namespace campelo

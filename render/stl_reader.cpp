@@ -44,7 +44,8 @@ Mesh ReadStl(const std::string& path) {
   uint32_t declared = 0;
   if (data.size() >= 84) std::memcpy(&declared, data.data() + 80, 4);
   const bool binary = data.size() >= 84 && data.size() == 84 + size_t(declared) * 50;
-  const bool looks_ascii = data.compare(0, 5, "solid") == 0 && data.find("facet") != std::string::npos;
+  const bool looks_ascii =
+      data.compare(0, 5, "solid") == 0 && data.find("facet") != std::string::npos;
   if (binary) {
     for (uint32_t f = 0; f < declared; ++f) {
       const char* record = data.data() + 84 + size_t(f) * 50;
@@ -52,7 +53,9 @@ Mesh ReadStl(const std::string& path) {
       for (int k = 0; k < 3; ++k) {
         glm::vec3 p;
         std::memcpy(&p, record + 12 + 12 * k, 12);
-        CheckFinite(path, p, "triangle " + std::to_string(f) + " (byte " + std::to_string(84 + size_t(f) * 50) + ")");
+        CheckFinite(path, p,
+                    "triangle " + std::to_string(f) + " (byte " +
+                        std::to_string(84 + size_t(f) * 50) + ")");
         corner[k] = welder.Index(p);
       }
       builder.AddTriangle(corner[0], corner[1], corner[2]);
@@ -63,7 +66,8 @@ Mesh ReadStl(const std::string& path) {
     if (data.size() >= 84) {
       throw FileError(path, "binary STL header declares " + std::to_string(declared) +
                                 " triangles (" + std::to_string(84 + size_t(declared) * 50) +
-                                " bytes) but the file has " + std::to_string(data.size()) + " bytes");
+                                " bytes) but the file has " + std::to_string(data.size()) +
+                                " bytes");
     }
     throw FileError(path, "not an STL file (too short for binary, no 'solid ... facet' for ascii)");
   }
@@ -87,14 +91,18 @@ Mesh ReadStl(const std::string& path) {
           p[k] = std::stof(token[k], &used);
           if (used != token[k].size()) throw std::invalid_argument("trailing");
         } catch (const std::exception&) {
-          throw FileError(path, "line " + std::to_string(line_no) + ": '" + token[k] + "' is not a number");
+          throw FileError(
+              path, "line " + std::to_string(line_no) + ": '" + token[k] + "' is not a number");
         }
       }
       CheckFinite(path, p, "line " + std::to_string(line_no));
-      if (corners == 3) throw FileError(path, "line " + std::to_string(line_no) + ": a facet has more than 3 vertices");
+      if (corners == 3)
+        throw FileError(path,
+                        "line " + std::to_string(line_no) + ": a facet has more than 3 vertices");
       corner[corners++] = welder.Index(p);
     } else if (keyword == "endloop") {
-      if (corners != 3) throw FileError(path, "line " + std::to_string(line_no) + ": a facet needs 3 vertices");
+      if (corners != 3)
+        throw FileError(path, "line " + std::to_string(line_no) + ": a facet needs 3 vertices");
       builder.AddTriangle(corner[0], corner[1], corner[2]);
       corners = 0;
     }

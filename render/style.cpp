@@ -1,9 +1,8 @@
 #include "render/style.h"
 
 #include <cmath>
-#include <set>
-
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "render/error.h"
 #include "render/file_util.h"
@@ -37,7 +36,9 @@ class Section {
     if (!v) return;
     if (!v->is_number_integer()) Fail(key, "must be an integer");
     const long long i = v->get<long long>();
-    if (i < lo || i > hi) Fail(key, "is " + v->dump() + ", outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    if (i < lo || i > hi)
+      Fail(key, "is " + v->dump() + ", outside [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                    "]");
     *value = int(i);
   }
   void Bool(const char* key, bool* value) {
@@ -68,11 +69,16 @@ class Section {
     const json* v = Find(key);
     if (!v) return;
     const std::string s = v->is_string() ? v->get<std::string>() : "";
-    if (s == "campelo") *value = ShadingModel::kCampelo;
-    else if (s == "phong") *value = ShadingModel::kPhong;
-    else if (s == "toon") *value = ShadingModel::kToon;
-    else if (s == "flat") *value = ShadingModel::kFlat;
-    else Fail(key, "must be one of \"campelo\", \"phong\", \"toon\", \"flat\"");
+    if (s == "campelo")
+      *value = ShadingModel::kCampelo;
+    else if (s == "phong")
+      *value = ShadingModel::kPhong;
+    else if (s == "toon")
+      *value = ShadingModel::kToon;
+    else if (s == "flat")
+      *value = ShadingModel::kFlat;
+    else
+      Fail(key, "must be one of \"campelo\", \"phong\", \"toon\", \"flat\"");
   }
   Section Child(const char* key) {
     const json* v = Find(key);
@@ -117,10 +123,14 @@ class Section {
 
 const char* ModelName(ShadingModel m) {
   switch (m) {
-    case ShadingModel::kCampelo: return "campelo";
-    case ShadingModel::kPhong: return "phong";
-    case ShadingModel::kToon: return "toon";
-    case ShadingModel::kFlat: return "flat";
+    case ShadingModel::kCampelo:
+      return "campelo";
+    case ShadingModel::kPhong:
+      return "phong";
+    case ShadingModel::kToon:
+      return "toon";
+    case ShadingModel::kFlat:
+      return "flat";
   }
   return "campelo";
 }
@@ -281,25 +291,46 @@ json StyleToJson(const Style& style) {
   return json{
       {"name", style.name},
       {"lines",
-       {{"enabled", l.enabled}, {"silhouettes", l.silhouettes}, {"borders", l.borders},
-        {"creases", l.creases}, {"crease_angle_deg", l.crease_angle_deg},
-        {"visibility_tolerance_px", l.visibility_tolerance_px}, {"depth_gain", l.depth_gain},
-        {"normal_gain", l.normal_gain}, {"threshold", l.threshold},
+       {{"enabled", l.enabled},
+        {"silhouettes", l.silhouettes},
+        {"borders", l.borders},
+        {"creases", l.creases},
+        {"crease_angle_deg", l.crease_angle_deg},
+        {"visibility_tolerance_px", l.visibility_tolerance_px},
+        {"depth_gain", l.depth_gain},
+        {"normal_gain", l.normal_gain},
+        {"threshold", l.threshold},
         {"depth_slope_compensation", l.depth_slope_compensation},
-        {"geometry_weight", l.geometry_weight}, {"normal_depth_weight", l.normal_depth_weight},
-        {"geometry_blur_px", l.geometry_blur_px}, {"brightness_dark", l.brightness_dark},
-        {"brightness_light", l.brightness_light}, {"width_px", l.width_px},
-        {"reference_height_px", l.reference_height_px}, {"ink_color", Vec(l.ink_color)}}},
+        {"geometry_weight", l.geometry_weight},
+        {"normal_depth_weight", l.normal_depth_weight},
+        {"geometry_blur_px", l.geometry_blur_px},
+        {"brightness_dark", l.brightness_dark},
+        {"brightness_light", l.brightness_light},
+        {"width_px", l.width_px},
+        {"reference_height_px", l.reference_height_px},
+        {"ink_color", Vec(l.ink_color)}}},
       {"shading",
-       {{"model", ModelName(s.model)}, {"ambient_brightness", s.ambient_brightness},
-        {"diffuse", s.diffuse}, {"diffuse_exponent", s.diffuse_exponent}, {"specular", s.specular}, {"shininess", s.shininess},
-        {"toon_threshold", s.toon_threshold}, {"toon_wash_color", Vec(s.toon_wash_color)},
-        {"object_color", Vec(s.object_color)}, {"smooth_angle_deg", s.smooth_angle_deg}}},
+       {{"model", ModelName(s.model)},
+        {"ambient_brightness", s.ambient_brightness},
+        {"diffuse", s.diffuse},
+        {"diffuse_exponent", s.diffuse_exponent},
+        {"specular", s.specular},
+        {"shininess", s.shininess},
+        {"toon_threshold", s.toon_threshold},
+        {"toon_wash_color", Vec(s.toon_wash_color)},
+        {"object_color", Vec(s.object_color)},
+        {"smooth_angle_deg", s.smooth_angle_deg}}},
       {"shadows",
-       {{"enabled", sh.enabled}, {"map_scale", sh.map_scale}, {"bias_texels", sh.bias_texels},
-        {"slope_bias", sh.slope_bias}, {"pcf_radius", sh.pcf_radius}}},
-      {"paper", {{"color", Vec(style.paper.color)}, {"background", Vec(style.paper.background)},
-                 {"grain", style.paper.grain}, {"grain_scale_px", style.paper.grain_scale_px}}},
+       {{"enabled", sh.enabled},
+        {"map_scale", sh.map_scale},
+        {"bias_texels", sh.bias_texels},
+        {"slope_bias", sh.slope_bias},
+        {"pcf_radius", sh.pcf_radius}}},
+      {"paper",
+       {{"color", Vec(style.paper.color)},
+        {"background", Vec(style.paper.background)},
+        {"grain", style.paper.grain},
+        {"grain_scale_px", style.paper.grain_scale_px}}},
       {"light", {{"direction", Vec(style.light.direction)}}},
   };
 }

@@ -3,10 +3,9 @@
 // render/. Brightness everywhere is Rec.601 luma of the encoded value, 0 black .. 1 white.
 #pragma once
 
-#include <string>
-
 #include <glm/glm.hpp>
 #include <nlohmann/json_fwd.hpp>
+#include <string>
 
 namespace campelo {
 
@@ -23,7 +22,8 @@ struct LineStyle {
   bool silhouettes = true;
   bool borders = true;
   bool creases = true;
-  float crease_angle_deg = 60.0f;  // dihedral angle between face normals above which an edge is a crease
+  float crease_angle_deg =
+      60.0f;  // dihedral angle between face normals above which an edge is a crease
   // Item-buffer visibility (§3.3): a sample is visible when within this many pixel footprints of
   // the G-buffer depth (or on its own face, or next to the background).
   float visibility_tolerance_px = 2.0f;
@@ -56,9 +56,9 @@ struct ShadingStyle {
   // White gouache is laid where the light is strong: diffuse white = diffuse × (N·L)^exponent.
   // 1 is the paper's plain Phong diffuse; larger keeps half-lit parts near the paper tone.
   float diffuse_exponent = 1.6f;
-  float specular = 0.2f;             // white gouache highlight strength
-  float shininess = 40.0f;           // Phong exponent
-  float toon_threshold = 0.35f;      // N·L below which the toon model uses the wash tone
+  float specular = 0.2f;         // white gouache highlight strength
+  float shininess = 40.0f;       // Phong exponent
+  float toon_threshold = 0.35f;  // N·L below which the toon model uses the wash tone
   glm::vec3 toon_wash_color{0.62f, 0.49f, 0.35f};
   glm::vec3 object_color{1.0f, 1.0f, 1.0f};  // diffuse colour of the plain Phong model
   float smooth_angle_deg = 40.0f;  // vertex normals further than this from the face normal: faceted
@@ -66,10 +66,10 @@ struct ShadingStyle {
 
 struct ShadowStyle {
   bool enabled = true;
-  float map_scale = 2.0f;      // §3.5: the shadow map is twice the viewport in both directions
-  float bias_texels = 1.5f;    // constant depth bias, in shadow-map texels
-  float slope_bias = 1.0f;     // extra bias × tan(angle to the light)
-  int pcf_radius = 2;          // percentage-closer filter radius in shadow-map texels (kernel 2r+1)
+  float map_scale = 2.0f;    // §3.5: the shadow map is twice the viewport in both directions
+  float bias_texels = 1.5f;  // constant depth bias, in shadow-map texels
+  float slope_bias = 1.0f;   // extra bias × tan(angle to the light)
+  int pcf_radius = 2;        // percentage-closer filter radius in shadow-map texels (kernel 2r+1)
 };
 
 struct PaperStyle {

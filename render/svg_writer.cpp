@@ -52,12 +52,14 @@ std::vector<Polyline> ChainSegments(const LineSet& lines) {
   return polylines;
 }
 
-void WriteSvg(const LineSet& lines, int width, int height, float stroke_width, const std::string& path) {
+void WriteSvg(const LineSet& lines, int width, int height, float stroke_width,
+              const std::string& path) {
   std::ostringstream svg;
   svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
       << "\" viewBox=\"0 0 " << width << " " << height << "\">\n"
-      << "<style>polyline{fill:none;stroke:#3b2a1a;stroke-linecap:round;stroke-linejoin:round;stroke-width:"
+      << "<style>polyline{fill:none;stroke:#3b2a1a;stroke-linecap:round;stroke-linejoin:round;"
+         "stroke-width:"
       << stroke_width << "}.crease{stroke-opacity:0.7}.border{stroke-opacity:0.85}</style>\n";
   svg.setf(std::ios::fixed);
   svg.precision(2);

@@ -16,6 +16,7 @@ struct Polyline {
 // Joins segments of the same kind whose ends meet (within 1/100 pixel) into polylines.
 std::vector<Polyline> ChainSegments(const LineSet& lines);
 
-void WriteSvg(const LineSet& lines, int width, int height, float stroke_width, const std::string& path);
+void WriteSvg(const LineSet& lines, int width, int height, float stroke_width,
+              const std::string& path);
 
 }  // namespace campelo

@@ -1,11 +1,12 @@
 // Mesh readers (issue 2, "Meshes"): formats, topology counts, the shared scans, bad input.
+#include "render/mesh_io.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 
 #include "render/error.h"
-#include "render/mesh_io.h"
 #include "tests/test_util.h"
 
 namespace campelo {
@@ -14,7 +15,9 @@ namespace {
 using testing::TempDir;
 using testing::WriteFile;
 
-std::string Binary(const void* data, size_t size) { return std::string(static_cast<const char*>(data), size); }
+std::string Binary(const void* data, size_t size) {
+  return std::string(static_cast<const char*>(data), size);
+}
 
 template <typename T>
 std::string Bytes(T value, bool big_endian) {
@@ -25,10 +28,11 @@ std::string Bytes(T value, bool big_endian) {
 
 // A unit square as two triangles, written as a PLY quad face (tests the fan triangulation).
 std::string SquarePly(const std::string& format, bool big_endian) {
-  std::string header = "ply\nformat " + format +
-                       " 1.0\ncomment unit square\nelement vertex 4\nproperty float x\nproperty float y\n"
-                       "property float z\nproperty uchar red\nelement face 1\nproperty list uchar int "
-                       "vertex_indices\nelement extra 1\nproperty double foo\nend_header\n";
+  std::string header =
+      "ply\nformat " + format +
+      " 1.0\ncomment unit square\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nproperty uchar red\nelement face 1\nproperty list uchar int "
+      "vertex_indices\nelement extra 1\nproperty double foo\nend_header\n";
   const float v[4][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
   if (format == "ascii") {
     return header + "0 0 0 255\n1 0 0 255\n1 1 0 255\n0 1 0 255\n4 0 1 2 3\n3.5\n";
@@ -46,7 +50,8 @@ std::string SquarePly(const std::string& format, bool big_endian) {
 
 TEST(MeshIo, PlyAsciiAndBinaryBothEndiansAgree) {
   TempDir dir;
-  for (auto [format, big] : {std::pair{"ascii", false}, {"binary_little_endian", false}, {"binary_big_endian", true}}) {
+  for (auto [format, big] :
+       {std::pair{"ascii", false}, {"binary_little_endian", false}, {"binary_big_endian", true}}) {
     const std::string path = dir.File(std::string(format) + ".ply");
     WriteFile(path, SquarePly(format, big));
     const Mesh mesh = LoadMesh(path);
@@ -64,14 +69,16 @@ TEST(MeshIo, PlyTristripsRestartAlternateAndDropDegenerates) {
   // Strip 0 1 2 3 gives (0,1,2) and (2,1,3); "-1" restarts; 4 4 5 is degenerate (dropped).
   const std::string path = dir.File("strip.ply");
   WriteFile(path,
-            "ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\nproperty float z\n"
+            "ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\nproperty "
+            "float z\n"
             "element tristrips 1\nproperty list int int vertex_indices\nend_header\n"
             "0 0 0\n1 0 0\n0 1 0\n1 1 0\n2 0 0\n2 1 0\n"
             "8 0 1 2 3 -1 4 4 5\n");
   const Mesh mesh = LoadMesh(path);
   ASSERT_EQ(mesh.triangles.size(), 2u);
   EXPECT_EQ(mesh.triangles[0], glm::uvec3(0, 1, 2));
-  EXPECT_EQ(mesh.triangles[1], glm::uvec3(2, 1, 3));  // odd triangle flipped: same winding as the first
+  EXPECT_EQ(mesh.triangles[1],
+            glm::uvec3(2, 1, 3));  // odd triangle flipped: same winding as the first
   EXPECT_EQ(mesh.degenerate_dropped, 1u);
   // Both triangles face the same way (+z).
   EXPECT_GT(mesh.FaceNormals()[0].z, 0.9f);
@@ -94,8 +101,10 @@ TEST(MeshIo, StlAsciiAndBinaryWeldCorners) {
   TempDir dir;
   const std::string ascii = dir.File("a.stl");
   WriteFile(ascii,
-            "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\nendfacet\n"
-            "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n");
+            "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 "
+            "0\nendloop\nendfacet\n"
+            "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 1 0\nvertex 0 1 "
+            "0\nendloop\nendfacet\nendsolid t\n");
   Mesh a = LoadMesh(ascii);
   EXPECT_EQ(a.positions.size(), 4u);
   EXPECT_EQ(a.triangles.size(), 2u);
@@ -104,7 +113,8 @@ TEST(MeshIo, StlAsciiAndBinaryWeldCorners) {
   std::string bin(80, ' ');
   const uint32_t n = 2;
   bin += Binary(&n, 4);
-  const float tris[2][4][3] = {{{0, 0, 1}, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}}, {{0, 0, 1}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}}};
+  const float tris[2][4][3] = {{{0, 0, 1}, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}},
+                               {{0, 0, 1}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}}};
   for (const auto& t : tris) {
     bin += Binary(t, sizeof(t));
     bin += std::string(2, '\0');
@@ -157,13 +167,17 @@ TEST(MeshIo, BadInputsNameFileAndProblem) {
   ExpectError(dir.File("empty.obj"), "no triangles");
 
   WriteFile(dir.File("range.ply"),
-            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-            "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n");
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty "
+            "float z\n"
+            "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 "
+            "0\n3 0 1 5\n");
   ExpectError(dir.File("range.ply"), "vertex index 5 is out of range");
 
   WriteFile(dir.File("nan.ply"),
-            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-            "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n");
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty "
+            "float z\n"
+            "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 nan 0\n0 "
+            "1 0\n3 0 1 2\n");
   ExpectError(dir.File("nan.ply"), "vertex 1 has a non-finite coordinate");
 
   WriteFile(dir.File("short.stl"), std::string(84, '\0').replace(80, 1, "\x05"));

@@ -11,7 +11,8 @@
 namespace campelo {
 namespace {
 
-Camera LookAt(glm::vec3 eye, glm::vec3 target, int size, float ortho_height = 0.0f, glm::vec3 up = {0, 1, 0}) {
+Camera LookAt(glm::vec3 eye, glm::vec3 target, int size, float ortho_height = 0.0f,
+              glm::vec3 up = {0, 1, 0}) {
   Camera c;
   c.eye = eye;
   c.target = target;
@@ -55,16 +56,20 @@ TEST(ObjectLines, CubeFromACornerShowsNineEdgesAndHidesThree) {
   int shown = 0, hidden = 0;
   for (const FeatureEdge& f : result.features) {
     const MeshEdge& e = topo.edges[f.edge];
-    const glm::vec3 a = camera.Project(cube.positions[e.v0]), b = camera.Project(cube.positions[e.v1]);
+    const glm::vec3 a = camera.Project(cube.positions[e.v0]),
+                    b = camera.Project(cube.positions[e.v1]);
     const float full = glm::length(glm::vec2(b) - glm::vec2(a));
     const float seen = visible.count(f.edge) ? visible.at(f.edge) : 0.0f;
     // Edges touching the far corner (-,-,-) are the hidden ones.
-    const bool touches_far_corner = cube.positions[e.v0] == glm::vec3(-0.5f) || cube.positions[e.v1] == glm::vec3(-0.5f);
+    const bool touches_far_corner =
+        cube.positions[e.v0] == glm::vec3(-0.5f) || cube.positions[e.v1] == glm::vec3(-0.5f);
     if (touches_far_corner) {
-      EXPECT_LT(seen, 2.5f) << "hidden edge " << f.edge << " shows " << seen << " of " << full << " px";
+      EXPECT_LT(seen, 2.5f) << "hidden edge " << f.edge << " shows " << seen << " of " << full
+                            << " px";
       ++hidden;
     } else {
-      EXPECT_GT(seen, 0.97f * full) << "visible edge " << f.edge << " shows " << seen << " of " << full << " px";
+      EXPECT_GT(seen, 0.97f * full)
+          << "visible edge " << f.edge << " shows " << seen << " of " << full << " px";
       ++shown;
     }
   }
@@ -102,7 +107,8 @@ TEST(ObjectLines, SphereSilhouetteHasTheProjectedRadius) {
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x)
       if (nd.At(x, y) > 0.5f) {
-        const float r = glm::length(glm::vec2(x + 1.0f, y + 1.0f) - center);  // corner of the 2×2 block
+        const float r =
+            glm::length(glm::vec2(x + 1.0f, y + 1.0f) - center);  // corner of the 2×2 block
         EXPECT_LT(r, expected_px + 1.5f);
         EXPECT_GT(r, expected_px - 6.0f);
         outer_ring += r > expected_px - 1.5f;

@@ -13,7 +13,8 @@
 namespace campelo {
 namespace {
 
-void CheckBounds(const Mesh& mesh, const glm::vec3& model_up, const std::string& name, float elevation = 0.0f) {
+void CheckBounds(const Mesh& mesh, const glm::vec3& model_up, const std::string& name,
+                 float elevation = 0.0f) {
   CameraOptions options;
   options.width = options.height = 320;
   options.model_up = model_up;
@@ -43,7 +44,8 @@ void CheckBounds(const Mesh& mesh, const glm::vec3& model_up, const std::string&
       }
       ++covered;
       const float brightness = Luma(p.shading.Rgb(x, y));
-      ASSERT_GE(brightness, style.shading.ambient_brightness - 0.01f) << name << " at " << x << "," << y;
+      ASSERT_GE(brightness, style.shading.ambient_brightness - 0.01f)
+          << name << " at " << x << "," << y;
       const float n_dot_l = glm::dot(g.normal[g.Index(x, y)], light);
       if (n_dot_l > 0.25f && s == 0.0f) {
         ++lit;
@@ -78,7 +80,9 @@ TEST(Passes, CompositeIsShadingDarkenedByLines) {
   const RenderPasses p = r.Render(camera, glm::normalize(glm::vec3(-0.5f, 0.7f, 0.5f)), style);
   for (int y = 0; y < 200; y += 7)
     for (int x = 0; x < 200; x += 7) {
-      const glm::vec3 expected = p.shading.Rgb(x, y) * (glm::vec3(1.0f) - (1.0f - p.lines.At(x, y)) * style.lines.ink_color);
+      const glm::vec3 expected =
+          p.shading.Rgb(x, y) *
+          (glm::vec3(1.0f) - (1.0f - p.lines.At(x, y)) * style.lines.ink_color);
       const glm::vec3 got = p.final_image.Rgb(x, y);
       EXPECT_NEAR(got.r, expected.r, 1e-5f);
       EXPECT_NEAR(got.b, expected.b, 1e-5f);

@@ -19,7 +19,8 @@ struct BoxScene {
 BoxScene MakeBoxScene(int size) {
   BoxScene s;
   s.mesh = MakeGroundSquare(0.0f, 3.0f, 6);
-  AppendMesh(s.mesh, MakeBox(glm::vec3(-0.25f, 0.0f, -0.25f), glm::vec3(s.face_x, s.height, 0.25f)));
+  AppendMesh(s.mesh,
+             MakeBox(glm::vec3(-0.25f, 0.0f, -0.25f), glm::vec3(s.face_x, s.height, 0.25f)));
   s.camera.eye = glm::vec3(0, 10, 0);
   s.camera.target = glm::vec3(0, 0, 0);
   s.camera.up = glm::vec3(0, 0, -1);
@@ -75,7 +76,8 @@ TEST(Shadows, PcfWidensPenumbraMonotonically) {
   for (int radius : {0, 1, 2, 4, 6}) {
     Style style;
     style.shadows.pcf_radius = radius;
-    const int penumbra = PenumbraPixels(renderer.Render(scene.camera, scene.to_light, style), scene.camera);
+    const int penumbra =
+        PenumbraPixels(renderer.Render(scene.camera, scene.to_light, style), scene.camera);
     EXPECT_GE(penumbra, previous) << "radius " << radius;
     if (radius == 0) first = penumbra;
     last = penumbra;

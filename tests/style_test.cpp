@@ -1,11 +1,12 @@
 // The style file (the calibrate/ → render/ contract): defaults round-trip, presets, and every
 // unknown key or out-of-range value is an error naming the key.
+#include "render/style.h"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
 #include "render/error.h"
-#include "render/style.h"
 #include "tests/test_util.h"
 
 namespace campelo {
@@ -46,20 +47,27 @@ TEST(Style, PaperDefaultsFollowThePaper) {
 }
 
 TEST(Style, UnknownKeysAreErrorsNamingTheKey) {
-  EXPECT_NE(ErrorOf({{"lines", {{"widht_px", 2}}}}).find("unknown style key 'lines.widht_px'"), std::string::npos);
+  EXPECT_NE(ErrorOf({{"lines", {{"widht_px", 2}}}}).find("unknown style key 'lines.widht_px'"),
+            std::string::npos);
   EXPECT_NE(ErrorOf({{"colour", 1}}).find("unknown style key 'colour'"), std::string::npos);
   EXPECT_NE(ErrorOf({{"shadows", {{"pcf", 2}}}}).find("'shadows.pcf'"), std::string::npos);
 }
 
 TEST(Style, OutOfRangeAndWrongTypesAreErrors) {
-  EXPECT_NE(ErrorOf({{"lines", {{"brightness_dark", 1.5}}}}).find("'lines.brightness_dark'"), std::string::npos);
-  EXPECT_NE(ErrorOf({{"shadows", {{"pcf_radius", -1}}}}).find("'shadows.pcf_radius'"), std::string::npos);
-  EXPECT_NE(ErrorOf({{"shadows", {{"pcf_radius", 1.5}}}}).find("must be an integer"), std::string::npos);
+  EXPECT_NE(ErrorOf({{"lines", {{"brightness_dark", 1.5}}}}).find("'lines.brightness_dark'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf({{"shadows", {{"pcf_radius", -1}}}}).find("'shadows.pcf_radius'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf({{"shadows", {{"pcf_radius", 1.5}}}}).find("must be an integer"),
+            std::string::npos);
   EXPECT_NE(ErrorOf({{"paper", {{"color", {1, 2}}}}}).find("'paper.color'"), std::string::npos);
-  EXPECT_NE(ErrorOf({{"light", {{"direction", {0, 0, 0}}}}}).find("zero vector"), std::string::npos);
-  EXPECT_NE(ErrorOf({{"shading", {{"model", "gouraud"}}}}).find("'shading.model'"), std::string::npos);
+  EXPECT_NE(ErrorOf({{"light", {{"direction", {0, 0, 0}}}}}).find("zero vector"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf({{"shading", {{"model", "gouraud"}}}}).find("'shading.model'"),
+            std::string::npos);
   EXPECT_NE(ErrorOf({{"preset", "cubist"}}).find("unknown preset"), std::string::npos);
-  EXPECT_NE(ErrorOf({{"lines", {{"brightness_dark", 0.9}}}}).find("must not exceed"), std::string::npos);
+  EXPECT_NE(ErrorOf({{"lines", {{"brightness_dark", 0.9}}}}).find("must not exceed"),
+            std::string::npos);
 }
 
 TEST(Style, PresetKeyPicksTheBaseAndKeysOverride) {

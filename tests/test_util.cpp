@@ -25,7 +25,9 @@ void WriteFile(const std::string& path, const std::string& bytes) {
   out << bytes;
 }
 
-std::string SharedPath(const std::string& relative) { return std::string(CAMPELO_SHARED_DIR) + "/" + relative; }
+std::string SharedPath(const std::string& relative) {
+  return std::string(CAMPELO_SHARED_DIR) + "/" + relative;
+}
 
 bool SharedAvailable() { return std::filesystem::exists(SharedPath("models/igea.ply")); }
 
