@@ -11,5 +11,6 @@ using Action = std::function<int()>;
 Action AddInfoCommand(CLI::App& app);
 Action AddRenderCommand(CLI::App& app);
 Action AddStyleCommand(CLI::App& app);
+Action AddSurveyCommand(CLI::App& app);
 
 }  // namespace campelo::cli

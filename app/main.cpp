@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   actions["info"] = campelo::cli::AddInfoCommand(app);
   actions["render"] = campelo::cli::AddRenderCommand(app);
   actions["style"] = campelo::cli::AddStyleCommand(app);
+  actions["survey"] = campelo::cli::AddSurveyCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,3 +1,6 @@
-# Placeholder target: the survey library is specified by its own issue and builds on render/.
-add_library(campelo_survey INTERFACE)
-target_link_libraries(campelo_survey INTERFACE campelo_render)
+# survey/: the questionnaire analysis of the paper's §4 (Tables 3–6) and beyond.
+add_library(campelo_survey csv.cpp plot_canvas.cpp reliability.cpp stats.cpp survey_data.cpp
+  survey_format.cpp survey_plots.cpp survey_report.cpp)
+target_include_directories(campelo_survey PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(campelo_survey PUBLIC campelo_render nlohmann_json::nlohmann_json
+  PRIVATE ${OpenCV_LIBS})

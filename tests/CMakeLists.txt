@@ -2,8 +2,8 @@ find_package(GTest REQUIRED)
 
 add_executable(campelo_tests
   test_util.cpp mesh_io_test.cpp object_lines_test.cpp shadow_test.cpp passes_test.cpp
-  style_test.cpp golden_test.cpp)
-target_link_libraries(campelo_tests PRIVATE campelo_render GTest::gtest GTest::gtest_main)
+  style_test.cpp golden_test.cpp survey_test.cpp)
+target_link_libraries(campelo_tests PRIVATE campelo_render campelo_survey GTest::gtest GTest::gtest_main)
 target_compile_definitions(campelo_tests PRIVATE
   CAMPELO_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   CAMPELO_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
@@ -13,3 +13,11 @@ gtest_discover_tests(campelo_tests DISCOVERY_TIMEOUT 60)
 # End-to-end checks of the executable: exit codes, messages, no partial output.
 add_test(NAME cli_end_to_end
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:campelo> ${PROJECT_SOURCE_DIR}/../shared)
+
+# Reruns R (psych) on the shared votes when Rscript is installed and compares with the committed
+# golden JSON; skipped (exit 77) otherwise.
+add_test(NAME survey_r_golden
+  COMMAND bash -c "command -v Rscript >/dev/null || exit 77; Rscript -e 'library(psych)' >/dev/null 2>&1 || exit 77; \
+    Rscript ${CMAKE_CURRENT_SOURCE_DIR}/survey_golden.R ${PROJECT_SOURCE_DIR}/../shared/data/survey/votes.csv | \
+    diff - ${CMAKE_CURRENT_SOURCE_DIR}/golden/survey_r.json")
+set_tests_properties(survey_r_golden PROPERTIES SKIP_RETURN_CODE 77)

@@ -73,5 +73,19 @@ if [ -f "$shared/models/igea.ply" ]; then
   check "bunny triangles" grep -q '"triangles": 69451' "$tmp/bunny.json"
 fi
 
+# Survey: a vote of 11 fails naming row and column, and writes nothing.
+printf 'subject,q1,q2\nA,5,11\n' >"$tmp/votes_bad.csv"
+printf 'question,expected\n1,H\n2,M\n' >"$tmp/questions.csv"
+expect_error "survey vote of 11" "column 'q2': vote 11 is outside 0..10" "$tmp/survey_bad" -- survey report "$tmp/votes_bad.csv" --questions "$tmp/questions.csv" --out "$tmp/survey_bad"
+if [ -f "$shared/data/survey/votes.csv" ]; then
+  s="$shared/data/survey"
+  "$campelo" survey report "$s/votes.csv" --questions "$s/questions.csv" --published "$s/published_tables.csv" \
+    --published-subjects "$s/published_subject_means.csv" --bootstrap 500 --format json --out "$tmp/survey" >"$tmp/survey.json"
+  check "survey json" grep -q '"published_class_reproduced": 28' "$tmp/survey.json"
+  for f in questions.csv subjects.csv rules.csv report.md report.json questions.tex question_means.png question_means.svg votes_heatmap.png votes_heatmap.svg; do
+    check "survey writes $f" test -s "$tmp/survey/$f"
+  done
+fi
+
 echo "$passed passed, $failed failed"
 [ $failed -eq 0 ]

@@ -1,0 +1,75 @@
+// `campelo survey report VOTES.csv --questions Q.csv [...]`.
+#include <charconv>
+#include <iostream>
+#include <memory>
+
+#include "app/commands.h"
+#include "render/error.h"
+#include "survey/survey_report.h"
+
+namespace campelo::cli {
+
+Action AddSurveyCommand(CLI::App& app) {
+  struct Flags {
+    SurveyOptions options;
+    std::string thresholds = "4.5,6", format = "md", out_dir, control = "5,11";
+  };
+  auto f = std::make_shared<Flags>();
+  CLI::App* survey = app.add_subcommand("survey", "Questionnaire analysis (paper §4)");
+  survey->require_subcommand(1);
+  CLI::App* sub =
+      survey->add_subcommand("report", "Tables 4–6 recomputed, intervals, reliability, audit");
+  sub->add_option("VOTES", f->options.votes_path, "votes CSV: subject,q1..qN; blank = not answered")
+      ->required();
+  sub->add_option("--questions", f->options.questions_path, "questions CSV (question,...,expected)")
+      ->required();
+  sub->add_option("--published", f->options.published_path,
+                  "the paper's Tables 4 and 6 (CSV), for the audit");
+  sub->add_option("--published-subjects", f->options.published_subjects_path,
+                  "the paper's Table 5 (CSV)");
+  sub->add_option("--rules", f->options.rules_path, "rule table CSV: expected,class,code");
+  sub->add_option("--thresholds", f->thresholds, "LOW,HIGH class thresholds")
+      ->capture_default_str();
+  sub->add_option("--control", f->control, "control question pair A,B")->capture_default_str();
+  sub->add_option("--bootstrap", f->options.bootstrap_resamples, "bootstrap resamples")
+      ->capture_default_str();
+  sub->add_option("--seed", f->options.seed, "bootstrap seed")->capture_default_str();
+  sub->add_option("--format", f->format, "stdout format")
+      ->check(CLI::IsMember({"md", "csv", "json", "latex"}))
+      ->capture_default_str();
+  sub->add_option("--out", f->out_dir,
+                  "folder for every table (CSV, Markdown), the JSON and the plots");
+  return [f]() {
+    SurveyOptions o = f->options;
+    auto pair = [](const std::string& flag, const std::string& text, double* a, double* b) {
+      const size_t comma = text.find(',');
+      try {
+        size_t used_a = 0, used_b = 0;
+        if (comma == std::string::npos) throw std::invalid_argument("no comma");
+        *a = std::stod(text.substr(0, comma), &used_a);
+        *b = std::stod(text.substr(comma + 1), &used_b);
+        if (used_a != comma || used_b != text.size() - comma - 1)
+          throw std::invalid_argument("trailing");
+      } catch (const std::exception&) {
+        throw InputError(flag + ": '" + text + "' is not two numbers A,B");
+      }
+    };
+    pair("--thresholds", f->thresholds, &o.low, &o.high);
+    double c1 = 0, c2 = 0;
+    pair("--control", f->control, &c1, &c2);
+    o.control_pair = {int(c1), int(c2)};
+    const SurveyReport report = AnalyzeSurvey(o);
+    if (!f->out_dir.empty()) WriteSurveyReportDir(report, f->out_dir);
+    if (f->format == "json")
+      std::cout << ReportToJson(report).dump(2) << "\n";
+    else if (f->format == "csv")
+      std::cout << QuestionsCsv(report);
+    else if (f->format == "latex")
+      std::cout << ReportToLatex(report);
+    else
+      std::cout << ReportToMarkdown(report);
+    return 0;
+  };
+}
+
+}  // namespace campelo::cli

@@ -1,0 +1,28 @@
+// A small RFC 4180 CSV reader (quoted fields, doubled quotes, CRLF) that keeps line numbers for
+// error messages. Used by survey/ for votes, questions, rules and published tables.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace campelo {
+
+struct CsvTable {
+  std::string path;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;  // each padded or checked to header.size()
+  std::vector<size_t> lines;                   // 1-based file line of each row
+
+  // Column index by name; -1 when absent.
+  int Column(const std::string& name) const;
+  // Column index by name; throws InputError naming the file when absent.
+  int RequireColumn(const std::string& name) const;
+};
+
+// Throws InputError naming the file (and line) when unreadable, empty or ragged.
+CsvTable ReadCsv(const std::string& path);
+
+// Quotes a field when needed.
+std::string CsvField(const std::string& value);
+
+}  // namespace campelo

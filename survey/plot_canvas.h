@@ -1,0 +1,41 @@
+// A tiny vector canvas for report figures: the same drawing calls produce an SVG file and a PNG
+// (rasterised with OpenCV's anti-aliased primitives), so the two never disagree.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+namespace campelo {
+
+class PlotCanvas {
+ public:
+  PlotCanvas(int width, int height) : width_(width), height_(height) {}
+
+  // Coordinates in pixels, origin top-left; colours RGB in [0, 1].
+  void Line(glm::vec2 a, glm::vec2 b, glm::vec3 color, float width = 1.0f, bool dashed = false);
+  void Rect(glm::vec2 origin, glm::vec2 size, glm::vec3 fill);
+  void Circle(glm::vec2 center, float radius, glm::vec3 fill);
+  // anchor: 0 left, 0.5 centre, 1 right. size: font height in pixels.
+  void Text(glm::vec2 at, const std::string& text, float size = 12.0f, float anchor = 0.0f,
+            glm::vec3 color = glm::vec3(0.1f), bool vertical = false);
+
+  std::string ToSvg() const;
+  void WritePng(const std::string& path) const;  // atomically, through OpenImageIO
+  void WriteSvg(const std::string& path) const;  // atomically
+
+ private:
+  struct Item {
+    enum Kind { kLine, kRect, kCircle, kText } kind;
+    glm::vec2 a{0}, b{0};
+    glm::vec3 color{0};
+    float width = 1.0f;
+    bool dashed = false, vertical = false;
+    float anchor = 0.0f;
+    std::string text;
+  };
+  int width_, height_;
+  std::vector<Item> items_;
+};
+
+}  // namespace campelo

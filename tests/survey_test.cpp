@@ -1,0 +1,180 @@
+// survey/ (paper §4): golden values from R's psych and stats packages, the paper's published
+// tables reproduced and audited, edge cases, and bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "render/error.h"
+#include "survey/reliability.h"
+#include "survey/stats.h"
+#include "survey/survey_report.h"
+#include "tests/test_util.h"
+
+namespace campelo {
+namespace {
+
+using nlohmann::json;
+
+SurveyOptions SharedOptions() {
+  SurveyOptions o;
+  o.votes_path = testing::SharedPath("data/survey/votes.csv");
+  o.questions_path = testing::SharedPath("data/survey/questions.csv");
+  o.published_path = testing::SharedPath("data/survey/published_tables.csv");
+  o.published_subjects_path = testing::SharedPath("data/survey/published_subject_means.csv");
+  o.bootstrap_resamples = 2000;
+  return o;
+}
+
+TEST(SurveyStats, DistributionsMatchKnownValues) {
+  EXPECT_NEAR(stats::StudentTQuantile(0.975, 19), 2.093024054, 1e-7);
+  EXPECT_NEAR(stats::StudentTQuantile(0.975, 1), 12.70620474, 1e-6);
+  EXPECT_NEAR(stats::ChiSquareSurvival(3.841458821, 1), 0.05, 1e-8);
+  EXPECT_NEAR(stats::ChiSquareSurvival(40.11327207, 27), 0.05, 1e-8);
+  EXPECT_NEAR(stats::FSurvival(4.351243, 1, 20), 0.05, 1e-6);
+  EXPECT_EQ(stats::Ranks({3, 1, 3, 2}), (std::vector<double>{3.5, 1, 3.5, 2}));
+}
+
+TEST(Survey, MatchesRGoldenValues) {
+  if (!testing::SharedAvailable()) GTEST_SKIP() << "../shared not present";
+  std::ifstream in(std::string(CAMPELO_GOLDEN_DIR) + "/survey_r.json");
+  const json golden = json::parse(in);
+  const SurveyReport r = AnalyzeSurvey(SharedOptions());
+  ASSERT_EQ(r.questions.size(), golden["questions"].size());
+  for (size_t j = 0; j < r.questions.size(); ++j) {
+    const json& g = golden["questions"][j];
+    const QuestionResult& q = r.questions[j];
+    EXPECT_EQ(q.n, g["n"].get<size_t>());
+    EXPECT_NEAR(q.mean, g["mean"].get<double>(), 1e-8);
+    EXPECT_NEAR(q.sd, g["sd"].get<double>(), 1e-8);
+    EXPECT_NEAR(q.ci95_low, g["ci95_low"].get<double>(), 1e-6) << "question " << q.question;
+    EXPECT_NEAR(q.ci95_high, g["ci95_high"].get<double>(), 1e-6) << "question " << q.question;
+  }
+  EXPECT_EQ(r.reliability.complete_subjects, golden["complete_subjects"].get<size_t>());
+  EXPECT_NEAR(r.reliability.cronbach_alpha, golden["cronbach_alpha"].get<double>(), 1e-8);
+  for (const char* name : {"ICC1", "ICC2", "ICC3", "ICC1k", "ICC2k", "ICC3k"}) {
+    EXPECT_NEAR(r.reliability.icc.at(name).value, golden["icc"][name].get<double>(), 1e-8) << name;
+  }
+  EXPECT_NEAR(r.reliability.friedman.statistic, golden["friedman"]["statistic"].get<double>(),
+              1e-6);
+  EXPECT_NEAR(r.reliability.friedman.p, golden["friedman"]["p"].get<double>(), 1e-15);
+  EXPECT_EQ(r.reliability.friedman.df, golden["friedman"]["df"].get<double>());
+}
+
+TEST(Survey, ReproducesTable6AndAuditsThePaper) {
+  if (!testing::SharedAvailable()) GTEST_SKIP() << "../shared not present";
+  const SurveyReport r = AnalyzeSurvey(SharedOptions());
+  EXPECT_EQ(r.audit["published_class_reproduced"].get<int>(), 28);
+  EXPECT_FALSE(r.audit["text_counts_match_table"].get<bool>());
+  EXPECT_EQ(r.audit["table_counts"]["x"].get<int>(), 17);
+  EXPECT_EQ(r.audit["table_counts"]["xx"].get<int>(), 5);
+  EXPECT_EQ(r.audit["table_counts"]["x-"].get<int>(), 5);
+  EXPECT_EQ(r.audit["table_counts"]["n"].get<int>(), 1);
+  EXPECT_GT(r.audit["mean_differences"].size(), 0u);
+  EXPECT_GT(r.audit["expected_row_disagreements"].size(), 0u);
+  // Q5 vs Q11: the paper's 0.75 difference of averages.
+  EXPECT_NEAR(r.reliability.control_mean_difference, 0.75, 1e-9);
+  // Every question has a class and a code; boundaries as Table 6 states them.
+  for (const QuestionResult& q : r.questions) {
+    EXPECT_FALSE(q.cls.empty());
+    EXPECT_FALSE(q.code.empty());
+  }
+}
+
+TEST(Survey, ClassBoundariesAndTies) {
+  EXPECT_EQ(Classify(6.0, 4.5, 6.0), "M");
+  EXPECT_EQ(Classify(6.0000001, 4.5, 6.0), "H");
+  EXPECT_EQ(Classify(4.5, 4.5, 6.0), "M");
+  EXPECT_EQ(Classify(4.4999999, 4.5, 6.0), "L");
+  const RuleTable rules = RuleTable::Default();
+  EXPECT_EQ(rules.Code("H", "H"), "x");
+  EXPECT_EQ(rules.Code("MH", "M"), "x");
+  EXPECT_EQ(rules.Code("M", "H"), "xx");
+  EXPECT_EQ(rules.Code("H", "M"), "x-");
+  EXPECT_EQ(rules.Code("H", "L"), "n");
+}
+
+class SurveyEdgeCases : public ::testing::Test {
+ protected:
+  SurveyReport Run(const std::string& votes, int questions = 3) {
+    testing::WriteFile(dir_.File("v.csv"), votes);
+    std::string q = "question,characteristic,expected\n";
+    for (int i = 1; i <= questions; ++i) q += std::to_string(i) + ",lines,M\n";
+    testing::WriteFile(dir_.File("q.csv"), q);
+    SurveyOptions o;
+    o.votes_path = dir_.File("v.csv");
+    o.questions_path = dir_.File("q.csv");
+    o.bootstrap_resamples = 500;
+    return AnalyzeSurvey(o);
+  }
+  std::string ErrorOf(const std::string& votes) {
+    try {
+      Run(votes);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  testing::TempDir dir_;
+};
+
+TEST_F(SurveyEdgeCases, OneSubject) {
+  const SurveyReport r = Run("subject,q1,q2,q3\nA,5,6,7\n");
+  EXPECT_EQ(r.questions[0].n, 1u);
+  EXPECT_EQ(r.questions[0].sd, 0.0);
+  EXPECT_TRUE(r.questions[0].undetermined);
+  EXPECT_EQ(r.reliability.complete_subjects, 1u);
+  EXPECT_TRUE(std::isnan(r.reliability.cronbach_alpha));
+  EXPECT_NO_THROW(ReportToJson(r).dump());
+}
+
+TEST_F(SurveyEdgeCases, ConstantQuestionBlankColumnAndThresholdTies) {
+  const SurveyReport r = Run("subject,q1,q2,q3\nA,6,,4\nB,6,,5\nC,6,,5\n");
+  EXPECT_EQ(r.questions[0].sd, 0.0);
+  EXPECT_EQ(r.questions[0].ci95_low, 6.0);
+  EXPECT_EQ(r.questions[0].ci95_high, 6.0);
+  EXPECT_EQ(r.questions[0].cls, "M");  // a tie at the upper threshold is M (H is > 6)
+  EXPECT_FALSE(r.questions[0].undetermined);
+  EXPECT_EQ(r.questions[1].n, 0u);  // all blank
+  EXPECT_TRUE(r.questions[1].cls.empty());
+  EXPECT_EQ(r.reliability.complete_subjects, 0u);
+  EXPECT_NO_THROW(ReportToMarkdown(r));
+  EXPECT_TRUE(ReportToJson(r)["questions"][1]["mean"].is_null());
+}
+
+TEST_F(SurveyEdgeCases, BootstrapIsSeededAndCoversTheMean) {
+  const std::vector<double> x = {3, 5, 6, 6, 7, 8, 4, 5};
+  const auto a = stats::BootstrapMeanInterval(x, 0.95, 4000, 7),
+             b = stats::BootstrapMeanInterval(x, 0.95, 4000, 7);
+  EXPECT_EQ(a.low, b.low);
+  EXPECT_EQ(a.high, b.high);
+  EXPECT_LT(a.low, stats::Mean(x));
+  EXPECT_GT(a.high, stats::Mean(x));
+}
+
+TEST_F(SurveyEdgeCases, BadVotesNameRowAndColumn) {
+  EXPECT_NE(ErrorOf("subject,q1,q2,q3\nA,5,11,7\n")
+                .find("line 2 (row 1), column 'q2': vote 11 is outside 0..10"),
+            std::string::npos);
+  EXPECT_NE(
+      ErrorOf("subject,q1,q2,q3\nA,5,6.5,7\n").find("column 'q2': vote '6.5' is not an integer"),
+      std::string::npos);
+  EXPECT_NE(ErrorOf("subject,q1,q2,q3\nA,5,6,7\nA,1,2,3\n").find("duplicate subject 'A'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("subject,q1,q2,q9\nA,5,6,7\n").find("column 'q9': unknown question"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("subject,q1,q2,q3\nA,5,6\n").find("line 2: 3 fields, but the header has 4"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("subject,q1,q2,color\nA,5,6,7\n").find("is not a question"), std::string::npos);
+}
+
+TEST(SurveyReliability, KnownSmallCase) {
+  // Two raters in perfect agreement: every ICC is 1 and alpha is 1.
+  const Matrix y = {{1, 1}, {2, 2}, {3, 3}, {5, 5}};
+  for (const auto& [name, v] : IntraclassCorrelations(y)) EXPECT_NEAR(v.value, 1.0, 1e-12) << name;
+  EXPECT_NEAR(CronbachAlpha(y), 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace campelo
