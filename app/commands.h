@@ -12,5 +12,7 @@ Action AddInfoCommand(CLI::App& app);
 Action AddRenderCommand(CLI::App& app);
 Action AddStyleCommand(CLI::App& app);
 Action AddSurveyCommand(CLI::App& app);
+Action AddBenchCommand(CLI::App& app);
+Action AddMeshCommand(CLI::App& app);
 
 }  // namespace campelo::cli

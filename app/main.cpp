@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   actions["render"] = campelo::cli::AddRenderCommand(app);
   actions["style"] = campelo::cli::AddStyleCommand(app);
   actions["survey"] = campelo::cli::AddSurveyCommand(app);
+  actions["bench"] = campelo::cli::AddBenchCommand(app);
+  actions["mesh"] = campelo::cli::AddMeshCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

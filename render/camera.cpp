@@ -5,39 +5,34 @@
 
 namespace campelo {
 
-Ray Camera::PrimaryRay(float px, float py) const {
-  const glm::vec3 f = Forward(), r = Right(), u = TrueUp();
-  const float aspect = float(width) / float(height);
-  const float sx = (2.0f * px / float(width) - 1.0f) * aspect;  // [-aspect, aspect]
-  const float sy = 1.0f - 2.0f * py / float(height);            // [-1, 1], up positive
-  if (IsOrtho()) {
-    const float half = 0.5f * ortho_height;
-    return {eye + r * (sx * half) + u * (sy * half), f};
-  }
-  const float t = std::tan(glm::radians(fov_deg) * 0.5f);
-  return {eye, glm::normalize(f + r * (sx * t) + u * (sy * t))};
+CameraFrame Camera::Frame() const {
+  CameraFrame c;
+  c.eye = eye;
+  c.forward = Forward();
+  c.right = Right();
+  c.up = TrueUp();
+  c.ortho = IsOrtho();
+  c.width = float(width);
+  c.height = float(height);
+  const float aspect = c.width / c.height;
+  // Half the view height: at unit depth (perspective) or in world units (ortho).
+  const float half = c.ortho ? 0.5f * ortho_height : std::tan(glm::radians(fov_deg) * 0.5f);
+  // Image point (px, py) maps to sx = (2 px / W - 1) aspect, sy = 1 - 2 py / H.
+  c.d00 = c.right * (-aspect * half) + c.up * half + (c.ortho ? glm::vec3(0.0f) : c.forward);
+  c.dx = c.right * (2.0f * aspect * half / c.width);
+  c.dy = c.up * (-2.0f * half / c.height);
+  c.proj_x = 1.0f / (half * aspect);
+  c.proj_y = 1.0f / half;
+  c.pixel_size_per_depth = 2.0f * half / c.height;
+  c.ortho_pixel_size = 2.0f * half / c.height;
+  return c;
 }
 
-glm::vec3 Camera::Project(const glm::vec3& world) const {
-  const glm::vec3 d = world - eye;
-  const float x = glm::dot(d, Right()), y = glm::dot(d, TrueUp()), z = glm::dot(d, Forward());
-  const float aspect = float(width) / float(height);
-  float sx, sy;
-  if (IsOrtho()) {
-    sx = x / (0.5f * ortho_height);
-    sy = y / (0.5f * ortho_height);
-  } else {
-    const float t = std::tan(glm::radians(fov_deg) * 0.5f);
-    sx = x / (z * t);
-    sy = y / (z * t);
-  }
-  return {(sx / aspect + 1.0f) * 0.5f * float(width), (1.0f - sy) * 0.5f * float(height), z};
-}
+Ray Camera::PrimaryRay(float px, float py) const { return Frame().PrimaryRay(px, py); }
 
-float Camera::PixelWorldSize(float depth) const {
-  if (IsOrtho()) return ortho_height / float(height);
-  return 2.0f * depth * std::tan(glm::radians(fov_deg) * 0.5f) / float(height);
-}
+glm::vec3 Camera::Project(const glm::vec3& world) const { return Frame().Project(world); }
+
+float Camera::PixelWorldSize(float depth) const { return Frame().PixelWorldSize(depth); }
 
 glm::vec3 Camera::CameraToWorld(const glm::vec3& v) const {
   return Right() * v.x + TrueUp() * v.y - Forward() * v.z;

@@ -3,6 +3,7 @@
 // covers [i, i+1) × [j, j+1). View depth: distance along the viewing axis, world units.
 #pragma once
 
+#include <cmath>
 #include <glm/glm.hpp>
 #include <string>
 
@@ -13,6 +14,34 @@ namespace campelo {
 struct Ray {
   glm::vec3 origin;
   glm::vec3 direction;  // unit length
+};
+
+// A camera's basis and projection constants, computed once per frame so that per-pixel and
+// per-sample loops do no normalisation or trigonometry. Camera's own methods go through it, so
+// both give bit-identical rays.
+struct CameraFrame {
+  glm::vec3 eye, forward, right, up;
+  glm::vec3 d00, dx, dy;  // ray direction (perspective) or origin offset (ortho) at pixel (px, py):
+                          // d00 + px * dx + py * dy
+  bool ortho = false;
+  float proj_x = 1, proj_y = 1;  // camera-space x, y (over depth when perspective) → pixel scale
+  float width = 1, height = 1;
+  float pixel_size_per_depth = 0, ortho_pixel_size = 0;
+
+  Ray PrimaryRay(float px, float py) const {
+    const glm::vec3 v = d00 + px * dx + py * dy;
+    if (ortho) return {eye + v, forward};
+    return {eye, v * (1.0f / std::sqrt(glm::dot(v, v)))};
+  }
+  glm::vec3 Project(const glm::vec3& world) const {
+    const glm::vec3 d = world - eye;
+    const float x = glm::dot(d, right), y = glm::dot(d, up), z = glm::dot(d, forward);
+    const float s = ortho ? 1.0f : 1.0f / z;
+    return {(x * s * proj_x + 1.0f) * 0.5f * width, (1.0f - y * s * proj_y) * 0.5f * height, z};
+  }
+  float PixelWorldSize(float depth) const {
+    return ortho ? ortho_pixel_size : depth * pixel_size_per_depth;
+  }
 };
 
 struct Camera {
@@ -29,6 +58,7 @@ struct Camera {
   glm::vec3 Right() const { return glm::normalize(glm::cross(Forward(), up)); }
   glm::vec3 TrueUp() const { return glm::cross(Right(), Forward()); }
 
+  CameraFrame Frame() const;
   // The ray through image point (px, py).
   Ray PrimaryRay(float px, float py) const;
   // World point → (px, py, view depth).

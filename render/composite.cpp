@@ -1,33 +1,51 @@
 #include "render/composite.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 
 namespace campelo {
 
-Image CompositeLines(const Image& geometry, const Image& normal_depth, const LineStyle& style) {
-  Image lines(normal_depth.width, normal_depth.height, 1, 1.0f);
-  const Image blurred = GaussianBlur(geometry, style.geometry_blur_px);
-  for (size_t i = 0; i < lines.pixels.size(); ++i) {
-    const float strength = std::clamp(style.geometry_weight * blurred.pixels[i] +
-                                          style.normal_depth_weight * normal_depth.pixels[i],
-                                      0.0f, 1.0f);
-    lines.pixels[i] = 1.0f - (1.0f - style.brightness_dark) * strength;
-  }
-  return lines;
+void CompositeLines(const Image& geometry, const Image& normal_depth, const LineStyle& style,
+                    Image* blurred, Image* scratch, Image* out) {
+  GaussianBlur(geometry, style.geometry_blur_px, scratch, blurred);
+  out->Resize(normal_depth.width, normal_depth.height, 1);
+  const float* g = blurred->pixels.data();
+  const float* nd = normal_depth.pixels.data();
+  float* lines = out->pixels.data();
+  const float range = 1.0f - style.brightness_dark;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, out->pixels.size(), 16384),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t i = r.begin(); i < r.end(); ++i) {
+                        const float strength = std::clamp(
+                            style.geometry_weight * g[i] + style.normal_depth_weight * nd[i], 0.0f,
+                            1.0f);
+                        lines[i] = 1.0f - range * strength;
+                      }
+                    });
 }
 
-Image DarkenByLines(const Image& shaded, const Image& lines, const LineStyle& style) {
-  Image out = shaded;
-  for (int y = 0; y < shaded.height; ++y) {
+void DarkenByLines(const Image& shaded, const Image& lines, const Image& grain,
+                   const LineStyle& style, Image* out) {
+  out->Resize(shaded.width, shaded.height, 3);
+  const bool has_grain = !grain.pixels.empty();
+  tbb::parallel_for(0, shaded.height, [&](int y) {
+    const float* src = &shaded.pixels[size_t(y) * shaded.width * 3];
+    const float* line = &lines.pixels[size_t(y) * shaded.width];
+    const float* tooth = has_grain ? &grain.pixels[size_t(y) * shaded.width] : nullptr;
+    float* dst = &out->pixels[size_t(y) * shaded.width * 3];
     for (int x = 0; x < shaded.width; ++x) {
-      const float darkening = 1.0f - lines.At(x, y);  // 0 = no line
-      const glm::vec3 factor = glm::vec3(1.0f) - darkening * style.ink_color;
-      out.SetRgb(x, y, glm::clamp(shaded.Rgb(x, y) * factor, 0.0f, 1.0f));
+      const float darkening = 1.0f - line[x];  // 0 = no line
+      const float g = has_grain ? tooth[x] : 1.0f;
+      for (int c = 0; c < 3; ++c) {
+        dst[3 * x + c] =
+            std::clamp(src[3 * x + c] * (1.0f - darkening * style.ink_color[c]) * g, 0.0f, 1.0f);
+      }
     }
-  }
-  return out;
+  });
 }
 
 namespace {
@@ -49,17 +67,21 @@ float ValueNoise(float x, float y) {
 
 }  // namespace
 
-void ApplyPaperGrain(const PaperStyle& paper, float scale, Image* image) {
-  if (paper.grain <= 0.0f) return;
+void MakePaperGrain(const PaperStyle& paper, float scale, int width, int height, Image* out) {
+  if (paper.grain <= 0.0f) {
+    *out = Image();
+    return;
+  }
+  out->Resize(width, height, 1);
   const float inv = 1.0f / std::max(paper.grain_scale_px * scale, 1e-3f);
-  for (int y = 0; y < image->height; ++y) {
-    for (int x = 0; x < image->width; ++x) {
+  tbb::parallel_for(0, height, [&](int y) {
+    for (int x = 0; x < width; ++x) {
       // Two octaves: fibres along x, and a finer tooth.
       const float n = 0.65f * ValueNoise(x * inv * 0.5f, y * inv * 1.5f) +
                       0.35f * ValueNoise(x * inv * 2.0f + 17.0f, y * inv * 2.0f);
-      image->SetRgb(x, y, glm::clamp(image->Rgb(x, y) * (1.0f + paper.grain * n), 0.0f, 1.0f));
+      out->At(x, y) = 1.0f + paper.grain * n;
     }
-  }
+  });
 }
 
 }  // namespace campelo

@@ -9,27 +9,42 @@ namespace campelo {
 
 GBuffer RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera,
                       float smooth_angle_deg) {
-  const float cos_smooth = std::cos(glm::radians(smooth_angle_deg));
   GBuffer g;
+  std::vector<RayHit> hits;
+  RenderGBuffer(scene, mesh, camera, smooth_angle_deg, &hits, &g);
+  return g;
+}
+
+void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera,
+                   float smooth_angle_deg, std::vector<RayHit>* hit_buffer, GBuffer* out) {
+  const float cos_smooth = std::cos(glm::radians(smooth_angle_deg));
+  GBuffer& g = *out;
   g.width = camera.width;
   g.height = camera.height;
   const size_t n = size_t(g.width) * g.height;
-  std::vector<RayHit> hits;
-  scene.TraceCamera(camera, &hits);
-  g.depth.assign(n, std::numeric_limits<float>::infinity());
-  g.normal.assign(n, glm::vec3(0.0f));
-  g.position.assign(n, glm::vec3(0.0f));
-  g.prim.assign(n, kNoFace);
-  g.coverage.assign(n, 0.0f);
+  scene.TraceCamera(camera, hit_buffer);
+  const std::vector<RayHit>& hits = *hit_buffer;
+  g.depth.resize(n);
+  g.normal.resize(n);
+  g.position.resize(n);
+  g.prim.resize(n);
+  g.coverage.resize(n);
   const auto& vertex_normals = mesh.VertexNormals();
   const auto& face_normals = mesh.FaceNormals();
-  const glm::vec3 forward = camera.Forward();
+  const CameraFrame frame = camera.Frame();
+  const glm::vec3 forward = frame.forward;
   tbb::parallel_for(0, g.height, [&](int y) {
     for (int x = 0; x < g.width; ++x) {
       const size_t i = g.Index(x, y);
       const RayHit& hit = hits[i];
-      if (hit.prim == kNoFace) continue;
-      const Ray ray = camera.PrimaryRay(float(x) + 0.5f, float(y) + 0.5f);
+      if (hit.prim == kNoFace) {
+        g.depth[i] = std::numeric_limits<float>::infinity();
+        g.normal[i] = g.position[i] = glm::vec3(0.0f);
+        g.prim[i] = kNoFace;
+        g.coverage[i] = 0.0f;
+        continue;
+      }
+      const Ray ray = frame.PrimaryRay(float(x) + 0.5f, float(y) + 0.5f);
       const glm::uvec3 t = mesh.triangles[hit.prim];
       // Auto-smooth: a corner whose vertex normal strays past the crease angle from its face
       // normal (the corner of a box) uses the face normal, so hard edges stay hard.
@@ -50,7 +65,6 @@ GBuffer RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& cam
       g.coverage[i] = 1.0f;
     }
   });
-  return g;
 }
 
 }  // namespace campelo

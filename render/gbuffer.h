@@ -22,6 +22,9 @@ struct GBuffer {
 };
 
 // smooth_angle_deg: vertex normals further than this from a face's normal are replaced by it.
+// hits: scratch reused between frames; out: written in full (its buffers are reused).
+void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera,
+                   float smooth_angle_deg, std::vector<RayHit>* hits, GBuffer* out);
 GBuffer RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera,
                       float smooth_angle_deg);
 

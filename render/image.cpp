@@ -1,7 +1,9 @@
 #include "render/image.h"
 
 #include <OpenImageIO/imageio.h>
+#include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "render/error.h"
@@ -52,33 +54,49 @@ Image ReadImage(const std::string& path) {
   return image;
 }
 
-Image GaussianBlur(const Image& image, float sigma) {
-  if (sigma <= 0.0f) return image;
+void GaussianBlur(const Image& image, float sigma, Image* scratch, Image* out) {
+  if (sigma <= 0.0f) {
+    *out = image;
+    return;
+  }
   const int radius = std::max(1, int(std::ceil(3.0f * sigma)));
   std::vector<float> kernel(2 * radius + 1);
   float sum = 0.0f;
-  for (int k = -radius; k <= radius; ++k)
+  for (int k = -radius; k <= radius; ++k) {
     sum += kernel[k + radius] = std::exp(-0.5f * k * k / (sigma * sigma));
+  }
   for (float& k : kernel) k /= sum;
-  Image tmp(image.width, image.height, image.channels),
-      out(image.width, image.height, image.channels);
   const int w = image.width, h = image.height, c = image.channels;
-  for (int y = 0; y < h; ++y)
+  scratch->Resize(w, h, c);
+  out->Resize(w, h, c);
+  const float* src = image.pixels.data();
+  float* tmp = scratch->pixels.data();
+  float* dst = out->pixels.data();
+  tbb::parallel_for(0, h, [&](int y) {
+    const float* row = src + size_t(y) * w * c;
+    float* out_row = tmp + size_t(y) * w * c;
     for (int x = 0; x < w; ++x)
       for (int ch = 0; ch < c; ++ch) {
         float acc = 0.0f;
         for (int k = -radius; k <= radius; ++k)
-          acc += kernel[k + radius] * image.At(std::clamp(x + k, 0, w - 1), y, ch);
-        tmp.At(x, y, ch) = acc;
+          acc += kernel[k + radius] * row[std::clamp(x + k, 0, w - 1) * c + ch];
+        out_row[x * c + ch] = acc;
       }
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      for (int ch = 0; ch < c; ++ch) {
-        float acc = 0.0f;
-        for (int k = -radius; k <= radius; ++k)
-          acc += kernel[k + radius] * tmp.At(x, std::clamp(y + k, 0, h - 1), ch);
-        out.At(x, y, ch) = acc;
-      }
+  });
+  tbb::parallel_for(0, h, [&](int y) {
+    float* out_row = dst + size_t(y) * w * c;
+    for (int i = 0; i < w * c; ++i) out_row[i] = 0.0f;
+    for (int k = -radius; k <= radius; ++k) {
+      const float* row = tmp + size_t(std::clamp(y + k, 0, h - 1)) * w * c;
+      const float weight = kernel[k + radius];
+      for (int i = 0; i < w * c; ++i) out_row[i] += weight * row[i];
+    }
+  });
+}
+
+Image GaussianBlur(const Image& image, float sigma) {
+  Image scratch, out;
+  GaussianBlur(image, sigma, &scratch, &out);
   return out;
 }
 

@@ -15,6 +15,16 @@ struct Image {
   Image() = default;
   Image(int w, int h, int c, float fill = 0.0f)
       : width(w), height(h), channels(c), pixels(size_t(w) * h * c, fill) {}
+  // Resizes without giving back capacity (frames reuse their buffers) and fills.
+  void Reset(int w, int h, int c, float fill) {
+    width = w, height = h, channels = c;
+    pixels.assign(size_t(w) * h * c, fill);
+  }
+  // Resizes without filling: for stages that write every pixel.
+  void Resize(int w, int h, int c) {
+    width = w, height = h, channels = c;
+    pixels.resize(size_t(w) * h * c);
+  }
   float& At(int x, int y, int c = 0) { return pixels[(size_t(y) * width + x) * channels + c]; }
   float At(int x, int y, int c = 0) const { return pixels[(size_t(y) * width + x) * channels + c]; }
   glm::vec3 Rgb(int x, int y) const {
@@ -32,7 +42,8 @@ struct Image {
 void WriteImage(const Image& image, const std::string& path);
 Image ReadImage(const std::string& path);
 
-// Separable Gaussian blur of every channel, edges clamped.
+// Separable Gaussian blur of every channel, edges clamped. scratch: reused between calls.
+void GaussianBlur(const Image& image, float sigma, Image* scratch, Image* out);
 Image GaussianBlur(const Image& image, float sigma);
 
 }  // namespace campelo

@@ -9,9 +9,18 @@ namespace campelo {
 
 Image NormalDepthLines(const GBuffer& g, const Camera& camera, float model_size,
                        const LineStyle& style, int step) {
-  Image strength(g.width, g.height, 1, 0.0f);
+  Image strength;
+  NormalDepthLines(g, camera, model_size, style, step, &strength);
+  return strength;
+}
+
+void NormalDepthLines(const GBuffer& g, const Camera& camera, float model_size,
+                      const LineStyle& style, int step, Image* out) {
+  Image& strength = *out;
+  strength.Resize(g.width, g.height, 1);
   const float inv_size = 1.0f / std::max(model_size, 1e-12f);
   const float diagonal = 1.41421356f * float(step);
+  const CameraFrame frame = camera.Frame();
   // Difference between two pixels: a covered/background pair is a full-strength depth jump.
   auto difference = [&](int xa, int ya, int xb, int yb) {
     xa = std::clamp(xa, 0, g.width - 1), xb = std::clamp(xb, 0, g.width - 1);
@@ -20,18 +29,23 @@ Image NormalDepthLines(const GBuffer& g, const Camera& camera, float model_size,
     const bool ca = g.prim[a] != kNoFace, cb = g.prim[b] != kNoFace;
     if (!ca && !cb) return 0.0f;
     if (ca != cb) return 1e6f;
+    const float normal = 1.0f - glm::dot(g.normal[a], g.normal[b]);
+    const float raw_depth = std::abs(g.depth[a] - g.depth[b]) * inv_size;
+    // Compensation only lowers the value: below the threshold already, it cannot matter.
+    if (style.depth_gain * raw_depth + style.normal_gain * normal <= style.threshold) {
+      return style.depth_gain * raw_depth + style.normal_gain * normal;
+    }
     // tan θ of each surface to its view ray, from the shading normal.
     auto tan_view = [&](size_t i) {
       const glm::vec3 view =
-          camera.IsOrtho() ? camera.Forward() : glm::normalize(g.position[i] - camera.eye);
+          frame.ortho ? frame.forward : glm::normalize(g.position[i] - frame.eye);
       const float c = std::clamp(std::abs(glm::dot(g.normal[i], view)), 1e-3f, 1.0f);
       return std::sqrt(1.0f - c * c) / c;
     };
-    const float footprint = diagonal * camera.PixelWorldSize(0.5f * (g.depth[a] + g.depth[b]));
+    const float footprint = diagonal * frame.PixelWorldSize(0.5f * (g.depth[a] + g.depth[b]));
     const float explained =
         style.depth_slope_compensation * footprint * std::min(tan_view(a), tan_view(b));
     const float depth = std::max(0.0f, std::abs(g.depth[a] - g.depth[b]) - explained) * inv_size;
-    const float normal = 1.0f - glm::dot(g.normal[a], g.normal[b]);
     return style.depth_gain * depth + style.normal_gain * normal;
   };
   const float threshold = style.threshold;
@@ -43,7 +57,6 @@ Image NormalDepthLines(const GBuffer& g, const Camera& camera, float model_size,
       strength.At(x, y) = std::clamp((raw - threshold) / (1.0f - threshold), 0.0f, 1.0f);
     }
   });
-  return strength;
 }
 
 }  // namespace campelo

@@ -17,6 +17,8 @@ namespace campelo {
 // without any edge there, which would widen every curved silhouette into a band. The part of a
 // depth difference that the flatter of the two surfaces' own slope explains
 // (depth_slope_compensation × footprint × tan θ) is discounted; 0 restores the plain difference.
+void NormalDepthLines(const GBuffer& gbuffer, const Camera& camera, float model_size,
+                      const LineStyle& style, int step, Image* out);
 Image NormalDepthLines(const GBuffer& gbuffer, const Camera& camera, float model_size,
                        const LineStyle& style, int step);
 

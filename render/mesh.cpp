@@ -85,15 +85,17 @@ const EdgeTopology& Mesh::Edges() const {
   return derived_->edges;
 }
 
-Bounds3 Mesh::Bounds() const {
-  Bounds3 b;
-  if (positions.empty()) return b;
-  b.lo = b.hi = positions[0];
-  for (const glm::vec3& p : positions) {
-    b.lo = glm::min(b.lo, p);
-    b.hi = glm::max(b.hi, p);
-  }
-  return b;
+const Bounds3& Mesh::Bounds() const {
+  std::call_once(derived_->bounds_once, [this] {
+    Bounds3& b = derived_->bounds;
+    if (positions.empty()) return;
+    b.lo = b.hi = positions[0];
+    for (const glm::vec3& p : positions) {
+      b.lo = glm::min(b.lo, p);
+      b.hi = glm::max(b.hi, p);
+    }
+  });
+  return derived_->bounds;
 }
 
 void AppendMesh(Mesh& mesh, const Mesh& other) {

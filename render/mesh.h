@@ -54,13 +54,14 @@ class Mesh {
   // Area-weighted unit vertex normals, one per position.
   const std::vector<glm::vec3>& VertexNormals() const;
   const EdgeTopology& Edges() const;
-  Bounds3 Bounds() const;
+  const Bounds3& Bounds() const;
 
   void InvalidateDerived() { derived_ = std::make_unique<Derived>(); }
 
  private:
   struct Derived {
-    std::once_flag face_normals_once, vertex_normals_once, edges_once;
+    std::once_flag face_normals_once, vertex_normals_once, edges_once, bounds_once;
+    Bounds3 bounds;
     std::vector<glm::vec3> face_normals, vertex_normals;
     EdgeTopology edges;
   };

@@ -1,5 +1,6 @@
 #include "render/object_lines.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -19,34 +20,82 @@ const char* LineKindName(LineKind kind) {
   return "line";
 }
 
-std::vector<FeatureEdge> FindFeatureEdges(const Mesh& mesh, const Camera& camera,
-                                          const LineStyle& style) {
-  const EdgeTopology& topo = mesh.Edges();
+namespace {
+
+// Runs body(begin, end, out) over `count` items in fixed chunks, in parallel, and concatenates
+// the chunks' outputs in order, so the result does not depend on scheduling.
+template <typename T, typename Body>
+void ParallelCollect(size_t count, std::vector<T>* out, const Body& body) {
+  const size_t chunk = 4096, chunks = (count + chunk - 1) / chunk;
+  std::vector<std::vector<T>> parts(chunks);
+  tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
+    body(c * chunk, std::min(count, (c + 1) * chunk), &parts[c]);
+  });
+  out->clear();
+  for (const auto& part : parts) out->insert(out->end(), part.begin(), part.end());
+}
+
+}  // namespace
+
+FeatureEdgeFinder::FeatureEdgeFinder(const Mesh& mesh) : mesh_(mesh) {
   const auto& normals = mesh.FaceNormals();
-  // Eq. 1: n · (p - eye) < 0 means the face looks at the camera (p: the face's centroid).
-  std::vector<uint8_t> front(mesh.triangles.size());
-  const glm::vec3 forward = camera.Forward();
+  plane_offset_.resize(mesh.triangles.size());
   tbb::parallel_for(size_t(0), mesh.triangles.size(), [&](size_t f) {
     const glm::uvec3 t = mesh.triangles[f];
     const glm::vec3 centroid =
         (mesh.positions[t.x] + mesh.positions[t.y] + mesh.positions[t.z]) / 3.0f;
-    const glm::vec3 view = camera.IsOrtho() ? forward : centroid - camera.eye;
-    front[f] = glm::dot(normals[f], view) < 0.0f;
+    plane_offset_[f] = glm::dot(normals[f], centroid);
   });
-  const float cos_crease = std::cos(glm::radians(style.crease_angle_deg));
-  std::vector<FeatureEdge> features;
+  const EdgeTopology& topo = mesh.Edges();
   for (uint32_t e = 0; e < topo.edges.size(); ++e) {
     const MeshEdge& edge = topo.edges[e];
     if (edge.f1 == kNoFace) {
-      if (style.borders) features.push_back({e, LineKind::kBorder});
-      continue;
-    }
-    if (style.silhouettes && front[edge.f0] != front[edge.f1]) {
-      features.push_back({e, LineKind::kSilhouette});
-    } else if (style.creases && glm::dot(normals[edge.f0], normals[edge.f1]) < cos_crease) {
-      features.push_back({e, LineKind::kCrease});
+      border_edges_.push_back(e);
+    } else {
+      interior_edges_.push_back(e);
+      interior_cos_.push_back(glm::dot(normals[edge.f0], normals[edge.f1]));
     }
   }
+}
+
+void FeatureEdgeFinder::Find(const Camera& camera, const LineStyle& style,
+                             std::vector<FeatureEdge>* out) {
+  const auto& normals = mesh_.FaceNormals();
+  const EdgeTopology& topo = mesh_.Edges();
+  // Eq. 1: n · (c - eye) < 0 means the face looks at the camera (c: the face's centroid);
+  // with the plane offset d = n · c that is d - n · eye < 0.
+  front_.resize(mesh_.triangles.size());
+  const glm::vec3 eye = camera.eye, forward = camera.Forward();
+  const bool ortho = camera.IsOrtho();
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, front_.size(), 16384),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t f = r.begin(); f < r.end(); ++f) {
+                        front_[f] = (ortho ? glm::dot(normals[f], forward)
+                                           : plane_offset_[f] - glm::dot(normals[f], eye)) < 0.0f;
+                      }
+                    });
+  const float cos_crease = std::cos(glm::radians(style.crease_angle_deg));
+  ParallelCollect<FeatureEdge>(interior_edges_.size(), out,
+                               [&](size_t begin, size_t end, std::vector<FeatureEdge>* part) {
+                                 for (size_t k = begin; k < end; ++k) {
+                                   const MeshEdge& edge = topo.edges[interior_edges_[k]];
+                                   if (style.silhouettes && front_[edge.f0] != front_[edge.f1]) {
+                                     part->push_back({interior_edges_[k], LineKind::kSilhouette});
+                                   } else if (style.creases && interior_cos_[k] < cos_crease) {
+                                     part->push_back({interior_edges_[k], LineKind::kCrease});
+                                   }
+                                 }
+                               });
+  if (style.borders) {
+    for (uint32_t e : border_edges_) out->push_back({e, LineKind::kBorder});
+  }
+}
+
+std::vector<FeatureEdge> FindFeatureEdges(const Mesh& mesh, const Camera& camera,
+                                          const LineStyle& style) {
+  FeatureEdgeFinder finder(mesh);
+  std::vector<FeatureEdge> features;
+  finder.Find(camera, style, &features);
   return features;
 }
 
@@ -78,38 +127,42 @@ bool SampleVisible(const GBuffer& g, float px, float py, float depth, float tole
 LineSet VisibleSegments(const Mesh& mesh, const std::vector<FeatureEdge>& features,
                         const Camera& camera, const GBuffer& gbuffer, const LineStyle& style) {
   const EdgeTopology& topo = mesh.Edges();
+  const CameraFrame frame = camera.Frame();
   const float near_depth = 1e-5f * std::max(mesh.Bounds().Radius(), 1e-6f);
-  std::vector<std::vector<LineSegment>> per_feature(features.size());
-  tbb::parallel_for(size_t(0), features.size(), [&](size_t k) {
-    const MeshEdge& edge = topo.edges[features[k].edge];
-    const glm::vec3 wa = mesh.positions[edge.v0], wb = mesh.positions[edge.v1];
-    const glm::vec3 pa = camera.Project(wa), pb = camera.Project(wb);
-    if (pa.z <= near_depth || pb.z <= near_depth) return;  // behind the eye: not drawn
-    const float length_px = glm::length(glm::vec2(pb) - glm::vec2(pa));
-    const int samples = std::max(2, int(std::ceil(length_px / 0.5f)));
-    int run_start = -1;
-    auto close_run = [&](int end) {
-      const glm::vec3 a = camera.Project(glm::mix(wa, wb, float(run_start) / samples));
-      const glm::vec3 b = camera.Project(glm::mix(wa, wb, float(end) / samples));
-      per_feature[k].push_back({glm::vec2(a), glm::vec2(b), features[k].kind, features[k].edge});
-      run_start = -1;
-    };
-    for (int s = 0; s < samples; ++s) {
-      const glm::vec3 p = camera.Project(glm::mix(wa, wb, (float(s) + 0.5f) / samples));
-      const float tolerance = style.visibility_tolerance_px * camera.PixelWorldSize(p.z);
-      const bool visible = SampleVisible(gbuffer, p.x, p.y, p.z, tolerance, edge.f0, edge.f1);
-      if (visible && run_start < 0) run_start = s;
-      if (!visible && run_start >= 0) close_run(s);
-    }
-    if (run_start >= 0) close_run(samples);
-  });
   LineSet lines;
-  for (auto& v : per_feature) lines.segments.insert(lines.segments.end(), v.begin(), v.end());
+  ParallelCollect<LineSegment>(
+      features.size(), &lines.segments,
+      [&](size_t begin, size_t end, std::vector<LineSegment>* part) {
+        for (size_t k = begin; k < end; ++k) {
+          const MeshEdge& edge = topo.edges[features[k].edge];
+          const glm::vec3 wa = mesh.positions[edge.v0], wb = mesh.positions[edge.v1];
+          const glm::vec3 pa = frame.Project(wa), pb = frame.Project(wb);
+          if (pa.z <= near_depth || pb.z <= near_depth) continue;  // behind the eye: not drawn
+          const float length_px = glm::length(glm::vec2(pb) - glm::vec2(pa));
+          const int samples = std::max(2, int(std::ceil(length_px / 0.5f)));
+          int run_start = -1;
+          auto close_run = [&](int end) {
+            const glm::vec3 a = frame.Project(glm::mix(wa, wb, float(run_start) / samples));
+            const glm::vec3 b = frame.Project(glm::mix(wa, wb, float(end) / samples));
+            part->push_back({glm::vec2(a), glm::vec2(b), features[k].kind, features[k].edge});
+            run_start = -1;
+          };
+          for (int s = 0; s < samples; ++s) {
+            const glm::vec3 p = frame.Project(glm::mix(wa, wb, (float(s) + 0.5f) / samples));
+            const float tolerance = style.visibility_tolerance_px * frame.PixelWorldSize(p.z);
+            const bool visible = SampleVisible(gbuffer, p.x, p.y, p.z, tolerance, edge.f0, edge.f1);
+            if (visible && run_start < 0) run_start = s;
+            if (!visible && run_start >= 0) close_run(s);
+          }
+          if (run_start >= 0) close_run(samples);
+        }
+      });
   return lines;
 }
 
-Image RasterizeLines(const LineSet& lines, int width, int height, float width_px) {
-  Image coverage(width, height, 1, 0.0f);
+void RasterizeLines(const LineSet& lines, int width, int height, float width_px, Image* out) {
+  Image& coverage = *out;
+  coverage.Reset(width, height, 1, 0.0f);
   const float half = 0.5f * width_px;
   for (const LineSegment& s : lines.segments) {
     const glm::vec2 d = s.b - s.a;
@@ -130,7 +183,6 @@ Image RasterizeLines(const LineSet& lines, int width, int height, float width_px
       }
     }
   }
-  return coverage;
 }
 
 }  // namespace campelo

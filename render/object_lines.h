@@ -21,6 +21,24 @@ struct FeatureEdge {
   LineKind kind;  // silhouette wins over border over crease
 };
 
+// Per-mesh data that makes finding feature edges cheap each frame: each face's plane offset
+// (so eq. 1 is one dot product per face) and the view-independent border and dihedral data.
+// The mesh must outlive the finder.
+class FeatureEdgeFinder {
+ public:
+  explicit FeatureEdgeFinder(const Mesh& mesh);
+  // Every feature edge for this camera, visible or not (what FindFeatureEdges returns).
+  void Find(const Camera& camera, const LineStyle& style, std::vector<FeatureEdge>* out);
+
+ private:
+  const Mesh& mesh_;
+  std::vector<float> plane_offset_;       // n_f · centroid_f
+  std::vector<uint32_t> interior_edges_;  // edges with two faces
+  std::vector<float> interior_cos_;       // cos of the angle between their face normals
+  std::vector<uint32_t> border_edges_;
+  std::vector<uint8_t> front_;  // per-frame scratch
+};
+
 // Every feature edge of the mesh for this camera, visible or not.
 std::vector<FeatureEdge> FindFeatureEdges(const Mesh& mesh, const Camera& camera,
                                           const LineStyle& style);
@@ -40,6 +58,6 @@ LineSet VisibleSegments(const Mesh& mesh, const std::vector<FeatureEdge>& featur
                         const Camera& camera, const GBuffer& gbuffer, const LineStyle& style);
 
 // Anti-aliased coverage of the segments drawn `width_px` wide: H×W, 0..1.
-Image RasterizeLines(const LineSet& lines, int width, int height, float width_px);
+void RasterizeLines(const LineSet& lines, int width, int height, float width_px, Image* out);
 
 }  // namespace campelo

@@ -49,6 +49,9 @@ RayScene::RayScene(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
   rtcCommitGeometry(geometry);
   impl_->scene = rtcNewScene(impl_->device);
   rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_MEDIUM);
+  // Robust mode keeps the triangle test watertight: without it a ray through a shared vertex can
+  // slip between triangles and hit the back of the model (a speck of a line inside a surface).
+  rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
   rtcAttachGeometry(impl_->scene, geometry);
   rtcReleaseGeometry(geometry);
   rtcCommitScene(impl_->scene);
@@ -57,11 +60,15 @@ RayScene::RayScene(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
 
 RayScene::~RayScene() = default;
 
-void RayScene::TraceCamera(const Camera& camera, std::vector<RayHit>* hits) const {
+namespace {
+
+// Traces 4×4 packets over the camera's pixels in parallel tiles; store(x, y, hit, packet, k)
+// receives every pixel, hit or miss.
+template <typename Store>
+void TracePackets(RTCScene scene, const Camera& camera, const Store& store) {
   const int w = camera.width, h = camera.height;
-  hits->assign(size_t(w) * h, RayHit{});
   const int tiles_x = (w + kPacket - 1) / kPacket, tiles_y = (h + kPacket - 1) / kPacket;
-  RTCScene scene = impl_->scene;
+  const CameraFrame frame = camera.Frame();
   tbb::parallel_for(
       tbb::blocked_range2d<int>(0, tiles_y, 0, tiles_x), [&](const tbb::blocked_range2d<int>& r) {
         RTCIntersectContext context;
@@ -74,7 +81,7 @@ void RayScene::TraceCamera(const Camera& camera, std::vector<RayHit>* hits) cons
             for (int k = 0; k < 16; ++k) {
               const int x = tx * kPacket + k % kPacket, y = ty * kPacket + k / kPacket;
               valid[k] = (x < w && y < h) ? -1 : 0;
-              const Ray ray = camera.PrimaryRay(float(x) + 0.5f, float(y) + 0.5f);
+              const Ray ray = frame.PrimaryRay(float(x) + 0.5f, float(y) + 0.5f);
               packet.ray.org_x[k] = ray.origin.x;
               packet.ray.org_y[k] = ray.origin.y;
               packet.ray.org_z[k] = ray.origin.z;
@@ -92,17 +99,31 @@ void RayScene::TraceCamera(const Camera& camera, std::vector<RayHit>* hits) cons
             }
             rtcIntersect16(valid, scene, &context, &packet);
             for (int k = 0; k < 16; ++k) {
-              if (!valid[k] || packet.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+              if (!valid[k]) continue;
               const int x = tx * kPacket + k % kPacket, y = ty * kPacket + k / kPacket;
-              RayHit& hit = (*hits)[size_t(y) * w + x];
-              hit.t = packet.ray.tfar[k];
-              hit.prim = packet.hit.primID[k];
-              hit.u = packet.hit.u[k];
-              hit.v = packet.hit.v[k];
+              store(size_t(y) * w + x, packet.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID, packet, k);
             }
           }
         }
       });
+}
+
+}  // namespace
+
+void RayScene::TraceCamera(const Camera& camera, std::vector<RayHit>* hits) const {
+  hits->resize(size_t(camera.width) * camera.height);
+  RayHit* out = hits->data();
+  TracePackets(impl_->scene, camera, [out](size_t i, bool hit, const RTCRayHit16& p, int k) {
+    out[i] = hit ? RayHit{p.ray.tfar[k], p.hit.primID[k], p.hit.u[k], p.hit.v[k]} : RayHit{};
+  });
+}
+
+void RayScene::TraceDepth(const Camera& camera, std::vector<float>* depth) const {
+  depth->resize(size_t(camera.width) * camera.height);
+  float* out = depth->data();
+  TracePackets(impl_->scene, camera, [out](size_t i, bool hit, const RTCRayHit16& p, int k) {
+    out[i] = hit ? p.ray.tfar[k] : std::numeric_limits<float>::infinity();
+  });
 }
 
 }  // namespace campelo

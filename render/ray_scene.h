@@ -29,6 +29,8 @@ class RayScene {
   // One ray through the centre of every pixel of the camera; hits: width*height, row-major.
   // Traced as 4×4 coherent packets in parallel tiles.
   void TraceCamera(const Camera& camera, std::vector<RayHit>* hits) const;
+  // Hit distances only (inf = miss), for the shadow map: width*height, row-major.
+  void TraceDepth(const Camera& camera, std::vector<float>* depth) const;
 
  private:
   struct Impl;

@@ -133,7 +133,7 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
       MakeCamera(options.camera, renderer.bounds(), builtin ? kDefaultSceneElevationDeg : 0.0f);
   const glm::vec3 to_light =
       LightToWorld(style, MakeLightReference(options.camera, renderer.bounds()));
-  const RenderPasses passes = renderer.Render(camera, to_light, style);
+  const RenderPasses& passes = renderer.Render(camera, to_light, style);
   summary.timings = passes.timings;
   summary.visible_segments = passes.visible_lines.segments.size();
 
@@ -146,12 +146,12 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
       WriteImage(image, path);
       summary.written.push_back(path);
     };
-    write(passes.lines_geometry, "lines_geometry.png");
-    write(passes.lines_normal_depth, "lines_normal_depth.png");
+    write(LineTone(passes.geometry_coverage), "lines_geometry.png");
+    write(LineTone(passes.normal_depth_strength), "lines_normal_depth.png");
     write(passes.lines, "lines.png");
     write(passes.shading, "shading.png");
     write(passes.shadow, "shadow.png");
-    write(passes.mask, "mask.png");
+    write(CoverageMask(passes.gbuffer), "mask.png");
     Image depth(w, h, 1), normal(w, h, 3);
     for (size_t i = 0; i < depth.pixels.size(); ++i) {
       depth.pixels[i] = passes.gbuffer.depth[i];

@@ -23,18 +23,6 @@ class StageClock {
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
-Image ToImage(const std::vector<float>& values, int w, int h) {
-  Image image(w, h, 1);
-  image.pixels = values;
-  return image;
-}
-
-Image Inverted(const Image& image) {
-  Image out = image;
-  for (float& v : out.pixels) v = 1.0f - v;
-  return out;
-}
-
 }  // namespace
 
 float ScaledLineWidth(const LineStyle& style, int image_height) {
@@ -45,14 +33,17 @@ glm::vec3 LightToWorld(const Style& style, const Camera& reference) {
   return glm::normalize(reference.CameraToWorld(style.light.direction));
 }
 
-Renderer::Renderer(const Mesh& mesh) : mesh_(mesh), bounds_(mesh.Bounds()), scene_(mesh) {}
+Renderer::Renderer(const Mesh& mesh)
+    : mesh_(mesh), bounds_(mesh.Bounds()), scene_(mesh), feature_finder_(mesh) {}
 
 const ShadowMap& Renderer::ShadowMapFor(const glm::vec3& to_light, const Camera& camera,
                                         const ShadowStyle& style, double* ms) {
   StageClock clock;
-  if (!shadow_map_ || to_light != shadow_light_ || camera.width != shadow_w_ ||
+  if (!shadow_valid_ || !shadow_map_ || to_light != shadow_light_ || camera.width != shadow_w_ ||
       camera.height != shadow_h_ || style.map_scale != shadow_scale_) {
-    shadow_map_ = BuildShadowMap(scene_, bounds_, to_light, camera.width, camera.height, style);
+    if (!shadow_map_) shadow_map_.emplace();
+    BuildShadowMap(scene_, bounds_, to_light, camera.width, camera.height, style, &*shadow_map_);
+    shadow_valid_ = true;
     shadow_light_ = to_light;
     shadow_w_ = camera.width;
     shadow_h_ = camera.height;
@@ -62,48 +53,72 @@ const ShadowMap& Renderer::ShadowMapFor(const glm::vec3& to_light, const Camera&
   return *shadow_map_;
 }
 
-RenderPasses Renderer::Render(const Camera& camera, const glm::vec3& to_light, const Style& style) {
-  RenderPasses passes;
+const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_light,
+                                     const Style& style) {
+  RenderPasses& passes = passes_;
   StageTimings& t = passes.timings;
+  t = StageTimings{};
   StageClock total, clock;
   const int w = camera.width, h = camera.height;
 
-  passes.gbuffer = RenderGBuffer(scene_, mesh_, camera, style.shading.smooth_angle_deg);
+  RenderGBuffer(scene_, mesh_, camera, style.shading.smooth_angle_deg, &hits_, &passes.gbuffer);
   const GBuffer& g = passes.gbuffer;
-  passes.mask = ToImage(g.coverage, w, h);
   t.gbuffer_ms = clock.Lap();
 
-  std::vector<float> shadow(size_t(w) * h, 0.0f);
+  passes.shadow.Resize(w, h, 1);
   if (style.shadows.enabled) {
     const ShadowMap& map = ShadowMapFor(to_light, camera, style.shadows, &t.shadow_map_ms);
     clock.Lap();
-    shadow = FilteredShadow(g, map, style.shadows);
+    FilteredShadow(g, map, style.shadows, &passes.shadow.pixels);
     t.pcf_ms = clock.Lap();
+  } else {
+    passes.shadow.Reset(w, h, 1, 0.0f);
   }
-  passes.shadow = ToImage(shadow, w, h);
 
-  passes.shading = ShadeImage(g, camera, to_light, style);
-  ApplyShadows(g, shadow, style, &passes.shading);
+  ShadeImage(g, camera, to_light, style, &passes.shading);
+  ApplyShadows(g, passes.shadow.pixels, style, &passes.shading);
   t.shading_ms = clock.Lap();
 
-  Image geometry(w, h, 1, 0.0f), normal_depth(w, h, 1, 0.0f);
+  passes.visible_lines.segments.clear();
   if (style.lines.enabled) {
-    const std::vector<FeatureEdge> features = FindFeatureEdges(mesh_, camera, style.lines);
-    passes.visible_lines = VisibleSegments(mesh_, features, camera, g, style.lines);
-    geometry = RasterizeLines(passes.visible_lines, w, h, ScaledLineWidth(style.lines, h));
+    feature_finder_.Find(camera, style.lines, &features_);
+    passes.visible_lines = VisibleSegments(mesh_, features_, camera, g, style.lines);
+    RasterizeLines(passes.visible_lines, w, h, ScaledLineWidth(style.lines, h),
+                   &passes.geometry_coverage);
     t.object_lines_ms = clock.Lap();
     const int step = std::max(1, int(std::lround(float(h) / style.lines.reference_height_px)));
-    normal_depth = NormalDepthLines(g, camera, glm::length(bounds_.Extent()), style.lines, step);
+    NormalDepthLines(g, camera, glm::length(bounds_.Extent()), style.lines, step,
+                     &passes.normal_depth_strength);
     t.image_lines_ms = clock.Lap();
+  } else {
+    passes.geometry_coverage.Reset(w, h, 1, 0.0f);
+    passes.normal_depth_strength.Reset(w, h, 1, 0.0f);
   }
-  passes.lines_geometry = Inverted(geometry);
-  passes.lines_normal_depth = Inverted(normal_depth);
-  passes.lines = CompositeLines(geometry, normal_depth, style.lines);
-  passes.final_image = DarkenByLines(passes.shading, passes.lines, style.lines);
-  ApplyPaperGrain(style.paper, float(h) / style.lines.reference_height_px, &passes.final_image);
+  CompositeLines(passes.geometry_coverage, passes.normal_depth_strength, style.lines, &blurred_,
+                 &scratch_, &passes.lines);
+  const float scale = float(h) / style.lines.reference_height_px;
+  if (grain_width_ != w || grain_height_ != h || grain_amount_ != style.paper.grain ||
+      grain_scale_ != style.paper.grain_scale_px * scale) {
+    MakePaperGrain(style.paper, scale, w, h, &grain_);
+    grain_width_ = w, grain_height_ = h, grain_amount_ = style.paper.grain;
+    grain_scale_ = style.paper.grain_scale_px * scale;
+  }
+  DarkenByLines(passes.shading, passes.lines, grain_, style.lines, &passes.final_image);
   t.composite_ms = clock.Lap();
   t.total_ms = total.Lap();
   return passes;
+}
+
+Image LineTone(const Image& strength) {
+  Image out = strength;
+  for (float& v : out.pixels) v = 1.0f - v;
+  return out;
+}
+
+Image CoverageMask(const GBuffer& g) {
+  Image mask(g.width, g.height, 1);
+  mask.pixels = g.coverage;
+  return mask;
 }
 
 }  // namespace campelo

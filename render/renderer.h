@@ -24,14 +24,13 @@ struct StageTimings {
 
 struct RenderPasses {
   GBuffer gbuffer;
-  LineSet visible_lines;     // object-space lines that passed hidden-line removal
-  Image lines_geometry;      // H×W, 1 - geometry line coverage (before weighting)
-  Image lines_normal_depth;  // H×W, 1 - normal-depth line strength
-  Image lines;               // H×W, the composite line tone in [brightness_dark, 1]
-  Image shadow;              // H×W, filtered failure map, 0 lit .. 1 shadow
-  Image shading;             // H×W×3, shaded and shadowed, before lines
-  Image mask;                // H×W, object coverage
-  Image final_image;         // H×W×3
+  LineSet visible_lines;        // object-space lines that passed hidden-line removal
+  Image geometry_coverage;      // H×W, anti-aliased coverage of the visible object-space lines
+  Image normal_depth_strength;  // H×W, normal-depth line strength, 0 none .. 1 strongest
+  Image lines;                  // H×W, the composite line tone in [brightness_dark, 1]
+  Image shadow;                 // H×W, filtered failure map, 0 lit .. 1 shadow
+  Image shading;                // H×W×3, shaded and shadowed, before lines
+  Image final_image;            // H×W×3
   StageTimings timings;
 };
 
@@ -39,8 +38,17 @@ class Renderer {
  public:
   explicit Renderer(const Mesh& mesh);  // builds the BVH (the mesh must outlive the renderer)
 
-  // to_light_world: unit direction toward the light in world space.
-  RenderPasses Render(const Camera& camera, const glm::vec3& to_light_world, const Style& style);
+  // to_light_world: unit direction toward the light in world space. The passes live in the
+  // renderer and are overwritten by the next call (frames reuse their buffers).
+  const RenderPasses& Render(const Camera& camera, const glm::vec3& to_light_world,
+                             const Style& style);
+
+  // Primary rays only, into `hits` (the benchmark's baseline).
+  void TraceVisibility(const Camera& camera, std::vector<RayHit>* hits) const {
+    scene_.TraceCamera(camera, hits);
+  }
+  // Forces the next Render to rebuild the shadow map.
+  void InvalidateShadowMap() { shadow_valid_ = false; }
 
   const Mesh& mesh() const { return mesh_; }
   const Bounds3& bounds() const { return bounds_; }
@@ -56,7 +64,21 @@ class Renderer {
   glm::vec3 shadow_light_{0.0f};
   int shadow_w_ = 0, shadow_h_ = 0;
   float shadow_scale_ = 0.0f;
+  bool shadow_valid_ = false;  // the map's buffer is kept when invalidated
+  // Per-frame buffers kept between frames.
+  RenderPasses passes_;
+  FeatureEdgeFinder feature_finder_;
+  std::vector<FeatureEdge> features_;
+  std::vector<RayHit> hits_;
+  Image blurred_, scratch_, grain_;
+  int grain_width_ = 0, grain_height_ = 0;
+  float grain_amount_ = -1.0f, grain_scale_ = -1.0f;
 };
+
+// Pass images for --passes: a line strength as a white-to-black tone (1 - strength), and the
+// object coverage.
+Image LineTone(const Image& strength);
+Image CoverageMask(const GBuffer& gbuffer);
 
 // The light direction of a style (reference camera frame) in world space. The reference camera
 // is the auto-framed view at azimuth 0, elevation 0 (looking along -Z, +Y up), or the explicit

@@ -32,12 +32,14 @@ glm::vec3 ShadowColor(const Style& style) {
   return style.paper.color;
 }
 
-Image ShadeImage(const GBuffer& g, const Camera& camera, const glm::vec3& to_light,
-                 const Style& style) {
-  Image image(g.width, g.height, 3);
+void ShadeImage(const GBuffer& g, const Camera& camera, const glm::vec3& to_light,
+                const Style& style, Image* out) {
+  Image& image = *out;
+  image.Resize(g.width, g.height, 3);
   const ShadingStyle& s = style.shading;
   const glm::vec3 ambient = ShadowColor(style);
   const glm::vec3 l = glm::normalize(to_light);
+  const CameraFrame frame = camera.Frame();
   tbb::parallel_for(0, g.height, [&](int y) {
     for (int x = 0; x < g.width; ++x) {
       const size_t i = g.Index(x, y);
@@ -46,8 +48,7 @@ Image ShadeImage(const GBuffer& g, const Camera& camera, const glm::vec3& to_lig
         continue;
       }
       const glm::vec3 n = g.normal[i];
-      const glm::vec3 v =
-          camera.IsOrtho() ? -camera.Forward() : glm::normalize(camera.eye - g.position[i]);
+      const glm::vec3 v = frame.ortho ? -frame.forward : glm::normalize(frame.eye - g.position[i]);
       const float n_dot_l = glm::dot(n, l);
       const float diffuse = std::max(n_dot_l, 0.0f);
       const float gouache = std::pow(diffuse, s.diffuse_exponent);
@@ -75,7 +76,6 @@ Image ShadeImage(const GBuffer& g, const Camera& camera, const glm::vec3& to_lig
       image.SetRgb(x, y, glm::clamp(c, 0.0f, 1.0f));
     }
   });
-  return image;
 }
 
 void ApplyShadows(const GBuffer& g, const std::vector<float>& shadow, const Style& style,

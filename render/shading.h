@@ -17,8 +17,8 @@ glm::vec3 ShadowColor(const Style& style);
 
 // Shaded RGB (H×W×3) before shadows; background pixels hold the paper background.
 // to_light: unit world direction toward the light.
-Image ShadeImage(const GBuffer& gbuffer, const Camera& camera, const glm::vec3& to_light,
-                 const Style& style);
+void ShadeImage(const GBuffer& gbuffer, const Camera& camera, const glm::vec3& to_light,
+                const Style& style, Image* out);
 
 // shaded ← mix(shaded, ShadowColor, shadow) on covered pixels. shadow: H×W in [0, 1].
 void ApplyShadows(const GBuffer& gbuffer, const std::vector<float>& shadow, const Style& style,

@@ -7,9 +7,10 @@
 
 namespace campelo {
 
-ShadowMap BuildShadowMap(const RayScene& scene, const Bounds3& bounds, const glm::vec3& to_light,
-                         int viewport_width, int viewport_height, const ShadowStyle& style) {
-  ShadowMap map;
+void BuildShadowMap(const RayScene& scene, const Bounds3& bounds, const glm::vec3& to_light,
+                    int viewport_width, int viewport_height, const ShadowStyle& style,
+                    ShadowMap* out) {
+  ShadowMap& map = *out;
   map.to_light = glm::normalize(to_light);
   const glm::vec3 center = bounds.Center();
   const float radius = std::max(bounds.Radius(), 1e-6f) * 1.01f;
@@ -22,17 +23,15 @@ ShadowMap BuildShadowMap(const RayScene& scene, const Bounds3& bounds, const glm
   view.eye = center + map.to_light * (2.0f * radius);
   view.up = std::abs(map.to_light.y) < 0.99f ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1);
   map.texel_world = view.ortho_height / float(view.height);
-  std::vector<RayHit> hits;
-  scene.TraceCamera(view, &hits);
-  map.depth.resize(hits.size());
-  for (size_t i = 0; i < hits.size(); ++i) map.depth[i] = hits[i].t;  // ortho: t is the depth
-  return map;
+  scene.TraceDepth(view, &map.depth);  // orthographic: the hit distance is the depth
 }
 
-std::vector<float> FilteredShadow(const GBuffer& g, const ShadowMap& map,
-                                  const ShadowStyle& style) {
-  std::vector<float> shadow(size_t(g.width) * g.height, 0.0f);
-  const Camera& view = map.light_view;
+void FilteredShadow(const GBuffer& g, const ShadowMap& map, const ShadowStyle& style,
+                    std::vector<float>* shadow_out) {
+  std::vector<float>& shadow = *shadow_out;
+  shadow.assign(size_t(g.width) * g.height, 0.0f);
+  const CameraFrame view = map.light_view.Frame();
+  const int map_w = map.light_view.width, map_h = map.light_view.height;
   const int r = style.pcf_radius;
   const float taps = float((2 * r + 1) * (2 * r + 1));
   tbb::parallel_for(0, g.height, [&](int y) {
@@ -50,17 +49,16 @@ std::vector<float> FilteredShadow(const GBuffer& g, const ShadowMap& map,
       int failed = 0;
       for (int dy = -r; dy <= r; ++dy) {
         const int sy = cy + dy;
-        if (sy < 0 || sy >= view.height) continue;
+        if (sy < 0 || sy >= map_h) continue;
         for (int dx = -r; dx <= r; ++dx) {
           const int sx = cx + dx;
-          if (sx < 0 || sx >= view.width) continue;
-          failed += p.z - bias > map.depth[size_t(sy) * view.width + sx];
+          if (sx < 0 || sx >= map_w) continue;
+          failed += p.z - bias > map.depth[size_t(sy) * map_w + sx];
         }
       }
       shadow[i] = float(failed) / taps;
     }
   });
-  return shadow;
 }
 
 }  // namespace campelo

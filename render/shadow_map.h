@@ -20,11 +20,13 @@ struct ShadowMap {
 };
 
 // bounds: the scene's bounds (the map covers its bounding sphere). width/height: viewport pixels.
-ShadowMap BuildShadowMap(const RayScene& scene, const Bounds3& bounds, const glm::vec3& to_light,
-                         int viewport_width, int viewport_height, const ShadowStyle& style);
+// Rebuilds `map` in place (its depth buffer is reused).
+void BuildShadowMap(const RayScene& scene, const Bounds3& bounds, const glm::vec3& to_light,
+                    int viewport_width, int viewport_height, const ShadowStyle& style,
+                    ShadowMap* map);
 
 // The filtered failure map: H×W, 0 = fully lit, 1 = fully in shadow, 0 on background pixels.
-std::vector<float> FilteredShadow(const GBuffer& gbuffer, const ShadowMap& map,
-                                  const ShadowStyle& style);
+void FilteredShadow(const GBuffer& gbuffer, const ShadowMap& map, const ShadowStyle& style,
+                    std::vector<float>* shadow);
 
 }  // namespace campelo

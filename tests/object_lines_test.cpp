@@ -141,7 +141,7 @@ TEST(ObjectLines, CubeHiddenBehindAnotherAddsNoLinePixel) {
   const RenderPasses a = r_front.Render(camera, light, style);
   const RenderPasses b = r_both.Render(camera, light, style);
   EXPECT_EQ(a.visible_lines.segments.size(), b.visible_lines.segments.size());
-  EXPECT_EQ(a.lines_geometry.pixels, b.lines_geometry.pixels);
+  EXPECT_EQ(a.geometry_coverage.pixels, b.geometry_coverage.pixels);
   EXPECT_EQ(a.lines.pixels, b.lines.pixels);
 }
 

@@ -1,0 +1,100 @@
+// `campelo bench MESH [...]` and `campelo mesh subdivide IN OUT`.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "app/cli_parse.h"
+#include "app/commands.h"
+#include "render/bench.h"
+#include "render/mesh_io.h"
+#include "render/subdivide.h"
+
+namespace campelo::cli {
+
+Action AddBenchCommand(CLI::App& app) {
+  struct Flags {
+    BenchOptions options;
+    std::string size = "1024x1024";
+    bool json = false;
+  };
+  auto f = std::make_shared<Flags>();
+  CLI::App* sub =
+      app.add_subcommand("bench", "Time the full style over an orbit (medians of K frames)");
+  sub->add_option("MESH", f->options.mesh_path, "mesh file; none: the built-in scene");
+  sub->add_option("--subdivide", f->options.subdivide, "rounds of 1-to-4 splitting first")
+      ->capture_default_str();
+  sub->add_option("--size", f->size, "WIDTHxHEIGHT")->capture_default_str();
+  sub->add_option("--frames", f->options.frames, "frames of the orbit")->capture_default_str();
+  sub->add_option("--model-up", f->options.model_up, "the model's up axis")->capture_default_str();
+  sub->add_flag("--json", f->json, "print JSON");
+  return [f]() {
+    BenchOptions o = f->options;
+    ParseSize("--size", f->size, &o.width, &o.height);
+    const BenchResult r = RunBench(o);
+    auto stat = [](const BenchStat& s) {
+      return nlohmann::json{{"median", s.median}, {"min", s.min}, {"max", s.max}};
+    };
+    if (f->json) {
+      nlohmann::json stages = nlohmann::json::object();
+      for (const auto& [name, s] : r.stages) stages[name + "_ms"] = stat(s);
+      nlohmann::json j{{"mesh", r.mesh},
+                       {"triangles", r.triangles},
+                       {"threads", r.threads},
+                       {"width", r.width},
+                       {"height", r.height},
+                       {"frames", r.frames},
+                       {"load_ms", r.load_ms},
+                       {"subdivide_ms", r.subdivide_ms},
+                       {"bvh_ms", r.bvh_ms},
+                       {"frame_ms_median", r.frame.median},
+                       {"frame_ms", stat(r.frame)},
+                       {"frame_full_ms_median", r.frame_full.median},
+                       {"frame_full_ms", stat(r.frame_full)},
+                       {"visibility_only_ms_median", r.visibility_only.median},
+                       {"visibility_only_ms", stat(r.visibility_only)},
+                       {"style_over_visibility", r.frame.median / r.visibility_only.median},
+                       {"stages", stages},
+                       {"peak_rss_mb", r.peak_rss_mb}};
+      std::cout << j.dump(2) << "\n";
+      return 0;
+    }
+    std::printf("%s: %zu triangles, %dx%d, %d frames, %d threads\n", r.mesh.c_str(), r.triangles,
+                r.width, r.height, r.frames, r.threads);
+    std::printf(
+        "  load %.0f ms, subdivide %.0f ms, BVH + adjacency + normals %.0f ms, peak RSS %.0f MB\n",
+        r.load_ms, r.subdivide_ms, r.bvh_ms, r.peak_rss_mb);
+    std::printf("  %-28s %9s %9s %9s\n", "", "median", "min", "max");
+    auto row = [](const char* name, const BenchStat& s) {
+      std::printf("  %-28s %9.1f %9.1f %9.1f ms\n", name, s.median, s.min, s.max);
+    };
+    row("frame (shadow map reused)", r.frame);
+    row("frame (shadow map rebuilt)", r.frame_full);
+    row("visibility only", r.visibility_only);
+    for (const auto& [name, s] : r.stages) row(("  " + name).c_str(), s);
+    std::printf("  frame / visibility only = %.2f\n", r.frame.median / r.visibility_only.median);
+    return 0;
+  };
+}
+
+Action AddMeshCommand(CLI::App& app) {
+  struct Flags {
+    std::string in, out;
+  };
+  auto f = std::make_shared<Flags>();
+  CLI::App* mesh = app.add_subcommand("mesh", "Mesh utilities");
+  mesh->require_subcommand(1);
+  CLI::App* sub =
+      mesh->add_subcommand("subdivide", "1-to-4 midpoint subdivision, written as binary PLY");
+  sub->add_option("IN", f->in, "input mesh")->required();
+  sub->add_option("OUT", f->out, "output .ply")->required();
+  return [f]() {
+    const Mesh out = SubdivideMidpoint(LoadMesh(f->in));
+    WritePly(out, f->out);
+    std::printf("wrote %s: %zu vertices, %zu triangles\n", f->out.c_str(), out.positions.size(),
+                out.triangles.size());
+    return 0;
+  };
+}
+
+}  // namespace campelo::cli

@@ -1,0 +1,41 @@
+// `campelo bench` (issue 7): frame times of the full style over a camera orbit with the light
+// fixed, medians of K frames, with the bare visibility pass timed in the same run so that the
+// ratio is measured, not assumed.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "render/style.h"
+
+namespace campelo {
+
+struct BenchOptions {
+  std::string mesh_path;  // empty: the built-in scene
+  int subdivide = 0;      // rounds of 1-to-4 splitting before the run
+  int width = 1024, height = 1024;
+  int frames = 10;
+  float orbit_deg = 40.0f;  // azimuth swept over the K frames
+  std::string model_up = "+y";
+  bool IsValid(std::string* why) const;
+};
+
+struct BenchStat {
+  double median = 0, min = 0, max = 0;
+};
+
+struct BenchResult {
+  std::string mesh;
+  size_t triangles = 0;
+  int threads = 0;
+  int width = 0, height = 0, frames = 0;
+  double load_ms = 0, subdivide_ms = 0, bvh_ms = 0;
+  BenchStat frame, frame_full, visibility_only;
+  std::map<std::string, BenchStat>
+      stages;  // from the reused-shadow-map frames (shadow map: full frames)
+  double peak_rss_mb = 0;
+};
+
+BenchResult RunBench(const BenchOptions& options);
+
+}  // namespace campelo
