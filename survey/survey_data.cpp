@@ -5,7 +5,7 @@
 #include <set>
 
 #include "render/error.h"
-#include "survey/csv.h"
+#include "render/csv.h"
 
 namespace campelo {
 namespace {

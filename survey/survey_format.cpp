@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "survey/csv.h"
+#include "render/csv.h"
 #include "survey/survey_report.h"
 
 namespace campelo {

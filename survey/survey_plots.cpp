@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "render/file_util.h"
-#include "survey/plot_canvas.h"
+#include "render/plot_canvas.h"
 #include "survey/survey_report.h"
 
 namespace campelo {

@@ -1,5 +1,5 @@
 // A small RFC 4180 CSV reader (quoted fields, doubled quotes, CRLF) that keeps line numbers for
-// error messages. Used by survey/ for votes, questions, rules and published tables.
+// error messages. Used for votes, questions, rules, published tables and light guides.
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-#include "survey/plot_canvas.h"
+#include "render/plot_canvas.h"
 
 #include <cmath>
 #include <opencv2/core.hpp>

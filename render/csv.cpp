@@ -1,4 +1,4 @@
-#include "survey/csv.h"
+#include "render/csv.h"
 
 #include "render/error.h"
 #include "render/file_util.h"
