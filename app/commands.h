@@ -14,5 +14,6 @@ Action AddStyleCommand(CLI::App& app);
 Action AddSurveyCommand(CLI::App& app);
 Action AddBenchCommand(CLI::App& app);
 Action AddMeshCommand(CLI::App& app);
+Action AddCalibrateCommand(CLI::App& app);
 
 }  // namespace campelo::cli

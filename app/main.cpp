@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   actions["survey"] = campelo::cli::AddSurveyCommand(app);
   actions["bench"] = campelo::cli::AddBenchCommand(app);
   actions["mesh"] = campelo::cli::AddMeshCommand(app);
+  actions["calibrate"] = campelo::cli::AddCalibrateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,12 +1,11 @@
 #include "calibrate/guides.h"
 
 #include <cmath>
-
 #include <nlohmann/json.hpp>
 
+#include "render/csv.h"
 #include "render/error.h"
 #include "render/file_util.h"
-#include "render/csv.h"
 
 namespace campelo {
 namespace {
@@ -43,7 +42,8 @@ GuideSet ReadJson(const std::string& path) {
     set.image_width = image["width"].get<int>();
     set.image_height = image["height"].get<int>();
   }
-  if (!root.contains("guides") || !root["guides"].is_array()) throw FileError(path, "needs a 'guides' array");
+  if (!root.contains("guides") || !root["guides"].is_array())
+    throw FileError(path, "needs a 'guides' array");
   for (size_t i = 0; i < root["guides"].size(); ++i) {
     const json& g = root["guides"][i];
     const std::string where = "guides[" + std::to_string(i) + "]";
@@ -51,15 +51,17 @@ GuideSet ReadJson(const std::string& path) {
       throw FileError(path, where + " needs \"shadow\" and \"object\" points");
     }
     CheckKeys(g, {"shadow", "object"}, path, where);
-    set.guides.push_back({Point(g["shadow"], path, where + ".shadow"), Point(g["object"], path, where + ".object")});
+    set.guides.push_back(
+        {Point(g["shadow"], path, where + ".shadow"), Point(g["object"], path, where + ".object")});
   }
   if (root.contains("sizes")) {
     for (size_t i = 0; i < root["sizes"].size(); ++i) {
       const json& s = root["sizes"][i];
       const std::string where = "sizes[" + std::to_string(i) + "]";
-      if (!s.is_object() || !s.contains("object") || !s.contains("shadow") || s["object"].size() != 2 ||
-          s["shadow"].size() != 2) {
-        throw FileError(path, where + " needs \"object\": [[x0,y0],[x1,y1]] and \"shadow\": [[x0,y0],[x1,y1]]");
+      if (!s.is_object() || !s.contains("object") || !s.contains("shadow") ||
+          s["object"].size() != 2 || s["shadow"].size() != 2) {
+        throw FileError(
+            path, where + " needs \"object\": [[x0,y0],[x1,y1]] and \"shadow\": [[x0,y0],[x1,y1]]");
       }
       CheckKeys(s, {"object", "shadow"}, path, where);
       set.sizes.push_back({Point(s["object"][0], path, where), Point(s["object"][1], path, where),
@@ -71,8 +73,8 @@ GuideSet ReadJson(const std::string& path) {
 
 GuideSet ReadCsvGuides(const std::string& path) {
   const CsvTable t = ReadCsv(path);
-  const int sx = t.RequireColumn("shadow_x"), sy = t.RequireColumn("shadow_y"), ox = t.RequireColumn("object_x"),
-            oy = t.RequireColumn("object_y");
+  const int sx = t.RequireColumn("shadow_x"), sy = t.RequireColumn("shadow_y"),
+            ox = t.RequireColumn("object_x"), oy = t.RequireColumn("object_y");
   GuideSet set;
   set.source = path;
   for (size_t r = 0; r < t.rows.size(); ++r) {
@@ -83,8 +85,8 @@ GuideSet ReadCsvGuides(const std::string& path) {
         if (used != t.rows[r][c].size()) throw std::invalid_argument("trailing");
         return v;
       } catch (const std::exception&) {
-        throw FileError(path, "line " + std::to_string(t.lines[r]) + ", column '" + t.header[c] + "': '" +
-                                  t.rows[r][c] + "' is not a number");
+        throw FileError(path, "line " + std::to_string(t.lines[r]) + ", column '" + t.header[c] +
+                                  "': '" + t.rows[r][c] + "' is not a number");
       }
     };
     set.guides.push_back({{number(sx), number(sy)}, {number(ox), number(oy)}});
@@ -100,19 +102,24 @@ void ValidateGuides(const GuideSet& set) {
   for (size_t i = 0; i < set.guides.size(); ++i) {
     const Guide& g = set.guides[i];
     if (!Finite(g.shadow) || !Finite(g.object)) {
-      throw FileError(set.source, "guide " + std::to_string(i) + " has a NaN or infinite coordinate");
+      throw FileError(set.source,
+                      "guide " + std::to_string(i) + " has a NaN or infinite coordinate");
     }
     if (glm::length(g.object - g.shadow) < 1e-6) {
-      throw FileError(set.source, "guide " + std::to_string(i) + " has zero length (shadow and object points coincide)");
+      throw FileError(set.source, "guide " + std::to_string(i) +
+                                      " has zero length (shadow and object points coincide)");
     }
   }
   for (size_t i = 0; i < set.sizes.size(); ++i) {
     const SizePair& s = set.sizes[i];
     if (!Finite(s.object_a) || !Finite(s.object_b) || !Finite(s.shadow_a) || !Finite(s.shadow_b)) {
-      throw FileError(set.source, "size pair " + std::to_string(i) + " has a NaN or infinite coordinate");
+      throw FileError(set.source,
+                      "size pair " + std::to_string(i) + " has a NaN or infinite coordinate");
     }
-    if (glm::length(s.object_b - s.object_a) < 1e-6 || glm::length(s.shadow_b - s.shadow_a) < 1e-6) {
-      throw FileError(set.source, "size pair " + std::to_string(i) + " has a zero-length object or shadow");
+    if (glm::length(s.object_b - s.object_a) < 1e-6 ||
+        glm::length(s.shadow_b - s.shadow_a) < 1e-6) {
+      throw FileError(set.source,
+                      "size pair " + std::to_string(i) + " has a zero-length object or shadow");
     }
   }
   if (set.guides.size() < 2) {
@@ -124,10 +131,14 @@ void ValidateGuides(const GuideSet& set) {
 GuideSet LoadGuides(const std::string& path) {
   const std::string ext = LowerExtension(path);
   GuideSet set;
-  if (ext == ".json") set = ReadJson(path);
-  else if (ext == ".csv") set = ReadCsvGuides(path);
-  else if (ext == ".svg") set = ReadGuidesSvg(path);
-  else throw FileError(path, "guides must be .json, .csv or .svg");
+  if (ext == ".json")
+    set = ReadJson(path);
+  else if (ext == ".csv")
+    set = ReadCsvGuides(path);
+  else if (ext == ".svg")
+    set = ReadGuidesSvg(path);
+  else
+    throw FileError(path, "guides must be .json, .csv or .svg");
   ValidateGuides(set);
   return set;
 }

@@ -3,10 +3,9 @@
 // Pixels, origin top-left, y down, as drawn over the scan.
 #pragma once
 
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 namespace campelo {
 

@@ -43,17 +43,21 @@ LightAccuracy MeasureLightAccuracy(const LightAccuracyOptions& o) {
       const double length = o.min_length_px + (o.max_length_px - o.min_length_px) * uniform(rng);
       glm::dvec2 dir = toward;
       if (with_outlier && k == 0) {  // a gross outlier: 30–90° off, either side
-        const double off = glm::radians((30.0 + 60.0 * uniform(rng)) * (uniform(rng) < 0.5 ? -1 : 1));
-        dir = glm::dvec2(std::cos(off) * toward.x - std::sin(off) * toward.y, std::sin(off) * toward.x + std::cos(off) * toward.y);
+        const double off =
+            glm::radians((30.0 + 60.0 * uniform(rng)) * (uniform(rng) < 0.5 ? -1 : 1));
+        dir = glm::dvec2(std::cos(off) * toward.x - std::sin(off) * toward.y,
+                         std::sin(off) * toward.x + std::cos(off) * toward.y);
       }
       set.guides.push_back({jitter(object - dir * length), jitter(object)});
     }
     for (int k = 0; k < o.size_pairs; ++k) {
-      const double object_length = 60 + 140 * uniform(rng), shadow_length = object_length / std::tan(glm::radians(el));
+      const double object_length = 60 + 140 * uniform(rng),
+                   shadow_length = object_length / std::tan(glm::radians(el));
       const glm::dvec2 a(200 + 600 * uniform(rng), 200 + 600 * uniform(rng));
       const double ang = 2 * M_PI * uniform(rng), ang2 = 2 * M_PI * uniform(rng);
-      set.sizes.push_back({jitter(a), jitter(a + object_length * glm::dvec2(std::cos(ang), std::sin(ang))), jitter(a),
-                           jitter(a + shadow_length * glm::dvec2(std::cos(ang2), std::sin(ang2)))});
+      set.sizes.push_back(
+          {jitter(a), jitter(a + object_length * glm::dvec2(std::cos(ang), std::sin(ang))),
+           jitter(a), jitter(a + shadow_length * glm::dvec2(std::cos(ang2), std::sin(ang2)))});
     }
     const LightFit fit = FitLight(set, fit_options);
     const double error = AngleError(fit.azimuth_deg, az);

@@ -18,7 +18,7 @@ struct LightAccuracyOptions {
 
 struct LightAccuracy {
   double azimuth_median_error_deg = 0, azimuth_p95_error_deg = 0;
-  double ci95_coverage = 0;            // fraction of clean trials whose 95% interval holds the truth
+  double ci95_coverage = 0;  // fraction of clean trials whose 95% interval holds the truth
   double sigma_reported_mean_deg = 0;  // mean covariance σ over clean trials
   double sigma_empirical_deg = 0;      // standard deviation of the clean errors
   double outlier_flagged_rate = 0;     // trials with a gross outlier where it was flagged

@@ -76,14 +76,15 @@ struct DirectionalSolution {
   bool covariance_ok = false;
 };
 
-DirectionalSolution FitDirection(const std::vector<glm::dvec2>& g, const std::vector<int>& use, glm::dvec2 start,
-                                 double sigma, bool robust) {
+DirectionalSolution FitDirection(const std::vector<glm::dvec2>& g, const std::vector<int>& use,
+                                 glm::dvec2 start, double sigma, bool robust) {
   DirectionalSolution sol;
   start = glm::normalize(start);
   sol.d[0] = start.x, sol.d[1] = start.y;
   ceres::Problem problem;
   for (int i : use) {
-    auto* cost = new ceres::AutoDiffCostFunction<DirectionalResidual, 1, 2>(new DirectionalResidual(g[i], sigma));
+    auto* cost = new ceres::AutoDiffCostFunction<DirectionalResidual, 1, 2>(
+        new DirectionalResidual(g[i], sigma));
     problem.AddResidualBlock(cost, robust ? new ceres::CauchyLoss(2.0) : nullptr, sol.d);
   }
   problem.SetManifold(sol.d, new ceres::SphereManifold<ceres::DYNAMIC>(2));
@@ -97,10 +98,12 @@ DirectionalSolution FitDirection(const std::vector<glm::dvec2>& g, const std::ve
     // The ambient 2×2 block projected on the circle's tangent (-d_y, d_x) is the variance of the
     // angle in radians² whatever scale the manifold gives its tangent coordinates.
     double ambient[4];
-    if (covariance.Compute(blocks, &problem) && covariance.GetCovarianceBlock(sol.d, sol.d, ambient)) {
+    if (covariance.Compute(blocks, &problem) &&
+        covariance.GetCovarianceBlock(sol.d, sol.d, ambient)) {
       const double norm = std::hypot(sol.d[0], sol.d[1]);
       const double tx = -sol.d[1] / norm, ty = sol.d[0] / norm;
-      sol.tangent_variance = tx * tx * ambient[0] + 2.0 * tx * ty * ambient[1] + ty * ty * ambient[3];
+      sol.tangent_variance =
+          tx * tx * ambient[0] + 2.0 * tx * ty * ambient[1] + ty * ty * ambient[3];
       sol.covariance_ok = true;
     }
   }
@@ -111,8 +114,10 @@ DirectionalSolution FitDirection(const std::vector<glm::dvec2>& g, const std::ve
 
 bool LightFitOptions::IsValid(std::string* why) const {
   if (!(endpoint_noise_px > 0)) return *why = "endpoint noise must be positive", false;
-  if (!(outlier_level > 0 && outlier_level < 1)) return *why = "outlier level must be in (0, 1)", false;
-  if (!(point_model_p > 0 && point_model_p < 1)) return *why = "point-model level must be in (0, 1)", false;
+  if (!(outlier_level > 0 && outlier_level < 1))
+    return *why = "outlier level must be in (0, 1)", false;
+  if (!(point_model_p > 0 && point_model_p < 1))
+    return *why = "point-model level must be in (0, 1)", false;
   return true;
 }
 
@@ -157,13 +162,15 @@ LightFit FitLight(const GuideSet& set, const LightFitOptions& o) {
     int worst = -1;
     double worst_score = 0.0;
     for (int i : inliers) {
-      const double others = std::max(std::sqrt((total - miss[i] * miss[i]) / double(inliers.size() - 2)),
-                                     0.1 * sigma_perp);  // a perfect set must not flag rounding
+      const double others =
+          std::max(std::sqrt((total - miss[i] * miss[i]) / double(inliers.size() - 2)),
+                   0.1 * sigma_perp);  // a perfect set must not flag rounding
       const double score = std::abs(miss[i]) / others;
       if (score > worst_score) worst_score = score, worst = i;
     }
     const double m_left = double(inliers.size());
-    const double critical = stats::StudentTQuantile(1.0 - 0.5 * o.outlier_level / m_left, m_left - 2.0);
+    const double critical =
+        stats::StudentTQuantile(1.0 - 0.5 * o.outlier_level / m_left, m_left - 2.0);
     if (worst_score <= critical) break;
     fit.outliers.push_back(worst);
     inliers.erase(std::find(inliers.begin(), inliers.end(), worst));
@@ -213,8 +220,9 @@ LightFit FitLight(const GuideSet& set, const LightFitOptions& o) {
       p[0] = start.x, p[1] = start.y;
       ceres::Problem problem;
       for (int i : inliers) {
-        problem.AddResidualBlock(
-            new ceres::AutoDiffCostFunction<PointResidual, 1, 2>(new PointResidual(s[i], obj[i], sigma_perp)), nullptr, p);
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PointResidual, 1, 2>(
+                                     new PointResidual(s[i], obj[i], sigma_perp)),
+                                 nullptr, p);
       }
       const SolverSummary point_summary = Solve(&problem);
       const glm::dvec2 light(p[0], p[1]);
@@ -254,7 +262,8 @@ LightFit FitLight(const GuideSet& set, const LightFitOptions& o) {
     double so = 0, ss = 0;
     std::vector<double> objects, shadows;
     for (const SizePair& p : set.sizes) {
-      const double ol = glm::length(p.object_b - p.object_a), sl = glm::length(p.shadow_b - p.shadow_a);
+      const double ol = glm::length(p.object_b - p.object_a),
+                   sl = glm::length(p.shadow_b - p.shadow_a);
       objects.push_back(ol);
       shadows.push_back(sl);
       so += ol * sl;
@@ -262,10 +271,12 @@ LightFit FitLight(const GuideSet& set, const LightFitOptions& o) {
     }
     const double tan_el = so / ss;
     double res = 0;
-    for (size_t i = 0; i < objects.size(); ++i) res += (objects[i] - tan_el * shadows[i]) * (objects[i] - tan_el * shadows[i]);
+    for (size_t i = 0; i < objects.size(); ++i)
+      res += (objects[i] - tan_el * shadows[i]) * (objects[i] - tan_el * shadows[i]);
     // Below three pairs the scatter says little: use the endpoint-noise prior instead.
     const double prior = 2.0 * o.endpoint_noise_px * o.endpoint_noise_px * (1.0 + tan_el * tan_el);
-    const double var_residual = objects.size() >= 3 ? std::max(res / double(objects.size() - 1), 1e-12) : prior;
+    const double var_residual =
+        objects.size() >= 3 ? std::max(res / double(objects.size() - 1), 1e-12) : prior;
     const double sigma_tan = std::sqrt(var_residual / ss);
     fit.elevation_deg = glm::degrees(std::atan(tan_el));
     fit.elevation_sigma_deg = glm::degrees(sigma_tan / (1.0 + tan_el * tan_el));

@@ -5,11 +5,10 @@
 // near-light (point) model for converging guides in the manner of Kee, O'Brien and Farid.
 #pragma once
 
+#include <glm/glm.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "calibrate/guides.h"
 
@@ -20,7 +19,7 @@ struct LightFitOptions {
   // A guide is an outlier when its miss, studentised by the other guides' scatter, exceeds the
   // two-sided t quantile at this level, Bonferroni-corrected for the number of guides.
   double outlier_level = 0.01;
-  double point_model_p = 0.01;     // the point model must beat the directional one at this level
+  double point_model_p = 0.01;  // the point model must beat the directional one at this level
   bool IsValid(std::string* why) const;
 };
 
@@ -42,7 +41,8 @@ struct LightFit {
   double elevation_deg = 45, elevation_sigma_deg = 0;
   bool elevation_measured = false;
   glm::dvec3 direction{0.0};  // toward the light, camera frame: x right, y up, z toward the viewer
-  std::optional<glm::dvec2> light_position_px;  // point model: the light's projection, pixels, y down
+  std::optional<glm::dvec2>
+      light_position_px;              // point model: the light's projection, pixels, y down
   std::vector<double> residuals_deg;  // per guide: signed angle from the fitted direction
   std::vector<double> residuals_px;   // per guide: perpendicular miss of the object point
   std::vector<int> outliers;          // 0-based guide indices

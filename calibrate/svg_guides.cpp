@@ -4,10 +4,9 @@
 // Inkscape is well-formed and the elements needed carry their data in attributes.
 #include <cctype>
 #include <cmath>
+#include <glm/glm.hpp>
 #include <map>
 #include <sstream>
-
-#include <glm/glm.hpp>
 
 #include "calibrate/guides.h"
 #include "render/error.h"
@@ -27,7 +26,9 @@ std::vector<double> Numbers(const std::string& s) {
   std::vector<double> out;
   size_t i = 0;
   while (i < s.size()) {
-    while (i < s.size() && !(std::isdigit((unsigned char)s[i]) || s[i] == '-' || s[i] == '+' || s[i] == '.')) ++i;
+    while (i < s.size() &&
+           !(std::isdigit((unsigned char)s[i]) || s[i] == '-' || s[i] == '+' || s[i] == '.'))
+      ++i;
     if (i >= s.size()) break;
     size_t used = 0;
     try {
@@ -48,13 +49,15 @@ Affine ParseTransform(const std::string& text, const std::string& path) {
     while (i < text.size() && (std::isspace((unsigned char)text[i]) || text[i] == ',')) ++i;
     if (i >= text.size()) break;
     const size_t open = text.find('(', i), close = text.find(')', i);
-    if (open == std::string::npos || close == std::string::npos) throw FileError(path, "bad transform '" + text + "'");
+    if (open == std::string::npos || close == std::string::npos)
+      throw FileError(path, "bad transform '" + text + "'");
     std::string name = text.substr(i, open - i);
     while (!name.empty() && std::isspace((unsigned char)name.back())) name.pop_back();
     const std::vector<double> a = Numbers(text.substr(open + 1, close - open - 1));
     Affine m(1.0);
     auto need = [&](size_t n) {
-      if (a.size() < n) throw FileError(path, "transform " + name + " needs " + std::to_string(n) + " numbers");
+      if (a.size() < n)
+        throw FileError(path, "transform " + name + " needs " + std::to_string(n) + " numbers");
     };
     if (name == "matrix") {
       need(6);
@@ -118,13 +121,21 @@ std::vector<glm::dvec2> PathPoints(const std::string& d) {
     }
     int pairs = c == 'C' ? 3 : (c == 'S' || c == 'Q') ? 2 : (c == 'A') ? 0 : 1;
     glm::dvec2 p = current;
-    if (c == 'H') p.x = number() + (relative ? current.x : 0.0);
-    else if (c == 'V') p.y = number() + (relative ? current.y : 0.0);
+    // Coordinates are read in sequence (argument evaluation order is unspecified in C++).
+    auto pair = [&]() {
+      const double x = number();
+      const double y = number();
+      return glm::dvec2(x, y);
+    };
+    if (c == 'H')
+      p.x = number() + (relative ? current.x : 0.0);
+    else if (c == 'V')
+      p.y = number() + (relative ? current.y : 0.0);
     else if (c == 'A') {
       for (int k = 0; k < 5; ++k) number();
-      p = glm::dvec2(number(), number()) + (relative ? current : glm::dvec2(0.0));
+      p = pair() + (relative ? current : glm::dvec2(0.0));
     } else {
-      for (int k = 0; k < pairs; ++k) p = glm::dvec2(number(), number()) + (relative ? current : glm::dvec2(0.0));
+      for (int k = 0; k < pairs; ++k) p = pair() + (relative ? current : glm::dvec2(0.0));
     }
     current = p;
     if (c == 'M') {
@@ -157,7 +168,8 @@ std::vector<Element> Tags(const std::string& xml, const std::string& path) {
       continue;
     }
     const size_t end = xml.find('>', i);
-    if (end == std::string::npos) throw FileError(path, "unterminated tag at byte " + std::to_string(i));
+    if (end == std::string::npos)
+      throw FileError(path, "unterminated tag at byte " + std::to_string(i));
     std::string body = xml.substr(i + 1, end - i - 1);
     Element e;
     if (!body.empty() && body[0] == '/') e.closing = true, body = body.substr(1);
@@ -175,7 +187,8 @@ std::vector<Element> Tags(const std::string& xml, const std::string& path) {
       while (q < body.size() && std::isspace((unsigned char)body[q])) ++q;
       if (q >= body.size() || (body[q] != '"' && body[q] != '\'')) break;
       const size_t close = body.find(body[q], q + 1);
-      if (close == std::string::npos) throw FileError(path, "unterminated attribute near byte " + std::to_string(i));
+      if (close == std::string::npos)
+        throw FileError(path, "unterminated attribute near byte " + std::to_string(i));
       e.attributes[key] = body.substr(q + 1, close - q - 1);
       k = close + 1;
     }
@@ -207,10 +220,12 @@ GuideSet ReadGuidesSvg(const std::string& path) {
       return it == e.attributes.end() ? std::string() : it->second;
     };
     Frame frame = stack.back();
-    if (!attr("transform").empty()) frame.transform = frame.transform * ParseTransform(attr("transform"), path);
+    if (!attr("transform").empty())
+      frame.transform = frame.transform * ParseTransform(attr("transform"), path);
     if (e.name == "svg") {
       const std::vector<double> box = Numbers(attr("viewBox"));
-      if (box.size() == 4) set.image_width = int(std::lround(box[2])), set.image_height = int(std::lround(box[3]));
+      if (box.size() == 4)
+        set.image_width = int(std::lround(box[2])), set.image_height = int(std::lround(box[3]));
     }
     if (e.name == "g" || e.name == "svg" || e.name == "a") {
       std::string label = attr("inkscape:label");
@@ -222,7 +237,9 @@ GuideSet ReadGuidesSvg(const std::string& path) {
     if (frame.layer.empty()) continue;
     std::vector<glm::dvec2> points;
     if (e.name == "line") {
-      const auto n = [&](const char* k) { return Numbers(attr(k)).empty() ? 0.0 : Numbers(attr(k))[0]; };
+      const auto n = [&](const char* k) {
+        return Numbers(attr(k)).empty() ? 0.0 : Numbers(attr(k))[0];
+      };
       points = {{n("x1"), n("y1")}, {n("x2"), n("y2")}};
     } else if (e.name == "polyline") {
       const std::vector<double> v = Numbers(attr("points"));
@@ -236,7 +253,9 @@ GuideSet ReadGuidesSvg(const std::string& path) {
     } else {
       continue;
     }
-    if (points.size() < 2) throw FileError(path, "a " + e.name + " in layer '" + frame.layer + "' has fewer than 2 points");
+    if (points.size() < 2)
+      throw FileError(path,
+                      "a " + e.name + " in layer '" + frame.layer + "' has fewer than 2 points");
     for (glm::dvec2& p : points) p = Apply(frame.transform, p);
     (frame.layer == "guides" ? guide_lines : size_lines).push_back({points.front(), points.back()});
   }
@@ -246,7 +265,8 @@ GuideSet ReadGuidesSvg(const std::string& path) {
                               std::to_string(size_lines.size()));
   }
   for (size_t k = 0; k + 1 < size_lines.size(); k += 2) {
-    set.sizes.push_back({size_lines[k][0], size_lines[k][1], size_lines[k + 1][0], size_lines[k + 1][1]});
+    set.sizes.push_back(
+        {size_lines[k][0], size_lines[k][1], size_lines[k + 1][0], size_lines[k + 1][1]});
   }
   return set;
 }

@@ -1,0 +1,41 @@
+// `campelo calibrate fit`: everything the scan and the person's annotations allow, turned into
+// a complete style file (the contract with render/): lines always, the light with guides, tones
+// with regions (else estimated from the scan's tone distribution).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "calibrate/light_fit.h"
+#include "calibrate/line_calibration.h"
+#include "calibrate/tone_calibration.h"
+#include "render/style.h"
+
+namespace campelo {
+
+struct StyleFitOptions {
+  std::string scan_path;
+  std::string mask_path, guides_path, regions_path;  // each optional
+  std::string base_preset = "campelo";
+  LineCalibrationOptions lines;
+  LightFitOptions light;
+};
+
+struct StyleFitResult {
+  Style style;
+  LineCalibration lines;
+  std::optional<GuideSet> guides;
+  std::optional<LightFit> light;
+  ToneCalibration tones;
+  nlohmann::json ToJson() const;
+};
+
+// Throws InputError for bad input; nothing is written by this function.
+StyleFitResult FitStyle(const StyleFitOptions& options);
+// Writes the report folder (CSV, plots, summary, result.json, a preview render of the built-in
+// scene in the fitted style).
+void WriteStyleFitReport(const StyleFitResult& result, const StyleFitOptions& options,
+                         const std::string& dir);
+
+}  // namespace campelo

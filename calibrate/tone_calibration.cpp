@@ -1,0 +1,191 @@
+#include "calibrate/tone_calibration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "render/error.h"
+#include "render/file_util.h"
+
+namespace campelo {
+namespace {
+
+double Quantile(std::vector<float> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const double h = (v.size() - 1) * q;
+  const size_t i = size_t(std::floor(h));
+  return i + 1 < v.size() ? v[i] + (h - i) * (v[i + 1] - v[i]) : v.back();
+}
+
+// Trimmed mean RGB (brightness 10th–90th percentile) of the selected pixels.
+glm::vec3 RobustMeanColor(const Scan& scan, const cv::Mat& select) {
+  std::vector<float> b;
+  for (int y = 0; y < select.rows; ++y)
+    for (int x = 0; x < select.cols; ++x)
+      if (select.at<uchar>(y, x)) b.push_back(scan.brightness.at<float>(y, x));
+  const double lo = Quantile(b, 0.1), hi = Quantile(b, 0.9);
+  glm::dvec3 sum(0.0);
+  size_t n = 0;
+  for (int y = 0; y < select.rows; ++y)
+    for (int x = 0; x < select.cols; ++x) {
+      if (!select.at<uchar>(y, x)) continue;
+      const float v = scan.brightness.at<float>(y, x);
+      if (v < lo || v > hi) continue;
+      const cv::Vec3f c = scan.rgb.at<cv::Vec3f>(y, x);
+      sum += glm::dvec3(c[0], c[1], c[2]);
+      ++n;
+    }
+  return n ? glm::vec3(sum / double(n)) : glm::vec3(0.0f);
+}
+
+std::vector<float> Values(const Scan& scan, const cv::Mat& select) {
+  std::vector<float> v;
+  for (int y = 0; y < select.rows; ++y)
+    for (int x = 0; x < select.cols; ++x)
+      if (select.at<uchar>(y, x)) v.push_back(scan.brightness.at<float>(y, x));
+  return v;
+}
+
+// Phong highlight share → exponent. On a sphere lit from the viewer's side, the highlight where
+// cosⁿ(2α) ≥ ½ (α: angle between normal and half vector) covers a share sin²α of the lit disc.
+double ShininessFromFraction(double fraction) {
+  const double f = std::clamp(fraction, 1e-4, 0.25);
+  const double alpha = std::asin(std::sqrt(f));
+  return std::clamp(std::log(0.5) / std::log(std::cos(2.0 * alpha)), 2.0, 2000.0);
+}
+
+void MapToStyle(ToneCalibration* t) {
+  // White added at N·L = 1 reaches the top of the lit range; the specular term the rest.
+  t->diffuse = std::max(0.0, t->light_high - t->ambient_brightness);
+  t->specular = std::max(0.05, t->specular_brightness - t->light_high);
+  t->shininess = ShininessFromFraction(t->specular_fraction);
+}
+
+}  // namespace
+
+std::vector<ToneRegion> LoadRegions(const std::string& path, int width, int height) {
+  using nlohmann::json;
+  const json root = json::parse(ReadWholeFile(path), nullptr, false);
+  if (root.is_discarded() || !root.is_object() || !root.contains("regions") ||
+      !root["regions"].is_array()) {
+    throw FileError(path, "needs {\"regions\": [...]}");
+  }
+  for (auto it = root.begin(); it != root.end(); ++it)
+    if (it.key() != "regions") throw FileError(path, "unknown key '" + it.key() + "'");
+  std::vector<ToneRegion> regions;
+  for (size_t i = 0; i < root["regions"].size(); ++i) {
+    const json& r = root["regions"][i];
+    const std::string where = "regions[" + std::to_string(i) + "]";
+    if (!r.is_object() || !r.contains("label") || !r["label"].is_string())
+      throw FileError(path, where + " needs a label");
+    ToneRegion region;
+    region.label = r["label"].get<std::string>();
+    if (region.label != "paper" && region.label != "darkest" && region.label != "light" &&
+        region.label != "specular") {
+      throw FileError(
+          path, where + ": unknown label '" + region.label + "' (paper, darkest, light, specular)");
+    }
+    for (auto it = r.begin(); it != r.end(); ++it)
+      if (it.key() != "label" && it.key() != "rect" && it.key() != "polygon") {
+        throw FileError(path, where + ": unknown key '" + it.key() + "'");
+      }
+    if (r.contains("rect")) {
+      const json& q = r["rect"];
+      if (!q.is_array() || q.size() != 4)
+        throw FileError(path, where + ".rect must be [x, y, w, h]");
+      const double x = q[0], y = q[1], w = q[2], h = q[3];
+      if (w <= 0 || h <= 0 || x < 0 || y < 0 || x + w > width || y + h > height) {
+        throw FileError(path, where + ".rect lies outside the " + std::to_string(width) + "x" +
+                                  std::to_string(height) + " image or is empty");
+      }
+      region.polygon = {{x, y}, {x + w, y}, {x + w, y + h}, {x, y + h}};
+    } else if (r.contains("polygon")) {
+      for (const json& p : r["polygon"]) {
+        if (!p.is_array() || p.size() != 2)
+          throw FileError(path, where + ".polygon points must be [x, y]");
+        const double x = p[0], y = p[1];
+        if (x < 0 || y < 0 || x > width || y > height)
+          throw FileError(path, where + ".polygon leaves the image");
+        region.polygon.emplace_back(x, y);
+      }
+      if (region.polygon.size() < 3)
+        throw FileError(path, where + ".polygon needs 3 points or more");
+    } else {
+      throw FileError(path, where + " needs a rect or a polygon");
+    }
+    regions.push_back(region);
+  }
+  if (std::none_of(regions.begin(), regions.end(),
+                   [](const ToneRegion& r) { return r.label == "paper"; })) {
+    throw FileError(path, "needs at least one 'paper' region");
+  }
+  return regions;
+}
+
+ToneCalibration CalibrateTones(const Scan& scan, const std::vector<ToneRegion>& regions,
+                               const cv::Mat& line_mask) {
+  ToneCalibration t;
+  t.from_regions = true;
+  auto mask_of = [&](const char* label) {
+    cv::Mat m = cv::Mat::zeros(scan.brightness.size(), CV_8UC1);
+    for (const ToneRegion& r : regions) {
+      if (r.label != label) continue;
+      std::vector<cv::Point> points;
+      for (const glm::dvec2& p : r.polygon)
+        points.emplace_back(int(std::lround(p.x)), int(std::lround(p.y)));
+      cv::fillPoly(m, std::vector<std::vector<cv::Point>>{points}, cv::Scalar(255));
+    }
+    if (!line_mask.empty()) m.setTo(0, line_mask);
+    return m;
+  };
+  const cv::Mat paper = mask_of("paper"), darkest = mask_of("darkest"), light = mask_of("light"),
+                specular = mask_of("specular");
+  t.pixels_paper = cv::countNonZero(paper), t.pixels_darkest = cv::countNonZero(darkest);
+  t.pixels_light = cv::countNonZero(light), t.pixels_specular = cv::countNonZero(specular);
+  if (t.pixels_paper == 0) throw FileError(scan.path, "the paper regions cover no pixel");
+  t.paper_color = RobustMeanColor(scan, paper);
+  t.paper_brightness = 0.299 * t.paper_color.r + 0.587 * t.paper_color.g + 0.114 * t.paper_color.b;
+  t.ambient_brightness =
+      t.pixels_darkest ? Quantile(Values(scan, darkest), 0.5) : t.paper_brightness;
+  const std::vector<float> lit = Values(scan, light);
+  t.light_low = lit.empty() ? t.ambient_brightness : Quantile(lit, 0.1);
+  t.light_high = lit.empty() ? t.ambient_brightness + 0.2 : Quantile(lit, 0.9);
+  t.specular_brightness =
+      t.pixels_specular ? Quantile(Values(scan, specular), 0.5) : std::min(1.0, t.light_high + 0.1);
+  t.specular_fraction = (t.pixels_light + t.pixels_specular)
+                            ? double(t.pixels_specular) / double(t.pixels_light + t.pixels_specular)
+                            : 0.01;
+  MapToStyle(&t);
+  return t;
+}
+
+ToneCalibration EstimateTones(const Scan& scan, const cv::Mat& line_mask) {
+  ToneCalibration t;
+  cv::Mat usable(scan.brightness.size(), CV_8UC1, cv::Scalar(255));
+  if (!line_mask.empty()) usable.setTo(0, line_mask);
+  const std::vector<float> all = Values(scan, usable);
+  if (all.empty()) throw FileError(scan.path, "no pixel left to estimate tones from");
+  // The paper is the modal tone: the most populated 1/64 bin.
+  std::vector<int> hist(64, 0);
+  for (float v : all) ++hist[std::clamp(int(v * 64.0f), 0, 63)];
+  const int mode = int(std::max_element(hist.begin(), hist.end()) - hist.begin());
+  cv::Mat paper = usable.clone();
+  for (int y = 0; y < paper.rows; ++y)
+    for (int x = 0; x < paper.cols; ++x)
+      if (std::clamp(int(scan.brightness.at<float>(y, x) * 64.0f), 0, 63) != mode)
+        paper.at<uchar>(y, x) = 0;
+  t.paper_color = RobustMeanColor(scan, paper);
+  t.paper_brightness = 0.299 * t.paper_color.r + 0.587 * t.paper_color.g + 0.114 * t.paper_color.b;
+  t.pixels_paper = cv::countNonZero(paper);
+  t.ambient_brightness = Quantile(all, 0.05);
+  t.light_low = Quantile(all, 0.90);
+  t.light_high = Quantile(all, 0.99);
+  t.specular_brightness = Quantile(all, 0.998);
+  t.specular_fraction = 0.01 / 0.10;  // above p99 among the pixels above p90
+  MapToStyle(&t);
+  return t;
+}
+
+}  // namespace campelo
