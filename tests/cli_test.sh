@@ -87,5 +87,28 @@ if [ -f "$shared/data/survey/votes.csv" ]; then
   done
 fi
 
+# Calibrate: bad guides fail clearly and write no report.
+printf '{"guides": [{"shadow": [1, 2], "object": [1, 2]}, {"shadow": [5, 6], "object": [7, 9]}]}' >"$tmp/zero.json"
+expect_error "zero-length guide" "guide 0 has zero length" "$tmp/cal_bad" -- calibrate light "$tmp/zero.json" --report "$tmp/cal_bad"
+printf '{"guides": [{"shadow": [1, 2], "object": [3, 4]}]}' >"$tmp/one.json"
+expect_error "one guide" "needs at least 2 guides" "$tmp/cal_one" -- calibrate light "$tmp/one.json" --report "$tmp/cal_one"
+printf 'shadow_x,shadow_y,object_x,object_y\n10,100,20,40\n200,300,210,240\n400,500,411,440\n' >"$tmp/guides.csv"
+"$campelo" calibrate light "$tmp/guides.csv" --json --report "$tmp/cal_csv" >"$tmp/light.json"
+check "calibrate light json" grep -q '"azimuth_deg"' "$tmp/light.json"
+check "calibrate light report" test -s "$tmp/cal_csv/guides.png"
+check "calibrate light summary" test -s "$tmp/cal_csv/summary.md"
+"$campelo" calibrate light-accuracy --trials 50 --json >"$tmp/acc.json"
+check "light accuracy" grep -q '"ci95_coverage"' "$tmp/acc.json"
+if [ -f "$shared/scans/02_veronese_allegory_victory_pen_bistre_white_on_grey_blue.png" ]; then
+  scan="$shared/scans/02_veronese_allegory_victory_pen_bistre_white_on_grey_blue.png"
+  "$campelo" calibrate fit "$scan" --guides "$(dirname "$0")/../docs/calibration/veronese_guides.svg" -o "$tmp/fitted.json" --report "$tmp/cal_fit" >/dev/null
+  check "calibrate fit style" test -s "$tmp/fitted.json"
+  for f in summary.md result.json line_histogram.png line_histogram.svg line_histogram.csv line_widths.csv guides.png guides.csv tones.csv preview.png; do
+    check "calibrate fit writes $f" test -s "$tmp/cal_fit/$f"
+  done
+  "$campelo" render --size 96x96 --style "$tmp/fitted.json" -o "$tmp/fitted.png" >/dev/null
+  check "render with the fitted style" test -s "$tmp/fitted.png"
+fi
+
 echo "$passed passed, $failed failed"
 [ $failed -eq 0 ]

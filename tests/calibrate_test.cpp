@@ -1,0 +1,282 @@
+// calibrate/ (paper §3.3.1, §3.4.1, §3.5.1): known answers on synthetic scans and guide sets made
+// here, every input format, bad input, and a smoke run over the shared scans.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+#include <opencv2/imgproc.hpp>
+
+#include "calibrate/guides.h"
+#include "calibrate/light_fit.h"
+#include "calibrate/line_calibration.h"
+#include "calibrate/style_fit.h"
+#include "calibrate/tone_calibration.h"
+#include "render/error.h"
+#include "render/style.h"
+#include "tests/test_util.h"
+
+namespace campelo {
+namespace {
+
+GuideSet GuidesToward(double azimuth_deg, int count, double noise, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0.0, noise);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const glm::dvec2 toward(std::cos(glm::radians(azimuth_deg)), -std::sin(glm::radians(azimuth_deg)));
+  GuideSet set;
+  set.source = "synthetic";
+  for (int k = 0; k < count; ++k) {
+    const glm::dvec2 object(300 + 400 * u(rng), 300 + 400 * u(rng));
+    const double length = 100 + 200 * u(rng);
+    set.guides.push_back({object - toward * length + glm::dvec2(n(rng), n(rng)), object + glm::dvec2(n(rng), n(rng))});
+  }
+  return set;
+}
+
+double AngleError(double a, double b) {
+  const double d = std::fmod(std::abs(a - b), 360.0);
+  return d > 180 ? 360 - d : d;
+}
+
+TEST(LightFit, DirectionsAllRoundTheCircleIncludingVertical) {
+  for (double az = 0; az < 360; az += 15) {
+    const LightFit fit = FitLight(GuidesToward(az, 6, 0.0, 1), LightFitOptions{});
+    EXPECT_LT(AngleError(fit.azimuth_deg, az), 1e-6) << az;
+    EXPECT_TRUE(fit.summary.usable);
+    EXPECT_TRUE(fit.outliers.empty());
+    EXPECT_EQ(fit.model, "directional");
+    EXPECT_GE(fit.azimuth_deg, 0.0);
+    EXPECT_LT(fit.azimuth_deg, 360.0);
+  }
+  // Across the 0/360 seam: guides at 359° and 1° average to 0°, not 180°.
+  GuideSet seam;
+  seam.source = "seam";
+  seam.guides = {{{100, 500}, {300, 500 + 200 * std::tan(glm::radians(1.0))}},
+                 {{100, 600}, {300, 600 - 200 * std::tan(glm::radians(1.0))}}};
+  EXPECT_LT(AngleError(FitLight(seam, LightFitOptions{}).azimuth_deg, 0.0), 1e-6);
+}
+
+TEST(LightFit, NoisyGuidesGiveAnIntervalThatHoldsTheTruth) {
+  int covered = 0;
+  for (int seed = 0; seed < 40; ++seed) {
+    const LightFit fit = FitLight(GuidesToward(60, 8, 3.0, seed), LightFitOptions{});
+    EXPECT_LT(AngleError(fit.azimuth_deg, 60), 3.0);
+    EXPECT_GT(fit.azimuth_sigma_deg, 0.0);
+    covered += AngleError(fit.azimuth_deg, 60) <= fit.azimuth_ci95_deg;
+  }
+  EXPECT_GE(covered, 33);  // 95% nominal; 33 of 40 is far below any plausible miss rate
+}
+
+TEST(LightFit, GrossOutlierIsFlaggedAndIgnored) {
+  GuideSet set = GuidesToward(200, 8, 1.0, 3);
+  const glm::dvec2 mid = set.guides[2].object;
+  set.guides[2].shadow = mid + glm::dvec2(-150, -150);  // 45°+ off
+  const LightFit fit = FitLight(set, LightFitOptions{});
+  ASSERT_EQ(fit.outliers, std::vector<int>{2});
+  EXPECT_LT(AngleError(fit.azimuth_deg, 200), 1.0);
+  EXPECT_GT(std::abs(fit.residuals_deg[2]), 20.0);
+}
+
+TEST(LightFit, ConvergingGuidesChooseThePointModel) {
+  const glm::dvec2 light(420, -300);  // above the image, y down
+  GuideSet set;
+  set.source = "converging";
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> n(0.0, 0.5);
+  for (int k = 0; k < 8; ++k) {
+    const glm::dvec2 object(150 + 90 * k, 500 + 30 * (k % 3));
+    const glm::dvec2 shadow = object + glm::normalize(object - light) * 150.0;
+    set.guides.push_back({shadow + glm::dvec2(n(rng), n(rng)), object + glm::dvec2(n(rng), n(rng))});
+  }
+  const LightFit fit = FitLight(set, LightFitOptions{});
+  EXPECT_EQ(fit.model, "point");
+  ASSERT_TRUE(fit.light_position_px.has_value());
+  EXPECT_LT(glm::length(*fit.light_position_px - light), 25.0);
+  // Parallel guides keep the directional model.
+  EXPECT_EQ(FitLight(GuidesToward(90, 8, 0.5, 9), LightFitOptions{}).model, "directional");
+}
+
+TEST(LightFit, ElevationFromSizePairs) {
+  GuideSet set = GuidesToward(135, 4, 0.0, 2);
+  for (double h : {60.0, 100.0, 150.0}) {
+    const double shadow = h / std::tan(glm::radians(40.0));
+    set.sizes.push_back({{0, 0}, {0, h}, {10, 0}, {10 + shadow, 0}});
+  }
+  const LightFit fit = FitLight(set, LightFitOptions{});
+  EXPECT_TRUE(fit.elevation_measured);
+  EXPECT_NEAR(fit.elevation_deg, 40.0, 1e-6);
+  // The paper's case: shadows as long as the parts → 45°; direction in the camera frame.
+  GuideSet paper = GuidesToward(135, 3, 0.0, 4);
+  paper.sizes.push_back({{0, 0}, {0, 80}, {0, 0}, {80, 0}});
+  const LightFit p = FitLight(paper, LightFitOptions{});
+  EXPECT_NEAR(p.elevation_deg, 45.0, 1e-9);
+  EXPECT_NEAR(p.direction.x, -0.5, 1e-6);
+  EXPECT_NEAR(p.direction.y, 0.5, 1e-6);
+  EXPECT_NEAR(p.direction.z, std::sqrt(0.5), 1e-6);
+}
+
+TEST(LightFit, BadGuidesAreClearErrors) {
+  GuideSet one = GuidesToward(10, 1, 0.0, 1);
+  EXPECT_THROW(FitLight(one, LightFitOptions{}), InputError);
+  GuideSet zero = GuidesToward(10, 3, 0.0, 1);
+  zero.guides[1].shadow = zero.guides[1].object;
+  try {
+    FitLight(zero, LightFitOptions{});
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("guide 1 has zero length"), std::string::npos);
+  }
+  GuideSet nan = GuidesToward(10, 3, 0.0, 1);
+  nan.guides[0].object.x = std::nan("");
+  EXPECT_THROW(FitLight(nan, LightFitOptions{}), InputError);
+}
+
+TEST(Guides, JsonCsvAndSvgWithTransformsAgree) {
+  testing::TempDir dir;
+  testing::WriteFile(dir.File("g.json"),
+                     R"({"image": {"width": 800, "height": 600}, "guides": [{"shadow": [100, 200], "object": [150, 120]},
+                     {"shadow": [300, 400], "object": [350, 320]}], "sizes": [{"object": [[0,0],[0,50]], "shadow": [[0,0],[50,0]]}]})");
+  testing::WriteFile(dir.File("g.csv"), "shadow_x,shadow_y,object_x,object_y\n100,200,150,120\n300,400,350,320\n");
+  // The same two guides through nested transforms: translate, scale, a rotation by 90° about a
+  // point, and a matrix; one as a relative path, one as a line.
+  testing::WriteFile(dir.File("g.svg"), R"SVG(<?xml version="1.0"?>
+<svg xmlns="http://www.w3.org/2000/svg" xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" viewBox="0 0 800 600">
+  <g inkscape:label="guides" transform="translate(100,200)">
+    <g transform="scale(2)"><path d="m 0,0 25,-40"/></g>
+    <g transform="rotate(90 0 0)"><line x1="200" y1="-200" x2="120" y2="-250"/></g>
+  </g>
+  <g inkscape:label="sizes" transform="matrix(1 0 0 1 10 10)">
+    <line x1="-10" y1="-10" x2="-10" y2="40"/><line x1="-10" y1="-10" x2="40" y2="-10"/>
+  </g>
+  <g inkscape:label="other"><line x1="0" y1="0" x2="1" y2="1"/></g>
+</svg>)SVG");
+  const GuideSet j = LoadGuides(dir.File("g.json")), c = LoadGuides(dir.File("g.csv")), s = LoadGuides(dir.File("g.svg"));
+  ASSERT_EQ(s.guides.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    for (const GuideSet* other : {&c, &s}) {
+      EXPECT_NEAR(glm::length(other->guides[i].shadow - j.guides[i].shadow), 0.0, 1e-9) << i;
+      EXPECT_NEAR(glm::length(other->guides[i].object - j.guides[i].object), 0.0, 1e-9) << i;
+    }
+  }
+  ASSERT_EQ(s.sizes.size(), 1u);
+  EXPECT_NEAR(glm::length(s.sizes[0].object_b - glm::dvec2(0, 50)), 0.0, 1e-9);
+  EXPECT_EQ(s.image_width, 800);
+  testing::WriteFile(dir.File("bad.json"), R"({"guides": [{"shadow": [1, 2], "objekt": [3, 4]}]})");
+  EXPECT_THROW(LoadGuides(dir.File("bad.json")), InputError);
+  testing::WriteFile(dir.File("bad.csv"), "shadow_x,shadow_y,object_x,object_y\n1,2,three,4\n5,6,7,8\n");
+  EXPECT_THROW(LoadGuides(dir.File("bad.csv")), InputError);
+}
+
+// A synthetic scan: paper at 0.62 with anti-aliased strokes of brightness 0.3, 2 and 4 px wide.
+Scan SyntheticScan(cv::Mat* core_mask) {
+  const int w = 400, h = 300;
+  Scan scan;
+  scan.path = "synthetic";
+  cv::Mat coverage = cv::Mat::zeros(h * 4, w * 4, CV_32F);  // 4× supersampled
+  for (int k = 0; k < 5; ++k) {
+    const int width = k < 3 ? 2 : 4;
+    cv::line(coverage, cv::Point(40 * 4, (40 + 50 * k) * 4), cv::Point(360 * 4, (60 + 50 * k) * 4), cv::Scalar(1.0), width * 4);
+  }
+  cv::Mat small;
+  cv::resize(coverage, small, cv::Size(w, h), 0, 0, cv::INTER_AREA);
+  scan.brightness = 0.62f - (0.62f - 0.3f) * small;
+  std::vector<cv::Mat> channels = {scan.brightness * 0.9f + 0.05f, scan.brightness, scan.brightness * 1.1f - 0.05f};
+  cv::merge(channels, scan.rgb);
+  *core_mask = small > 0.02f;
+  return scan;
+}
+
+TEST(LineCalibration, MaskedStrokesGiveTheirToneAndWidth) {
+  cv::Mat mask;
+  const Scan scan = SyntheticScan(&mask);
+  const LineCalibration c = CalibrateLines(scan, mask, LineCalibrationOptions{});
+  EXPECT_GT(c.fringe_pixels, 0u);  // the anti-aliased edge is told apart
+  EXPECT_NEAR(c.brightness_low, 0.30, 0.02);
+  EXPECT_LT(c.brightness_high, 0.48);
+  EXPECT_GT(c.width_px_p90, 3.0);
+  EXPECT_GT(c.width_px_median, 1.5);
+  EXPECT_LT(c.width_px_median, 3.5);
+}
+
+TEST(LineCalibration, AutomaticExtractionFindsTheStrokes) {
+  cv::Mat truth;
+  const Scan scan = SyntheticScan(&truth);
+  const cv::Mat found = ExtractLineMask(scan, LineCalibrationOptions{});
+  const double overlap = cv::countNonZero(found & truth) / double(cv::countNonZero(truth));
+  const double spurious = cv::countNonZero(found & ~truth) / double(std::max(1, cv::countNonZero(found)));
+  EXPECT_GT(overlap, 0.6);
+  EXPECT_LT(spurious, 0.1);
+  const LineCalibration c = CalibrateLines(scan, cv::Mat(), LineCalibrationOptions{});
+  EXPECT_NEAR(c.brightness_low, 0.30, 0.03);
+  cv::Mat empty_mask = cv::Mat::zeros(truth.size(), CV_8UC1);
+  EXPECT_THROW(CalibrateLines(scan, empty_mask, LineCalibrationOptions{}), InputError);
+}
+
+TEST(ToneCalibration, RegionsGiveTheirTones) {
+  Scan scan;
+  scan.path = "tones";
+  scan.rgb = cv::Mat(200, 200, CV_32FC3, cv::Scalar(0.40, 0.50, 0.60));
+  scan.rgb(cv::Rect(0, 100, 100, 100)) = cv::Scalar(0.55, 0.55, 0.55);
+  scan.rgb(cv::Rect(100, 100, 100, 100)) = cv::Scalar(0.72, 0.72, 0.72);
+  scan.rgb(cv::Rect(150, 150, 20, 20)) = cv::Scalar(0.95, 0.95, 0.95);
+  std::vector<cv::Mat> c;
+  cv::split(scan.rgb, c);
+  scan.brightness = 0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2];
+  testing::TempDir dir;
+  testing::WriteFile(dir.File("r.json"), R"({"regions": [{"label": "paper", "rect": [0, 0, 200, 100]},
+    {"label": "darkest", "rect": [0, 100, 100, 100]}, {"label": "light", "polygon": [[100,100],[200,100],[200,200],[100,200]]},
+    {"label": "specular", "rect": [150, 150, 20, 20]}]})");
+  const ToneCalibration t = CalibrateTones(scan, LoadRegions(dir.File("r.json"), 200, 200), cv::Mat());
+  EXPECT_NEAR(t.paper_color.r, 0.40, 1e-5);
+  EXPECT_NEAR(t.paper_color.b, 0.60, 1e-5);
+  EXPECT_NEAR(t.ambient_brightness, 0.55, 1e-5);
+  EXPECT_NEAR(t.light_high, 0.72, 1e-5);
+  EXPECT_NEAR(t.specular_fraction, 400.0 / 10000.0, 0.01);
+  EXPECT_NEAR(t.diffuse, 0.72 - 0.55, 1e-5);
+  testing::WriteFile(dir.File("out.json"), R"({"regions": [{"label": "paper", "rect": [150, 150, 100, 10]}]})");
+  EXPECT_THROW(LoadRegions(dir.File("out.json"), 200, 200), InputError);
+  testing::WriteFile(dir.File("label.json"), R"({"regions": [{"label": "sky", "rect": [0, 0, 10, 10]}]})");
+  EXPECT_THROW(LoadRegions(dir.File("label.json"), 200, 200), InputError);
+}
+
+TEST(Calibrate, SharedScansSmoke) {
+  if (!testing::SharedAvailable()) GTEST_SKIP() << "../shared not present";
+  for (const auto& entry : std::filesystem::directory_iterator(testing::SharedPath("scans"))) {
+    const std::string ext = entry.path().extension().string();
+    if (ext != ".png" && ext != ".jpg") continue;
+    const Scan scan = LoadScan(entry.path().string());
+    const LineCalibration lines = CalibrateLines(scan, cv::Mat(), LineCalibrationOptions{});
+    const std::string name = entry.path().filename().string();
+    EXPECT_GT(lines.line_pixels, 500u) << name;
+    EXPECT_LT(lines.line_pixels, size_t(scan.rgb.total() / 4)) << name;
+    EXPECT_GE(lines.brightness_low, 0.0) << name;
+    EXPECT_LT(lines.brightness_low, lines.brightness_high) << name;
+    EXPECT_LE(lines.brightness_high, 1.0) << name;
+    EXPECT_GE(lines.width_px_median, 1.0) << name;
+    EXPECT_LE(lines.width_px_median, 6.0) << name;
+    const ToneCalibration tones = EstimateTones(scan, lines.mask);
+    EXPECT_GT(tones.paper_brightness, 0.15) << name;
+    EXPECT_LT(tones.paper_brightness, 0.95) << name;
+    EXPECT_LT(tones.ambient_brightness, tones.light_high) << name;
+  }
+}
+
+TEST(Calibrate, FitWritesAStyleThatRenderAccepts) {
+  if (!testing::SharedAvailable()) GTEST_SKIP() << "../shared not present";
+  StyleFitOptions o;
+  o.scan_path = testing::SharedPath("scans/02_veronese_allegory_victory_pen_bistre_white_on_grey_blue.png");
+  o.guides_path = std::string(CAMPELO_SOURCE_DIR) + "/docs/calibration/veronese_guides.svg";
+  const StyleFitResult r = FitStyle(o);
+  ASSERT_TRUE(r.light.has_value());
+  EXPECT_EQ(r.guides->guides.size(), 6u);
+  testing::TempDir dir;
+  SaveStyle(r.style, dir.File("style.json"));
+  const Style back = LoadStyle(dir.File("style.json"));
+  EXPECT_NEAR(back.lines.brightness_dark, r.lines.brightness_low, 1e-6);
+  EXPECT_NEAR(glm::length(back.light.direction - glm::vec3(r.light->direction)), 0.0, 1e-5);
+}
+
+}  // namespace
+}  // namespace campelo
