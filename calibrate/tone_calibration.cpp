@@ -182,8 +182,17 @@ ToneCalibration EstimateTones(const Scan& scan, const cv::Mat& line_mask) {
   t.ambient_brightness = Quantile(all, 0.05);
   t.light_low = Quantile(all, 0.90);
   t.light_high = Quantile(all, 0.99);
-  t.specular_brightness = Quantile(all, 0.998);
-  t.specular_fraction = 0.01 / 0.10;  // above p99 among the pixels above p90
+  // Highlights: pixels past the midpoint between the top of the lit range and white, as a share
+  // of everything at least as bright as the lit range's bottom.
+  const double highlight = 0.5 * (t.light_high + 1.0);
+  size_t lit = 0, specular = 0;
+  std::vector<float> highlights;
+  for (float v : all) {
+    lit += v >= t.light_low;
+    if (v >= highlight) highlights.push_back(v), ++specular;
+  }
+  t.specular_brightness = highlights.empty() ? std::min(1.0, t.light_high + 0.05) : Quantile(highlights, 0.5);
+  t.specular_fraction = lit ? double(specular) / double(lit) : 0.0;
   MapToStyle(&t);
   return t;
 }

@@ -38,7 +38,8 @@ struct ToneCalibration {
 // line_mask (CV_8UC1, may be empty): line pixels left out of every tone.
 ToneCalibration CalibrateTones(const Scan& scan, const std::vector<ToneRegion>& regions,
                                const cv::Mat& line_mask);
-// Without regions: paper = the modal tone, darkest = p5, light = p90–p99, specular = above p99.
+// Without regions: paper = the modal tone, darkest = p5, light = p90–p99, highlights = brighter
+// than halfway from p99 to white.
 ToneCalibration EstimateTones(const Scan& scan, const cv::Mat& line_mask);
 
 }  // namespace campelo
