@@ -15,5 +15,6 @@ Action AddSurveyCommand(CLI::App& app);
 Action AddBenchCommand(CLI::App& app);
 Action AddMeshCommand(CLI::App& app);
 Action AddCalibrateCommand(CLI::App& app);
+Action AddEvaluateCommand(CLI::App& app);
 
 }  // namespace campelo::cli

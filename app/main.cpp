@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   actions["bench"] = campelo::cli::AddBenchCommand(app);
   actions["mesh"] = campelo::cli::AddMeshCommand(app);
   actions["calibrate"] = campelo::cli::AddCalibrateCommand(app);
+  actions["evaluate"] = campelo::cli::AddEvaluateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -110,5 +110,14 @@ if [ -f "$shared/scans/02_veronese_allegory_victory_pen_bistre_white_on_grey_blu
   check "render with the fitted style" test -s "$tmp/fitted.png"
 fi
 
+# Evaluate: a pairs file with a rect outside the image fails and writes nothing; a good one writes all.
+"$campelo" render --size 128x128 -o "$tmp/ev_render.png" >/dev/null
+printf '{"pairs": [{"name": "bad", "render": {"image": "ev_render.png", "rect": [100, 100, 60, 60]}, "drawing": {"image": "ev_render.png"}}]}' >"$tmp/pairs_bad.json"
+expect_error "evaluate rect outside" "leaves the 128x128 image" "$tmp/ev_bad" -- evaluate "$tmp/pairs_bad.json" --out "$tmp/ev_bad"
+printf '{"pairs": [{"name": "self", "characteristic": "lines", "render": {"image": "ev_render.png"}, "drawing": {"image": "ev_render.png", "polygon": [[0,0],[128,0],[128,128]]}}]}' >"$tmp/pairs.json"
+"$campelo" evaluate "$tmp/pairs.json" --json --out "$tmp/ev" >"$tmp/ev.json"
+check "evaluate json" grep -q '"lines_score"' "$tmp/ev.json"
+for f in results.json scores.csv scores.md contact_sheet.png; do check "evaluate writes $f" test -s "$tmp/ev/$f"; done
+
 echo "$passed passed, $failed failed"
 [ $failed -eq 0 ]

@@ -1,0 +1,32 @@
+// `campelo evaluate PAIRS.json [--out DIR] [--json]`.
+#include <iostream>
+#include <memory>
+
+#include "app/commands.h"
+#include "evaluate/evaluate_job.h"
+
+namespace campelo::cli {
+
+Action AddEvaluateCommand(CLI::App& app) {
+  struct Flags {
+    std::string pairs, out;
+    bool json = false;
+  };
+  auto f = std::make_shared<Flags>();
+  CLI::App* sub =
+      app.add_subcommand("evaluate", "Score renders against crops of drawings (paper §3.2, §3.6)");
+  sub->add_option("PAIRS", f->pairs, "pairs .json")->required();
+  sub->add_option("--out", f->out, "folder for results.json, scores.csv/.md and contact_sheet.png");
+  sub->add_flag("--json", f->json, "print JSON");
+  return [f]() {
+    const std::vector<PairResult> results = EvaluatePairs(LoadPairs(f->pairs), f->pairs);
+    if (!f->out.empty()) WriteEvaluationDir(results, f->out);
+    if (f->json)
+      std::cout << EvaluationToJson(results).dump(2) << "\n";
+    else
+      std::cout << EvaluationToMarkdown(results);
+    return 0;
+  };
+}
+
+}  // namespace campelo::cli
