@@ -73,8 +73,8 @@ struct ShadowStyle {
 };
 
 struct PaperStyle {
-  glm::vec3 color{0.49f, 0.565f, 0.64f};  // the blue prepared paper; also the background
-  glm::vec3 background{0.49f, 0.565f, 0.64f};
+  glm::vec3 color{0.55f, 0.635f, 0.72f};  // the blue prepared paper; also the background
+  glm::vec3 background{0.55f, 0.635f, 0.72f};
   // Amplitude of the paper's grain (multiplicative value noise on the final image); 0 = none.
   float grain = 0.035f;
   float grain_scale_px = 2.5f;  // feature size of the grain at the reference height

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
@@ -83,9 +84,11 @@ TEST_F(EvaluateShared, CampeloOutscoresTheOtherStylesOnHeadCrops) {
   const std::vector<std::pair<std::string, std::string>> models = {{"models/igea.ply", "+y"},
                                                                    {"models/nefertiti.obj", "+z"}};
   const std::vector<std::pair<std::string, std::vector<glm::dvec2>>> heads = {
-      {kVeronese, Rect(410, 378, 100, 125)},
-      {kParmigianino, Rect(650, 420, 200, 190)},
-      {kParmigianino, Rect(70, 295, 145, 155)}};
+      {kVeronese, Rect(410, 378, 100, 125)},          // the Victory
+      {kParmigianino, Rect(650, 420, 200, 190)},      // the woman in profile, right
+      {kParmigianino, Rect(70, 295, 145, 155)},       // the man in shadow, left
+      {kParmigianino, Rect(345, 215, 130, 140)},      // the Madonna
+      {kParmigianino, Rect(480, 145, 130, 140)}};     // the man at the top
   std::map<std::string, std::vector<double>> scores;  // preset → score per comparison
   for (size_t m = 0; m < models.size(); ++m) {
     for (const char* preset : {"campelo", "phong", "toon", "lines"}) {
@@ -95,8 +98,20 @@ TEST_F(EvaluateShared, CampeloOutscoresTheOtherStylesOnHeadCrops) {
       job.camera.width = job.camera.height = 512;
       ParseAxis(models[m].second, &job.camera.model_up);
       job.output_path = dir.File(std::to_string(m) + preset + ".png");
+      job.passes_dir = dir.File(std::to_string(m) + preset);
       RunRenderJob(job);
-      const Crop render = MakeCrop(LoadScan(job.output_path).rgb, {}, job.output_path);
+      // Same topology: the render cropped to the head, as the drawing's crop is.
+      const cv::Mat mask = LoadMask(job.passes_dir + "/mask.png", 512, 512);
+      std::vector<cv::Point> covered;
+      cv::findNonZero(mask, covered);
+      // A margin of paper around it, as a person cropping a head would leave.
+      cv::Rect box = cv::boundingRect(covered);
+      const int margin = int(0.08 * std::max(box.width, box.height));
+      box = cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin,
+                     box.height + 2 * margin) &
+            cv::Rect(0, 0, 512, 512);
+      const Crop render = MakeCrop(LoadScan(job.output_path).rgb,
+                                   Rect(box.x, box.y, box.width, box.height), job.output_path);
       const CropFeatures rf = ComputeFeatures(render);
       for (const auto& [scan, rect] : heads) {
         const CropFeatures df =
@@ -104,6 +119,11 @@ TEST_F(EvaluateShared, CampeloOutscoresTheOtherStylesOnHeadCrops) {
         scores[preset].push_back(OverallScore("both", CompareCrops(rf, df)));
       }
     }
+  }
+  for (const auto& [preset, values] : scores) {
+    std::string row = preset;
+    for (double v : values) row += " " + std::to_string(v);
+    std::cout << row << "\n";
   }
   for (const char* other : {"phong", "toon", "lines"}) {
     int wins = 0;
