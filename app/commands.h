@@ -16,5 +16,6 @@ Action AddBenchCommand(CLI::App& app);
 Action AddMeshCommand(CLI::App& app);
 Action AddCalibrateCommand(CLI::App& app);
 Action AddEvaluateCommand(CLI::App& app);
+Action AddTuneCommand(CLI::App& app);
 
 }  // namespace campelo::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   actions["mesh"] = campelo::cli::AddMeshCommand(app);
   actions["calibrate"] = campelo::cli::AddCalibrateCommand(app);
   actions["evaluate"] = campelo::cli::AddEvaluateCommand(app);
+  actions["tune"] = campelo::cli::AddTuneCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

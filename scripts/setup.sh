@@ -9,6 +9,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libembree-dev libopenimageio-dev openimageio-tools libopencv-dev libceres-dev
   libglm-dev libtbb-dev libcli11-dev nlohmann-json3-dev libgtest-dev
+  xvfb xauth   # the tuning window's test runs under Xvfb
 )
 
 if [[ "${CAMPELO_SKIP_APT:-0}" != 1 ]]; then

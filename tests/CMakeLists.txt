@@ -22,3 +22,7 @@ add_test(NAME survey_r_golden
     Rscript ${CMAKE_CURRENT_SOURCE_DIR}/survey_golden.R ${PROJECT_SOURCE_DIR}/../shared/data/survey/votes.csv | \
     diff - ${CMAKE_CURRENT_SOURCE_DIR}/golden/survey_r.json")
 set_tests_properties(survey_r_golden PROPERTIES SKIP_RETURN_CODE 77)
+
+# The tuning window under Xvfb (skipped without xvfb-run).
+add_test(NAME tune_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_test.sh $<TARGET_FILE:campelo>)
+set_tests_properties(tune_under_xvfb PROPERTIES SKIP_RETURN_CODE 77)
