@@ -10,10 +10,11 @@
 #include "calibrate/light_accuracy.h"
 #include "calibrate/style_fit.h"
 #include "render/error.h"
+#include "render/provenance.h"
 
 namespace campelo::cli {
 
-Action AddCalibrateCommand(CLI::App& app) {
+Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
   struct Flags {
     std::string which, scan, mask, guides, regions, report, output, preset = "campelo";
     bool json = false;
@@ -62,7 +63,7 @@ Action AddCalibrateCommand(CLI::App& app) {
   accuracy->add_option("--seed", f->accuracy.seed, "random seed")->capture_default_str();
   accuracy->add_flag("--json", f->json, "print JSON");
 
-  return [f, cal]() {
+  return [f, cal, command_line]() {
     const std::string which = cal->get_subcommands().front()->get_name();
     nlohmann::json result;
     if (which == "lines") {
@@ -120,6 +121,9 @@ Action AddCalibrateCommand(CLI::App& app) {
                 {"elevation_median_error_deg", a.elevation_median_error_deg},
                 {"elevation_p95_error_deg", a.elevation_p95_error_deg},
                 {"point_model_chosen_rate", a.point_model_chosen_rate}};
+    }
+    if (!f->report.empty() && which != "light-accuracy") {
+      WriteProvenance(f->report, *command_line, {f->scan, f->mask, f->guides, f->regions});
     }
     if (f->json) {
       std::cout << result.dump(2) << "\n";

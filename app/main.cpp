@@ -13,16 +13,19 @@ int main(int argc, char** argv) {
       "campelo — scans of sculptures drawn as quill pen, sepia wash and white gouache on blue "
       "paper"};
   app.require_subcommand(1);
+  auto command_line = std::make_shared<std::string>();
+  for (int i = 0; i < argc; ++i) *command_line += (i ? " " : "") + std::string(argv[i]);
   std::map<std::string, campelo::cli::Action> actions;
   actions["info"] = campelo::cli::AddInfoCommand(app);
   actions["render"] = campelo::cli::AddRenderCommand(app);
   actions["style"] = campelo::cli::AddStyleCommand(app);
-  actions["survey"] = campelo::cli::AddSurveyCommand(app);
+  actions["survey"] = campelo::cli::AddSurveyCommand(app, command_line);
   actions["bench"] = campelo::cli::AddBenchCommand(app);
   actions["mesh"] = campelo::cli::AddMeshCommand(app);
-  actions["calibrate"] = campelo::cli::AddCalibrateCommand(app);
-  actions["evaluate"] = campelo::cli::AddEvaluateCommand(app);
+  actions["calibrate"] = campelo::cli::AddCalibrateCommand(app, command_line);
+  actions["evaluate"] = campelo::cli::AddEvaluateCommand(app, command_line);
   actions["tune"] = campelo::cli::AddTuneCommand(app);
+  actions["export"] = campelo::cli::AddExportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

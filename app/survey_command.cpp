@@ -5,11 +5,12 @@
 
 #include "app/commands.h"
 #include "render/error.h"
+#include "render/provenance.h"
 #include "survey/survey_report.h"
 
 namespace campelo::cli {
 
-Action AddSurveyCommand(CLI::App& app) {
+Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
   struct Flags {
     SurveyOptions options;
     std::string thresholds = "4.5,6", format = "md", out_dir, control = "5,11";
@@ -39,7 +40,7 @@ Action AddSurveyCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--out", f->out_dir,
                   "folder for every table (CSV, Markdown), the JSON and the plots");
-  return [f]() {
+  return [f, command_line]() {
     SurveyOptions o = f->options;
     auto pair = [](const std::string& flag, const std::string& text, double* a, double* b) {
       const size_t comma = text.find(',');
@@ -59,7 +60,12 @@ Action AddSurveyCommand(CLI::App& app) {
     pair("--control", f->control, &c1, &c2);
     o.control_pair = {int(c1), int(c2)};
     const SurveyReport report = AnalyzeSurvey(o);
-    if (!f->out_dir.empty()) WriteSurveyReportDir(report, f->out_dir);
+    if (!f->out_dir.empty()) {
+      WriteSurveyReportDir(report, f->out_dir);
+      WriteProvenance(f->out_dir, *command_line,
+                      {o.votes_path, o.questions_path, o.published_path, o.published_subjects_path,
+                       o.rules_path});
+    }
     if (f->format == "json")
       std::cout << ReportToJson(report).dump(2) << "\n";
     else if (f->format == "csv")

@@ -10,6 +10,7 @@ PACKAGES=(
   libembree-dev libopenimageio-dev openimageio-tools libopencv-dev libceres-dev
   libglm-dev libtbb-dev libcli11-dev nlohmann-json3-dev libgtest-dev
   xvfb xauth   # the tuning window's test runs under Xvfb
+  jupyter-nbconvert python3-ipykernel python3-nbformat python3-pandas python3-matplotlib  # notebook tests
 )
 
 if [[ "${CAMPELO_SKIP_APT:-0}" != 1 ]]; then

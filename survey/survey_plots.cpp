@@ -102,6 +102,15 @@ void WriteSurveyReportDir(const SurveyReport& r, const std::string& dir) {
     WriteTextAtomically((d / name).string(), content);
   };
   text("questions.csv", QuestionsCsv(r));
+  std::string votes = "subject";
+  for (int q : r.votes.questions) votes += ",q" + std::to_string(q);
+  votes += "\n";
+  for (size_t i = 0; i < r.votes.subjects.size(); ++i) {
+    votes += r.votes.subjects[i];
+    for (const auto& v : r.votes.votes[i]) votes += "," + (v ? std::to_string(*v) : std::string());
+    votes += "\n";
+  }
+  text("votes.csv", votes);
   text("subjects.csv", SubjectsCsv(r));
   text("rules.csv", r.rules_csv);
   text("report.md", ReportToMarkdown(r));

@@ -26,3 +26,8 @@ set_tests_properties(survey_r_golden PROPERTIES SKIP_RETURN_CODE 77)
 # The tuning window under Xvfb (skipped without xvfb-run).
 add_test(NAME tune_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_test.sh $<TARGET_FILE:campelo>)
 set_tests_properties(tune_under_xvfb PROPERTIES SKIP_RETURN_CODE 77)
+
+# Report folders exported as notebooks, validated and re-executed (skipped without Jupyter).
+add_test(NAME notebooks_execute
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/notebook_test.sh $<TARGET_FILE:campelo> ${PROJECT_SOURCE_DIR}/../shared)
+set_tests_properties(notebooks_execute PROPERTIES SKIP_RETURN_CODE 77)
