@@ -46,10 +46,15 @@ const Slider kSliders[] = {
     {"shadows", "shadows.pcf_radius", 0.0, 8.0},
     {"shadows", "shadows.bias_texels", 0.0, 10.0},
     {"paper", "paper.grain", 0.0, 0.2},
+    // The light, as calibrate/ reports it: image-plane azimuth and elevation out of the picture.
+    {"light", "light.azimuth", 0.0, 360.0},
+    {"light", "light.elevation", 0.0, 90.0},
 };
 
 struct Ui {
   TuneSession* session = nullptr;
+  double light_azimuth = 0, light_elevation = 45;
+  bool ready = false;  // trackbar callbacks fired while the bars are being placed change nothing
   bool dirty = true, dragging = false;
   int last_x = 0, last_y = 0;
   std::string error;
@@ -78,7 +83,8 @@ void Run(Ui& ui, const std::string& command) {
 
 const char* kHelp =
     "drag: orbit   wheel: zoom   s: save style   p: save PNG   r: reset   h: help   q: quit\n"
-    "trackbars: the style by stage (lines, shading, shadows, paper); 'light' sets the light";
+    "trackbars: the style by stage (lines, shading, shadows, paper) and the light (azimuth, "
+    "elevation)";
 
 }  // namespace
 
@@ -144,7 +150,14 @@ Action AddTuneCommand(CLI::App& app) {
     static std::vector<std::pair<Ui*, const Slider*>> bindings;
     bindings.clear();
     for (const Slider& s : kSliders) bindings.emplace_back(&ui, &s);
-    const auto keys = session.NumericKeys();
+    auto keys = session.NumericKeys();
+    {
+      const glm::vec3 d = glm::normalize(session.style().light.direction);
+      ui.light_azimuth = std::fmod(glm::degrees(std::atan2(d.y, d.x)) + 360.0, 360.0);
+      ui.light_elevation = std::clamp(double(glm::degrees(std::asin(d.z))), 0.0, 90.0);
+      keys.emplace_back("light.azimuth", ui.light_azimuth);
+      keys.emplace_back("light.elevation", ui.light_elevation);
+    }
     for (auto& binding : bindings) {
       const Slider& s = *binding.second;
       const std::string window = std::string("campelo ") + s.stage;
@@ -165,12 +178,22 @@ Action AddTuneCommand(CLI::App& app) {
           [](int pos, void* data) {
             auto* b = static_cast<std::pair<Ui*, const Slider*>*>(data);
             const double v = b->second->lo + (b->second->hi - b->second->lo) * pos / double(kSteps);
-            Run(*b->first, std::string("set ") + b->second->key + " " + std::to_string(v));
+            Ui& u = *b->first;
+            if (!u.ready) return;
+            const std::string key = b->second->key;
+            if (key == "light.azimuth" || key == "light.elevation") {
+              (key == "light.azimuth" ? u.light_azimuth : u.light_elevation) = v;
+              Run(u, "light " + std::to_string(u.light_azimuth) + " " +
+                         std::to_string(u.light_elevation));
+            } else {
+              Run(u, "set " + key + " " + std::to_string(v));
+            }
           },
           &binding);
       cv::setTrackbarPos(std::string(s.key).substr(std::string(s.key).find('.') + 1), window,
                          std::clamp(position, 0, kSteps));
     }
+    ui.ready = true;
     size_t next = 0;
     double score = -1;
     std::cout << kHelp << "\n";
