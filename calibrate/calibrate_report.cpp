@@ -145,7 +145,8 @@ std::string WriteLinesReport(const std::string& dir, const Scan& scan, const Lin
   md << "## Lines (paper §3.3.1)\n\n"
      << "- mask: "
      << (c.mask_given ? "given"
-                      : "extracted automatically (black top-hat and ridge filter; `line_mask_extracted.png`)")
+                      : "extracted automatically (black top-hat and ridge filter; "
+                        "`line_mask_extracted.png`)")
      << ", " << c.line_pixels << " pixels: " << c.core_pixels << " stroke cores, "
      << c.fringe_pixels << " fringe (left out)\n"
      << "- core brightness: " << F(c.brightness_low) << " – " << F(c.brightness_high)

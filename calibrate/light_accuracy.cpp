@@ -5,16 +5,10 @@
 #include <random>
 
 #include "calibrate/light_fit.h"
+#include "survey/stats.h"
 
 namespace campelo {
 namespace {
-
-double Quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  const double h = (v.size() - 1) * q;
-  const size_t i = size_t(std::floor(h));
-  return i + 1 < v.size() ? v[i] + (h - i) * (v[i + 1] - v[i]) : v.back();
-}
 
 double AngleError(double a, double b) {
   double d = std::fmod(std::abs(a - b), 360.0);
@@ -77,8 +71,8 @@ LightAccuracy MeasureLightAccuracy(const LightAccuracyOptions& o) {
     }
   }
   LightAccuracy r;
-  r.azimuth_median_error_deg = Quantile(clean_errors, 0.5);
-  r.azimuth_p95_error_deg = Quantile(clean_errors, 0.95);
+  r.azimuth_median_error_deg = stats::Quantile(clean_errors, 0.5);
+  r.azimuth_p95_error_deg = stats::Quantile(clean_errors, 0.95);
   r.ci95_coverage = double(covered) / o.trials;
   double sum = 0, sum2 = 0;
   for (double s : sigmas) sum += s;
@@ -87,9 +81,9 @@ LightAccuracy MeasureLightAccuracy(const LightAccuracyOptions& o) {
   r.sigma_empirical_deg = std::sqrt(sum2 / o.trials);
   r.outlier_flagged_rate = double(flagged) / o.trials;
   r.false_flag_rate = double(false_flags) / clean_guides;
-  r.outlier_azimuth_median_error_deg = Quantile(outlier_errors, 0.5);
-  r.elevation_median_error_deg = Quantile(elevation_errors, 0.5);
-  r.elevation_p95_error_deg = Quantile(elevation_errors, 0.95);
+  r.outlier_azimuth_median_error_deg = stats::Quantile(outlier_errors, 0.5);
+  r.elevation_median_error_deg = stats::Quantile(elevation_errors, 0.5);
+  r.elevation_p95_error_deg = stats::Quantile(elevation_errors, 0.95);
   r.point_model_chosen_rate = double(point_chosen) / o.trials;
   return r;
 }

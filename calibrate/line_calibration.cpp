@@ -6,19 +6,10 @@
 #include <opencv2/ximgproc.hpp>
 
 #include "render/error.h"
+#include "survey/stats.h"
 
 namespace campelo {
-namespace {
-
-double Quantile(std::vector<float> v, double q) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const double h = (v.size() - 1) * q;
-  const size_t i = size_t(std::floor(h));
-  return i + 1 < v.size() ? v[i] + (h - i) * (v[i + 1] - v[i]) : v.back();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 cv::Mat ExtractLineMask(const Scan& scan, const LineCalibrationOptions& o) {
   const cv::Mat& b = scan.brightness;
@@ -95,9 +86,9 @@ LineCalibration CalibrateLines(const Scan& scan, const cv::Mat& given_mask,
   }
   c.core_pixels = c.core_brightness.size();
   c.fringe_pixels = c.fringe_brightness.size();
-  c.brightness_low = Quantile(c.core_brightness, 0.05);
-  c.brightness_high = Quantile(c.core_brightness, 0.95);
-  c.brightness_median = Quantile(c.core_brightness, 0.5);
+  c.brightness_low = stats::Quantile(c.core_brightness, 0.05);
+  c.brightness_high = stats::Quantile(c.core_brightness, 0.95);
+  c.brightness_median = stats::Quantile(c.core_brightness, 0.5);
   // Width along the skeleton. The distance transform gives 2d - 1 pixels across for a pixel-centre
   // distance d to the background, which cannot tell a 2-pixel stroke from a 1-pixel one (both
   // have d = 1); the mask area over the skeleton length in a 7×7 window around each skeleton
@@ -115,10 +106,10 @@ LineCalibration CalibrateLines(const Scan& scan, const cv::Mat& given_mask,
             std::max(1.0f, area.at<float>(y, x) / std::max(length.at<float>(y, x), 1.0f)));
         dt_widths.push_back(std::max(1.0f, 2.0f * distance.at<float>(y, x) - 1.0f));
       }
-  c.width_px_dt_median = Quantile(dt_widths, 0.5);
-  c.width_px_median = Quantile(c.widths_px, 0.5);
-  c.width_px_p10 = Quantile(c.widths_px, 0.1);
-  c.width_px_p90 = Quantile(c.widths_px, 0.9);
+  c.width_px_dt_median = stats::Quantile(dt_widths, 0.5);
+  c.width_px_median = stats::Quantile(c.widths_px, 0.5);
+  c.width_px_p10 = stats::Quantile(c.widths_px, 0.1);
+  c.width_px_p90 = stats::Quantile(c.widths_px, 0.9);
   c.width_fraction_of_height = c.width_px_median / double(c.image_height);
   return c;
 }

@@ -7,17 +7,10 @@
 
 #include "render/error.h"
 #include "render/file_util.h"
+#include "survey/stats.h"
 
 namespace campelo {
 namespace {
-
-double Quantile(std::vector<float> v, double q) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const double h = (v.size() - 1) * q;
-  const size_t i = size_t(std::floor(h));
-  return i + 1 < v.size() ? v[i] + (h - i) * (v[i + 1] - v[i]) : v.back();
-}
 
 // Trimmed mean RGB (brightness 10th–90th percentile) of the selected pixels.
 glm::vec3 RobustMeanColor(const Scan& scan, const cv::Mat& select) {
@@ -25,7 +18,7 @@ glm::vec3 RobustMeanColor(const Scan& scan, const cv::Mat& select) {
   for (int y = 0; y < select.rows; ++y)
     for (int x = 0; x < select.cols; ++x)
       if (select.at<uchar>(y, x)) b.push_back(scan.brightness.at<float>(y, x));
-  const double lo = Quantile(b, 0.1), hi = Quantile(b, 0.9);
+  const double lo = stats::Quantile(b, 0.1), hi = stats::Quantile(b, 0.9);
   glm::dvec3 sum(0.0);
   size_t n = 0;
   for (int y = 0; y < select.rows; ++y)
@@ -148,12 +141,12 @@ ToneCalibration CalibrateTones(const Scan& scan, const std::vector<ToneRegion>& 
   t.paper_color = RobustMeanColor(scan, paper);
   t.paper_brightness = 0.299 * t.paper_color.r + 0.587 * t.paper_color.g + 0.114 * t.paper_color.b;
   t.ambient_brightness =
-      t.pixels_darkest ? Quantile(Values(scan, darkest), 0.5) : t.paper_brightness;
+      t.pixels_darkest ? stats::Quantile(Values(scan, darkest), 0.5) : t.paper_brightness;
   const std::vector<float> lit = Values(scan, light);
-  t.light_low = lit.empty() ? t.ambient_brightness : Quantile(lit, 0.1);
-  t.light_high = lit.empty() ? t.ambient_brightness + 0.2 : Quantile(lit, 0.9);
-  t.specular_brightness =
-      t.pixels_specular ? Quantile(Values(scan, specular), 0.5) : std::min(1.0, t.light_high + 0.1);
+  t.light_low = lit.empty() ? t.ambient_brightness : stats::Quantile(lit, 0.1);
+  t.light_high = lit.empty() ? t.ambient_brightness + 0.2 : stats::Quantile(lit, 0.9);
+  t.specular_brightness = t.pixels_specular ? stats::Quantile(Values(scan, specular), 0.5)
+                                            : std::min(1.0, t.light_high + 0.1);
   t.specular_fraction = (t.pixels_light + t.pixels_specular)
                             ? double(t.pixels_specular) / double(t.pixels_light + t.pixels_specular)
                             : 0.01;
@@ -179,9 +172,9 @@ ToneCalibration EstimateTones(const Scan& scan, const cv::Mat& line_mask) {
   t.paper_color = RobustMeanColor(scan, paper);
   t.paper_brightness = 0.299 * t.paper_color.r + 0.587 * t.paper_color.g + 0.114 * t.paper_color.b;
   t.pixels_paper = cv::countNonZero(paper);
-  t.ambient_brightness = Quantile(all, 0.05);
-  t.light_low = Quantile(all, 0.90);
-  t.light_high = Quantile(all, 0.99);
+  t.ambient_brightness = stats::Quantile(all, 0.05);
+  t.light_low = stats::Quantile(all, 0.90);
+  t.light_high = stats::Quantile(all, 0.99);
   // Highlights: pixels past the midpoint between the top of the lit range and white, as a share
   // of everything at least as bright as the lit range's bottom.
   const double highlight = 0.5 * (t.light_high + 1.0);
@@ -191,7 +184,8 @@ ToneCalibration EstimateTones(const Scan& scan, const cv::Mat& line_mask) {
     lit += v >= t.light_low;
     if (v >= highlight) highlights.push_back(v), ++specular;
   }
-  t.specular_brightness = highlights.empty() ? std::min(1.0, t.light_high + 0.05) : Quantile(highlights, 0.5);
+  t.specular_brightness =
+      highlights.empty() ? std::min(1.0, t.light_high + 0.05) : stats::Quantile(highlights, 0.5);
   t.specular_fraction = lit ? double(specular) / double(lit) : 0.0;
   MapToStyle(&t);
   return t;

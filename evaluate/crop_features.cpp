@@ -7,19 +7,12 @@
 #include "calibrate/line_calibration.h"
 #include "calibrate/scan_image.h"
 #include "render/error.h"
+#include "survey/stats.h"
 
 namespace campelo {
 namespace {
 
 constexpr int kToneBins = 48;
-
-double Quantile(std::vector<float> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double h = (v.size() - 1) * q;
-  const size_t i = size_t(std::floor(h));
-  return i + 1 < v.size() ? v[i] + (h - i) * (v[i + 1] - v[i]) : v.back();
-}
 
 std::vector<double> Histogram(const std::vector<float>& values, double lo, double hi, int bins) {
   std::vector<double> h(bins, 0.0);
@@ -142,8 +135,8 @@ CropFeatures ComputeFeatures(const Crop& crop) {
   const double n = std::max<size_t>(1, other_tones.size());
   f.shadow_fraction = shadow / n;
   f.highlight_fraction = highlight / n;
-  f.dark_p5 = Quantile(other_tones, 0.05);
-  f.light_p95 = Quantile(other_tones, 0.95);
+  f.dark_p5 = stats::Quantile(other_tones, 0.05);
+  f.light_p95 = stats::Quantile(other_tones, 0.95);
   cv::Mat tone = b - crop.paper, blurred, bx, by, magnitude;
   cv::GaussianBlur(tone, blurred, cv::Size(0, 0), 2.0);
   cv::Sobel(blurred, bx, CV_32F, 1, 0, 3, 1.0 / 8.0);

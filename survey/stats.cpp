@@ -144,6 +144,18 @@ Interval BootstrapMeanInterval(const std::vector<double>& x, double level, int r
   return {quantile(0.5 * alpha), quantile(1.0 - 0.5 * alpha)};
 }
 
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double h = double(v.size() - 1) * q;
+  const size_t i = size_t(std::floor(h));
+  return i + 1 < v.size() ? v[i] + (h - double(i)) * (v[i + 1] - v[i]) : v.back();
+}
+
+double Quantile(const std::vector<float>& v, double q) {
+  return Quantile(std::vector<double>(v.begin(), v.end()), q);
+}
+
 std::vector<double> Ranks(const std::vector<double>& x) {
   std::vector<size_t> order(x.size());
   std::iota(order.begin(), order.end(), 0);

@@ -35,6 +35,10 @@ Interval TInterval(const std::vector<double>& x, double level);
 Interval BootstrapMeanInterval(const std::vector<double>& x, double level, int resamples,
                                uint64_t seed);
 
+// Type-7 quantile (R's default): linear between order statistics; 0 for an empty input.
+double Quantile(std::vector<double> values, double q);
+double Quantile(const std::vector<float>& values, double q);
+
 // Ranks 1..n with ties given their average rank.
 std::vector<double> Ranks(const std::vector<double>& x);
 // Pearson correlation; 0 when either side is constant.
