@@ -73,7 +73,7 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
       const LineCalibration c = CalibrateLines(scan, mask, LineCalibrationOptions{});
       result = LinesToJson(c);
       if (!f->report.empty())
-        WriteCalibrationSummary(f->report, "Line calibration", WriteLinesReport(f->report, scan, c),
+        WriteCalibrationSummary(f->report, "Line calibration", WriteLinesReport(f->report, c),
                                 result);
     } else if (which == "light") {
       const GuideSet guides = LoadGuides(f->guides);

@@ -97,7 +97,7 @@ json TonesToJson(const ToneCalibration& t) {
                 {"specular", t.pixels_specular}}}};
 }
 
-std::string WriteLinesReport(const std::string& dir, const Scan& scan, const LineCalibration& c) {
+std::string WriteLinesReport(const std::string& dir, const LineCalibration& c) {
   std::filesystem::create_directories(dir);
   constexpr int kBins = 50;
   std::vector<int> core(kBins, 0), fringe(kBins, 0);
@@ -155,7 +155,6 @@ std::string WriteLinesReport(const std::string& dir, const Scan& scan, const Lin
      << F(c.width_px_p10, 2) << ", p90 " << F(c.width_px_p90, 2) << "), "
      << F(100.0 * c.width_fraction_of_height, 3) << "% of the image height\n\n"
      << "![histogram](line_histogram.png)\n\n";
-  (void)scan;
   return md.str();
 }
 

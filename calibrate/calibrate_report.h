@@ -19,8 +19,7 @@ nlohmann::json TonesToJson(const ToneCalibration& tones);
 
 // Each writes its CSVs and plots into dir (created if missing) and returns Markdown for the
 // summary. scan may be null (the guides are then drawn on a blank canvas).
-std::string WriteLinesReport(const std::string& dir, const Scan& scan,
-                             const LineCalibration& lines);
+std::string WriteLinesReport(const std::string& dir, const LineCalibration& lines);
 std::string WriteLightReport(const std::string& dir, const GuideSet& guides, const LightFit& fit,
                              const Scan* scan);
 std::string WriteTonesReport(const std::string& dir, const ToneCalibration& tones);

@@ -11,7 +11,8 @@ namespace campelo {
 
 StyleFitResult FitStyle(const StyleFitOptions& o) {
   StyleFitResult r;
-  const Scan scan = LoadScan(o.scan_path);
+  r.scan = LoadScan(o.scan_path);
+  const Scan& scan = r.scan;
   const cv::Mat mask =
       o.mask_path.empty() ? cv::Mat() : LoadMask(o.mask_path, scan.rgb.cols, scan.rgb.rows);
   r.lines = CalibrateLines(scan, mask, o.lines);
@@ -51,9 +52,9 @@ nlohmann::json StyleFitResult::ToJson() const {
 
 void WriteStyleFitReport(const StyleFitResult& r, const StyleFitOptions& o,
                          const std::string& dir) {
-  const Scan scan = LoadScan(o.scan_path);
+  const Scan& scan = r.scan;
   std::string md = "Scan: `" + o.scan_path + "`\n\n";
-  md += WriteLinesReport(dir, scan, r.lines);
+  md += WriteLinesReport(dir, r.lines);
   if (r.light) md += WriteLightReport(dir, *r.guides, *r.light, &scan);
   md += WriteTonesReport(dir, r.tones);
   const std::string style_path = (std::filesystem::path(dir) / "style.json").string();

@@ -23,6 +23,7 @@ struct StyleFitOptions {
 };
 
 struct StyleFitResult {
+  Scan scan;  // kept for the report, which draws the guides over it
   Style style;
   LineCalibration lines;
   std::optional<GuideSet> guides;

@@ -89,6 +89,12 @@ json TableOutput(const std::string& csv_path, int count, size_t max_rows = 40) {
         {"data", {{"text/plain", Lines(text.str())}, {"text/html", Lines(html.str())}}}}});
 }
 
+// A code cell that loads a CSV and shows it, with the table pre-filled as its output.
+json TableCell(const std::string& source, const std::string& csv_path, int* count) {
+  const int n = (*count)++;
+  return Code(source, TableOutput(csv_path, n), n);
+}
+
 json ImageOutput(const std::string& png_path) {
   return json::array({{{"output_type", "display_data"},
                        {"metadata", json::object()},
@@ -178,9 +184,8 @@ json BuildNotebook(const std::string& dir_path, const std::string& notebook_dir)
                  "interval straddles "
                  "a threshold, the expected class and the code (x reached, x- below, xx exceeded, "
                  "n not reached)."));
-    cells.push_back(Code("questions = pd.read_csv(REPORT + 'questions.csv')\nquestions",
-                         TableOutput(path("questions.csv"), count), count));
-    ++count;
+    cells.push_back(TableCell("questions = pd.read_csv(REPORT + 'questions.csv')\nquestions",
+                              path("questions.csv"), &count));
     cells.push_back(Markdown(
         "The means with their intervals against the class thresholds (dashed). A point whose bar "
         "crosses a dashed line is undetermined."));
@@ -201,9 +206,8 @@ json BuildNotebook(const std::string& dir_path, const std::string& notebook_dir)
                  "subjects' mean; the "
                  "flags mark straight-lining, outliers and inconsistent answers on the control "
                  "pair (Q5 vs Q11)."));
-    cells.push_back(Code("subjects = pd.read_csv(REPORT + 'subjects.csv')\nsubjects",
-                         TableOutput(path("subjects.csv"), count), count));
-    ++count;
+    cells.push_back(TableCell("subjects = pd.read_csv(REPORT + 'subjects.csv')\nsubjects",
+                              path("subjects.csv"), &count));
     cells.push_back(Markdown("The votes themselves (Table 3); blank cells were not answered."));
     cells.push_back(Code(
         "votes = pd.read_csv(REPORT + 'votes.csv', index_col='subject')\n"
@@ -301,17 +305,14 @@ json BuildNotebook(const std::string& dir_path, const std::string& notebook_dir)
                "ax.set_aspect('equal'); fig.savefig('figure_guides.png', dpi=100); "
                "display(Image('figure_guides.png'))",
                ImageOutput(path("guides.png")), count++));
-      cells.push_back(Code("g", TableOutput(path("guides.csv"), count), count));
-      ++count;
+      cells.push_back(TableCell("g", path("guides.csv"), &count));
     }
     if (Has(dir, "tones.csv")) {
       cells.push_back(
           Markdown("## Tones\n\nPaper colour, darkest tone, lit range and highlights, and the "
                    "shading parameters "
                    "they map to."));
-      cells.push_back(
-          Code("pd.read_csv(REPORT + 'tones.csv')", TableOutput(path("tones.csv"), count), count));
-      ++count;
+      cells.push_back(TableCell("pd.read_csv(REPORT + 'tones.csv')", path("tones.csv"), &count));
     }
     if (Has(dir, "preview.png")) {
       cells.push_back(Markdown(
@@ -331,9 +332,8 @@ json BuildNotebook(const std::string& dir_path, const std::string& notebook_dir)
         "## Scores\n\n`lines_score` and `illumination_score` are 10 × the mean of exp(−d/τ) over "
         "their "
         "distances (the other columns); `overall_score` averages what each pair asked for."));
-    cells.push_back(Code("scores = pd.read_csv(REPORT + 'scores.csv')\nscores",
-                         TableOutput(path("scores.csv"), count), count));
-    ++count;
+    cells.push_back(TableCell("scores = pd.read_csv(REPORT + 'scores.csv')\nscores",
+                              path("scores.csv"), &count));
     cells.push_back(
         Code("fig, ax = plt.subplots(figsize=(8, 3.5))\nscores.set_index('name')[['lines_score', "
              "'illumination_score', 'overall_score']]"

@@ -133,15 +133,8 @@ Interval BootstrapMeanInterval(const std::vector<double>& x, double level, int r
     for (size_t i = 0; i < x.size(); ++i) sum += x[pick(rng)];
     means[r] = sum / double(x.size());
   }
-  std::sort(means.begin(), means.end());
-  // Type-7 quantiles, as R's quantile() computes them.
-  auto quantile = [&](double q) {
-    const double h = (resamples - 1) * q;
-    const size_t i = size_t(std::floor(h));
-    return i + 1 < means.size() ? means[i] + (h - i) * (means[i + 1] - means[i]) : means.back();
-  };
   const double alpha = 1.0 - level;
-  return {quantile(0.5 * alpha), quantile(1.0 - 0.5 * alpha)};
+  return {Quantile(means, 0.5 * alpha), Quantile(means, 1.0 - 0.5 * alpha)};
 }
 
 double Quantile(std::vector<double> v, double q) {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <set>
 
-#include "render/error.h"
 #include "render/csv.h"
+#include "render/error.h"
 
 namespace campelo {
 namespace {

@@ -32,12 +32,6 @@ bool SurveyOptions::IsValid(std::string* why) const {
 
 namespace {
 
-double Median(std::vector<double> x) {
-  std::sort(x.begin(), x.end());
-  const size_t n = x.size();
-  return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
-}
-
 int QuestionIndex(const VoteTable& v, int question) {
   for (size_t j = 0; j < v.questions.size(); ++j)
     if (v.questions[j] == question) return int(j);
@@ -120,10 +114,10 @@ void AnalyzeSubjects(const SurveyOptions& o, SurveyReport* report) {
   }
   // Robust z of each subject's mean against all subjects' means (median / MAD).
   if (means.size() >= 3) {
-    const double median = Median(means);
+    const double median = stats::Quantile(means, 0.5);
     std::vector<double> deviations;
     for (double m : means) deviations.push_back(std::abs(m - median));
-    const double mad = 1.4826 * Median(deviations);
+    const double mad = 1.4826 * stats::Quantile(deviations, 0.5);
     for (SubjectResult& s : report->subjects) {
       const bool far = mad > 0 && std::abs(s.mean - median) / mad > 3.5;
       s.outlier = s.n > 0 && (far || (s.n >= 3 && s.agreement < 0.0));
@@ -131,7 +125,7 @@ void AnalyzeSubjects(const SurveyOptions& o, SurveyReport* report) {
   }
 }
 
-void AnalyzeReliability(const SurveyOptions& o, SurveyReport* report) {
+void AnalyzeReliability(SurveyReport* report) {
   const VoteTable& v = report->votes;
   ReliabilityResult& r = report->reliability;
   Matrix by_subject;  // rows: complete subjects, columns: questions
@@ -166,7 +160,6 @@ void AnalyzeReliability(const SurveyOptions& o, SurveyReport* report) {
     const double df = double(diffs.size() - 1);
     r.control_p = se > 0 ? 2.0 * (1.0 - stats::StudentTCdf(std::abs(r.control_t), df)) : 1.0;
   }
-  (void)o;
 }
 
 nlohmann::json AuditPublished(const SurveyOptions& o, const std::vector<PublishedRow>& published,
@@ -271,7 +264,7 @@ SurveyReport AnalyzeSurvey(const SurveyOptions& o) {
   for (const char* code : {"x", "x-", "xx", "n"}) report.counts[code] = 0;
   AnalyzeQuestions(o, info, rules, &report);
   AnalyzeSubjects(o, &report);
-  AnalyzeReliability(o, &report);
+  AnalyzeReliability(&report);
   if (!o.published_path.empty()) {
     const std::vector<PublishedRow> published = LoadPublished(o.published_path);
     const std::map<std::string, double> subject_means =
