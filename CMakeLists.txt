@@ -19,8 +19,21 @@ find_package(CLI11 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc ximgproc highgui)
 find_package(Ceres 2.1 REQUIRED)
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Warnings for campelo's own code (linked PRIVATE by every target); CI builds with
+# -DCAMPELO_WERROR=ON so a new warning fails the run.
+option(CAMPELO_WERROR "Treat compiler warnings as errors" OFF)
+add_library(campelo_warnings INTERFACE)
+target_compile_options(campelo_warnings INTERFACE -Wall -Wextra -Wno-unused-parameter
+  $<$<BOOL:${CAMPELO_WERROR}>:-Werror>)
+# GCC 12 reports -Wrestrict and -Wmaybe-uninitialized inside libstdc++'s std::string at -O3
+# (GCC bugs 105329 and 105651, false positives in the standard headers, not in this code).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(campelo_warnings INTERFACE -Wno-restrict -Wno-maybe-uninitialized)
+endif()
 
+# The floor plan (README "Architecture"): dependencies run downward only.
+#   core ← render ← calibrate ← evaluate;  core ← survey;  core ← notebooks_export;  app uses all.
+add_subdirectory(core)
 add_subdirectory(render)
 add_subdirectory(calibrate)
 add_subdirectory(evaluate)

@@ -6,7 +6,8 @@
 
 #include "app/cli_parse.h"
 #include "app/commands.h"
-#include "render/bench.h"
+#include "app/jobs/bench.h"
+#include "core/parse.h"
 #include "render/mesh_io.h"
 #include "render/subdivide.h"
 
@@ -15,7 +16,7 @@ namespace campelo::cli {
 Action AddBenchCommand(CLI::App& app) {
   struct Flags {
     BenchOptions options;
-    std::string size = "1024x1024";
+    std::string size = "1024x1024", model_up = "+y";
     bool json = false;
   };
   auto f = std::make_shared<Flags>();
@@ -26,11 +27,13 @@ Action AddBenchCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--size", f->size, "WIDTHxHEIGHT")->capture_default_str();
   sub->add_option("--frames", f->options.frames, "frames of the orbit")->capture_default_str();
-  sub->add_option("--model-up", f->options.model_up, "the model's up axis")->capture_default_str();
+  sub->add_option("--model-up", f->model_up, "the model's up axis")->capture_default_str();
   sub->add_flag("--json", f->json, "print JSON");
   return [f]() {
     BenchOptions o = f->options;
-    ParseSize("--size", f->size, &o.width, &o.height);
+    const ImageSize size = ParseSize("--size", f->size, 8, 16384);
+    o.view.width = size.width, o.view.height = size.height;
+    o.view.model_up = ParseModelUp(f->model_up);
     const BenchResult r = RunBench(o);
     auto stat = [](const BenchStat& s) {
       return nlohmann::json{{"median", s.median}, {"min", s.min}, {"max", s.max}};

@@ -9,8 +9,8 @@
 #include "calibrate/calibrate_report.h"
 #include "calibrate/light_accuracy.h"
 #include "calibrate/style_fit.h"
-#include "render/error.h"
-#include "render/provenance.h"
+#include "core/error.h"
+#include "core/provenance.h"
 
 namespace campelo::cli {
 

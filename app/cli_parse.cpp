@@ -1,45 +1,46 @@
 #include "app/cli_parse.h"
 
-#include <charconv>
-#include <cmath>
-#include <sstream>
-#include <vector>
+#include <utility>
 
-#include "render/error.h"
+#include "core/error.h"
+#include "core/parse.h"
+#include "render/camera.h"
 
 namespace campelo::cli {
-
-glm::vec3 ParseVec3(const std::string& flag, const std::string& text) {
-  std::vector<float> values;
-  std::stringstream in(text);
-  std::string part;
-  while (std::getline(in, part, ',')) {
-    float v = 0.0f;
-    auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
-    if (ec != std::errc() || ptr != part.data() + part.size() || !std::isfinite(v)) {
-      throw InputError(flag + ": '" + text + "' is not x,y,z (three numbers)");
-    }
-    values.push_back(v);
-  }
-  if (values.size() != 3) throw InputError(flag + ": '" + text + "' is not x,y,z (three numbers)");
-  return {values[0], values[1], values[2]};
-}
 
 std::optional<glm::vec3> ParseOptionalVec3(const std::string& flag, const std::string& text) {
   if (text.empty()) return std::nullopt;
   return ParseVec3(flag, text);
 }
 
-void ParseSize(const std::string& flag, const std::string& text, int* width, int* height) {
-  const size_t x = text.find('x');
-  auto parse = [&](const std::string& s, int* out) {
-    auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), *out);
-    return ec == std::errc() && ptr == s.data() + s.size() && *out > 0;
+glm::vec3 ParseModelUp(const std::string& text) {
+  glm::vec3 axis;
+  if (!ParseAxis(text, &axis))
+    throw InputError("--model-up: '" + text + "' is not an axis (+x, -y, +z, ...)");
+  return axis;
+}
+
+std::string NameFlags(const std::string& message) {
+  static const std::pair<const char*, const char*> kFlags[] = {
+      {"view.size", "--size"},          {"view.fov_deg", "--fov"},
+      {"view.ortho_height", "--ortho"}, {"view.azimuth_deg", "--azimuth"},
+      {"view.elevation_deg", "--elevation"},
+      {"view.eye and view.target", "--eye and --target"},
+      {"view.eye", "--eye"},            {"view.target", "--target"},
+      {"view.up", "--up"},              {"light_direction", "--light"},
+      {"svg_path", "--svg"},            {"bench.frames", "--frames"},
+      {"bench.subdivide", "--subdivide"}, {"bench.orbit_deg", "--orbit"},
+      {"survey.thresholds", "--thresholds"}, {"survey.bootstrap_resamples", "--bootstrap"},
   };
-  if (x == std::string::npos || !parse(text.substr(0, x), width) ||
-      !parse(text.substr(x + 1), height)) {
-    throw InputError(flag + ": '" + text + "' is not WIDTHxHEIGHT (e.g. 1024x1024)");
+  for (const auto& [field, flag] : kFlags) {
+    const std::string f = field;
+    const size_t at = message.find(f);
+    if (at != std::string::npos &&
+        (at + f.size() == message.size() || message[at + f.size()] == ' ' ||
+         message[at + f.size()] == ':'))
+      return message.substr(0, at) + flag + message.substr(at + f.size());
   }
+  return message;
 }
 
 }  // namespace campelo::cli

@@ -1,4 +1,6 @@
-// Flag value parsers shared by the subcommands ("x,y,z", "WxH").
+// What the subcommands share between their flags and the libraries: optional vectors, the
+// model-up axis, and the map from the libraries' field names to the flags that set them
+// (libraries name fields such as "view.fov_deg"; users typed "--fov").
 #pragma once
 
 #include <glm/glm.hpp>
@@ -7,10 +9,11 @@
 
 namespace campelo::cli {
 
-// Throws InputError naming the flag when the text is not three finite numbers.
-glm::vec3 ParseVec3(const std::string& flag, const std::string& text);
+// Empty text: no value. Otherwise three finite numbers "x,y,z", else InputError naming the flag.
 std::optional<glm::vec3> ParseOptionalVec3(const std::string& flag, const std::string& text);
-// "1024x768" → (1024, 768). Throws InputError naming the flag.
-void ParseSize(const std::string& flag, const std::string& text, int* width, int* height);
+// "+y", "-z", … else InputError naming --model-up.
+glm::vec3 ParseModelUp(const std::string& text);
+// A library message that starts with a field name, rewritten to start with its flag.
+std::string NameFlags(const std::string& message);
 
 }  // namespace campelo::cli

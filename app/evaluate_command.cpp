@@ -5,7 +5,7 @@
 
 #include "app/commands.h"
 #include "evaluate/evaluate_job.h"
-#include "render/provenance.h"
+#include "core/provenance.h"
 
 namespace campelo::cli {
 

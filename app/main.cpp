@@ -5,14 +5,17 @@
 #include <iostream>
 #include <map>
 
+#include "app/cli_parse.h"
 #include "app/commands.h"
-#include "render/error.h"
+#include "core/error.h"
+#include "core/version.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "campelo — scans of sculptures drawn as quill pen, sepia wash and white gouache on blue "
       "paper"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("campelo ") + campelo::kCampeloVersion);
   auto command_line = std::make_shared<std::string>();
   for (int i = 0; i < argc; ++i) *command_line += (i ? " " : "") + std::string(argv[i]);
   std::map<std::string, campelo::cli::Action> actions;
@@ -34,11 +37,14 @@ int main(int argc, char** argv) {
   try {
     for (CLI::App* sub : app.get_subcommands()) return actions.at(sub->get_name())();
   } catch (const campelo::InputError& e) {
-    std::cerr << "campelo: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "campelo: internal error: " << e.what() << "\n";
-    return 3;
+    // Library messages name fields; the user typed flags.
+    try {
+      throw campelo::InputError(campelo::cli::NameFlags(e.what()));
+    } catch (...) {
+      return campelo::ExitCodeForCurrentException(std::cerr);
+    }
+  } catch (...) {
+    return campelo::ExitCodeForCurrentException(std::cerr);
   }
   return 0;
 }

@@ -6,8 +6,10 @@
 
 #include "app/cli_parse.h"
 #include "app/commands.h"
-#include "render/error.h"
-#include "render/render_job.h"
+#include "core/error.h"
+#include "core/parse.h"
+#include "render/style_schema.h"
+#include "app/jobs/render_job.h"
 
 namespace campelo::cli {
 
@@ -36,9 +38,9 @@ Action AddRenderCommand(CLI::App& app) {
   sub->add_option("--eye", f->eye, "explicit camera position x,y,z (replaces framing)");
   sub->add_option("--target", f->target, "camera target x,y,z (default: the model's centre)");
   sub->add_option("--up", f->up, "camera up x,y,z (default 0,1,0)");
-  sub->add_option("--fov", f->job.camera.fov_deg, "vertical field of view, degrees")
+  sub->add_option("--fov", f->job.view.fov_deg, "vertical field of view, degrees")
       ->capture_default_str();
-  sub->add_option("--ortho", f->job.camera.ortho_height,
+  sub->add_option("--ortho", f->job.view.ortho_height,
                   "orthographic view of this height (world units)");
   sub->add_option("--model-up", f->model_up, "the model's up axis for framing: +y, +z, -x, ...")
       ->capture_default_str();
@@ -47,20 +49,19 @@ Action AddRenderCommand(CLI::App& app) {
       "direction toward the light x,y,z in the camera frame (x right, y up, z to the viewer)");
   return [sub, f, az, el]() {
     RenderJobOptions job = f->job;
-    ParseSize("--size", f->size, &job.camera.width, &job.camera.height);
-    if (az->count()) job.camera.azimuth_deg = f->azimuth;
-    if (el->count()) job.camera.elevation_deg = f->elevation;
-    job.camera.eye = ParseOptionalVec3("--eye", f->eye);
-    job.camera.target = ParseOptionalVec3("--target", f->target);
-    job.camera.up = ParseOptionalVec3("--up", f->up);
+    const ImageSize size = ParseSize("--size", f->size, 8, 16384);
+    job.view.width = size.width, job.view.height = size.height;
+    if (az->count()) job.view.azimuth_deg = f->azimuth;
+    if (el->count()) job.view.elevation_deg = f->elevation;
+    job.view.eye = ParseOptionalVec3("--eye", f->eye);
+    job.view.target = ParseOptionalVec3("--target", f->target);
+    job.view.up = ParseOptionalVec3("--up", f->up);
     job.light_direction = ParseOptionalVec3("--light", f->light);
-    if (!ParseAxis(f->model_up, &job.camera.model_up)) {
-      throw InputError("--model-up: '" + f->model_up + "' is not an axis (+x, -y, +z, ...)");
-    }
+    job.view.model_up = ParseModelUp(f->model_up);
     const RenderJobSummary s = RunRenderJob(job);
     const StageTimings& t = s.timings;
     std::printf("rendered %s (%zu triangles) at %dx%d\n", s.mesh_name.c_str(), s.triangles,
-                job.camera.width, job.camera.height);
+                job.view.width, job.view.height);
     std::printf("  load %.1f ms, BVH + adjacency %.1f ms, frame %.1f ms\n", s.load_ms, s.bvh_ms,
                 t.total_ms);
     std::printf(
@@ -78,11 +79,17 @@ Action AddStyleCommand(CLI::App& app) {
   auto preset = std::make_shared<std::string>("campelo");
   CLI::App* sub = app.add_subcommand("style", "Style files");
   CLI::App* defaults = sub->add_subcommand("defaults", "Print the full default style JSON");
-  defaults->add_option("--preset", *preset, "campelo | phong | toon | lines")
-      ->check(CLI::IsMember({"campelo", "phong", "toon", "lines"}));
+  CLI::App* keys =
+      sub->add_subcommand("keys", "Every style key: default, range and meaning (Markdown)");
+  for (CLI::App* s : {defaults, keys})
+    s->add_option("--preset", *preset, "campelo | phong | toon | lines")
+        ->check(CLI::IsMember({"campelo", "phong", "toon", "lines"}));
   sub->require_subcommand(1);
-  return [preset]() {
-    std::cout << StyleToJson(PresetStyle(*preset)).dump(2) << "\n";
+  return [preset, keys]() {
+    if (keys->parsed())
+      std::cout << StyleKeysTable(PresetStyle(*preset));
+    else
+      std::cout << StyleToJson(PresetStyle(*preset)).dump(2) << "\n";
     return 0;
   };
 }

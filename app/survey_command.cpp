@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "render/error.h"
-#include "render/provenance.h"
+#include "core/error.h"
+#include "core/provenance.h"
 #include "survey/survey_report.h"
 
 namespace campelo::cli {

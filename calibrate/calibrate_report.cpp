@@ -6,8 +6,10 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
-#include "render/file_util.h"
-#include "render/plot_canvas.h"
+#include "core/file_util.h"
+#include "core/format.h"
+#include "core/mat_image.h"
+#include "core/plot_canvas.h"
 
 namespace campelo {
 namespace {
@@ -16,11 +18,7 @@ using nlohmann::json;
 
 json Num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-std::string F(double v, int digits = 3) {
-  char b[64];
-  std::snprintf(b, sizeof(b), "%.*f", digits, v);
-  return b;
-}
+std::string F(double v, int digits = 3) { return FormatFixed(v, digits); }
 
 std::string Join(const std::string& dir, const char* name) {
   return (std::filesystem::path(dir) / name).string();

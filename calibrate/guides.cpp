@@ -3,71 +3,40 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "render/csv.h"
-#include "render/error.h"
-#include "render/file_util.h"
+#include "core/csv.h"
+#include "core/error.h"
+#include "core/file_util.h"
+#include "core/json_reader.h"
+#include "core/parse.h"
 
 namespace campelo {
 namespace {
 
 using nlohmann::json;
 
-glm::dvec2 Point(const json& j, const std::string& path, const std::string& where) {
-  if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number()) {
-    throw FileError(path, where + " must be [x, y]");
-  }
-  return {j[0].get<double>(), j[1].get<double>()};
-}
-
-void CheckKeys(const json& object, const std::vector<std::string>& allowed, const std::string& path,
-               const std::string& where) {
-  for (auto it = object.begin(); it != object.end(); ++it) {
-    if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end()) {
-      throw FileError(path, "unknown key '" + it.key() + "' in " + where);
-    }
-  }
-}
-
 GuideSet ReadJson(const std::string& path) {
-  json root = json::parse(ReadWholeFile(path), nullptr, false);
-  if (root.is_discarded() || !root.is_object()) throw FileError(path, "not a JSON object");
-  CheckKeys(root, {"image", "guides", "sizes"}, path, "the top level");
+  const json root = ReadJsonFile(path);
+  JsonReader top(root, path);
   GuideSet set;
   set.source = path;
-  if (root.contains("image")) {
-    const json& image = root["image"];
-    if (!image.is_object() || !image.contains("width") || !image.contains("height")) {
-      throw FileError(path, "'image' must be {\"width\": W, \"height\": H}");
-    }
-    set.image_width = image["width"].get<int>();
-    set.image_height = image["height"].get<int>();
+  if (top.Has("image")) {
+    JsonReader image = top.Object("image");
+    set.image_width = image.Integer("width", 1, 1 << 20);
+    set.image_height = image.Integer("height", 1, 1 << 20);
+    image.Finish();
   }
-  if (!root.contains("guides") || !root["guides"].is_array())
-    throw FileError(path, "needs a 'guides' array");
-  for (size_t i = 0; i < root["guides"].size(); ++i) {
-    const json& g = root["guides"][i];
-    const std::string where = "guides[" + std::to_string(i) + "]";
-    if (!g.is_object() || !g.contains("shadow") || !g.contains("object")) {
-      throw FileError(path, where + " needs \"shadow\" and \"object\" points");
-    }
-    CheckKeys(g, {"shadow", "object"}, path, where);
-    set.guides.push_back(
-        {Point(g["shadow"], path, where + ".shadow"), Point(g["object"], path, where + ".object")});
+  for (JsonReader& g : top.Objects("guides", /*required=*/true)) {
+    set.guides.push_back({g.Point("shadow"), g.Point("object")});
+    g.Finish();
   }
-  if (root.contains("sizes")) {
-    for (size_t i = 0; i < root["sizes"].size(); ++i) {
-      const json& s = root["sizes"][i];
-      const std::string where = "sizes[" + std::to_string(i) + "]";
-      if (!s.is_object() || !s.contains("object") || !s.contains("shadow") ||
-          s["object"].size() != 2 || s["shadow"].size() != 2) {
-        throw FileError(
-            path, where + " needs \"object\": [[x0,y0],[x1,y1]] and \"shadow\": [[x0,y0],[x1,y1]]");
-      }
-      CheckKeys(s, {"object", "shadow"}, path, where);
-      set.sizes.push_back({Point(s["object"][0], path, where), Point(s["object"][1], path, where),
-                           Point(s["shadow"][0], path, where), Point(s["shadow"][1], path, where)});
-    }
+  for (JsonReader& s : top.Objects("sizes", /*required=*/false)) {
+    const std::vector<glm::dvec2> object = s.Points("object", 2), shadow = s.Points("shadow", 2);
+    if (object.size() != 2 || shadow.size() != 2)
+      s.FailHere("needs \"object\": [[x0,y0],[x1,y1]] and \"shadow\": [[x0,y0],[x1,y1]]");
+    set.sizes.push_back({object[0], object[1], shadow[0], shadow[1]});
+    s.Finish();
   }
+  top.Finish();
   return set;
 }
 
@@ -79,15 +48,9 @@ GuideSet ReadCsvGuides(const std::string& path) {
   set.source = path;
   for (size_t r = 0; r < t.rows.size(); ++r) {
     auto number = [&](int c) {
-      try {
-        size_t used = 0;
-        const double v = std::stod(t.rows[r][c], &used);
-        if (used != t.rows[r][c].size()) throw std::invalid_argument("trailing");
-        return v;
-      } catch (const std::exception&) {
-        throw FileError(path, "line " + std::to_string(t.lines[r]) + ", column '" + t.header[c] +
-                                  "': '" + t.rows[r][c] + "' is not a number");
-      }
+      return ParseNumber(path + ": line " + std::to_string(t.lines[r]) + ", column '" +
+                             t.header[c] + "'",
+                         t.rows[r][c], -1e15, 1e15);
     };
     set.guides.push_back({{number(sx), number(sy)}, {number(ox), number(oy)}});
   }

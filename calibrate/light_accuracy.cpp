@@ -5,7 +5,7 @@
 #include <random>
 
 #include "calibrate/light_fit.h"
-#include "survey/stats.h"
+#include "core/stats.h"
 
 namespace campelo {
 namespace {

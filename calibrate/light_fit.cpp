@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/error.h"
-#include "survey/stats.h"
+#include "core/error.h"
+#include "core/stats.h"
 
 namespace campelo {
 namespace {

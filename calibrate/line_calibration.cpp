@@ -5,8 +5,8 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc.hpp>
 
-#include "render/error.h"
-#include "survey/stats.h"
+#include "core/error.h"
+#include "core/stats.h"
 
 namespace campelo {
 namespace {}  // namespace

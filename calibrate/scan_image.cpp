@@ -1,7 +1,8 @@
 #include "calibrate/scan_image.h"
 
-#include "render/error.h"
-#include "render/image.h"
+#include "core/error.h"
+#include "core/color.h"
+#include "core/image.h"
 
 namespace campelo {
 
@@ -16,7 +17,7 @@ Scan LoadScan(const std::string& path) {
     for (int x = 0; x < image.width; ++x) {
       const glm::vec3 c = image.Rgb(x, y);
       scan.rgb.at<cv::Vec3f>(y, x) = cv::Vec3f(c.r, c.g, c.b);
-      scan.brightness.at<float>(y, x) = 0.299f * c.r + 0.587f * c.g + 0.114f * c.b;
+      scan.brightness.at<float>(y, x) = Luma(c);
     }
   }
   return scan;
@@ -33,25 +34,10 @@ cv::Mat LoadMask(const std::string& path, int width, int height) {
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
       const glm::vec3 c = image.Rgb(x, y);
-      mask.at<uchar>(y, x) = (0.299f * c.r + 0.587f * c.g + 0.114f * c.b) > 0.5f ? 255 : 0;
+      mask.at<uchar>(y, x) = (Luma(c)) > 0.5f ? 255 : 0;
     }
   return mask;
 }
 
-void WriteMat(const cv::Mat& m, const std::string& path) {
-  const int channels = m.channels();
-  Image image(m.cols, m.rows, channels);
-  for (int y = 0; y < m.rows; ++y)
-    for (int x = 0; x < m.cols; ++x)
-      for (int c = 0; c < channels; ++c) {
-        float v;
-        if (m.depth() == CV_8U)
-          v = m.ptr<uchar>(y)[x * channels + c] / 255.0f;
-        else
-          v = m.ptr<float>(y)[x * channels + c];
-        image.At(x, y, c) = v;
-      }
-  WriteImage(image, path);
-}
 
 }  // namespace campelo

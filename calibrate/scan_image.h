@@ -1,5 +1,5 @@
 // A drawing scan as calibrate/ and evaluate/ read it: encoded RGB in [0, 1] and its Rec.601
-// brightness (issue 3: luma of the 8-bit encoded values / 255).
+// brightness (core/color.h: luma of the encoded values).
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -17,7 +17,5 @@ struct Scan {
 Scan LoadScan(const std::string& path);
 // A mask image: true where luma > 0.5. Throws when its size differs from (width, height).
 cv::Mat LoadMask(const std::string& path, int width, int height);
-// Writes a CV_8UC1 / CV_8UC3 (RGB order) or CV_32F image through OpenImageIO, atomically.
-void WriteMat(const cv::Mat& image, const std::string& path);
 
 }  // namespace campelo

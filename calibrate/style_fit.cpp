@@ -4,43 +4,55 @@
 #include <filesystem>
 
 #include "calibrate/calibrate_report.h"
-#include "render/error.h"
-#include "render/render_job.h"
+#include "core/error.h"
+#include "render/renderer.h"
+#include "render/style_schema.h"
 
 namespace campelo {
 
-StyleFitResult FitStyle(const StyleFitOptions& o) {
+StyleFitResult FitStyle(const Scan& scan, const StyleFitInputs& in) {
   StyleFitResult r;
-  r.scan = LoadScan(o.scan_path);
-  const Scan& scan = r.scan;
-  const cv::Mat mask =
-      o.mask_path.empty() ? cv::Mat() : LoadMask(o.mask_path, scan.rgb.cols, scan.rgb.rows);
-  r.lines = CalibrateLines(scan, mask, o.lines);
-  if (!o.guides_path.empty()) {
-    r.guides = LoadGuides(o.guides_path);
-    r.light = FitLight(*r.guides, o.light);
+  r.scan = scan;
+  if (!in.line_mask.empty() &&
+      (in.line_mask.cols != scan.rgb.cols || in.line_mask.rows != scan.rgb.rows))
+    throw FileError(scan.path, "the line mask's size differs from the scan's");
+  r.lines = CalibrateLines(scan, in.line_mask, in.lines);
+  if (in.guides) {
+    r.guides = in.guides;
+    r.light = FitLight(*r.guides, in.light);
   }
-  r.tones = o.regions_path.empty()
-                ? EstimateTones(scan, r.lines.mask)
-                : CalibrateTones(scan, LoadRegions(o.regions_path, scan.rgb.cols, scan.rgb.rows),
-                                 r.lines.mask);
+  r.tones = in.regions.empty() ? EstimateTones(scan, r.lines.mask)
+                               : CalibrateTones(scan, in.regions, r.lines.mask);
   Style& s = r.style;
-  s = PresetStyle(o.base_preset);
-  s.name = "calibrated from " + std::filesystem::path(o.scan_path).filename().string();
-  s.lines.brightness_dark = float(std::clamp(r.lines.brightness_low, 0.0, 1.0));
-  s.lines.brightness_light =
-      float(std::clamp(r.lines.brightness_high, double(s.lines.brightness_dark), 1.0));
+  s = PresetStyle(in.base_preset);
+  s.name = "calibrated from " + std::filesystem::path(scan.path).filename().string();
+  auto fit = [](const char* key, double value) { return float(ClampToStyleRange(key, value)); };
+  s.lines.brightness_dark = fit("lines.brightness_dark", r.lines.brightness_low);
+  s.lines.brightness_light = std::max(s.lines.brightness_dark,
+                                      fit("lines.brightness_light", r.lines.brightness_high));
   s.lines.width_px =
-      float(std::clamp(r.lines.width_fraction_of_height * s.lines.reference_height_px, 0.25, 50.0));
+      fit("lines.width_px", r.lines.width_fraction_of_height * s.lines.reference_height_px);
   if (r.light) s.light.direction = glm::vec3(r.light->direction);
   s.paper.color = s.paper.background = glm::clamp(r.tones.paper_color, 0.0f, 1.0f);
-  s.shading.ambient_brightness = float(std::clamp(r.tones.ambient_brightness, 0.0, 1.0));
-  s.shading.diffuse = float(std::clamp(r.tones.diffuse, 0.0, 2.0));
-  s.shading.specular = float(std::clamp(r.tones.specular, 0.0, 2.0));
-  s.shading.shininess = float(std::clamp(r.tones.shininess, 1.0, 10000.0));
+  s.shading.ambient_brightness = fit("shading.ambient_brightness", r.tones.ambient_brightness);
+  s.shading.diffuse = fit("shading.diffuse", r.tones.diffuse);
+  s.shading.specular = fit("shading.specular", r.tones.specular);
+  s.shading.shininess = fit("shading.shininess", r.tones.shininess);
   std::string why;
-  if (!s.IsValid(&why)) throw InputError(o.scan_path + ": the fitted style is invalid: " + why);
+  if (!s.IsValid(&why)) throw InputError(scan.path + ": the fitted style is invalid: " + why);
   return r;
+}
+
+StyleFitResult FitStyle(const StyleFitOptions& o) {
+  const Scan scan = LoadScan(o.scan_path);
+  StyleFitInputs in;
+  if (!o.mask_path.empty()) in.line_mask = LoadMask(o.mask_path, scan.rgb.cols, scan.rgb.rows);
+  if (!o.guides_path.empty()) in.guides = LoadGuides(o.guides_path);
+  if (!o.regions_path.empty()) in.regions = LoadRegions(o.regions_path, scan.rgb.cols, scan.rgb.rows);
+  in.base_preset = o.base_preset;
+  in.lines = o.lines;
+  in.light = o.light;
+  return FitStyle(scan, in);
 }
 
 nlohmann::json StyleFitResult::ToJson() const {
@@ -59,11 +71,11 @@ void WriteStyleFitReport(const StyleFitResult& r, const StyleFitOptions& o,
   md += WriteTonesReport(dir, r.tones);
   const std::string style_path = (std::filesystem::path(dir) / "style.json").string();
   SaveStyle(r.style, style_path);
-  RenderJobOptions preview;
-  preview.style_path = style_path;
-  preview.camera.width = preview.camera.height = 384;
-  preview.output_path = (std::filesystem::path(dir) / "preview.png").string();
-  RunRenderJob(preview);
+  View preview;
+  preview.width = preview.height = 384;
+  const Mesh scene = LoadMeshForView("", &preview);
+  WriteImage(Render(scene, r.style, preview).final_image,
+             (std::filesystem::path(dir) / "preview.png").string());
   md +=
       "## Preview\n\nThe built-in scene in the fitted style "
       "(`style.json`):\n\n![preview](preview.png)\n";

@@ -22,6 +22,16 @@ struct StyleFitOptions {
   LightFitOptions light;
 };
 
+// What a fit reads, in memory: the scan and whatever a person annotated on it.
+struct StyleFitInputs {
+  cv::Mat line_mask;                 // CV_8UC1 of the scan's size, 255 = line; empty: extracted
+  std::optional<GuideSet> guides;    // light guides; none: the base preset's light
+  std::vector<ToneRegion> regions;   // tone regions; none: estimated from the scan
+  std::string base_preset = "campelo";
+  LineCalibrationOptions lines;
+  LightFitOptions light;
+};
+
 struct StyleFitResult {
   Scan scan;  // kept for the report, which draws the guides over it
   Style style;
@@ -32,10 +42,13 @@ struct StyleFitResult {
   nlohmann::json ToJson() const;
 };
 
-// Throws InputError for bad input; nothing is written by this function.
+// The library's entry point: everything the inputs allow, fitted in memory. Throws InputError
+// for unusable input (too few guides, a mask of the wrong size).
+StyleFitResult FitStyle(const Scan& scan, const StyleFitInputs& inputs);
+// The same from files (options' paths). Nothing is written by this function.
 StyleFitResult FitStyle(const StyleFitOptions& options);
-// Writes the report folder (CSV, plots, summary, result.json, a preview render of the built-in
-// scene in the fitted style).
+// Writes the report folder (CSV, plots, summary, result.json, and a preview of the built-in
+// scene rendered in memory in the fitted style).
 void WriteStyleFitReport(const StyleFitResult& result, const StyleFitOptions& options,
                          const std::string& dir);
 

@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "calibrate/guides.h"
-#include "render/error.h"
-#include "render/file_util.h"
+#include "core/error.h"
+#include "core/file_util.h"
 
 namespace campelo {
 namespace {

@@ -5,9 +5,11 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "render/error.h"
-#include "render/file_util.h"
-#include "survey/stats.h"
+#include "core/error.h"
+#include "core/file_util.h"
+#include "core/json_reader.h"
+#include "core/color.h"
+#include "core/stats.h"
 
 namespace campelo {
 namespace {
@@ -59,57 +61,24 @@ void MapToStyle(ToneCalibration* t) {
 }  // namespace
 
 std::vector<ToneRegion> LoadRegions(const std::string& path, int width, int height) {
-  using nlohmann::json;
-  const json root = json::parse(ReadWholeFile(path), nullptr, false);
-  if (root.is_discarded() || !root.is_object() || !root.contains("regions") ||
-      !root["regions"].is_array()) {
-    throw FileError(path, "needs {\"regions\": [...]}");
-  }
-  for (auto it = root.begin(); it != root.end(); ++it)
-    if (it.key() != "regions") throw FileError(path, "unknown key '" + it.key() + "'");
+  const nlohmann::json root = ReadJsonFile(path);
+  JsonReader top(root, path);
   std::vector<ToneRegion> regions;
-  for (size_t i = 0; i < root["regions"].size(); ++i) {
-    const json& r = root["regions"][i];
-    const std::string where = "regions[" + std::to_string(i) + "]";
-    if (!r.is_object() || !r.contains("label") || !r["label"].is_string())
-      throw FileError(path, where + " needs a label");
+  for (JsonReader& r : top.Objects("regions", /*required=*/true)) {
     ToneRegion region;
-    region.label = r["label"].get<std::string>();
-    if (region.label != "paper" && region.label != "darkest" && region.label != "light" &&
-        region.label != "specular") {
-      throw FileError(
-          path, where + ": unknown label '" + region.label + "' (paper, darkest, light, specular)");
+    r.ReadChoice("label", &region.label, {"paper", "darkest", "light", "specular"});
+    if (region.label.empty()) r.Fail("label", "is missing (paper, darkest, light or specular)");
+    region.polygon = ReadRectOrPolygon(&r);
+    if (region.polygon.empty()) r.FailHere("needs a rect or a polygon");
+    for (const glm::dvec2& p : region.polygon) {
+      if (p.x < 0 || p.y < 0 || p.x > width || p.y > height)
+        r.FailHere("lies outside the " + std::to_string(width) + "x" + std::to_string(height) +
+                   " image");
     }
-    for (auto it = r.begin(); it != r.end(); ++it)
-      if (it.key() != "label" && it.key() != "rect" && it.key() != "polygon") {
-        throw FileError(path, where + ": unknown key '" + it.key() + "'");
-      }
-    if (r.contains("rect")) {
-      const json& q = r["rect"];
-      if (!q.is_array() || q.size() != 4)
-        throw FileError(path, where + ".rect must be [x, y, w, h]");
-      const double x = q[0], y = q[1], w = q[2], h = q[3];
-      if (w <= 0 || h <= 0 || x < 0 || y < 0 || x + w > width || y + h > height) {
-        throw FileError(path, where + ".rect lies outside the " + std::to_string(width) + "x" +
-                                  std::to_string(height) + " image or is empty");
-      }
-      region.polygon = {{x, y}, {x + w, y}, {x + w, y + h}, {x, y + h}};
-    } else if (r.contains("polygon")) {
-      for (const json& p : r["polygon"]) {
-        if (!p.is_array() || p.size() != 2)
-          throw FileError(path, where + ".polygon points must be [x, y]");
-        const double x = p[0], y = p[1];
-        if (x < 0 || y < 0 || x > width || y > height)
-          throw FileError(path, where + ".polygon leaves the image");
-        region.polygon.emplace_back(x, y);
-      }
-      if (region.polygon.size() < 3)
-        throw FileError(path, where + ".polygon needs 3 points or more");
-    } else {
-      throw FileError(path, where + " needs a rect or a polygon");
-    }
+    r.Finish();
     regions.push_back(region);
   }
+  top.Finish();
   if (std::none_of(regions.begin(), regions.end(),
                    [](const ToneRegion& r) { return r.label == "paper"; })) {
     throw FileError(path, "needs at least one 'paper' region");
@@ -139,7 +108,7 @@ ToneCalibration CalibrateTones(const Scan& scan, const std::vector<ToneRegion>& 
   t.pixels_light = cv::countNonZero(light), t.pixels_specular = cv::countNonZero(specular);
   if (t.pixels_paper == 0) throw FileError(scan.path, "the paper regions cover no pixel");
   t.paper_color = RobustMeanColor(scan, paper);
-  t.paper_brightness = 0.299 * t.paper_color.r + 0.587 * t.paper_color.g + 0.114 * t.paper_color.b;
+  t.paper_brightness = Luma(t.paper_color);
   t.ambient_brightness =
       t.pixels_darkest ? stats::Quantile(Values(scan, darkest), 0.5) : t.paper_brightness;
   const std::vector<float> lit = Values(scan, light);
@@ -170,7 +139,7 @@ ToneCalibration EstimateTones(const Scan& scan, const cv::Mat& line_mask) {
       if (std::clamp(int(scan.brightness.at<float>(y, x) * 64.0f), 0, 63) != mode)
         paper.at<uchar>(y, x) = 0;
   t.paper_color = RobustMeanColor(scan, paper);
-  t.paper_brightness = 0.299 * t.paper_color.r + 0.587 * t.paper_color.g + 0.114 * t.paper_color.b;
+  t.paper_brightness = Luma(t.paper_color);
   t.pixels_paper = cv::countNonZero(paper);
   t.ambient_brightness = stats::Quantile(all, 0.05);
   t.light_low = stats::Quantile(all, 0.90);

@@ -6,8 +6,8 @@
 
 #include "calibrate/line_calibration.h"
 #include "calibrate/scan_image.h"
-#include "render/error.h"
-#include "survey/stats.h"
+#include "core/error.h"
+#include "core/stats.h"
 
 namespace campelo {
 namespace {

@@ -7,86 +7,51 @@
 #include <sstream>
 
 #include "calibrate/scan_image.h"
-#include "render/error.h"
-#include "render/file_util.h"
+#include "core/mat_image.h"
+#include "core/error.h"
+#include "core/file_util.h"
+#include "core/format.h"
+#include "core/json_reader.h"
 
 namespace campelo {
 namespace {
 
 using nlohmann::json;
 
-std::string F(double v, int digits = 2) {
-  char b[64];
-  std::snprintf(b, sizeof(b), "%.*f", digits, v);
-  return b;
-}
+std::string F(double v, int digits = 2) { return FormatFixed(v, digits); }
 
-CropRegion ParseRegion(const json& j, const std::string& path, const std::string& where,
-                       const std::filesystem::path& base) {
-  if (!j.is_object() || !j.contains("image") || !j["image"].is_string())
-    throw FileError(path, where + " needs an \"image\" path");
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    if (it.key() != "image" && it.key() != "rect" && it.key() != "polygon") {
-      throw FileError(path, "unknown key '" + it.key() + "' in " + where);
-    }
-  }
-  CropRegion r;
-  const std::filesystem::path image(j["image"].get<std::string>());
-  r.image = (image.is_absolute() ? image : base / image).string();
-  if (!std::filesystem::exists(r.image))
-    throw FileError(path, where + ".image: no such file " + r.image);
-  if (j.contains("rect")) {
-    const json& q = j["rect"];
-    if (!q.is_array() || q.size() != 4 || !q[0].is_number() || !q[2].is_number())
-      throw FileError(path, where + ".rect must be [x, y, w, h]");
-    const double x = q[0], y = q[1], w = q[2], h = q[3];
-    if (w <= 0 || h <= 0) throw FileError(path, where + ".rect is empty");
-    r.polygon = {{x, y}, {x + w, y}, {x + w, y + h}, {x, y + h}};
-  } else if (j.contains("polygon")) {
-    for (const json& p : j["polygon"]) {
-      if (!p.is_array() || p.size() != 2)
-        throw FileError(path, where + ".polygon points must be [x, y]");
-      r.polygon.emplace_back(p[0].get<double>(), p[1].get<double>());
-    }
-    if (r.polygon.size() < 3) throw FileError(path, where + ".polygon needs 3 points or more");
-  }
-  return r;
+CropRegion ReadRegion(JsonReader r, const std::filesystem::path& base) {
+  CropRegion region;
+  const std::filesystem::path image(r.String("image"));
+  region.image = (image.is_absolute() ? image : base / image).string();
+  if (!std::filesystem::exists(region.image))
+    r.Fail("image", "names no such file " + region.image);
+  region.polygon = ReadRectOrPolygon(&r);
+  r.Finish();
+  return region;
 }
 
 }  // namespace
 
 std::vector<EvaluationPair> LoadPairs(const std::string& path) {
-  const json root = json::parse(ReadWholeFile(path), nullptr, false);
-  if (root.is_discarded() || !root.is_object() || !root.contains("pairs") ||
-      !root["pairs"].is_array()) {
-    throw FileError(path, "needs {\"pairs\": [...]}");
-  }
-  for (auto it = root.begin(); it != root.end(); ++it)
-    if (it.key() != "pairs") throw FileError(path, "unknown key '" + it.key() + "'");
+  const json root = ReadJsonFile(path);
+  JsonReader top(root, path);
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   std::vector<EvaluationPair> pairs;
-  for (size_t i = 0; i < root["pairs"].size(); ++i) {
-    const json& p = root["pairs"][i];
-    const std::string where = "pairs[" + std::to_string(i) + "]";
-    if (!p.is_object() || !p.contains("render") || !p.contains("drawing"))
-      throw FileError(path, where + " needs \"render\" and \"drawing\"");
-    for (auto it = p.begin(); it != p.end(); ++it) {
-      if (it.key() != "name" && it.key() != "characteristic" && it.key() != "render" &&
-          it.key() != "drawing") {
-        throw FileError(path, "unknown key '" + it.key() + "' in " + where);
-      }
-    }
+  std::vector<JsonReader> entries = top.Objects("pairs", /*required=*/true);
+  for (size_t i = 0; i < entries.size(); ++i) {
+    JsonReader& p = entries[i];
     EvaluationPair pair;
-    pair.name = p.value("name", "pair " + std::to_string(i));
-    pair.characteristic = p.value("characteristic", "both");
-    if (pair.characteristic != "lines" && pair.characteristic != "illumination" &&
-        pair.characteristic != "both") {
-      throw FileError(path, where + ".characteristic must be lines, illumination or both");
-    }
-    pair.render = ParseRegion(p["render"], path, where + ".render", base);
-    pair.drawing = ParseRegion(p["drawing"], path, where + ".drawing", base);
+    pair.name = "pair " + std::to_string(i);
+    p.Read("name", &pair.name);
+    p.ReadChoice("characteristic", &pair.characteristic, {"lines", "illumination", "both"});
+    if (!p.Has("render") || !p.Has("drawing")) p.FailHere("needs \"render\" and \"drawing\"");
+    pair.render = ReadRegion(p.Object("render"), base);
+    pair.drawing = ReadRegion(p.Object("drawing"), base);
+    p.Finish();
     pairs.push_back(pair);
   }
+  top.Finish();
   if (pairs.empty()) throw FileError(path, "has no pairs");
   return pairs;
 }
@@ -97,6 +62,33 @@ double OverallScore(const std::string& characteristic, const CropComparison& c) 
   return 0.5 * (c.lines_score + c.illumination_score);
 }
 
+namespace {
+
+PairResult Compare(PairResult r) {
+  r.render_features = ComputeFeatures(r.render_crop);
+  r.drawing_features = ComputeFeatures(r.drawing_crop);
+  r.comparison = CompareCrops(r.render_features, r.drawing_features);
+  r.overall_score = OverallScore(r.pair.characteristic, r.comparison);
+  return r;
+}
+
+}  // namespace
+
+PairResult Evaluate(const cv::Mat& render_rgb, const std::vector<glm::dvec2>& render_polygon,
+                    const cv::Mat& drawing_rgb, const std::vector<glm::dvec2>& drawing_polygon,
+                    const std::string& characteristic, const std::string& name) {
+  if (characteristic != "lines" && characteristic != "illumination" && characteristic != "both")
+    throw InputError(name + ": characteristic must be lines, illumination or both");
+  PairResult r;
+  r.pair.name = name;
+  r.pair.characteristic = characteristic;
+  r.pair.render.polygon = render_polygon;
+  r.pair.drawing.polygon = drawing_polygon;
+  r.render_crop = MakeCrop(render_rgb, render_polygon, name + " (render)");
+  r.drawing_crop = MakeCrop(drawing_rgb, drawing_polygon, name + " (drawing)");
+  return Compare(std::move(r));
+}
+
 std::vector<PairResult> EvaluatePairs(const std::vector<EvaluationPair>& pairs,
                                       const std::string& source) {
   std::vector<PairResult> results;
@@ -105,11 +97,7 @@ std::vector<PairResult> EvaluatePairs(const std::vector<EvaluationPair>& pairs,
     r.pair = pair;
     r.render_crop = LoadCrop(pair.render, source + " (" + pair.name + ", render)");
     r.drawing_crop = LoadCrop(pair.drawing, source + " (" + pair.name + ", drawing)");
-    r.render_features = ComputeFeatures(r.render_crop);
-    r.drawing_features = ComputeFeatures(r.drawing_crop);
-    r.comparison = CompareCrops(r.render_features, r.drawing_features);
-    r.overall_score = OverallScore(pair.characteristic, r.comparison);
-    results.push_back(std::move(r));
+    results.push_back(Compare(std::move(r)));
   }
   return results;
 }

@@ -29,6 +29,14 @@ struct PairResult {
   CropFeatures render_features, drawing_features;
 };
 
+// The library's entry point: a render crop against a drawing crop, in memory. rgb: CV_32FC3 in
+// [0, 1], RGB order; polygons in pixels (empty: the whole image); characteristic: lines,
+// illumination or both. Throws InputError naming `name` for an empty or outside crop.
+PairResult Evaluate(const cv::Mat& render_rgb, const std::vector<glm::dvec2>& render_polygon,
+                    const cv::Mat& drawing_rgb, const std::vector<glm::dvec2>& drawing_polygon,
+                    const std::string& characteristic = "both", const std::string& name = "pair");
+
+// Every pair of a pairs file: crops loaded from their images and compared.
 std::vector<PairResult> EvaluatePairs(const std::vector<EvaluationPair>& pairs,
                                       const std::string& source);
 double OverallScore(const std::string& characteristic, const CropComparison& c);

@@ -3,7 +3,7 @@
 // image darkened by them (multiplied); the paper's grain last.
 #pragma once
 
-#include "render/image.h"
+#include "core/image.h"
 #include "render/style.h"
 
 namespace campelo {

@@ -2,8 +2,8 @@
 
 #include <cstring>
 
-#include "render/error.h"
-#include "render/file_util.h"
+#include "core/error.h"
+#include "core/file_util.h"
 #include "render/mesh_readers.h"
 
 namespace campelo {

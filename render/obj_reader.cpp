@@ -6,8 +6,8 @@
 #include <string_view>
 #include <vector>
 
-#include "render/error.h"
-#include "render/file_util.h"
+#include "core/error.h"
+#include "core/file_util.h"
 #include "render/mesh_builder.h"
 #include "render/mesh_readers.h"
 

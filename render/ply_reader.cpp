@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "render/error.h"
-#include "render/file_util.h"
+#include "core/error.h"
+#include "core/file_util.h"
 #include "render/mesh_builder.h"
 #include "render/mesh_readers.h"
 

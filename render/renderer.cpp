@@ -1,8 +1,9 @@
 #include "render/renderer.h"
 
-#include <chrono>
 #include <cmath>
 
+#include "core/error.h"
+#include "core/timer.h"
 #include "render/composite.h"
 #include "render/image_lines.h"
 #include "render/shading.h"
@@ -10,18 +11,7 @@
 namespace campelo {
 namespace {
 
-class StageClock {
- public:
-  double Lap() {
-    const auto now = std::chrono::steady_clock::now();
-    const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
-    last_ = now;
-    return ms;
-  }
-
- private:
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
+using StageClock = Stopwatch;
 
 }  // namespace
 
@@ -49,7 +39,7 @@ const ShadowMap& Renderer::ShadowMapFor(const glm::vec3& to_light, const Camera&
     shadow_h_ = camera.height;
     shadow_scale_ = style.map_scale;
   }
-  *ms = clock.Lap();
+  *ms = clock.LapMs();
   return *shadow_map_;
 }
 
@@ -63,21 +53,21 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
 
   RenderGBuffer(scene_, mesh_, camera, style.shading.smooth_angle_deg, &hits_, &passes.gbuffer);
   const GBuffer& g = passes.gbuffer;
-  t.gbuffer_ms = clock.Lap();
+  t.gbuffer_ms = clock.LapMs();
 
   passes.shadow.Resize(w, h, 1);
   if (style.shadows.enabled) {
     const ShadowMap& map = ShadowMapFor(to_light, camera, style.shadows, &t.shadow_map_ms);
-    clock.Lap();
+    clock.LapMs();
     FilteredShadow(g, map, style.shadows, &passes.shadow.pixels);
-    t.pcf_ms = clock.Lap();
+    t.pcf_ms = clock.LapMs();
   } else {
     passes.shadow.Reset(w, h, 1, 0.0f);
   }
 
   ShadeImage(g, camera, to_light, style, &passes.shading);
   ApplyShadows(g, passes.shadow.pixels, style, &passes.shading);
-  t.shading_ms = clock.Lap();
+  t.shading_ms = clock.LapMs();
 
   passes.visible_lines.segments.clear();
   if (style.lines.enabled) {
@@ -85,11 +75,11 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
     passes.visible_lines = VisibleSegments(mesh_, features_, camera, g, style.lines);
     RasterizeLines(passes.visible_lines, w, h, ScaledLineWidth(style.lines, h),
                    &passes.geometry_coverage);
-    t.object_lines_ms = clock.Lap();
+    t.object_lines_ms = clock.LapMs();
     const int step = std::max(1, int(std::lround(float(h) / style.lines.reference_height_px)));
     NormalDepthLines(g, camera, glm::length(bounds_.Extent()), style.lines, step,
                      &passes.normal_depth_strength);
-    t.image_lines_ms = clock.Lap();
+    t.image_lines_ms = clock.LapMs();
   } else {
     passes.geometry_coverage.Reset(w, h, 1, 0.0f);
     passes.normal_depth_strength.Reset(w, h, 1, 0.0f);
@@ -104,8 +94,8 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
     grain_scale_ = style.paper.grain_scale_px * scale;
   }
   DarkenByLines(passes.shading, passes.lines, grain_, style.lines, &passes.final_image);
-  t.composite_ms = clock.Lap();
-  t.total_ms = total.Lap();
+  t.composite_ms = clock.LapMs();
+  t.total_ms = total.LapMs();
   return passes;
 }
 
@@ -119,6 +109,23 @@ Image CoverageMask(const GBuffer& g) {
   Image mask(g.width, g.height, 1);
   mask.pixels = g.coverage;
   return mask;
+}
+
+}  // namespace campelo
+
+namespace campelo {
+
+const RenderPasses& Renderer::Render(const View& view, const Style& style) {
+  const Camera camera = view.CameraFor(bounds_);
+  return Render(camera, LightToWorld(style, view.LightReferenceFor(bounds_)), style);
+}
+
+RenderPasses Render(const Mesh& mesh, const Style& style, const View& view) {
+  std::string why;
+  if (!view.IsValid(&why)) throw InputError(why);
+  if (!style.IsValid(&why)) throw InputError("style: " + why);
+  Renderer renderer(mesh);
+  return renderer.Render(view, style);
 }
 
 }  // namespace campelo

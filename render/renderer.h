@@ -8,12 +8,13 @@
 
 #include "render/camera.h"
 #include "render/gbuffer.h"
-#include "render/image.h"
+#include "core/image.h"
 #include "render/mesh.h"
 #include "render/object_lines.h"
 #include "render/ray_scene.h"
 #include "render/shadow_map.h"
 #include "render/style.h"
+#include "render/view.h"
 
 namespace campelo {
 
@@ -42,6 +43,8 @@ class Renderer {
   // renderer and are overwritten by the next call (frames reuse their buffers).
   const RenderPasses& Render(const Camera& camera, const glm::vec3& to_light_world,
                              const Style& style);
+  // The view's camera, and the style's light through the view's light reference.
+  const RenderPasses& Render(const View& view, const Style& style);
 
   // Primary rays only, into `hits` (the benchmark's baseline).
   void TraceVisibility(const Camera& camera, std::vector<RayHit>* hits) const {
@@ -74,6 +77,11 @@ class Renderer {
   int grain_width_ = 0, grain_height_ = 0;
   float grain_amount_ = -1.0f, grain_scale_ = -1.0f;
 };
+
+// One frame from nothing (the library's entry point): builds the BVH, renders, returns the
+// passes. For many frames of one mesh keep a Renderer. Throws InputError for an invalid view or
+// style.
+RenderPasses Render(const Mesh& mesh, const Style& style, const View& view);
 
 // Pass images for --passes: a line strength as a white-to-black tone (1 - strength), and the
 // object coverage.

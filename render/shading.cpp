@@ -1,4 +1,5 @@
 #include "render/shading.h"
+#include "core/color.h"
 
 #include <tbb/parallel_for.h>
 

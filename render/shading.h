@@ -7,7 +7,7 @@
 
 #include "render/camera.h"
 #include "render/gbuffer.h"
-#include "render/image.h"
+#include "core/image.h"
 #include "render/style.h"
 
 namespace campelo {

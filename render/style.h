@@ -4,6 +4,7 @@
 #pragma once
 
 #include <glm/glm.hpp>
+#include <iterator>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 
@@ -100,15 +101,22 @@ struct Style {
 
 // Presets: "campelo" (the paper's style), "phong", "toon", "lines". Throws InputError otherwise.
 Style PresetStyle(const std::string& name);
+inline constexpr const char* kPresetNames[] = {"campelo", "phong", "toon", "lines"};
 
-// Reads a style file: an optional "preset" key picks the base, every other key overrides it.
-// Unknown keys and out-of-range values are InputErrors naming the file and the key.
-Style LoadStyle(const std::string& path);
-Style StyleFromJson(const nlohmann::json& json, const std::string& source);
+// The one style parser (keys, ranges and help: render/style_schema.h). An optional "preset" key
+// picks the base, else `default_preset`; every other key overrides it. Unknown keys, wrong types
+// and out-of-range values are InputErrors naming `source` and the dotted key.
+Style StyleFromJson(const nlohmann::json& json, const std::string& source,
+                    const std::string& default_preset = "campelo");
+// A style file through StyleFromJson; a JSON syntax error names the line and column.
+Style LoadStyle(const std::string& path, const std::string& default_preset = "campelo");
+// What a command's --style/--preset pair asks for: the file (its own preset wins over
+// `preset`), else the preset, else the campelo default.
+Style ResolveStyle(const std::string& style_path, const std::string& preset);
+// Every key (shortest round-trip decimals), readable by StyleFromJson.
 nlohmann::json StyleToJson(const Style& style);
 void SaveStyle(const Style& style, const std::string& path);
 
-// Rec.601 luma of an encoded RGB value.
-inline float Luma(const glm::vec3& c) { return 0.299f * c.r + 0.587f * c.g + 0.114f * c.b; }
+const char* ShadingModelName(ShadingModel model);
 
 }  // namespace campelo

@@ -4,7 +4,7 @@
 #include <map>
 #include <sstream>
 
-#include "render/file_util.h"
+#include "core/file_util.h"
 
 namespace campelo {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "survey/stats.h"
+#include "core/stats.h"
 
 namespace campelo {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <set>
 
-#include "render/csv.h"
-#include "render/error.h"
+#include "core/csv.h"
+#include "core/error.h"
 
 namespace campelo {
 namespace {

@@ -3,8 +3,9 @@
 #include <cstdio>
 #include <sstream>
 
-#include "render/csv.h"
+#include "core/csv.h"
 #include "survey/survey_report.h"
+#include "core/format.h"
 
 namespace campelo {
 namespace {
@@ -13,12 +14,8 @@ using nlohmann::json;
 
 json Number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-std::string Fixed(double v, int digits = 2) {
-  if (!std::isfinite(v)) return "";
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, v);
-  return buffer;
-}
+// Tables leave a non-finite statistic blank.
+std::string Fixed(double v, int digits = 2) { return std::isfinite(v) ? FormatFixed(v, digits) : ""; }
 
 }  // namespace
 

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "render/file_util.h"
-#include "render/plot_canvas.h"
+#include "core/file_util.h"
+#include "core/plot_canvas.h"
 #include "survey/survey_report.h"
 
 namespace campelo {

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/error.h"
-#include "survey/stats.h"
+#include "core/error.h"
+#include "core/stats.h"
 
 namespace campelo {
 
@@ -14,17 +14,17 @@ std::string Classify(double mean, double low, double high) {
   return "M";
 }
 
-bool SurveyOptions::IsValid(std::string* why) const {
-  if (votes_path.empty() || questions_path.empty()) {
-    *why = "survey report needs VOTES.csv and --questions QUESTIONS.csv";
+bool SurveyOptions::IsValid(std::string* why, bool need_paths) const {
+  if (need_paths && (votes_path.empty() || questions_path.empty())) {
+    *why = "survey.votes_path and survey.questions_path are both needed";
     return false;
   }
   if (!(low < high) || low < 0 || high > 10) {
-    *why = "--thresholds must be LOW,HIGH with 0 <= LOW < HIGH <= 10";
+    *why = "survey.thresholds must be LOW,HIGH with 0 <= LOW < HIGH <= 10";
     return false;
   }
   if (bootstrap_resamples < 100) {
-    *why = "--bootstrap must be at least 100";
+    *why = "survey.bootstrap_resamples must be at least 100";
     return false;
   }
   return true;
@@ -251,28 +251,35 @@ nlohmann::json AuditPublished(const SurveyOptions& o, const std::vector<Publishe
 
 }  // namespace
 
+SurveyReport AnalyzeSurvey(const SurveyInputs& in, const SurveyOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why, /*need_paths=*/false)) throw InputError(why);
+  SurveyReport report;
+  report.options = o;
+  report.votes = in.votes;
+  report.rules_csv = in.rules.ToCsv();
+  for (const char* code : {"x", "x-", "xx", "n"}) report.counts[code] = 0;
+  AnalyzeQuestions(o, in.questions, in.rules, &report);
+  AnalyzeSubjects(o, &report);
+  AnalyzeReliability(&report);
+  if (!in.published.empty())
+    report.audit = AuditPublished(o, in.published, in.published_subject_means, in.rules, &report);
+  return report;
+}
+
 SurveyReport AnalyzeSurvey(const SurveyOptions& o) {
   std::string why;
   if (!o.IsValid(&why)) throw InputError(why);
-  SurveyReport report;
-  report.options = o;
-  report.votes = LoadVotes(o.votes_path);
-  const std::vector<QuestionInfo> info = LoadQuestions(o.questions_path, report.votes);
-  const RuleTable rules =
-      o.rules_path.empty() ? RuleTable::Default() : RuleTable::Load(o.rules_path);
-  report.rules_csv = rules.ToCsv();
-  for (const char* code : {"x", "x-", "xx", "n"}) report.counts[code] = 0;
-  AnalyzeQuestions(o, info, rules, &report);
-  AnalyzeSubjects(o, &report);
-  AnalyzeReliability(&report);
+  SurveyInputs in;
+  in.votes = LoadVotes(o.votes_path);
+  in.questions = LoadQuestions(o.questions_path, in.votes);
+  in.rules = o.rules_path.empty() ? RuleTable::Default() : RuleTable::Load(o.rules_path);
   if (!o.published_path.empty()) {
-    const std::vector<PublishedRow> published = LoadPublished(o.published_path);
-    const std::map<std::string, double> subject_means =
-        o.published_subjects_path.empty() ? std::map<std::string, double>{}
-                                          : LoadPublishedSubjectMeans(o.published_subjects_path);
-    report.audit = AuditPublished(o, published, subject_means, rules, &report);
+    in.published = LoadPublished(o.published_path);
+    if (!o.published_subjects_path.empty())
+      in.published_subject_means = LoadPublishedSubjectMeans(o.published_subjects_path);
   }
-  return report;
+  return AnalyzeSurvey(in, o);
 }
 
 }  // namespace campelo

@@ -24,7 +24,8 @@ struct SurveyOptions {
   int bootstrap_resamples = 10000;
   uint64_t seed = 2011;
   std::pair<int, int> control_pair{5, 11};  // the paper's control questions
-  bool IsValid(std::string* why) const;
+  // need_paths: the votes and questions files must be named (false for in-memory inputs).
+  bool IsValid(std::string* why, bool need_paths = true) const;
 };
 
 struct QuestionResult {
@@ -73,6 +74,18 @@ struct SurveyReport {
   VoteTable votes;
 };
 
+// The votes and tables a report is computed from, in memory.
+struct SurveyInputs {
+  VoteTable votes;
+  std::vector<QuestionInfo> questions;  // one per vote column, in order
+  RuleTable rules = RuleTable::Default();
+  std::vector<PublishedRow> published;  // optional: the paper's Tables 4 and 6, for the audit
+  std::map<std::string, double> published_subject_means;  // optional: Table 5
+};
+
+// The library's entry point: a pure function of its inputs (options' paths are not read).
+SurveyReport AnalyzeSurvey(const SurveyInputs& inputs, const SurveyOptions& options);
+// The same from the files the options name.
 SurveyReport AnalyzeSurvey(const SurveyOptions& options);
 
 nlohmann::json ReportToJson(const SurveyReport& report);

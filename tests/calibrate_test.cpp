@@ -13,7 +13,7 @@
 #include "calibrate/line_calibration.h"
 #include "calibrate/style_fit.h"
 #include "calibrate/tone_calibration.h"
-#include "render/error.h"
+#include "core/error.h"
 #include "render/style.h"
 #include "tests/test_util.h"
 

@@ -11,10 +11,10 @@
 
 #include "calibrate/scan_image.h"
 #include "evaluate/evaluate_job.h"
-#include "render/error.h"
-#include "render/image.h"
+#include "core/error.h"
+#include "core/image.h"
 #include "render/mesh_io.h"
-#include "render/render_job.h"
+#include "app/jobs/render_job.h"
 #include "tests/test_util.h"
 
 namespace campelo {
@@ -95,8 +95,8 @@ TEST_F(EvaluateShared, CampeloOutscoresTheOtherStylesOnHeadCrops) {
       RenderJobOptions job;
       job.mesh_path = testing::SharedPath(models[m].first);
       job.preset = preset;
-      job.camera.width = job.camera.height = 512;
-      ParseAxis(models[m].second, &job.camera.model_up);
+      job.view.width = job.view.height = 512;
+      ParseAxis(models[m].second, &job.view.model_up);
       job.output_path = dir.File(std::to_string(m) + preset + ".png");
       job.passes_dir = dir.File(std::to_string(m) + preset);
       RunRenderJob(job);
@@ -165,7 +165,7 @@ TEST(Evaluate, BadPairsFilesFailClearly) {
   EXPECT_NE(
       error_of(
           R"({"pairs": [{"render": {"image": "a.png"}, "drawing": {"image": "a.png"}, "colour": 1}]})")
-          .find("unknown key 'colour'"),
+          .find("unknown key 'pairs[0].colour'"),
       std::string::npos);
   EXPECT_NE(
       error_of(

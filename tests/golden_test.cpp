@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/image.h"
-#include "render/render_job.h"
+#include "core/image.h"
+#include "app/jobs/render_job.h"
 #include "tests/test_util.h"
 
 namespace campelo {
@@ -16,7 +16,7 @@ namespace {
 TEST(Golden, DefaultSceneMatchesWithinTolerance) {
   testing::TempDir dir;
   RenderJobOptions options;
-  options.camera.width = options.camera.height = 256;
+  options.view.width = options.view.height = 256;
   options.output_path = dir.File("default.png");
   RunRenderJob(options);
   const Image got = ReadImage(options.output_path);

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "render/error.h"
+#include "core/error.h"
 #include "tests/test_util.h"
 
 namespace campelo {

@@ -6,8 +6,9 @@
 
 #include "render/mesh_io.h"
 #include "render/procedural.h"
-#include "render/render_job.h"
+#include "app/jobs/render_job.h"
 #include "render/renderer.h"
+#include "core/color.h"
 #include "tests/test_util.h"
 
 namespace campelo {
@@ -15,14 +16,14 @@ namespace {
 
 void CheckBounds(const Mesh& mesh, const glm::vec3& model_up, const std::string& name,
                  float elevation = 0.0f) {
-  CameraOptions options;
-  options.width = options.height = 320;
-  options.model_up = model_up;
+  View view;
+  view.width = view.height = 320;
+  view.model_up = model_up;
+  view.default_elevation_deg = elevation;
   Renderer renderer(mesh);
   const Style style;
-  const Camera camera = MakeCamera(options, renderer.bounds(), elevation);
-  const glm::vec3 light = LightToWorld(style, MakeLightReference(options, renderer.bounds()));
-  const RenderPasses p = renderer.Render(camera, light, style);
+  const RenderPasses p = renderer.Render(view, style);
+  const glm::vec3 light = LightToWorld(style, view.LightReferenceFor(renderer.bounds()));
   const GBuffer& g = p.gbuffer;
   size_t covered = 0, lit = 0, lit_in_range = 0, line_core = 0, line_core_in_range = 0;
   for (int y = 0; y < g.height; ++y) {

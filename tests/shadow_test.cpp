@@ -4,6 +4,7 @@
 
 #include "render/procedural.h"
 #include "render/renderer.h"
+#include "core/color.h"
 
 namespace campelo {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "render/error.h"
+#include "core/error.h"
 #include "tests/test_util.h"
 
 namespace campelo {
@@ -91,7 +91,7 @@ TEST(Style, LoadStyleReportsFileProblems) {
 }  // namespace
 }  // namespace campelo
 
-#include "render/provenance.h"
+#include "core/provenance.h"
 
 namespace campelo {
 namespace {

@@ -2,7 +2,7 @@
 // kept, the surface unchanged (so renders stay comparable), and the bench runs end to end.
 #include <gtest/gtest.h>
 
-#include "render/bench.h"
+#include "app/jobs/bench.h"
 #include "render/mesh_io.h"
 #include "render/procedural.h"
 #include "render/subdivide.h"
@@ -35,7 +35,7 @@ TEST(Subdivide, OpenSquareKeepsItsBorder) {
 
 TEST(Bench, RunsAndReportsEveryStage) {
   BenchOptions options;
-  options.width = options.height = 64;
+  options.view.width = options.view.height = 64;
   options.frames = 3;
   const BenchResult r = RunBench(options);
   EXPECT_EQ(r.frames, 3);

@@ -6,9 +6,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "render/error.h"
+#include "core/error.h"
 #include "survey/reliability.h"
-#include "survey/stats.h"
+#include "core/stats.h"
 #include "survey/survey_report.h"
 #include "tests/test_util.h"
 

@@ -1,12 +1,12 @@
-#include "render/plot_canvas.h"
+#include "core/plot_canvas.h"
 
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
-#include "render/file_util.h"
-#include "render/image.h"
+#include "core/file_util.h"
+#include "core/image.h"
 
 namespace campelo {
 namespace {
@@ -38,17 +38,25 @@ cv::Scalar Bgr(glm::vec3 c) { return cv::Scalar(c.b * 255.0, c.g * 255.0, c.r * 
 }  // namespace
 
 void PlotCanvas::Line(glm::vec2 a, glm::vec2 b, glm::vec3 color, float width, bool dashed) {
-  items_.push_back({Item::kLine, a, b, color, width, dashed});
+  Item item;
+  item.kind = Item::kLine, item.a = a, item.b = b, item.color = color, item.width = width;
+  item.dashed = dashed;
+  items_.push_back(item);
 }
 void PlotCanvas::Rect(glm::vec2 origin, glm::vec2 size, glm::vec3 fill) {
-  items_.push_back({Item::kRect, origin, size, fill});
+  Item item;
+  item.kind = Item::kRect, item.a = origin, item.b = size, item.color = fill;
+  items_.push_back(item);
 }
 void PlotCanvas::Circle(glm::vec2 center, float radius, glm::vec3 fill) {
-  items_.push_back({Item::kCircle, center, glm::vec2(radius), fill});
+  Item item;
+  item.kind = Item::kCircle, item.a = center, item.b = glm::vec2(radius), item.color = fill;
+  items_.push_back(item);
 }
 void PlotCanvas::Text(glm::vec2 at, const std::string& text, float size, float anchor,
                       glm::vec3 color, bool vertical) {
-  Item item{Item::kText, at, glm::vec2(size), color};
+  Item item;
+  item.kind = Item::kText, item.a = at, item.b = glm::vec2(size), item.color = color;
   item.text = text;
   item.anchor = anchor;
   item.vertical = vertical;

@@ -1,4 +1,4 @@
-#include "render/provenance.h"
+#include "core/provenance.h"
 
 #include <array>
 #include <cstdint>
@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "render/file_util.h"
+#include "core/file_util.h"
 
 namespace campelo {
 namespace {

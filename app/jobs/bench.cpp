@@ -1,13 +1,14 @@
-#include "render/bench.h"
+#include "app/jobs/bench.h"
 
 #include <sys/resource.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <chrono>
+#include <cmath>
 
 #include "render/camera.h"
-#include "render/error.h"
+#include "core/error.h"
+#include "core/timer.h"
 #include "render/mesh_io.h"
 #include "render/procedural.h"
 #include "render/renderer.h"
@@ -15,12 +16,6 @@
 
 namespace campelo {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double Ms(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 BenchStat Summarise(std::vector<double> v) {
   BenchStat s;
@@ -36,40 +31,34 @@ BenchStat Summarise(std::vector<double> v) {
 }  // namespace
 
 bool BenchOptions::IsValid(std::string* why) const {
-  if (frames < 1 || frames > 10000) return *why = "--frames must be 1..10000", false;
-  if (subdivide < 0 || subdivide > 4) return *why = "--subdivide must be 0..4", false;
-  if (width < 8 || height < 8 || width > 16384 || height > 16384)
-    return *why = "--size must be 8x8..16384x16384", false;
-  glm::vec3 axis;
-  if (!ParseAxis(model_up, &axis)) return *why = "--model-up must be an axis (+y, -z, ...)", false;
-  return true;
+  if (frames < 1 || frames > 10000) return *why = "bench.frames must be 1..10000", false;
+  if (subdivide < 0 || subdivide > 4) return *why = "bench.subdivide must be 0..4", false;
+  if (!std::isfinite(orbit_deg)) return *why = "bench.orbit_deg must be finite", false;
+  return view.IsValid(why);
 }
 
 BenchResult RunBench(const BenchOptions& o) {
   std::string why;
   if (!o.IsValid(&why)) throw InputError(why);
   BenchResult r;
-  r.width = o.width, r.height = o.height, r.frames = o.frames;
+  r.width = o.view.width, r.height = o.view.height, r.frames = o.frames;
   r.threads = tbb::this_task_arena::max_concurrency();
-  auto start = Clock::now();
-  Mesh mesh = o.mesh_path.empty() ? MakeDefaultScene() : LoadMesh(o.mesh_path);
-  r.load_ms = Ms(start);
+  Stopwatch clock;
+  View view = o.view;
+  Mesh mesh = LoadMeshForView(o.mesh_path, &view);
+  r.load_ms = clock.LapMs();
   r.mesh = o.mesh_path.empty() ? "built-in scene" : o.mesh_path;
-  start = Clock::now();
   for (int i = 0; i < o.subdivide; ++i) mesh = SubdivideMidpoint(mesh);
-  r.subdivide_ms = Ms(start);
+  r.subdivide_ms = clock.LapMs();
   r.triangles = mesh.triangles.size();
 
-  start = Clock::now();
   Renderer renderer(mesh);
   mesh.Edges();
   mesh.VertexNormals();
-  r.bvh_ms = Ms(start);
+  r.bvh_ms = clock.LapMs();
 
-  glm::vec3 up;
-  ParseAxis(o.model_up, &up);
   const Style style;
-  const Camera reference = FrameModel(renderer.bounds(), 0, 0, o.width, o.height, 30.0f, up);
+  const Camera reference = view.LightReferenceFor(renderer.bounds());
   const glm::vec3 to_light = LightToWorld(style, reference);
   std::vector<double> frame, full, visibility;
   std::map<std::string, std::vector<double>> stages;
@@ -78,11 +67,13 @@ BenchResult RunBench(const BenchOptions& o) {
   for (int k = 0; k < o.frames; ++k) {
     const float azimuth =
         o.frames > 1 ? -0.5f * o.orbit_deg + o.orbit_deg * k / (o.frames - 1) : 0.0f;
-    const Camera camera =
-        FrameModel(renderer.bounds(), azimuth, 10.0f, o.width, o.height, 30.0f, up);
-    start = Clock::now();
+    View frame_view = view;
+    frame_view.azimuth_deg = azimuth;
+    frame_view.elevation_deg = 10.0f;
+    const Camera camera = frame_view.CameraFor(renderer.bounds());
+    Stopwatch visibility_clock;
     renderer.TraceVisibility(camera, &hits);
-    visibility.push_back(Ms(start));
+    visibility.push_back(visibility_clock.ElapsedMs());
     const StageTimings t = renderer.Render(camera, to_light, style).timings;
     frame.push_back(t.total_ms);
     renderer.InvalidateShadowMap();

@@ -1,4 +1,4 @@
-#include "render/image.h"
+#include "core/image.h"
 
 #include <OpenImageIO/imageio.h>
 #include <tbb/parallel_for.h>
@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/error.h"
-#include "render/file_util.h"
+#include "core/error.h"
+#include "core/file_util.h"
 
 namespace campelo {
 

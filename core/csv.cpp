@@ -1,7 +1,7 @@
-#include "render/csv.h"
+#include "core/csv.h"
 
-#include "render/error.h"
-#include "render/file_util.h"
+#include "core/error.h"
+#include "core/file_util.h"
 
 namespace campelo {
 

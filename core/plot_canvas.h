@@ -26,7 +26,7 @@ class PlotCanvas {
 
  private:
   struct Item {
-    enum Kind { kLine, kRect, kCircle, kText } kind;
+    enum Kind { kLine, kRect, kCircle, kText } kind = kLine;
     glm::vec2 a{0}, b{0};
     glm::vec3 color{0};
     float width = 1.0f;

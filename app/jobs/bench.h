@@ -1,4 +1,4 @@
-// `campelo bench` (issue 7): frame times of the full style over a camera orbit with the light
+// The benchmark behind `campelo bench`: frame times of the full style over a camera orbit with the light
 // fixed, medians of K frames, with the bare visibility pass timed in the same run so that the
 // ratio is measured, not assumed.
 #pragma once
@@ -7,16 +7,16 @@
 #include <string>
 
 #include "render/style.h"
+#include "render/view.h"
 
 namespace campelo {
 
 struct BenchOptions {
   std::string mesh_path;  // empty: the built-in scene
   int subdivide = 0;      // rounds of 1-to-4 splitting before the run
-  int width = 1024, height = 1024;
+  View view;                // size, field of view and model up; frames orbit it at 10° elevation
   int frames = 10;
   float orbit_deg = 40.0f;  // azimuth swept over the K frames
-  std::string model_up = "+y";
   bool IsValid(std::string* why) const;
 };
 

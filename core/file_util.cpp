@@ -1,4 +1,4 @@
-#include "render/file_util.h"
+#include "core/file_util.h"
 
 #include <unistd.h>
 
@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "render/error.h"
+#include "core/error.h"
 
 namespace campelo {
 

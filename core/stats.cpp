@@ -1,4 +1,4 @@
-#include "survey/stats.h"
+#include "core/stats.h"
 
 #include <algorithm>
 #include <cmath>

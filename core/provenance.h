@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-namespace campelo {
+#include "core/version.h"
 
-inline constexpr const char* kCampeloVersion = "0.1.0";
+namespace campelo {
 
 // SHA-256 of a file's bytes, lower-case hex. Throws InputError when unreadable.
 std::string Sha256OfFile(const std::string& path);

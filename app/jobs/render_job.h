@@ -1,29 +1,16 @@
-// What `campelo render` and `campelo info` do, as library functions over an options struct, so
-// that the executable stays a thin flag parser (and tests can call the same code).
+// The path-based render job behind `campelo render`: load the mesh and the style, render the
+// view in memory (render/renderer.h), write the image, the passes and the SVG. Tests call the
+// same function the executable does.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "render/mesh_io.h"
 #include "render/renderer.h"
+#include "render/view.h"
 
 namespace campelo {
-
-struct CameraOptions {
-  int width = 1024, height = 1024;
-  std::optional<float> azimuth_deg, elevation_deg;  // orbit of the auto-framed view
-  std::optional<glm::vec3> eye, target, up;         // explicit camera (replaces framing)
-  float fov_deg = 30.0f;
-  float ortho_height = 0.0f;             // > 0: orthographic
-  glm::vec3 model_up{0.0f, 1.0f, 0.0f};  // the model's up axis for framing
-  bool IsValid(std::string* why) const;
-};
-
-// The camera the options describe, and the reference camera the style's light is given in.
-Camera MakeCamera(const CameraOptions& options, const Bounds3& bounds, float default_elevation_deg);
-Camera MakeLightReference(const CameraOptions& options, const Bounds3& bounds);
 
 struct RenderJobOptions {
   std::string mesh_path;                     // empty: the built-in default scene
@@ -33,7 +20,7 @@ struct RenderJobOptions {
   std::string style_path;                    // optional style JSON
   std::string preset;                        // optional preset (the style file's own preset wins)
   std::optional<glm::vec3> light_direction;  // optional override, reference camera frame
-  CameraOptions camera;
+  View view;
   bool IsValid(std::string* why) const;
 };
 
@@ -49,7 +36,7 @@ struct RenderJobSummary {
 // Loads, renders and writes. Throws InputError for bad input; nothing is written then.
 RenderJobSummary RunRenderJob(const RenderJobOptions& options);
 
-// Resolves the style the options ask for (file, then preset, then the campelo default).
-Style ResolveStyle(const std::string& style_path, const std::string& preset);
+// The passes as the images `--passes DIR` writes: name → image.
+std::vector<std::pair<std::string, Image>> PassImages(const RenderPasses& passes);
 
 }  // namespace campelo

@@ -11,20 +11,15 @@
 #include "render/mesh.h"
 #include "render/renderer.h"
 #include "render/style.h"
+#include "render/view.h"
 
 namespace campelo {
-
-struct TuneView {
-  float azimuth_deg = 0, elevation_deg = 0;  // orbit of the auto-framed view
-  float fov_deg = 30;                        // zoom
-  int width = 768, height = 768;
-  glm::vec3 model_up{0, 1, 0};
-};
 
 class TuneSession {
  public:
   // mesh_path empty: the built-in scene. Throws InputError for bad input.
-  TuneSession(const std::string& mesh_path, const Style& style, const TuneView& view);
+  // The view's azimuth and elevation (default 0 and the mesh's default elevation) are the orbit.
+  TuneSession(const std::string& mesh_path, const Style& style, const View& view);
 
   // One command: "orbit DAZ DEL", "zoom FACTOR", "light AZ EL" (degrees: image-plane angle and
   // elevation out of the picture plane, as calibrate/ reports them), "set KEY VALUE" (a dotted
@@ -36,11 +31,10 @@ class TuneSession {
   // Renders the current state; scale < 1 renders smaller (while dragging).
   const Image& Render(float scale = 1.0f);
   const Style& style() const { return style_; }
-  const TuneView& view() const { return view_; }
+  const View& view() const { return view_; }
   // The `campelo render` flags that reproduce the current view with a saved style.
   std::string RenderFlags() const;
-  // Every numeric style key with its value, for the trackbars.
-  std::vector<std::pair<std::string, double>> NumericKeys() const;
+  // A scalar style key (render/style_schema.h); InputError naming the key when out of range.
   void SetKey(const std::string& dotted_key, double value);
 
  private:
@@ -48,7 +42,7 @@ class TuneSession {
   std::unique_ptr<Renderer> renderer_;
   std::string mesh_path_;
   Style style_, initial_style_;
-  TuneView view_, initial_view_;
+  View view_, initial_view_;
   Image last_;
   bool quit_ = false;
 };

@@ -1,0 +1,105 @@
+#include "app/jobs/render_job.h"
+
+#include <filesystem>
+
+#include "core/error.h"
+#include "core/file_util.h"
+#include "core/timer.h"
+#include "render/svg_writer.h"
+
+namespace campelo {
+namespace {
+
+bool IsImageExtension(const std::string& ext) {
+  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tif" || ext == ".tiff" ||
+         ext == ".exr";
+}
+
+void CheckOutputFolder(const std::string& path) {
+  const std::filesystem::path p(path);
+  std::error_code ec;
+  if (p.has_parent_path() && !std::filesystem::is_directory(p.parent_path(), ec)) {
+    throw FileError(path, "the output folder does not exist");
+  }
+}
+
+}  // namespace
+
+bool RenderJobOptions::IsValid(std::string* why) const {
+  if (!view.IsValid(why)) return false;
+  if (!IsImageExtension(LowerExtension(output_path))) {
+    *why = output_path + ": unsupported image format (use .png, .jpg, .tif or .exr)";
+    return false;
+  }
+  if (!svg_path.empty() && LowerExtension(svg_path) != ".svg") {
+    *why = svg_path + ": svg_path needs a .svg file name";
+    return false;
+  }
+  if (light_direction && !(glm::length(*light_direction) > 1e-9f &&
+                           std::isfinite(glm::length(*light_direction)))) {
+    *why = "light_direction must be a finite, non-zero vector";
+    return false;
+  }
+  return true;
+}
+
+std::vector<std::pair<std::string, Image>> PassImages(const RenderPasses& passes) {
+  const int w = passes.final_image.width, h = passes.final_image.height;
+  Image depth(w, h, 1), normal(w, h, 3);
+  for (size_t i = 0; i < depth.pixels.size(); ++i) {
+    depth.pixels[i] = passes.gbuffer.depth[i];
+    for (int c = 0; c < 3; ++c) normal.pixels[i * 3 + c] = passes.gbuffer.normal[i][c];
+  }
+  return {{"lines_geometry.png", LineTone(passes.geometry_coverage)},
+          {"lines_normal_depth.png", LineTone(passes.normal_depth_strength)},
+          {"lines.png", passes.lines},
+          {"shading.png", passes.shading},
+          {"shadow.png", passes.shadow},
+          {"mask.png", CoverageMask(passes.gbuffer)},
+          {"depth.exr", std::move(depth)},
+          {"normal.exr", std::move(normal)}};
+}
+
+RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError(why);
+  CheckOutputFolder(options.output_path);
+  if (!options.svg_path.empty()) CheckOutputFolder(options.svg_path);
+  Style style = ResolveStyle(options.style_path, options.preset);
+  if (options.light_direction) style.light.direction = glm::normalize(*options.light_direction);
+
+  RenderJobSummary summary;
+  Stopwatch clock;
+  View view = options.view;
+  const Mesh mesh = LoadMeshForView(options.mesh_path, &view);
+  summary.mesh_name = MeshDescription(options.mesh_path);
+  summary.triangles = mesh.triangles.size();
+  summary.load_ms = clock.LapMs();
+
+  Renderer renderer(mesh);
+  mesh.Edges();  // adjacency is part of the scene set-up, like the BVH
+  summary.bvh_ms = clock.LapMs();
+
+  const RenderPasses& passes = renderer.Render(view, style);
+  summary.timings = passes.timings;
+  summary.visible_segments = passes.visible_lines.segments.size();
+
+  if (!options.passes_dir.empty()) {
+    std::filesystem::create_directories(options.passes_dir);
+    for (const auto& [name, image] : PassImages(passes)) {
+      const std::string path = (std::filesystem::path(options.passes_dir) / name).string();
+      WriteImage(image, path);
+      summary.written.push_back(path);
+    }
+  }
+  if (!options.svg_path.empty()) {
+    WriteSvg(passes.visible_lines, view.width, view.height,
+             ScaledLineWidth(style.lines, view.height), options.svg_path);
+    summary.written.push_back(options.svg_path);
+  }
+  WriteImage(passes.final_image, options.output_path);
+  summary.written.push_back(options.output_path);
+  return summary;
+}
+
+}  // namespace campelo

@@ -1,0 +1,50 @@
+// Error kinds kept apart, in the manner of pbrt-v4:
+//  - InputError: the user's file, flag or style is wrong. Exit 2, one line naming the file.
+//  - EnvironmentError: anything else the user can act on (a full disk, a missing display).
+//    Exit 1.
+//  - Warnings: the result is usable but doubtful; they go through Warn() to one sink.
+//  - Programmer errors: CAMPELO_CHECK and std::logic_error. Bugs, not messages: exit 3.
+// ExitCodeForCurrentException is the one place that maps the kinds to exit codes.
+#pragma once
+
+#include <functional>
+#include <iosfwd>
+#include <stdexcept>
+#include <string>
+
+namespace campelo {
+
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class EnvironmentError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Prefixes a message with the file it concerns: "FILE: problem".
+inline InputError FileError(const std::string& path, const std::string& problem) {
+  return InputError(path + ": " + problem);
+}
+
+// A warning: the computation goes on. The default sink prints "campelo: warning: …" to stderr;
+// SetWarningSink replaces it (tests collect warnings, bindings forward them).
+void Warn(const std::string& message);
+using WarningSink = std::function<void(const std::string&)>;
+WarningSink SetWarningSink(WarningSink sink);  // returns the previous sink
+
+// Call inside a catch block: prints "campelo: error: …" (or "internal error") to `err` and
+// returns 2 for InputError, 1 for EnvironmentError, 3 for everything else.
+int ExitCodeForCurrentException(std::ostream& err);
+
+}  // namespace campelo
+
+// A broken invariant inside the library (never the user's fault).
+#define CAMPELO_CHECK(condition)                                                          \
+  do {                                                                                    \
+    if (!(condition))                                                                     \
+      throw std::logic_error(std::string(__FILE__) + ":" + std::to_string(__LINE__) +    \
+                             ": check failed: " #condition);                              \
+  } while (0)

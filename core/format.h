@@ -1,0 +1,16 @@
+// Numbers as text for reports and messages: fixed digits for tables, and the shortest decimal
+// that reads back to the same float (so a style written and re-read is bit-identical and shows
+// 0.3, not 0.30000001192092896).
+#pragma once
+
+#include <string>
+
+namespace campelo {
+
+// printf("%.*f"); "nan"/"inf" for non-finite values.
+std::string FormatFixed(double value, int digits);
+// Shortest round-trip decimal of a float (std::to_chars).
+std::string ShortestDecimal(float value);
+std::string ShortestDecimal(double value);
+
+}  // namespace campelo

@@ -1,0 +1,17 @@
+// OpenCV matrices written through the same atomic OpenImageIO writer as core/image.h, for the
+// report figures of calibrate/ and evaluate/.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "core/image.h"
+
+namespace campelo {
+
+// CV_8UC1 / CV_8UC3 (RGB order) or CV_32F, atomically. Throws InputError.
+void WriteMat(const cv::Mat& image, const std::string& path);
+// An Image as a CV_32FC(channels) matrix (channel order kept).
+cv::Mat ToMat(const Image& image);
+
+}  // namespace campelo

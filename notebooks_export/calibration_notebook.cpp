@@ -1,0 +1,56 @@
+#include "core/format.h"
+#include "core/json_reader.h"
+#include "notebooks_export/report_notebooks.h"
+
+namespace campelo::notebook {
+
+void BuildCalibrationNotebook(Builder* nb, const std::string& setup,
+                              const std::string& provenance) {
+  const std::string path = nb->Path("result.json");
+  const nlohmann::json result = ReadJsonFile(path);
+  JsonReader top(result, path);  // checks that it is an object
+  nb->Markdown(
+      "# Style calibration (paper §3.3.1, §3.4.1, §3.5.1)\n\nWhat `campelo calibrate` fitted "
+      "from the drawing: line tones and widths, the light from guide lines, the tones of paper, "
+      "shadow and light.");
+  nb->Markdown(provenance);
+  nb->Code(setup);
+  nlohmann::json shown = result;
+  shown.erase("style");
+  nb->Text(Snippet("calibration_result"), shown.dump(1));
+  if (nb->Has("line_histogram.csv")) {
+    nb->Markdown(
+        "## Lines\n\nThe brightness histogram of the line pixels (the paper's Fig. 9): stroke "
+        "cores dark, the anti-aliased fringe grey (left out of the fit); dashed, the fitted "
+        "range (p5–p95 of the cores).");
+    // `calibrate lines` writes the line fields at the top; `calibrate fit` under "lines".
+    JsonReader lines = top.Has("lines") ? top.Object("lines") : top;
+    double low = 0, high = 1;
+    lines.Read("brightness_low", &low, -1e9, 1e9);
+    lines.Read("brightness_high", &high, -1e9, 1e9);
+    nb->Figure(Snippet("calibration_line_histogram", {{"BRIGHTNESS_LOW", ShortestDecimal(low)},
+                                                      {"BRIGHTNESS_HIGH", ShortestDecimal(high)}}),
+               "line_histogram.png");
+    nb->Text(Snippet("calibration_line_widths"),
+             "stroke widths along the skeleton, pixels (see line_widths.csv)");
+  }
+  if (nb->Has("guides.csv")) {
+    nb->Markdown(
+        "## Light\n\nEach guide from its shadow point to the object point, coloured by its "
+        "residual from the fitted direction (outliers in magenta).");
+    nb->Figure(Snippet("calibration_guides"), "guides.png");
+    nb->Table("g", "guides.csv");
+  }
+  if (nb->Has("tones.csv")) {
+    nb->Markdown(
+        "## Tones\n\nPaper colour, darkest tone, lit range and highlights, and the shading "
+        "parameters they map to.");
+    nb->Table("pd.read_csv(REPORT + 'tones.csv')", "tones.csv");
+  }
+  if (nb->Has("preview.png")) {
+    nb->Markdown("## Preview\n\nThe built-in scene rendered in the fitted style (`style.json`).");
+    nb->Figure("display(Image(REPORT + 'preview.png'))", "preview.png");
+  }
+}
+
+}  // namespace campelo::notebook

@@ -1,0 +1,2 @@
+w = pd.read_csv(REPORT + 'line_widths.csv')
+w['width_px'].describe()

@@ -1,0 +1,77 @@
+#include <sstream>
+
+#include "core/format.h"
+#include "core/json_reader.h"
+#include "notebooks_export/report_notebooks.h"
+
+namespace campelo::notebook {
+
+void BuildSurveyNotebook(Builder* nb, const std::string& setup, const std::string& provenance) {
+  const std::string path = nb->Path("report.json");
+  const nlohmann::json root = ReadJsonFile(path);
+  // The report's own output: only the keys the notebook uses are checked (types and presence).
+  JsonReader report(root, path);
+  JsonReader thresholds = report.Object("thresholds");
+  const double low = thresholds.Number("low", 0, 10), high = thresholds.Number("high", 0, 10);
+  nb->Markdown(
+      "# Questionnaire analysis (paper §4)\n\nThe votes of the paper's Table 3 analysed by "
+      "`campelo survey report`: per question (Table 4), per subject (Table 5), against "
+      "expectations (Table 6), reliability, and an audit of the published tables.");
+  nb->Markdown(provenance);
+  nb->Code(setup);
+  nb->Markdown(
+      "## Per question (Tables 4 and 6)\n\n`mean` and `sd` over the subjects who answered, a 95% "
+      "t interval (`ci95_low`, `ci95_high`) and a seeded bootstrap interval, the class (H above "
+      "the upper threshold, L below the lower, M otherwise), `undetermined` when the interval "
+      "straddles a threshold, the expected class and the code (x reached, x- below, xx exceeded, "
+      "n not reached).");
+  nb->Table("questions = pd.read_csv(REPORT + 'questions.csv')\nquestions", "questions.csv");
+  nb->Markdown(
+      "The means with their intervals against the class thresholds (dashed). A point whose bar "
+      "crosses a dashed line is undetermined.");
+  nb->Figure(Snippet("survey_question_means",
+                     {{"LOW", ShortestDecimal(low)}, {"HIGH", ShortestDecimal(high)}}),
+             "question_means.png");
+  nb->Markdown(
+      "## Per subject (Table 5)\n\n`agreement` is the correlation with the other subjects' mean; "
+      "the flags mark straight-lining, outliers and inconsistent answers on the control pair.");
+  nb->Table("subjects = pd.read_csv(REPORT + 'subjects.csv')\nsubjects", "subjects.csv");
+  nb->Markdown("The votes themselves (Table 3); blank cells were not answered.");
+  nb->Figure(Snippet("survey_votes_heatmap"), "votes_heatmap.png");
+
+  std::ostringstream found;
+  found << "## What was found\n\nCodes: ";
+  const nlohmann::json& counts = root["counts"];
+  if (!counts.is_object()) report.Fail("counts", "must be an object");
+  for (auto it = counts.begin(); it != counts.end(); ++it)
+    found << it.key() << " " << it.value() << ", ";
+  JsonReader rel = report.Object("reliability");
+  const nlohmann::json& r = root["reliability"];
+  if (!r.contains("icc") || !r["icc"].is_object() || !r.contains("friedman") ||
+      !r["friedman"].is_object())
+    rel.FailHere("needs \"icc\" and \"friedman\" objects");
+  found << "\n\nReliability over the " << r.value("complete_subjects", nlohmann::json())
+        << " subjects who answered every question: Cronbach's alpha "
+        << r.value("cronbach_alpha", nlohmann::json()) << "; ICC1 "
+        << r["icc"].value("ICC1", nlohmann::json()) << ", ICC3k "
+        << r["icc"].value("ICC3k", nlohmann::json()) << "; Friedman chi-squared "
+        << r["friedman"].value("statistic", nlohmann::json()) << " (p "
+        << r["friedman"].value("p", nlohmann::json()) << ").\n";
+  const bool audited = root.contains("audit") && root["audit"].is_object();
+  if (audited) {
+    const nlohmann::json& a = root["audit"];
+    auto size = [&](const char* key) { return a.contains(key) ? a[key].size() : 0; };
+    found << "\nAudit: Table 6's classification recomputed from the published averages agrees "
+             "for "
+          << a.value("published_class_reproduced", nlohmann::json()) << " of "
+          << a.value("published_questions", nlohmann::json()) << " questions; "
+          << size("mean_differences") << " recomputed means differ from Table 4; "
+          << size("code_departures_from_rule") << " published codes depart from the rule; "
+          << size("expected_row_disagreements")
+          << " entries of Table 6's expected row disagree with Tables 1–2.\n";
+  }
+  nb->Markdown(found.str());
+  nb->Text(Snippet("survey_audit"), audited ? root["audit"].dump(1).substr(0, 3000) : "{}");
+}
+
+}  // namespace campelo::notebook

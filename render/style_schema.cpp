@@ -1,0 +1,224 @@
+#include "render/style_schema.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/format.h"
+
+namespace campelo {
+namespace {
+
+using K = StyleKeyKind;
+
+#define CAMPELO_FIELD(member) [](Style& s) -> StyleField { return &s.member; }
+
+const std::vector<StyleKey> kKeys = {
+    // §3.3 lines.
+    {"lines.enabled", K::kBool, 0, 1, 0, 0, "draw any lines at all", CAMPELO_FIELD(lines.enabled)},
+    {"lines.silhouettes", K::kBool, 0, 1, 0, 0, "object-space silhouette edges (eq. 1)",
+     CAMPELO_FIELD(lines.silhouettes)},
+    {"lines.borders", K::kBool, 0, 1, 0, 0, "edges with one adjacent triangle",
+     CAMPELO_FIELD(lines.borders)},
+    {"lines.creases", K::kBool, 0, 1, 0, 0, "edges sharper than crease_angle_deg",
+     CAMPELO_FIELD(lines.creases)},
+    {"lines.crease_angle_deg", K::kNumber, 0, 180, 5, 180,
+     "degrees between face normals above which an edge is a crease",
+     CAMPELO_FIELD(lines.crease_angle_deg)},
+    {"lines.visibility_tolerance_px", K::kNumber, 0, 100, 0, 0,
+     "item-buffer visibility: a line sample within this many pixel footprints of the G-buffer "
+     "depth is visible",
+     CAMPELO_FIELD(lines.visibility_tolerance_px)},
+    {"lines.depth_gain", K::kNumber, 0, 1e4, 0, 400,
+     "normal-depth lines: strength per depth step, relative to the model size",
+     CAMPELO_FIELD(lines.depth_gain)},
+    {"lines.normal_gain", K::kNumber, 0, 100, 0, 40,
+     "normal-depth lines: strength per (1 - cos) of the normal step",
+     CAMPELO_FIELD(lines.normal_gain)},
+    {"lines.threshold", K::kNumber, 0, 0.99, 0, 0.9,
+     "normal-depth strengths below this are no line", CAMPELO_FIELD(lines.threshold)},
+    {"lines.depth_slope_compensation", K::kNumber, 0, 100, 0, 0,
+     "discounts the depth step a slanted plane makes on its own; 0 = the paper's plain "
+     "difference",
+     CAMPELO_FIELD(lines.depth_slope_compensation)},
+    {"lines.geometry_weight", K::kNumber, 0, 1, 0, 1,
+     "share of the object-space lines in the composite (§3.3, Fig. 11e: 0.3)",
+     CAMPELO_FIELD(lines.geometry_weight)},
+    {"lines.normal_depth_weight", K::kNumber, 0, 1, 0, 1,
+     "share of the normal-depth lines in the composite (0.7)",
+     CAMPELO_FIELD(lines.normal_depth_weight)},
+    {"lines.geometry_blur_px", K::kNumber, 0, 20, 0, 0,
+     "Gaussian sigma, pixels, of the slight blur on the object-space lines",
+     CAMPELO_FIELD(lines.geometry_blur_px)},
+    {"lines.brightness_dark", K::kNumber, 0, 1, 0, 1,
+     "brightness (luma) of the strongest line (§3.3.1)", CAMPELO_FIELD(lines.brightness_dark)},
+    {"lines.brightness_light", K::kNumber, 0, 1, 0, 0,
+     "lightest brightness still a line; lighter is the anti-aliased fringe",
+     CAMPELO_FIELD(lines.brightness_light)},
+    {"lines.width_px", K::kNumber, 0.25, 50, 0.25, 5,
+     "line width in pixels at reference_height_px (§3.3.1: one or two pixels at 1024)",
+     CAMPELO_FIELD(lines.width_px)},
+    {"lines.reference_height_px", K::kNumber, 16, 65536, 0, 0,
+     "image height at which widths and spacings are given; they scale with the image height",
+     CAMPELO_FIELD(lines.reference_height_px)},
+    {"lines.ink_color", K::kColor, 0, 1, 0, 0,
+     "per-channel darkening weight of the ink: (1,1,1) a neutral multiply, less red reads as "
+     "sepia",
+     CAMPELO_FIELD(lines.ink_color)},
+    // §3.4 shading.
+    {"shading.model", K::kShadingModel, 0, 0, 0, 0,
+     "campelo (§3.4: paper at the darkest tone, white diffuse and specular), phong, toon "
+     "(bi-tonal paper or wash), flat (paper only)",
+     CAMPELO_FIELD(shading.model)},
+    {"shading.ambient_brightness", K::kNumber, 0, 1, 0, 1,
+     "§3.4.1: the darkest tone of the drawing (luma)", CAMPELO_FIELD(shading.ambient_brightness)},
+    {"shading.diffuse", K::kNumber, 0, 2, 0, 1, "white added where N·L = 1",
+     CAMPELO_FIELD(shading.diffuse)},
+    {"shading.diffuse_exponent", K::kNumber, 0.1, 16, 0.1, 6,
+     "diffuse white = diffuse × (N·L)^exponent; 1 is plain Phong, larger keeps half-lit parts "
+     "near the paper",
+     CAMPELO_FIELD(shading.diffuse_exponent)},
+    {"shading.specular", K::kNumber, 0, 2, 0, 1, "strength of the white gouache highlight",
+     CAMPELO_FIELD(shading.specular)},
+    {"shading.shininess", K::kNumber, 1, 10000, 1, 200, "Phong exponent of the highlight",
+     CAMPELO_FIELD(shading.shininess)},
+    {"shading.toon_threshold", K::kNumber, -1, 1, 0, 0,
+     "toon model: N·L below which the wash tone is used", CAMPELO_FIELD(shading.toon_threshold)},
+    {"shading.toon_wash_color", K::kColor, 0, 1, 0, 0, "toon model: the wash colour (RGB)",
+     CAMPELO_FIELD(shading.toon_wash_color)},
+    {"shading.object_color", K::kColor, 0, 1, 0, 0, "phong model: the diffuse colour (RGB)",
+     CAMPELO_FIELD(shading.object_color)},
+    {"shading.smooth_angle_deg", K::kNumber, 0, 180, 0, 0,
+     "vertex normals further than this many degrees from the face normal shade faceted",
+     CAMPELO_FIELD(shading.smooth_angle_deg)},
+    // §3.5 shadows.
+    {"shadows.enabled", K::kBool, 0, 1, 0, 0, "cast shadows from the shadow map",
+     CAMPELO_FIELD(shadows.enabled)},
+    {"shadows.map_scale", K::kNumber, 0.25, 8, 0, 0,
+     "shadow map size over the viewport size (§3.5: 2)", CAMPELO_FIELD(shadows.map_scale)},
+    {"shadows.bias_texels", K::kNumber, 0, 100, 0, 10, "constant depth bias, shadow-map texels",
+     CAMPELO_FIELD(shadows.bias_texels)},
+    {"shadows.slope_bias", K::kNumber, 0, 100, 0, 0, "extra bias × tan(angle to the light)",
+     CAMPELO_FIELD(shadows.slope_bias)},
+    {"shadows.pcf_radius", K::kInteger, 0, 32, 0, 8,
+     "percentage-closer filter radius, shadow-map texels (kernel 2r+1)",
+     CAMPELO_FIELD(shadows.pcf_radius)},
+    // §3.6 paper.
+    {"paper.color", K::kColor, 0, 1, 0, 0, "the prepared paper (RGB, encoded)",
+     CAMPELO_FIELD(paper.color)},
+    {"paper.background", K::kColor, 0, 1, 0, 0,
+     "the sheet around the figure (RGB); absent: the paper colour",
+     CAMPELO_FIELD(paper.background)},
+    {"paper.grain", K::kNumber, 0, 0.5, 0, 0.2,
+     "amplitude of the paper grain (multiplicative value noise); 0 = none",
+     CAMPELO_FIELD(paper.grain)},
+    {"paper.grain_scale_px", K::kNumber, 0.25, 100, 0, 0,
+     "feature size of the grain, pixels at the reference height",
+     CAMPELO_FIELD(paper.grain_scale_px)},
+    // §3.4.1 light.
+    {"light.direction", K::kDirection, -1e3, 1e3, 0, 0,
+     "toward the light in the reference camera frame (x right, y up, z toward the viewer); "
+     "normalised",
+     CAMPELO_FIELD(light.direction)},
+};
+
+#undef CAMPELO_FIELD
+
+std::string Range(const StyleKey& k) {
+  switch (k.kind) {
+    case K::kBool:
+      return "true/false";
+    case K::kShadingModel:
+      return "campelo/phong/toon/flat";
+    case K::kInteger:
+      return std::to_string(int(k.lo)) + "..." + std::to_string(int(k.hi));
+    default:
+      return ShortestDecimal(k.lo) + "..." + ShortestDecimal(k.hi);
+  }
+}
+
+std::string ValueText(Style& s, const StyleKey& k) {
+  return std::visit(
+      [](auto* p) -> std::string {
+        using T = std::remove_pointer_t<decltype(p)>;
+        if constexpr (std::is_same_v<T, float>) return ShortestDecimal(*p);
+        if constexpr (std::is_same_v<T, int>) return std::to_string(*p);
+        if constexpr (std::is_same_v<T, bool>) return *p ? "true" : "false";
+        if constexpr (std::is_same_v<T, glm::vec3>)
+          return "[" + ShortestDecimal(p->x) + ", " + ShortestDecimal(p->y) + ", " +
+                 ShortestDecimal(p->z) + "]";
+        if constexpr (std::is_same_v<T, ShadingModel>) return ShadingModelName(*p);
+      },
+      k.field(s));
+}
+
+}  // namespace
+
+std::string StyleKey::Section() const {
+  const std::string k = key;
+  return k.substr(0, k.find('.'));
+}
+
+std::string StyleKey::Name() const {
+  const std::string k = key;
+  return k.substr(k.find('.') + 1);
+}
+
+const std::vector<StyleKey>& StyleKeys() { return kKeys; }
+
+const StyleKey* FindStyleKey(const std::string& dotted_key) {
+  for (const StyleKey& k : kKeys)
+    if (dotted_key == k.key) return &k;
+  return nullptr;
+}
+
+double GetStyleScalar(const Style& style, const StyleKey& key) {
+  Style copy = style;
+  const StyleField field = key.field(copy);
+  if (auto* f = std::get_if<float*>(&field)) return **f;
+  if (auto* i = std::get_if<int*>(&field)) return **i;
+  if (auto* b = std::get_if<bool*>(&field)) return **b ? 1.0 : 0.0;
+  throw std::logic_error(std::string("style key ") + key.key + " is not a scalar");
+}
+
+void SetStyleScalar(Style* style, const StyleKey& key, double value, const std::string& source) {
+  const StyleField field = key.field(*style);
+  auto fail = [&](const std::string& why) {
+    throw InputError(source + ": style key '" + key.key + "' " + why);
+  };
+  if (!std::isfinite(value)) fail("must be a finite number");
+  if (auto* b = std::get_if<bool*>(&field)) {
+    if (value != 0 && value != 1) fail("must be 0 or 1 (false or true)");
+    **b = value != 0;
+    return;
+  }
+  if (value < key.lo || value > key.hi)
+    fail("is " + ShortestDecimal(value) + ", outside [" + ShortestDecimal(key.lo) + ", " +
+         ShortestDecimal(key.hi) + "]");
+  if (auto* f = std::get_if<float*>(&field)) {
+    **f = float(value);
+  } else if (auto* i = std::get_if<int*>(&field)) {
+    if (value != std::floor(value)) fail("must be an integer");
+    **i = int(value);
+  } else {
+    fail("is not a number key");
+  }
+}
+
+double ClampToStyleRange(const char* dotted_key, double value) {
+  const StyleKey* key = FindStyleKey(dotted_key);
+  if (!key) throw std::logic_error(std::string("no style key ") + dotted_key);
+  return std::clamp(value, key->lo, key->hi);
+}
+
+std::string StyleKeysTable(const Style& defaults) {
+  Style s = defaults;
+  std::ostringstream out;
+  out << "| key | default | range | meaning |\n|---|---|---|---|\n";
+  for (const StyleKey& k : kKeys)
+    out << "| `" << k.key << "` | " << ValueText(s, k) << " | " << Range(k) << " | " << k.help
+        << " |\n";
+  return out.str();
+}
+
+}  // namespace campelo

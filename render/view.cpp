@@ -1,0 +1,91 @@
+#include "render/view.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "render/mesh_io.h"
+#include "render/procedural.h"
+
+namespace campelo {
+namespace {
+
+bool Finite(const glm::vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+}  // namespace
+
+bool View::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& s) {
+    if (why) *why = s;
+    return false;
+  };
+  if (width < 8 || height < 8 || width > 16384 || height > 16384)
+    return fail("view.size " + std::to_string(width) + "x" + std::to_string(height) +
+                " must be between 8x8 and 16384x16384");
+  if (!(fov_deg > 0.5f && fov_deg < 170.0f))
+    return fail("view.fov_deg must be between 0.5 and 170 degrees");
+  if (!std::isfinite(ortho_height) || ortho_height < 0.0f || ortho_height > 1e15f)
+    return fail("view.ortho_height must be a positive, finite height");
+  for (const auto& [name, angle] : {std::pair{"view.azimuth_deg", azimuth_deg},
+                                    std::pair{"view.elevation_deg", elevation_deg}}) {
+    if (angle && !(std::isfinite(*angle) && std::abs(*angle) <= 1e6f))
+      return fail(std::string(name) + " must be a finite angle");
+  }
+  if (elevation_deg && std::abs(*elevation_deg) >= 90.0f)
+    return fail("view.elevation_deg must be between -90 and 90 degrees (exclusive)");
+  for (const auto& [name, v] :
+       {std::pair{"view.eye", eye}, std::pair{"view.target", target}, std::pair{"view.up", up}}) {
+    if (v && !(Finite(*v) && glm::length(*v) < 1e15f))
+      return fail(std::string(name) + " must be finite and below 1e15");
+  }
+  if (eye && target && glm::length(*eye - *target) < 1e-9f)
+    return fail("view.eye and view.target must differ");
+  if (up && glm::length(*up) < 1e-9f) return fail("view.up must not be the zero vector");
+  return true;
+}
+
+Camera View::CameraFor(const Bounds3& bounds) const {
+  Camera camera = FrameModel(bounds, azimuth_deg.value_or(0.0f),
+                             elevation_deg.value_or(default_elevation_deg), width, height,
+                             fov_deg, model_up);
+  if (eye) {
+    camera.eye = *eye;
+    camera.target = target.value_or(bounds.Center());
+    camera.up = up.value_or(glm::vec3(0, 1, 0));
+    if (glm::length(glm::cross(camera.Forward(), camera.up)) < 1e-6f)
+      throw InputError("view.up is parallel to the viewing direction");
+  } else if (target) {
+    camera.target = *target;
+  }
+  if (ortho_height > 0.0f) camera.ortho_height = ortho_height;
+  return camera;
+}
+
+Camera View::LightReferenceFor(const Bounds3& bounds) const {
+  if (eye) {
+    View explicit_view = *this;
+    explicit_view.default_elevation_deg = 0.0f;
+    return explicit_view.CameraFor(bounds);
+  }
+  return FrameModel(bounds, 0.0f, 0.0f, width, height, fov_deg, model_up);
+}
+
+View View::Scaled(float scale) const {
+  View v = *this;
+  v.width = std::max(16, int(std::lround(width * scale)));
+  v.height = std::max(16, int(std::lround(height * scale)));
+  return v;
+}
+
+Mesh LoadMeshForView(const std::string& path, View* view) {
+  if (!path.empty()) return LoadMesh(path);
+  if (view) view->default_elevation_deg = kDefaultSceneElevationDeg;
+  return MakeDefaultScene();
+}
+
+std::string MeshDescription(const std::string& path) {
+  return path.empty() ? "built-in scene (box and sphere on a ground square)" : path;
+}
+
+}  // namespace campelo
