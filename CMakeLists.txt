@@ -41,6 +41,13 @@ add_subdirectory(survey)
 add_subdirectory(notebooks_export)
 add_subdirectory(app)
 
+# The public face (include/campelo/campelo.h): one target for library users.
+add_library(campelo_api INTERFACE)
+target_include_directories(campelo_api INTERFACE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(campelo_api INTERFACE campelo_core campelo_render campelo_calibrate
+  campelo_evaluate campelo_survey campelo_notebooks_export)
+add_library(campelo::campelo ALIAS campelo_api)
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -22,22 +22,28 @@ glm::vec3 ParseModelUp(const std::string& text) {
 
 std::string NameFlags(const std::string& message) {
   static const std::pair<const char*, const char*> kFlags[] = {
-      {"view.size", "--size"},          {"view.fov_deg", "--fov"},
-      {"view.ortho_height", "--ortho"}, {"view.azimuth_deg", "--azimuth"},
+      {"view.size", "--size"},
+      {"view.fov_deg", "--fov"},
+      {"view.ortho_height", "--ortho"},
+      {"view.azimuth_deg", "--azimuth"},
       {"view.elevation_deg", "--elevation"},
       {"view.eye and view.target", "--eye and --target"},
-      {"view.eye", "--eye"},            {"view.target", "--target"},
-      {"view.up", "--up"},              {"light_direction", "--light"},
-      {"svg_path", "--svg"},            {"bench.frames", "--frames"},
-      {"bench.subdivide", "--subdivide"}, {"bench.orbit_deg", "--orbit"},
-      {"survey.thresholds", "--thresholds"}, {"survey.bootstrap_resamples", "--bootstrap"},
+      {"view.eye", "--eye"},
+      {"view.target", "--target"},
+      {"view.up", "--up"},
+      {"light_direction", "--light"},
+      {"svg_path", "--svg"},
+      {"bench.frames", "--frames"},
+      {"bench.subdivide", "--subdivide"},
+      {"bench.orbit_deg", "--orbit"},
+      {"survey.thresholds", "--thresholds"},
+      {"survey.bootstrap_resamples", "--bootstrap"},
   };
   for (const auto& [field, flag] : kFlags) {
     const std::string f = field;
     const size_t at = message.find(f);
-    if (at != std::string::npos &&
-        (at + f.size() == message.size() || message[at + f.size()] == ' ' ||
-         message[at + f.size()] == ':'))
+    if (at != std::string::npos && (at + f.size() == message.size() ||
+                                    message[at + f.size()] == ' ' || message[at + f.size()] == ':'))
       return message.substr(0, at) + flag + message.substr(at + f.size());
   }
   return message;

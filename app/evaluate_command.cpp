@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "evaluate/evaluate_job.h"
 #include "core/provenance.h"
+#include "evaluate/evaluate_job.h"
 
 namespace campelo::cli {
 

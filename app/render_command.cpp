@@ -6,10 +6,10 @@
 
 #include "app/cli_parse.h"
 #include "app/commands.h"
+#include "app/jobs/render_job.h"
 #include "core/error.h"
 #include "core/parse.h"
 #include "render/style_schema.h"
-#include "app/jobs/render_job.h"
 
 namespace campelo::cli {
 

@@ -45,7 +45,8 @@ TuneWindow::TuneWindow(TuneSession* session, const TuneWindowOptions& options)
   light_azimuth_ = light.azimuth_deg;
   light_elevation_ = std::clamp(light.elevation_deg, 0.0, 90.0);
   for (const StyleKey& key : StyleKeys())
-    if (key.HasSlider()) trackbars_.push_back({this, key.Section(), key.key, key.slider_lo, key.slider_hi});
+    if (key.HasSlider())
+      trackbars_.push_back({this, key.Section(), key.key, key.slider_lo, key.slider_hi});
   // The light, as calibrate/ reports it: image-plane azimuth and elevation out of the picture.
   trackbars_.push_back({this, "light", "light.azimuth", 0.0, 360.0});
   trackbars_.push_back({this, "light", "light.elevation", 0.0, 90.0});
@@ -93,14 +94,16 @@ void TuneWindow::PlaceTrackbars() {
     if (!made[window]) {
       cv::namedWindow(window, cv::WINDOW_NORMAL);
       // Stack the control windows to the right of the render (and the scan, when shown).
-      const int right = session_->view().width + (scan_.empty() ? 0 : scan_.cols * size / scan_.rows) + 16;
+      const int right =
+          session_->view().width + (scan_.empty() ? 0 : scan_.cols * size / scan_.rows) + 16;
       cv::moveWindow(window, right, 40 + 260 * int(made.size()));
       cv::imshow(window, cv::Mat(10, 400, CV_8UC3, cv::Scalar(235, 235, 235)));
       made[window] = true;
     }
-    double value = bar.key == "light.azimuth"     ? light_azimuth_
-                   : bar.key == "light.elevation" ? light_elevation_
-                                                  : GetStyleScalar(session_->style(), *FindStyleKey(bar.key));
+    double value = bar.key == "light.azimuth" ? light_azimuth_
+                   : bar.key == "light.elevation"
+                       ? light_elevation_
+                       : GetStyleScalar(session_->style(), *FindStyleKey(bar.key));
     const std::string name = bar.key.substr(bar.key.find('.') + 1);
     cv::createTrackbar(
         name, window, nullptr, kSteps,
@@ -174,10 +177,11 @@ int TuneWindow::Run(const std::vector<std::string>& script) {
     if (key == 's') {
       Execute("save " + options_.save_style);
       std::cout << "saved " << options_.save_style << "; reproduce with: campelo render "
-                << session_->RenderFlags() << " --style " << options_.save_style
-                << " -o OUT.png\n";
+                << session_->RenderFlags() << " --style " << options_.save_style << " -o OUT.png\n";
     }
-    if (key == 'p') Execute("screenshot " + options_.save_png), std::cout << "saved " << options_.save_png << "\n";
+    if (key == 'p')
+      Execute("screenshot " + options_.save_png),
+          std::cout << "saved " << options_.save_png << "\n";
     if (key == 'r') Execute("reset");
     if (key == 'h') std::cout << kHelp << "\n";
     if (cv::getWindowProperty(kWindow, cv::WND_PROP_VISIBLE) < 1) break;

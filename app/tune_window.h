@@ -5,8 +5,8 @@
 // command, the same ones a --script runs.
 #pragma once
 
-#include <optional>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 

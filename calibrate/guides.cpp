@@ -48,9 +48,9 @@ GuideSet ReadCsvGuides(const std::string& path) {
   set.source = path;
   for (size_t r = 0; r < t.rows.size(); ++r) {
     auto number = [&](int c) {
-      return ParseNumber(path + ": line " + std::to_string(t.lines[r]) + ", column '" +
-                             t.header[c] + "'",
-                         t.rows[r][c], -1e15, 1e15);
+      return ParseNumber(
+          path + ": line " + std::to_string(t.lines[r]) + ", column '" + t.header[c] + "'",
+          t.rows[r][c], -1e15, 1e15);
     };
     set.guides.push_back({{number(sx), number(sy)}, {number(ox), number(oy)}});
   }

@@ -1,6 +1,6 @@
-// The Monte Carlo accuracy benchmark of the light fit (issue 3): random true directions, guides
-// with Gaussian endpoint noise, with and without one gross outlier. Reported in the README; never
-// a timed or thresholded unit test.
+// The Monte Carlo accuracy benchmark of the light fit (paper §3.4.1): random true directions,
+// guides with Gaussian endpoint noise, with and without one gross outlier. Reported in the README;
+// never a timed or thresholded unit test.
 #pragma once
 
 #include <cstdint>

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/light_angles.h"
 #include "core/stats.h"
 
 namespace campelo {
@@ -115,40 +116,33 @@ bool LightFitOptions::IsValid(std::string* why) const {
   return true;
 }
 
-glm::dvec3 LightDirection(double azimuth_deg, double elevation_deg) {
-  const double az = glm::radians(azimuth_deg), el = glm::radians(elevation_deg);
-  return {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+namespace {
+
+// Guides in y-up pixel coordinates: shadow point, object point, and shadow → object.
+struct UpGuides {
+  std::vector<glm::dvec2> g, s, obj;
+  glm::dvec2 mean_unit{0.0};
+};
+
+UpGuides ToUp(const GuideSet& set) {
+  UpGuides u;
+  for (const Guide& guide : set.guides) {
+    u.s.push_back(Up(guide.shadow));
+    u.obj.push_back(Up(guide.object));
+    u.g.push_back(u.obj.back() - u.s.back());
+    u.mean_unit += glm::normalize(u.g.back());
+  }
+  if (glm::length(u.mean_unit) < 1e-9) u.mean_unit = u.g[0];
+  return u;
 }
 
-LightFit FitLight(const GuideSet& set, const LightFitOptions& o) {
-  std::string why;
-  if (!o.IsValid(&why)) throw InputError(why);
-  ValidateGuides(set);
-  const size_t n = set.guides.size();
-  std::vector<glm::dvec2> g(n), s(n), obj(n);
-  glm::dvec2 mean_unit(0.0);
-  for (size_t i = 0; i < n; ++i) {
-    s[i] = Up(set.guides[i].shadow);
-    obj[i] = Up(set.guides[i].object);
-    g[i] = obj[i] - s[i];
-    mean_unit += glm::normalize(g[i]);
-  }
-  if (glm::length(mean_unit) < 1e-9) mean_unit = g[0];
-  // A shadow-to-object miss is the sum of two endpoints' perpendicular errors.
-  const double sigma_perp = o.endpoint_noise_px * std::sqrt(2.0);
-  std::vector<int> all(n);
-  for (size_t i = 0; i < n; ++i) all[i] = int(i);
-
-  LightFit fit;
-  // 1. Robust fit on every guide, 2. flag outliers from the robust residuals, 3. plain least
-  // squares on the inliers for the estimate and its covariance.
-  DirectionalSolution robust = FitDirection(g, all, mean_unit, sigma_perp, true);
-  glm::dvec2 d(robust.d[0], robust.d[1]);
-  if (glm::dot(d, mean_unit) < 0) d = -d;
-  std::vector<double> miss(n);
-  for (size_t i = 0; i < n; ++i) miss[i] = Cross(g[i], d);
-  // Outliers one at a time: the largest miss, studentised by the others' scatter, against a
-  // Bonferroni-corrected t quantile (two-sided level outlier_level over the guides left).
+// Outliers one at a time: the largest miss, studentised by the others' scatter, against a
+// Bonferroni-corrected t quantile (two-sided level outlier_level over the guides left). Returns
+// the inliers; *outliers gets the rest, sorted. Too few inliers left: every guide is kept.
+std::vector<int> FlagOutliers(const std::vector<double>& miss, double sigma_perp,
+                              double outlier_level, std::vector<int>* outliers) {
+  std::vector<int> all(miss.size());
+  for (size_t i = 0; i < miss.size(); ++i) all[i] = int(i);
   std::vector<int> inliers = all;
   while (inliers.size() >= 4) {
     double total = 0.0;
@@ -164,19 +158,128 @@ LightFit FitLight(const GuideSet& set, const LightFitOptions& o) {
     }
     const double m_left = double(inliers.size());
     const double critical =
-        stats::StudentTQuantile(1.0 - 0.5 * o.outlier_level / m_left, m_left - 2.0);
+        stats::StudentTQuantile(1.0 - 0.5 * outlier_level / m_left, m_left - 2.0);
     if (worst_score <= critical) break;
-    fit.outliers.push_back(worst);
+    outliers->push_back(worst);
     inliers.erase(std::find(inliers.begin(), inliers.end(), worst));
   }
-  std::sort(fit.outliers.begin(), fit.outliers.end());
+  std::sort(outliers->begin(), outliers->end());
   if (inliers.size() < 2) {
-    inliers = all;
-    fit.outliers.clear();
+    outliers->clear();
+    return all;
   }
+  return inliers;
+}
+
+// Point model: converging guides. Starts at the least-squares intersection of the inlier lines;
+// replaces the directional fit in *fit when an F-test prefers it and the light lies beyond every
+// object point.
+void TryPointModel(const UpGuides& u, const std::vector<int>& inliers, double sigma_perp,
+                   double point_model_p, LightFit* fit) {
+  const size_t m = inliers.size(), n = u.g.size();
+  if (m < 4) return;
+  glm::dmat2 a(0.0);
+  glm::dvec2 b(0.0);
+  for (int i : inliers) {
+    const glm::dvec2 normal = glm::normalize(glm::dvec2(-u.g[i].y, u.g[i].x));
+    a += glm::outerProduct(normal, normal);
+    b += normal * glm::dot(normal, u.s[i]);
+  }
+  if (std::abs(glm::determinant(a)) <= 1e-9) return;
+  const glm::dvec2 start = glm::inverse(a) * b;
+  double p[2] = {start.x, start.y};
+  ceres::Problem problem;
+  for (int i : inliers) {
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PointResidual, 1, 2>(
+                                 new PointResidual(u.s[i], u.obj[i], sigma_perp)),
+                             nullptr, p);
+  }
+  const SolverSummary point_summary = Solve(&problem);
+  const glm::dvec2 light(p[0], p[1]);
+  double point_rss = 0.0;
+  int in_front = 0;
+  for (int i : inliers) {
+    const glm::dvec2 l = light - u.s[i];
+    const double r = Cross(l, u.g[i]) / glm::length(l);
+    point_rss += r * r;
+    in_front += glm::dot(l, u.g[i]) > glm::dot(u.g[i], u.g[i]);  // the light lies beyond
+  }
+  fit->point_rss = point_rss;
+  const double df2 = double(m - 2);
+  const double f = point_rss > 0 ? (fit->directional_rss - point_rss) / (point_rss / df2) : 1e9;
+  fit->point_model_p_value = f > 0 ? stats::FSurvival(f, 1.0, df2) : 1.0;
+  if (!(point_summary.usable && fit->point_model_p_value < point_model_p && in_front == int(m)))
+    return;
+  fit->model = "point";
+  fit->light_position_px = glm::dvec2(light.x, -light.y);
+  fit->summary = point_summary;
+  // Azimuth: from the guides' centre toward the light's projection.
+  glm::dvec2 centre(0.0);
+  for (int i : inliers) centre += u.obj[i] / double(m);
+  const glm::dvec2 to_light = glm::normalize(light - centre);
+  fit->azimuth_deg = LightAnglesFromDirection(glm::dvec3(to_light, 0.0)).azimuth_deg;
+  for (size_t i = 0; i < n; ++i) {
+    const glm::dvec2 l = light - u.s[i];
+    fit->residuals_px[i] = Cross(l, u.g[i]) / glm::length(l);
+    fit->residuals_deg[i] = glm::degrees(std::atan2(Cross(u.g[i], l), glm::dot(u.g[i], l)));
+  }
+}
+
+// Elevation from the size pairs: object length = tan(el) × shadow length, least squares.
+void FitElevation(const std::vector<SizePair>& sizes, double endpoint_noise_px, LightFit* fit) {
+  if (sizes.empty()) return;
+  double so = 0, ss = 0;
+  std::vector<double> objects, shadows;
+  for (const SizePair& p : sizes) {
+    const double ol = glm::length(p.object_b - p.object_a),
+                 sl = glm::length(p.shadow_b - p.shadow_a);
+    objects.push_back(ol);
+    shadows.push_back(sl);
+    so += ol * sl;
+    ss += sl * sl;
+  }
+  const double tan_el = so / ss;
+  double res = 0;
+  for (size_t i = 0; i < objects.size(); ++i)
+    res += (objects[i] - tan_el * shadows[i]) * (objects[i] - tan_el * shadows[i]);
+  // Below three pairs the scatter says little: use the endpoint-noise prior instead.
+  const double prior = 2.0 * endpoint_noise_px * endpoint_noise_px * (1.0 + tan_el * tan_el);
+  const double var_residual =
+      objects.size() >= 3 ? std::max(res / double(objects.size() - 1), 1e-12) : prior;
+  const double sigma_tan = std::sqrt(var_residual / ss);
+  fit->elevation_deg = glm::degrees(std::atan(tan_el));
+  fit->elevation_sigma_deg = glm::degrees(sigma_tan / (1.0 + tan_el * tan_el));
+  fit->elevation_measured = true;
+}
+
+}  // namespace
+
+// 1. Robust fit on every guide, 2. flag outliers from the robust residuals, 3. plain least
+// squares on the inliers for the estimate and its covariance, 4. the point model if it does
+// better, 5. the elevation from size pairs.
+LightFit FitLight(const GuideSet& set, const LightFitOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why)) throw InputError(why);
+  ValidateGuides(set);
+  const UpGuides u = ToUp(set);
+  const std::vector<glm::dvec2>& g = u.g;
+  const size_t n = g.size();
+  // A shadow-to-object miss is the sum of two endpoints' perpendicular errors.
+  const double sigma_perp = o.endpoint_noise_px * std::sqrt(2.0);
+  std::vector<int> all(n);
+  for (size_t i = 0; i < n; ++i) all[i] = int(i);
+
+  LightFit fit;
+  DirectionalSolution robust = FitDirection(g, all, u.mean_unit, sigma_perp, true);
+  glm::dvec2 d(robust.d[0], robust.d[1]);
+  if (glm::dot(d, u.mean_unit) < 0) d = -d;
+  std::vector<double> miss(n);
+  for (size_t i = 0; i < n; ++i) miss[i] = Cross(g[i], d);
+  const std::vector<int> inliers = FlagOutliers(miss, sigma_perp, o.outlier_level, &fit.outliers);
+
   DirectionalSolution final_fit = FitDirection(g, inliers, d, sigma_perp, false);
   d = glm::normalize(glm::dvec2(final_fit.d[0], final_fit.d[1]));
-  if (glm::dot(d, mean_unit) < 0) d = -d;
+  if (glm::dot(d, u.mean_unit) < 0) d = -d;
   fit.summary = final_fit.summary;
 
   double rss = 0.0;
@@ -191,92 +294,14 @@ LightFit FitLight(const GuideSet& set, const LightFitOptions& o) {
   fit.azimuth_sigma_deg = glm::degrees(std::sqrt(std::max(var, 0.0)));
   const double t = m > 1 ? stats::StudentTQuantile(0.975, double(m - 1)) : std::nan("");
   fit.azimuth_ci95_deg = t * fit.azimuth_sigma_deg;
-  double az = glm::degrees(std::atan2(d.y, d.x));
-  if (az < 0) az += 360.0;
-  fit.azimuth_deg = az;
+  fit.azimuth_deg = LightAnglesFromDirection(glm::dvec3(d, 0.0)).azimuth_deg;
   for (size_t i = 0; i < n; ++i) {
     fit.residuals_px.push_back(Cross(g[i], d));
     fit.residuals_deg.push_back(glm::degrees(std::atan2(Cross(g[i], d), glm::dot(g[i], d))));
   }
-
-  // Point model: converging guides. Start at the least-squares intersection of the inlier lines.
-  if (m >= 4) {
-    glm::dmat2 a(0.0);
-    glm::dvec2 b(0.0);
-    for (int i : inliers) {
-      const glm::dvec2 normal = glm::normalize(glm::dvec2(-g[i].y, g[i].x));
-      a += glm::outerProduct(normal, normal);
-      b += normal * glm::dot(normal, s[i]);
-    }
-    if (std::abs(glm::determinant(a)) > 1e-9) {
-      double p[2];
-      const glm::dvec2 start = glm::inverse(a) * b;
-      p[0] = start.x, p[1] = start.y;
-      ceres::Problem problem;
-      for (int i : inliers) {
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PointResidual, 1, 2>(
-                                     new PointResidual(s[i], obj[i], sigma_perp)),
-                                 nullptr, p);
-      }
-      const SolverSummary point_summary = Solve(&problem);
-      const glm::dvec2 light(p[0], p[1]);
-      double point_rss = 0.0;
-      int in_front = 0;
-      for (int i : inliers) {
-        const glm::dvec2 l = light - s[i];
-        const double r = Cross(l, g[i]) / glm::length(l);
-        point_rss += r * r;
-        in_front += glm::dot(l, g[i]) > glm::dot(g[i], g[i]);  // the light lies beyond the object
-      }
-      fit.point_rss = point_rss;
-      const double df2 = double(m - 2);
-      const double f = point_rss > 0 ? (rss - point_rss) / (point_rss / df2) : 1e9;
-      fit.point_model_p_value = f > 0 ? stats::FSurvival(f, 1.0, df2) : 1.0;
-      if (point_summary.usable && fit.point_model_p_value < o.point_model_p && in_front == int(m)) {
-        fit.model = "point";
-        fit.light_position_px = glm::dvec2(light.x, -light.y);
-        fit.summary = point_summary;
-        // Azimuth: from the guides' centre toward the light's projection.
-        glm::dvec2 centre(0.0);
-        for (int i : inliers) centre += obj[i] / double(m);
-        const glm::dvec2 to_light = glm::normalize(light - centre);
-        fit.azimuth_deg = glm::degrees(std::atan2(to_light.y, to_light.x));
-        if (fit.azimuth_deg < 0) fit.azimuth_deg += 360.0;
-        for (size_t i = 0; i < n; ++i) {
-          const glm::dvec2 l = light - s[i];
-          fit.residuals_px[i] = Cross(l, g[i]) / glm::length(l);
-          fit.residuals_deg[i] = glm::degrees(std::atan2(Cross(g[i], l), glm::dot(g[i], l)));
-        }
-      }
-    }
-  }
-
-  // Elevation from the size pairs: object length = tan(el) × shadow length, least squares.
-  if (!set.sizes.empty()) {
-    double so = 0, ss = 0;
-    std::vector<double> objects, shadows;
-    for (const SizePair& p : set.sizes) {
-      const double ol = glm::length(p.object_b - p.object_a),
-                   sl = glm::length(p.shadow_b - p.shadow_a);
-      objects.push_back(ol);
-      shadows.push_back(sl);
-      so += ol * sl;
-      ss += sl * sl;
-    }
-    const double tan_el = so / ss;
-    double res = 0;
-    for (size_t i = 0; i < objects.size(); ++i)
-      res += (objects[i] - tan_el * shadows[i]) * (objects[i] - tan_el * shadows[i]);
-    // Below three pairs the scatter says little: use the endpoint-noise prior instead.
-    const double prior = 2.0 * o.endpoint_noise_px * o.endpoint_noise_px * (1.0 + tan_el * tan_el);
-    const double var_residual =
-        objects.size() >= 3 ? std::max(res / double(objects.size() - 1), 1e-12) : prior;
-    const double sigma_tan = std::sqrt(var_residual / ss);
-    fit.elevation_deg = glm::degrees(std::atan(tan_el));
-    fit.elevation_sigma_deg = glm::degrees(sigma_tan / (1.0 + tan_el * tan_el));
-    fit.elevation_measured = true;
-  }
-  fit.direction = LightDirection(fit.azimuth_deg, fit.elevation_deg);
+  TryPointModel(u, inliers, sigma_perp, o.point_model_p, &fit);
+  FitElevation(set.sizes, o.endpoint_noise_px, &fit);
+  fit.direction = LightDirectionFromAngles(fit.azimuth_deg, fit.elevation_deg);
   return fit;
 }
 

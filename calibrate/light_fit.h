@@ -55,7 +55,4 @@ struct LightFit {
 // reported in summary.usable, not thrown.
 LightFit FitLight(const GuideSet& guides, const LightFitOptions& options);
 
-// Unit direction toward the light in the camera frame from the two angles.
-glm::dvec3 LightDirection(double azimuth_deg, double elevation_deg);
-
 }  // namespace campelo

@@ -1,13 +1,14 @@
 #include "calibrate/scan_image.h"
 
-#include "core/error.h"
 #include "core/color.h"
+#include "core/error.h"
 #include "core/image.h"
 
 namespace campelo {
 
-Scan LoadScan(const std::string& path) {
-  const Image image = ReadImage(path);
+Scan LoadScan(const std::string& path) { return ScanFromImage(ReadImage(path), path); }
+
+Scan ScanFromImage(const Image& image, const std::string& path) {
   if (image.width < 2 || image.height < 2) throw FileError(path, "the image is empty");
   Scan scan;
   scan.path = path;
@@ -38,6 +39,5 @@ cv::Mat LoadMask(const std::string& path, int width, int height) {
     }
   return mask;
 }
-
 
 }  // namespace campelo

@@ -5,6 +5,8 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "core/image.h"
+
 namespace campelo {
 
 struct Scan {
@@ -15,6 +17,8 @@ struct Scan {
 
 // Throws InputError naming the file when it cannot be read or is empty.
 Scan LoadScan(const std::string& path);
+// An image in memory (a render, a camera frame) as a scan; `name` stands in for the path.
+Scan ScanFromImage(const Image& image, const std::string& name);
 // A mask image: true where luma > 0.5. Throws when its size differs from (width, height).
 cv::Mat LoadMask(const std::string& path, int width, int height);
 

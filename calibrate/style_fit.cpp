@@ -28,8 +28,8 @@ StyleFitResult FitStyle(const Scan& scan, const StyleFitInputs& in) {
   s.name = "calibrated from " + std::filesystem::path(scan.path).filename().string();
   auto fit = [](const char* key, double value) { return float(ClampToStyleRange(key, value)); };
   s.lines.brightness_dark = fit("lines.brightness_dark", r.lines.brightness_low);
-  s.lines.brightness_light = std::max(s.lines.brightness_dark,
-                                      fit("lines.brightness_light", r.lines.brightness_high));
+  s.lines.brightness_light =
+      std::max(s.lines.brightness_dark, fit("lines.brightness_light", r.lines.brightness_high));
   s.lines.width_px =
       fit("lines.width_px", r.lines.width_fraction_of_height * s.lines.reference_height_px);
   if (r.light) s.light.direction = glm::vec3(r.light->direction);
@@ -48,7 +48,8 @@ StyleFitResult FitStyle(const StyleFitOptions& o) {
   StyleFitInputs in;
   if (!o.mask_path.empty()) in.line_mask = LoadMask(o.mask_path, scan.rgb.cols, scan.rgb.rows);
   if (!o.guides_path.empty()) in.guides = LoadGuides(o.guides_path);
-  if (!o.regions_path.empty()) in.regions = LoadRegions(o.regions_path, scan.rgb.cols, scan.rgb.rows);
+  if (!o.regions_path.empty())
+    in.regions = LoadRegions(o.regions_path, scan.rgb.cols, scan.rgb.rows);
   in.base_preset = o.base_preset;
   in.lines = o.lines;
   in.light = o.light;

@@ -24,9 +24,9 @@ struct StyleFitOptions {
 
 // What a fit reads, in memory: the scan and whatever a person annotated on it.
 struct StyleFitInputs {
-  cv::Mat line_mask;                 // CV_8UC1 of the scan's size, 255 = line; empty: extracted
-  std::optional<GuideSet> guides;    // light guides; none: the base preset's light
-  std::vector<ToneRegion> regions;   // tone regions; none: estimated from the scan
+  cv::Mat line_mask;                // CV_8UC1 of the scan's size, 255 = line; empty: extracted
+  std::optional<GuideSet> guides;   // light guides; none: the base preset's light
+  std::vector<ToneRegion> regions;  // tone regions; none: estimated from the scan
   std::string base_preset = "campelo";
   LineCalibrationOptions lines;
   LightFitOptions light;

@@ -5,10 +5,10 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/color.h"
 #include "core/error.h"
 #include "core/file_util.h"
 #include "core/json_reader.h"
-#include "core/color.h"
 #include "core/stats.h"
 
 namespace campelo {

@@ -9,7 +9,9 @@ namespace campelo {
 
 inline constexpr float kLumaRed = 0.299f, kLumaGreen = 0.587f, kLumaBlue = 0.114f;
 
-inline float Luma(const glm::vec3& c) { return kLumaRed * c.r + kLumaGreen * c.g + kLumaBlue * c.b; }
+inline float Luma(const glm::vec3& c) {
+  return kLumaRed * c.r + kLumaGreen * c.g + kLumaBlue * c.b;
+}
 inline float Luma(float r, float g, float b) { return Luma(glm::vec3(r, g, b)); }
 
 }  // namespace campelo

@@ -42,9 +42,9 @@ int ExitCodeForCurrentException(std::ostream& err);
 }  // namespace campelo
 
 // A broken invariant inside the library (never the user's fault).
-#define CAMPELO_CHECK(condition)                                                          \
-  do {                                                                                    \
-    if (!(condition))                                                                     \
-      throw std::logic_error(std::string(__FILE__) + ":" + std::to_string(__LINE__) +    \
-                             ": check failed: " #condition);                              \
+#define CAMPELO_CHECK(condition)                                                      \
+  do {                                                                                \
+    if (!(condition))                                                                 \
+      throw std::logic_error(std::string(__FILE__) + ":" + std::to_string(__LINE__) + \
+                             ": check failed: " #condition);                          \
   } while (0)

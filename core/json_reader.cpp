@@ -90,8 +90,8 @@ bool JsonReader::Read(const char* key, double* value, double lo, double hi) {
   if (!v->is_number()) Fail(key, "must be a number, not " + Quote(*v));
   const double d = v->get<double>();
   if (!std::isfinite(d) || d < lo || d > hi)
-    Fail(key, "is " + Quote(*v) + ", outside [" + ShortestDecimal(lo) + ", " +
-                  ShortestDecimal(hi) + "]");
+    Fail(key, "is " + Quote(*v) + ", outside [" + ShortestDecimal(lo) + ", " + ShortestDecimal(hi) +
+                  "]");
   *value = d;
   return true;
 }
@@ -111,8 +111,8 @@ bool JsonReader::Read(const char* key, int* value, int lo, int hi) {
   const bool huge = v->is_number_unsigned() && v->get<unsigned long long>() > (1ull << 62);
   const long long i = huge ? (1ll << 62) : v->get<long long>();
   if (i < lo || i > hi)
-    Fail(key, "is " + Quote(*v) + ", outside [" + std::to_string(lo) + ", " +
-                  std::to_string(hi) + "]");
+    Fail(key,
+         "is " + Quote(*v) + ", outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   *value = int(i);
   return true;
 }
@@ -142,8 +142,8 @@ bool JsonReader::Read(const char* key, glm::vec3* value, float lo, float hi) {
     if (!(*v)[k].is_number()) Fail(key, "must be an array of three numbers");
     const double d = (*v)[k].get<double>();
     if (!std::isfinite(d) || d < lo || d > hi)
-      Fail(key, "has a component outside [" + ShortestDecimal(lo) + ", " + ShortestDecimal(hi) +
-                    "]");
+      Fail(key,
+           "has a component outside [" + ShortestDecimal(lo) + ", " + ShortestDecimal(hi) + "]");
     out[k] = float(d);
   }
   *value = out;
@@ -209,8 +209,8 @@ glm::dvec2 JsonReader::Point(const char* key) { return PointOf(Require(key), Whe
 
 std::vector<double> JsonReader::Numbers(const char* key, size_t count) {
   const json& v = Require(key);
-  const std::string shape = count ? "an array of " + std::to_string(count) + " numbers"
-                                  : "a non-empty array of numbers";
+  const std::string shape =
+      count ? "an array of " + std::to_string(count) + " numbers" : "a non-empty array of numbers";
   if (!v.is_array() || v.empty() || (count && v.size() != count)) Fail(key, "must be " + shape);
   std::vector<double> out;
   for (const json& x : v) {

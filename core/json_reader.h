@@ -38,8 +38,7 @@ class JsonReader {
   bool Read(const char* key, glm::vec3* value, float lo, float hi);  // [x, y, z]
   bool ReadPoint(const char* key, glm::dvec2* value);                // [x, y], finite
   // One of `choices`; the message lists them.
-  bool ReadChoice(const char* key, std::string* value,
-                  std::initializer_list<const char*> choices);
+  bool ReadChoice(const char* key, std::string* value, std::initializer_list<const char*> choices);
 
   // Required values: a missing key is an error naming it.
   double Number(const char* key, double lo, double hi);

@@ -1,5 +1,7 @@
 #include "core/mat_image.h"
 
+#include "core/color.h"
+
 namespace campelo {
 
 void WriteMat(const cv::Mat& m, const std::string& path) {
@@ -16,6 +18,12 @@ void WriteMat(const cv::Mat& m, const std::string& path) {
         image.At(x, y, c) = v;
       }
   WriteImage(image, path);
+}
+
+cv::Mat LumaOf(const cv::Mat& rgb) {
+  cv::Mat luma;
+  cv::transform(rgb, luma, cv::Matx13f(kLumaRed, kLumaGreen, kLumaBlue));
+  return luma;
 }
 
 cv::Mat ToMat(const Image& image) {

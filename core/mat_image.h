@@ -11,6 +11,8 @@ namespace campelo {
 
 // CV_8UC1 / CV_8UC3 (RGB order) or CV_32F, atomically. Throws InputError.
 void WriteMat(const cv::Mat& image, const std::string& path);
+// Rec.601 luma (core/color.h) of a CV_32FC3 RGB matrix, as CV_32FC1.
+cv::Mat LumaOf(const cv::Mat& rgb);
 // An Image as a CV_32FC(channels) matrix (channel order kept).
 cv::Mat ToMat(const Image& image);
 

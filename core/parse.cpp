@@ -83,8 +83,7 @@ ImageSize ParseSize(const std::string& what, const std::string& text, int lo, in
   if (!ok) throw InputError(what + ": '" + text + "' is not WIDTHxHEIGHT (e.g. 1024x1024)");
   if (w < lo || h < lo || w > hi || h > hi)
     throw InputError(what + ": " + text + " must be between " + std::to_string(lo) + "x" +
-                     std::to_string(lo) + " and " + std::to_string(hi) + "x" +
-                     std::to_string(hi));
+                     std::to_string(lo) + " and " + std::to_string(hi) + "x" + std::to_string(hi));
   return {int(w), int(h)};
 }
 

@@ -15,8 +15,7 @@ long long ParseInteger(const std::string& what, const std::string& text, long lo
 // "x,y,z".
 glm::vec3 ParseVec3(const std::string& what, const std::string& text);
 // "a,b,…" with exactly `count` numbers (count 0: any number of them, at least one).
-std::vector<double> ParseNumberList(const std::string& what, const std::string& text,
-                                    size_t count);
+std::vector<double> ParseNumberList(const std::string& what, const std::string& text, size_t count);
 
 struct ImageSize {
   int width = 0, height = 0;

@@ -7,6 +7,7 @@
 #include "calibrate/line_calibration.h"
 #include "calibrate/scan_image.h"
 #include "core/error.h"
+#include "core/mat_image.h"
 #include "core/stats.h"
 
 namespace campelo {
@@ -70,9 +71,7 @@ Crop MakeCrop(const cv::Mat& rgb_full, const std::vector<glm::dvec2>& polygon,
   const cv::Size size(std::max(8, int(std::lround(box.width * scale))), kCropHeight);
   cv::resize(rgb_full(box), crop.rgb, size, 0, 0, scale < 1 ? cv::INTER_AREA : cv::INTER_CUBIC);
   cv::resize(inside_full(box), crop.inside, size, 0, 0, cv::INTER_NEAREST);
-  std::vector<cv::Mat> c;
-  cv::split(crop.rgb, c);
-  crop.brightness = 0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2];
+  crop.brightness = LumaOf(crop.rgb);
   crop.brightness = cv::min(cv::max(crop.brightness, 0.0), 1.0);
   crop.paper = PaperTone(crop.brightness, crop.inside);
   return crop;

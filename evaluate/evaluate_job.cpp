@@ -7,11 +7,11 @@
 #include <sstream>
 
 #include "calibrate/scan_image.h"
-#include "core/mat_image.h"
 #include "core/error.h"
 #include "core/file_util.h"
 #include "core/format.h"
 #include "core/json_reader.h"
+#include "core/mat_image.h"
 
 namespace campelo {
 namespace {
@@ -24,8 +24,7 @@ CropRegion ReadRegion(JsonReader r, const std::filesystem::path& base) {
   CropRegion region;
   const std::filesystem::path image(r.String("image"));
   region.image = (image.is_absolute() ? image : base / image).string();
-  if (!std::filesystem::exists(region.image))
-    r.Fail("image", "names no such file " + region.image);
+  if (!std::filesystem::exists(region.image)) r.Fail("image", "names no such file " + region.image);
   region.polygon = ReadRectOrPolygon(&r);
   r.Finish();
   return region;

@@ -3,8 +3,7 @@
 
 namespace campelo::notebook {
 
-void BuildEvaluationNotebook(Builder* nb, const std::string& setup,
-                             const std::string& provenance) {
+void BuildEvaluationNotebook(Builder* nb, const std::string& setup, const std::string& provenance) {
   const std::string path = nb->Path("results.json");
   const nlohmann::json results = ReadJsonFile(path);
   JsonReader top(results, path);

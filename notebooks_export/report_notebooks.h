@@ -11,9 +11,7 @@
 namespace campelo::notebook {
 
 void BuildSurveyNotebook(Builder* nb, const std::string& setup, const std::string& provenance);
-void BuildCalibrationNotebook(Builder* nb, const std::string& setup,
-                              const std::string& provenance);
-void BuildEvaluationNotebook(Builder* nb, const std::string& setup,
-                             const std::string& provenance);
+void BuildCalibrationNotebook(Builder* nb, const std::string& setup, const std::string& provenance);
+void BuildEvaluationNotebook(Builder* nb, const std::string& setup, const std::string& provenance);
 
 }  // namespace campelo::notebook

@@ -1,6 +1,7 @@
-// Pinhole or orthographic camera, auto-framing and orbiting (issue 2, "Camera and light").
-// Pixel coordinates: origin at the top-left corner of the image, x right, y down, pixel (i, j)
-// covers [i, i+1) × [j, j+1). View depth: distance along the viewing axis, world units.
+// Pinhole or orthographic camera, auto-framing and orbiting (paper §3.4.1: the light is given in a
+// reference view). Pixel coordinates: origin at the top-left corner of the image, x right, y down,
+// pixel (i, j) covers [i, i+1) × [j, j+1). View depth: distance along the viewing axis, world
+// units.
 #pragma once
 
 #include <cmath>

@@ -1,6 +1,6 @@
-// Stage 7 (§3.3 composition, §3.6 results): geometry lines (lighter, slightly blurred) and
-// normal-depth lines joined 30/70, toned into [brightness_dark, 1], and the shaded-and-shadowed
-// image darkened by them (multiplied); the paper's grain last.
+// Stage 6 of Renderer::Render (§3.3 composition, §3.6 results): geometry lines (lighter, slightly
+// blurred) and normal-depth lines joined 30/70, toned into [brightness_dark, 1], and the
+// shaded-and-shadowed image darkened by them (multiplied); the paper's grain last.
 #pragma once
 
 #include "core/image.h"

@@ -1,4 +1,5 @@
-// Stage 1 (§3.3 visibility, §3.5 shadow receivers): the G-buffer of primary-ray hits.
+// Stage 1 of Renderer::Render (§3.3 visibility, §3.5 shadow receivers): the G-buffer of primary-ray
+// hits.
 #pragma once
 
 #include <vector>

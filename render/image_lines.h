@@ -1,10 +1,11 @@
-// Stage 4 (§3.3): image-space lines from the normal-depth buffer — differences in depth and in
-// normal across the four corners of each pixel (Roberts cross), mapped to a line strength.
+// Stage 5 of Renderer::Render (§3.3): image-space lines from the normal-depth buffer — differences
+// in depth and in normal across the four corners of each pixel (Roberts cross), mapped to a line
+// strength.
 #pragma once
 
+#include "core/image.h"
 #include "render/camera.h"
 #include "render/gbuffer.h"
-#include "core/image.h"
 #include "render/style.h"
 
 namespace campelo {

@@ -1,13 +1,14 @@
-// Stage 3 (§3.3, eq. 1; §2.1.3): object-space feature edges — silhouettes, borders, ridge/valley
-// creases — and their hidden-line removal against the G-buffer in the item-buffer manner:
-// each edge is cut into sub-pixel samples, each tested, and visible runs kept as segments.
+// Stage 4 of Renderer::Render (§3.3, eq. 1; §2.1.3): object-space feature edges — silhouettes,
+// borders, ridge/valley creases — and their hidden-line removal against the G-buffer in the
+// item-buffer manner: each edge is cut into sub-pixel samples, each tested, and visible runs kept
+// as segments.
 #pragma once
 
 #include <vector>
 
+#include "core/image.h"
 #include "render/camera.h"
 #include "render/gbuffer.h"
-#include "core/image.h"
 #include "render/mesh.h"
 #include "render/style.h"
 

@@ -181,42 +181,45 @@ class PlyBody {
   size_t line_ = 1;
 };
 
-}  // namespace
+struct PlyHeader {
+  PlyFormat format = PlyFormat::kAscii;
+  std::vector<PlyElement> elements;
+  size_t body_start = 0;  // byte offset of the first body byte
+  size_t lines = 0;       // header lines before end_header
+};
 
-Mesh ReadPly(const std::string& path) {
-  const std::string data = ReadWholeFile(path);
+// The header, from "ply" to "end_header": format, elements and their properties.
+PlyHeader ParsePlyHeader(const std::string& path, const std::string& data) {
   if (data.compare(0, 3, "ply") != 0) throw FileError(path, "not a PLY file (no 'ply' magic)");
   const size_t header_end = data.find("end_header");
   if (header_end == std::string::npos) throw FileError(path, "PLY header has no 'end_header'");
-  size_t body_start = data.find('\n', header_end);
-  if (body_start == std::string::npos)
+  PlyHeader h;
+  h.body_start = data.find('\n', header_end);
+  if (h.body_start == std::string::npos)
     throw FileError(path, "PLY file ends right after its header");
-  ++body_start;
+  ++h.body_start;
 
   std::istringstream header(data.substr(0, header_end));
   std::string line;
-  size_t line_no = 0;
-  PlyFormat format = PlyFormat::kAscii;
   bool have_format = false;
-  std::vector<PlyElement> elements;
   while (std::getline(header, line)) {
-    ++line_no;
+    ++h.lines;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
     auto fail = [&](const std::string& why) {
-      return FileError(path, "header line " + std::to_string(line_no) + ": " + why);
+      return FileError(path, "header line " + std::to_string(h.lines) + ": " + why);
     };
     if (keyword == "format") {
       std::string name;
       words >> name;
       if (name == "ascii")
-        format = PlyFormat::kAscii;
+        h.format = PlyFormat::kAscii;
       else if (name == "binary_little_endian")
-        format = PlyFormat::kBinaryLittle;
+        h.format = PlyFormat::kBinaryLittle;
       else if (name == "binary_big_endian")
-        format = PlyFormat::kBinaryBig;
+        h.format = PlyFormat::kBinaryBig;
       else
         throw fail("unknown format '" + name + "'");
       have_format = true;
@@ -226,9 +229,9 @@ Mesh ReadPly(const std::string& path) {
       words >> element.name >> count;
       if (!words || count < 0) throw fail("element needs a name and a non-negative count");
       element.count = size_t(count);
-      elements.push_back(element);
+      h.elements.push_back(element);
     } else if (keyword == "property") {
-      if (elements.empty()) throw fail("property before any element");
+      if (h.elements.empty()) throw fail("property before any element");
       PlyProperty property;
       std::string type;
       words >> type;
@@ -244,7 +247,7 @@ Mesh ReadPly(const std::string& path) {
         words >> property.name;
         if (!ParsePlyType(type, &property.value_type)) throw fail("unknown type '" + type + "'");
       }
-      elements.back().properties.push_back(property);
+      h.elements.back().properties.push_back(property);
     } else if (keyword == "ply" || keyword == "comment" || keyword == "obj_info" ||
                keyword.empty()) {
       continue;
@@ -253,84 +256,100 @@ Mesh ReadPly(const std::string& path) {
     }
   }
   if (!have_format) throw FileError(path, "PLY header has no format line");
+  return h;
+}
 
+// Triangle strips with -1 restarts: triangle k of a strip is (s[k], s[k+1], s[k+2]), every odd
+// triangle flipped to keep a consistent winding.
+void AddStrips(const std::vector<uint32_t>& list, MeshBuilder* builder) {
+  size_t strip_start = 0;
+  for (size_t k = 0; k <= list.size(); ++k) {
+    if (k < list.size() && list[k] != kNoFace) continue;
+    for (size_t t = strip_start; t + 2 < k; ++t) {
+      if ((t - strip_start) % 2 == 0)
+        builder->AddTriangle(list[t], list[t + 1], list[t + 2]);
+      else
+        builder->AddTriangle(list[t + 1], list[t], list[t + 2]);
+    }
+    strip_start = k + 1;
+  }
+}
+
+// One element's rows: vertices become positions, face and tristrips lists become triangles,
+// anything else is read past.
+void ReadPlyElement(const std::string& path, const PlyElement& element, size_t declared_vertices,
+                    PlyBody* body, MeshBuilder* builder) {
+  const bool is_vertex = element.name == "vertex";
+  const bool is_face = element.name == "face";
+  const bool is_strip = element.name == "tristrips";
+  int ix = -1, iy = -1, iz = -1;
+  for (size_t p = 0; p < element.properties.size(); ++p) {
+    const std::string& n = element.properties[p].name;
+    if (n == "x") ix = int(p);
+    if (n == "y") iy = int(p);
+    if (n == "z") iz = int(p);
+  }
+  if (is_vertex && (ix < 0 || iy < 0 || iz < 0))
+    throw FileError(path, "element 'vertex' lacks an x, y or z property");
+  std::vector<uint32_t> list;
+  for (size_t row = 0; row < element.count; ++row) {
+    glm::vec3 position(0.0f);
+    for (size_t p = 0; p < element.properties.size(); ++p) {
+      const PlyProperty& property = element.properties[p];
+      const std::string what = "element '" + element.name + "' #" + std::to_string(row);
+      if (!property.is_list) {
+        double v = body->Read(property.value_type, what);
+        if (int(p) == ix) position.x = float(v);
+        if (int(p) == iy) position.y = float(v);
+        if (int(p) == iz) position.z = float(v);
+        continue;
+      }
+      double count = body->Read(property.count_type, what);
+      if (count < 0 || count != std::floor(count)) {
+        throw FileError(path, what + ": invalid list length " + std::to_string(count));
+      }
+      const bool indices =
+          (is_face && (property.name == "vertex_indices" || property.name == "vertex_index")) ||
+          (is_strip && property.name == "vertex_indices");
+      list.clear();
+      for (size_t k = 0; k < size_t(count); ++k) {
+        double v = body->Read(property.value_type, what);
+        if (!indices) continue;
+        if (is_strip && v == -1.0) {
+          list.push_back(kNoFace);  // strip restart marker
+          continue;
+        }
+        if (v < 0 || v >= double(declared_vertices) || v != std::floor(v)) {
+          throw FileError(path, what + ": vertex index " + std::to_string((long long)v) +
+                                    " is out of range (the file declares " +
+                                    std::to_string(declared_vertices) + " vertices)");
+        }
+        list.push_back(uint32_t(v));
+      }
+      if (!indices) continue;
+      if (is_face)
+        builder->AddPolygon(list.data(), list.size());
+      else
+        AddStrips(list, builder);
+    }
+    if (is_vertex) builder->AddVertex(position);
+  }
+}
+
+}  // namespace
+
+Mesh ReadPly(const std::string& path) {
+  const std::string data = ReadWholeFile(path);
+  const PlyHeader header = ParsePlyHeader(path, data);
   // Binary bodies can be checked against the file size up front when all rows have fixed size,
   // which catches a lying vertex count before anything is parsed.
   MeshBuilder builder(path);
-  PlyBody body(path, data, body_start, format);
-  body.SetLine(line_no + 2);
-  std::vector<uint32_t> list;
+  PlyBody body(path, data, header.body_start, header.format);
+  body.SetLine(header.lines + 2);
   size_t declared_vertices = 0;
-  for (const PlyElement& element : elements) {
-    const bool is_vertex = element.name == "vertex";
-    const bool is_face = element.name == "face";
-    const bool is_strip = element.name == "tristrips";
-    if (is_vertex) declared_vertices = element.count;
-    int ix = -1, iy = -1, iz = -1;
-    for (size_t p = 0; p < element.properties.size(); ++p) {
-      const std::string& n = element.properties[p].name;
-      if (n == "x") ix = int(p);
-      if (n == "y") iy = int(p);
-      if (n == "z") iz = int(p);
-    }
-    if (is_vertex && (ix < 0 || iy < 0 || iz < 0)) {
-      throw FileError(path, "element 'vertex' lacks an x, y or z property");
-    }
-    for (size_t row = 0; row < element.count; ++row) {
-      glm::vec3 position(0.0f);
-      for (size_t p = 0; p < element.properties.size(); ++p) {
-        const PlyProperty& property = element.properties[p];
-        const std::string what = "element '" + element.name + "' #" + std::to_string(row);
-        if (!property.is_list) {
-          double v = body.Read(property.value_type, what);
-          if (int(p) == ix) position.x = float(v);
-          if (int(p) == iy) position.y = float(v);
-          if (int(p) == iz) position.z = float(v);
-          continue;
-        }
-        double count = body.Read(property.count_type, what);
-        if (count < 0 || count != std::floor(count)) {
-          throw FileError(path, what + ": invalid list length " + std::to_string(count));
-        }
-        const bool indices =
-            (is_face && (property.name == "vertex_indices" || property.name == "vertex_index")) ||
-            (is_strip && property.name == "vertex_indices");
-        list.clear();
-        for (size_t k = 0; k < size_t(count); ++k) {
-          double v = body.Read(property.value_type, what);
-          if (!indices) continue;
-          if (is_strip && v == -1.0) {
-            list.push_back(kNoFace);  // strip restart marker
-            continue;
-          }
-          if (v < 0 || v >= double(declared_vertices) || v != std::floor(v)) {
-            throw FileError(path, what + ": vertex index " + std::to_string((long long)v) +
-                                      " is out of range (the file declares " +
-                                      std::to_string(declared_vertices) + " vertices)");
-          }
-          list.push_back(uint32_t(v));
-        }
-        if (!indices) continue;
-        if (is_face) {
-          builder.AddPolygon(list.data(), list.size());
-        } else {
-          // Triangle strips: triangle k of a strip is (s[k], s[k+1], s[k+2]), with every odd
-          // triangle flipped to keep a consistent winding.
-          size_t strip_start = 0;
-          for (size_t k = 0; k <= list.size(); ++k) {
-            if (k < list.size() && list[k] != kNoFace) continue;
-            for (size_t t = strip_start; t + 2 < k; ++t) {
-              if ((t - strip_start) % 2 == 0)
-                builder.AddTriangle(list[t], list[t + 1], list[t + 2]);
-              else
-                builder.AddTriangle(list[t + 1], list[t], list[t + 2]);
-            }
-            strip_start = k + 1;
-          }
-        }
-      }
-      if (is_vertex) builder.AddVertex(position);
-    }
+  for (const PlyElement& element : header.elements) {
+    if (element.name == "vertex") declared_vertices = element.count;
+    ReadPlyElement(path, element, declared_vertices, &body, &builder);
   }
   return builder.Finish();
 }

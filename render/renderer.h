@@ -1,14 +1,15 @@
-// The pipeline (paper §3.1, Fig. 7) as explicit stages over plain data:
-// Mesh → GBuffer → ShadowMap → shading + shadows → LineSet / normal-depth lines → composite.
+// The pipeline (paper §3.1, Fig. 7) as explicit stages over plain data, in the order they run:
+// 1 GBuffer → 2 ShadowMap (+ PCF) → 3 shading + shadows → 4 object-space LineSet →
+// 5 normal-depth lines → 6 composite. Each stage's header carries its number.
 // Renderer owns the BVH and reuses the shadow map while the light and size do not change.
 #pragma once
 
 #include <memory>
 #include <optional>
 
+#include "core/image.h"
 #include "render/camera.h"
 #include "render/gbuffer.h"
-#include "core/image.h"
 #include "render/mesh.h"
 #include "render/object_lines.h"
 #include "render/ray_scene.h"

@@ -1,10 +1,11 @@
 #include "render/shading.h"
-#include "core/color.h"
 
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
+
+#include "core/color.h"
 
 namespace campelo {
 namespace {

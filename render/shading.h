@@ -1,13 +1,13 @@
-// Stages 5–6 (§3.4, §3.5): Phong with the diffuse colour removed — the paper colour at the
-// darkest tone is the ambient term, diffuse intensity and specular are added as white gouache —
-// and the shadows, which interpolate the shaded colour toward the ambient colour.
+// Stage 3 of Renderer::Render (§3.4, §3.5): Phong with the diffuse colour removed — the paper
+// colour at the darkest tone is the ambient term, diffuse intensity and specular are added as white
+// gouache — and the shadows, which interpolate the shaded colour toward the ambient colour.
 #pragma once
 
 #include <vector>
 
+#include "core/image.h"
 #include "render/camera.h"
 #include "render/gbuffer.h"
-#include "core/image.h"
 #include "render/style.h"
 
 namespace campelo {

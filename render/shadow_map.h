@@ -1,5 +1,6 @@
-// Stage 2 (§3.5): orthographic shadow map from the directional light (32-bit depth, twice the
-// viewport in both directions), the depth-biased failure test and percentage-closer filtering.
+// Stage 2 of Renderer::Render (§3.5): orthographic shadow map from the directional light (32-bit
+// depth, twice the viewport in both directions), the depth-biased failure test and
+// percentage-closer filtering.
 #pragma once
 
 #include <vector>

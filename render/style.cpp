@@ -20,8 +20,8 @@ json Number(float v) { return json(std::stod(ShortestDecimal(v))); }
 json Vec(const glm::vec3& v) { return json::array({Number(v.x), Number(v.y), Number(v.z)}); }
 
 ShadingModel ParseShadingModel(const std::string& name) {
-  for (ShadingModel m : {ShadingModel::kCampelo, ShadingModel::kPhong, ShadingModel::kToon,
-                         ShadingModel::kFlat})
+  for (ShadingModel m :
+       {ShadingModel::kCampelo, ShadingModel::kPhong, ShadingModel::kToon, ShadingModel::kFlat})
     if (name == ShadingModelName(m)) return m;
   throw std::logic_error("unknown shading model " + name);
 }

@@ -1,5 +1,6 @@
-// 1-to-4 midpoint subdivision (issue 7's scaling meshes: Igea once → 1,074,744 triangles).
-// Positions only: the surface does not change, so renders stay comparable across levels.
+// 1-to-4 midpoint subdivision for the scaling meshes of `campelo bench` (Igea once → 1,074,744
+// triangles). Positions only: the surface does not change, so renders stay comparable across
+// levels.
 #pragma once
 
 #include "render/mesh.h"

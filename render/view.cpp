@@ -46,9 +46,9 @@ bool View::IsValid(std::string* why) const {
 }
 
 Camera View::CameraFor(const Bounds3& bounds) const {
-  Camera camera = FrameModel(bounds, azimuth_deg.value_or(0.0f),
-                             elevation_deg.value_or(default_elevation_deg), width, height,
-                             fov_deg, model_up);
+  Camera camera =
+      FrameModel(bounds, azimuth_deg.value_or(0.0f), elevation_deg.value_or(default_elevation_deg),
+                 width, height, fov_deg, model_up);
   if (eye) {
     camera.eye = *eye;
     camera.target = target.value_or(bounds.Center());

@@ -13,13 +13,13 @@
 namespace campelo {
 
 struct View {
-  int width = 1024, height = 1024;                   // pixels, each 8..16384
-  std::optional<float> azimuth_deg, elevation_deg;   // orbit of the auto-framed view, degrees
-  std::optional<glm::vec3> eye, target, up;          // explicit camera, world units
-  float fov_deg = 30.0f;                             // vertical field of view, (0.5, 170)
-  float ortho_height = 0.0f;                         // > 0: orthographic, world units
-  glm::vec3 model_up{0.0f, 1.0f, 0.0f};              // the model's up axis for framing
-  float default_elevation_deg = 0.0f;                // when elevation_deg is not given
+  int width = 1024, height = 1024;                  // pixels, each 8..16384
+  std::optional<float> azimuth_deg, elevation_deg;  // orbit of the auto-framed view, degrees
+  std::optional<glm::vec3> eye, target, up;         // explicit camera, world units
+  float fov_deg = 30.0f;                            // vertical field of view, (0.5, 170)
+  float ortho_height = 0.0f;                        // > 0: orthographic, world units
+  glm::vec3 model_up{0.0f, 1.0f, 0.0f};             // the model's up axis for framing
+  float default_elevation_deg = 0.0f;               // when elevation_deg is not given
 
   bool IsValid(std::string* why) const;
   // The camera, framed on `bounds`. Throws InputError when up is parallel to the view.

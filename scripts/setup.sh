@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # Installs campelo's Debian 12 dependencies (idempotent, as root) and builds Release in build/.
-# Usage: scripts/setup.sh            # install + configure + build
-#        CAMPELO_SKIP_APT=1 scripts/setup.sh   # build only
+# Usage: scripts/setup.sh                        # install + configure + build
+#        CAMPELO_SKIP_APT=1 scripts/setup.sh      # build only
+#        CAMPELO_BUILD_DIR=mybuild scripts/setup.sh  # another build folder
+# A build folder configured before keeps its own generator (Ninja, Makefiles, ...). Warnings
+# are errors under CI (CI=true) or with CAMPELO_WERROR=ON.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 PACKAGES=(
-  build-essential cmake ninja-build pkg-config
+  build-essential cmake ninja-build pkg-config python3 clang-format
   libembree-dev libopenimageio-dev openimageio-tools libopencv-dev libceres-dev
   libglm-dev libtbb-dev libcli11-dev nlohmann-json3-dev libgtest-dev
   xvfb xauth   # the tuning window's test runs under Xvfb
@@ -27,5 +30,11 @@ if [[ "${CAMPELO_SKIP_APT:-0}" != 1 ]]; then
   fi
 fi
 
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build build --parallel "$(nproc)"
+build_dir=${CAMPELO_BUILD_DIR:-build}
+werror=${CAMPELO_WERROR:-$([[ "${CI:-}" == true ]] && echo ON || echo OFF)}
+generator=()
+if [[ ! -f "$build_dir/CMakeCache.txt" ]]; then
+  generator=(-G Ninja)  # a new folder; an existing one keeps the generator it was made with
+fi
+cmake -S . -B "$build_dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DCAMPELO_WERROR="$werror"
+cmake --build "$build_dir" --parallel "$(nproc)"

@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "core/csv.h"
-#include "survey/survey_report.h"
 #include "core/format.h"
+#include "survey/survey_report.h"
 
 namespace campelo {
 namespace {
@@ -15,7 +15,9 @@ using nlohmann::json;
 json Number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 // Tables leave a non-finite statistic blank.
-std::string Fixed(double v, int digits = 2) { return std::isfinite(v) ? FormatFixed(v, digits) : ""; }
+std::string Fixed(double v, int digits = 2) {
+  return std::isfinite(v) ? FormatFixed(v, digits) : "";
+}
 
 }  // namespace
 

@@ -9,12 +9,37 @@ target_compile_definitions(campelo_tests PRIVATE
   CAMPELO_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   CAMPELO_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   CAMPELO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Labels: `unit` (fast, in-process), `e2e` (the executable end to end), `slow` (reads the
+# shared scans or runs external tools). `ctest -L unit -LE slow` is the quick subset.
 include(GoogleTest)
-gtest_discover_tests(campelo_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(campelo_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-*Shared*"
+  PROPERTIES LABELS unit)
+gtest_discover_tests(campelo_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "*Shared*"
+  PROPERTIES LABELS "unit;slow")
+
+# The README's library example, built against the public face only.
+add_executable(api_example api_example.cpp)
+target_link_libraries(api_example PRIVATE campelo::campelo campelo_warnings)
+add_test(NAME api_example COMMAND api_example)
+set_tests_properties(api_example PROPERTIES LABELS unit)
+
+# The floor plan: includes and links run downward only (and the checker notices when not).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME layers_run_downward
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME layers_checker_self_test
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py --self-test)
+set_tests_properties(layers_run_downward layers_checker_self_test PROPERTIES LABELS unit)
 
 # End-to-end checks of the executable: exit codes, messages, no partial output.
 add_test(NAME cli_end_to_end
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:campelo> ${PROJECT_SOURCE_DIR}/../shared)
+set_tests_properties(cli_end_to_end PROPERTIES LABELS "e2e;slow")
+
+# A JSON type error in every kind of input file: exit 2, the file and the dotted key named.
+add_test(NAME bad_json_inputs
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_json_test.sh $<TARGET_FILE:campelo>)
+set_tests_properties(bad_json_inputs PROPERTIES LABELS e2e)
 
 # Reruns R (psych) on the shared votes when Rscript is installed and compares with the committed
 # golden JSON; skipped (exit 77) otherwise.
@@ -22,13 +47,13 @@ add_test(NAME survey_r_golden
   COMMAND bash -c "command -v Rscript >/dev/null || exit 77; Rscript -e 'library(psych)' >/dev/null 2>&1 || exit 77; \
     Rscript ${CMAKE_CURRENT_SOURCE_DIR}/survey_golden.R ${PROJECT_SOURCE_DIR}/../shared/data/survey/votes.csv | \
     diff - ${CMAKE_CURRENT_SOURCE_DIR}/golden/survey_r.json")
-set_tests_properties(survey_r_golden PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(survey_r_golden PROPERTIES SKIP_RETURN_CODE 77 LABELS "e2e;slow")
 
 # The tuning window under Xvfb (skipped without xvfb-run).
 add_test(NAME tune_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_test.sh $<TARGET_FILE:campelo>)
-set_tests_properties(tune_under_xvfb PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(tune_under_xvfb PROPERTIES SKIP_RETURN_CODE 77 LABELS e2e)
 
 # Report folders exported as notebooks, validated and re-executed (skipped without Jupyter).
 add_test(NAME notebooks_execute
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/notebook_test.sh $<TARGET_FILE:campelo> ${PROJECT_SOURCE_DIR}/../shared)
-set_tests_properties(notebooks_execute PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(notebooks_execute PROPERTIES SKIP_RETURN_CODE 77 LABELS "e2e;slow")

@@ -4,9 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
-#include <random>
-
 #include <opencv2/imgproc.hpp>
+#include <random>
 
 #include "calibrate/guides.h"
 #include "calibrate/light_fit.h"
@@ -14,6 +13,7 @@
 #include "calibrate/style_fit.h"
 #include "calibrate/tone_calibration.h"
 #include "core/error.h"
+#include "core/mat_image.h"
 #include "render/style.h"
 #include "tests/test_util.h"
 
@@ -24,13 +24,15 @@ GuideSet GuidesToward(double azimuth_deg, int count, double noise, uint64_t seed
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> n(0.0, noise);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const glm::dvec2 toward(std::cos(glm::radians(azimuth_deg)), -std::sin(glm::radians(azimuth_deg)));
+  const glm::dvec2 toward(std::cos(glm::radians(azimuth_deg)),
+                          -std::sin(glm::radians(azimuth_deg)));
   GuideSet set;
   set.source = "synthetic";
   for (int k = 0; k < count; ++k) {
     const glm::dvec2 object(300 + 400 * u(rng), 300 + 400 * u(rng));
     const double length = 100 + 200 * u(rng);
-    set.guides.push_back({object - toward * length + glm::dvec2(n(rng), n(rng)), object + glm::dvec2(n(rng), n(rng))});
+    set.guides.push_back({object - toward * length + glm::dvec2(n(rng), n(rng)),
+                          object + glm::dvec2(n(rng), n(rng))});
   }
   return set;
 }
@@ -88,7 +90,8 @@ TEST(LightFit, ConvergingGuidesChooseThePointModel) {
   for (int k = 0; k < 8; ++k) {
     const glm::dvec2 object(150 + 90 * k, 500 + 30 * (k % 3));
     const glm::dvec2 shadow = object + glm::normalize(object - light) * 150.0;
-    set.guides.push_back({shadow + glm::dvec2(n(rng), n(rng)), object + glm::dvec2(n(rng), n(rng))});
+    set.guides.push_back(
+        {shadow + glm::dvec2(n(rng), n(rng)), object + glm::dvec2(n(rng), n(rng))});
   }
   const LightFit fit = FitLight(set, LightFitOptions{});
   EXPECT_EQ(fit.model, "point");
@@ -135,10 +138,12 @@ TEST(LightFit, BadGuidesAreClearErrors) {
 
 TEST(Guides, JsonCsvAndSvgWithTransformsAgree) {
   testing::TempDir dir;
-  testing::WriteFile(dir.File("g.json"),
-                     R"({"image": {"width": 800, "height": 600}, "guides": [{"shadow": [100, 200], "object": [150, 120]},
+  testing::WriteFile(
+      dir.File("g.json"),
+      R"({"image": {"width": 800, "height": 600}, "guides": [{"shadow": [100, 200], "object": [150, 120]},
                      {"shadow": [300, 400], "object": [350, 320]}], "sizes": [{"object": [[0,0],[0,50]], "shadow": [[0,0],[50,0]]}]})");
-  testing::WriteFile(dir.File("g.csv"), "shadow_x,shadow_y,object_x,object_y\n100,200,150,120\n300,400,350,320\n");
+  testing::WriteFile(dir.File("g.csv"),
+                     "shadow_x,shadow_y,object_x,object_y\n100,200,150,120\n300,400,350,320\n");
   // The same two guides through nested transforms: translate, scale, a rotation by 90° about a
   // point, and a matrix; one as a relative path, one as a line.
   testing::WriteFile(dir.File("g.svg"), R"SVG(<?xml version="1.0"?>
@@ -152,7 +157,8 @@ TEST(Guides, JsonCsvAndSvgWithTransformsAgree) {
   </g>
   <g inkscape:label="other"><line x1="0" y1="0" x2="1" y2="1"/></g>
 </svg>)SVG");
-  const GuideSet j = LoadGuides(dir.File("g.json")), c = LoadGuides(dir.File("g.csv")), s = LoadGuides(dir.File("g.svg"));
+  const GuideSet j = LoadGuides(dir.File("g.json")), c = LoadGuides(dir.File("g.csv")),
+                 s = LoadGuides(dir.File("g.svg"));
   ASSERT_EQ(s.guides.size(), 2u);
   for (size_t i = 0; i < 2; ++i) {
     for (const GuideSet* other : {&c, &s}) {
@@ -165,7 +171,8 @@ TEST(Guides, JsonCsvAndSvgWithTransformsAgree) {
   EXPECT_EQ(s.image_width, 800);
   testing::WriteFile(dir.File("bad.json"), R"({"guides": [{"shadow": [1, 2], "objekt": [3, 4]}]})");
   EXPECT_THROW(LoadGuides(dir.File("bad.json")), InputError);
-  testing::WriteFile(dir.File("bad.csv"), "shadow_x,shadow_y,object_x,object_y\n1,2,three,4\n5,6,7,8\n");
+  testing::WriteFile(dir.File("bad.csv"),
+                     "shadow_x,shadow_y,object_x,object_y\n1,2,three,4\n5,6,7,8\n");
   EXPECT_THROW(LoadGuides(dir.File("bad.csv")), InputError);
 }
 
@@ -177,12 +184,14 @@ Scan SyntheticScan(cv::Mat* core_mask) {
   cv::Mat coverage = cv::Mat::zeros(h * 4, w * 4, CV_32F);  // 4× supersampled
   for (int k = 0; k < 5; ++k) {
     const int width = k < 3 ? 2 : 4;
-    cv::line(coverage, cv::Point(40 * 4, (40 + 50 * k) * 4), cv::Point(360 * 4, (60 + 50 * k) * 4), cv::Scalar(1.0), width * 4);
+    cv::line(coverage, cv::Point(40 * 4, (40 + 50 * k) * 4), cv::Point(360 * 4, (60 + 50 * k) * 4),
+             cv::Scalar(1.0), width * 4);
   }
   cv::Mat small;
   cv::resize(coverage, small, cv::Size(w, h), 0, 0, cv::INTER_AREA);
   scan.brightness = 0.62f - (0.62f - 0.3f) * small;
-  std::vector<cv::Mat> channels = {scan.brightness * 0.9f + 0.05f, scan.brightness, scan.brightness * 1.1f - 0.05f};
+  std::vector<cv::Mat> channels = {scan.brightness * 0.9f + 0.05f, scan.brightness,
+                                   scan.brightness * 1.1f - 0.05f};
   cv::merge(channels, scan.rgb);
   *core_mask = small > 0.02f;
   return scan;
@@ -205,7 +214,8 @@ TEST(LineCalibration, AutomaticExtractionFindsTheStrokes) {
   const Scan scan = SyntheticScan(&truth);
   const cv::Mat found = ExtractLineMask(scan, LineCalibrationOptions{});
   const double overlap = cv::countNonZero(found & truth) / double(cv::countNonZero(truth));
-  const double spurious = cv::countNonZero(found & ~truth) / double(std::max(1, cv::countNonZero(found)));
+  const double spurious =
+      cv::countNonZero(found & ~truth) / double(std::max(1, cv::countNonZero(found)));
   EXPECT_GT(overlap, 0.6);
   EXPECT_LT(spurious, 0.1);
   const LineCalibration c = CalibrateLines(scan, cv::Mat(), LineCalibrationOptions{});
@@ -221,23 +231,25 @@ TEST(ToneCalibration, RegionsGiveTheirTones) {
   scan.rgb(cv::Rect(0, 100, 100, 100)) = cv::Scalar(0.55, 0.55, 0.55);
   scan.rgb(cv::Rect(100, 100, 100, 100)) = cv::Scalar(0.72, 0.72, 0.72);
   scan.rgb(cv::Rect(150, 150, 20, 20)) = cv::Scalar(0.95, 0.95, 0.95);
-  std::vector<cv::Mat> c;
-  cv::split(scan.rgb, c);
-  scan.brightness = 0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2];
+  scan.brightness = LumaOf(scan.rgb);
   testing::TempDir dir;
-  testing::WriteFile(dir.File("r.json"), R"({"regions": [{"label": "paper", "rect": [0, 0, 200, 100]},
+  testing::WriteFile(dir.File("r.json"),
+                     R"({"regions": [{"label": "paper", "rect": [0, 0, 200, 100]},
     {"label": "darkest", "rect": [0, 100, 100, 100]}, {"label": "light", "polygon": [[100,100],[200,100],[200,200],[100,200]]},
     {"label": "specular", "rect": [150, 150, 20, 20]}]})");
-  const ToneCalibration t = CalibrateTones(scan, LoadRegions(dir.File("r.json"), 200, 200), cv::Mat());
+  const ToneCalibration t =
+      CalibrateTones(scan, LoadRegions(dir.File("r.json"), 200, 200), cv::Mat());
   EXPECT_NEAR(t.paper_color.r, 0.40, 1e-5);
   EXPECT_NEAR(t.paper_color.b, 0.60, 1e-5);
   EXPECT_NEAR(t.ambient_brightness, 0.55, 1e-5);
   EXPECT_NEAR(t.light_high, 0.72, 1e-5);
   EXPECT_NEAR(t.specular_fraction, 400.0 / 10000.0, 0.01);
   EXPECT_NEAR(t.diffuse, 0.72 - 0.55, 1e-5);
-  testing::WriteFile(dir.File("out.json"), R"({"regions": [{"label": "paper", "rect": [150, 150, 100, 10]}]})");
+  testing::WriteFile(dir.File("out.json"),
+                     R"({"regions": [{"label": "paper", "rect": [150, 150, 100, 10]}]})");
   EXPECT_THROW(LoadRegions(dir.File("out.json"), 200, 200), InputError);
-  testing::WriteFile(dir.File("label.json"), R"({"regions": [{"label": "sky", "rect": [0, 0, 10, 10]}]})");
+  testing::WriteFile(dir.File("label.json"),
+                     R"({"regions": [{"label": "sky", "rect": [0, 0, 10, 10]}]})");
   EXPECT_THROW(LoadRegions(dir.File("label.json"), 200, 200), InputError);
 }
 
@@ -266,7 +278,8 @@ TEST(Calibrate, SharedScansSmoke) {
 TEST(Calibrate, FitWritesAStyleThatRenderAccepts) {
   if (!testing::SharedAvailable()) GTEST_SKIP() << "../shared not present";
   StyleFitOptions o;
-  o.scan_path = testing::SharedPath("scans/02_veronese_allegory_victory_pen_bistre_white_on_grey_blue.png");
+  o.scan_path =
+      testing::SharedPath("scans/02_veronese_allegory_victory_pen_bistre_white_on_grey_blue.png");
   o.guides_path = std::string(CAMPELO_SOURCE_DIR) + "/docs/calibration/veronese_guides.svg";
   const StyleFitResult r = FitStyle(o);
   ASSERT_TRUE(r.light.has_value());

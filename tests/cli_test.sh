@@ -18,10 +18,10 @@ expect_error() {  # expect_error NAME NEEDLE OUTPUT_THAT_MUST_NOT_EXIST -- ARGS.
   shift 4
   "$campelo" "$@" >"$tmp/stdout" 2>"$tmp/stderr"
   local rc=$?
-  check "$name: non-zero exit" test $rc -ne 0
+  check "$name: exit 2 (bad input), got $rc" test $rc -eq 2
   check "$name: message" grep -qF -- "$needle" "$tmp/stderr"
   check "$name: no output" test ! -e "$out"
-  [ $rc -ne 0 ] && grep -qF -- "$needle" "$tmp/stderr" || cat "$tmp/stderr"
+  [ $rc -eq 2 ] && grep -qF -- "$needle" "$tmp/stderr" || cat "$tmp/stderr"
   ls -a "$(dirname "$out")" | grep -q '\.tmp' && { echo "FAIL: $name: temporary file left"; failed=$((failed + 1)); }
 }
 

@@ -9,12 +9,12 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "app/jobs/render_job.h"
 #include "calibrate/scan_image.h"
-#include "evaluate/evaluate_job.h"
 #include "core/error.h"
 #include "core/image.h"
+#include "evaluate/evaluate_job.h"
 #include "render/mesh_io.h"
-#include "app/jobs/render_job.h"
 #include "tests/test_util.h"
 
 namespace campelo {

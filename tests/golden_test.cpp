@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/image.h"
 #include "app/jobs/render_job.h"
+#include "core/image.h"
 #include "tests/test_util.h"
 
 namespace campelo {

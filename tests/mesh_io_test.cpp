@@ -1,4 +1,4 @@
-// Mesh readers (issue 2, "Meshes"): formats, topology counts, the shared scans, bad input.
+// Mesh readers: formats, topology counts, the shared scans, bad input.
 #include "render/mesh_io.h"
 
 #include <gtest/gtest.h>

@@ -4,11 +4,11 @@
 
 #include <algorithm>
 
+#include "app/jobs/render_job.h"
+#include "core/color.h"
 #include "render/mesh_io.h"
 #include "render/procedural.h"
-#include "app/jobs/render_job.h"
 #include "render/renderer.h"
-#include "core/color.h"
 #include "tests/test_util.h"
 
 namespace campelo {

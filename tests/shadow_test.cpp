@@ -2,9 +2,9 @@
 // is high; percentage-closer filtering widens the penumbra monotonically with its kernel.
 #include <gtest/gtest.h>
 
+#include "core/color.h"
 #include "render/procedural.h"
 #include "render/renderer.h"
-#include "core/color.h"
 
 namespace campelo {
 namespace {

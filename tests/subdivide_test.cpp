@@ -1,11 +1,12 @@
-// Subdivision for the scaling benchmark (issue 7): four triangles per triangle, watertightness
+// Subdivision for the scaling benchmark: four triangles per triangle, watertightness
 // kept, the surface unchanged (so renders stay comparable), and the bench runs end to end.
+#include "render/subdivide.h"
+
 #include <gtest/gtest.h>
 
 #include "app/jobs/bench.h"
 #include "render/mesh_io.h"
 #include "render/procedural.h"
-#include "render/subdivide.h"
 
 namespace campelo {
 namespace {
@@ -30,7 +31,8 @@ TEST(Subdivide, FourTrianglesEachAndWatertight) {
 
 TEST(Subdivide, OpenSquareKeepsItsBorder) {
   const Mesh square = MakeGroundSquare(0.0f, 1.0f, 2);
-  EXPECT_EQ(ComputeMeshStats(SubdivideMidpoint(square)).border_edges, 2 * square.Edges().border_edges);
+  EXPECT_EQ(ComputeMeshStats(SubdivideMidpoint(square)).border_edges,
+            2 * square.Edges().border_edges);
 }
 
 TEST(Bench, RunsAndReportsEveryStage) {
@@ -43,7 +45,8 @@ TEST(Bench, RunsAndReportsEveryStage) {
   EXPECT_GT(r.frame.median, 0.0);
   EXPECT_LE(r.frame.min, r.frame.median);
   EXPECT_LE(r.frame.median, r.frame.max);
-  for (const char* stage : {"gbuffer", "shadow_map", "pcf", "shading", "object_lines", "image_lines", "composite"}) {
+  for (const char* stage :
+       {"gbuffer", "shadow_map", "pcf", "shading", "object_lines", "image_lines", "composite"}) {
     EXPECT_TRUE(r.stages.count(stage)) << stage;
   }
   EXPECT_GT(r.peak_rss_mb, 0.0);

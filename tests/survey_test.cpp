@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
-#include "survey/reliability.h"
 #include "core/stats.h"
+#include "survey/reliability.h"
 #include "survey/survey_report.h"
 #include "tests/test_util.h"
 

@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/camera.h"
 #include "core/error.h"
 #include "core/timer.h"
+#include "render/camera.h"
 #include "render/mesh_io.h"
 #include "render/procedural.h"
 #include "render/renderer.h"

@@ -1,5 +1,5 @@
-// The benchmark behind `campelo bench`: frame times of the full style over a camera orbit with the light
-// fixed, medians of K frames, with the bare visibility pass timed in the same run so that the
+// The benchmark behind `campelo bench`: frame times of the full style over a camera orbit with the
+// light fixed, medians of K frames, with the bare visibility pass timed in the same run so that the
 // ratio is measured, not assumed.
 #pragma once
 
@@ -14,7 +14,7 @@ namespace campelo {
 struct BenchOptions {
   std::string mesh_path;  // empty: the built-in scene
   int subdivide = 0;      // rounds of 1-to-4 splitting before the run
-  View view;                // size, field of view and model up; frames orbit it at 10° elevation
+  View view;              // size, field of view and model up; frames orbit it at 10° elevation
   int frames = 10;
   float orbit_deg = 40.0f;  // azimuth swept over the K frames
   bool IsValid(std::string* why) const;

@@ -35,8 +35,8 @@ bool RenderJobOptions::IsValid(std::string* why) const {
     *why = svg_path + ": svg_path needs a .svg file name";
     return false;
   }
-  if (light_direction && !(glm::length(*light_direction) > 1e-9f &&
-                           std::isfinite(glm::length(*light_direction)))) {
+  if (light_direction &&
+      !(glm::length(*light_direction) > 1e-9f && std::isfinite(glm::length(*light_direction)))) {
     *why = "light_direction must be a finite, non-zero vector";
     return false;
   }

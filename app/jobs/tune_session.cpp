@@ -71,8 +71,8 @@ void TuneSession::Execute(const std::string& line) {
     view_.fov_deg = std::clamp(float(view_.fov_deg / factor), 2.0f, 120.0f);
   } else if (verb == "light") {
     const auto w = words(2, "azimuth and elevation in degrees");
-    style_.light.direction = glm::vec3(LightDirectionFromAngles(
-        ParseNumber(what, w[0], -1e4, 1e4), ParseNumber(what, w[1], -90, 90)));
+    style_.light.direction = glm::vec3(LightDirectionFromAngles(ParseNumber(what, w[0], -1e4, 1e4),
+                                                                ParseNumber(what, w[1], -90, 90)));
   } else if (verb == "set") {
     const auto w = words(2, "KEY VALUE");
     SetKey(w[0], ParseNumber(what, w[1], -1e300, 1e300));
