@@ -1,10 +1,11 @@
 // `campelo survey report VOTES.csv --questions Q.csv [...]`.
-#include <charconv>
+#include <cmath>
 #include <iostream>
 #include <memory>
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/parse.h"
 #include "core/provenance.h"
 #include "survey/survey_report.h"
 
@@ -42,23 +43,13 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
                   "folder for every table (CSV, Markdown), the JSON and the plots");
   return [f, command_line]() {
     SurveyOptions o = f->options;
-    auto pair = [](const std::string& flag, const std::string& text, double* a, double* b) {
-      const size_t comma = text.find(',');
-      try {
-        size_t used_a = 0, used_b = 0;
-        if (comma == std::string::npos) throw std::invalid_argument("no comma");
-        *a = std::stod(text.substr(0, comma), &used_a);
-        *b = std::stod(text.substr(comma + 1), &used_b);
-        if (used_a != comma || used_b != text.size() - comma - 1)
-          throw std::invalid_argument("trailing");
-      } catch (const std::exception&) {
-        throw InputError(flag + ": '" + text + "' is not two numbers A,B");
-      }
-    };
-    pair("--thresholds", f->thresholds, &o.low, &o.high);
-    double c1 = 0, c2 = 0;
-    pair("--control", f->control, &c1, &c2);
-    o.control_pair = {int(c1), int(c2)};
+    const std::vector<double> thresholds = ParseNumberList("--thresholds", f->thresholds, 2);
+    o.low = thresholds[0], o.high = thresholds[1];
+    const std::vector<double> control = ParseNumberList("--control", f->control, 2);
+    for (double q : control)
+      if (q != std::floor(q) || q < 1 || q > 100000)
+        throw InputError("--control: '" + f->control + "' is not two question numbers A,B");
+    o.control_pair = {int(control[0]), int(control[1])};
     const SurveyReport report = AnalyzeSurvey(o);
     if (!f->out_dir.empty()) {
       WriteSurveyReportDir(report, f->out_dir);
