@@ -36,6 +36,7 @@ std::string NameFlags(const std::string& message) {
       {"bench.frames", "--frames"},
       {"bench.subdivide", "--subdivide"},
       {"bench.orbit_deg", "--orbit"},
+      {"profile.height_px", "--height"},
       {"survey.thresholds", "--thresholds"},
       {"survey.bootstrap_resamples", "--bootstrap"},
   };

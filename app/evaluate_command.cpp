@@ -1,26 +1,85 @@
-// `campelo evaluate PAIRS.json [--out DIR] [--json]`.
+// `campelo evaluate PAIRS.json [--out DIR] [--json]` and
+// `campelo evaluate profile IMAGE [--rect x,y,w,h] [--polygon x,y,…] [--paper x,y,w,h|LUMA]`.
 #include <algorithm>
 #include <iostream>
 #include <memory>
 
 #include "app/commands.h"
+#include "core/error.h"
+#include "core/parse.h"
 #include "core/provenance.h"
 #include "evaluate/evaluate_job.h"
 
 namespace campelo::cli {
+namespace {
+
+cv::Rect2d ParseRect(const std::string& flag, const std::string& text) {
+  const std::vector<double> q = ParseNumberList(flag, text, 4);
+  if (q[2] <= 0 || q[3] <= 0) throw InputError(flag + ": '" + text + "' has no area");
+  return {q[0], q[1], q[2], q[3]};
+}
+
+}  // namespace
 
 Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
   struct Flags {
-    std::string pairs, out;
+    std::string pairs, out, image, rect, polygon, polygon_frac, paper;
+    int height = 256;
     bool json = false;
   };
   auto f = std::make_shared<Flags>();
-  CLI::App* sub =
-      app.add_subcommand("evaluate", "Score renders against crops of drawings (paper §3.2, §3.6)");
-  sub->add_option("PAIRS", f->pairs, "pairs .json")->required();
+  CLI::App* sub = app.add_subcommand(
+      "evaluate", "Score renders against crops of drawings by their style profiles (paper §3.2)");
+  sub->add_option("PAIRS", f->pairs, "pairs .json (see README: Scoring)");
   sub->add_option("--out", f->out, "folder for results.json, scores.csv/.md and contact_sheet.png");
   sub->add_flag("--json", f->json, "print JSON");
-  return [f, command_line]() {
+  CLI::App* profile = sub->add_subcommand(
+      "profile", "The style profile of a region: tone, wash, strokes, heightening, paper");
+  profile->add_option("IMAGE", f->image, "a drawing scan or a render")->required();
+  profile->add_option("--rect", f->rect, "the crop x,y,w,h in pixels (default: the whole image)");
+  profile->add_option("--polygon", f->polygon, "the figure x1,y1,x2,y2,... in image pixels");
+  profile->add_option("--polygon-frac", f->polygon_frac,
+                      "the figure as fractions of the crop (heads.json's convention)");
+  profile->add_option("--paper", f->paper,
+                      "blank paper x,y,w,h on the same sheet, or its luma (default: estimated)");
+  profile->add_option("--height", f->height, "profile scale: crop height in pixels")
+      ->capture_default_str();
+  profile->add_flag("--json", f->json, "print JSON");
+  return [f, command_line, profile]() {
+    if (profile->parsed()) {
+      ProfileRegion region;
+      if (!f->rect.empty()) region.rect = ParseRect("--rect", f->rect);
+      auto points = [](const std::string& flag, const std::string& text) {
+        const std::vector<double> v = ParseNumberList(flag, text, 0);
+        if (v.size() < 6 || v.size() % 2)
+          throw InputError(flag + ": needs three or more x,y points");
+        std::vector<glm::dvec2> out;
+        for (size_t i = 0; i + 1 < v.size(); i += 2) out.emplace_back(v[i], v[i + 1]);
+        return out;
+      };
+      if (!f->polygon.empty()) region.polygon = points("--polygon", f->polygon);
+      if (!f->polygon_frac.empty()) {
+        if (f->rect.empty()) throw InputError("--polygon-frac needs --rect");
+        for (const glm::dvec2& q : points("--polygon-frac", f->polygon_frac))
+          region.polygon.emplace_back(region.rect.x + q.x * region.rect.width,
+                                      region.rect.y + q.y * region.rect.height);
+      }
+      if (!f->paper.empty()) {
+        if (f->paper.find(',') == std::string::npos)
+          region.paper_tone = ParseNumber("--paper", f->paper, 0, 1);
+        else
+          region.paper_rect = ParseRect("--paper", f->paper);
+      }
+      ProfileOptions options;
+      options.height_px = f->height;
+      const StyleProfile p = ProfileImage(f->image, region, options);
+      if (f->json)
+        std::cout << ProfileToJson(p).dump(2) << "\n";
+      else
+        std::cout << ProfileToMarkdown(p);
+      return 0;
+    }
+    if (f->pairs.empty()) throw InputError("evaluate needs PAIRS.json (or: evaluate profile)");
     const std::vector<EvaluationPair> pairs = LoadPairs(f->pairs);
     const std::vector<PairResult> results = EvaluatePairs(pairs, f->pairs);
     if (!f->out.empty()) {

@@ -39,7 +39,7 @@ TuneWindow::TuneWindow(TuneSession* session, const TuneWindowOptions& options)
     : session_(session), options_(options) {
   if (!options.scan_path.empty()) {
     scan_ = LoadScan(options.scan_path).rgb;
-    scan_features_ = ComputeFeatures(MakeCrop(scan_, {}, options.scan_path));
+    scan_profile_ = ComputeProfile(scan_, ProfileRegion{}, options.scan_path);
   }
   const LightAngles light = LightAnglesFromDirection(glm::dvec3(session->style().light.direction));
   light_azimuth_ = light.azimuth_deg;
@@ -128,8 +128,8 @@ void TuneWindow::Show() {
       cv::Mat rgb;
       cv::cvtColor(frame, rgb, cv::COLOR_BGR2RGB);
       rgb.convertTo(rgb, CV_32FC3, 1.0 / 255.0);
-      score_ = OverallScore(
-          "both", CompareCrops(ComputeFeatures(MakeCrop(rgb, {}, "render")), *scan_features_));
+      score_ = CompareProfiles(ComputeProfile(rgb, ProfileRegion{}, "render"), *scan_profile_)
+                   .Score("both");
     }
     cv::Mat side;
     cv::resize(scan_, side, cv::Size(scan_.cols * frame.rows / scan_.rows, frame.rows));

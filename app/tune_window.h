@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "app/jobs/tune_session.h"
-#include "evaluate/crop_features.h"
+#include "evaluate/style_profile.h"
 
 namespace campelo::cli {
 
@@ -43,7 +43,7 @@ class TuneWindow {
   TuneSession* session_;
   TuneWindowOptions options_;
   cv::Mat scan_;
-  std::optional<CropFeatures> scan_features_;
+  std::optional<StyleProfile> scan_profile_;
   std::vector<Trackbar> trackbars_;
   double light_azimuth_ = 0, light_elevation_ = 45, score_ = -1;
   bool ready_ = false;  // trackbar callbacks fired while the bars are being placed change nothing

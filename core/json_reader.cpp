@@ -70,6 +70,11 @@ void JsonReader::FailHere(const std::string& why) const {
 
 bool JsonReader::Has(const char* key) const { return object_->contains(key); }
 
+bool JsonReader::IsNumber(const char* key) const {
+  const auto it = object_->find(key);
+  return it != object_->end() && it->is_number();
+}
+
 void JsonReader::Skip(const char* key) { read_.insert(key); }
 
 const json* JsonReader::Find(const char* key) {

@@ -26,8 +26,9 @@ class JsonReader {
   JsonReader(const nlohmann::json& value, std::string source, std::string path = "",
              std::string noun = "key");
 
-  bool Has(const char* key) const;  // does not count as reading it
-  void Skip(const char* key);       // accepted and ignored ("$schema", "comment")
+  bool Has(const char* key) const;       // does not count as reading it
+  bool IsNumber(const char* key) const;  // present and a number (a key of two forms)
+  void Skip(const char* key);            // accepted and ignored ("$schema", "comment")
 
   // Optional values: false and *value untouched when the key is absent.
   bool Read(const char* key, double* value, double lo, double hi);

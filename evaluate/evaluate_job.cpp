@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "calibrate/scan_image.h"
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/file_util.h"
 #include "core/format.h"
@@ -20,14 +21,43 @@ using nlohmann::json;
 
 std::string F(double v, int digits = 2) { return FormatFixed(v, digits); }
 
-CropRegion ReadRegion(JsonReader r, const std::filesystem::path& base) {
-  CropRegion region;
+PairSide ReadSide(JsonReader r, const std::filesystem::path& base) {
+  PairSide side;
   const std::filesystem::path image(r.String("image"));
-  region.image = (image.is_absolute() ? image : base / image).string();
-  if (!std::filesystem::exists(region.image)) r.Fail("image", "names no such file " + region.image);
-  region.polygon = ReadRectOrPolygon(&r);
+  side.image = (image.is_absolute() ? image : base / image).string();
+  if (!std::filesystem::exists(side.image)) r.Fail("image", "names no such file " + side.image);
+  if (r.Has("rect")) {
+    const std::vector<double> q = r.Numbers("rect", 4);
+    if (q[2] <= 0 || q[3] <= 0) r.Fail("rect", "is empty (w and h must be positive)");
+    side.region.rect = cv::Rect2d(q[0], q[1], q[2], q[3]);
+  }
+  if (r.Has("polygon")) {
+    side.region.polygon = r.Points("polygon", 3);
+    if (side.region.rect.area() <= 0) {
+      double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+      for (const glm::dvec2& p : side.region.polygon)
+        x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
+        y1 = std::max(y1, p.y);
+      side.region.rect = cv::Rect2d(x0, y0, x1 - x0, y1 - y0);
+    }
+  }
+  if (r.Has("paper")) {
+    if (r.IsNumber("paper")) {
+      side.region.paper_tone = r.Number("paper", 0.0, 1.0);
+    } else {
+      const std::vector<double> q = r.Numbers("paper", 4);
+      if (q[2] <= 0 || q[3] <= 0) r.Fail("paper", "is empty (w and h must be positive)");
+      side.region.paper_rect = cv::Rect2d(q[0], q[1], q[2], q[3]);
+    }
+  }
   r.Finish();
-  return region;
+  return side;
+}
+
+PairResult Compare(PairResult r) {
+  r.comparison = CompareProfiles(r.render, r.drawing);
+  r.overall_score = r.comparison.Score(r.pair.characteristic);
+  return r;
 }
 
 }  // namespace
@@ -43,10 +73,11 @@ std::vector<EvaluationPair> LoadPairs(const std::string& path) {
     EvaluationPair pair;
     pair.name = "pair " + std::to_string(i);
     p.Read("name", &pair.name);
-    p.ReadChoice("characteristic", &pair.characteristic, {"lines", "illumination", "both"});
+    p.ReadChoice("characteristic", &pair.characteristic,
+                 {"lines", "illumination", "texture", "both"});
     if (!p.Has("render") || !p.Has("drawing")) p.FailHere("needs \"render\" and \"drawing\"");
-    pair.render = ReadRegion(p.Object("render"), base);
-    pair.drawing = ReadRegion(p.Object("drawing"), base);
+    pair.render = ReadSide(p.Object("render"), base);
+    pair.drawing = ReadSide(p.Object("drawing"), base);
     p.Finish();
     pairs.push_back(pair);
   }
@@ -55,36 +86,18 @@ std::vector<EvaluationPair> LoadPairs(const std::string& path) {
   return pairs;
 }
 
-double OverallScore(const std::string& characteristic, const CropComparison& c) {
-  if (characteristic == "lines") return c.lines_score;
-  if (characteristic == "illumination") return c.illumination_score;
-  return 0.5 * (c.lines_score + c.illumination_score);
-}
-
-namespace {
-
-PairResult Compare(PairResult r) {
-  r.render_features = ComputeFeatures(r.render_crop);
-  r.drawing_features = ComputeFeatures(r.drawing_crop);
-  r.comparison = CompareCrops(r.render_features, r.drawing_features);
-  r.overall_score = OverallScore(r.pair.characteristic, r.comparison);
-  return r;
-}
-
-}  // namespace
-
-PairResult Evaluate(const cv::Mat& render_rgb, const std::vector<glm::dvec2>& render_polygon,
-                    const cv::Mat& drawing_rgb, const std::vector<glm::dvec2>& drawing_polygon,
+PairResult Evaluate(const cv::Mat& render_rgb, const ProfileRegion& render,
+                    const cv::Mat& drawing_rgb, const ProfileRegion& drawing,
                     const std::string& characteristic, const std::string& name) {
-  if (characteristic != "lines" && characteristic != "illumination" && characteristic != "both")
-    throw InputError(name + ": characteristic must be lines, illumination or both");
+  if (!IsCharacteristic(characteristic))
+    throw InputError(name + ": characteristic must be lines, illumination, texture or both");
   PairResult r;
   r.pair.name = name;
   r.pair.characteristic = characteristic;
-  r.pair.render.polygon = render_polygon;
-  r.pair.drawing.polygon = drawing_polygon;
-  r.render_crop = MakeCrop(render_rgb, render_polygon, name + " (render)");
-  r.drawing_crop = MakeCrop(drawing_rgb, drawing_polygon, name + " (drawing)");
+  r.pair.render.region = render;
+  r.pair.drawing.region = drawing;
+  r.render = ComputeProfile(render_rgb, render, name + " (render)");
+  r.drawing = ComputeProfile(drawing_rgb, drawing, name + " (drawing)");
   return Compare(std::move(r));
 }
 
@@ -94,12 +107,54 @@ std::vector<PairResult> EvaluatePairs(const std::vector<EvaluationPair>& pairs,
   for (const EvaluationPair& pair : pairs) {
     PairResult r;
     r.pair = pair;
-    r.render_crop = LoadCrop(pair.render, source + " (" + pair.name + ", render)");
-    r.drawing_crop = LoadCrop(pair.drawing, source + " (" + pair.name + ", drawing)");
+    r.render = ComputeProfile(LoadScan(pair.render.image).rgb, pair.render.region,
+                              source + " (" + pair.name + ", render): " + pair.render.image);
+    r.drawing = ComputeProfile(LoadScan(pair.drawing.image).rgb, pair.drawing.region,
+                               source + " (" + pair.name + ", drawing): " + pair.drawing.image);
     results.push_back(Compare(std::move(r)));
   }
   return results;
 }
+
+StyleProfile ProfileImage(const std::string& image_path, const ProfileRegion& region,
+                          const ProfileOptions& options) {
+  return ComputeProfile(LoadScan(image_path).rgb, region, image_path, options);
+}
+
+std::string ProfileToMarkdown(const StyleProfile& p) {
+  std::ostringstream md;
+  md << "paper " << F(p.paper, 3) << " (" << p.paper_source << ", confidence "
+     << F(p.paper_confidence, 2) << "), " << p.figure_pixels << " figure pixels at scale "
+     << F(p.scale, 3) << "\n\n| statistic | value | definition |\n|---|---|---|\n";
+  for (const ProfileStatistic& s : ProfileStatistics()) {
+    const double v = p.stats.count(s.name) ? p.stats.at(s.name) : std::nan("");
+    md << "| " << s.name << " | " << (std::isfinite(v) ? F(v, 4) : "none") << " | " << s.about
+       << " |\n";
+  }
+  md << "| orientation_hist |";
+  for (double h : p.orientation_hist) md << " " << F(h, 2);
+  md << " | " << kOrientationAbout << " |\n";
+  for (const std::string& w : p.warnings) md << "\nwarning: " << w << "\n";
+  return md.str();
+}
+
+namespace {
+
+json Finite(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json Distances(const std::map<std::string, double>& d) {
+  json j = json::object();
+  for (const auto& [k, v] : d) j[k] = Finite(v);
+  return j;
+}
+
+const std::map<std::string, double>& Group(const PairResult& r, const char* characteristic) {
+  static const std::map<std::string, double> kNone;
+  const auto it = r.comparison.distances.find(characteristic);
+  return it == r.comparison.distances.end() ? kNone : it->second;
+}
+
+}  // namespace
 
 json EvaluationToJson(const std::vector<PairResult>& results) {
   json pairs = json::array();
@@ -109,29 +164,42 @@ json EvaluationToJson(const std::vector<PairResult>& results) {
          {"characteristic", r.pair.characteristic},
          {"render", r.pair.render.image},
          {"drawing", r.pair.drawing.image},
-         {"lines_score", r.comparison.lines_score},
-         {"illumination_score", r.comparison.illumination_score},
+         {"lines_score", r.comparison.Score("lines")},
+         {"illumination_score", r.comparison.Score("illumination")},
+         {"texture_score", r.comparison.Score("texture")},
          {"overall_score", r.overall_score},
-         {"line_distances", r.comparison.line_distances},
-         {"illumination_distances", r.comparison.illumination_distances},
-         {"paper", {{"render", r.render_crop.paper}, {"drawing", r.drawing_crop.paper}}}});
+         {"line_distances", Distances(Group(r, "lines"))},
+         {"illumination_distances", Distances(Group(r, "illumination"))},
+         {"texture_distances", Distances(Group(r, "texture"))},
+         {"paper", {{"render", r.render.paper}, {"drawing", r.drawing.paper}}},
+         {"paper_confidence",
+          {{"render", r.render.paper_confidence}, {"drawing", r.drawing.paper_confidence}}},
+         {"profiles", {{"render", ProfileToJson(r.render)}, {"drawing", ProfileToJson(r.drawing)}}},
+         {"warnings", [&] {
+            std::vector<std::string> w = r.render.warnings;
+            w.insert(w.end(), r.drawing.warnings.begin(), r.drawing.warnings.end());
+            return w;
+          }()}});
   }
-  return json{{"pairs", pairs}, {"distance_scales", DistanceScales()}};
+  json scales = json::object();
+  for (const ProfileStatistic& st : ProfileStatistics()) scales[st.name] = st.tau;
+  scales["orientation_l1"] = 0.3;
+  return json{{"pairs", pairs}, {"distance_scales", scales}};
 }
 
 std::string EvaluationToCsv(const std::vector<PairResult>& results) {
   std::ostringstream csv;
-  csv << "name,characteristic,lines_score,illumination_score,overall_score";
-  if (!results.empty()) {
-    for (const auto& [k, v] : results[0].comparison.line_distances) csv << "," << k;
-    for (const auto& [k, v] : results[0].comparison.illumination_distances) csv << "," << k;
-  }
+  csv << "name,characteristic,lines_score,illumination_score,texture_score,overall_score";
+  if (!results.empty())
+    for (const char* g : {"lines", "illumination", "texture"})
+      for (const auto& [k, v] : Group(results[0], g)) csv << "," << k;
   csv << "\n";
   for (const PairResult& r : results) {
-    csv << r.pair.name << "," << r.pair.characteristic << "," << F(r.comparison.lines_score, 3)
-        << "," << F(r.comparison.illumination_score, 3) << "," << F(r.overall_score, 3);
-    for (const auto& [k, v] : r.comparison.line_distances) csv << "," << F(v, 5);
-    for (const auto& [k, v] : r.comparison.illumination_distances) csv << "," << F(v, 5);
+    csv << CsvField(r.pair.name) << "," << r.pair.characteristic << ","
+        << F(r.comparison.Score("lines"), 3) << "," << F(r.comparison.Score("illumination"), 3)
+        << "," << F(r.comparison.Score("texture"), 3) << "," << F(r.overall_score, 3);
+    for (const char* g : {"lines", "illumination", "texture"})
+      for (const auto& [k, v] : Group(r, g)) csv << "," << (std::isfinite(v) ? F(v, 5) : "");
     csv << "\n";
   }
   return csv.str();
@@ -139,65 +207,101 @@ std::string EvaluationToCsv(const std::vector<PairResult>& results) {
 
 std::string EvaluationToMarkdown(const std::vector<PairResult>& results) {
   std::ostringstream md;
-  md << "| pair | characteristic | lines | illumination | overall |\n|---|---|---|---|---|\n";
+  md << "| pair | characteristic | lines | illumination | texture | overall |\n"
+        "|---|---|---|---|---|---|\n";
   for (const PairResult& r : results) {
     md << "| " << r.pair.name << " | " << r.pair.characteristic << " | "
-       << F(r.comparison.lines_score) << " | " << F(r.comparison.illumination_score) << " | "
-       << F(r.overall_score) << " |\n";
+       << F(r.comparison.Score("lines")) << " | " << F(r.comparison.Score("illumination")) << " | "
+       << F(r.comparison.Score("texture")) << " | " << F(r.overall_score) << " |\n";
   }
+  for (const PairResult& r : results)
+    for (const StyleProfile* p : {&r.render, &r.drawing})
+      for (const std::string& w : p->warnings) md << "\nwarning: " << w << "\n";
   return md.str();
 }
 
 namespace {
 
-// One row of the contact sheet: both crops, their tone histograms, their line masks, scores.
-cv::Mat ContactRow(const PairResult& r) {
-  const int h = 200;
-  auto fit = [&](const cv::Mat& rgb) {
-    cv::Mat out;
-    cv::resize(rgb, out, cv::Size(std::max(8, rgb.cols * h / rgb.rows), h));
-    cv::Mat bytes;
-    out.convertTo(bytes, CV_8UC3, 255.0);
-    cv::cvtColor(bytes, bytes, cv::COLOR_RGB2BGR);
-    return bytes;
-  };
-  auto mask = [&](const cv::Mat& m) {
-    cv::Mat out, bgr;
-    cv::resize(m, out, cv::Size(std::max(8, m.cols * h / m.rows), h), 0, 0, cv::INTER_NEAREST);
-    cv::cvtColor(255 - out, bgr, cv::COLOR_GRAY2BGR);
-    return bgr;
-  };
-  cv::Mat hist(h, 220, CV_8UC3, cv::Scalar(255, 255, 255));
-  auto draw = [&](const std::vector<double>& v, cv::Scalar color) {
-    double peak = 1e-9;
-    for (double x : v) peak = std::max(peak, x);
-    for (size_t i = 0; i + 1 < v.size(); ++i) {
-      const double x0 = 10 + 200.0 * i / v.size(), x1 = 10 + 200.0 * (i + 1) / v.size();
-      cv::line(hist, cv::Point2d(x0, h - 30 - (h - 60) * v[i] / peak),
-               cv::Point2d(x1, h - 30 - (h - 60) * v[i + 1] / peak), color, 2, cv::LINE_AA);
-    }
-  };
-  draw(r.render_features.tone_hist, cv::Scalar(200, 120, 30));
-  draw(r.drawing_features.tone_hist, cv::Scalar(30, 60, 160));
-  cv::line(hist, cv::Point(110, 20), cv::Point(110, h - 30), cv::Scalar(180, 180, 180), 1);
-  cv::putText(hist, "tone vs paper", cv::Point(10, h - 10), cv::FONT_HERSHEY_SIMPLEX, 0.4,
-              cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
-  cv::putText(hist, "render / drawing", cv::Point(10, 14), cv::FONT_HERSHEY_SIMPLEX, 0.4,
-              cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
-  cv::Mat scores(h, 230, CV_8UC3, cv::Scalar(255, 255, 255));
-  const std::string lines[] = {r.pair.name, "lines " + F(r.comparison.lines_score),
-                               "illumination " + F(r.comparison.illumination_score),
-                               "overall " + F(r.overall_score)};
-  for (int i = 0; i < 4; ++i) {
-    cv::putText(scores, lines[i], cv::Point(8, 40 + 40 * i), cv::FONT_HERSHEY_SIMPLEX,
-                i == 0 ? 0.45 : 0.6, cv::Scalar(30, 30, 30), i == 3 ? 2 : 1, cv::LINE_AA);
+// Tall enough for the terms panel: a header and one 13-px line per statistic.
+const int kRowHeight = 32 + 13 * int(ProfileStatistics().size());
+
+cv::Mat Fit(const cv::Mat& image, int h) {
+  cv::Mat out;
+  cv::resize(image, out, cv::Size(std::max(8, image.cols * h / image.rows), h), 0, 0,
+             image.type() == CV_8UC1 ? cv::INTER_NEAREST : cv::INTER_AREA);
+  return out;
+}
+
+// The crop at row height, BGR bytes.
+cv::Mat CropPanel(const StyleProfile& p) {
+  cv::Mat bytes;
+  Fit(p.rgb, kRowHeight).convertTo(bytes, CV_8UC3, 255.0);
+  cv::cvtColor(bytes, bytes, cv::COLOR_RGB2BGR);
+  return bytes;
+}
+
+// Dark strokes in brown, white strokes in blue, on white; the figure's outline in grey.
+cv::Mat StrokePanel(const StyleProfile& p) {
+  cv::Mat panel(p.figure.size(), CV_8UC3, cv::Scalar(255, 255, 255));
+  panel.setTo(cv::Scalar(235, 235, 235), p.figure);
+  panel.setTo(cv::Scalar(200, 110, 30), p.white_strokes);
+  panel.setTo(cv::Scalar(30, 50, 110), p.dark_strokes);
+  return Fit(panel, kRowHeight);
+}
+
+void Text(cv::Mat* m, const std::string& text, int x, int y, double size, int weight = 1) {
+  cv::putText(*m, text, cv::Point(x, y), cv::FONT_HERSHEY_SIMPLEX, size, cv::Scalar(30, 30, 30),
+              weight, cv::LINE_AA);
+}
+
+// Text cut to fit `width` pixels at this font size.
+std::string Fitted(const std::string& text, double size, int width) {
+  std::string t = text;
+  int baseline = 0;
+  while (t.size() > 3 &&
+         cv::getTextSize(t, cv::FONT_HERSHEY_SIMPLEX, size, 1, &baseline).width > width)
+    t = t.substr(0, t.size() - 4) + "...";
+  return t;
+}
+
+// The profile terms side by side: statistic, render value, drawing value, similarity bar.
+cv::Mat TermsPanel(const PairResult& r) {
+  cv::Mat panel(kRowHeight, 420, CV_8UC3, cv::Scalar(255, 255, 255));
+  Text(&panel, "statistic", 6, 12, 0.35), Text(&panel, "render", 200, 12, 0.35);
+  Text(&panel, "drawing", 262, 12, 0.35), Text(&panel, "similarity", 330, 12, 0.35);
+  int y = 25;
+  for (const ProfileStatistic& s : ProfileStatistics()) {
+    const double a = r.render.stats.at(s.name), b = r.drawing.stats.at(s.name);
+    auto value = [](double v) { return std::isfinite(v) ? F(v, 3) : std::string("-"); };
+    Text(&panel, Fitted(s.name, 0.33, 188), 6, y, 0.33);
+    Text(&panel, value(a), 200, y, 0.33), Text(&panel, value(b), 262, y, 0.33);
+    const double d = r.comparison.distances.at(s.characteristic).at(s.name);
+    const double similarity = std::isfinite(d) ? std::exp(-d / s.tau) : 0.0;
+    cv::rectangle(panel, cv::Rect(330, y - 7, int(80 * similarity), 7), cv::Scalar(90, 140, 60),
+                  cv::FILLED);
+    cv::rectangle(panel, cv::Rect(330, y - 7, 80, 7), cv::Scalar(180, 180, 180), 1);
+    y += 13;
   }
-  std::vector<cv::Mat> parts = {fit(r.render_crop.rgb),
-                                fit(r.drawing_crop.rgb),
-                                mask(r.render_features.line_mask),
-                                mask(r.drawing_features.line_mask),
-                                hist,
-                                scores};
+  return panel;
+}
+
+cv::Mat ScorePanel(const PairResult& r) {
+  cv::Mat panel(kRowHeight, 220, CV_8UC3, cv::Scalar(255, 255, 255));
+  Text(&panel, Fitted(r.pair.name, 0.45, 210), 6, 30, 0.45);
+  int y = 80;
+  for (const char* c : {"lines", "illumination", "texture"}) {
+    Text(&panel, std::string(c) + " " + F(r.comparison.Score(c)), 6, y, 0.55);
+    y += 40;
+  }
+  Text(&panel, "overall " + F(r.overall_score), 6, y + 10, 0.6, 2);
+  Text(&panel, Fitted("(" + r.pair.characteristic + ")", 0.4, 210), 6, y + 35, 0.4);
+  return panel;
+}
+
+// One row of the contact sheet: both crops, both stroke maps, the terms, the scores.
+cv::Mat ContactRow(const PairResult& r) {
+  std::vector<cv::Mat> parts = {CropPanel(r.render),    CropPanel(r.drawing), StrokePanel(r.render),
+                                StrokePanel(r.drawing), TermsPanel(r),        ScorePanel(r)};
   cv::Mat row;
   cv::hconcat(parts, row);
   return row;

@@ -1,50 +1,62 @@
-// `campelo evaluate PAIRS.json`: every pair's crops loaded, brought to a common scale and paper,
-// compared, scored; JSON, CSV and Markdown tables and a contact sheet in the manner of the
-// paper's Fig. 16.
+// `campelo evaluate PAIRS.json`: each pair's render and drawing regions profiled
+// (evaluate/style_profile.h) and compared (evaluate/profile_score.h), in the manner of the
+// paper's Fig. 16; JSON, CSV and Markdown tables and a contact sheet.
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "evaluate/crop_features.h"
-#include "evaluate/crop_score.h"
+#include "evaluate/profile_score.h"
+#include "evaluate/style_profile.h"
 
 namespace campelo {
 
-struct EvaluationPair {
-  std::string name;
-  std::string characteristic = "both";  // lines | illumination | both
-  CropRegion render, drawing;
+struct PairSide {
+  std::string image;     // path
+  ProfileRegion region;  // crop, figure, paper
 };
 
-// Paths inside the file are relative to the file's folder. Errors name the file and the key.
+struct EvaluationPair {
+  std::string name;
+  std::string characteristic = "both";  // lines | illumination | texture | both
+  PairSide render, drawing;
+};
+
+// {"pairs": [{"name", "characteristic", "render": SIDE, "drawing": SIDE}]}, SIDE =
+// {"image": path, "rect": [x, y, w, h], "polygon": [[x, y], …], "paper": [x, y, w, h] | luma}
+// (rect: the crop, else the polygon's bounding box, else the whole image; polygon: the figure;
+// paper: a blank patch or its luma, else estimated). Paths are relative to the file's folder.
+// Errors name the file and the dotted key.
 std::vector<EvaluationPair> LoadPairs(const std::string& path);
 
 struct PairResult {
   EvaluationPair pair;
-  CropComparison comparison;
-  double overall_score = 0;
-  Crop render_crop, drawing_crop;
-  CropFeatures render_features, drawing_features;
+  StyleProfile render, drawing;
+  ProfileComparison comparison;
+  double overall_score = 0;  // the score of the pair's characteristic
 };
 
-// The library's entry point: a render crop against a drawing crop, in memory. rgb: CV_32FC3 in
-// [0, 1], RGB order; polygons in pixels (empty: the whole image); characteristic: lines,
-// illumination or both. Throws InputError naming `name` for an empty or outside crop.
-PairResult Evaluate(const cv::Mat& render_rgb, const std::vector<glm::dvec2>& render_polygon,
-                    const cv::Mat& drawing_rgb, const std::vector<glm::dvec2>& drawing_polygon,
+// The library's entry point: a render region against a drawing region, in memory. rgb:
+// CV_32FC3 in [0, 1], RGB order. Throws InputError naming `name` for an unusable region.
+PairResult Evaluate(const cv::Mat& render_rgb, const ProfileRegion& render,
+                    const cv::Mat& drawing_rgb, const ProfileRegion& drawing,
                     const std::string& characteristic = "both", const std::string& name = "pair");
 
-// Every pair of a pairs file: crops loaded from their images and compared.
+// Every pair of a pairs file: images loaded, regions profiled and compared.
 std::vector<PairResult> EvaluatePairs(const std::vector<EvaluationPair>& pairs,
                                       const std::string& source);
-double OverallScore(const std::string& characteristic, const CropComparison& c);
 
 nlohmann::json EvaluationToJson(const std::vector<PairResult>& results);
 std::string EvaluationToCsv(const std::vector<PairResult>& results);
 std::string EvaluationToMarkdown(const std::vector<PairResult>& results);
 // results.json, scores.csv, scores.md, contact_sheet.png, atomically each.
 void WriteEvaluationDir(const std::vector<PairResult>& results, const std::string& dir);
+
+// `campelo evaluate profile`: one image's region profiled.
+StyleProfile ProfileImage(const std::string& image_path, const ProfileRegion& region,
+                          const ProfileOptions& options = {});
+// The profile as a Markdown table (statistic, value, definition).
+std::string ProfileToMarkdown(const StyleProfile& profile);
 
 }  // namespace campelo
