@@ -223,7 +223,7 @@ std::string EvaluationToMarkdown(const std::vector<PairResult>& results) {
 namespace {
 
 // Tall enough for the terms panel: a header and one 13-px line per statistic.
-const int kRowHeight = 32 + 13 * int(ProfileStatistics().size());
+int RowHeight() { return 32 + 13 * int(ProfileStatistics().size()); }
 
 cv::Mat Fit(const cv::Mat& image, int h) {
   cv::Mat out;
@@ -235,7 +235,7 @@ cv::Mat Fit(const cv::Mat& image, int h) {
 // The crop at row height, BGR bytes.
 cv::Mat CropPanel(const StyleProfile& p) {
   cv::Mat bytes;
-  Fit(p.rgb, kRowHeight).convertTo(bytes, CV_8UC3, 255.0);
+  Fit(p.rgb, RowHeight()).convertTo(bytes, CV_8UC3, 255.0);
   cv::cvtColor(bytes, bytes, cv::COLOR_RGB2BGR);
   return bytes;
 }
@@ -246,7 +246,7 @@ cv::Mat StrokePanel(const StyleProfile& p) {
   panel.setTo(cv::Scalar(235, 235, 235), p.figure);
   panel.setTo(cv::Scalar(200, 110, 30), p.white_strokes);
   panel.setTo(cv::Scalar(30, 50, 110), p.dark_strokes);
-  return Fit(panel, kRowHeight);
+  return Fit(panel, RowHeight());
 }
 
 void Text(cv::Mat* m, const std::string& text, int x, int y, double size, int weight = 1) {
@@ -266,7 +266,7 @@ std::string Fitted(const std::string& text, double size, int width) {
 
 // The profile terms side by side: statistic, render value, drawing value, similarity bar.
 cv::Mat TermsPanel(const PairResult& r) {
-  cv::Mat panel(kRowHeight, 420, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::Mat panel(RowHeight(), 420, CV_8UC3, cv::Scalar(255, 255, 255));
   Text(&panel, "statistic", 6, 12, 0.35), Text(&panel, "render", 200, 12, 0.35);
   Text(&panel, "drawing", 262, 12, 0.35), Text(&panel, "similarity", 330, 12, 0.35);
   int y = 25;
@@ -286,7 +286,7 @@ cv::Mat TermsPanel(const PairResult& r) {
 }
 
 cv::Mat ScorePanel(const PairResult& r) {
-  cv::Mat panel(kRowHeight, 220, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::Mat panel(RowHeight(), 220, CV_8UC3, cv::Scalar(255, 255, 255));
   Text(&panel, Fitted(r.pair.name, 0.45, 210), 6, 30, 0.45);
   int y = 80;
   for (const char* c : {"lines", "illumination", "texture"}) {
