@@ -30,8 +30,9 @@ Action AddRenderCommand(CLI::App& app) {
                   "folder for every pass (lines, shading, shadow, mask, depth, normal)");
   sub->add_option("--svg", f->job.svg_path, "SVG of the visible object-space lines");
   sub->add_option("--style", f->job.style_path, "style JSON (see `campelo style defaults`)");
-  sub->add_option("--preset", f->job.preset, "campelo | phong | toon | lines")
-      ->check(CLI::IsMember({"campelo", "phong", "toon", "lines"}));
+  sub->add_option("--preset", f->job.preset, "campelo | paper | phong | toon | lines")
+      ->check(CLI::IsMember(
+          std::vector<std::string>(std::begin(kPresetNames), std::end(kPresetNames))));
   sub->add_option("--size", f->size, "WIDTHxHEIGHT")->capture_default_str();
   auto* az = sub->add_option("--azimuth", f->azimuth, "orbit about the up axis, degrees");
   auto* el = sub->add_option("--elevation", f->elevation, "orbit up/down, degrees");
@@ -82,8 +83,9 @@ Action AddStyleCommand(CLI::App& app) {
   CLI::App* keys =
       sub->add_subcommand("keys", "Every style key: default, range and meaning (Markdown)");
   for (CLI::App* s : {defaults, keys})
-    s->add_option("--preset", *preset, "campelo | phong | toon | lines")
-        ->check(CLI::IsMember({"campelo", "phong", "toon", "lines"}));
+    s->add_option("--preset", *preset, "campelo | paper | phong | toon | lines")
+        ->check(CLI::IsMember(
+            std::vector<std::string>(std::begin(kPresetNames), std::end(kPresetNames))));
   sub->require_subcommand(1);
   return [preset, keys]() {
     if (keys->parsed())

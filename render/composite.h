@@ -1,6 +1,6 @@
 // Stage 6 of Renderer::Render (§3.3 composition, §3.6 results): geometry lines (lighter, slightly
 // blurred) and normal-depth lines joined 30/70, toned into [brightness_dark, 1], and the
-// shaded-and-shadowed image darkened by them (multiplied); the paper's grain last.
+// shaded-and-shadowed image darkened by them (multiplied); the paper's texture last.
 #pragma once
 
 #include "core/image.h"
@@ -13,13 +13,9 @@ namespace campelo {
 void CompositeLines(const Image& geometry_coverage, const Image& normal_depth_strength,
                     const LineStyle& style, Image* blurred, Image* scratch, Image* out);
 
-// final = shaded × line darkening (per channel, weighted by the ink colour) × grain.
-// shaded: H×W×3; grain: H×W factors or empty (no grain).
-void DarkenByLines(const Image& shaded, const Image& lines, const Image& grain,
+// final = shaded × line darkening (per channel, weighted by the ink colour) × paper.
+// shaded: H×W×3; paper: H×W×3 factors (render/paper_texture.h) or empty (none).
+void DarkenByLines(const Image& shaded, const Image& lines, const Image& paper,
                    const LineStyle& style, Image* out);
-
-// The tooth of the prepared paper as per-pixel factors 1 + grain × noise (noise in [-1, 1],
-// deterministic value noise of grain_scale_px × scale pixels); empty when paper.grain is 0.
-void MakePaperGrain(const PaperStyle& paper, float scale, int width, int height, Image* out);
 
 }  // namespace campelo

@@ -6,6 +6,7 @@
 #include "core/timer.h"
 #include "render/composite.h"
 #include "render/image_lines.h"
+#include "render/paper_texture.h"
 #include "render/shading.h"
 
 namespace campelo {
@@ -87,13 +88,16 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
   CompositeLines(passes.geometry_coverage, passes.normal_depth_strength, style.lines, &blurred_,
                  &scratch_, &passes.lines);
   const float scale = float(h) / style.lines.reference_height_px;
-  if (grain_width_ != w || grain_height_ != h || grain_amount_ != style.paper.grain ||
-      grain_scale_ != style.paper.grain_scale_px * scale) {
-    MakePaperGrain(style.paper, scale, w, h, &grain_);
-    grain_width_ = w, grain_height_ = h, grain_amount_ = style.paper.grain;
-    grain_scale_ = style.paper.grain_scale_px * scale;
+  // The sheet's texture depends only on the paper keys and the size: kept between frames.
+  const PaperStyle& q = style.paper;
+  const std::vector<float> key = {
+      float(w),          float(h),         scale,    q.grain,      q.grain_scale_px, q.mottle,
+      q.mottle_scale_px, q.edge_darkening, q.foxing, float(q.seed)};
+  if (key != paper_key_) {
+    MakePaperTexture(q, scale, w, h, &passes.paper);
+    paper_key_ = key;
   }
-  DarkenByLines(passes.shading, passes.lines, grain_, style.lines, &passes.final_image);
+  DarkenByLines(passes.shading, passes.lines, passes.paper, style.lines, &passes.final_image);
   t.composite_ms = clock.LapMs();
   t.total_ms = total.LapMs();
   return passes;

@@ -33,6 +33,7 @@ struct RenderPasses {
   Image shadow;                 // H×W, filtered failure map, 0 lit .. 1 shadow
   Image shading;                // H×W×3, shaded and shadowed, before lines
   Image final_image;            // H×W×3
+  Image paper;                  // H×W×3 texture factors of the sheet; empty when it has none
   StageTimings timings;
 };
 
@@ -74,9 +75,8 @@ class Renderer {
   FeatureEdgeFinder feature_finder_;
   std::vector<FeatureEdge> features_;
   std::vector<RayHit> hits_;
-  Image blurred_, scratch_, grain_;
-  int grain_width_ = 0, grain_height_ = 0;
-  float grain_amount_ = -1.0f, grain_scale_ = -1.0f;
+  Image blurred_, scratch_;
+  std::vector<float> paper_key_;  // what passes_.paper was made for (size, scale, paper keys)
 };
 
 // One frame from nothing (the library's entry point): builds the BVH, renders, returns the

@@ -81,6 +81,13 @@ Style PresetStyle(const std::string& name) {
   Style style;
   style.name = name;
   if (name == "campelo") return style;
+  if (name == "paper") {
+    style.paper.seed = 0;  // the first release's sheet, exactly
+    style.paper.grain = 0.035f;
+    style.paper.grain_scale_px = 2.5f;
+    style.paper.mottle = 0.0f;
+    return style;
+  }
   if (name == "phong") {
     style.lines.enabled = false;
     style.shadows.enabled = false;
@@ -92,10 +99,15 @@ Style PresetStyle(const std::string& name) {
     style.paper.color = glm::vec3(1.0f);
     style.paper.background = glm::vec3(0.0f);
     style.paper.grain = 0.0f;
+    style.paper.mottle = 0.0f;
     return style;
   }
   if (name == "toon") {
     style.shading.model = ShadingModel::kToon;
+    style.paper.seed = 0;
+    style.paper.grain = 0.035f;  // toon keeps the sheet it had
+    style.paper.grain_scale_px = 2.5f;
+    style.paper.mottle = 0.0f;
     style.paper.color = glm::vec3(0.87f, 0.80f, 0.66f);  // buff paper under sepia wash
     style.paper.background = style.paper.color;
     return style;
@@ -106,10 +118,11 @@ Style PresetStyle(const std::string& name) {
     style.paper.color = glm::vec3(1.0f);
     style.paper.background = glm::vec3(1.0f);
     style.paper.grain = 0.0f;
+    style.paper.mottle = 0.0f;
     style.lines.ink_color = glm::vec3(1.0f);
     return style;
   }
-  throw InputError("unknown preset '" + name + "' (use campelo, phong, toon or lines)");
+  throw InputError("unknown preset '" + name + "' (use campelo, paper, phong, toon or lines)");
 }
 
 bool Style::IsValid(std::string* why) const {

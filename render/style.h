@@ -76,9 +76,20 @@ struct ShadowStyle {
 struct PaperStyle {
   glm::vec3 color{0.55f, 0.635f, 0.72f};  // the blue prepared paper; also the background
   glm::vec3 background{0.55f, 0.635f, 0.72f};
-  // Amplitude of the paper's grain (multiplicative value noise on the final image); 0 = none.
-  float grain = 0.035f;
-  float grain_scale_px = 2.5f;  // feature size of the grain at the reference height
+  // The sheet's texture (render/paper_texture.h), multiplied into the whole image, background
+  // included. Amplitudes are multiplicative; sizes in pixels at lines.reference_height_px.
+  // Defaults: inside what the style profile (evaluate/style_profile.h) measures on the blank
+  // paper of the four shared sheets at head scale — grain sd 0.008–0.017, mottle 0.008–0.039 —
+  // at its low end, near the Veronese sheet (about 0.010 and 0.009 at any resolution).
+  float grain = 0.075f;           // the tooth: fine value noise; 0 = none
+  float grain_scale_px = 5.0f;    // feature size of the tooth
+  float mottle = 0.10f;           // low-frequency unevenness of the sheet's tone; 0 = none
+  float mottle_scale_px = 30.0f;  // feature size of the mottle
+  // Ageing, off by default: the tone darkening toward the sheet's edges (share of the tone lost
+  // at the corners), and foxing (brown spots, their share of the sheet).
+  float edge_darkening = 0.0f;
+  float foxing = 0.0f;
+  int seed = 1;  // the sheet: another seed, another piece of paper
 };
 
 struct LightStyle {
@@ -99,9 +110,11 @@ struct Style {
   bool IsValid(std::string* why) const;
 };
 
-// Presets: "campelo" (the paper's style), "phong", "toon", "lines". Throws InputError otherwise.
+// Presets: "campelo" (the drawing media), "paper" (§3 as this toolkit rendered it through 0.1:
+// Phong-style shading on a nearly flat sheet, so the paper's figures can be reproduced),
+// "phong", "toon", "lines". Throws InputError otherwise.
 Style PresetStyle(const std::string& name);
-inline constexpr const char* kPresetNames[] = {"campelo", "phong", "toon", "lines"};
+inline constexpr const char* kPresetNames[] = {"campelo", "paper", "phong", "toon", "lines"};
 
 // The one style parser (keys, ranges and help: render/style_schema.h). An optional "preset" key
 // picks the base, else `default_preset`; every other key overrides it. Unknown keys, wrong types

@@ -124,8 +124,13 @@ struct RenderedHead {
   ProfileRegion region;
 };
 
-RenderedHead RenderIgea(const testing::TempDir& dir) {
+// bare_paper: the sheet without tooth or mottle.
+RenderedHead RenderIgea(const testing::TempDir& dir, bool bare_paper = false) {
   RenderJobOptions job;
+  if (bare_paper) {
+    job.style_path = dir.File("bare.json");
+    testing::WriteFile(job.style_path, R"({"paper": {"grain": 0, "mottle": 0}})");
+  }
   job.mesh_path = testing::SharedPath("models/igea.ply");
   job.view.width = job.view.height = 512;
   job.output_path = dir.File("igea.png");
@@ -192,8 +197,9 @@ TEST_F(EvaluateRenders, DrawingMediaMoveARenderTowardTheDrawings) {
   EXPECT_GT(with_media.at("illumination"), plain.at("illumination"));
   EXPECT_GT(with_media.at("texture"), plain.at("texture"));
 
-  // Paper tooth and mottle over the whole sheet, of the strength measured on the drawings'
-  // blank paper (grain sd about 0.01-0.03, mottle 0.01-0.06 at the profile's scale).
+  // Paper tooth and mottle laid over a render whose sheet has none, of the strength measured on
+  // the drawings' blank paper; and the renderer's own default sheet against the bare one.
+  const RenderedHead bare = RenderIgea(dir, /*bare_paper=*/true);
   const double grain_sd = 0.06, mottle_sd = 0.8;  // measured after scaling: 0.009 and 0.011
   cv::Mat grain(512, 512, CV_32FC1), mottle(512, 512, CV_32FC1);
   cv::RNG(5).fill(grain, cv::RNG::NORMAL, 0.0, grain_sd);
@@ -202,11 +208,14 @@ TEST_F(EvaluateRenders, DrawingMediaMoveARenderTowardTheDrawings) {
   cv::GaussianBlur(mottle, mottle, cv::Size(0, 0), 10.0);
   cv::Mat factor = 1.0 + grain + mottle, factor3, grained;
   cv::merge(std::vector<cv::Mat>{factor, factor, factor}, factor3);
-  cv::multiply(r.final_rgb, factor3, grained);
-  const auto with_grain = MeanScores(grained, r.region);
-  std::printf("texture plain %.2f, with paper grain %.2f\n", plain.at("texture"),
-              with_grain.at("texture"));
-  EXPECT_GT(with_grain.at("texture"), plain.at("texture") + 0.3);
+  cv::multiply(bare.final_rgb, factor3, grained);
+  const auto bare_scores = MeanScores(bare.final_rgb, bare.region);
+  const auto with_grain = MeanScores(grained, bare.region);
+  std::printf(
+      "texture on bare paper %.2f, with grain laid over %.2f, with the default sheet %.2f\n",
+      bare_scores.at("texture"), with_grain.at("texture"), plain.at("texture"));
+  EXPECT_GT(with_grain.at("texture"), bare_scores.at("texture") + 0.3);
+  EXPECT_GT(plain.at("texture"), bare_scores.at("texture") + 0.3);
 }
 
 // A render crop that runs into the figure's shadow keeps the background's paper tone (the sheet
@@ -226,6 +235,54 @@ TEST_F(EvaluateRenders, TightCropIntoTheShadowKeepsThePaperTone) {
   std::printf("paper estimated %.3f, background %.3f, %zu warnings\n", p.paper, r.paper,
               warnings.size());
   EXPECT_TRUE(std::abs(p.paper - r.paper) <= 0.02 || !warnings.empty());
+}
+
+// The default sheet's tooth and mottle, measured as the profile measures them on the drawings'
+// blank paper at head scale, fall inside the range of the shared sheets — at 512² and 1024².
+TEST_F(EvaluateRenders, DefaultPaperTextureFallsInTheDrawingsRange) {
+  struct Sheet {
+    const char* scan;
+    cv::Rect2d head, blank;
+  };
+  const Sheet sheets[] = {{kVeronese, {410, 378, 100, 125}, {40, 40, 100, 125}},
+                          {kParmigianino, {650, 420, 200, 190}, {740, 30, 100, 100}},
+                          {"scans/01_durer_praying_hands_1508_brush_white_on_blue.jpg",
+                           {140, 440, 760, 1000},
+                           {900, 300, 300, 300}},
+                          {"scans/12_bramante_st_christopher_silverpoint_white_on_blue.png",
+                           {320, 50, 160, 170},
+                           {20, 950, 80, 80}}};
+  double grain_lo = 1e9, grain_hi = 0, mottle_lo = 1e9, mottle_hi = 0;
+  for (const Sheet& s : sheets) {
+    ProfileRegion r;
+    r.rect = s.head;
+    r.paper_rect = s.blank;
+    const StyleProfile p = ComputeProfile(LoadScan(testing::SharedPath(s.scan)).rgb, r, s.scan);
+    grain_lo = std::min(grain_lo, p.stats.at("paper_grain_sd"));
+    grain_hi = std::max(grain_hi, p.stats.at("paper_grain_sd"));
+    mottle_lo = std::min(mottle_lo, p.stats.at("paper_mottle_sd"));
+    mottle_hi = std::max(mottle_hi, p.stats.at("paper_mottle_sd"));
+  }
+  testing::TempDir dir;
+  for (int size : {512, 1024}) {
+    RenderJobOptions job;
+    job.mesh_path = testing::SharedPath("models/igea.ply");
+    job.view.width = job.view.height = size;
+    job.output_path = dir.File("igea.png");
+    job.passes_dir = dir.File("passes");
+    RunRenderJob(job);
+    ProfileRegion r = FigureCrop(LoadMask(job.passes_dir + "/mask.png", size, size));
+    const int corner = size / 8;
+    r.paper_rect = cv::Rect2d(0, 0, corner, corner);  // the sheet's corner: bare paper
+    const StyleProfile p = ComputeProfile(LoadScan(job.output_path).rgb, r, "igea");
+    const double grain = p.stats.at("paper_grain_sd"), mottle = p.stats.at("paper_mottle_sd");
+    std::printf("%d²: grain %.4f in [%.4f, %.4f], mottle %.4f in [%.4f, %.4f]\n", size, grain,
+                grain_lo, grain_hi, mottle, mottle_lo, mottle_hi);
+    EXPECT_GE(grain, grain_lo);
+    EXPECT_LE(grain, grain_hi);
+    EXPECT_GE(mottle, mottle_lo);
+    EXPECT_LE(mottle, mottle_hi);
+  }
 }
 
 }  // namespace

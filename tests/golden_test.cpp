@@ -1,6 +1,9 @@
 // Golden-image regression of the default scene, with a tolerance: catches unintended changes to
-// any stage. Regenerate (after an intended change, and after looking at it) with
+// any stage. The `paper` preset keeps the §3 look of the first release (paper_256.png); the
+// default `campelo` style has its own (default_256.png). Regenerate (after an intended change, and
+// after looking at it) with
 //   build/campelo render --size 256x256 -o tests/golden/default_256.png
+//   build/campelo render --size 256x256 --preset paper -o tests/golden/paper_256.png
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,14 +16,15 @@
 namespace campelo {
 namespace {
 
-TEST(Golden, DefaultSceneMatchesWithinTolerance) {
+void ExpectMatchesGolden(const std::string& preset, const std::string& golden_name) {
   testing::TempDir dir;
   RenderJobOptions options;
   options.view.width = options.view.height = 256;
+  options.preset = preset;
   options.output_path = dir.File("default.png");
   RunRenderJob(options);
   const Image got = ReadImage(options.output_path);
-  const Image golden = ReadImage(std::string(CAMPELO_GOLDEN_DIR) + "/default_256.png");
+  const Image golden = ReadImage(std::string(CAMPELO_GOLDEN_DIR) + "/" + golden_name);
   ASSERT_EQ(got.width, golden.width);
   ASSERT_EQ(got.height, golden.height);
   ASSERT_EQ(got.channels, golden.channels);
@@ -31,8 +35,15 @@ TEST(Golden, DefaultSceneMatchesWithinTolerance) {
     sum += d;
     large += d > 0.1f;
   }
-  EXPECT_LT(sum / got.pixels.size(), 0.004) << "mean absolute difference";
-  EXPECT_LT(double(large) / got.pixels.size(), 0.003) << "fraction of values off by more than 0.1";
+  EXPECT_LT(sum / got.pixels.size(), 0.004) << golden_name << ": mean absolute difference";
+  EXPECT_LT(double(large) / got.pixels.size(), 0.003)
+      << golden_name << ": fraction of values off by more than 0.1";
+}
+
+TEST(Golden, DefaultSceneMatchesWithinTolerance) { ExpectMatchesGolden("", "default_256.png"); }
+
+TEST(Golden, PaperPresetKeepsTheFirstReleasesLook) {
+  ExpectMatchesGolden("paper", "paper_256.png");
 }
 
 }  // namespace

@@ -76,7 +76,8 @@ TEST(Passes, CompositeIsShadingDarkenedByLines) {
   const Mesh mesh = MakeDefaultScene();
   Renderer r(mesh);
   Style style;
-  style.paper.grain = 0.0f;
+  style.paper.grain = 0.0f;  // no sheet texture: final is exactly shading × lines
+  style.paper.mottle = 0.0f;
   const Camera camera = FrameModel(r.bounds(), 0, 25, 200, 200);
   const RenderPasses p = r.Render(camera, glm::normalize(glm::vec3(-0.5f, 0.7f, 0.5f)), style);
   for (int y = 0; y < 200; y += 7)

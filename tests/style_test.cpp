@@ -24,7 +24,7 @@ std::string ErrorOf(const json& j) {
 }
 
 TEST(Style, DefaultsRoundTripThroughJson) {
-  for (const char* preset : {"campelo", "phong", "toon", "lines"}) {
+  for (const char* preset : kPresetNames) {
     const Style a = PresetStyle(preset);
     const json dumped = StyleToJson(a);
     const Style b = StyleFromJson(dumped, "roundtrip");

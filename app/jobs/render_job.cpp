@@ -43,21 +43,30 @@ bool RenderJobOptions::IsValid(std::string* why) const {
   return true;
 }
 
-std::vector<std::pair<std::string, Image>> PassImages(const RenderPasses& passes) {
+std::vector<std::pair<std::string, Image>> PassImages(const RenderPasses& passes,
+                                                      const glm::vec3& paper_color) {
   const int w = passes.final_image.width, h = passes.final_image.height;
   Image depth(w, h, 1), normal(w, h, 3);
   for (size_t i = 0; i < depth.pixels.size(); ++i) {
     depth.pixels[i] = passes.gbuffer.depth[i];
     for (int c = 0; c < 3; ++c) normal.pixels[i * 3 + c] = passes.gbuffer.normal[i][c];
   }
-  return {{"lines_geometry.png", LineTone(passes.geometry_coverage)},
-          {"lines_normal_depth.png", LineTone(passes.normal_depth_strength)},
-          {"lines.png", passes.lines},
-          {"shading.png", passes.shading},
-          {"shadow.png", passes.shadow},
-          {"mask.png", CoverageMask(passes.gbuffer)},
-          {"depth.exr", std::move(depth)},
-          {"normal.exr", std::move(normal)}};
+  std::vector<std::pair<std::string, Image>> images = {
+      {"lines_geometry.png", LineTone(passes.geometry_coverage)},
+      {"lines_normal_depth.png", LineTone(passes.normal_depth_strength)},
+      {"lines.png", passes.lines},
+      {"shading.png", passes.shading},
+      {"shadow.png", passes.shadow},
+      {"mask.png", CoverageMask(passes.gbuffer)},
+      {"depth.exr", std::move(depth)},
+      {"normal.exr", std::move(normal)}};
+  if (!passes.paper.pixels.empty()) {
+    // The bare sheet: the paper colour under its texture.
+    Image sheet = passes.paper;
+    for (size_t i = 0; i < sheet.pixels.size(); ++i) sheet.pixels[i] *= paper_color[i % 3];
+    images.emplace_back("paper.png", std::move(sheet));
+  }
+  return images;
 }
 
 RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
@@ -86,7 +95,7 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
 
   if (!options.passes_dir.empty()) {
     std::filesystem::create_directories(options.passes_dir);
-    for (const auto& [name, image] : PassImages(passes)) {
+    for (const auto& [name, image] : PassImages(passes, style.paper.color)) {
       const std::string path = (std::filesystem::path(options.passes_dir) / name).string();
       WriteImage(image, path);
       summary.written.push_back(path);

@@ -36,7 +36,9 @@ struct RenderJobSummary {
 // Loads, renders and writes. Throws InputError for bad input; nothing is written then.
 RenderJobSummary RunRenderJob(const RenderJobOptions& options);
 
-// The passes as the images `--passes DIR` writes: name → image.
-std::vector<std::pair<std::string, Image>> PassImages(const RenderPasses& passes);
+// The passes as the images `--passes DIR` writes: name → image (paper.png: the bare sheet, the
+// paper colour under its texture, when the style has one).
+std::vector<std::pair<std::string, Image>> PassImages(const RenderPasses& passes,
+                                                      const glm::vec3& paper_color);
 
 }  // namespace campelo

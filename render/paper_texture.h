@@ -1,0 +1,23 @@
+// The prepared sheet (paper §1.1.2: the toned paper is the drawing's middle value) as
+// multiplicative RGB factors over the whole image, background included: the tooth (fine value
+// noise, fibres along x), the mottle of a hand-prepared ground (low-frequency value noise), and
+// optional ageing — the tone darkening toward the edges, and foxing (sparse soft brown spots).
+// The manner of Bousseau et al. (NPAR 2006) and Montesdeoca et al. (2017): paper texture as a
+// modulation of the whole sheet. Fixed to the sheet, not to the model (an orbit leaves the paper
+// still), sized in pixels at the reference height so it scales with the resolution, and
+// deterministic for paper.seed.
+#pragma once
+
+#include "core/image.h"
+#include "render/style.h"
+
+namespace campelo {
+
+// False when every texture term is off (the texture would be all ones).
+bool HasPaperTexture(const PaperStyle& paper);
+
+// out: width × height × 3 factors, or empty when !HasPaperTexture. scale: image height over the
+// reference height.
+void MakePaperTexture(const PaperStyle& paper, float scale, int width, int height, Image* out);
+
+}  // namespace campelo
