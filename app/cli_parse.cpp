@@ -33,6 +33,7 @@ std::string NameFlags(const std::string& message) {
       {"view.up", "--up"},
       {"light_direction", "--light"},
       {"svg_path", "--svg"},
+      {"seed", "--seed"},
       {"bench.frames", "--frames"},
       {"bench.subdivide", "--subdivide"},
       {"bench.orbit_deg", "--orbit"},
@@ -42,7 +43,8 @@ std::string NameFlags(const std::string& message) {
   };
   for (const auto& [field, flag] : kFlags) {
     const std::string f = field;
-    const size_t at = message.find(f);
+    // Library messages start with the field they are about.
+    const size_t at = message.rfind(f, 0) == 0 ? 0 : std::string::npos;
     if (at != std::string::npos && (at + f.size() == message.size() ||
                                     message[at + f.size()] == ' ' || message[at + f.size()] == ':'))
       return message.substr(0, at) + flag + message.substr(at + f.size());

@@ -16,7 +16,7 @@ namespace campelo::cli {
 Action AddRenderCommand(CLI::App& app) {
   struct Flags {
     RenderJobOptions job;
-    std::string size = "1024x1024", eye, target, up, light, model_up = "+y";
+    std::string size = "1024x1024", eye, target, up, light, model_up = "+y", seed;
     float azimuth = 0, elevation = 0;
   };
   auto f = std::make_shared<Flags>();
@@ -48,6 +48,8 @@ Action AddRenderCommand(CLI::App& app) {
   sub->add_option(
       "--light", f->light,
       "direction toward the light x,y,z in the camera frame (x right, y up, z to the viewer)");
+  sub->add_option("--seed", f->seed,
+                  "the sheet's random seed (paper.seed): another piece of paper");
   return [sub, f, az, el]() {
     RenderJobOptions job = f->job;
     const ImageSize size = ParseSize("--size", f->size, 8, 16384);
@@ -58,6 +60,7 @@ Action AddRenderCommand(CLI::App& app) {
     job.view.target = ParseOptionalVec3("--target", f->target);
     job.view.up = ParseOptionalVec3("--up", f->up);
     job.light_direction = ParseOptionalVec3("--light", f->light);
+    if (!f->seed.empty()) job.seed = int(ParseInteger("--seed", f->seed, 0, 1000000));
     job.view.model_up = ParseModelUp(f->model_up);
     const RenderJobSummary s = RunRenderJob(job);
     const StageTimings& t = s.timings;

@@ -208,9 +208,11 @@ PaperEstimate EstimatePaper(const cv::Mat& rgb, const cv::Mat& exclude) {
       e.rival = (i + 0.5) / kBins;
   }
   // A lighter flat area that is no peak of its own (a toned or washed sheet whose blank paper
-  // survives in a corner): the flat tones' 90th percentile well above the mode.
-  const double p90 = stats::Quantile(tones, 0.9);
-  if (!e.rival && p90 - e.luma > 0.05) e.rival = p90;
+  // survives in a corner): a long upper tail of the flat tones, well above the mode and much
+  // longer than the lower one (an evenly mottled sheet spreads both ways).
+  const double p10 = stats::Quantile(tones, 0.1), p50 = stats::Quantile(tones, 0.5),
+               p90 = stats::Quantile(tones, 0.9);
+  if (!e.rival && p90 - e.luma > 0.05 && p90 - p50 > 2.0 * (p50 - p10)) e.rival = p90;
   size_t near = 0;
   for (float t : tones) near += std::abs(t - e.luma) <= 0.03;
   e.confidence = tones.empty() ? 0.0 : double(near) / tones.size();

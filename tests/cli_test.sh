@@ -43,6 +43,12 @@ done
 # Style defaults are a complete style that render accepts.
 "$campelo" style defaults >"$tmp/style.json"
 check "style defaults" grep -q '"ambient_brightness"' "$tmp/style.json"
+"$campelo" style keys >"$tmp/keys.md"
+check "style keys lists the sheet" grep -q 'paper.mottle' "$tmp/keys.md"
+"$campelo" render --size 64x64 --seed 7 -o "$tmp/seed7.png" >/dev/null
+"$campelo" render --size 64x64 --seed 8 -o "$tmp/seed8.png" >/dev/null
+check "another seed, another sheet" bash -c "! cmp -s '$tmp/seed7.png' '$tmp/seed8.png'"
+expect_error "seed out of range" "--seed" "$tmp/never.png" -- render --seed -3 -o "$tmp/never.png"
 "$campelo" render --size 64x64 --style "$tmp/style.json" -o "$tmp/styled.tif" >/dev/null
 check "render --style" test -s "$tmp/styled.tif"
 

@@ -40,6 +40,10 @@ bool RenderJobOptions::IsValid(std::string* why) const {
     *why = "light_direction must be a finite, non-zero vector";
     return false;
   }
+  if (seed && (*seed < 0 || *seed > 1000000)) {
+    *why = "seed must be between 0 and 1000000";
+    return false;
+  }
   return true;
 }
 
@@ -76,6 +80,7 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
   if (!options.svg_path.empty()) CheckOutputFolder(options.svg_path);
   Style style = ResolveStyle(options.style_path, options.preset);
   if (options.light_direction) style.light.direction = glm::normalize(*options.light_direction);
+  if (options.seed) style.paper.seed = *options.seed;
 
   RenderJobSummary summary;
   Stopwatch clock;

@@ -20,6 +20,7 @@ struct RenderJobOptions {
   std::string style_path;                    // optional style JSON
   std::string preset;                        // optional preset (the style file's own preset wins)
   std::optional<glm::vec3> light_direction;  // optional override, reference camera frame
+  std::optional<int> seed;                   // optional override of paper.seed (0..1000000)
   View view;
   bool IsValid(std::string* why) const;
 };
