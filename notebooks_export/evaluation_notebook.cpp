@@ -15,13 +15,18 @@ void BuildEvaluationNotebook(Builder* nb, const std::string& setup, const std::s
   nb->Markdown(provenance);
   nb->Code(setup);
   nb->Markdown(
-      "## Scores\n\n`lines_score` and `illumination_score` are 10 × the mean of exp(−d/τ) over "
-      "their distances (the other columns); `overall_score` averages what each pair asked for.");
+      "## Scores\n\nEach pair's render and drawing regions are profiled (tone, wash, strokes, "
+      "heightening, paper; all relative to the paper) and compared statistic by statistic: a "
+      "similarity exp(-d/tau) per statistic, `lines_score`, `illumination_score` and "
+      "`texture_score` 10 x the mean similarity of their statistics, times the media polarity "
+      "agreement; `overall_score` is what the pair asked for (`both`: the mean of the three). "
+      "The other columns are the distances.");
   nb->Table("scores = pd.read_csv(REPORT + 'scores.csv')\nscores", "scores.csv");
   nb->Figure(Snippet("evaluation_scores"), "contact_sheet.png");
   nb->Markdown(
-      "## Contact sheet\n\nEach pair: render crop, drawing crop, their line masks, their tone "
-      "histograms relative to paper, the scores (the manner of the paper's Fig. 16).");
+      "## Contact sheet\n\nEach pair: render crop, drawing crop, their dark (brown) and white "
+      "(blue) stroke maps, every profile statistic of both with its similarity, and the scores "
+      "(the manner of the paper's Fig. 16).");
   nb->Figure("display(Image(REPORT + 'contact_sheet.png'))", "contact_sheet.png");
 }
 
