@@ -348,6 +348,7 @@ StyleProfile ComputeProfile(const cv::Mat& rgb, const ProfileRegion& region,
   std::string why;
   if (!options.IsValid(&why)) throw InputError(why);
   if (rgb.empty() || rgb.type() != CV_32FC3) throw InputError(source + ": not an RGB image");
+  if (!cv::checkRange(rgb)) throw InputError(source + ": the image has NaN or infinite pixels");
   if (!region.figure_mask.empty() && region.figure_mask.size() != rgb.size())
     throw InputError(source + ": the figure mask's size differs from the image's");
   StyleProfile p;
@@ -403,7 +404,10 @@ StyleProfile ComputeProfile(const cv::Mat& rgb, const ProfileRegion& region,
     const PaperEstimate e = EstimatePaper(rgb, figure_is_sheet ? cv::Mat() : figure_full);
     p.paper = e.luma, p.paper_rgb = e.rgb, p.paper_confidence = e.confidence;
     p.paper_source = "estimated";
-    if (e.flat_pixels < 200 || e.confidence < 0.3) {
+    if (e.flat_pixels < 200) {
+      p.warnings.push_back("the sheet has too few flat pixels (" + std::to_string(e.flat_pixels) +
+                           ") to estimate its paper tone; give a blank-paper patch");
+    } else if (e.confidence < 0.3) {
       p.warnings.push_back("the paper tone " + FormatFixed(e.luma, 3) +
                            " is a doubtful estimate (only " + FormatFixed(100 * e.confidence, 0) +
                            "% of the sheet's flat pixels lie near it); give a blank-paper patch");

@@ -173,6 +173,9 @@ TEST(Profile, BadRegionsFailClearly) {
   ProfileRegion nan_rect;
   nan_rect.rect = cv::Rect2d(std::nan(""), 0, 10, 10);
   EXPECT_THROW(ComputeProfile(rgb, nan_rect, "x"), InputError);
+  cv::Mat nan_pixels = rgb.clone();
+  nan_pixels.at<cv::Vec3f>(5, 5)[1] = std::nanf("");
+  EXPECT_THROW(ComputeProfile(nan_pixels, ProfileRegion{}, "x"), InputError);
 }
 
 TEST(Profile, IdenticalIsTenAndScoresAreBounded) {
