@@ -32,7 +32,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version are successes; any other command-line mistake is bad input (exit 2),
+    // reported like every other.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "campelo: error: " << e.what() << "\n(run with --help for the usage)\n";
+    return 2;
   }
   try {
     for (CLI::App* sub : app.get_subcommands()) return actions.at(sub->get_name())();

@@ -48,6 +48,10 @@ check "style keys lists the sheet" grep -q 'paper.mottle' "$tmp/keys.md"
 "$campelo" render --size 64x64 --seed 7 -o "$tmp/seed7.png" >/dev/null
 "$campelo" render --size 64x64 --seed 8 -o "$tmp/seed8.png" >/dev/null
 check "another seed, another sheet" bash -c "! cmp -s '$tmp/seed7.png' '$tmp/seed8.png'"
+expect_error "unknown flag" "campelo: error:" "$tmp/never.png" -- render --bogus -o "$tmp/never.png"
+expect_error "no subcommand" "A subcommand is required" "$tmp/never.png" --
+"$campelo" --version | grep -q "^campelo [0-9]"
+check "--version" test $? -eq 0
 expect_error "seed out of range" "--seed" "$tmp/never.png" -- render --seed -3 -o "$tmp/never.png"
 "$campelo" render --size 64x64 --style "$tmp/style.json" -o "$tmp/styled.tif" >/dev/null
 check "render --style" test -s "$tmp/styled.tif"
