@@ -40,15 +40,9 @@ int main(int argc, char** argv) {
   }
   try {
     for (CLI::App* sub : app.get_subcommands()) return actions.at(sub->get_name())();
-  } catch (const campelo::InputError& e) {
-    // Library messages name fields; the user typed flags.
-    try {
-      throw campelo::InputError(campelo::cli::NameFlags(e.what()));
-    } catch (...) {
-      return campelo::ExitCodeForCurrentException(std::cerr);
-    }
   } catch (...) {
-    return campelo::ExitCodeForCurrentException(std::cerr);
+    // Library messages name fields; the user typed flags.
+    return campelo::ExitCodeForCurrentException(std::cerr, campelo::cli::NameFlags);
   }
   return 0;
 }

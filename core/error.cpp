@@ -33,11 +33,12 @@ WarningSink SetWarningSink(WarningSink sink) {
   return previous;
 }
 
-int ExitCodeForCurrentException(std::ostream& err) {
+int ExitCodeForCurrentException(std::ostream& err,
+                                const std::function<std::string(const std::string&)>& rewrite) {
   try {
     throw;
   } catch (const InputError& e) {
-    err << "campelo: error: " << e.what() << "\n";
+    err << "campelo: error: " << (rewrite ? rewrite(e.what()) : std::string(e.what())) << "\n";
     return 2;
   } catch (const EnvironmentError& e) {
     err << "campelo: error: " << e.what() << "\n";

@@ -36,8 +36,10 @@ using WarningSink = std::function<void(const std::string&)>;
 WarningSink SetWarningSink(WarningSink sink);  // returns the previous sink
 
 // Call inside a catch block: prints "campelo: error: …" (or "internal error") to `err` and
-// returns 2 for InputError, 1 for EnvironmentError, 3 for everything else.
-int ExitCodeForCurrentException(std::ostream& err);
+// returns 2 for InputError, 1 for EnvironmentError, 3 for everything else. `rewrite`, when
+// given, rewords the message of an InputError (app/ maps library field names to flags).
+int ExitCodeForCurrentException(
+    std::ostream& err, const std::function<std::string(const std::string&)>& rewrite = nullptr);
 
 }  // namespace campelo
 

@@ -227,6 +227,12 @@ std::vector<double> JsonReader::Numbers(const char* key, size_t count) {
   return out;
 }
 
+std::array<double, 4> JsonReader::Rect(const char* key) {
+  const std::vector<double> q = Numbers(key, 4);
+  if (q[2] <= 0 || q[3] <= 0) Fail(key, "is empty (w and h must be positive)");
+  return {q[0], q[1], q[2], q[3]};
+}
+
 std::vector<glm::dvec2> JsonReader::Points(const char* key, size_t min_count) {
   const json& v = Require(key);
   if (!v.is_array()) Fail(key, "must be an array of [x, y] points");
@@ -266,8 +272,7 @@ std::vector<glm::dvec2> ReadRectOrPolygon(JsonReader* object) {
   const bool rect = object->Has("rect"), polygon = object->Has("polygon");
   if (rect && polygon) object->Fail("rect", "and 'polygon' cannot both be given");
   if (rect) {
-    const std::vector<double> q = object->Numbers("rect", 4);
-    if (q[2] <= 0 || q[3] <= 0) object->Fail("rect", "is empty (w and h must be positive)");
+    const std::array<double, 4> q = object->Rect("rect");
     return {{q[0], q[1]}, {q[0] + q[2], q[1]}, {q[0] + q[2], q[1] + q[3]}, {q[0], q[1] + q[3]}};
   }
   if (polygon) return object->Points("polygon", 3);

@@ -5,6 +5,7 @@
 // All failures are InputError (exit 2).
 #pragma once
 
+#include <array>
 #include <glm/glm.hpp>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
@@ -48,6 +49,8 @@ class JsonReader {
   glm::dvec2 Point(const char* key);
   // An array of numbers of this length (0: any length ≥ 1), each finite.
   std::vector<double> Numbers(const char* key, size_t count);
+  // [x, y, w, h] with w and h positive (pixels).
+  std::array<double, 4> Rect(const char* key);
   // An array of [x, y] points, at least min_count of them.
   std::vector<glm::dvec2> Points(const char* key, size_t min_count);
 

@@ -27,8 +27,7 @@ PairSide ReadSide(JsonReader r, const std::filesystem::path& base) {
   side.image = (image.is_absolute() ? image : base / image).string();
   if (!std::filesystem::exists(side.image)) r.Fail("image", "names no such file " + side.image);
   if (r.Has("rect")) {
-    const std::vector<double> q = r.Numbers("rect", 4);
-    if (q[2] <= 0 || q[3] <= 0) r.Fail("rect", "is empty (w and h must be positive)");
+    const std::array<double, 4> q = r.Rect("rect");
     side.region.rect = cv::Rect2d(q[0], q[1], q[2], q[3]);
   }
   if (r.Has("polygon")) {
@@ -45,8 +44,7 @@ PairSide ReadSide(JsonReader r, const std::filesystem::path& base) {
     if (r.IsNumber("paper")) {
       side.region.paper_tone = r.Number("paper", 0.0, 1.0);
     } else {
-      const std::vector<double> q = r.Numbers("paper", 4);
-      if (q[2] <= 0 || q[3] <= 0) r.Fail("paper", "is empty (w and h must be positive)");
+      const std::array<double, 4> q = r.Rect("paper");
       side.region.paper_rect = cv::Rect2d(q[0], q[1], q[2], q[3]);
     }
   }

@@ -252,9 +252,12 @@ cv::Mat Endpoints(const cv::Mat& skeleton) {
   return skeleton & (neighbours == 2.0f);  // itself and one neighbour
 }
 
-// Ends and lengths of the strokes of one family ("dark" or "white") from the mask's skeleton;
-// for the dark family also widths, taper, core tone and direction. Returns the skeleton.
-cv::Mat AddStrokeShape(const std::string& family, const cv::Mat& strokes, StyleProfile* p) {
+struct Skeleton {
+  cv::Mat pixels, endpoints;  // CV_8UC1; empty when the family has no strokes to measure
+};
+
+// Ends and lengths of the strokes of one family ("dark" or "white") from the mask's skeleton.
+Skeleton AddStrokeShape(const std::string& family, const cv::Mat& strokes, StyleProfile* p) {
   auto& s = p->stats;
   const std::string ends_key = family + "_endpoints_per_100px",
                     length_key = family + "_stroke_length_p90";
@@ -264,7 +267,7 @@ cv::Mat AddStrokeShape(const std::string& family, const cv::Mat& strokes, StyleP
   const double density = double(cv::countNonZero(strokes)) / std::max<size_t>(1, p->figure_pixels);
   if (skeleton_pixels < 10 || density < kMinStrokeDensity) {
     s[ends_key] = s[length_key] = kNan;
-    return cv::Mat();
+    return {};
   }
   const cv::Mat endpoints = Endpoints(skeleton);
   s[ends_key] = 100.0 * cv::countNonZero(endpoints) / skeleton_pixels;
@@ -273,7 +276,7 @@ cv::Mat AddStrokeShape(const std::string& family, const cv::Mat& strokes, StyleP
   std::vector<double> lengths;
   for (int i = 1; i < n; ++i) lengths.push_back(component_stats.at<int>(i, cv::CC_STAT_AREA));
   s[length_key] = stats::Quantile(lengths, 0.9);
-  return skeleton;
+  return {skeleton, endpoints};
 }
 
 // Dark-stroke statistics from the stroke mask's skeleton.
@@ -281,17 +284,17 @@ void AddStrokeStats(const cv::Mat& strokes, const cv::Mat& tone, const cv::Mat& 
                     StyleProfile* p) {
   auto& s = p->stats;
   p->orientation_hist.clear();
-  const cv::Mat skeleton = AddStrokeShape("dark", strokes, p);
-  if (skeleton.empty()) {
+  const Skeleton shape = AddStrokeShape("dark", strokes, p);
+  if (shape.pixels.empty()) {
     for (const char* k : {"dark_taper", "dark_width_mean", "line_core_tone"}) s[k] = kNan;
     return;
   }
+  const cv::Mat& skeleton = shape.pixels;
   const int skeleton_pixels = cv::countNonZero(skeleton);
-  const cv::Mat endpoints = Endpoints(skeleton);
 
   cv::Mat distance, to_end;
   cv::distanceTransform(strokes, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  cv::Mat not_end = endpoints == 0;
+  const cv::Mat not_end = shape.endpoints == 0;
   cv::distanceTransform(not_end, to_end, cv::DIST_L2, 3);
   std::vector<float> widths, core_tones;
   double end_sum = 0, mid_sum = 0;
@@ -384,19 +387,20 @@ StyleProfile ComputeProfile(const cv::Mat& rgb, const ProfileRegion& region,
   if (!region.figure_mask.empty()) figure_full &= region.figure_mask;
 
   // The paper.
+  std::optional<cv::Rect> patch;
+  if (region.paper_rect) patch = CheckedRect(*region.paper_rect, rgb, "paper patch", source);
   if (region.paper_tone) {
     if (!(*region.paper_tone >= 0 && *region.paper_tone <= 1))
       throw InputError(source + ": the paper tone must be in [0, 1]");
     p.paper = *region.paper_tone;
     p.paper_rgb = glm::dvec3(p.paper);
     p.paper_source = "value";
-  } else if (region.paper_rect) {
-    const cv::Rect patch = CheckedRect(*region.paper_rect, rgb, "paper patch", source);
+  } else if (patch) {
     std::vector<cv::Mat> channels;
-    cv::split(rgb(patch), channels);
-    const cv::Mat all(patch.size(), CV_8UC1, cv::Scalar(255));
+    cv::split(rgb(*patch), channels);
+    const cv::Mat all(patch->size(), CV_8UC1, cv::Scalar(255));
     for (int c = 0; c < 3; ++c) p.paper_rgb[c] = stats::Quantile(Values(channels[c], all), 0.5);
-    p.paper = stats::Quantile(Values(LumaOf(rgb(patch)), all), 0.5);
+    p.paper = stats::Quantile(Values(LumaOf(rgb(*patch)), all), 0.5);
     p.paper_source = "patch";
   } else {
     // The figure is left out of the sheet's estimate unless it is the whole sheet.
@@ -465,7 +469,7 @@ StyleProfile ComputeProfile(const cv::Mat& rgb, const ProfileRegion& region,
     cv::split(p.rgb, c);
     cv::Mat max_c = cv::max(cv::max(c[0], c[1]), c[2]), min_c = cv::min(cv::min(c[0], c[1]), c[2]);
     const cv::Mat chroma_abs = max_c - min_c;
-    const double dark_limit = stats::Quantile(t, 0.05), light_limit = stats::Quantile(t, 0.95);
+    const double dark_limit = s["tone_p5"], light_limit = s["tone_p95"];
     const std::vector<float> dark_chroma = Values(chroma_abs, p.figure & (tone <= dark_limit)),
                              light_chroma = Values(chroma_abs, p.figure & (tone >= light_limit));
     s["light_dark_chroma"] =
@@ -533,11 +537,10 @@ StyleProfile ComputeProfile(const cv::Mat& rgb, const ProfileRegion& region,
 
   // Texture of the blank paper, at the same scale: the patch, or the flat paper-toned pixels
   // around the figure.
-  if (region.paper_rect && !region.paper_tone) {
-    const cv::Rect patch = CheckedRect(*region.paper_rect, rgb, "paper patch", source);
-    const cv::Size patch_size(std::max(8, int(std::lround(patch.width * p.scale))),
-                              std::max(8, int(std::lround(patch.height * p.scale))));
-    const cv::Mat patch_luma = LumaOf(Resized(rgb(patch), patch_size, false));
+  if (patch && !region.paper_tone) {
+    const cv::Size patch_size(std::max(8, int(std::lround(patch->width * p.scale))),
+                              std::max(8, int(std::lround(patch->height * p.scale))));
+    const cv::Mat patch_luma = LumaOf(Resized(rgb(*patch), patch_size, false));
     AddPaperTexture(patch_luma, cv::Mat(patch_size, CV_8UC1, cv::Scalar(255)), &p);
   } else {
     const cv::Rect around =

@@ -1,5 +1,6 @@
 #include "notebooks_export/notebook_cells.h"
 
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -141,7 +142,8 @@ std::string Snippet(const std::string& name, const std::map<std::string, std::st
     for (size_t at; (at = text.find(placeholder)) != std::string::npos;)
       text.replace(at, placeholder.size(), value);
   }
-  if (text.find("{REPORT}") != std::string::npos || text.find("{LOW}") != std::string::npos)
+  // Placeholders are {UPPER_CASE}; Python's own braces ({k: v}, f-strings) are lower case.
+  if (std::regex_search(text, std::regex(R"(\{[A-Z_]+\})")))
     throw std::logic_error("notebook snippet " + name + " has an unfilled placeholder");
   return text;
 }

@@ -88,14 +88,12 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
   CompositeLines(passes.geometry_coverage, passes.normal_depth_strength, style.lines, &blurred_,
                  &scratch_, &passes.lines);
   const float scale = float(h) / style.lines.reference_height_px;
-  // The sheet's texture depends only on the paper keys and the size: kept between frames.
-  const PaperStyle& q = style.paper;
-  const std::vector<float> key = {
-      float(w),          float(h),         scale,    q.grain,      q.grain_scale_px, q.mottle,
-      q.mottle_scale_px, q.edge_darkening, q.foxing, float(q.seed)};
-  if (key != paper_key_) {
-    MakePaperTexture(q, scale, w, h, &passes.paper);
-    paper_key_ = key;
+  // The sheet's texture depends only on the paper keys and the size (the scale follows from
+  // the height and lines.reference_height_px): kept between frames.
+  if (!paper_style_ || !(*paper_style_ == style.paper) || paper_width_ != w || paper_height_ != h ||
+      paper_scale_ != scale) {
+    MakePaperTexture(style.paper, scale, w, h, &passes.paper);
+    paper_style_ = style.paper, paper_width_ = w, paper_height_ = h, paper_scale_ = scale;
   }
   DarkenByLines(passes.shading, passes.lines, passes.paper, style.lines, &passes.final_image);
   t.composite_ms = clock.LapMs();

@@ -76,7 +76,10 @@ class Renderer {
   std::vector<FeatureEdge> features_;
   std::vector<RayHit> hits_;
   Image blurred_, scratch_;
-  std::vector<float> paper_key_;  // what passes_.paper was made for (size, scale, paper keys)
+  // What passes_.paper was made for: the sheet's keys and the image size.
+  std::optional<PaperStyle> paper_style_;
+  int paper_width_ = 0, paper_height_ = 0;
+  float paper_scale_ = 0;
 };
 
 // One frame from nothing (the library's entry point): builds the BVH, renders, returns the

@@ -90,6 +90,8 @@ struct PaperStyle {
   float edge_darkening = 0.0f;
   float foxing = 0.0f;
   int seed = 1;  // the sheet: another seed, another piece of paper
+
+  bool operator==(const PaperStyle&) const = default;
 };
 
 struct LightStyle {
