@@ -52,6 +52,18 @@ expect_error "unknown flag" "campelo: error:" "$tmp/never.png" -- render --bogus
 expect_error "no subcommand" "A subcommand is required" "$tmp/never.png" --
 "$campelo" --version | grep -q "^campelo [0-9]"
 check "--version" test $? -eq 0
+# The style profile's inputs.
+: >"$tmp/empty.png"
+expect_error "profile: empty image" "$tmp/empty.png" "$tmp/never.png" -- evaluate profile "$tmp/empty.png"
+expect_error "profile: a folder" "is a directory" "$tmp/never.png" -- evaluate profile "$tmp"
+expect_error "profile: huge rect" "leaves the" "$tmp/never.png" -- evaluate profile "$tmp/seed7.png" --rect 0,0,1e30,1e30
+expect_error "profile: NaN rect" "--rect" "$tmp/never.png" -- evaluate profile "$tmp/seed7.png" --rect nan,0,5,5
+expect_error "profile: flat polygon" "no area" "$tmp/never.png" -- evaluate profile "$tmp/seed7.png" --polygon 1,1,2,2,3,3
+expect_error "profile: paper luma out of range" "--paper" "$tmp/never.png" -- evaluate profile "$tmp/seed7.png" --paper 2
+expect_error "profile: scale too small" "--height" "$tmp/never.png" -- evaluate profile "$tmp/seed7.png" --height 5
+cp "$tmp/seed7.png" "$tmp/p.png"
+echo '{"pairs": [{"render": {"image": "p.png", "paper": "blank"}, "drawing": {"image": "p.png"}}]}' >"$tmp/pp.json"
+expect_error "pairs: paper of the wrong type" "'pairs[0].render.paper' must be an array of 4 numbers" "$tmp/ppout" -- evaluate "$tmp/pp.json" --out "$tmp/ppout"
 expect_error "seed out of range" "--seed" "$tmp/never.png" -- render --seed -3 -o "$tmp/never.png"
 "$campelo" render --size 64x64 --style "$tmp/style.json" -o "$tmp/styled.tif" >/dev/null
 check "render --style" test -s "$tmp/styled.tif"
