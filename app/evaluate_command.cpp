@@ -23,8 +23,8 @@ cv::Rect2d ParseRect(const std::string& flag, const std::string& text) {
 
 Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
   struct Flags {
-    std::string pairs, out, image, rect, polygon, polygon_frac, paper;
-    int height = 256;
+    std::string pairs, out, image, rect, polygon, polygon_frac, paper, mask;
+    int height = 256, erode = 0;
     bool json = false;
   };
   auto f = std::make_shared<Flags>();
@@ -40,8 +40,14 @@ Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
   profile->add_option("--polygon", f->polygon, "the figure x1,y1,x2,y2,... in image pixels");
   profile->add_option("--polygon-frac", f->polygon_frac,
                       "the figure as fractions of the crop (heads.json's convention)");
+  profile->add_option("--mask", f->mask,
+                      "the figure as a mask image of the same size (white = figure; a render's "
+                      "mask.png pass)");
+  profile->add_option("--erode", f->erode, "erode the mask by this many pixels first")
+      ->check(CLI::Range(0, 64));
   profile->add_option("--paper", f->paper,
-                      "blank paper x,y,w,h on the same sheet, or its luma (default: estimated)");
+                      "blank paper x,y,w,h on the same sheet, its luma, or 'outside' (the sheet "
+                      "outside --mask: a render's background); default: estimated");
   profile->add_option("--height", f->height, "profile scale: crop height in pixels")
       ->capture_default_str();
   profile->add_flag("--json", f->json, "print JSON");
@@ -64,7 +70,10 @@ Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
           region.polygon.emplace_back(region.rect.x + q.x * region.rect.width,
                                       region.rect.y + q.y * region.rect.height);
       }
-      if (!f->paper.empty()) {
+      if (f->paper == "outside") {
+        if (f->mask.empty()) throw InputError("--paper outside needs --mask");
+        region.paper_outside_figure = true;
+      } else if (!f->paper.empty()) {
         if (f->paper.find(',') == std::string::npos)
           region.paper_tone = ParseNumber("--paper", f->paper, 0, 1);
         else
@@ -72,7 +81,7 @@ Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
       }
       ProfileOptions options;
       options.height_px = f->height;
-      const StyleProfile p = ProfileImage(f->image, region, options);
+      const StyleProfile p = ProfileImage(f->image, region, options, f->mask, f->erode);
       if (f->json)
         std::cout << ProfileToJson(p).dump(2) << "\n";
       else

@@ -115,8 +115,30 @@ std::vector<PairResult> EvaluatePairs(const std::vector<EvaluationPair>& pairs,
 }
 
 StyleProfile ProfileImage(const std::string& image_path, const ProfileRegion& region,
-                          const ProfileOptions& options) {
-  return ComputeProfile(LoadScan(image_path).rgb, region, image_path, options);
+                          const ProfileOptions& options, const std::string& mask_path,
+                          int erode_px) {
+  const Scan scan = LoadScan(image_path);
+  ProfileRegion r = region;
+  if (!mask_path.empty()) {
+    if (erode_px < 0 || erode_px > 64) throw InputError("the mask erosion must be 0..64 pixels");
+    r.figure_mask = LoadMask(mask_path, scan.rgb.cols, scan.rgb.rows);
+    if (erode_px > 0)
+      cv::erode(r.figure_mask, r.figure_mask,
+                cv::getStructuringElement(cv::MORPH_ELLIPSE,
+                                          cv::Size(2 * erode_px + 1, 2 * erode_px + 1)));
+    // No crop given: the figure with a margin of paper, as a person cropping a head leaves.
+    std::vector<cv::Point> covered;
+    cv::findNonZero(r.figure_mask, covered);
+    if (r.rect.area() <= 0 && !covered.empty()) {
+      cv::Rect box = cv::boundingRect(covered);
+      const int margin = int(0.08 * std::max(box.width, box.height));
+      box = cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin,
+                     box.height + 2 * margin) &
+            cv::Rect(0, 0, scan.rgb.cols, scan.rgb.rows);
+      r.rect = cv::Rect2d(box);
+    }
+  }
+  return ComputeProfile(scan.rgb, r, image_path, options);
 }
 
 std::string ProfileToMarkdown(const StyleProfile& p) {

@@ -53,9 +53,12 @@ std::string EvaluationToMarkdown(const std::vector<PairResult>& results);
 // results.json, scores.csv, scores.md, contact_sheet.png, atomically each.
 void WriteEvaluationDir(const std::vector<PairResult>& results, const std::string& dir);
 
-// `campelo evaluate profile`: one image's region profiled.
+// `campelo evaluate profile`: one image's region profiled. mask_path (optional): the figure as a
+// mask image of the image's size (a render's mask.png), eroded by erode_px first so that the
+// anti-aliased rim is left out.
 StyleProfile ProfileImage(const std::string& image_path, const ProfileRegion& region,
-                          const ProfileOptions& options = {});
+                          const ProfileOptions& options = {}, const std::string& mask_path = "",
+                          int erode_px = 0);
 // The profile as a Markdown table (statistic, value, definition).
 std::string ProfileToMarkdown(const StyleProfile& profile);
 

@@ -395,6 +395,19 @@ StyleProfile ComputeProfile(const cv::Mat& rgb, const ProfileRegion& region,
     p.paper = *region.paper_tone;
     p.paper_rgb = glm::dvec3(p.paper);
     p.paper_source = "value";
+  } else if (region.paper_outside_figure) {
+    if (region.figure_mask.empty())
+      throw InputError(source + ": the paper outside the figure needs a figure mask");
+    cv::Mat near;
+    cv::dilate(region.figure_mask, near, cv::Mat(), cv::Point(-1, -1), 4);
+    const cv::Mat outside = near == 0;
+    if (cv::countNonZero(outside) < 64)
+      throw InputError(source + ": the figure mask leaves no paper around the figure");
+    std::vector<cv::Mat> channels;
+    cv::split(rgb, channels);
+    for (int c = 0; c < 3; ++c) p.paper_rgb[c] = stats::Quantile(Values(channels[c], outside), 0.5);
+    p.paper = stats::Quantile(Values(LumaOf(rgb), outside), 0.5);
+    p.paper_source = "outside the figure";
   } else if (patch) {
     std::vector<cv::Mat> channels;
     cv::split(rgb(*patch), channels);

@@ -27,6 +27,9 @@ struct ProfileRegion {
   cv::Mat figure_mask;                   // optional CV_8UC1 of the image's size (a render's mask)
   std::optional<cv::Rect2d> paper_rect;  // blank paper on the same sheet, image pixels
   std::optional<double> paper_tone;      // or the paper's luma, known
+  // Or the paper is the sheet outside figure_mask (a render's background): the median colour
+  // of the pixels more than 4 px from the mask.
+  bool paper_outside_figure = false;
 };
 
 struct ProfileOptions {

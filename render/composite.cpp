@@ -27,6 +27,15 @@ void CompositeLines(const Image& geometry, const Image& normal_depth, const Line
                     });
 }
 
+void LayWhite(const Image& coverage, const glm::vec3& color, Image* shaded) {
+  tbb::parallel_for(0, shaded->height, [&](int y) {
+    for (int x = 0; x < shaded->width; ++x) {
+      const float a = coverage.At(x, y);
+      if (a > 0.0f) shaded->SetRgb(x, y, glm::mix(shaded->Rgb(x, y), color, a));
+    }
+  });
+}
+
 void DarkenByLines(const Image& shaded, const Image& lines, const Image& paper,
                    const LineStyle& style, Image* out) {
   out->Resize(shaded.width, shaded.height, 3);

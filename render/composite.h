@@ -13,6 +13,9 @@ namespace campelo {
 void CompositeLines(const Image& geometry_coverage, const Image& normal_depth_strength,
                     const LineStyle& style, Image* blurred, Image* scratch, Image* out);
 
+// White laid over the shaded image: shaded ← mix(shaded, color, coverage). coverage: H×W.
+void LayWhite(const Image& coverage, const glm::vec3& color, Image* shaded);
+
 // final = shaded × line darkening (per channel, weighted by the ink colour) × paper.
 // shaded: H×W×3; paper: H×W×3 factors (render/paper_texture.h) or empty (none).
 void DarkenByLines(const Image& shaded, const Image& lines, const Image& paper,

@@ -26,6 +26,19 @@ const std::vector<glm::vec3>& Mesh::FaceNormals() const {
   return derived_->face_normals;
 }
 
+const std::vector<float>& Mesh::FaceAreas() const {
+  std::call_once(derived_->face_areas_once, [this] {
+    auto& areas = derived_->face_areas;
+    areas.resize(triangles.size());
+    for (size_t f = 0; f < triangles.size(); ++f) {
+      const glm::uvec3& t = triangles[f];
+      areas[f] = 0.5f * glm::length(glm::cross(positions[t.y] - positions[t.x],
+                                               positions[t.z] - positions[t.x]));
+    }
+  });
+  return derived_->face_areas;
+}
+
 const std::vector<glm::vec3>& Mesh::VertexNormals() const {
   std::call_once(derived_->vertex_normals_once, [this] {
     auto& normals = derived_->vertex_normals;

@@ -51,6 +51,8 @@ class Mesh {
 
   // Unit face normals, one per triangle (zero for zero-area triangles).
   const std::vector<glm::vec3>& FaceNormals() const;
+  // Triangle areas, world units squared (surface sampling: render/heightening.h).
+  const std::vector<float>& FaceAreas() const;
   // Area-weighted unit vertex normals, one per position.
   const std::vector<glm::vec3>& VertexNormals() const;
   const EdgeTopology& Edges() const;
@@ -60,9 +62,10 @@ class Mesh {
 
  private:
   struct Derived {
-    std::once_flag face_normals_once, vertex_normals_once, edges_once, bounds_once;
+    std::once_flag face_normals_once, face_areas_once, vertex_normals_once, edges_once, bounds_once;
     Bounds3 bounds;
     std::vector<glm::vec3> face_normals, vertex_normals;
+    std::vector<float> face_areas;
     EdgeTopology edges;
   };
   std::unique_ptr<Derived> derived_ = std::make_unique<Derived>();

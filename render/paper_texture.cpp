@@ -6,31 +6,10 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/noise.h"
+
 namespace campelo {
 namespace {
-
-// Hash of a lattice point and the sheet's seed into [-1, 1]. Written here (not a library's
-// noise) because the value must be a pure function of (x, y, seed) for any tile of any size.
-float Hash(int x, int y, uint32_t seed) {
-  uint32_t h = uint32_t(x) * 374761393u + uint32_t(y) * 668265263u + seed * 2246822519u;
-  h = (h ^ (h >> 13)) * 1274126177u;
-  return float(h ^ (h >> 16)) / 4294967295.0f * 2.0f - 1.0f;
-}
-
-float ValueNoise(float x, float y, uint32_t seed) {
-  const int ix = int(std::floor(x)), iy = int(std::floor(y));
-  const float fx = x - ix, fy = y - iy;
-  const float sx = fx * fx * (3 - 2 * fx), sy = fy * fy * (3 - 2 * fy);
-  const float top = Hash(ix, iy, seed) + sx * (Hash(ix + 1, iy, seed) - Hash(ix, iy, seed));
-  const float bottom =
-      Hash(ix, iy + 1, seed) + sx * (Hash(ix + 1, iy + 1, seed) - Hash(ix, iy + 1, seed));
-  return top + sy * (bottom - top);
-}
-
-float Smoothstep(float a, float b, float x) {
-  const float t = std::clamp((x - a) / (b - a), 0.0f, 1.0f);
-  return t * t * (3 - 2 * t);
-}
 
 // The brown of foxing, as the factor a fully foxed pixel is multiplied by.
 constexpr float kFoxing[3] = {0.80f, 0.66f, 0.50f};
@@ -61,10 +40,7 @@ void MakePaperTexture(const PaperStyle& p, float scale, int width, int height, I
       float f = 1.0f;
       if (p.grain > 0) {
         // Two octaves: fibres along x, and a finer tooth.
-        const float n =
-            0.65f * ValueNoise(x * grain_inv * 0.5f, y * grain_inv * 1.5f, seed) +
-            0.35f * ValueNoise(x * grain_inv * 2.0f + 17.0f, y * grain_inv * 2.0f, seed);
-        f *= 1.0f + p.grain * n;
+        f *= 1.0f + p.grain * PaperTooth(float(x), float(y), grain_inv, seed);
       }
       if (p.mottle > 0) {
         const float u = x * mottle_inv, v = y * mottle_inv;
@@ -83,10 +59,10 @@ void MakePaperTexture(const PaperStyle& p, float scale, int width, int height, I
         const int cx = int(std::floor(x / cell)), cy = int(std::floor(y / cell));
         for (int j = cy - 1; j <= cy + 1; ++j)
           for (int i = cx - 1; i <= cx + 1; ++i) {
-            if (0.5f * (Hash(i, j, seed + 404) + 1.0f) > spot_probability) continue;
-            const float sx = (i + 0.5f + 0.4f * Hash(i, j, seed + 505)) * cell,
-                        sy = (j + 0.5f + 0.4f * Hash(i, j, seed + 606)) * cell;
-            const float radius = (5.5f + 3.5f * Hash(i, j, seed + 707)) * scale;
+            if (0.5f * (LatticeHash(i, j, seed + 404) + 1.0f) > spot_probability) continue;
+            const float sx = (i + 0.5f + 0.4f * LatticeHash(i, j, seed + 505)) * cell,
+                        sy = (j + 0.5f + 0.4f * LatticeHash(i, j, seed + 606)) * cell;
+            const float radius = (5.5f + 3.5f * LatticeHash(i, j, seed + 707)) * scale;
             const float d = std::hypot(x - sx, y - sy) / std::max(radius, 0.5f);
             fox = std::max(fox, 1.0f - Smoothstep(0.5f, 1.0f, d));
           }

@@ -9,9 +9,18 @@
 #pragma once
 
 #include "core/image.h"
+#include "core/noise.h"
 #include "render/style.h"
 
 namespace campelo {
+
+// The tooth at pixel (x, y) in [-1, 1]: two octaves, fibres along x and a finer grain.
+// grain_inv: 1 / (grain_scale_px × scale). The wash's granulation reads the same field, so its
+// pigment settles in the sheet's own valleys.
+inline float PaperTooth(float x, float y, float grain_inv, uint32_t seed) {
+  return 0.65f * ValueNoise(x * grain_inv * 0.5f, y * grain_inv * 1.5f, seed) +
+         0.35f * ValueNoise(x * grain_inv * 2.0f + 17.0f, y * grain_inv * 2.0f, seed);
+}
 
 // False when every texture term is off (the texture would be all ones).
 bool HasPaperTexture(const PaperStyle& paper);

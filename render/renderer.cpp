@@ -8,6 +8,8 @@
 #include "render/image_lines.h"
 #include "render/paper_texture.h"
 #include "render/shading.h"
+#include "render/tone_table.h"
+#include "render/wash.h"
 
 namespace campelo {
 namespace {
@@ -66,9 +68,29 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
     passes.shadow.Reset(w, h, 1, 0.0f);
   }
 
-  ShadeImage(g, camera, to_light, style, &passes.shading);
-  ApplyShadows(g, passes.shadow.pixels, style, &passes.shading);
-  t.shading_ms = clock.LapMs();
+  const float scale = float(h) / style.lines.reference_height_px;
+  if (style.shading.model == ShadingModel::kMedia) {
+    soft_shadow_ = passes.shadow;
+    SoftenShadow(g, style.wash.shadow_soften_px * scale, &soft_shadow_, &blurred_, &scratch_);
+    const ToneTable table(style);
+    ToneImage(g, to_light, soft_shadow_, table, &passes.wash, &passes.heightening_share, &light_);
+    WorkWash(g, style, scale, &passes.wash, &blurred_, &scratch_);
+    WashOverPaper(g, passes.wash, style, &passes.shading);
+    t.shading_ms = clock.LapMs();
+    const float reference_depth = camera.Frame().Project(bounds_.Center()).z;
+    LayHeightening(mesh_, g, camera, passes.heightening_share, light_, style, scale,
+                   std::max(reference_depth, 1e-6f), &heightening_buffers_,
+                   &passes.heightening_strokes, &passes.heightening);
+    LayWhite(passes.heightening, style.heightening.color, &passes.shading);
+    t.heightening_ms = clock.LapMs();
+  } else {
+    ShadeImage(g, camera, to_light, style, &passes.shading);
+    ApplyShadows(g, passes.shadow.pixels, style, &passes.shading);
+    for (Image* unused : {&passes.wash, &passes.heightening_share, &passes.heightening})
+      *unused = Image();
+    passes.heightening_strokes.clear();
+    t.shading_ms = clock.LapMs();
+  }
 
   passes.visible_lines.segments.clear();
   if (style.lines.enabled) {
@@ -87,7 +109,6 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
   }
   CompositeLines(passes.geometry_coverage, passes.normal_depth_strength, style.lines, &blurred_,
                  &scratch_, &passes.lines);
-  const float scale = float(h) / style.lines.reference_height_px;
   // The sheet's texture depends only on the paper keys and the size (the scale follows from
   // the height and lines.reference_height_px): kept between frames.
   if (!paper_style_ || !(*paper_style_ == style.paper) || paper_width_ != w || paper_height_ != h ||

@@ -1,6 +1,7 @@
 // The pipeline (paper §3.1, Fig. 7) as explicit stages over plain data, in the order they run:
-// 1 GBuffer → 2 ShadowMap (+ PCF) → 3 shading + shadows → 4 object-space LineSet →
-// 5 normal-depth lines → 6 composite. Each stage's header carries its number.
+// 1 GBuffer → 2 ShadowMap (+ PCF) → 3 shading + shadows (the media model: tone table → wash →
+// heightening) → 4 object-space LineSet → 5 normal-depth lines → 6 composite. Each stage's
+// header carries its number.
 // Renderer owns the BVH and reuses the shadow map while the light and size do not change.
 #pragma once
 
@@ -10,18 +11,20 @@
 #include "core/image.h"
 #include "render/camera.h"
 #include "render/gbuffer.h"
+#include "render/heightening.h"
 #include "render/mesh.h"
 #include "render/object_lines.h"
 #include "render/ray_scene.h"
 #include "render/shadow_map.h"
+#include "render/stroke_raster.h"
 #include "render/style.h"
 #include "render/view.h"
 
 namespace campelo {
 
 struct StageTimings {
-  double gbuffer_ms = 0, shadow_map_ms = 0, pcf_ms = 0, shading_ms = 0, object_lines_ms = 0,
-         image_lines_ms = 0, composite_ms = 0, total_ms = 0;
+  double gbuffer_ms = 0, shadow_map_ms = 0, pcf_ms = 0, shading_ms = 0, heightening_ms = 0,
+         object_lines_ms = 0, image_lines_ms = 0, composite_ms = 0, total_ms = 0;
 };
 
 struct RenderPasses {
@@ -31,9 +34,14 @@ struct RenderPasses {
   Image normal_depth_strength;  // H×W, normal-depth line strength, 0 none .. 1 strongest
   Image lines;                  // H×W, the composite line tone in [brightness_dark, 1]
   Image shadow;                 // H×W, filtered failure map, 0 lit .. 1 shadow
-  Image shading;                // H×W×3, shaded and shadowed, before lines
-  Image final_image;            // H×W×3
-  Image paper;                  // H×W×3 texture factors of the sheet; empty when it has none
+  Image shading;  // H×W×3, shaded and shadowed (media: wash and white), before lines
+  // The media model only (empty otherwise):
+  Image wash;                               // H×W wash density, 0 none .. 1 the full colour
+  Image heightening_share;                  // H×W the tone table's heightening share, 0 .. 1
+  Image heightening;                        // H×W white opacity laid (strokes, ridge lines, body)
+  std::vector<Stroke> heightening_strokes;  // the strokes, image pixels
+  Image final_image;                        // H×W×3
+  Image paper;  // H×W×3 texture factors of the sheet; empty when it has none
   StageTimings timings;
 };
 
@@ -75,7 +83,8 @@ class Renderer {
   FeatureEdgeFinder feature_finder_;
   std::vector<FeatureEdge> features_;
   std::vector<RayHit> hits_;
-  Image blurred_, scratch_;
+  Image blurred_, scratch_, light_, soft_shadow_;
+  HeighteningBuffers heightening_buffers_;
   // What passes_.paper was made for: the sheet's keys and the image size.
   std::optional<PaperStyle> paper_style_;
   int paper_width_ = 0, paper_height_ = 0;

@@ -29,6 +29,7 @@ glm::vec3 ShadowColor(const Style& style) {
     case ShadingModel::kToon:
       return s.toon_wash_color;
     case ShadingModel::kFlat:
+    case ShadingModel::kMedia:  // laid by render/wash.h, not here
       return style.paper.color;
   }
   return style.paper.color;
@@ -72,6 +73,7 @@ void ShadeImage(const GBuffer& g, const Camera& camera, const glm::vec3& to_ligh
           c = n_dot_l > s.toon_threshold ? style.paper.color : s.toon_wash_color;
           break;
         case ShadingModel::kFlat:
+        case ShadingModel::kMedia:
           c = style.paper.color;
           break;
       }

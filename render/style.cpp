@@ -20,10 +20,16 @@ json Number(float v) { return json(std::stod(ShortestDecimal(v))); }
 json Vec(const glm::vec3& v) { return json::array({Number(v.x), Number(v.y), Number(v.z)}); }
 
 ShadingModel ParseShadingModel(const std::string& name) {
-  for (ShadingModel m :
-       {ShadingModel::kCampelo, ShadingModel::kPhong, ShadingModel::kToon, ShadingModel::kFlat})
+  for (ShadingModel m : {ShadingModel::kMedia, ShadingModel::kCampelo, ShadingModel::kPhong,
+                         ShadingModel::kToon, ShadingModel::kFlat})
     if (name == ShadingModelName(m)) return m;
   throw std::logic_error("unknown shading model " + name);
+}
+
+HeighteningMedium ParseHeighteningMedium(const std::string& name) {
+  for (HeighteningMedium m : {HeighteningMedium::kGouache, HeighteningMedium::kChalk})
+    if (name == HeighteningMediumName(m)) return m;
+  throw std::logic_error("unknown heightening medium " + name);
 }
 
 // Reads one schema key from its section.
@@ -54,8 +60,14 @@ void ReadKey(const StyleKey& key, JsonReader* section, Style* style) {
     }
     case StyleKeyKind::kShadingModel: {
       std::string s;
-      if (section->ReadChoice(n, &s, {"campelo", "phong", "toon", "flat"}))
+      if (section->ReadChoice(n, &s, {"media", "campelo", "phong", "toon", "flat"}))
         *std::get<ShadingModel*>(field) = ParseShadingModel(s);
+      break;
+    }
+    case StyleKeyKind::kHeighteningMedium: {
+      std::string s;
+      if (section->ReadChoice(n, &s, {"gouache", "chalk"}))
+        *std::get<HeighteningMedium*>(field) = ParseHeighteningMedium(s);
       break;
     }
   }
@@ -65,6 +77,8 @@ void ReadKey(const StyleKey& key, JsonReader* section, Style* style) {
 
 const char* ShadingModelName(ShadingModel m) {
   switch (m) {
+    case ShadingModel::kMedia:
+      return "media";
     case ShadingModel::kCampelo:
       return "campelo";
     case ShadingModel::kPhong:
@@ -77,11 +91,16 @@ const char* ShadingModelName(ShadingModel m) {
   return "campelo";
 }
 
+const char* HeighteningMediumName(HeighteningMedium m) {
+  return m == HeighteningMedium::kChalk ? "chalk" : "gouache";
+}
+
 Style PresetStyle(const std::string& name) {
   Style style;
   style.name = name;
   if (name == "campelo") return style;
   if (name == "paper") {
+    style.shading.model = ShadingModel::kCampelo;
     style.paper.seed = 0;  // the first release's sheet, exactly
     style.paper.grain = 0.035f;
     style.paper.grain_scale_px = 2.5f;
@@ -137,6 +156,23 @@ bool Style::IsValid(std::string* why) const {
     return fail("lines.geometry_weight + lines.normal_depth_weight must be positive");
   }
   if (glm::length(light.direction) < 1e-6f) return fail("light.direction must not be zero");
+  // Every key in its schema range (a Style built in code, not read from a file, is checked too).
+  Style copy = *this;
+  for (const StyleKey& key : StyleKeys()) {
+    if (key.IsScalar()) {
+      const double v = GetStyleScalar(copy, key);
+      if (!(v >= key.lo && v <= key.hi))
+        return fail(std::string(key.key) + " = " + ShortestDecimal(v) + " is outside " +
+                    ShortestDecimal(key.lo) + "..." + ShortestDecimal(key.hi));
+    } else if (key.kind == StyleKeyKind::kColor) {
+      const glm::vec3 c = *std::get<glm::vec3*>(key.field(copy));
+      for (int i = 0; i < 3; ++i)
+        if (!(c[i] >= key.lo && c[i] <= key.hi))
+          return fail(std::string(key.key) + " component " + std::to_string(i) + " = " +
+                      ShortestDecimal(c[i]) + " is outside " + ShortestDecimal(key.lo) + "..." +
+                      ShortestDecimal(key.hi));
+    }
+  }
   return true;
 }
 
@@ -197,6 +233,8 @@ json StyleToJson(const Style& style) {
             slot = Vec(*p);
           else if constexpr (std::is_same_v<T, ShadingModel>)
             slot = ShadingModelName(*p);
+          else if constexpr (std::is_same_v<T, HeighteningMedium>)
+            slot = HeighteningMediumName(*p);
           else
             slot = *p;
         },

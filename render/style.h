@@ -11,6 +11,8 @@
 namespace campelo {
 
 enum class ShadingModel {
+  kMedia,    // the drawing media (§1.1.2): bistre wash below the paper, white heightening laid as
+             // strokes above it, through a tone table (render/tone_table.h)
   kCampelo,  // §3.4: ambient = paper at the darkest tone, diffuse intensity and specular as white
   kPhong,    // plain Phong with a white diffuse colour
   kToon,     // bi-tonal: paper or wash (the manner of "Sacrifício Pagão", the paper's Fig. 24)
@@ -51,7 +53,7 @@ struct LineStyle {
 };
 
 struct ShadingStyle {
-  ShadingModel model = ShadingModel::kCampelo;
+  ShadingModel model = ShadingModel::kMedia;
   float ambient_brightness = 0.55f;  // §3.4.1: the darkest tone of the drawing
   float diffuse = 0.24f;             // white added at N·L = 1 (lit regions mostly 0.6–0.8)
   // White gouache is laid where the light is strong: diffuse white = diffuse × (N·L)^exponent.
@@ -94,6 +96,58 @@ struct PaperStyle {
   bool operator==(const PaperStyle&) const = default;
 };
 
+// The media model's wash (render/wash.h): a transparent pigment multiplied over the paper where
+// the tone table puts shadow, laid in graded passes, darker at the edges of each pass, its
+// density varied by the pigment and settling in the paper's tooth (Bousseau et al., NPAR 2006;
+// Montesdeoca et al., 2017). Sizes in pixels at lines.reference_height_px.
+struct WashStyle {
+  // Transmittance of the fullest wash per channel (what it multiplies the paper by): warm
+  // bistre absorbs more blue than red.
+  glm::vec3 color{0.80f, 0.67f, 0.52f};
+  float depth = 0.62f;           // density in the deepest shadow, 0 none .. 1 the full colour
+  float threshold = 0.30f;       // N·L below which the wash begins
+  float softness = 0.65f;        // N·L range over which it grows from nothing to `depth`
+  int passes = 3;                // graded layers, each with its own edge; 1 = one smooth wash
+  float edge_darkening = 0.35f;  // extra pigment at the inner edge of each pass (share of density)
+  float pigment_variation = 0.18f;  // low-frequency unevenness of the density (share)
+  float granulation = 0.35f;        // pigment settling in the paper's tooth (share)
+  float cast_shadow = 0.75f;        // density in a cast shadow on a lit surface
+  float shadow_soften_px = 2.5f;    // sigma of the blur that softens cast-shadow edges
+
+  bool operator==(const WashStyle&) const = default;
+};
+
+enum class HeighteningMedium {
+  kGouache,  // opaque white laid with the brush: strokes cover the paper
+  kChalk,    // white chalk: strokes broken by the paper's tooth
+};
+
+// The media model's white heightening (render/heightening.h): strokes laid on the lit planes,
+// attached to the surface (seeds are samples of the mesh, so an orbit moves them with it), drawn
+// along the cross-contour direction, tapering, their density and opacity following the light;
+// plus white highlight lines on thin bright ridges (Lee et al., SIGGRAPH 2007). Sizes in pixels
+// at lines.reference_height_px.
+struct HeighteningStyle {
+  HeighteningMedium medium = HeighteningMedium::kGouache;
+  glm::vec3 color{0.98f, 0.97f, 0.93f};  // the white, slightly warm
+  float threshold = 0.45f;               // N·L above which heightening begins
+  float softness = 0.45f;                // N·L range over which it grows to full
+  float density = 1.0f;                  // share of the stroke seeds drawn at full light, 0..1
+  float spacing_px = 13.0f;              // mean distance between stroke seeds on the surface
+  float length_px = 28.0f;               // stroke length at full light
+  float width_px = 4.0f;                 // stroke width at its widest
+  float taper = 0.35f;            // share of the length over which each end narrows to a point
+  float opacity = 0.95f;          // of a stroke at full light
+  float hand_angle_deg = 60.0f;   // hatching direction where the surface faces the viewer
+                                  // (counter-clockwise from the image's x axis)
+  float hand_bias = 0.35f;        // how strongly the hand's direction bends the cross-contour one
+  float angle_jitter_deg = 6.0f;  // random turn of each stroke
+  float highlight_lines = 0.7f;   // opacity of the white ridge lines; 0 = none
+  float body = 0.04f;             // thin smooth white under the strokes at full light
+
+  bool operator==(const HeighteningStyle&) const = default;
+};
+
 struct LightStyle {
   // Direction toward the light in the reference camera frame (x right, y up, z toward the
   // viewer). Default §3.4.1: 45° above the horizontal, from the upper left and in front.
@@ -106,6 +160,8 @@ struct Style {
   ShadingStyle shading;
   ShadowStyle shadows;
   PaperStyle paper;
+  WashStyle wash;
+  HeighteningStyle heightening;
   LightStyle light;
 
   // False and an explanation naming the key when a value is out of range.
@@ -133,5 +189,6 @@ nlohmann::json StyleToJson(const Style& style);
 void SaveStyle(const Style& style, const std::string& path);
 
 const char* ShadingModelName(ShadingModel model);
+const char* HeighteningMediumName(HeighteningMedium medium);
 
 }  // namespace campelo

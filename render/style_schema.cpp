@@ -67,8 +67,10 @@ const std::vector<StyleKey> kKeys = {
      CAMPELO_FIELD(lines.ink_color)},
     // §3.4 shading.
     {"shading.model", K::kShadingModel, 0, 0, 0, 0,
-     "campelo (§3.4: paper at the darkest tone, white diffuse and specular), phong, toon "
-     "(bi-tonal paper or wash), flat (paper only)",
+     "media (the drawing media: bistre wash below the paper, white heightening as strokes "
+     "above it; the wash.* and heightening.* keys), campelo (§3.4 as written: paper at the "
+     "darkest tone, white diffuse and specular added), phong, toon (bi-tonal paper or wash), flat "
+     "(paper only)",
      CAMPELO_FIELD(shading.model)},
     {"shading.ambient_brightness", K::kNumber, 0, 1, 0, 1,
      "§3.4.1: the darkest tone of the drawing (luma)", CAMPELO_FIELD(shading.ambient_brightness)},
@@ -128,7 +130,79 @@ const std::vector<StyleKey> kKeys = {
      "ageing: share of the sheet covered by brown foxing spots; 0 = none",
      CAMPELO_FIELD(paper.foxing)},
     {"paper.seed", K::kInteger, 0, 1000000, 0, 0,
-     "the sheet's random seed: another seed, another piece of paper", CAMPELO_FIELD(paper.seed)},
+     "the drawing's random seed: the sheet, the wash's pigment and where the heightening strokes "
+     "lie; another seed, another piece of paper and another hand",
+     CAMPELO_FIELD(paper.seed)},
+    // The media model's wash (render/wash.h).
+    {"wash.color", K::kColor, 0, 1, 0, 0,
+     "transmittance of the fullest wash per channel (what it multiplies the paper by); warm "
+     "bistre absorbs more blue than red",
+     CAMPELO_FIELD(wash.color)},
+    {"wash.depth", K::kNumber, 0, 1, 0, 1,
+     "wash density in the deepest shadow: 0 none, 1 the full colour", CAMPELO_FIELD(wash.depth)},
+    {"wash.threshold", K::kNumber, -1, 1, -1, 1, "N·L below which the wash begins",
+     CAMPELO_FIELD(wash.threshold)},
+    {"wash.softness", K::kNumber, 0.01, 2, 0.01, 2,
+     "N·L range over which the wash grows from nothing to wash.depth",
+     CAMPELO_FIELD(wash.softness)},
+    {"wash.passes", K::kInteger, 1, 8, 1, 8,
+     "graded layers of wash, each with its own edge; 1 = one smooth wash",
+     CAMPELO_FIELD(wash.passes)},
+    {"wash.edge_darkening", K::kNumber, 0, 2, 0, 1,
+     "extra pigment at the inner edge of each pass, as a share of its density",
+     CAMPELO_FIELD(wash.edge_darkening)},
+    {"wash.pigment_variation", K::kNumber, 0, 1, 0, 0.6,
+     "low-frequency unevenness of the wash density (share)", CAMPELO_FIELD(wash.pigment_variation)},
+    {"wash.granulation", K::kNumber, 0, 1, 0, 1,
+     "pigment settling in the paper's tooth: share of the density varied by the grain",
+     CAMPELO_FIELD(wash.granulation)},
+    {"wash.cast_shadow", K::kNumber, 0, 1, 0, 1,
+     "wash density of a cast shadow falling on a lit surface", CAMPELO_FIELD(wash.cast_shadow)},
+    {"wash.shadow_soften_px", K::kNumber, 0, 64, 0, 10,
+     "sigma in pixels (at lines.reference_height_px) of the blur that softens cast-shadow edges",
+     CAMPELO_FIELD(wash.shadow_soften_px)},
+    // The media model's white heightening (render/heightening.h).
+    {"heightening.medium", K::kHeighteningMedium, 0, 0, 0, 0,
+     "gouache (opaque white laid with the brush) or chalk (strokes broken by the paper's tooth)",
+     CAMPELO_FIELD(heightening.medium)},
+    {"heightening.color", K::kColor, 0, 1, 0, 0, "the white (RGB, encoded)",
+     CAMPELO_FIELD(heightening.color)},
+    {"heightening.threshold", K::kNumber, -1, 1, -1, 1, "N·L above which heightening begins",
+     CAMPELO_FIELD(heightening.threshold)},
+    {"heightening.softness", K::kNumber, 0.01, 2, 0.01, 2,
+     "N·L range over which heightening grows to full", CAMPELO_FIELD(heightening.softness)},
+    {"heightening.density", K::kNumber, 0, 1, 0, 1, "share of the stroke seeds drawn at full light",
+     CAMPELO_FIELD(heightening.density)},
+    {"heightening.spacing_px", K::kNumber, 1, 256, 1, 20,
+     "mean distance in pixels (at lines.reference_height_px) between stroke seeds on the surface",
+     CAMPELO_FIELD(heightening.spacing_px)},
+    {"heightening.length_px", K::kNumber, 1, 512, 1, 60,
+     "stroke length in pixels (at lines.reference_height_px) at full light",
+     CAMPELO_FIELD(heightening.length_px)},
+    {"heightening.width_px", K::kNumber, 0.25, 32, 0.25, 5,
+     "stroke width in pixels (at lines.reference_height_px) at its widest",
+     CAMPELO_FIELD(heightening.width_px)},
+    {"heightening.taper", K::kNumber, 0, 0.5, 0, 0.5,
+     "share of the stroke's length over which each end narrows to a point",
+     CAMPELO_FIELD(heightening.taper)},
+    {"heightening.opacity", K::kNumber, 0, 1, 0, 1, "opacity of a stroke at full light",
+     CAMPELO_FIELD(heightening.opacity)},
+    {"heightening.hand_angle_deg", K::kNumber, -180, 180, -90, 90,
+     "hatching direction where the surface faces the viewer, degrees counter-clockwise from the "
+     "image's x axis",
+     CAMPELO_FIELD(heightening.hand_angle_deg)},
+    {"heightening.hand_bias", K::kNumber, 0, 10, 0, 2,
+     "how strongly the hand's direction bends the cross-contour direction (0: pure "
+     "cross-contour)",
+     CAMPELO_FIELD(heightening.hand_bias)},
+    {"heightening.angle_jitter_deg", K::kNumber, 0, 90, 0, 45,
+     "random turn of each stroke, degrees", CAMPELO_FIELD(heightening.angle_jitter_deg)},
+    {"heightening.highlight_lines", K::kNumber, 0, 1, 0, 1,
+     "opacity of the white lines on thin bright ridges; 0 = none",
+     CAMPELO_FIELD(heightening.highlight_lines)},
+    {"heightening.body", K::kNumber, 0, 1, 0, 1,
+     "thin smooth white laid under the strokes at full light (share of the white)",
+     CAMPELO_FIELD(heightening.body)},
     // §3.4.1 light.
     {"light.direction", K::kDirection, -1e3, 1e3, 0, 0,
      "toward the light in the reference camera frame (x right, y up, z toward the viewer); "
@@ -143,7 +217,9 @@ std::string Range(const StyleKey& k) {
     case K::kBool:
       return "true/false";
     case K::kShadingModel:
-      return "campelo/phong/toon/flat";
+      return "media/campelo/phong/toon/flat";
+    case K::kHeighteningMedium:
+      return "gouache/chalk";
     case K::kInteger:
       return std::to_string(int(k.lo)) + "..." + std::to_string(int(k.hi));
     default:
@@ -162,6 +238,7 @@ std::string ValueText(Style& s, const StyleKey& k) {
           return "[" + ShortestDecimal(p->x) + ", " + ShortestDecimal(p->y) + ", " +
                  ShortestDecimal(p->z) + "]";
         if constexpr (std::is_same_v<T, ShadingModel>) return ShadingModelName(*p);
+        if constexpr (std::is_same_v<T, HeighteningMedium>) return HeighteningMediumName(*p);
       },
       k.field(s));
 }

@@ -14,15 +14,16 @@
 namespace campelo {
 
 enum class StyleKeyKind {
-  kNumber,        // float in [lo, hi]
-  kInteger,       // int in [lo, hi]
-  kBool,          // true / false
-  kColor,         // RGB, each component in [lo, hi]
-  kDirection,     // 3-vector, components in [lo, hi], normalised on reading, never zero
-  kShadingModel,  // "campelo" | "phong" | "toon" | "flat"
+  kNumber,             // float in [lo, hi]
+  kInteger,            // int in [lo, hi]
+  kBool,               // true / false
+  kColor,              // RGB, each component in [lo, hi]
+  kDirection,          // 3-vector, components in [lo, hi], normalised on reading, never zero
+  kShadingModel,       // "media" | "campelo" | "phong" | "toon" | "flat"
+  kHeighteningMedium,  // "gouache" | "chalk"
 };
 
-using StyleField = std::variant<float*, int*, bool*, glm::vec3*, ShadingModel*>;
+using StyleField = std::variant<float*, int*, bool*, glm::vec3*, ShadingModel*, HeighteningMedium*>;
 
 struct StyleKey {
   const char* key;  // "lines.width_px": section, dot, name

@@ -124,12 +124,14 @@ struct RenderedHead {
   ProfileRegion region;
 };
 
-// bare_paper: the sheet without tooth or mottle.
-RenderedHead RenderIgea(const testing::TempDir& dir, bool bare_paper = false) {
+// The §3 render (the paper preset), for laying media over it by hand. sheet: the paper
+// section's keys to override, as JSON ("" = the preset's own faint sheet).
+RenderedHead RenderIgea(const testing::TempDir& dir, const std::string& sheet = "") {
   RenderJobOptions job;
-  if (bare_paper) {
-    job.style_path = dir.File("bare.json");
-    testing::WriteFile(job.style_path, R"({"paper": {"grain": 0, "mottle": 0}})");
+  job.preset = "paper";
+  if (!sheet.empty()) {
+    job.style_path = dir.File("sheet.json");
+    testing::WriteFile(job.style_path, R"({"paper": )" + sheet + "}");
   }
   job.mesh_path = testing::SharedPath("models/igea.ply");
   job.view.width = job.view.height = 512;
@@ -140,7 +142,7 @@ RenderedHead RenderIgea(const testing::TempDir& dir, bool bare_paper = false) {
   r.final_rgb = LoadScan(job.output_path).rgb;
   r.shading_luma = LumaOf(LoadScan(job.passes_dir + "/shading.png").rgb);
   r.mask = LoadMask(job.passes_dir + "/mask.png", 512, 512);
-  r.paper = Luma(PresetStyle("campelo").paper.color);
+  r.paper = Luma(PresetStyle("paper").paper.color);
   r.region = FigureCrop(r.mask);
   return r;
 }
@@ -199,7 +201,16 @@ TEST_F(EvaluateRenders, DrawingMediaMoveARenderTowardTheDrawings) {
 
   // Paper tooth and mottle laid over a render whose sheet has none, of the strength measured on
   // the drawings' blank paper; and the renderer's own default sheet against the bare one.
-  const RenderedHead bare = RenderIgea(dir, /*bare_paper=*/true);
+  const RenderedHead bare = RenderIgea(dir, R"({"grain": 0, "mottle": 0})");
+  // The campelo preset's sheet under the same §3 shading.
+  const PaperStyle sheet = PresetStyle("campelo").paper;
+  const RenderedHead default_sheet =
+      RenderIgea(dir, R"({"grain": )" + std::to_string(sheet.grain) + R"(, "grain_scale_px": )" +
+                          std::to_string(sheet.grain_scale_px) + R"(, "mottle": )" +
+                          std::to_string(sheet.mottle) + R"(, "mottle_scale_px": )" +
+                          std::to_string(sheet.mottle_scale_px) + R"(, "seed": )" +
+                          std::to_string(sheet.seed) + "}");
+  const auto default_sheet_scores = MeanScores(default_sheet.final_rgb, default_sheet.region);
   const double grain_sd = 0.06, mottle_sd = 0.8;  // measured after scaling: 0.009 and 0.011
   cv::Mat grain(512, 512, CV_32FC1), mottle(512, 512, CV_32FC1);
   cv::RNG(5).fill(grain, cv::RNG::NORMAL, 0.0, grain_sd);
@@ -213,9 +224,9 @@ TEST_F(EvaluateRenders, DrawingMediaMoveARenderTowardTheDrawings) {
   const auto with_grain = MeanScores(grained, bare.region);
   std::printf(
       "texture on bare paper %.2f, with grain laid over %.2f, with the default sheet %.2f\n",
-      bare_scores.at("texture"), with_grain.at("texture"), plain.at("texture"));
+      bare_scores.at("texture"), with_grain.at("texture"), default_sheet_scores.at("texture"));
   EXPECT_GT(with_grain.at("texture"), bare_scores.at("texture") + 0.3);
-  EXPECT_GT(plain.at("texture"), bare_scores.at("texture") + 0.3);
+  EXPECT_GT(default_sheet_scores.at("texture"), bare_scores.at("texture") + 0.3);
 }
 
 // A render crop that runs into the figure's shadow keeps the background's paper tone (the sheet

@@ -21,7 +21,7 @@ void CheckBounds(const Mesh& mesh, const glm::vec3& model_up, const std::string&
   view.model_up = model_up;
   view.default_elevation_deg = elevation;
   Renderer renderer(mesh);
-  const Style style;
+  const Style style = PresetStyle("paper");  // §3 as written (the media model has its own tests)
   const RenderPasses p = renderer.Render(view, style);
   const glm::vec3 light = LightToWorld(style, view.LightReferenceFor(renderer.bounds()));
   const GBuffer& g = p.gbuffer;

@@ -64,6 +64,14 @@ std::vector<std::pair<std::string, Image>> PassImages(const RenderPasses& passes
       {"mask.png", CoverageMask(passes.gbuffer)},
       {"depth.exr", std::move(depth)},
       {"normal.exr", std::move(normal)}};
+  // The media: wash density as the pigment on white (dark = dense), the white laid as white on
+  // black.
+  if (!passes.wash.pixels.empty()) {
+    Image wash = passes.wash;
+    for (float& v : wash.pixels) v = 1.0f - v;
+    images.emplace_back("wash.png", std::move(wash));
+    images.emplace_back("heightening.png", passes.heightening);
+  }
   if (!passes.paper.pixels.empty()) {
     // The bare sheet: the paper colour under its texture.
     Image sheet = passes.paper;

@@ -1,0 +1,235 @@
+#include "render/heightening.h"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/noise.h"
+#include "render/paper_texture.h"
+
+namespace campelo {
+namespace {
+
+// Salts of the per-seed random numbers.
+enum Salt : uint32_t {
+  kKeep = 0x1000,
+  kBaryU = 0x2000,
+  kBaryV = 0x3000,
+  kDensity = 0x4000,
+  kLength = 0x5000,
+  kAngle = 0x6000,
+  kBalance = 0x7000
+};
+
+uint32_t Mix(uint32_t face, uint32_t index, uint32_t salt, uint32_t seed) {
+  return HashWords(face, index * 0x10001u + salt, seed);
+}
+float Unit(uint32_t face, uint32_t index, uint32_t salt, uint32_t seed) {
+  return float(Mix(face, index, salt, seed) >> 8) * (1.0f / 16777216.0f);
+}
+
+}  // namespace
+
+void HeighteningSeeds(const Mesh& mesh, const GBuffer& g, const Camera& camera, const Image& share,
+                      const HeighteningStyle& style, uint32_t seed, float spacing_world,
+                      std::vector<StrokeSeed>* out) {
+  out->clear();
+  if (style.density <= 0 || !(spacing_world > 0)) return;
+  const std::vector<float>& areas = mesh.FaceAreas();
+  const CameraFrame frame = camera.Frame();
+  const float per_area = 1.0f / (spacing_world * spacing_world);
+  tbb::enumerable_thread_specific<std::vector<StrokeSeed>> local;
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, mesh.triangles.size(), 4096),
+      [&](const tbb::blocked_range<size_t>& range) {
+        std::vector<StrokeSeed>& found = local.local();
+        for (size_t f = range.begin(); f != range.end(); ++f) {
+          const float expected = areas[f] * per_area;
+          // Candidate k exists when k + 1 <= expected, or with the fractional remainder's
+          // probability: a prefix of one fixed list, so a zoom keeps the earlier points.
+          const uint32_t face = uint32_t(f);
+          for (uint32_t k = 0; float(k) < expected; ++k) {
+            if (float(k + 1) > expected && Unit(face, k, kKeep, seed) >= expected - float(k)) break;
+            float u = Unit(face, k, kBaryU, seed), v = Unit(face, k, kBaryV, seed);
+            if (u + v > 1.0f) u = 1.0f - u, v = 1.0f - v;
+            const glm::uvec3& t = mesh.triangles[f];
+            const glm::vec3 p = mesh.positions[t.x] +
+                                u * (mesh.positions[t.y] - mesh.positions[t.x]) +
+                                v * (mesh.positions[t.z] - mesh.positions[t.x]);
+            const glm::vec3 q = frame.Project(p);
+            if (!(q.z > 0) && !frame.ortho) continue;
+            const int x = int(std::floor(q.x)), y = int(std::floor(q.y));
+            if (x < 0 || y < 0 || x >= g.width || y >= g.height) continue;
+            const size_t i = g.Index(x, y);
+            if (g.prim[i] == kNoFace) continue;
+            // Visible: on the face the pixel sees, or within a couple of pixels of its depth.
+            if (g.prim[i] != face && std::abs(g.depth[i] - q.z) > 2.0f * frame.PixelWorldSize(q.z))
+              continue;
+            const float s = share.pixels[i];
+            // Density grows faster than the light: white gathers on the most lit planes.
+            if (s <= 0.0f || Unit(face, k, kDensity, seed) >= style.density * s * s) continue;
+            found.push_back({face, k, glm::vec2(q.x, q.y), s});
+          }
+        }
+      });
+  for (const auto& part : local) out->insert(out->end(), part.begin(), part.end());
+  std::sort(out->begin(), out->end(), [](const StrokeSeed& a, const StrokeSeed& b) {
+    return a.face != b.face ? a.face < b.face : a.index < b.index;
+  });
+}
+
+void TraceHeighteningStrokes(const std::vector<StrokeSeed>& seeds, const GBuffer& g,
+                             const Camera& camera, const Image& share, const Image& light,
+                             const HeighteningStyle& style, uint32_t seed, float scale,
+                             std::vector<Stroke>* out) {
+  out->assign(seeds.size(), Stroke{});
+  const CameraFrame frame = camera.Frame();
+  const float hand_angle = glm::radians(style.hand_angle_deg);
+  const glm::vec2 hand(std::cos(hand_angle), -std::sin(hand_angle));  // image y points down
+  // The light's gradient that counts as a form (below it the hand's angle takes over): N·L
+  // changing by 2 over a quarter of the image height.
+  const float strong = 8.0f / float(g.height);
+  // The field at a pixel: false off the figure.
+  auto field = [&](int x, int y, glm::vec2* dir, glm::vec3* normal) {
+    if (x < 1 || y < 1 || x >= g.width - 1 || y >= g.height - 1) return false;
+    const size_t i = g.Index(x, y);
+    if (g.prim[i] == kNoFace) return false;
+    const float* p = &light.pixels[2 * i];
+    const size_t row = 2 * size_t(g.width);
+    const glm::vec2 gradient(0.5f * (p[2] - p[-2]), 0.5f * (p[row] - p[-row]));
+    const float magnitude = glm::length(gradient);
+    const glm::vec2 along =
+        magnitude > 1e-9f ? glm::vec2(-gradient.y, gradient.x) / magnitude : hand;
+    const glm::vec2 h = glm::dot(along, hand) < 0 ? -hand : hand;
+    const glm::vec2 d = std::min(1.0f, magnitude / strong) * along + style.hand_bias * h;
+    const float len = glm::length(d);
+    *dir = len > 1e-5f ? d / len : hand;
+    *normal = g.normal[i];
+    return true;
+  };
+  tbb::parallel_for(size_t(0), seeds.size(), [&](size_t s) {
+    const StrokeSeed& sd = seeds[s];
+    const float jitter = glm::radians(style.angle_jitter_deg) *
+                         (2.0f * Unit(sd.face, sd.index, kAngle, seed) - 1.0f);
+    const float cj = std::cos(jitter), sj = std::sin(jitter);
+    auto turn = [&](glm::vec2 d) { return glm::vec2(cj * d.x - sj * d.y, sj * d.x + cj * d.y); };
+    const float length = style.length_px * scale * (0.55f + 0.45f * sd.share) *
+                         (0.7f + 0.6f * Unit(sd.face, sd.index, kLength, seed));
+    // The seed splits the length unevenly, so strokes do not all centre on their seeds.
+    const float balance = 0.3f + 0.4f * Unit(sd.face, sd.index, kBalance, seed);
+    glm::vec2 d0;
+    glm::vec3 n0;
+    if (!field(int(sd.pixel.x), int(sd.pixel.y), &d0, &n0)) return;
+    d0 = turn(d0);
+    const float depth0 = g.depth[g.Index(int(sd.pixel.x), int(sd.pixel.y))];
+    const float step = 1.0f;
+    std::vector<glm::vec2> halves[2];
+    for (int side = 0; side < 2; ++side) {
+      glm::vec2 p = sd.pixel, d = side ? -d0 : d0;
+      const float reach = (side ? 1.0f - balance : balance) * length;
+      float depth = depth0;
+      for (float travelled = 0; travelled + step <= reach; travelled += step) {
+        glm::vec2 nd;
+        glm::vec3 n;
+        const glm::vec2 next = p + step * d;
+        if (!field(int(next.x), int(next.y), &nd, &n)) break;
+        const size_t i = g.Index(int(next.x), int(next.y));
+        // Stop where the surface folds away or jumps in depth, or the light fades.
+        if (glm::dot(n, n0) < 0.6f) break;
+        if (std::abs(g.depth[i] - depth) > 3.0f * frame.PixelWorldSize(depth)) break;
+        if (share.pixels[i] < 0.3f * sd.share) break;
+        nd = turn(nd);
+        if (glm::dot(nd, d) < 0) nd = -nd;
+        d = glm::normalize(d + 0.5f * (nd - d));  // follow the field, smoothly
+        p = next, depth = g.depth[i];
+        halves[side].push_back(p);
+      }
+    }
+    Stroke& stroke = (*out)[s];
+    stroke.points.assign(halves[1].rbegin(), halves[1].rend());
+    stroke.points.push_back(sd.pixel);
+    stroke.points.insert(stroke.points.end(), halves[0].begin(), halves[0].end());
+    if (stroke.points.size() < 2) {  // a touch: one step either way
+      stroke.points = {sd.pixel - 0.75f * d0, sd.pixel + 0.75f * d0};
+    }
+    std::vector<float> arc(stroke.points.size(), 0.0f);
+    for (size_t k = 1; k < arc.size(); ++k)
+      arc[k] = arc[k - 1] + glm::length(stroke.points[k] - stroke.points[k - 1]);
+    const float width = std::max(style.width_px * scale, 0.35f) * (0.7f + 0.3f * sd.share);
+    TaperWidths(arc, width, style.taper, &stroke.widths);
+    stroke.opacity = style.opacity * (0.35f + 0.65f * sd.share);
+  });
+  out->erase(
+      std::remove_if(out->begin(), out->end(), [](const Stroke& s) { return s.points.size() < 2; }),
+      out->end());
+}
+
+void SmoothLight(const GBuffer& g, const Image& light, float sigma_px, Image* smooth,
+                 Image* scratch) {
+  smooth->Resize(g.width, g.height, 2);
+  for (size_t i = 0; i < light.pixels.size(); ++i) {
+    smooth->pixels[2 * i] = light.pixels[i] * g.coverage[i];
+    smooth->pixels[2 * i + 1] = g.coverage[i];
+  }
+  GaussianBlur(*smooth, sigma_px, scratch, smooth);  // in place: the passes run one by one
+  for (size_t i = 0; i < light.pixels.size(); ++i)
+    smooth->pixels[2 * i] /= std::max(smooth->pixels[2 * i + 1], 1e-3f);
+}
+
+void HighlightLines(const Image& smooth, const HeighteningStyle& style, float sigma_px,
+                    Image* out) {
+  const int w = smooth.width, h = smooth.height;
+  out->Reset(w, h, 1, 0.0f);
+  if (style.highlight_lines <= 0) return;
+  const float s2 = sigma_px * sigma_px;
+  const float lit = style.threshold + 0.5f * style.softness;
+  const size_t row = 2 * size_t(w);
+  tbb::parallel_for(1, h - 1, [&](int y) {
+    for (int x = 1; x < w - 1; ++x) {
+      const size_t i = size_t(y) * w + x;
+      const float* p = &smooth.pixels[2 * i];
+      if (p[1] < 0.97f) continue;  // near the silhouette: a step, not a ridge
+      const float c = p[0];
+      if (c < lit) continue;
+      const float dxx = p[2] - 2 * c + p[-2], dyy = p[row] - 2 * c + p[-row];
+      const float dxy = 0.25f * (p[row + 2] - p[row - 2] - p[-row + 2] + p[-row - 2]);
+      const float lambda =
+          0.5f * (dxx + dyy) - std::sqrt(0.25f * (dxx - dyy) * (dxx - dyy) + dxy * dxy);
+      const float ridge = -lambda * s2;  // scale-normalised downward curvature
+      out->pixels[i] =
+          style.highlight_lines * Smoothstep(0.05f, 0.12f, ridge) * Smoothstep(lit, lit + 0.3f, c);
+    }
+  });
+}
+
+void LayHeightening(const Mesh& mesh, const GBuffer& g, const Camera& camera, const Image& share,
+                    const Image& light, const Style& style, float scale, float reference_depth,
+                    HeighteningBuffers* buf, std::vector<Stroke>* strokes, Image* coverage) {
+  const HeighteningStyle& hs = style.heightening;
+  const uint32_t seed = uint32_t(style.paper.seed);
+  coverage->Reset(g.width, g.height, 1, 0.0f);
+  const float spacing_world = hs.spacing_px * scale * camera.PixelWorldSize(reference_depth);
+  const float sigma = std::max(1.5f * scale, 0.7f);
+  SmoothLight(g, light, sigma, &buf->smooth_light, &buf->scratch);
+  HeighteningSeeds(mesh, g, camera, share, hs, seed, spacing_world, &buf->seeds);
+  TraceHeighteningStrokes(buf->seeds, g, camera, share, buf->smooth_light, hs, seed, scale,
+                          strokes);
+  RasterizeStrokes(*strokes, coverage);
+  HighlightLines(buf->smooth_light, hs, sigma, &buf->ridges);
+  const float grain_inv = 1.0f / std::max(style.paper.grain_scale_px * scale, 1e-3f);
+  const bool chalk = hs.medium == HeighteningMedium::kChalk;
+  tbb::parallel_for(0, g.height, [&](int y) {
+    for (int x = 0; x < g.width; ++x) {
+      const size_t i = g.Index(x, y);
+      if (g.prim[i] == kNoFace) continue;
+      float c = std::max({coverage->pixels[i], buf->ridges.pixels[i], hs.body * share.pixels[i]});
+      // Chalk catches on the tooth's ridges and skips its valleys.
+      if (chalk) c *= Smoothstep(-0.45f, 0.35f, PaperTooth(float(x), float(y), grain_inv, seed));
+      coverage->pixels[i] = c;
+    }
+  });
+}
+
+}  // namespace campelo

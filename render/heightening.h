@@ -1,0 +1,82 @@
+// Stage 3 of Renderer::Render for the media model: white heightening (paper §1.1.2: light is
+// white gouache laid with the brush on the lit planes, as hatching and short touches), in the
+// manner of Praun et al., "Real-time hatching" (SIGGRAPH 2001) — strokes whose density follows
+// the tone and that are attached to the surface — with directions as in Hertzmann & Zorin,
+// "Illustrating smooth surfaces" (SIGGRAPH 2000), and white highlight lines on thin bright
+// ridges after Lee, Markosian, Lee & Hughes, "Line drawings via abstracted shading" (SIGGRAPH
+// 2007).
+//
+// Seeds are samples of the mesh surface: face f holds area/spacing² candidate points at hashed
+// barycentric coordinates, so an orbit or a zoom keeps the same points where they were (a
+// zoom adds or drops candidates at the end of each face's list). A seed is drawn when it is
+// visible and its hashed threshold lies under the heightening share there (density follows the
+// light). From it a stroke is traced in the image along the direction field and its width
+// tapered at both ends.
+//
+// The direction field is the tangent of the isophotes (the lines of equal N·L) in the image:
+// strokes wrap around the lit form, along the ridge of a nose, around the ball of a cheek,
+// concentric about a sphere's highlight, as heightening laid with the brush is; where the light
+// is even (a plane) the hand's own hatching angle takes over. It is chosen over projected
+// principal-curvature directions (Hertzmann & Zorin) because it comes from the G-buffer at the
+// cost of one blur, is attached to the surface (the light is fixed to the world, so an orbit
+// carries the isophotes with the model), and stays smooth on laser scans, whose per-vertex
+// curvature directions are noisy at a million triangles; and over the cross-contour direction
+// (the projected normal), which was tried and makes strokes radiate from the middle of every
+// rounded form like spines.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/image.h"
+#include "render/camera.h"
+#include "render/gbuffer.h"
+#include "render/mesh.h"
+#include "render/stroke_raster.h"
+#include "render/style.h"
+
+namespace campelo {
+
+struct StrokeSeed {
+  uint32_t face = 0, index = 0;  // the index-th candidate point of the face
+  glm::vec2 pixel{0.0f};         // where it lies in the image
+  float share = 0;               // the heightening share there
+};
+
+// The visible, lit seeds, sorted by (face, index). share: H×W heightening share (ToneImage).
+// spacing_world: the mean distance between candidate points on the surface, world units.
+void HeighteningSeeds(const Mesh& mesh, const GBuffer& gbuffer, const Camera& camera,
+                      const Image& share, const HeighteningStyle& style, uint32_t seed,
+                      float spacing_world, std::vector<StrokeSeed>* out);
+
+// One stroke per seed, traced along the direction field in both directions for half its length
+// each, stopping where the light fades, the figure ends or the surface folds away.
+// smooth_light: H×W N·L blurred within the figure (SmoothLight).
+void TraceHeighteningStrokes(const std::vector<StrokeSeed>& seeds, const GBuffer& gbuffer,
+                             const Camera& camera, const Image& share, const Image& smooth_light,
+                             const HeighteningStyle& style, uint32_t seed, float scale,
+                             std::vector<Stroke>* out);
+
+// N·L blurred with sigma_px inside the figure (normalised by the blurred coverage), and the
+// blurred coverage. light: H×W N·L. smooth: H×W×2 (smoothed light, coverage).
+void SmoothLight(const GBuffer& gbuffer, const Image& light, float sigma_px, Image* smooth,
+                 Image* scratch);
+
+// White lines on thin bright ridges of the light term: where the largest downward curvature of
+// the smoothed N·L is strong on a lit part of the figure. out: H×W line opacity 0..1.
+void HighlightLines(const Image& smooth_light, const HeighteningStyle& style, float sigma_px,
+                    Image* out);
+
+// The whole stage: seeds → strokes → coverage, with the smooth body and the highlight lines.
+// reference_depth: the view depth of the model's centre (the seed spacing is measured there,
+// so it does not change as the camera orbits). coverage: H×W white opacity 0..1.
+struct HeighteningBuffers {
+  std::vector<StrokeSeed> seeds;
+  Image smooth_light, ridges, scratch;
+};
+void LayHeightening(const Mesh& mesh, const GBuffer& gbuffer, const Camera& camera,
+                    const Image& share, const Image& light, const Style& style, float scale,
+                    float reference_depth, HeighteningBuffers* buffers,
+                    std::vector<Stroke>* strokes, Image* coverage);
+
+}  // namespace campelo

@@ -1,0 +1,41 @@
+// Stage 3 of Renderer::Render for the media model: the tone table, in the manner of X-Toon
+// (Barla, Thollot & Markosian, NPAR 2006) — a 2-D table indexed by the light term N·L and the
+// cast shadow that gives each pixel its share of each medium of a drawing on toned paper
+// (paper §1.1.2): wash below the paper's tone, bare paper in the middle values, white
+// heightening above. The table replaces the §3.4 ambient floor: tones are graded, and the wash
+// is laid in `wash.passes` layers, each with a soft edge of its own.
+#pragma once
+
+#include <vector>
+
+#include "core/image.h"
+#include "render/gbuffer.h"
+#include "render/style.h"
+
+namespace campelo {
+
+struct ToneEntry {
+  float wash = 0;         // wash density, 0 none .. wash.depth
+  float heightening = 0;  // share of full heightening, 0 none .. 1
+};
+
+class ToneTable {
+ public:
+  static constexpr int kLightBins = 129;  // N·L from -1 to 1
+  static constexpr int kShadowBins = 17;  // cast shadow from 0 (lit) to 1
+
+  explicit ToneTable(const Style& style);
+  // Bilinear lookup. n_dot_l in [-1, 1], shadow in [0, 1] (clamped).
+  ToneEntry Lookup(float n_dot_l, float shadow) const;
+
+ private:
+  std::vector<ToneEntry> table_;  // kShadowBins rows of kLightBins
+};
+
+// The media's shares per pixel. to_light: unit world direction toward the light; shadow: H×W
+// cast-shadow share (already softened). wash, heightening: H×W, zero on the background.
+// light: H×W N·L (for the highlight lines), zero on the background.
+void ToneImage(const GBuffer& gbuffer, const glm::vec3& to_light, const Image& shadow,
+               const ToneTable& table, Image* wash, Image* heightening, Image* light);
+
+}  // namespace campelo
