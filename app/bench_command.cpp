@@ -28,6 +28,9 @@ Action AddBenchCommand(CLI::App& app) {
   sub->add_option("--size", f->size, "WIDTHxHEIGHT")->capture_default_str();
   sub->add_option("--frames", f->options.frames, "frames of the orbit")->capture_default_str();
   sub->add_option("--model-up", f->model_up, "the model's up axis")->capture_default_str();
+  sub->add_option("--preset", f->options.preset, "the style timed: campelo | paper | ...")
+      ->capture_default_str();
+  sub->add_option("--style", f->options.style_path, "style JSON (wins over --preset)");
   sub->add_flag("--json", f->json, "print JSON");
   return [f]() {
     BenchOptions o = f->options;

@@ -69,11 +69,12 @@ Action AddRenderCommand(CLI::App& app) {
     std::printf("  load %.1f ms, BVH + adjacency %.1f ms, frame %.1f ms\n", s.load_ms, s.bvh_ms,
                 t.total_ms);
     std::printf(
-        "  stages: gbuffer %.1f, shadow map %.1f, pcf %.1f, shading %.1f, object lines %.1f, "
-        "image lines %.1f, composite %.1f ms\n",
-        t.gbuffer_ms, t.shadow_map_ms, t.pcf_ms, t.shading_ms, t.object_lines_ms, t.image_lines_ms,
-        t.composite_ms);
-    std::printf("  %zu visible line segments\n", s.visible_segments);
+        "  stages: gbuffer %.1f, shadow map %.1f, pcf %.1f, shading %.1f, heightening %.1f, "
+        "object lines %.1f, image lines %.1f, composite %.1f ms\n",
+        t.gbuffer_ms, t.shadow_map_ms, t.pcf_ms, t.shading_ms, t.heightening_ms, t.object_lines_ms,
+        t.image_lines_ms, t.composite_ms);
+    std::printf("  %zu visible line segments, %zu heightening strokes\n", s.visible_segments,
+                s.heightening_strokes);
     for (const std::string& path : s.written) std::printf("  wrote %s\n", path.c_str());
     return 0;
   };

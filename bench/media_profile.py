@@ -79,6 +79,9 @@ def main():
     ap.add_argument("--json", default="")
     ap.add_argument("--check", action="store_true", help="exit 1 when a render leaves a range")
     a = ap.parse_args()
+    if not os.path.isdir(os.path.join(a.shared, "models")):
+        print(f"{a.shared}: no shared data; skipped", file=sys.stderr)
+        return 77
     extra = ["--style", a.style] if a.style else []
     drawing_rows = heads(a.campelo, a.shared)
     render_rows = renders(a.campelo, a.shared, [int(s) for s in a.sizes.split(",")], a.preset,

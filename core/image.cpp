@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
 #include "core/file_util.h"
@@ -56,41 +57,31 @@ Image ReadImage(const std::string& path) {
 
 void GaussianBlur(const Image& image, float sigma, Image* scratch, Image* out) {
   if (sigma <= 0.0f) {
-    *out = image;
+    if (out != &image) *out = image;
     return;
   }
+  // The kernel is cut at 3 sigma; edges are clamped (replicated). OpenCV's separable filter
+  // runs vectorised and in parallel.
   const int radius = std::max(1, int(std::ceil(3.0f * sigma)));
-  std::vector<float> kernel(2 * radius + 1);
-  float sum = 0.0f;
-  for (int k = -radius; k <= radius; ++k) {
-    sum += kernel[k + radius] = std::exp(-0.5f * k * k / (sigma * sigma));
-  }
-  for (float& k : kernel) k /= sum;
+  const cv::Mat kernel = cv::getGaussianKernel(2 * radius + 1, sigma, CV_32F);
   const int w = image.width, h = image.height, c = image.channels;
-  scratch->Resize(w, h, c);
-  out->Resize(w, h, c);
-  const float* src = image.pixels.data();
-  float* tmp = scratch->pixels.data();
-  float* dst = out->pixels.data();
-  tbb::parallel_for(0, h, [&](int y) {
-    const float* row = src + size_t(y) * w * c;
-    float* out_row = tmp + size_t(y) * w * c;
-    for (int x = 0; x < w; ++x)
-      for (int ch = 0; ch < c; ++ch) {
-        float acc = 0.0f;
-        for (int k = -radius; k <= radius; ++k)
-          acc += kernel[k + radius] * row[std::clamp(x + k, 0, w - 1) * c + ch];
-        out_row[x * c + ch] = acc;
-      }
-  });
-  tbb::parallel_for(0, h, [&](int y) {
-    float* out_row = dst + size_t(y) * w * c;
-    for (int i = 0; i < w * c; ++i) out_row[i] = 0.0f;
-    for (int k = -radius; k <= radius; ++k) {
-      const float* row = tmp + size_t(std::clamp(y + k, 0, h - 1)) * w * c;
-      const float weight = kernel[k + radius];
-      for (int i = 0; i < w * c; ++i) out_row[i] += weight * row[i];
-    }
+  const Image* input = &image;
+  if (out == &image) {  // in place: filter from a copy
+    *scratch = image;
+    input = scratch;
+  } else {
+    out->Resize(w, h, c);
+  }
+  const cv::Mat src(h, w, CV_32FC(c), const_cast<float*>(input->pixels.data()));
+  cv::Mat dst(h, w, CV_32FC(c), out->pixels.data());
+  // Bands of rows in parallel: a band's filter reads the rows around it from the whole image
+  // (an OpenCV ROI keeps its parent), so the bands join seamlessly.
+  constexpr int kBand = 64;
+  tbb::parallel_for(0, (h + kBand - 1) / kBand, [&](int band) {
+    const cv::Range rows(band * kBand, std::min(h, (band + 1) * kBand));
+    cv::Mat band_dst = dst.rowRange(rows);
+    cv::sepFilter2D(src.rowRange(rows), band_dst, CV_32F, kernel, kernel, cv::Point(-1, -1), 0,
+                    cv::BORDER_REPLICATE);
   });
 }
 

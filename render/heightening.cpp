@@ -169,13 +169,15 @@ void TraceHeighteningStrokes(const std::vector<StrokeSeed>& seeds, const GBuffer
 void SmoothLight(const GBuffer& g, const Image& light, float sigma_px, Image* smooth,
                  Image* scratch) {
   smooth->Resize(g.width, g.height, 2);
-  for (size_t i = 0; i < light.pixels.size(); ++i) {
+  const size_t n = light.pixels.size();
+  tbb::parallel_for(size_t(0), n, [&](size_t i) {
     smooth->pixels[2 * i] = light.pixels[i] * g.coverage[i];
     smooth->pixels[2 * i + 1] = g.coverage[i];
-  }
-  GaussianBlur(*smooth, sigma_px, scratch, smooth);  // in place: the passes run one by one
-  for (size_t i = 0; i < light.pixels.size(); ++i)
+  });
+  GaussianBlur(*smooth, sigma_px, scratch, smooth);
+  tbb::parallel_for(size_t(0), n, [&](size_t i) {
     smooth->pixels[2 * i] /= std::max(smooth->pixels[2 * i + 1], 1e-3f);
+  });
 }
 
 void HighlightLines(const Image& smooth, const HeighteningStyle& style, float sigma_px,
@@ -184,7 +186,7 @@ void HighlightLines(const Image& smooth, const HeighteningStyle& style, float si
   out->Reset(w, h, 1, 0.0f);
   if (style.highlight_lines <= 0) return;
   const float s2 = sigma_px * sigma_px;
-  const float lit = style.threshold + 0.5f * style.softness;
+  const float lit = style.threshold;
   const size_t row = 2 * size_t(w);
   tbb::parallel_for(1, h - 1, [&](int y) {
     for (int x = 1; x < w - 1; ++x) {
@@ -198,8 +200,8 @@ void HighlightLines(const Image& smooth, const HeighteningStyle& style, float si
       const float lambda =
           0.5f * (dxx + dyy) - std::sqrt(0.25f * (dxx - dyy) * (dxx - dyy) + dxy * dxy);
       const float ridge = -lambda * s2;  // scale-normalised downward curvature
-      out->pixels[i] =
-          style.highlight_lines * Smoothstep(0.05f, 0.12f, ridge) * Smoothstep(lit, lit + 0.3f, c);
+      out->pixels[i] = style.highlight_lines * Smoothstep(0.015f, 0.04f, ridge) *
+                       Smoothstep(lit, lit + style.softness, c);
     }
   });
 }

@@ -70,11 +70,16 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
 
   const float scale = float(h) / style.lines.reference_height_px;
   if (style.shading.model == ShadingModel::kMedia) {
-    soft_shadow_ = passes.shadow;
-    SoftenShadow(g, style.wash.shadow_soften_px * scale, &soft_shadow_, &blurred_, &scratch_);
+    SoftenShadow(g, style.wash.shadow_soften_px * scale, passes.shadow, &soft_shadow_, &blurred_,
+                 &scratch_);
     const ToneTable table(style);
     ToneImage(g, to_light, soft_shadow_, table, &passes.wash, &passes.heightening_share, &light_);
-    WorkWash(g, style, scale, &passes.wash, &blurred_, &scratch_);
+    const auto key = std::make_tuple(style.wash, style.paper, w, h, scale);
+    if (!wash_texture_key_ || !(*wash_texture_key_ == key)) {
+      MakeWashTexture(style, scale, w, h, &wash_texture_);
+      wash_texture_key_ = key;
+    }
+    WorkWash(g, style, scale, wash_texture_, &passes.wash, &blurred_, &scratch_);
     WashOverPaper(g, passes.wash, style, &passes.shading);
     t.shading_ms = clock.LapMs();
     const float reference_depth = camera.Frame().Project(bounds_.Center()).z;

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <optional>
+#include <tuple>
 
 #include "core/image.h"
 #include "render/camera.h"
@@ -85,6 +86,9 @@ class Renderer {
   std::vector<RayHit> hits_;
   Image blurred_, scratch_, light_, soft_shadow_;
   HeighteningBuffers heightening_buffers_;
+  // The wash's pigment texture and what it was made for.
+  Image wash_texture_;
+  std::optional<std::tuple<WashStyle, PaperStyle, int, int, float>> wash_texture_key_;
   // What passes_.paper was made for: the sheet's keys and the image size.
   std::optional<PaperStyle> paper_style_;
   int paper_width_ = 0, paper_height_ = 0;

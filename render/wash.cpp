@@ -10,47 +10,66 @@
 
 namespace campelo {
 
-void SoftenShadow(const GBuffer& g, float sigma_px, Image* shadow, Image* a, Image* b) {
-  if (sigma_px < 0.3f) return;
+void SoftenShadow(const GBuffer& g, float sigma_px, const Image& shadow, Image* out, Image* a,
+                  Image* b) {
+  const size_t n = shadow.pixels.size();
+  const bool any =
+      std::any_of(shadow.pixels.begin(), shadow.pixels.end(), [](float v) { return v > 0.0f; });
+  if (sigma_px < 0.3f || !any) {
+    *out = shadow;
+    return;
+  }
   // One blur of (shadow × coverage, coverage): their ratio is the figure's own average.
   a->Resize(g.width, g.height, 2);
-  for (size_t i = 0; i < shadow->pixels.size(); ++i) {
-    a->pixels[2 * i] = shadow->pixels[i] * g.coverage[i];
+  tbb::parallel_for(size_t(0), n, [&](size_t i) {
+    a->pixels[2 * i] = shadow.pixels[i] * g.coverage[i];
     a->pixels[2 * i + 1] = g.coverage[i];
-  }
-  GaussianBlur(*a, sigma_px, b, a);  // in place: the first pass reads all before the second
-  for (size_t i = 0; i < shadow->pixels.size(); ++i) {
-    if (g.prim[i] == kNoFace) continue;
-    shadow->pixels[i] =
-        std::clamp(a->pixels[2 * i] / std::max(a->pixels[2 * i + 1], 1e-3f), 0.0f, 1.0f);
-  }
+  });
+  GaussianBlur(*a, sigma_px, b, a);
+  out->Resize(g.width, g.height, 1);
+  tbb::parallel_for(size_t(0), n, [&](size_t i) {
+    out->pixels[i] =
+        g.prim[i] == kNoFace
+            ? 0.0f
+            : std::clamp(a->pixels[2 * i] / std::max(a->pixels[2 * i + 1], 1e-3f), 0.0f, 1.0f);
+  });
 }
 
-void WorkWash(const GBuffer& g, const Style& style, float scale, Image* density, Image* a,
-              Image* b) {
+void MakeWashTexture(const Style& style, float scale, int width, int height, Image* out) {
   const WashStyle& w = style.wash;
-  const PaperStyle& p = style.paper;
+  const float variation_inv = 1.0f / std::max(60.0f * scale, 1e-3f);
+  const float grain_inv = 1.0f / std::max(style.paper.grain_scale_px * scale, 1e-3f);
+  const uint32_t seed = uint32_t(style.paper.seed);
+  out->Resize(width, height, 1);
+  tbb::parallel_for(0, height, [&](int y) {
+    for (int x = 0; x < width; ++x) {
+      float f = 1.0f;
+      if (w.pigment_variation > 0) {
+        const float n = 0.7f * ValueNoise(x * variation_inv, y * variation_inv, seed + 811) +
+                        0.3f * ValueNoise(3 * x * variation_inv, 3 * y * variation_inv, seed + 812);
+        f *= 1.0f + w.pigment_variation * n;
+      }
+      // More pigment in the tooth's valleys (where the sheet's texture is darker).
+      if (w.granulation > 0)
+        f *= 1.0f - w.granulation * PaperTooth(float(x), float(y), grain_inv, seed);
+      out->pixels[size_t(y) * width + x] = f;
+    }
+  });
+}
+
+void WorkWash(const GBuffer& g, const Style& style, float scale, const Image& texture,
+              Image* density, Image* a, Image* b) {
+  const WashStyle& w = style.wash;
   // The inner edge of each pass: where the density exceeds its neighbourhood's.
   const bool edges = w.edge_darkening > 0;
   if (edges) GaussianBlur(*density, std::max(2.0f * scale, 0.7f), b, a);
-  const float variation_inv = 1.0f / std::max(60.0f * scale, 1e-3f);
-  const float grain_inv = 1.0f / std::max(p.grain_scale_px * scale, 1e-3f);
-  const uint32_t seed = uint32_t(p.seed);
   tbb::parallel_for(0, g.height, [&](int y) {
     for (int x = 0; x < g.width; ++x) {
       const size_t i = g.Index(x, y);
       float d = density->pixels[i];
       if (g.prim[i] == kNoFace || d <= 0.0f) continue;
       if (edges) d += 2.0f * w.edge_darkening * std::max(d - a->pixels[i], 0.0f);
-      if (w.pigment_variation > 0) {
-        const float n = 0.7f * ValueNoise(x * variation_inv, y * variation_inv, seed + 811) +
-                        0.3f * ValueNoise(3 * x * variation_inv, 3 * y * variation_inv, seed + 812);
-        d *= 1.0f + w.pigment_variation * n;
-      }
-      // More pigment in the tooth's valleys (where the sheet's texture is darker).
-      if (w.granulation > 0)
-        d *= 1.0f - w.granulation * PaperTooth(float(x), float(y), grain_inv, seed);
-      density->pixels[i] = std::clamp(d, 0.0f, 1.0f);
+      density->pixels[i] = std::clamp(d * texture.pixels[i], 0.0f, 1.0f);
     }
   });
 }

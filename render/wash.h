@@ -15,15 +15,19 @@ namespace campelo {
 
 // Softens the cast-shadow edges: a Gaussian blur of sigma_px restricted to the figure
 // (normalised by the blurred coverage, so the background does not lighten the rim).
-// shadow: H×W in [0, 1], in place. scratch: reused buffers.
-void SoftenShadow(const GBuffer& gbuffer, float sigma_px, Image* shadow, Image* scratch_a,
-                  Image* scratch_b);
+// shadow: H×W in [0, 1]; out: H×W. scratch: reused buffers.
+void SoftenShadow(const GBuffer& gbuffer, float sigma_px, const Image& shadow, Image* out,
+                  Image* scratch_a, Image* scratch_b);
 
-// density: H×W from ToneImage, in place: edge darkening, pigment variation, granulation.
-// scale: image height over lines.reference_height_px. The noises are fixed to the sheet (as the
-// paper's texture is) and seeded by paper.seed.
-void WorkWash(const GBuffer& gbuffer, const Style& style, float scale, Image* density,
-              Image* scratch_a, Image* scratch_b);
+// The pigment's own texture: H×W factors on the density, (1 + variation × low-frequency noise)
+// × (1 − granulation × the paper's tooth). Fixed to the sheet (as the paper's texture is),
+// seeded by paper.seed, and a function of the style and size only, so frames keep it.
+// scale: image height over lines.reference_height_px.
+void MakeWashTexture(const Style& style, float scale, int width, int height, Image* out);
+
+// density: H×W from ToneImage, in place: edge darkening, then the pigment texture.
+void WorkWash(const GBuffer& gbuffer, const Style& style, float scale, const Image& texture,
+              Image* density, Image* scratch_a, Image* scratch_b);
 
 // out: H×W×3, paper.color × (1 − density × (1 − wash.color)) on the figure, paper.background
 // elsewhere.

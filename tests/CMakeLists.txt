@@ -3,7 +3,7 @@ find_package(GTest REQUIRED)
 add_executable(campelo_tests
   test_util.cpp mesh_io_test.cpp object_lines_test.cpp shadow_test.cpp passes_test.cpp
   style_test.cpp golden_test.cpp survey_test.cpp subdivide_test.cpp calibrate_test.cpp evaluate_test.cpp
-  profile_test.cpp evaluate_acceptance_test.cpp paper_texture_test.cpp)
+  profile_test.cpp evaluate_acceptance_test.cpp paper_texture_test.cpp media_test.cpp)
 target_link_libraries(campelo_tests PRIVATE campelo_warnings campelo_jobs campelo_render campelo_survey
   campelo_calibrate campelo_evaluate GTest::gtest GTest::gtest_main)
 target_compile_definitions(campelo_tests PRIVATE
@@ -58,3 +58,11 @@ set_tests_properties(tune_under_xvfb PROPERTIES SKIP_RETURN_CODE 77 LABELS e2e)
 add_test(NAME notebooks_execute
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/notebook_test.sh $<TARGET_FILE:campelo> ${PROJECT_SOURCE_DIR}/../shared)
 set_tests_properties(notebooks_execute PROPERTIES SKIP_RETURN_CODE 77 LABELS "e2e;slow")
+
+# The drawing media on Igea, Nefertiti and the bunny at 512² and 1024²: each statistic of the
+# default render's figure (mask eroded 2 px, paper = the background) inside the drawings' range,
+# measured with `campelo evaluate profile` (skipped without ../shared).
+add_test(NAME media_statistics_in_drawings_range
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/media_profile.py $<TARGET_FILE:campelo>
+    ${PROJECT_SOURCE_DIR}/../shared --check)
+set_tests_properties(media_statistics_in_drawings_range PROPERTIES SKIP_RETURN_CODE 77 LABELS "e2e;slow")

@@ -57,7 +57,7 @@ BenchResult RunBench(const BenchOptions& o) {
   mesh.VertexNormals();
   r.bvh_ms = clock.LapMs();
 
-  const Style style;
+  const Style style = ResolveStyle(o.style_path, o.preset);
   const Camera reference = view.LightReferenceFor(renderer.bounds());
   const glm::vec3 to_light = LightToWorld(style, reference);
   std::vector<double> frame, full, visibility;
@@ -83,6 +83,7 @@ BenchResult RunBench(const BenchOptions& o) {
     stages["shadow_map"].push_back(rebuilt.shadow_map_ms);
     stages["pcf"].push_back(t.pcf_ms);
     stages["shading"].push_back(t.shading_ms);
+    stages["heightening"].push_back(t.heightening_ms);
     stages["object_lines"].push_back(t.object_lines_ms);
     stages["image_lines"].push_back(t.image_lines_ms);
     stages["composite"].push_back(t.composite_ms);

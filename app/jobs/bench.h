@@ -16,7 +16,9 @@ struct BenchOptions {
   int subdivide = 0;      // rounds of 1-to-4 splitting before the run
   View view;              // size, field of view and model up; frames orbit it at 10° elevation
   int frames = 10;
-  float orbit_deg = 40.0f;  // azimuth swept over the K frames
+  float orbit_deg = 40.0f;         // azimuth swept over the K frames
+  std::string preset = "campelo";  // the style timed (a style file's path wins)
+  std::string style_path;
   bool IsValid(std::string* why) const;
 };
 

@@ -105,6 +105,7 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
   const RenderPasses& passes = renderer.Render(view, style);
   summary.timings = passes.timings;
   summary.visible_segments = passes.visible_lines.segments.size();
+  summary.heightening_strokes = passes.heightening_strokes.size();
 
   if (!options.passes_dir.empty()) {
     std::filesystem::create_directories(options.passes_dir);

@@ -31,6 +31,7 @@ struct RenderJobSummary {
   double load_ms = 0, bvh_ms = 0;
   StageTimings timings;
   size_t visible_segments = 0;
+  size_t heightening_strokes = 0;  // the media model's white strokes
   std::vector<std::string> written;
 };
 

@@ -1,0 +1,260 @@
+// The drawing media (render/tone_table.h, render/wash.h, render/heightening.h,
+// render/stroke_raster.h): known answers of the tone table and the stroke rasteriser; strokes on
+// the lit side only, deterministic for a seed and different for another; heightening attached
+// to the surface, so a 1° orbit keeps the strokes where they were; bad media keys named.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "core/error.h"
+#include "core/image.h"
+#include "render/mesh_io.h"
+#include "render/procedural.h"
+#include "render/renderer.h"
+#include "render/stroke_raster.h"
+#include "render/style.h"
+#include "render/tone_table.h"
+#include "tests/test_util.h"
+
+namespace campelo {
+namespace {
+
+TEST(Blur, MatchesADirectConvolutionWithClampedEdges) {
+  Image image(37, 23, 2);
+  std::mt19937 random(3);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  for (float& v : image.pixels) v = unit(random);
+  const float sigma = 1.7f;
+  const int radius = int(std::ceil(3 * sigma));
+  std::vector<double> kernel(2 * radius + 1);
+  double sum = 0;
+  for (int k = -radius; k <= radius; ++k)
+    sum += kernel[k + radius] = std::exp(-0.5 * k * k / (sigma * sigma));
+  for (double& k : kernel) k /= sum;
+  const Image blurred = GaussianBlur(image, sigma);
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      for (int c = 0; c < 2; ++c) {
+        double expected = 0;
+        for (int j = -radius; j <= radius; ++j)
+          for (int i = -radius; i <= radius; ++i)
+            expected += kernel[j + radius] * kernel[i + radius] *
+                        image.At(std::clamp(x + i, 0, image.width - 1),
+                                 std::clamp(y + j, 0, image.height - 1), c);
+        ASSERT_NEAR(blurred.At(x, y, c), expected, 1e-5) << x << "," << y;
+      }
+  Image in_place = image, scratch;
+  GaussianBlur(in_place, sigma, &scratch, &in_place);
+  EXPECT_EQ(in_place.pixels, blurred.pixels);
+}
+
+TEST(ToneTable, ThreeMediaByTheLight) {
+  Style style;
+  style.wash.passes = 1;
+  const ToneTable table(style);
+  // Facing the light: full heightening, no wash. Turned away: the full wash, no white. The
+  // middle values between the thresholds: bare paper.
+  EXPECT_NEAR(table.Lookup(1.0f, 0.0f).heightening, 1.0f, 1e-5f);
+  EXPECT_NEAR(table.Lookup(1.0f, 0.0f).wash, 0.0f, 1e-5f);
+  EXPECT_NEAR(table.Lookup(-1.0f, 0.0f).wash, style.wash.depth, 1e-4f);
+  EXPECT_NEAR(table.Lookup(-1.0f, 0.0f).heightening, 0.0f, 1e-5f);
+  const float middle = 0.5f * (style.wash.threshold + style.heightening.threshold);
+  EXPECT_LT(table.Lookup(middle, 0.0f).wash, 0.02f);
+  EXPECT_LT(table.Lookup(middle, 0.0f).heightening, 0.02f);
+  // A cast shadow on a lit surface: the cast-shadow wash and no heightening.
+  EXPECT_NEAR(table.Lookup(1.0f, 1.0f).wash, style.wash.depth * style.wash.cast_shadow, 1e-3f);
+  EXPECT_NEAR(table.Lookup(1.0f, 1.0f).heightening, 0.0f, 1e-5f);
+  // Monotone in the light: more wash as it turns away, more white as it faces the light.
+  Style graded;  // the default graded passes keep that
+  const ToneTable passes(graded);
+  for (float l = -1.0f; l < 1.0f; l += 0.01f) {
+    EXPECT_GE(passes.Lookup(l, 0.0f).wash + 1e-6f, passes.Lookup(l + 0.01f, 0.0f).wash) << l;
+    EXPECT_LE(passes.Lookup(l, 0.0f).heightening,
+              passes.Lookup(l + 0.01f, 0.0f).heightening + 1e-6f);
+  }
+}
+
+TEST(StrokeRaster, WidthTaperAndOpacity) {
+  Image coverage(64, 32, 1, 0.0f);
+  Stroke s;
+  for (int x = 8; x <= 56; ++x) s.points.emplace_back(float(x), 16.0f);
+  std::vector<float> arc;
+  for (size_t i = 0; i < s.points.size(); ++i) arc.push_back(float(i));
+  TaperWidths(arc, 4.0f, 0.25f, &s.widths);
+  s.opacity = 0.8f;
+  RasterizeStrokes({s}, &coverage);
+  auto column_ink = [&](int x) {
+    float sum = 0;
+    for (int y = 0; y < 32; ++y) sum += coverage.At(x, y);
+    return sum;
+  };
+  // In the middle the stroke is 4 px wide at 0.8; near its ends it narrows.
+  EXPECT_NEAR(column_ink(32), 4.0f * 0.8f, 0.3f);
+  EXPECT_LT(column_ink(9), 0.6f * column_ink(32));
+  float peak = 0;
+  for (float v : coverage.pixels) peak = std::max(peak, v);
+  EXPECT_NEAR(peak, 0.8f, 1e-5f);
+  EXPECT_EQ(column_ink(2), 0.0f);
+}
+
+// A lit sphere: heightening strokes only where the surface faces the light.
+TEST(Heightening, OnTheLitSideOnly) {
+  const Mesh sphere = MakeSphere(glm::vec3(0.0f), 1.0f, 96, 192);
+  Renderer renderer(sphere);
+  View view;
+  view.width = view.height = 256;
+  const Style style;
+  const RenderPasses& p = renderer.Render(view, style);
+  const glm::vec3 light = LightToWorld(style, view.LightReferenceFor(renderer.bounds()));
+  ASSERT_GT(p.heightening_strokes.size(), 20u);
+  size_t white = 0, white_lit = 0;
+  for (int y = 0; y < 256; ++y)
+    for (int x = 0; x < 256; ++x) {
+      const size_t i = p.gbuffer.Index(x, y);
+      if (p.heightening.pixels[i] < 0.3f || p.gbuffer.prim[i] == kNoFace) continue;
+      ++white;
+      // The stroke's width and the ridge blur may reach a little below the threshold.
+      white_lit += glm::dot(p.gbuffer.normal[i], light) > style.heightening.threshold - 0.15f;
+    }
+  ASSERT_GT(white, 200u);
+  EXPECT_GE(double(white_lit) / white, 0.98);
+  // And the wash on the side turned away.
+  double wash_dark = 0, wash_lit = 0;
+  size_t dark = 0, lit = 0;
+  for (size_t i = 0; i < p.wash.pixels.size(); ++i) {
+    if (p.gbuffer.prim[i] == kNoFace) continue;
+    const float l = glm::dot(p.gbuffer.normal[i], light);
+    if (l < -0.3f) wash_dark += p.wash.pixels[i], ++dark;
+    if (l > 0.6f) wash_lit += p.wash.pixels[i], ++lit;
+  }
+  EXPECT_GT(wash_dark / dark, 0.4);
+  EXPECT_LT(wash_lit / lit, 0.02);
+}
+
+TEST(Heightening, DeterministicForASeedAndAnotherForAnother) {
+  const Mesh scene = MakeDefaultScene();
+  View view;
+  view.width = view.height = 200;
+  Style style;
+  const RenderPasses a = Render(scene, style, view);
+  const RenderPasses b = Render(scene, style, view);
+  EXPECT_EQ(a.final_image.pixels, b.final_image.pixels);
+  style.paper.seed = 2;
+  const RenderPasses c = Render(scene, style, view);
+  EXPECT_NE(a.heightening.pixels, c.heightening.pixels);
+}
+
+// The strokes alone (the heightening pass also holds the ridge lines, which no seed moves).
+Image StrokePixels(const RenderPasses& p) {
+  Image coverage(p.gbuffer.width, p.gbuffer.height, 1, 0.0f);
+  RasterizeStrokes(p.heightening_strokes, &coverage);
+  return coverage;
+}
+
+// The share of frame b's stroke pixels whose surface point, seen from frame a's camera, lands
+// within 1 px of a stroke pixel of frame a.
+// strokes_only false: the whole heightening pass (strokes, ridge lines, body).
+double KeptUnderMotion(const RenderPasses& pa, const Camera& camera_a, const RenderPasses& b,
+                       bool strokes_only = true) {
+  const int w = pa.gbuffer.width, h = pa.gbuffer.height;
+  const Image a = strokes_only ? StrokePixels(pa) : pa.heightening;
+  const Image b_strokes = strokes_only ? StrokePixels(b) : b.heightening;
+  const CameraFrame frame = camera_a.Frame();
+  size_t total = 0, kept = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t i = b.gbuffer.Index(x, y);
+      if (b_strokes.pixels[i] < 0.3f || b.gbuffer.prim[i] == kNoFace) continue;
+      ++total;
+      const glm::vec3 q = frame.Project(b.gbuffer.position[i]);
+      const int qx = int(std::floor(q.x)), qy = int(std::floor(q.y));
+      bool near = false;
+      for (int dy = -1; dy <= 1 && !near; ++dy)
+        for (int dx = -1; dx <= 1 && !near; ++dx) {
+          const int u = qx + dx, v = qy + dy;
+          near = u >= 0 && v >= 0 && u < w && v < h && a.At(u, v) >= 0.3f;
+        }
+      kept += near;
+    }
+  return total ? double(kept) / total : 0.0;
+}
+
+void ExpectOrbitStable(const Mesh& mesh, const glm::vec3& model_up, int size) {
+  Renderer renderer(mesh);
+  View view;
+  view.width = view.height = size;
+  view.model_up = model_up;
+  Style style;
+  const Camera camera0 = view.CameraFor(renderer.bounds());
+  const glm::vec3 light = LightToWorld(style, view.LightReferenceFor(renderer.bounds()));
+  const RenderPasses first = renderer.Render(camera0, light, style);
+  view.azimuth_deg = 1.0f;
+  const Camera camera1 = view.CameraFor(renderer.bounds());
+  const RenderPasses moved = renderer.Render(camera1, light, style);
+  style.paper.seed = 7;
+  const RenderPasses other_seed = renderer.Render(camera1, light, style);
+  const double same = KeptUnderMotion(first, camera0, moved);
+  const double other = KeptUnderMotion(first, camera0, other_seed);
+  std::printf("1 degree orbit at %d²: %.1f%% of stroke pixels kept, %.1f%% with another seed\n",
+              size, 100 * same, 100 * other);
+  // Within 1 px of any stroke of a dense hatching is often true by chance: another seed keeps
+  // fewer, and loses at least three times as many.
+  EXPECT_GE(same, 0.8);
+  EXPECT_GE(KeptUnderMotion(first, camera0, moved, /*strokes_only=*/false), 0.8);
+  EXPECT_LT(other, same - 0.1);
+  EXPECT_GT(1.0 - other, 3.0 * (1.0 - same));
+}
+
+TEST(Heightening, AttachedToTheSurfaceUnderAnOrbit) {
+  ExpectOrbitStable(MakeDefaultScene(), glm::vec3(0, 1, 0), 384);
+}
+
+TEST(Heightening, SharedModelsAttachedToTheSurfaceUnderAnOrbit) {
+  if (!testing::SharedAvailable()) GTEST_SKIP() << "../shared not present";
+  ExpectOrbitStable(LoadMesh(testing::SharedPath("models/igea.ply")), glm::vec3(0, 1, 0), 512);
+  ExpectOrbitStable(LoadMesh(testing::SharedPath("models/nefertiti.obj")), glm::vec3(0, 0, 1), 512);
+}
+
+void ExpectBadStyle(const std::string& json_text, const std::string& key) {
+  try {
+    StyleFromJson(nlohmann::json::parse(json_text), "bad.json");
+    ADD_FAILURE() << json_text << " was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MediaStyle, BadValuesNameTheKey) {
+  ExpectBadStyle(R"({"heightening": {"spacing_px": -3}})", "heightening.spacing_px");
+  ExpectBadStyle(R"({"heightening": {"density": 1.5}})", "heightening.density");
+  ExpectBadStyle(R"({"heightening": {"medium": "oil"}})", "heightening.medium");
+  ExpectBadStyle(R"({"wash": {"passes": 0}})", "wash.passes");
+  ExpectBadStyle(R"({"wash": {"color": [0.8, "brown", 0.5]}})", "wash.color");
+  ExpectBadStyle(R"({"shading": {"model": "watercolour"}})", "shading.model");
+  // A style built in code is checked against the same ranges.
+  Style style;
+  style.heightening.taper = 0.9f;
+  std::string why;
+  EXPECT_FALSE(style.IsValid(&why));
+  EXPECT_NE(why.find("heightening.taper"), std::string::npos) << why;
+  EXPECT_THROW(Render(MakeDefaultScene(), style, View{}), InputError);
+}
+
+TEST(MediaStyle, PresetsKeepTheirModels) {
+  EXPECT_EQ(PresetStyle("campelo").shading.model, ShadingModel::kMedia);
+  EXPECT_EQ(PresetStyle("paper").shading.model, ShadingModel::kCampelo);
+  EXPECT_EQ(PresetStyle("paper").shading.ambient_brightness, 0.55f);
+  // A written style reads back the same, media keys included.
+  Style s;
+  s.heightening.medium = HeighteningMedium::kChalk;
+  s.wash.passes = 5;
+  const Style back = StyleFromJson(StyleToJson(s), "round trip");
+  EXPECT_EQ(back.heightening, s.heightening);
+  EXPECT_EQ(back.wash, s.wash);
+}
+
+}  // namespace
+}  // namespace campelo
