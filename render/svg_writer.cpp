@@ -1,6 +1,8 @@
 #include "render/svg_writer.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <sstream>
 
@@ -52,8 +54,26 @@ std::vector<Polyline> ChainSegments(const LineSet& lines) {
   return polylines;
 }
 
+std::vector<glm::vec2> StrokeOutline(const Stroke& stroke) {
+  const size_t n = stroke.points.size();
+  std::vector<glm::vec2> left, right;
+  for (size_t i = 0; i < n; ++i) {
+    const glm::vec2 a = stroke.points[i > 0 ? i - 1 : i], b = stroke.points[i + 1 < n ? i + 1 : i];
+    glm::vec2 t = b - a;
+    const float len = glm::length(t);
+    t = len > 1e-6f ? t / len : glm::vec2(1.0f, 0.0f);
+    const glm::vec2 normal(-t.y, t.x);
+    const float r = 0.5f * stroke.widths[i];
+    left.push_back(stroke.points[i] + r * normal);
+    right.push_back(stroke.points[i] - r * normal);
+  }
+  left.insert(left.end(), right.rbegin(), right.rend());
+  return left;
+}
+
 void WriteSvg(const LineSet& lines, int width, int height, float stroke_width,
-              const std::string& path) {
+              const std::string& path, const std::vector<Stroke>& heightening,
+              const glm::vec3& white) {
   std::ostringstream svg;
   svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
@@ -63,6 +83,28 @@ void WriteSvg(const LineSet& lines, int width, int height, float stroke_width,
       << stroke_width << "}.crease{stroke-opacity:0.7}.border{stroke-opacity:0.85}</style>\n";
   svg.setf(std::ios::fixed);
   svg.precision(2);
+  if (!heightening.empty()) {
+    auto channel = [](float v) { return int(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+    char fill[8];
+    std::snprintf(fill, sizeof(fill), "#%02x%02x%02x", channel(white.r), channel(white.g),
+                  channel(white.b));
+    svg << "<g id=\"heightening\" fill=\"" << fill << "\" stroke=\"none\">\n";
+    for (const Stroke& stroke : heightening) {
+      svg << "<polygon class=\"heightening\" fill-opacity=\"" << stroke.opacity
+          << "\" points=\"";
+      const std::vector<glm::vec2> outline = StrokeOutline(stroke);
+      for (size_t k = 0; k < outline.size(); ++k)
+        svg << (k ? " " : "") << outline[k].x << "," << outline[k].y;
+      svg << "\" data-centerline=\"";
+      for (size_t k = 0; k < stroke.points.size(); ++k)
+        svg << (k ? " " : "") << stroke.points[k].x << "," << stroke.points[k].y;
+      svg << "\" data-widths=\"";
+      for (size_t k = 0; k < stroke.widths.size(); ++k) svg << (k ? " " : "") << stroke.widths[k];
+      svg << "\"/>\n";
+    }
+    svg << "</g>\n";
+  }
+  svg << "<g id=\"lines\">\n";
   for (const Polyline& line : ChainSegments(lines)) {
     svg << "<polyline class=\"" << LineKindName(line.kind) << "\" points=\"";
     for (size_t k = 0; k < line.points.size(); ++k) {
@@ -70,7 +112,7 @@ void WriteSvg(const LineSet& lines, int width, int height, float stroke_width,
     }
     svg << "\"/>\n";
   }
-  svg << "</svg>\n";
+  svg << "</g>\n</svg>\n";
   WriteTextAtomically(path, svg.str());
 }
 

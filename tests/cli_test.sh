@@ -29,12 +29,18 @@ expect_error() {  # expect_error NAME NEEDLE OUTPUT_THAT_MUST_NOT_EXIST -- ARGS.
 "$campelo" render --size 200x150 -o "$tmp/default.png" --passes "$tmp/passes" --svg "$tmp/lines.svg" >"$tmp/log"
 check "render default exits 0" test $? -eq 0
 check "render default writes the image" test -s "$tmp/default.png"
-for pass in lines_geometry.png lines_normal_depth.png lines.png shading.png shadow.png mask.png depth.exr normal.exr; do
+for pass in lines_geometry.png lines_normal_depth.png lines.png shading.png shadow.png mask.png depth.exr normal.exr wash.png heightening.png paper.png; do
   check "pass $pass" test -s "$tmp/passes/$pass"
 done
 check "svg has polylines of each kind" grep -q 'class="border"' "$tmp/lines.svg"
 check "svg has silhouettes" grep -q 'class="silhouette"' "$tmp/lines.svg"
 check "svg has creases" grep -q 'class="crease"' "$tmp/lines.svg"
+check "svg has the heightening group" grep -q '<g id="heightening"' "$tmp/lines.svg"
+check "svg heightening strokes carry their widths" grep -q 'class="heightening".*data-widths=' "$tmp/lines.svg"
+check "render reports the heightening strokes" grep -q 'heightening strokes' "$tmp/log"
+"$campelo" render --size 96x96 --preset paper -o "$tmp/paper.png" --passes "$tmp/paper_passes" --svg "$tmp/paper.svg" >/dev/null
+check "the paper preset lays no media" test ! -e "$tmp/paper_passes/wash.png"
+check "the paper preset's svg has no heightening" bash -c "! grep -q heightening '$tmp/paper.svg'"
 for preset in phong toon lines; do
   "$campelo" render --size 96x96 --preset $preset -o "$tmp/$preset.jpg" >/dev/null
   check "preset $preset" test -s "$tmp/$preset.jpg"

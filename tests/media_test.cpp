@@ -14,6 +14,7 @@
 #include "render/procedural.h"
 #include "render/renderer.h"
 #include "render/stroke_raster.h"
+#include "render/svg_writer.h"
 #include "render/style.h"
 #include "render/tone_table.h"
 #include "tests/test_util.h"
@@ -254,6 +255,16 @@ TEST(MediaStyle, PresetsKeepTheirModels) {
   const Style back = StyleFromJson(StyleToJson(s), "round trip");
   EXPECT_EQ(back.heightening, s.heightening);
   EXPECT_EQ(back.wash, s.wash);
+}
+
+TEST(StrokeOutline, EnclosesTheCentrelineAtItsWidth) {
+  Stroke s;
+  s.points = {{10, 10}, {20, 10}, {30, 10}};
+  s.widths = {0, 4, 0};
+  const std::vector<glm::vec2> outline = StrokeOutline(s);
+  ASSERT_EQ(outline.size(), 6u);
+  EXPECT_NEAR(std::abs(outline[1].y - outline[4].y), 4.0f, 1e-5f);  // the middle point's sides
+  EXPECT_NEAR(outline[0].y, 10.0f, 1e-5f);                          // a pointed end
 }
 
 }  // namespace
