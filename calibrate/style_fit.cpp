@@ -38,6 +38,12 @@ StyleFitResult FitStyle(const Scan& scan, const StyleFitInputs& in) {
   s.shading.diffuse = fit("shading.diffuse", r.tones.diffuse);
   s.shading.specular = fit("shading.specular", r.tones.specular);
   s.shading.shininess = fit("shading.shininess", r.tones.shininess);
+  r.media = CalibrateMedia(scan, in.regions, r.lines.mask, r.tones, s);
+  s.wash.color = r.media.wash_color;
+  s.wash.depth = fit("wash.depth", r.media.wash_depth);
+  s.paper.grain = r.media.grain;
+  s.paper.mottle = r.media.mottle;
+  s.heightening.density = r.media.heightening_density;
   std::string why;
   if (!s.IsValid(&why)) throw InputError(scan.path + ": the fitted style is invalid: " + why);
   return r;
@@ -57,8 +63,18 @@ StyleFitResult FitStyle(const StyleFitOptions& o) {
 }
 
 nlohmann::json StyleFitResult::ToJson() const {
-  nlohmann::json j{
-      {"lines", LinesToJson(lines)}, {"tones", TonesToJson(tones)}, {"style", StyleToJson(style)}};
+  nlohmann::json j{{"lines", LinesToJson(lines)},
+                   {"tones", TonesToJson(tones)},
+                   {"media",
+                    {{"pixels_wash", media.pixels_wash},
+                     {"pixels_paper", media.pixels_paper},
+                     {"pixels_lit", media.pixels_lit},
+                     {"deepest_wash_over_paper",
+                      {media.deepest_ratio.r, media.deepest_ratio.g, media.deepest_ratio.b}},
+                     {"paper_grain_sd", media.paper_grain_sd},
+                     {"paper_mottle_sd", media.paper_mottle_sd},
+                     {"white_stroke_share_of_lit", media.white_stroke_share}}},
+                   {"style", StyleToJson(style)}};
   if (light) j["light"] = LightToJson(*light);
   return j;
 }

@@ -9,6 +9,7 @@
 
 #include "calibrate/light_fit.h"
 #include "calibrate/line_calibration.h"
+#include "calibrate/media_calibration.h"
 #include "calibrate/tone_calibration.h"
 #include "render/style.h"
 
@@ -39,6 +40,7 @@ struct StyleFitResult {
   std::optional<GuideSet> guides;
   std::optional<LightFit> light;
   ToneCalibration tones;
+  MediaCalibration media;  // fills the wash, paper-texture and heightening keys
   nlohmann::json ToJson() const;
 };
 

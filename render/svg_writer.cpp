@@ -90,8 +90,7 @@ void WriteSvg(const LineSet& lines, int width, int height, float stroke_width,
                   channel(white.b));
     svg << "<g id=\"heightening\" fill=\"" << fill << "\" stroke=\"none\">\n";
     for (const Stroke& stroke : heightening) {
-      svg << "<polygon class=\"heightening\" fill-opacity=\"" << stroke.opacity
-          << "\" points=\"";
+      svg << "<polygon class=\"heightening\" fill-opacity=\"" << stroke.opacity << "\" points=\"";
       const std::vector<glm::vec2> outline = StrokeOutline(stroke);
       for (size_t k = 0; k < outline.size(); ++k)
         svg << (k ? " " : "") << outline[k].x << "," << outline[k].y;

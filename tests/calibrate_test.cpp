@@ -14,6 +14,7 @@
 #include "calibrate/tone_calibration.h"
 #include "core/error.h"
 #include "core/mat_image.h"
+#include "render/paper_texture.h"
 #include "render/style.h"
 #include "tests/test_util.h"
 
@@ -253,6 +254,62 @@ TEST(ToneCalibration, RegionsGiveTheirTones) {
   EXPECT_THROW(LoadRegions(dir.File("label.json"), 200, 200), InputError);
 }
 
+// A synthetic sheet with a known wash, a known tooth and white strokes over a lit region: the
+// fitted keys render the wash's colour back, the tooth's amplitude back (through the
+// renderer's own texture), and more strokes ask for a higher density.
+TEST(MediaCalibration, KnownWashToothAndStrokes) {
+  const glm::vec3 paper(0.55f, 0.63f, 0.72f), transmittance(0.8f, 0.62f, 0.45f);
+  const float depth = 0.7f;
+  auto sheet = [&](int stroke_every) {
+    Scan scan;
+    scan.path = "synthetic";
+    scan.rgb = cv::Mat(400, 400, CV_32FC3, cv::Scalar(paper.r, paper.g, paper.b));
+    const glm::vec3 washed = paper * (glm::vec3(1.0f) - depth * (glm::vec3(1.0f) - transmittance));
+    scan.rgb(cv::Rect(0, 200, 200, 200)) = cv::Scalar(washed.r, washed.g, washed.b);
+    for (int y = 210; y < 390; y += stroke_every)  // white strokes, 2 px thick
+      cv::line(scan.rgb, cv::Point(210, y), cv::Point(390, y), cv::Scalar(0.95, 0.95, 0.92), 2);
+    // Tooth: ±3 % noise on the paper, fine.
+    cv::Mat noise(400, 400, CV_32FC1);
+    cv::RNG(1).fill(noise, cv::RNG::NORMAL, 0.0, 0.03);
+    std::vector<cv::Mat> channels;
+    cv::split(scan.rgb, channels);
+    for (cv::Mat& c : channels) c = c.mul(1.0 + noise);
+    cv::merge(channels, scan.rgb);
+    scan.brightness = LumaOf(scan.rgb);
+    return scan;
+  };
+  std::vector<ToneRegion> regions = {{"paper", {{0, 0}, {400, 0}, {400, 190}, {0, 190}}},
+                                     {"darkest", {{0, 200}, {200, 200}, {200, 400}, {0, 400}}},
+                                     {"light", {{200, 200}, {400, 200}, {400, 400}, {200, 400}}}};
+  const Scan sparse = sheet(20), dense = sheet(6);
+  const ToneCalibration tones = CalibrateTones(sparse, regions, cv::Mat());
+  const Style base = PresetStyle("campelo");
+  const MediaCalibration m = CalibrateMedia(sparse, regions, cv::Mat(), tones, base);
+  for (int k = 0; k < 3; ++k) {
+    const float expected = 1.0f - depth * (1.0f - transmittance[k]);
+    const float rendered = 1.0f - m.wash_depth * (1.0f - m.wash_color[k]);
+    EXPECT_NEAR(rendered, expected, 0.03f) << "channel " << k;
+  }
+  EXPECT_GT(m.wash_color.r, m.wash_color.g);  // warm: more blue absorbed
+  EXPECT_GT(m.wash_color.g, m.wash_color.b);
+  // The tooth: a sheet rendered with the fitted grain shows the scan's amplitude.
+  EXPECT_GT(m.grain, 0.05f);
+  PaperStyle fitted = base.paper;
+  fitted.grain = m.grain, fitted.mottle = 0;
+  Image factors;
+  MakePaperTexture(fitted, 1.0f, 400, 400, &factors);
+  cv::Mat y(400, 400, CV_32FC1), low;
+  for (int i = 0; i < 400 * 400; ++i) y.at<float>(i / 400, i % 400) = factors.pixels[3 * i];
+  cv::GaussianBlur(y, low, cv::Size(0, 0), 8.0);
+  cv::Scalar mean, sd;
+  cv::meanStdDev(y - low, mean, sd);
+  EXPECT_NEAR(sd[0] * tones.paper_brightness, m.paper_grain_sd, 0.25 * m.paper_grain_sd);
+  // Denser strokes over the lit region: a denser heightening.
+  const MediaCalibration md = CalibrateMedia(dense, regions, cv::Mat(), tones, base);
+  EXPECT_GT(md.white_stroke_share, 2.0 * m.white_stroke_share);
+  EXPECT_GT(md.heightening_density, m.heightening_density);
+}
+
 TEST(Calibrate, SharedScansSmoke) {
   if (!testing::SharedAvailable()) GTEST_SKIP() << "../shared not present";
   for (const auto& entry : std::filesystem::directory_iterator(testing::SharedPath("scans"))) {
@@ -289,6 +346,11 @@ TEST(Calibrate, FitWritesAStyleThatRenderAccepts) {
   const Style back = LoadStyle(dir.File("style.json"));
   EXPECT_NEAR(back.lines.brightness_dark, r.lines.brightness_low, 1e-6);
   EXPECT_NEAR(glm::length(back.light.direction - glm::vec3(r.light->direction)), 0.0, 1e-5);
+  // The media keys come from the scan: a warm bistre wash, the sheet's own tooth.
+  EXPECT_GT(back.wash.color.r, back.wash.color.b);
+  EXPECT_NEAR(back.paper.grain, r.media.grain, 1e-6);
+  EXPECT_GT(r.media.pixels_wash, 1000u);
+  EXPECT_GT(r.media.pixels_lit, 1000u);
 }
 
 }  // namespace

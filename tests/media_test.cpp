@@ -14,8 +14,8 @@
 #include "render/procedural.h"
 #include "render/renderer.h"
 #include "render/stroke_raster.h"
-#include "render/svg_writer.h"
 #include "render/style.h"
+#include "render/svg_writer.h"
 #include "render/tone_table.h"
 #include "tests/test_util.h"
 
