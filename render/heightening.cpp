@@ -226,7 +226,9 @@ void LayHeightening(const Mesh& mesh, const GBuffer& g, const Camera& camera, co
     for (int x = 0; x < g.width; ++x) {
       const size_t i = g.Index(x, y);
       if (g.prim[i] == kNoFace) continue;
-      float c = std::max({coverage->pixels[i], buf->ridges.pixels[i], hs.body * share.pixels[i]});
+      const float s = share.pixels[i];
+      // The body gathers on the very top of the light, where the white is laid thickest.
+      float c = std::max({coverage->pixels[i], buf->ridges.pixels[i], hs.body * s * s * s});
       // Chalk catches on the tooth's ridges and skips its valleys.
       if (chalk) c *= Smoothstep(-0.45f, 0.35f, PaperTooth(float(x), float(y), grain_inv, seed));
       coverage->pixels[i] = c;

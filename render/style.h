@@ -130,7 +130,7 @@ enum class HeighteningMedium {
 struct HeighteningStyle {
   HeighteningMedium medium = HeighteningMedium::kGouache;
   glm::vec3 color{0.98f, 0.97f, 0.93f};  // the white, slightly warm
-  float threshold = 0.45f;               // N·L above which heightening begins
+  float threshold = 0.5f;                // N·L above which heightening begins
   float softness = 0.45f;                // N·L range over which it grows to full
   float density = 1.0f;                  // share of the stroke seeds drawn at full light, 0..1
   float spacing_px = 13.0f;              // mean distance between stroke seeds on the surface
@@ -143,7 +143,7 @@ struct HeighteningStyle {
   float hand_bias = 0.35f;        // how strongly the hand's direction bends the cross-contour one
   float angle_jitter_deg = 6.0f;  // random turn of each stroke
   float highlight_lines = 0.7f;   // opacity of the white ridge lines; 0 = none
-  float body = 0.04f;             // thin smooth white under the strokes at full light
+  float body = 0.15f;             // thin smooth white under the strokes at full light
 
   bool operator==(const HeighteningStyle&) const = default;
 };

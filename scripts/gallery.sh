@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Regenerates the README's gallery (docs/gallery/) from the current build: Igea, Nefertiti and
+# the built-in scene (a cast shadow) in the default style beside heads of the Veronese and
+# Parmigianino sheets; the presets on Igea; the built-in scene's passes.
+# Usage: scripts/gallery.sh [BUILD_DIR] [SHARED_DIR]
+set -euo pipefail
+build=${1:-build}
+shared=${2:-../shared}
+out=docs/gallery
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+campelo="$build/campelo"
+mkdir -p "$out"
+
+"$campelo" render "$shared/models/igea.ply" -o "$tmp/igea.png" --size 1024x1024 >/dev/null
+"$campelo" render "$shared/models/nefertiti.obj" --model-up +z -o "$tmp/nefertiti.png" \
+  --size 1024x1024 >/dev/null
+"$campelo" render -o "$tmp/scene.png" --size 1024x1024 --passes "$tmp/passes" >/dev/null
+oiiotool "$tmp/igea.png" --ch R,G,B -o "$out/igea_campelo.jpg"
+oiiotool "$tmp/nefertiti.png" --ch R,G,B -o "$out/nefertiti_campelo.jpg"
+oiiotool "$tmp/scene.png" --ch R,G,B -o "$out/default_scene.jpg"
+
+# The drawings' heads, cropped with a margin and scaled to the same height.
+oiiotool "$shared/scans/02_veronese_allegory_victory_pen_bistre_white_on_grey_blue.png" \
+  --ch R,G,B --cut 200x250+360+330 --resize 0x512 -o "$tmp/veronese.png"
+oiiotool "$shared/scans/03_parmigianino_mystic_marriage_pen_sepia_wash_white.png" \
+  --ch R,G,B --cut 240x240+630+395 --resize 0x512 -o "$tmp/parmigianino.png"
+tiles=()
+for f in igea veronese nefertiti parmigianino scene; do
+  src="$tmp/$f.png"
+  oiiotool "$src" --ch R,G,B --fit:pad=1 512x512 -o "$tmp/tile_$f.png"
+  tiles+=("$tmp/tile_$f.png")
+done
+oiiotool "${tiles[@]}" --mosaic 5x1 -o "$out/comparison.jpg"
+
+# Close-ups at full resolution: Igea's face, and the Veronese head at the same height.
+oiiotool "$tmp/igea.png" --ch R,G,B --cut 512x512+256+170 -o "$tmp/igea_face.png"
+oiiotool "$shared/scans/02_veronese_allegory_victory_pen_bistre_white_on_grey_blue.png" \
+  --ch R,G,B --cut 130x130+400+370 --resize 512x512 -o "$tmp/veronese_face.png"
+oiiotool "$tmp/igea_face.png" "$tmp/veronese_face.png" --mosaic 2x1 -o "$out/closeup.jpg"
+
+tiles=()
+for preset in campelo paper phong toon lines; do
+  "$campelo" render "$shared/models/igea.ply" --preset $preset -o "$tmp/p_$preset.png" \
+    --size 512x512 >/dev/null
+  oiiotool "$tmp/p_$preset.png" --ch R,G,B -o "$tmp/pt_$preset.png"
+  tiles+=("$tmp/pt_$preset.png")
+done
+oiiotool "${tiles[@]}" --mosaic 5x1 -o "$out/igea_presets.jpg"
+
+tiles=()
+for pass in lines_geometry lines_normal_depth shadow wash heightening shading; do
+  oiiotool "$tmp/passes/$pass.png" --ch 0,0,0 --resize 384x384 -o "$tmp/pass_$pass.png" 2>/dev/null ||
+    oiiotool "$tmp/passes/$pass.png" --resize 384x384 -o "$tmp/pass_$pass.png"
+  tiles+=("$tmp/pass_$pass.png")
+done
+oiiotool "$tmp/passes/shading.png" --ch R,G,B --resize 384x384 -o "$tmp/pass_shading.png"
+oiiotool "${tiles[@]}" --mosaic 6x1 -o "$out/default_passes.jpg"
+echo "wrote $out"
