@@ -104,7 +104,7 @@ struct WashStyle {
   // Transmittance of the fullest wash per channel (what it multiplies the paper by): warm
   // bistre absorbs more blue than red.
   glm::vec3 color{0.80f, 0.67f, 0.52f};
-  float depth = 0.62f;           // density in the deepest shadow, 0 none .. 1 the full colour
+  float depth = 0.75f;           // density in the deepest shadow, 0 none .. 1 the full colour
   float threshold = 0.30f;       // N·L below which the wash begins
   float softness = 0.65f;        // N·L range over which it grows from nothing to `depth`
   int passes = 3;                // graded layers, each with its own edge; 1 = one smooth wash
