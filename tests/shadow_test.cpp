@@ -58,6 +58,7 @@ TEST(Shadows, BoxUnder45DegreeLightCastsShadowAsLongAsItIsHigh) {
   Renderer renderer(scene.mesh);
   Style style;
   style.shadows.pcf_radius = 1;
+  style.shading.model = ShadingModel::kCampelo;  // §3.5 as written
   const RenderPasses passes = renderer.Render(scene.camera, scene.to_light, style);
   const float length = ShadowEndX(passes, scene.camera) - scene.face_x;
   const float pixel = scene.camera.ortho_height / scene.camera.height;
@@ -68,6 +69,12 @@ TEST(Shadows, BoxUnder45DegreeLightCastsShadowAsLongAsItIsHigh) {
   // Shadowed ground takes the ambient tone (§3.5): brightness 0.55.
   const int x_in = int((scene.face_x + 0.5f * scene.height) / pixel) + scene.camera.width / 2;
   EXPECT_NEAR(Luma(passes.shading.Rgb(x_in, y)), style.shading.ambient_brightness, 0.01f);
+  // The media model lays the cast shadow as wash, and none on the lit ground.
+  style.shading.model = ShadingModel::kMedia;
+  const RenderPasses media = renderer.Render(scene.camera, scene.to_light, style);
+  const float cast = style.wash.depth * style.wash.cast_shadow;
+  EXPECT_NEAR(media.wash.At(x_in, y), cast, 0.35f * cast);
+  EXPECT_LT(media.wash.At(scene.camera.width / 2 - 60, y), 0.02f);
 }
 
 TEST(Shadows, PcfWidensPenumbraMonotonically) {
