@@ -75,6 +75,11 @@ bool JsonReader::IsNumber(const char* key) const {
   return it != object_->end() && it->is_number();
 }
 
+bool JsonReader::IsString(const char* key) const {
+  const auto it = object_->find(key);
+  return it != object_->end() && it->is_string();
+}
+
 void JsonReader::Skip(const char* key) { read_.insert(key); }
 
 const json* JsonReader::Find(const char* key) {

@@ -29,6 +29,7 @@ class JsonReader {
 
   bool Has(const char* key) const;       // does not count as reading it
   bool IsNumber(const char* key) const;  // present and a number (a key of two forms)
+  bool IsString(const char* key) const;  // present and a string
   void Skip(const char* key);            // accepted and ignored ("$schema", "comment")
 
   // Optional values: false and *value untouched when the key is absent.

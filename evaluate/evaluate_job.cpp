@@ -40,9 +40,19 @@ PairSide ReadSide(JsonReader r, const std::filesystem::path& base) {
       side.region.rect = cv::Rect2d(x0, y0, x1 - x0, y1 - y0);
     }
   }
+  if (r.Has("mask")) {
+    const std::filesystem::path mask(r.String("mask"));
+    side.mask = (mask.is_absolute() ? mask : base / mask).string();
+    if (!std::filesystem::exists(side.mask)) r.Fail("mask", "names no such file " + side.mask);
+  }
+  if (r.Has("erode")) side.erode_px = r.Integer("erode", 0, 64);
   if (r.Has("paper")) {
     if (r.IsNumber("paper")) {
       side.region.paper_tone = r.Number("paper", 0.0, 1.0);
+    } else if (r.IsString("paper")) {
+      if (r.String("paper") != "outside") r.Fail("paper", "must be a rect, a luma or \"outside\"");
+      if (side.mask.empty()) r.Fail("paper", "\"outside\" needs a \"mask\"");
+      side.region.paper_outside_figure = true;
     } else {
       const std::array<double, 4> q = r.Rect("paper");
       side.region.paper_rect = cv::Rect2d(q[0], q[1], q[2], q[3]);
@@ -99,16 +109,50 @@ PairResult Evaluate(const cv::Mat& render_rgb, const ProfileRegion& render,
   return Compare(std::move(r));
 }
 
+namespace {
+
+// The region with its figure mask loaded (eroded) and, without a crop, the figure's box with a
+// margin of paper, as a person cropping a head leaves.
+ProfileRegion WithMask(const Scan& scan, const ProfileRegion& region, const std::string& mask_path,
+                       int erode_px) {
+  ProfileRegion r = region;
+  if (mask_path.empty()) return r;
+  if (erode_px < 0 || erode_px > 64) throw InputError("the mask erosion must be 0..64 pixels");
+  r.figure_mask = LoadMask(mask_path, scan.rgb.cols, scan.rgb.rows);
+  if (erode_px > 0)
+    cv::erode(
+        r.figure_mask, r.figure_mask,
+        cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * erode_px + 1, 2 * erode_px + 1)));
+  std::vector<cv::Point> covered;
+  cv::findNonZero(r.figure_mask, covered);
+  if (r.rect.area() <= 0 && !covered.empty()) {
+    cv::Rect box = cv::boundingRect(covered);
+    const int margin = int(0.08 * std::max(box.width, box.height));
+    box =
+        cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) &
+        cv::Rect(0, 0, scan.rgb.cols, scan.rgb.rows);
+    r.rect = cv::Rect2d(box);
+  }
+  return r;
+}
+
+StyleProfile ProfileSide(const PairSide& side, const std::string& source) {
+  const Scan scan = LoadScan(side.image);
+  return ComputeProfile(scan.rgb, WithMask(scan, side.region, side.mask, side.erode_px), source);
+}
+
+}  // namespace
+
 std::vector<PairResult> EvaluatePairs(const std::vector<EvaluationPair>& pairs,
                                       const std::string& source) {
   std::vector<PairResult> results;
   for (const EvaluationPair& pair : pairs) {
     PairResult r;
     r.pair = pair;
-    r.render = ComputeProfile(LoadScan(pair.render.image).rgb, pair.render.region,
-                              source + " (" + pair.name + ", render): " + pair.render.image);
-    r.drawing = ComputeProfile(LoadScan(pair.drawing.image).rgb, pair.drawing.region,
-                               source + " (" + pair.name + ", drawing): " + pair.drawing.image);
+    r.render =
+        ProfileSide(pair.render, source + " (" + pair.name + ", render): " + pair.render.image);
+    r.drawing =
+        ProfileSide(pair.drawing, source + " (" + pair.name + ", drawing): " + pair.drawing.image);
     results.push_back(Compare(std::move(r)));
   }
   return results;
@@ -118,27 +162,7 @@ StyleProfile ProfileImage(const std::string& image_path, const ProfileRegion& re
                           const ProfileOptions& options, const std::string& mask_path,
                           int erode_px) {
   const Scan scan = LoadScan(image_path);
-  ProfileRegion r = region;
-  if (!mask_path.empty()) {
-    if (erode_px < 0 || erode_px > 64) throw InputError("the mask erosion must be 0..64 pixels");
-    r.figure_mask = LoadMask(mask_path, scan.rgb.cols, scan.rgb.rows);
-    if (erode_px > 0)
-      cv::erode(r.figure_mask, r.figure_mask,
-                cv::getStructuringElement(cv::MORPH_ELLIPSE,
-                                          cv::Size(2 * erode_px + 1, 2 * erode_px + 1)));
-    // No crop given: the figure with a margin of paper, as a person cropping a head leaves.
-    std::vector<cv::Point> covered;
-    cv::findNonZero(r.figure_mask, covered);
-    if (r.rect.area() <= 0 && !covered.empty()) {
-      cv::Rect box = cv::boundingRect(covered);
-      const int margin = int(0.08 * std::max(box.width, box.height));
-      box = cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin,
-                     box.height + 2 * margin) &
-            cv::Rect(0, 0, scan.rgb.cols, scan.rgb.rows);
-      r.rect = cv::Rect2d(box);
-    }
-  }
-  return ComputeProfile(scan.rgb, r, image_path, options);
+  return ComputeProfile(scan.rgb, WithMask(scan, region, mask_path, erode_px), image_path, options);
 }
 
 std::string ProfileToMarkdown(const StyleProfile& p) {

@@ -15,6 +15,8 @@ namespace campelo {
 struct PairSide {
   std::string image;     // path
   ProfileRegion region;  // crop, figure, paper
+  std::string mask;      // optional: the figure as a mask image (a render's mask.png)
+  int erode_px = 0;      // the mask eroded by this much first
 };
 
 struct EvaluationPair {
@@ -24,9 +26,11 @@ struct EvaluationPair {
 };
 
 // {"pairs": [{"name", "characteristic", "render": SIDE, "drawing": SIDE}]}, SIDE =
-// {"image": path, "rect": [x, y, w, h], "polygon": [[x, y], …], "paper": [x, y, w, h] | luma}
-// (rect: the crop, else the polygon's bounding box, else the whole image; polygon: the figure;
-// paper: a blank patch or its luma, else estimated). Paths are relative to the file's folder.
+// {"image": path, "rect": [x, y, w, h], "polygon": [[x, y], …], "mask": path, "erode": px,
+//  "paper": [x, y, w, h] | luma | "outside"}
+// (rect: the crop, else the polygon's or the mask's bounding box with a margin, else the whole
+// image; polygon or mask: the figure; paper: a blank patch, its luma, the sheet outside the mask,
+// else estimated). Paths are relative to the file's folder.
 // Errors name the file and the dotted key.
 std::vector<EvaluationPair> LoadPairs(const std::string& path);
 

@@ -56,4 +56,16 @@ for pass in lines_geometry lines_normal_depth shadow wash heightening shading; d
 done
 oiiotool "$tmp/passes/shading.png" --ch R,G,B --resize 384x384 -o "$tmp/pass_shading.png"
 oiiotool "${tiles[@]}" --mosaic 6x1 -o "$out/default_passes.jpg"
-echo "wrote $out"
+
+
+# The scoring example's renders and its contact sheet.
+for preset in campelo phong toon lines; do
+  "$campelo" render "$shared/models/igea.ply" --preset $preset --size 512x512 \
+    -o "docs/evaluation/renders/igea_$preset.png" >/dev/null
+done
+"$campelo" render "$shared/models/igea.ply" --size 512x512 -o "$tmp/igea512.png" \
+  --passes "$tmp/igea512" >/dev/null
+cp "$tmp/igea512/mask.png" docs/evaluation/renders/igea_mask.png
+"$campelo" evaluate docs/evaluation/igea_vs_veronese.json --out "$tmp/evaluation" >/dev/null
+cp "$tmp/evaluation/contact_sheet.png" "$out/contact_sheet_igea_veronese.png"
+echo "wrote $out and docs/evaluation/renders"

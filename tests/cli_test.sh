@@ -69,7 +69,16 @@ expect_error "profile: paper luma out of range" "--paper" "$tmp/never.png" -- ev
 expect_error "profile: scale too small" "--height" "$tmp/never.png" -- evaluate profile "$tmp/seed7.png" --height 5
 cp "$tmp/seed7.png" "$tmp/p.png"
 echo '{"pairs": [{"render": {"image": "p.png", "paper": "blank"}, "drawing": {"image": "p.png"}}]}' >"$tmp/pp.json"
-expect_error "pairs: paper of the wrong type" "'pairs[0].render.paper' must be an array of 4 numbers" "$tmp/ppout" -- evaluate "$tmp/pp.json" --out "$tmp/ppout"
+expect_error "pairs: paper of the wrong type" "must be a rect, a luma or" "$tmp/ppout" -- evaluate "$tmp/pp.json" --out "$tmp/ppout"
+echo '{"pairs": [{"render": {"image": "p.png", "paper": "outside"}, "drawing": {"image": "p.png"}}]}' >"$tmp/po.json"
+expect_error "pairs: paper outside without a mask" "needs a" "$tmp/poout" -- evaluate "$tmp/po.json" --out "$tmp/poout"
+echo '{"pairs": [{"render": {"image": "p.png", "mask": "nomask.png"}, "drawing": {"image": "p.png"}}]}' >"$tmp/pm.json"
+expect_error "pairs: a mask that is not there" "names no such file" "$tmp/pmout" -- evaluate "$tmp/pm.json" --out "$tmp/pmout"
+expect_error "profile: paper outside without a mask" "needs --mask" "$tmp/never.png" -- evaluate profile "$tmp/seed7.png" --paper outside
+"$campelo" render --size 128x128 -o "$tmp/fig.png" --passes "$tmp/fig" >/dev/null
+"$campelo" evaluate profile "$tmp/fig.png" --mask "$tmp/fig/mask.png" --erode 2 --paper outside --json >"$tmp/fig.json"
+check "profile of a render by its mask" grep -q '"outside the figure"' "$tmp/fig.json"
+expect_error "profile: a mask of another size" "mask is" "$tmp/never.png" -- evaluate profile "$tmp/seed7.png" --mask "$tmp/fig/mask.png"
 expect_error "seed out of range" "--seed" "$tmp/never.png" -- render --seed -3 -o "$tmp/never.png"
 "$campelo" render --size 64x64 --style "$tmp/style.json" -o "$tmp/styled.tif" >/dev/null
 check "render --style" test -s "$tmp/styled.tif"
