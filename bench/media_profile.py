@@ -27,12 +27,22 @@ STATS = [
     ("paper_grain_sd", 0.0095, 0.049),
     ("paper_mottle_sd", 0.006, 0.08),
 ]
+# The pen-stroke issue's line statistics (at a 450 px head height) and the drawings' span.
+LINE_STATS = [
+    ("dark_endpoints_per_100px", 5.0, 11.0),
+    ("dark_stroke_length_p90", 0.0, 250.0),
+    ("dark_taper", 0.0, 0.8),
+    ("line_core_tone", -0.15, 0.0),
+]
 MESHES = [("igea", "models/igea.ply", "+y"), ("nefertiti", "models/nefertiti.obj", "+z"),
           ("bunny", "models/stanford-bunny.obj", "+y")]
 
 
+HEIGHT = ["--height", "256"]
+
+
 def profile(campelo, args):
-    out = subprocess.run([campelo, "evaluate", "profile", *args, "--json"], check=True,
+    out = subprocess.run([campelo, "evaluate", "profile", *args, *HEIGHT, "--json"], check=True,
                          capture_output=True, text=True).stdout
     return json.loads(out)["stats"]
 
@@ -78,7 +88,15 @@ def main():
     ap.add_argument("--style", default="")
     ap.add_argument("--json", default="")
     ap.add_argument("--check", action="store_true", help="exit 1 when a render leaves a range")
+    ap.add_argument("--lines", action="store_true",
+                    help="the pen strokes' line statistics at a 450 px head height instead")
+    ap.add_argument("--meshes", default="igea,nefertiti,bunny")
     a = ap.parse_args()
+    global HEIGHT, STATS, MESHES
+    MESHES = [m for m in MESHES if m[0] in a.meshes.split(",")]
+    if a.lines:
+        HEIGHT = ["--height", "450"]
+        STATS = LINE_STATS
     if not os.path.isdir(os.path.join(a.shared, "models")):
         print(f"{a.shared}: no shared data; skipped", file=sys.stderr)
         return 77

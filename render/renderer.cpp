@@ -1,5 +1,7 @@
 #include "render/renderer.h"
 
+#include <tbb/parallel_for.h>
+
 #include <cmath>
 
 #include "core/error.h"
@@ -7,6 +9,7 @@
 #include "render/composite.h"
 #include "render/image_lines.h"
 #include "render/paper_texture.h"
+#include "render/pen_strokes.h"
 #include "render/shading.h"
 #include "render/tone_table.h"
 #include "render/wash.h"
@@ -98,16 +101,43 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
   }
 
   passes.visible_lines.segments.clear();
+  passes.pen_strokes.Clear();
   if (style.lines.enabled) {
     feature_finder_.Find(camera, style.lines, &features_);
     passes.visible_lines = VisibleSegments(mesh_, features_, camera, g, style.lines);
-    RasterizeLines(passes.visible_lines, w, h, ScaledLineWidth(style.lines, h),
-                   &passes.geometry_coverage);
-    t.object_lines_ms = clock.LapMs();
     const int step = std::max(1, int(std::lround(float(h) / style.lines.reference_height_px)));
-    NormalDepthLines(g, camera, glm::length(bounds_.Extent()), style.lines, step,
-                     &passes.normal_depth_strength);
-    t.image_lines_ms = clock.LapMs();
+    if (!style.pen.enabled) {
+      RasterizeLines(passes.visible_lines, w, h, ScaledLineWidth(style.lines, h),
+                     &passes.geometry_coverage);
+      t.object_lines_ms = clock.LapMs();
+      NormalDepthLines(g, camera, glm::length(bounds_.Extent()), style.lines, step,
+                       &passes.normal_depth_strength);
+      t.image_lines_ms = clock.LapMs();
+    } else {
+      NormalDepthLines(g, camera, glm::length(bounds_.Extent()), style.lines, step,
+                       &passes.normal_depth_strength);
+      if (style.shading.model != ShadingModel::kMedia) LightImage(g, to_light, &light_);
+      // The image-space lines under the same light rule as the strokes.
+      Image& nd = passes.normal_depth_strength;
+      tbb::parallel_for(0, h, [&](int y) {
+        for (int x = 0; x < w; ++x) {
+          float& v = nd.pixels[size_t(y) * w + x];
+          float l = 0.0f;
+          glm::vec3 p;
+          if (v > 0.0f && SurfaceNear(g, light_, glm::vec2(x + 0.5f, y + 0.5f), &l, &p))
+            v = std::min(1.0f, v * InkWeight(style.pen, l));
+        }
+      });
+      t.image_lines_ms = clock.LapMs();
+      const float reference_depth = std::max(camera.Frame().Project(bounds_.Center()).z, 1e-6f);
+      BuildPenStrokes(ChainSegments(passes.visible_lines), g, light_, camera, style, scale,
+                      reference_depth, &passes.pen_strokes);
+      ControlLineDensity(style.pen, scale, g, &passes.pen_strokes, &passes.normal_depth_strength,
+                         &density_a_, &density_b_);
+      passes.geometry_coverage.Reset(w, h, 1, 0.0f);
+      RasterizeStrokes(passes.pen_strokes.strokes, &passes.geometry_coverage);
+      t.object_lines_ms = clock.LapMs();
+    }
   } else {
     passes.geometry_coverage.Reset(w, h, 1, 0.0f);
     passes.normal_depth_strength.Reset(w, h, 1, 0.0f);

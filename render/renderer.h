@@ -15,6 +15,7 @@
 #include "render/heightening.h"
 #include "render/mesh.h"
 #include "render/object_lines.h"
+#include "render/pen_strokes.h"
 #include "render/ray_scene.h"
 #include "render/shadow_map.h"
 #include "render/stroke_raster.h"
@@ -31,6 +32,7 @@ struct StageTimings {
 struct RenderPasses {
   GBuffer gbuffer;
   LineSet visible_lines;        // object-space lines that passed hidden-line removal
+  PenStrokes pen_strokes;       // pen.enabled: the visible lines as strokes (image pixels)
   Image geometry_coverage;      // H×W, anti-aliased coverage of the visible object-space lines
   Image normal_depth_strength;  // H×W, normal-depth line strength, 0 none .. 1 strongest
   Image lines;                  // H×W, the composite line tone in [brightness_dark, 1]
@@ -84,7 +86,7 @@ class Renderer {
   FeatureEdgeFinder feature_finder_;
   std::vector<FeatureEdge> features_;
   std::vector<RayHit> hits_;
-  Image blurred_, scratch_, light_, soft_shadow_;
+  Image blurred_, scratch_, light_, soft_shadow_, density_a_, density_b_;
   HeighteningBuffers heightening_buffers_;
   // The wash's pigment texture and what it was made for.
   Image wash_texture_;

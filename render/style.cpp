@@ -101,6 +101,7 @@ Style PresetStyle(const std::string& name) {
   if (name == "campelo") return style;
   if (name == "paper") {
     style.shading.model = ShadingModel::kCampelo;
+    style.pen.enabled = false;
     style.paper.seed = 0;  // the first release's sheet, exactly
     style.paper.grain = 0.035f;
     style.paper.grain_scale_px = 2.5f;

@@ -52,6 +52,31 @@ struct LineStyle {
   glm::vec3 ink_color{0.8f, 0.95f, 1.0f};
 };
 
+// Pen strokes (render/pen_strokes.h): the visible object-space lines drawn as strokes, in the
+// manner of Freestyle's stroke shaders (Grabli et al., TOG 2010): chains split at sharp turns,
+// where the light takes the line away and at a maximum length; each tapering at both ends, its
+// ink heavier on the shade side and lost in strong light (after Goodwin et al.'s isophote
+// distance, NPAR 2007), wavering a little; and fewer interior lines where they crowd (after
+// Grabli, Durand & Sillion, PG 2004), never the outer contour. Sizes in pixels at
+// lines.reference_height_px. enabled = false is §3.3's uniform lines.
+struct PenStyle {
+  bool enabled = true;
+  float max_length_px = 60.0f;    // strokes are split at about this length (jittered ±35%)
+  float split_angle_deg = 50.0f;  // and where the chain turns by more than this
+  float width_scale = 1.4f;       // stroke width over lines.width_px at its heaviest
+  float taper = 0.3f;             // share of the length over which each end narrows
+  float lost_light = 0.9f;        // N·L at which a line is lost in the light
+  float light_weight = 0.3f;      // ink weight there (1 = as heavy as in shade)
+  float shade_weight = 1.0f;      // ink weight where N·L ≤ 0
+  float wobble_px = 0.5f;         // sideways waver of the pen, pixels
+  float wobble_scale_px = 40.0f;  // its wavelength along the line
+  float density_target = 0.15f;   // line coverage (in a 6 px neighbourhood) above which interior
+                                  // lines are thinned and short ones dropped; 0 = off
+  float min_length_px = 8.0f;     // interior strokes shorter than this go first where crowded
+
+  bool operator==(const PenStyle&) const = default;
+};
+
 struct ShadingStyle {
   ShadingModel model = ShadingModel::kMedia;
   float ambient_brightness = 0.55f;  // §3.4.1: the darkest tone of the drawing
@@ -157,6 +182,7 @@ struct LightStyle {
 struct Style {
   std::string name = "campelo";
   LineStyle lines;
+  PenStyle pen;
   ShadingStyle shading;
   ShadowStyle shadows;
   PaperStyle paper;

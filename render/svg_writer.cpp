@@ -9,51 +9,6 @@
 #include "core/file_util.h"
 
 namespace campelo {
-namespace {
-
-using PointKey = std::tuple<int, long long, long long>;
-
-PointKey Key(LineKind kind, const glm::vec2& p) {
-  return {int(kind), std::llround(p.x * 100.0), std::llround(p.y * 100.0)};
-}
-
-}  // namespace
-
-std::vector<Polyline> ChainSegments(const LineSet& lines) {
-  const auto& segs = lines.segments;
-  std::multimap<PointKey, size_t> ends;  // endpoint → segment index
-  for (size_t i = 0; i < segs.size(); ++i) {
-    ends.emplace(Key(segs[i].kind, segs[i].a), i);
-    ends.emplace(Key(segs[i].kind, segs[i].b), i);
-  }
-  std::vector<bool> used(segs.size(), false);
-  auto take_next = [&](LineKind kind, const glm::vec2& at, glm::vec2* other) {
-    auto range = ends.equal_range(Key(kind, at));
-    for (auto it = range.first; it != range.second; ++it) {
-      if (used[it->second]) continue;
-      used[it->second] = true;
-      const LineSegment& s = segs[it->second];
-      *other = Key(kind, s.a) == Key(kind, at) ? s.b : s.a;
-      return true;
-    }
-    return false;
-  };
-  std::vector<Polyline> polylines;
-  for (size_t i = 0; i < segs.size(); ++i) {
-    if (used[i]) continue;
-    used[i] = true;
-    Polyline line{segs[i].kind, {segs[i].a, segs[i].b}};
-    glm::vec2 next;
-    while (take_next(line.kind, line.points.back(), &next)) line.points.push_back(next);
-    std::vector<glm::vec2> head;
-    glm::vec2 front = line.points.front();
-    while (take_next(line.kind, front, &next)) head.push_back(front = next);
-    line.points.insert(line.points.begin(), head.rbegin(), head.rend());
-    polylines.push_back(std::move(line));
-  }
-  return polylines;
-}
-
 std::vector<glm::vec2> StrokeOutline(const Stroke& stroke) {
   const size_t n = stroke.points.size();
   std::vector<glm::vec2> left, right;
@@ -73,7 +28,7 @@ std::vector<glm::vec2> StrokeOutline(const Stroke& stroke) {
 
 void WriteSvg(const LineSet& lines, int width, int height, float stroke_width,
               const std::string& path, const std::vector<Stroke>& heightening,
-              const glm::vec3& white) {
+              const glm::vec3& white, const PenStrokes* pen) {
   std::ostringstream svg;
   svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
@@ -102,6 +57,26 @@ void WriteSvg(const LineSet& lines, int width, int height, float stroke_width,
       svg << "\"/>\n";
     }
     svg << "</g>\n";
+  }
+  auto outline = [&](const Stroke& stroke, const char* cls) {
+    svg << "<polygon class=\"" << cls << "\" points=\"";
+    const std::vector<glm::vec2> points = StrokeOutline(stroke);
+    for (size_t k = 0; k < points.size(); ++k)
+      svg << (k ? " " : "") << points[k].x << "," << points[k].y;
+    svg << "\" data-widths=\"";
+    for (size_t k = 0; k < stroke.widths.size(); ++k) svg << (k ? " " : "") << stroke.widths[k];
+    svg << "\"/>\n";
+  };
+  if (pen) {
+    for (LineKind kind : {LineKind::kSilhouette, LineKind::kBorder, LineKind::kCrease}) {
+      svg << "<g id=\"" << LineKindName(kind) << "\" fill=\"#3b2a1a\" stroke=\"none\">\n";
+      for (size_t s = 0; s < pen->strokes.size(); ++s)
+        if (pen->kinds[s] == kind) outline(pen->strokes[s], LineKindName(kind));
+      svg << "</g>\n";
+    }
+    svg << "</svg>\n";
+    WriteTextAtomically(path, svg.str());
+    return;
   }
   svg << "<g id=\"lines\">\n";
   for (const Polyline& line : ChainSegments(lines)) {

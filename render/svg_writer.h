@@ -7,22 +7,17 @@
 #include <string>
 
 #include "render/object_lines.h"
+#include "render/pen_strokes.h"
 #include "render/stroke_raster.h"
 
 namespace campelo {
 
-struct Polyline {
-  LineKind kind;
-  std::vector<glm::vec2> points;
-};
-
-// Joins segments of the same kind whose ends meet (within 1/100 pixel) into polylines.
-std::vector<Polyline> ChainSegments(const LineSet& lines);
-
 // heightening: the white strokes (image pixels), drawn under the lines in `white` (RGB 0..1).
+// pen: the lines as pen strokes; when given, they replace the uniform polylines, as tapered
+// outlines grouped by family (<g id="silhouette">, "border", "crease").
 void WriteSvg(const LineSet& lines, int width, int height, float stroke_width,
               const std::string& path, const std::vector<Stroke>& heightening = {},
-              const glm::vec3& white = glm::vec3(1.0f));
+              const glm::vec3& white = glm::vec3(1.0f), const PenStrokes* pen = nullptr);
 
 // The outline of a stroke of varying width: the left side forward, the right side back.
 std::vector<glm::vec2> StrokeOutline(const Stroke& stroke);

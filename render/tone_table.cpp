@@ -81,4 +81,12 @@ void ToneImage(const GBuffer& g, const glm::vec3& to_light, const Image& shadow,
   });
 }
 
+void LightImage(const GBuffer& g, const glm::vec3& to_light, Image* light) {
+  light->Resize(g.width, g.height, 1);
+  const glm::vec3 l = glm::normalize(to_light);
+  tbb::parallel_for(size_t(0), light->pixels.size(), [&](size_t i) {
+    light->pixels[i] = g.prim[i] == kNoFace ? 0.0f : glm::dot(g.normal[i], l);
+  });
+}
+
 }  // namespace campelo

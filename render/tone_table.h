@@ -38,4 +38,8 @@ class ToneTable {
 void ToneImage(const GBuffer& gbuffer, const glm::vec3& to_light, const Image& shadow,
                const ToneTable& table, Image* wash, Image* heightening, Image* light);
 
+// N·L per pixel (H×W), zero on the background (the pen strokes' light when the media model,
+// which computes it in ToneImage, is not used).
+void LightImage(const GBuffer& gbuffer, const glm::vec3& to_light, Image* light);
+
 }  // namespace campelo

@@ -32,15 +32,17 @@ check "render default writes the image" test -s "$tmp/default.png"
 for pass in lines_geometry.png lines_normal_depth.png lines.png shading.png shadow.png mask.png depth.exr normal.exr wash.png heightening.png paper.png; do
   check "pass $pass" test -s "$tmp/passes/$pass"
 done
-check "svg has polylines of each kind" grep -q 'class="border"' "$tmp/lines.svg"
-check "svg has silhouettes" grep -q 'class="silhouette"' "$tmp/lines.svg"
+check "svg has strokes of each kind" grep -q 'class="border"' "$tmp/lines.svg"
+check "svg has silhouettes" grep -q '<g id="silhouette"' "$tmp/lines.svg"
 check "svg has creases" grep -q 'class="crease"' "$tmp/lines.svg"
+check "svg pen strokes carry widths" grep -q 'class="silhouette".*data-widths=' "$tmp/lines.svg"
 check "svg has the heightening group" grep -q '<g id="heightening"' "$tmp/lines.svg"
 check "svg heightening strokes carry their widths" grep -q 'class="heightening".*data-widths=' "$tmp/lines.svg"
 check "render reports the heightening strokes" grep -q 'heightening strokes' "$tmp/log"
 "$campelo" render --size 96x96 --preset paper -o "$tmp/paper.png" --passes "$tmp/paper_passes" --svg "$tmp/paper.svg" >/dev/null
 check "the paper preset lays no media" test ! -e "$tmp/paper_passes/wash.png"
 check "the paper preset's svg has no heightening" bash -c "! grep -q heightening '$tmp/paper.svg'"
+check "the paper preset's svg keeps the uniform polylines" grep -q '<polyline class="silhouette"' "$tmp/paper.svg"
 for preset in phong toon lines; do
   "$campelo" render --size 96x96 --preset $preset -o "$tmp/$preset.jpg" >/dev/null
   check "preset $preset" test -s "$tmp/$preset.jpg"

@@ -135,7 +135,7 @@ TEST(ObjectLines, CubeHiddenBehindAnotherAddsNoLinePixel) {
   Mesh both = front;
   AppendMesh(both, MakeBox(glm::vec3(-0.3f, -0.3f, -3.0f), glm::vec3(0.3f, 0.3f, -2.4f)));
   const Camera camera = LookAt({0.5f, 0.6f, 6.0f}, {0, 0, 0}, 256);
-  const Style style;
+  const Style style = PresetStyle("paper");  // §3.3 hidden-line removal
   Renderer r_front(front), r_both(both);
   const glm::vec3 light = glm::normalize(glm::vec3(-0.5f, 0.7f, 0.5f));
   const RenderPasses a = r_front.Render(camera, light, style);

@@ -118,7 +118,8 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
   if (!options.svg_path.empty()) {
     WriteSvg(passes.visible_lines, view.width, view.height,
              ScaledLineWidth(style.lines, view.height), options.svg_path,
-             passes.heightening_strokes, style.heightening.color);
+             passes.heightening_strokes, style.heightening.color,
+             style.pen.enabled && style.lines.enabled ? &passes.pen_strokes : nullptr);
     summary.written.push_back(options.svg_path);
   }
   WriteImage(passes.final_image, options.output_path);
