@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <opencv2/imgproc.hpp>
 #include <tuple>
 
 #include "core/noise.h"
@@ -238,20 +239,33 @@ void ControlLineDensity(const PenStyle& pen, float scale, const GBuffer& g, PenS
   tbb::parallel_for(size_t(0), exterior.size(),
                     [&](size_t s) { exterior[s] = IsExteriorContour(strokes->strokes[s], g); });
   const int w = normal_depth->width, h = normal_depth->height;
-  // a: the lines' coverage (strokes and normal-depth lines); b: the contour's (silhouettes and
-  // borders), which density never removes.
+  // a: the lines' ink — each stroke point splats its width into its pixel, the normal-depth
+  // lines add their strength — then its mean over a 13 × 13 px window (at the reference
+  // height): a box, because a density measure is a count in a window (Grabli et al.) and
+  // OpenCV's box filter costs the same at any size. b: pixels within 3 px of the exterior
+  // contour, where the normal-depth lines are never weakened.
   a->Reset(w, h, 1, 0.0f);
-  RasterizeStrokes(strokes->strokes, a);
-  std::vector<Stroke> contour;
-  for (size_t s = 0; s < strokes->strokes.size(); ++s)
-    if (exterior[s]) contour.push_back(strokes->strokes[s]);
-  Image contour_coverage(w, h, 1, 0.0f);
-  RasterizeStrokes(contour, &contour_coverage);
-  for (size_t i = 0; i < a->pixels.size(); ++i)
-    a->pixels[i] = std::max(a->pixels[i], normal_depth->pixels[i]);
-  const float sigma = std::max(6.0f * scale, 1.0f);
-  GaussianBlur(*a, sigma, b, a);
-  GaussianBlur(contour_coverage, std::max(1.5f * scale, 0.7f), b, &contour_coverage);
+  b->Reset(w, h, 1, 0.0f);
+  for (size_t s = 0; s < strokes->strokes.size(); ++s) {
+    const Stroke& stroke = strokes->strokes[s];
+    for (size_t k = 0; k < stroke.points.size(); ++k) {
+      const int x = int(stroke.points[k].x), y = int(stroke.points[k].y);
+      if (x < 0 || y < 0 || x >= w || y >= h) continue;
+      a->pixels[size_t(y) * w + x] += stroke.widths[k] * stroke.opacity;
+      if (exterior[s]) b->pixels[size_t(y) * w + x] = 1.0f;
+    }
+  }
+  tbb::parallel_for(size_t(0), a->pixels.size(),
+                    [&](size_t i) { a->pixels[i] += normal_depth->pixels[i]; });
+  {
+    const int k = 2 * std::max(1, int(std::lround(6.0f * scale))) + 1;
+    cv::Mat m(h, w, CV_32FC1, a->pixels.data());
+    cv::boxFilter(m, m, -1, cv::Size(k, k), cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
+    const int r = std::max(1, int(std::lround(3.0f * scale)));
+    cv::Mat c(h, w, CV_32FC1, b->pixels.data());
+    cv::dilate(c, c, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * r + 1, 2 * r + 1)));
+  }
+  const Image& contour_coverage = *b;
   const Image& density = *a;
   auto density_at = [&](glm::vec2 p) {
     const int x = std::clamp(int(p.x), 0, w - 1), y = std::clamp(int(p.y), 0, h - 1);

@@ -58,11 +58,12 @@ void BuildPenStrokes(const std::vector<Polyline>& chains, const GBuffer& gbuffer
 // figure such as a curl of hair in front of another).
 bool IsExteriorContour(const Stroke& stroke, const GBuffer& gbuffer);
 
-// Density control (pen.density_target > 0): the local line density is the line coverage (the
-// strokes and the normal-depth lines) averaged over 6 px; interior strokes (creases and inner
-// silhouettes) where it exceeds the target are dropped when shorter than pen.min_length_px and
-// thinned otherwise, and the normal-depth lines there are weakened; the exterior contour is
-// never touched. strokes, normal_depth_strength: in place. scratch: reused buffers.
+// Density control (pen.density_target > 0): the local line density is the line ink (stroke
+// widths splatted at their points, plus the normal-depth strength) averaged over 13 px; interior
+// strokes (creases and inner silhouettes) where it exceeds the target are dropped when shorter than
+// pen.min_length_px and thinned otherwise, and the normal-depth lines there are weakened; the
+// exterior contour is never touched. strokes, normal_depth_strength: in place. scratch: reused
+// buffers.
 void ControlLineDensity(const PenStyle& pen, float scale, const GBuffer& gbuffer,
                         PenStrokes* strokes, Image* normal_depth_strength, Image* scratch_a,
                         Image* scratch_b);

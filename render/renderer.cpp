@@ -122,9 +122,13 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
       tbb::parallel_for(0, h, [&](int y) {
         for (int x = 0; x < w; ++x) {
           float& v = nd.pixels[size_t(y) * w + x];
+          if (v <= 0.0f) continue;
           float l = 0.0f;
           glm::vec3 p;
-          if (v > 0.0f && SurfaceNear(g, light_, glm::vec2(x + 0.5f, y + 0.5f), &l, &p))
+          const size_t i = g.Index(x, y);
+          if (g.prim[i] != kNoFace)
+            v = std::min(1.0f, v * InkWeight(style.pen, light_.pixels[i]));
+          else if (SurfaceNear(g, light_, glm::vec2(x + 0.5f, y + 0.5f), &l, &p))
             v = std::min(1.0f, v * InkWeight(style.pen, l));
         }
       });

@@ -70,7 +70,7 @@ struct PenStyle {
   float shade_weight = 1.0f;      // ink weight where N·L ≤ 0
   float wobble_px = 0.5f;         // sideways waver of the pen, pixels
   float wobble_scale_px = 40.0f;  // its wavelength along the line
-  float density_target = 0.15f;   // line coverage (in a 6 px neighbourhood) above which interior
+  float density_target = 0.15f;   // line ink per pixel over a 13 px window above which interior
                                   // lines are thinned and short ones dropped; 0 = off
   float min_length_px = 8.0f;     // interior strokes shorter than this go first where crowded
 

@@ -95,8 +95,8 @@ const std::vector<StyleKey> kKeys = {
     {"pen.wobble_scale_px", K::kNumber, 1, 1000, 0, 0, "wavelength of the waver along the line",
      CAMPELO_FIELD(pen.wobble_scale_px)},
     {"pen.density_target", K::kNumber, 0, 1, 0, 1,
-     "line coverage in a 6 px neighbourhood above which interior lines thin and short ones go; "
-     "0 = off (the paper)",
+     "line ink per pixel (stroke widths and normal-depth strength) over a 13 px window above "
+     "which interior lines thin and short ones go; 0 = off (the paper)",
      CAMPELO_FIELD(pen.density_target)},
     {"pen.min_length_px", K::kNumber, 0, 1000, 0, 50,
      "interior strokes shorter than this are dropped first where lines crowd",
