@@ -16,17 +16,20 @@
 namespace campelo {
 namespace {
 
-TEST(PenStrokes, EndsThinnerThanTheMiddleAndLongChainsSplit) {
-  // A sphere: one long silhouette chain, in shade all round (light from behind the viewer's
-  // right shoulder would light it; here the light is behind the sphere).
+// A unit sphere, size² pixels, lit from `light` (reference camera frame).
+RenderPasses RenderSphere(int size, const glm::vec3& light, Style style = {}) {
   const Mesh sphere = MakeSphere(glm::vec3(0.0f), 1.0f, 96, 192);
-  Renderer renderer(sphere);
   View view;
-  view.width = view.height = 512;
+  view.width = view.height = size;
+  style.light.direction = light;
+  return Render(sphere, style, view);
+}
+
+TEST(PenStrokes, EndsThinnerThanTheMiddleAndLongChainsSplit) {
+  // One long silhouette chain, in shade all round (the light behind the sphere).
   Style style;
-  style.light.direction = glm::vec3(0.0f, 0.0f, -1.0f);
   style.pen.wobble_px = 0;
-  const RenderPasses& p = renderer.Render(view, style);
+  const RenderPasses p = RenderSphere(512, glm::vec3(0.0f, 0.0f, -1.0f), style);
   ASSERT_GT(p.pen_strokes.strokes.size(), 3u);  // the contour, split by length
   for (const Stroke& s : p.pen_strokes.strokes) {
     if (s.points.size() < 12) continue;
@@ -46,13 +49,9 @@ TEST(PenStrokes, EndsThinnerThanTheMiddleAndLongChainsSplit) {
 }
 
 TEST(PenStrokes, SilhouetteHeavierOnTheShadeSide) {
-  const Mesh sphere = MakeSphere(glm::vec3(0.0f), 1.0f, 96, 192);
-  Renderer renderer(sphere);
-  View view;
-  view.width = view.height = 384;
+  const glm::vec3 from_the_left(-1.0f, 0.0f, 0.3f);
   Style style;
-  style.light.direction = glm::vec3(-1.0f, 0.0f, 0.3f);  // from the left
-  const RenderPasses& p = renderer.Render(view, style);
+  const RenderPasses p = RenderSphere(384, from_the_left, style);
   double left = 0, right = 0;
   for (int y = 0; y < 384; ++y)
     for (int x = 0; x < 384; ++x) (x < 192 ? left : right) += p.geometry_coverage.At(x, y);
@@ -60,7 +59,7 @@ TEST(PenStrokes, SilhouetteHeavierOnTheShadeSide) {
   EXPECT_GT(right, 1.5 * left);
   // With the pen off (the paper's lines) both sides are alike.
   style.pen.enabled = false;
-  const RenderPasses& q = renderer.Render(view, style);
+  const RenderPasses q = RenderSphere(384, from_the_left, style);
   left = right = 0;
   for (int y = 0; y < 384; ++y)
     for (int x = 0; x < 384; ++x) (x < 192 ? left : right) += q.geometry_coverage.At(x, y);
