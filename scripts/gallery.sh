@@ -68,4 +68,19 @@ done
 cp "$tmp/igea512/mask.png" docs/evaluation/renders/igea_mask.png
 "$campelo" evaluate docs/evaluation/igea_vs_veronese.json --out "$tmp/evaluation" >/dev/null
 cp "$tmp/evaluation/contact_sheet.png" "$out/contact_sheet_igea_veronese.png"
+
+
+# Igea's hair at 1024²: the pen's density control off and on, beside the Veronese head.
+echo '{"pen": {"density_target": 0}}' >"$tmp/density_off.json"
+"$campelo" render "$shared/models/igea.ply" --size 1024x1024 --style "$tmp/density_off.json" \
+  -o "$tmp/hair_off.png" >/dev/null
+for f in off on; do
+  src="$tmp/hair_$f.png"
+  [ "$f" = on ] && src="$tmp/igea.png"
+  oiiotool "$src" --ch R,G,B --cut 384x384+560+120 -o "$tmp/hair_tile_$f.png"
+done
+oiiotool "$shared/scans/02_veronese_allegory_victory_pen_bistre_white_on_grey_blue.png" \
+  --ch R,G,B --cut 110x110+405+365 --resize 384x384 -o "$tmp/hair_veronese.png"
+oiiotool "$tmp/hair_tile_off.png" "$tmp/hair_tile_on.png" "$tmp/hair_veronese.png" --mosaic 3x1 \
+  -o "$out/hair_density.jpg"
 echo "wrote $out and docs/evaluation/renders"
