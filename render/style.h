@@ -149,9 +149,9 @@ enum class HeighteningMedium {
 
 // The media model's white heightening (render/heightening.h): strokes laid on the lit planes,
 // attached to the surface (seeds are samples of the mesh, so an orbit moves them with it), drawn
-// along the cross-contour direction, tapering, their density and opacity following the light;
-// plus white highlight lines on thin bright ridges (Lee et al., SIGGRAPH 2007). Sizes in pixels
-// at lines.reference_height_px.
+// along the isophotes (lines of equal N·L), tapering, their density and opacity following the
+// light; plus white highlight lines on thin bright ridges (Lee et al., SIGGRAPH 2007). Sizes in
+// pixels at lines.reference_height_px.
 struct HeighteningStyle {
   HeighteningMedium medium = HeighteningMedium::kGouache;
   glm::vec3 color{0.98f, 0.97f, 0.93f};  // the white, slightly warm
@@ -163,9 +163,9 @@ struct HeighteningStyle {
   float width_px = 4.0f;                 // stroke width at its widest
   float taper = 0.35f;            // share of the length over which each end narrows to a point
   float opacity = 0.95f;          // of a stroke at full light
-  float hand_angle_deg = 60.0f;   // hatching direction where the surface faces the viewer
-                                  // (counter-clockwise from the image's x axis)
-  float hand_bias = 0.35f;        // how strongly the hand's direction bends the cross-contour one
+  float hand_angle_deg = 60.0f;   // hatching direction where the light is even (a plane),
+                                  // counter-clockwise from the image's x axis
+  float hand_bias = 0.35f;        // how strongly the hand's direction bends the isophote one
   float angle_jitter_deg = 6.0f;  // random turn of each stroke
   float highlight_lines = 0.7f;   // opacity of the white ridge lines; 0 = none
   float body = 0.15f;             // thin smooth white under the strokes at full light

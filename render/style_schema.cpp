@@ -224,12 +224,11 @@ const std::vector<StyleKey> kKeys = {
     {"heightening.opacity", K::kNumber, 0, 1, 0, 1, "opacity of a stroke at full light",
      CAMPELO_FIELD(heightening.opacity)},
     {"heightening.hand_angle_deg", K::kNumber, -180, 180, -90, 90,
-     "hatching direction where the surface faces the viewer, degrees counter-clockwise from the "
+     "hatching direction where the light is even (a plane), degrees counter-clockwise from the "
      "image's x axis",
      CAMPELO_FIELD(heightening.hand_angle_deg)},
     {"heightening.hand_bias", K::kNumber, 0, 10, 0, 2,
-     "how strongly the hand's direction bends the cross-contour direction (0: pure "
-     "cross-contour)",
+     "how strongly the hand's direction bends the isophote tangent (0: the isophotes alone)",
      CAMPELO_FIELD(heightening.hand_bias)},
     {"heightening.angle_jitter_deg", K::kNumber, 0, 90, 0, 45,
      "random turn of each stroke, degrees", CAMPELO_FIELD(heightening.angle_jitter_deg)},
@@ -237,7 +236,7 @@ const std::vector<StyleKey> kKeys = {
      "opacity of the white lines on thin bright ridges; 0 = none",
      CAMPELO_FIELD(heightening.highlight_lines)},
     {"heightening.body", K::kNumber, 0, 1, 0, 1,
-     "thin smooth white laid under the strokes at full light (share of the white)",
+     "thin smooth white laid under the strokes on the very top of the light (share of the white)",
      CAMPELO_FIELD(heightening.body)},
     // §3.4.1 light.
     {"light.direction", K::kDirection, -1e3, 1e3, 0, 0,
