@@ -45,21 +45,29 @@ void TextureSds(const cv::Mat& y, const cv::Mat& mask, double* tooth, double* mo
   *mottle = MaskedSd(low, mask);
 }
 
-// The sd the renderer's own sheet shows per unit of the key, measured the same way: the
-// texture alone (grain or mottle at 0.1) at the reference scale.
-double TextureResponse(bool grain) {
-  PaperStyle p;
-  p.grain = grain ? 0.1f : 0.0f;
-  p.mottle = grain ? 0.0f : 0.1f;
-  p.edge_darkening = p.foxing = 0;
-  constexpr int kSize = 512;
-  Image factors;
-  MakePaperTexture(p, 1.0f, kSize, kSize, &factors);
-  cv::Mat y(kSize, kSize, CV_32FC1);
-  for (int i = 0; i < kSize * kSize; ++i) y.at<float>(i / kSize, i % kSize) = factors.pixels[3 * i];
-  double tooth = 0, mottle = 0;
-  TextureSds(y, cv::Mat(y.size(), CV_8UC1, cv::Scalar(255)), &tooth, &mottle);
-  return (grain ? tooth : mottle) / 0.1;
+// The sd the renderer's own sheet shows per unit of each key, measured the same way: the tooth
+// alone (grain 0.1) and the mottle alone (mottle 0.1) at the reference scale.
+struct TextureResponse {
+  double grain = 0, mottle = 0;
+};
+TextureResponse MeasureTextureResponse() {
+  TextureResponse r;
+  for (const bool grain : {true, false}) {
+    PaperStyle p;
+    p.grain = grain ? 0.1f : 0.0f;
+    p.mottle = grain ? 0.0f : 0.1f;
+    p.edge_darkening = p.foxing = 0;
+    constexpr int kSize = 512;
+    Image factors;
+    MakePaperTexture(p, 1.0f, kSize, kSize, &factors);
+    cv::Mat y(kSize, kSize, CV_32FC1);
+    for (int i = 0; i < kSize * kSize; ++i)
+      y.at<float>(i / kSize, i % kSize) = factors.pixels[3 * i];
+    double tooth = 0, mottle = 0;
+    TextureSds(y, cv::Mat(y.size(), CV_8UC1, cv::Scalar(255)), &tooth, &mottle);
+    (grain ? r.grain : r.mottle) = (grain ? tooth : mottle) / 0.1;
+  }
+  return r;
 }
 
 }  // namespace
@@ -140,10 +148,10 @@ MediaCalibration CalibrateMedia(const Scan& scan, const std::vector<ToneRegion>&
     cv::erode(mask_ref, mask_ref, cv::Mat(), cv::Point(-1, -1), 4);
     if (cv::countNonZero(mask_ref) >= 100) {
       TextureSds(y_ref, mask_ref, &m.paper_grain_sd, &m.paper_mottle_sd);
-      m.grain =
-          float(ClampToStyleRange("paper.grain", m.paper_grain_sd / paper / TextureResponse(true)));
-      m.mottle = float(
-          ClampToStyleRange("paper.mottle", m.paper_mottle_sd / paper / TextureResponse(false)));
+      const TextureResponse response = MeasureTextureResponse();
+      m.grain = float(ClampToStyleRange("paper.grain", m.paper_grain_sd / paper / response.grain));
+      m.mottle =
+          float(ClampToStyleRange("paper.mottle", m.paper_mottle_sd / paper / response.mottle));
     }
   }
 

@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -64,6 +65,20 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
       g.prim[i] = hit.prim;
       g.coverage[i] = 1.0f;
     }
+  });
+}
+
+void BlurWithinFigure(const GBuffer& g, const Image& values, float sigma_px, Image* out,
+                      Image* scratch) {
+  out->Resize(g.width, g.height, 2);
+  const size_t n = values.pixels.size();
+  tbb::parallel_for(size_t(0), n, [&](size_t i) {
+    out->pixels[2 * i] = values.pixels[i] * g.coverage[i];
+    out->pixels[2 * i + 1] = g.coverage[i];
+  });
+  GaussianBlur(*out, sigma_px, scratch, out);
+  tbb::parallel_for(size_t(0), n, [&](size_t i) {
+    out->pixels[2 * i] /= std::max(out->pixels[2 * i + 1], 1e-3f);
   });
 }
 

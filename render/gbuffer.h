@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "core/image.h"
 #include "render/camera.h"
 #include "render/mesh.h"
 #include "render/ray_scene.h"
@@ -28,5 +29,12 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
                    float smooth_angle_deg, std::vector<RayHit>* hits, GBuffer* out);
 GBuffer RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera,
                       float smooth_angle_deg);
+
+// values (H×W) blurred with sigma_px within the figure: one blur of (values × coverage,
+// coverage), whose ratio is the figure's own average, so the background neither darkens nor
+// lightens the rim. out: H×W×2 — the figure's average (written back into channel 0) and the
+// blurred coverage (1 where the whole neighbourhood is figure). scratch: reused between calls.
+void BlurWithinFigure(const GBuffer& gbuffer, const Image& values, float sigma_px, Image* out,
+                      Image* scratch);
 
 }  // namespace campelo

@@ -166,20 +166,6 @@ void TraceHeighteningStrokes(const std::vector<StrokeSeed>& seeds, const GBuffer
       out->end());
 }
 
-void SmoothLight(const GBuffer& g, const Image& light, float sigma_px, Image* smooth,
-                 Image* scratch) {
-  smooth->Resize(g.width, g.height, 2);
-  const size_t n = light.pixels.size();
-  tbb::parallel_for(size_t(0), n, [&](size_t i) {
-    smooth->pixels[2 * i] = light.pixels[i] * g.coverage[i];
-    smooth->pixels[2 * i + 1] = g.coverage[i];
-  });
-  GaussianBlur(*smooth, sigma_px, scratch, smooth);
-  tbb::parallel_for(size_t(0), n, [&](size_t i) {
-    smooth->pixels[2 * i] /= std::max(smooth->pixels[2 * i + 1], 1e-3f);
-  });
-}
-
 void HighlightLines(const Image& smooth, const HeighteningStyle& style, float sigma_px,
                     Image* out) {
   const int w = smooth.width, h = smooth.height;
@@ -214,7 +200,7 @@ void LayHeightening(const Mesh& mesh, const GBuffer& g, const Camera& camera, co
   coverage->Reset(g.width, g.height, 1, 0.0f);
   const float spacing_world = hs.spacing_px * scale * camera.PixelWorldSize(reference_depth);
   const float sigma = std::max(1.5f * scale, 0.7f);
-  SmoothLight(g, light, sigma, &buf->smooth_light, &buf->scratch);
+  BlurWithinFigure(g, light, sigma, &buf->smooth_light, &buf->scratch);
   HeighteningSeeds(mesh, g, camera, share, hs, seed, spacing_world, &buf->seeds);
   TraceHeighteningStrokes(buf->seeds, g, camera, share, buf->smooth_light, hs, seed, scale,
                           strokes);

@@ -51,19 +51,15 @@ void HeighteningSeeds(const Mesh& mesh, const GBuffer& gbuffer, const Camera& ca
 
 // One stroke per seed, traced along the direction field in both directions for half its length
 // each, stopping where the light fades, the figure ends or the surface folds away.
-// smooth_light: H×W N·L blurred within the figure (SmoothLight).
+// smooth_light: H×W×2, N·L blurred within the figure (BlurWithinFigure).
 void TraceHeighteningStrokes(const std::vector<StrokeSeed>& seeds, const GBuffer& gbuffer,
                              const Camera& camera, const Image& share, const Image& smooth_light,
                              const HeighteningStyle& style, uint32_t seed, float scale,
                              std::vector<Stroke>* out);
 
-// N·L blurred with sigma_px inside the figure (normalised by the blurred coverage), and the
-// blurred coverage. light: H×W N·L. smooth: H×W×2 (smoothed light, coverage).
-void SmoothLight(const GBuffer& gbuffer, const Image& light, float sigma_px, Image* smooth,
-                 Image* scratch);
-
 // White lines on thin bright ridges of the light term: where the largest downward curvature of
-// the smoothed N·L is strong on a lit part of the figure. out: H×W line opacity 0..1.
+// the smoothed N·L (BlurWithinFigure) is strong on a lit part of the figure. out: H×W line
+// opacity 0..1.
 void HighlightLines(const Image& smooth_light, const HeighteningStyle& style, float sigma_px,
                     Image* out);
 

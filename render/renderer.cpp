@@ -77,7 +77,7 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
                  &scratch_);
     const ToneTable table(style);
     ToneImage(g, to_light, soft_shadow_, table, &passes.wash, &passes.heightening_share, &light_);
-    const auto key = std::make_tuple(style.wash, style.paper, w, h, scale);
+    const WashTextureKey key(style, scale, w, h);
     if (!wash_texture_key_ || !(*wash_texture_key_ == key)) {
       MakeWashTexture(style, scale, w, h, &wash_texture_);
       wash_texture_key_ = key;

@@ -7,7 +7,6 @@
 
 #include <memory>
 #include <optional>
-#include <tuple>
 
 #include "core/image.h"
 #include "render/camera.h"
@@ -21,6 +20,7 @@
 #include "render/stroke_raster.h"
 #include "render/style.h"
 #include "render/view.h"
+#include "render/wash.h"
 
 namespace campelo {
 
@@ -90,7 +90,7 @@ class Renderer {
   HeighteningBuffers heightening_buffers_;
   // The wash's pigment texture and what it was made for.
   Image wash_texture_;
-  std::optional<std::tuple<WashStyle, PaperStyle, int, int, float>> wash_texture_key_;
+  std::optional<WashTextureKey> wash_texture_key_;
   // What passes_.paper was made for: the sheet's keys and the image size.
   std::optional<PaperStyle> paper_style_;
   int paper_width_ = 0, paper_height_ = 0;

@@ -19,21 +19,21 @@ void SoftenShadow(const GBuffer& g, float sigma_px, const Image& shadow, Image* 
     *out = shadow;
     return;
   }
-  // One blur of (shadow × coverage, coverage): their ratio is the figure's own average.
-  a->Resize(g.width, g.height, 2);
-  tbb::parallel_for(size_t(0), n, [&](size_t i) {
-    a->pixels[2 * i] = shadow.pixels[i] * g.coverage[i];
-    a->pixels[2 * i + 1] = g.coverage[i];
-  });
-  GaussianBlur(*a, sigma_px, b, a);
+  BlurWithinFigure(g, shadow, sigma_px, a, b);
   out->Resize(g.width, g.height, 1);
   tbb::parallel_for(size_t(0), n, [&](size_t i) {
-    out->pixels[i] =
-        g.prim[i] == kNoFace
-            ? 0.0f
-            : std::clamp(a->pixels[2 * i] / std::max(a->pixels[2 * i + 1], 1e-3f), 0.0f, 1.0f);
+    out->pixels[i] = g.prim[i] == kNoFace ? 0.0f : std::clamp(a->pixels[2 * i], 0.0f, 1.0f);
   });
 }
+
+WashTextureKey::WashTextureKey(const Style& style, float s, int w, int h)
+    : pigment_variation(style.wash.pigment_variation),
+      granulation(style.wash.granulation),
+      grain_scale_px(style.paper.grain_scale_px),
+      scale(s),
+      seed(style.paper.seed),
+      width(w),
+      height(h) {}
 
 void MakeWashTexture(const Style& style, float scale, int width, int height, Image* out) {
   const WashStyle& w = style.wash;

@@ -25,6 +25,15 @@ void SoftenShadow(const GBuffer& gbuffer, float sigma_px, const Image& shadow, I
 // scale: image height over lines.reference_height_px.
 void MakeWashTexture(const Style& style, float scale, int width, int height, Image* out);
 
+// What MakeWashTexture reads: frames keep the texture while it is equal (the wash's depth or
+// colour, tuned live, do not rebuild it).
+struct WashTextureKey {
+  float pigment_variation = 0, granulation = 0, grain_scale_px = 0, scale = 0;
+  int seed = 0, width = 0, height = 0;
+  WashTextureKey(const Style& style, float scale, int width, int height);
+  bool operator==(const WashTextureKey&) const = default;
+};
+
 // density: H×W from ToneImage, in place: edge darkening, then the pigment texture.
 void WorkWash(const GBuffer& gbuffer, const Style& style, float scale, const Image& texture,
               Image* density, Image* scratch_a, Image* scratch_b);
