@@ -81,6 +81,26 @@ expect_error "profile: paper outside without a mask" "needs --mask" "$tmp/never.
 "$campelo" evaluate profile "$tmp/fig.png" --mask "$tmp/fig/mask.png" --erode 2 --paper outside --json >"$tmp/fig.json"
 check "profile of a render by its mask" grep -q '"outside the figure"' "$tmp/fig.json"
 expect_error "profile: a mask of another size" "mask is" "$tmp/never.png" -- evaluate profile "$tmp/seed7.png" --mask "$tmp/fig/mask.png"
+expect_error "profile: a mask that is a folder" "$tmp/fig" "$tmp/never.png" -- evaluate profile "$tmp/fig.png" --mask "$tmp/fig"
+expect_error "profile: an empty mask file" "$tmp/empty.png" "$tmp/never.png" -- evaluate profile "$tmp/fig.png" --mask "$tmp/empty.png"
+expect_error "profile: a mask that is not there" "nomask.png" "$tmp/never.png" -- evaluate profile "$tmp/fig.png" --mask "$tmp/nomask.png"
+expect_error "profile: erosion out of range" "--erode" "$tmp/never.png" -- evaluate profile "$tmp/fig.png" --mask "$tmp/fig/mask.png" --erode 1e30
+cp "$tmp/fig/mask.png" "$tmp/fmask.png"; cp "$tmp/fig.png" "$tmp/f.png"
+echo '{"pairs": [{"render": {"image": "f.png", "mask": "fmask.png", "erode": "two"}, "drawing": {"image": "f.png"}}]}' >"$tmp/pe.json"
+expect_error "pairs: erode of the wrong type" "erode" "$tmp/peout" -- evaluate "$tmp/pe.json" --out "$tmp/peout"
+echo '{"pairs": [{"render": {"image": "f.png", "mask": "fmask.png", "erode": 1e30}, "drawing": {"image": "f.png"}}]}' >"$tmp/pe2.json"
+expect_error "pairs: erode out of range" "erode" "$tmp/pe2out" -- evaluate "$tmp/pe2.json" --out "$tmp/pe2out"
+echo '{"pairs": [{"render": {"image": "f.png", "mask": 3}, "drawing": {"image": "f.png"}}]}' >"$tmp/pe3.json"
+expect_error "pairs: mask of the wrong type" "mask" "$tmp/pe3out" -- evaluate "$tmp/pe3.json" --out "$tmp/pe3out"
+echo '{"pairs": [{"render": {"image": "f.png", "mask": "fmask.png", "erode": 2, "paper": "outside"}, "drawing": {"image": "f.png"}}]}' >"$tmp/pok.json"
+"$campelo" evaluate "$tmp/pok.json" --out "$tmp/pokout" >/dev/null
+check "pairs: a render scored by its mask, paper outside" test -s "$tmp/pokout/results.json"
+expect_error "bench: unknown preset" "preset" "$tmp/never.png" -- bench --preset sepia --frames 1 --size 32x32
+expect_error "bench: a style that is not there" "nostyle.json" "$tmp/never.png" -- bench --style "$tmp/nostyle.json" --frames 1 --size 32x32
+echo '{"heightening": {"spacing_px": "wide"}}' >"$tmp/badmedia.json"
+expect_error "render: a media key of the wrong type" "heightening.spacing_px" "$tmp/never.png" -- render --style "$tmp/badmedia.json" -o "$tmp/never.png"
+echo '{"pen": {"max_length_px": 1e30}}' >"$tmp/badpen.json"
+expect_error "render: a pen key out of range" "pen.max_length_px" "$tmp/never.png" -- render --style "$tmp/badpen.json" -o "$tmp/never.png"
 expect_error "seed out of range" "--seed" "$tmp/never.png" -- render --seed -3 -o "$tmp/never.png"
 "$campelo" render --size 64x64 --style "$tmp/style.json" -o "$tmp/styled.tif" >/dev/null
 check "render --style" test -s "$tmp/styled.tif"
