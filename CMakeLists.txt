@@ -18,6 +18,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc ximgproc highgui)
 find_package(Ceres 2.1 REQUIRED)
+find_package(NLopt 2.7 REQUIRED)
 
 # Warnings for campelo's own code (linked PRIVATE by every target); CI builds with
 # -DCAMPELO_WERROR=ON so a new warning fails the run.

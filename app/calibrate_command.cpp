@@ -1,16 +1,22 @@
 // `campelo calibrate lines|light|tones|fit|light-accuracy`.
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "app/cli_parse.h"
 #include "app/commands.h"
 #include "calibrate/calibrate_report.h"
 #include "calibrate/light_accuracy.h"
 #include "calibrate/style_fit.h"
 #include "core/error.h"
+#include "core/parse.h"
 #include "core/provenance.h"
+#include "evaluate/match_job.h"
+#include "evaluate/match_report.h"
 
 namespace campelo::cli {
 
@@ -20,6 +26,11 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
     bool json = false;
     double noise = 3.0;
     LightAccuracyOptions accuracy;
+    // calibrate match
+    std::vector<std::string> scans, rects, polygons, polygon_fracs, papers;
+    std::string mesh, start, keys, model_up = "+y", method = "subplex";
+    float azimuth = 0, elevation = 0, fov = 30;
+    MatchJobOptions job;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* cal = app.add_subcommand(
@@ -53,6 +64,45 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
   fit->add_option("--preset", f->preset, "base style")->capture_default_str();
   fit->add_option("-o,--output", f->output, "style .json to write")->required();
   common(fit);
+  CLI::App* match = cal->add_subcommand(
+      "match",
+      "Render, profile and adjust the style until the render's profile matches the "
+      "drawing's (closed loop)");
+  match->add_option("SCAN", f->scan, "the drawing")->required();
+  match->add_option("MESH", f->mesh,
+                    "the mesh to render (.ply .obj .stl; default: the built-in scene)");
+  match->add_option("--rect", f->rects,
+                    "the crop x,y,w,h in the scan's pixels (once per scan, in order)");
+  match->add_option("--polygon", f->polygons, "the figure x1,y1,x2,y2,... in the scan's pixels");
+  match->add_option("--polygon-frac", f->polygon_fracs,
+                    "the figure as fractions of the crop (heads.json's convention)");
+  match->add_option("--paper", f->papers, "blank paper x,y,w,h on the same sheet, or its luma");
+  match->add_option("--scan", f->scans,
+                    "another drawing of the same style (repeatable; its --rect etc. follow the "
+                    "first scan's, in order); the target is the mean profile");
+  match->add_option("--model-up", f->model_up, "the mesh's up axis: +y, +z, -x, ...")
+      ->capture_default_str();
+  auto* match_az = match->add_option("--azimuth", f->azimuth, "orbit about the up axis, degrees");
+  auto* match_el = match->add_option("--elevation", f->elevation, "orbit up/down, degrees");
+  match->add_option("--fov", f->fov, "vertical field of view, degrees")->capture_default_str();
+  match->add_option("--guides", f->guides, "light guides (.json .csv .svg): the light is held");
+  match->add_option("--start", f->start, "style .json to start from");
+  match->add_option("--preset", f->preset, "the preset to start from")->capture_default_str();
+  match->add_option("--keys", f->keys,
+                    "comma-separated style keys to adjust (default: tone table, wash strength, "
+                    "heightening, line weight, taper, density, paper grain and mottle)");
+  match->add_flag("!--no-light", f->job.match.match_light,
+                  "keep the start style's light (otherwise its azimuth and elevation are "
+                  "adjusted too, unless --guides)");
+  match->add_option("--budget", f->job.match.budget, "renders at most")->capture_default_str();
+  match->add_option("--size", f->job.match.render_height,
+                    "render height inside the loop, pixels (default: the crop's own height, "
+                    "within 64..512)");
+  match->add_option("--method", f->method, "subplex | neldermead | bobyqa")->capture_default_str();
+  match->add_option("--seed", f->job.match.seed, "paper.seed of every render")
+      ->capture_default_str();
+  match->add_option("-o,--output", f->job.output_path, "the matched style .json")->required();
+  common(match);
   CLI::App* accuracy =
       cal->add_subcommand("light-accuracy", "Monte Carlo accuracy of the light fit");
   accuracy->add_option("--trials", f->accuracy.trials, "trials per configuration")
@@ -63,7 +113,7 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
   accuracy->add_option("--seed", f->accuracy.seed, "random seed")->capture_default_str();
   accuracy->add_flag("--json", f->json, "print JSON");
 
-  return [f, cal, command_line]() {
+  return [f, cal, command_line, match_az, match_el]() {
     const std::string which = cal->get_subcommands().front()->get_name();
     nlohmann::json result;
     if (which == "lines") {
@@ -96,6 +146,77 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
       if (!f->report.empty())
         WriteCalibrationSummary(f->report, "Tone calibration", WriteTonesReport(f->report, t),
                                 result);
+    } else if (which == "match") {
+      MatchJobOptions& job = f->job;
+      std::vector<std::string> scans = {f->scan};
+      scans.insert(scans.end(), f->scans.begin(), f->scans.end());
+      auto nth = [](const std::vector<std::string>& v, size_t i, const char* flag, size_t n) {
+        if (v.size() > n)
+          throw InputError(std::string(flag) + ": given " + std::to_string(v.size()) +
+                           " times for " + std::to_string(n) + " scans");
+        return i < v.size() ? v[i] : std::string();
+      };
+      job.targets.clear();
+      for (size_t i = 0; i < scans.size(); ++i) {
+        MatchTarget t;
+        t.scan_path = scans[i];
+        t.region = ParseProfileRegion(nth(f->rects, i, "--rect", scans.size()),
+                                      nth(f->polygons, i, "--polygon", scans.size()),
+                                      nth(f->polygon_fracs, i, "--polygon-frac", scans.size()),
+                                      nth(f->papers, i, "--paper", scans.size()));
+        job.targets.push_back(t);
+      }
+      job.mesh_path = f->mesh;
+      job.view.model_up = ParseModelUp(f->model_up);
+      if (match_az->count()) job.view.azimuth_deg = f->azimuth;
+      if (match_el->count()) job.view.elevation_deg = f->elevation;
+      job.view.fov_deg = f->fov;
+      job.start_style_path = f->start;
+      job.preset = f->preset;
+      job.guides_path = f->guides;
+      job.report_dir = f->report;
+      job.match.keys.clear();
+      if (!f->keys.empty()) job.match.keys = SplitList("--keys", f->keys);
+      if (f->method == "bobyqa")
+        job.match.method = MatchMethod::kBobyqa;
+      else if (f->method == "neldermead")
+        job.match.method = MatchMethod::kNelderMead;
+      else if (f->method == "subplex")
+        job.match.method = MatchMethod::kSubplex;
+      else
+        throw InputError("--method: '" + f->method + "' is not bobyqa, neldermead or subplex");
+      std::string why;
+      if (!job.IsValid(&why)) throw InputError(NameFlags(why));
+      const bool tty = isatty(STDERR_FILENO);
+      const StyleMatchSummary s = RunMatchJob(job, [&](const MatchEvaluation& e, int budget) {
+        if (tty) {
+          const int filled = 30 * (e.index + 1) / budget;
+          std::fprintf(stderr, "\r[%-30s] %d/%d  distance %.3f  best %.3f",
+                       std::string(size_t(filled), '#').c_str(), e.index + 1, budget, e.distance,
+                       e.best);
+        } else if (e.index % 10 == 0) {
+          std::fprintf(stderr, "render %d/%d: distance %.3f, best %.3f\n", e.index + 1, budget,
+                       e.distance, e.best);
+        }
+        return true;
+      });
+      if (tty) std::fprintf(stderr, "\n");
+      if (!f->report.empty()) {
+        std::vector<std::string> inputs = scans;
+        inputs.push_back(f->mesh);
+        if (!f->start.empty()) inputs.push_back(f->start);
+        if (!f->guides.empty()) inputs.push_back(f->guides);
+        WriteProvenance(f->report, *command_line, inputs);
+      }
+      if (f->json) {
+        nlohmann::json j = MatchSummaryToJson(s);
+        j.erase("style");
+        std::cout << j.dump(2) << "\n";
+      } else {
+        std::cout << MatchSummaryText(s) << "style: " << job.output_path << "\n";
+        if (!f->report.empty()) std::cout << "report: " << f->report << "/summary.md\n";
+      }
+      return 0;
     } else if (which == "fit") {
       StyleFitOptions o;
       o.scan_path = f->scan, o.mask_path = f->mask, o.guides_path = f->guides,

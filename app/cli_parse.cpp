@@ -20,6 +20,44 @@ glm::vec3 ParseModelUp(const std::string& text) {
   return axis;
 }
 
+namespace {
+
+cv::Rect2d ParseRect(const std::string& flag, const std::string& text) {
+  const std::vector<double> q = ParseNumberList(flag, text, 4);
+  if (q[2] <= 0 || q[3] <= 0) throw InputError(flag + ": '" + text + "' has no area");
+  return {q[0], q[1], q[2], q[3]};
+}
+
+std::vector<glm::dvec2> ParsePoints(const std::string& flag, const std::string& text) {
+  const std::vector<double> v = ParseNumberList(flag, text, 0);
+  if (v.size() < 6 || v.size() % 2) throw InputError(flag + ": needs three or more x,y points");
+  std::vector<glm::dvec2> out;
+  for (size_t i = 0; i + 1 < v.size(); i += 2) out.emplace_back(v[i], v[i + 1]);
+  return out;
+}
+
+}  // namespace
+
+ProfileRegion ParseProfileRegion(const std::string& rect, const std::string& polygon,
+                                 const std::string& polygon_frac, const std::string& paper) {
+  ProfileRegion region;
+  if (!rect.empty()) region.rect = ParseRect("--rect", rect);
+  if (!polygon.empty()) region.polygon = ParsePoints("--polygon", polygon);
+  if (!polygon_frac.empty()) {
+    if (rect.empty()) throw InputError("--polygon-frac needs --rect");
+    for (const glm::dvec2& q : ParsePoints("--polygon-frac", polygon_frac))
+      region.polygon.emplace_back(region.rect.x + q.x * region.rect.width,
+                                  region.rect.y + q.y * region.rect.height);
+  }
+  if (!paper.empty()) {
+    if (paper.find(',') == std::string::npos)
+      region.paper_tone = ParseNumber("--paper", paper, 0, 1);
+    else
+      region.paper_rect = ParseRect("--paper", paper);
+  }
+  return region;
+}
+
 std::string NameFlags(const std::string& message) {
   static const std::pair<const char*, const char*> kFlags[] = {
       {"view.size", "--size"},

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/cli_parse.h"
 #include "app/commands.h"
 #include "core/error.h"
 #include "core/parse.h"
@@ -11,19 +12,10 @@
 #include "evaluate/evaluate_job.h"
 
 namespace campelo::cli {
-namespace {
-
-cv::Rect2d ParseRect(const std::string& flag, const std::string& text) {
-  const std::vector<double> q = ParseNumberList(flag, text, 4);
-  if (q[2] <= 0 || q[3] <= 0) throw InputError(flag + ": '" + text + "' has no area");
-  return {q[0], q[1], q[2], q[3]};
-}
-
-}  // namespace
 
 Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
   struct Flags {
-    std::string pairs, out, image, rect, polygon, polygon_frac, paper, mask;
+    std::string pairs, out, image, rect, polygon, polygon_frac, paper, mask, strokes;
     int height = 256, erode = 0;
     bool json = false;
   };
@@ -50,38 +42,22 @@ Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
                       "outside --mask: a render's background); default: estimated");
   profile->add_option("--height", f->height, "profile scale: crop height in pixels")
       ->capture_default_str();
+  profile->add_option("--strokes", f->strokes,
+                      "also write what the stroke statistics saw, at the profile scale, to this "
+                      "image (dark strokes brown, white strokes blue)");
   profile->add_flag("--json", f->json, "print JSON");
   return [f, command_line, profile]() {
     if (profile->parsed()) {
-      ProfileRegion region;
-      if (!f->rect.empty()) region.rect = ParseRect("--rect", f->rect);
-      auto points = [](const std::string& flag, const std::string& text) {
-        const std::vector<double> v = ParseNumberList(flag, text, 0);
-        if (v.size() < 6 || v.size() % 2)
-          throw InputError(flag + ": needs three or more x,y points");
-        std::vector<glm::dvec2> out;
-        for (size_t i = 0; i + 1 < v.size(); i += 2) out.emplace_back(v[i], v[i + 1]);
-        return out;
-      };
-      if (!f->polygon.empty()) region.polygon = points("--polygon", f->polygon);
-      if (!f->polygon_frac.empty()) {
-        if (f->rect.empty()) throw InputError("--polygon-frac needs --rect");
-        for (const glm::dvec2& q : points("--polygon-frac", f->polygon_frac))
-          region.polygon.emplace_back(region.rect.x + q.x * region.rect.width,
-                                      region.rect.y + q.y * region.rect.height);
-      }
+      ProfileRegion region = ParseProfileRegion(f->rect, f->polygon, f->polygon_frac,
+                                                f->paper == "outside" ? "" : f->paper);
       if (f->paper == "outside") {
         if (f->mask.empty()) throw InputError("--paper outside needs --mask");
         region.paper_outside_figure = true;
-      } else if (!f->paper.empty()) {
-        if (f->paper.find(',') == std::string::npos)
-          region.paper_tone = ParseNumber("--paper", f->paper, 0, 1);
-        else
-          region.paper_rect = ParseRect("--paper", f->paper);
       }
       ProfileOptions options;
       options.height_px = f->height;
       const StyleProfile p = ProfileImage(f->image, region, options, f->mask, f->erode);
+      if (!f->strokes.empty()) WriteStrokeMap(p, f->strokes);
       if (f->json)
         std::cout << ProfileToJson(p).dump(2) << "\n";
       else

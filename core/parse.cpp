@@ -87,4 +87,18 @@ ImageSize ParseSize(const std::string& what, const std::string& text, int lo, in
   return {int(w), int(h)};
 }
 
+std::vector<std::string> SplitList(const std::string& what, const std::string& text) {
+  std::vector<std::string> words;
+  std::stringstream in(text);
+  std::string word;
+  while (std::getline(in, word, ',')) {
+    const size_t a = word.find_first_not_of(" \t"), b = word.find_last_not_of(" \t");
+    if (a == std::string::npos) throw InputError(what + ": '" + text + "' has an empty item");
+    words.push_back(word.substr(a, b - a + 1));
+  }
+  if (words.empty() || text.back() == ',')
+    throw InputError(what + ": '" + text + "' has an empty item");
+  return words;
+}
+
 }  // namespace campelo

@@ -17,6 +17,9 @@ glm::vec3 ParseVec3(const std::string& what, const std::string& text);
 // "a,b,…" with exactly `count` numbers (count 0: any number of them, at least one).
 std::vector<double> ParseNumberList(const std::string& what, const std::string& text, size_t count);
 
+// "a,b,…" as words, spaces around each trimmed; an empty word is an InputError.
+std::vector<std::string> SplitList(const std::string& what, const std::string& text);
+
 struct ImageSize {
   int width = 0, height = 0;
 };

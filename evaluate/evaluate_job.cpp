@@ -284,14 +284,16 @@ cv::Mat CropPanel(const StyleProfile& p) {
   return bytes;
 }
 
-// Dark strokes in brown, white strokes in blue, on white; the figure's outline in grey.
-cv::Mat StrokePanel(const StyleProfile& p) {
+// Dark strokes in brown, white strokes in blue, on white; the figure in light grey. BGR bytes.
+cv::Mat StrokeMap(const StyleProfile& p) {
   cv::Mat panel(p.figure.size(), CV_8UC3, cv::Scalar(255, 255, 255));
   panel.setTo(cv::Scalar(235, 235, 235), p.figure);
   panel.setTo(cv::Scalar(200, 110, 30), p.white_strokes);
   panel.setTo(cv::Scalar(30, 50, 110), p.dark_strokes);
-  return Fit(panel, RowHeight());
+  return panel;
 }
+
+cv::Mat StrokePanel(const StyleProfile& p) { return Fit(StrokeMap(p), RowHeight()); }
 
 void Text(cv::Mat* m, const std::string& text, int x, int y, double size, int weight = 1) {
   cv::putText(*m, text, cv::Point(x, y), cv::FONT_HERSHEY_SIMPLEX, size, cv::Scalar(30, 30, 30),
@@ -352,6 +354,12 @@ cv::Mat ContactRow(const PairResult& r) {
 }
 
 }  // namespace
+
+void WriteStrokeMap(const StyleProfile& p, const std::string& path) {
+  cv::Mat rgb;
+  cv::cvtColor(StrokeMap(p), rgb, cv::COLOR_BGR2RGB);
+  WriteMat(rgb, path);
+}
 
 void WriteEvaluationDir(const std::vector<PairResult>& results, const std::string& dir) {
   std::filesystem::create_directories(dir);

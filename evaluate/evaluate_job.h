@@ -65,5 +65,8 @@ StyleProfile ProfileImage(const std::string& image_path, const ProfileRegion& re
                           int erode_px = 0);
 // The profile as a Markdown table (statistic, value, definition).
 std::string ProfileToMarkdown(const StyleProfile& profile);
+// What the stroke statistics saw, at the profile scale, written atomically as an image: dark
+// strokes brown, white strokes blue, the figure light grey, the rest white.
+void WriteStrokeMap(const StyleProfile& profile, const std::string& path);
 
 }  // namespace campelo

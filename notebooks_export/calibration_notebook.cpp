@@ -47,6 +47,22 @@ void BuildCalibrationNotebook(Builder* nb, const std::string& setup,
         "parameters they map to.");
     nb->Table("pd.read_csv(REPORT + 'tones.csv')", "tones.csv");
   }
+  if (nb->Has("convergence.csv")) {
+    nb->Markdown(
+        "## Closed-loop match\n\nThe drawing's crop, the start style's render and the matched "
+        "render (`calibrate match`: render, profile, compare, adjust).");
+    nb->Figure("display(Image(REPORT + 'contact_sheet.png'))", "contact_sheet.png");
+    nb->Markdown(
+        "The profile distance of each render (the mean over the profile's statistics of d/τ, "
+        "capped at 4) and the best so far.");
+    nb->Figure(Snippet("match_convergence"), "convergence.png");
+    nb->Markdown(
+        "Each statistic: the drawing's value, the start style's and the matched render's, and "
+        "their distances in units of τ (inside the drawing's tolerance when at most 1).");
+    nb->Table("pd.read_csv(REPORT + 'profile.csv')", "profile.csv");
+    nb->Markdown("What the match changed in the style (`style.json` is the matched style).");
+    nb->Table("pd.read_csv(REPORT + 'style_diff.csv')", "style_diff.csv");
+  }
   if (nb->Has("preview.png")) {
     nb->Markdown("## Preview\n\nThe built-in scene rendered in the fitted style (`style.json`).");
     nb->Figure("display(Image(REPORT + 'preview.png'))", "preview.png");

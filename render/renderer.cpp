@@ -146,7 +146,9 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
     passes.geometry_coverage.Reset(w, h, 1, 0.0f);
     passes.normal_depth_strength.Reset(w, h, 1, 0.0f);
   }
-  CompositeLines(passes.geometry_coverage, passes.normal_depth_strength, style.lines, &blurred_,
+  LineStyle composite = style.lines;
+  if (style.pen.enabled) composite.geometry_weight = style.pen.ink;
+  CompositeLines(passes.geometry_coverage, passes.normal_depth_strength, composite, &blurred_,
                  &scratch_, &passes.lines);
   // The sheet's texture depends only on the paper keys and the size (the scale follows from
   // the height and lines.reference_height_px): kept between frames.

@@ -61,9 +61,13 @@ struct LineStyle {
 // lines.reference_height_px. enabled = false is §3.3's uniform lines.
 struct PenStyle {
   bool enabled = true;
+  // The strokes' weight in the line composite, in place of lines.geometry_weight (§3.3's 0.3,
+  // for its uniform lines laid under the normal-depth lines): the quill's line is the darkest
+  // mark of these drawings.
+  float ink = 0.9f;
   float max_length_px = 60.0f;    // strokes are split at about this length (jittered ±35%)
   float split_angle_deg = 50.0f;  // and where the chain turns by more than this
-  float width_scale = 1.4f;       // stroke width over lines.width_px at its heaviest
+  float width_scale = 1.8f;       // stroke width over lines.width_px at its heaviest
   float taper = 0.3f;             // share of the length over which each end narrows
   float lost_light = 0.9f;        // N·L at which a line is lost in the light
   float light_weight = 0.3f;      // ink weight there (1 = as heavy as in shade)

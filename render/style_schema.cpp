@@ -70,6 +70,9 @@ const std::vector<StyleKey> kKeys = {
      "draw the object-space lines as strokes (taper, ink by the light, waver, density); false = "
      "§3.3's uniform lines",
      CAMPELO_FIELD(pen.enabled)},
+    {"pen.ink", K::kNumber, 0, 1, 0, 1,
+     "the strokes' darkening weight in the line composite (in place of lines.geometry_weight)",
+     CAMPELO_FIELD(pen.ink)},
     {"pen.max_length_px", K::kNumber, 4, 4096, 4, 300,
      "strokes are split at about this length (pixels at lines.reference_height_px, ±35%)",
      CAMPELO_FIELD(pen.max_length_px)},

@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 PACKAGES=(
   build-essential cmake ninja-build pkg-config python3 clang-format
   libembree-dev libopenimageio-dev openimageio-tools libopencv-dev libceres-dev
-  libglm-dev libtbb-dev libcli11-dev nlohmann-json3-dev libgtest-dev
+  libglm-dev libtbb-dev libcli11-dev nlohmann-json3-dev libgtest-dev libnlopt-cxx-dev
   xvfb xauth   # the tuning window's test runs under Xvfb
   jupyter-nbconvert python3-ipykernel python3-nbformat python3-pandas python3-matplotlib  # notebook tests
 )

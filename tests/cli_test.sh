@@ -169,6 +169,28 @@ if [ -f "$shared/scans/02_veronese_allegory_victory_pen_bistre_white_on_grey_blu
   check "render with the fitted style" test -s "$tmp/fitted.png"
 fi
 
+# calibrate match: a drawing (here a render) matched by rendering the built-in scene; bad input
+# fails, names the problem and writes neither the style nor the report.
+"$campelo" render --size 96x96 -o "$tmp/match_drawing.png" >/dev/null
+match_mesh="$tmp/match_mesh.obj"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n' >"$match_mesh"
+"$campelo" calibrate match "$tmp/match_drawing.png" "$match_mesh" --rect 8,8,80,80 --budget 6 --size 64 -o "$tmp/matched.json" --report "$tmp/match_report" >"$tmp/match_log" 2>&1
+check "calibrate match exits 0" test $? -eq 0
+check "calibrate match writes the style" test -s "$tmp/matched.json"
+check "calibrate match summary says how it ended" grep -q "^match: " "$tmp/match_log"
+for f in contact_sheet.png convergence.png convergence.csv profile.csv style_diff.csv result.json summary.md; do
+  check "calibrate match writes $f" test -s "$tmp/match_report/$f"
+done
+"$campelo" render --size 64x64 --style "$tmp/matched.json" -o "$tmp/matched.png" >/dev/null
+check "render with the matched style" test -s "$tmp/matched.png"
+expect_error "match rect outside" "leaves the 96x96 image" "$tmp/never_match.json" -- calibrate match "$tmp/match_drawing.png" "$match_mesh" --rect 50,50,90,90 -o "$tmp/never_match.json"
+expect_error "match empty polygon" "no area" "$tmp/never_match.json" -- calibrate match "$tmp/match_drawing.png" "$match_mesh" --polygon 1,1,2,2,3,3 -o "$tmp/never_match.json"
+expect_error "match unknown key" "'wash.nonsense' is not a style key" "$tmp/never_match.json" -- calibrate match "$tmp/match_drawing.png" "$match_mesh" --keys wash.depth,wash.nonsense -o "$tmp/never_match.json"
+expect_error "match budget 0" "budget must be at least 2" "$tmp/never_match.json" -- calibrate match "$tmp/match_drawing.png" "$match_mesh" --budget 0 -o "$tmp/never_match.json"
+expect_error "match report on bad input" "budget must be at least 2" "$tmp/never_report" -- calibrate match "$tmp/match_drawing.png" "$match_mesh" --budget 1 -o "$tmp/never_match.json" --report "$tmp/never_report"
+expect_error "match two rects for one scan" "--rect: given 2 times for 1 scans" "$tmp/never_match.json" -- calibrate match "$tmp/match_drawing.png" "$match_mesh" --rect 0,0,10,10 --rect 0,0,10,10 -o "$tmp/never_match.json"
+expect_error "match bad method" "is not bobyqa, neldermead or subplex" "$tmp/never_match.json" -- calibrate match "$tmp/match_drawing.png" "$match_mesh" --method simplex -o "$tmp/never_match.json"
+
 # Evaluate: a pairs file with a rect outside the image fails and writes nothing; a good one writes all.
 "$campelo" render --size 128x128 -o "$tmp/ev_render.png" >/dev/null
 printf '{"pairs": [{"name": "bad", "render": {"image": "ev_render.png", "rect": [100, 100, 60, 60]}, "drawing": {"image": "ev_render.png"}}]}' >"$tmp/pairs_bad.json"

@@ -17,13 +17,14 @@ cd "$tmp"
 "$campelo" render --size 160x160 -o render.png >/dev/null
 printf '{"pairs": [{"name": "self", "render": {"image": "render.png"}, "drawing": {"image": "render.png", "rect": [10, 10, 120, 120]}}]}' >pairs.json
 "$campelo" evaluate pairs.json --out ev >/dev/null
-kinds="ev"
+kinds="ev match"
+"$campelo" calibrate match render.png --rect 10,10,140,140 --budget 8 --size 64 -o matched.json --report match >/dev/null 2>&1
 if [ -f "$shared/data/survey/votes.csv" ]; then
   s="$shared/data/survey"
   "$campelo" survey report "$s/votes.csv" --questions "$s/questions.csv" --published "$s/published_tables.csv" --bootstrap 500 --out survey >/dev/null
   "$campelo" calibrate fit "$shared/scans/02_veronese_allegory_victory_pen_bistre_white_on_grey_blue.png" \
     --guides "$source_dir/docs/calibration/veronese_guides.svg" -o style.json --report cal >/dev/null
-  kinds="ev survey cal"
+  kinds="ev match survey cal"
 fi
 mkdir nb
 for k in $kinds; do
@@ -37,6 +38,7 @@ assert any('image/png' in o.get('data', {}) for c in nb.cells if c.cell_type == 
   check "$k: re-executes cleanly" test -s "nb/$k.executed.ipynb"
 done
 check "evaluation figure redrawn" test -s nb/figure_scores.png
+check "match convergence redrawn" test -s nb/figure_match_convergence.png
 if [[ $kinds == *survey* ]]; then
   check "survey figures redrawn" test -s nb/figure_question_means.png
   check "survey heatmap redrawn" test -s nb/figure_votes_heatmap.png

@@ -1,0 +1,6 @@
+c = pd.read_csv(REPORT + 'convergence.csv')
+fig, ax = plt.subplots(figsize=(8, 3.5))
+ax.plot(c['render'], c['distance'], '.', color='#999999', label='each render')
+ax.plot(c['render'], c['best'], '-', color='#2659bf', label='best so far')
+ax.set_xlabel('render'); ax.set_ylabel('profile distance'); ax.legend()
+fig.savefig('figure_match_convergence.png', dpi=100); display(Image('figure_match_convergence.png'))
