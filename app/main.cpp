@@ -8,6 +8,7 @@
 #include "app/cli_parse.h"
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/limits.h"
 #include "core/version.h"
 
 int main(int argc, char** argv) {
@@ -16,6 +17,11 @@ int main(int argc, char** argv) {
       "paper"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("campelo ") + campelo::kCampeloVersion);
+  campelo::Limits limits;
+  app.add_option("--max-image-mpx", limits.max_image_mpx,
+                 "the largest image any command reads, in millions of pixels")
+      ->check(CLI::Range(0.001, 100000.0))
+      ->capture_default_str();
   auto command_line = std::make_shared<std::string>();
   for (int i = 0; i < argc; ++i) *command_line += (i ? " " : "") + std::string(argv[i]);
   std::map<std::string, campelo::cli::Action> actions;
@@ -38,6 +44,7 @@ int main(int argc, char** argv) {
     std::cerr << "campelo: error: " << e.what() << "\n(run with --help for the usage)\n";
     return 2;
   }
+  campelo::SetLimits(limits);
   try {
     for (CLI::App* sub : app.get_subcommands()) return actions.at(sub->get_name())();
   } catch (...) {

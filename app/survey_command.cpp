@@ -5,6 +5,7 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/limits.h"
 #include "core/parse.h"
 #include "core/provenance.h"
 #include "survey/survey_report.h"
@@ -34,6 +35,7 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
       ->capture_default_str();
   sub->add_option("--control", f->control, "control question pair A,B")->capture_default_str();
   sub->add_option("--bootstrap", f->options.bootstrap_resamples, "bootstrap resamples")
+      ->check(CLI::Range(0, CurrentLimits().max_bootstrap))
       ->capture_default_str();
   sub->add_option("--seed", f->options.seed, "bootstrap seed")->capture_default_str();
   sub->add_option("--format", f->format, "stdout format")

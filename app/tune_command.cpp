@@ -3,11 +3,13 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "app/cli_parse.h"
 #include "app/commands.h"
 #include "app/tune_window.h"
 #include "core/error.h"
+#include "core/file_util.h"
 
 namespace campelo::cli {
 
@@ -28,7 +30,9 @@ Action AddTuneCommand(CLI::App& app) {
       "--script", f->script,
       "commands to run instead of waiting for keys (orbit, set, save, screenshot, quit, ...)");
   sub->add_option("--model-up", f->model_up, "the model's up axis")->capture_default_str();
-  sub->add_option("--size", f->size, "render size (square)")->capture_default_str();
+  sub->add_option("--size", f->size, "render size (square), pixels")
+      ->check(CLI::Range(16, 4096))
+      ->capture_default_str();
   sub->add_option("--save-style", f->save_style, "where 's' saves the style")
       ->capture_default_str();
   sub->add_option("--save-png", f->save_png, "where 'p' saves the image")->capture_default_str();
@@ -39,9 +43,11 @@ Action AddTuneCommand(CLI::App& app) {
     TuneSession session(f->mesh, ResolveStyle(f->style, f->preset), view);
     std::vector<std::string> script;
     if (!f->script.empty()) {
-      std::ifstream in(f->script);
-      if (!in) throw InputError(f->script + ": cannot read the script");
-      for (std::string line; std::getline(in, line);) script.push_back(line);
+      // Read before the window opens: an empty script must not fall back to waiting for keys.
+      std::istringstream in(ReadWholeFile(f->script));
+      for (std::string line; std::getline(in, line);)
+        if (line.find_first_not_of(" \t\r") != std::string::npos) script.push_back(line);
+      if (script.empty()) throw FileError(f->script, "the script has no commands");
     }
     TuneWindowOptions options;
     options.scan_path = f->scan;

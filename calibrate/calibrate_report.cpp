@@ -8,6 +8,7 @@
 
 #include "core/file_util.h"
 #include "core/format.h"
+#include "core/limits.h"
 #include "core/mat_image.h"
 #include "core/plot_canvas.h"
 
@@ -172,16 +173,21 @@ std::string WriteLightReport(const std::string& dir, const GuideSet& guides, con
   WriteTextAtomically(Join(dir, "guides.csv"), csv.str());
   // Guides over the scan, coloured by residual; the fitted direction drawn from each shadow point.
   cv::Mat canvas;
+  double s = 1.0;  // canvas pixels per image pixel
   if (scan) {
     scan->rgb.convertTo(canvas, CV_8UC3, 255.0);
     cv::cvtColor(canvas, canvas, cv::COLOR_RGB2BGR);
   } else {
-    int w = guides.image_width, h = guides.image_height;
+    // Sized from the guides, but never past the plot limit: the figure is drawn smaller then.
+    double w = std::max(1, guides.image_width), h = std::max(1, guides.image_height);
     for (const Guide& g : guides.guides)
-      w = std::max(w, int(std::max(g.shadow.x, g.object.x)) + 20),
-      h = std::max(h, int(std::max(g.shadow.y, g.object.y)) + 20);
-    canvas = cv::Mat(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
+      w = std::max(w, std::max(g.shadow.x, g.object.x) + 20),
+      h = std::max(h, std::max(g.shadow.y, g.object.y) + 20);
+    s = std::min(1.0, CurrentLimits().max_plot_px / std::max(w, h));
+    canvas = cv::Mat(std::max(1, int(h * s)), std::max(1, int(w * s)), CV_8UC3,
+                     cv::Scalar(255, 255, 255));
   }
+  auto at = [s](const glm::dvec2& p) { return cv::Point2d(p.x * s, p.y * s); };
   const glm::dvec2 fitted(std::cos(glm::radians(f.azimuth_deg)),
                           -std::sin(glm::radians(f.azimuth_deg)));
   const int thickness = std::max(2, canvas.rows / 400);
@@ -193,13 +199,11 @@ std::string WriteLightReport(const std::string& dir, const GuideSet& guides, con
     const glm::dvec2 tip = f.light_position_px ? *f.light_position_px : g.shadow + fitted * length;
     const glm::dvec2 end =
         f.light_position_px ? g.shadow + glm::normalize(tip - g.shadow) * length : tip;
-    cv::line(canvas, cv::Point2d(g.shadow.x, g.shadow.y), cv::Point2d(end.x, end.y),
-             cv::Scalar(255, 200, 0), 1, cv::LINE_AA);
-    cv::line(canvas, cv::Point2d(g.shadow.x, g.shadow.y), cv::Point2d(g.object.x, g.object.y),
-             ResidualColor(f.residuals_deg[i], outlier), thickness, cv::LINE_AA);
-    cv::circle(canvas, cv::Point2d(g.shadow.x, g.shadow.y), thickness + 2, cv::Scalar(0, 0, 0),
-               cv::FILLED, cv::LINE_AA);
-    cv::putText(canvas, std::to_string(i), cv::Point2d(g.object.x + 6, g.object.y),
+    cv::line(canvas, at(g.shadow), at(end), cv::Scalar(255, 200, 0), 1, cv::LINE_AA);
+    cv::line(canvas, at(g.shadow), at(g.object), ResidualColor(f.residuals_deg[i], outlier),
+             thickness, cv::LINE_AA);
+    cv::circle(canvas, at(g.shadow), thickness + 2, cv::Scalar(0, 0, 0), cv::FILLED, cv::LINE_AA);
+    cv::putText(canvas, std::to_string(i), at(g.object) + cv::Point2d(6, 0),
                 cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 2);
   }
   cv::Mat rgb;

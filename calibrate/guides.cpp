@@ -57,7 +57,14 @@ GuideSet ReadCsvGuides(const std::string& path) {
   return set;
 }
 
-bool Finite(const glm::dvec2& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+// Guide points are image pixels: beyond a million pixels from the origin no scan has them, and
+// their differences stay far from overflow in the fit.
+constexpr double kMaxGuideCoordinate = 1e6;
+
+bool Finite(const glm::dvec2& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::abs(p.x) <= kMaxGuideCoordinate &&
+         std::abs(p.y) <= kMaxGuideCoordinate;
+}
 
 }  // namespace
 
@@ -66,9 +73,10 @@ void ValidateGuides(const GuideSet& set) {
     const Guide& g = set.guides[i];
     if (!Finite(g.shadow) || !Finite(g.object)) {
       throw FileError(set.source,
-                      "guide " + std::to_string(i) + " has a NaN or infinite coordinate");
+                      "guide " + std::to_string(i) +
+                          " has a NaN, infinite or out-of-range coordinate (|x|, |y| <= 1e6 px)");
     }
-    if (glm::length(g.object - g.shadow) < 1e-6) {
+    if (glm::length(g.object - g.shadow) < 1e-3) {
       throw FileError(set.source, "guide " + std::to_string(i) +
                                       " has zero length (shadow and object points coincide)");
     }
@@ -77,7 +85,8 @@ void ValidateGuides(const GuideSet& set) {
     const SizePair& s = set.sizes[i];
     if (!Finite(s.object_a) || !Finite(s.object_b) || !Finite(s.shadow_a) || !Finite(s.shadow_b)) {
       throw FileError(set.source,
-                      "size pair " + std::to_string(i) + " has a NaN or infinite coordinate");
+                      "size pair " + std::to_string(i) +
+                          " has a NaN, infinite or out-of-range coordinate (|x|, |y| <= 1e6 px)");
     }
     if (glm::length(s.object_b - s.object_a) < 1e-6 ||
         glm::length(s.shadow_b - s.shadow_a) < 1e-6) {

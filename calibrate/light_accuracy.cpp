@@ -5,6 +5,7 @@
 #include <random>
 
 #include "calibrate/light_fit.h"
+#include "core/error.h"
 #include "core/stats.h"
 
 namespace campelo {
@@ -17,7 +18,20 @@ double AngleError(double a, double b) {
 
 }  // namespace
 
+bool LightAccuracyOptions::IsValid(std::string* why) const {
+  auto fail = [&](const char* m) { return *why = m, false; };
+  if (trials < 1 || trials > 1000000) return fail("--trials must be 1..1000000");
+  if (guides < 2 || guides > 1000) return fail("--guides must be 2..1000");
+  if (size_pairs < 0 || size_pairs > 1000) return fail("size pairs must be 0..1000");
+  if (!(noise_px >= 1e-3 && noise_px <= 1e3)) return fail("--noise must be 0.001..1000 pixels");
+  if (!(min_length_px > 0 && max_length_px >= min_length_px && max_length_px <= 1e4))
+    return fail("guide lengths must satisfy 0 < min <= max <= 10000 pixels");
+  return true;
+}
+
 LightAccuracy MeasureLightAccuracy(const LightAccuracyOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why)) throw InputError(why);
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   std::normal_distribution<double> noise(0.0, o.noise_px);

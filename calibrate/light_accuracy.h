@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 namespace campelo {
 
@@ -14,6 +15,7 @@ struct LightAccuracyOptions {
   double noise_px = 3.0;
   double min_length_px = 80, max_length_px = 300;  // guide lengths, in a 1000×1000 image
   uint64_t seed = 1;
+  bool IsValid(std::string* why) const;  // names the option
 };
 
 struct LightAccuracy {

@@ -108,7 +108,10 @@ DirectionalSolution FitDirection(const std::vector<glm::dvec2>& g, const std::ve
 }  // namespace
 
 bool LightFitOptions::IsValid(std::string* why) const {
-  if (!(endpoint_noise_px > 0)) return *why = "endpoint noise must be positive", false;
+  // A noise below a thousandth of a pixel makes the covariance's SVD work on numbers near the
+  // smallest doubles; above a thousand pixels nothing is measured.
+  if (!(endpoint_noise_px >= 1e-3 && endpoint_noise_px <= 1e3))
+    return *why = "endpoint noise (--noise) must be 0.001..1000 pixels", false;
   if (!(outlier_level > 0 && outlier_level < 1))
     return *why = "outlier level must be in (0, 1)", false;
   if (!(point_model_p > 0 && point_model_p < 1))

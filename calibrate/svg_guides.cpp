@@ -3,6 +3,7 @@
 // pairs), with every transform on the way down applied. A small XML reader is enough: SVG from
 // Inkscape is well-formed and the elements needed carry their data in attributes.
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <glm/glm.hpp>
 #include <map>
@@ -22,6 +23,17 @@ glm::dvec2 Apply(const Affine& m, const glm::dvec2& p) {
   return {q.x, q.y};
 }
 
+// One SVG number at s[i] (an optional sign, digits, a fraction, an exponent), locale-free;
+// false when there is none. On success i moves past it.
+bool ReadNumber(const std::string& s, size_t* i, double* value) {
+  size_t k = *i;
+  if (k < s.size() && s[k] == '+') ++k;  // std::from_chars takes '-' only
+  const auto [end, ec] = std::from_chars(s.data() + k, s.data() + s.size(), *value);
+  if (ec != std::errc() || !std::isfinite(*value)) return false;
+  *i = size_t(end - s.data());
+  return true;
+}
+
 std::vector<double> Numbers(const std::string& s) {
   std::vector<double> out;
   size_t i = 0;
@@ -30,13 +42,9 @@ std::vector<double> Numbers(const std::string& s) {
            !(std::isdigit((unsigned char)s[i]) || s[i] == '-' || s[i] == '+' || s[i] == '.'))
       ++i;
     if (i >= s.size()) break;
-    size_t used = 0;
-    try {
-      out.push_back(std::stod(s.substr(i), &used));
-    } catch (const std::exception&) {
-      break;
-    }
-    i += std::max<size_t>(used, 1);
+    double v = 0;
+    if (!ReadNumber(s, &i, &v)) break;
+    out.push_back(v);
   }
   return out;
 }
@@ -104,9 +112,10 @@ std::vector<glm::dvec2> PathPoints(const std::string& d) {
   size_t i = 0;
   auto number = [&]() {
     while (i < d.size() && (std::isspace((unsigned char)d[i]) || d[i] == ',')) ++i;
-    size_t used = 0;
-    const double v = std::stod(d.substr(i), &used);
-    i += used;
+    double v = 0;
+    if (!ReadNumber(d, &i, &v))
+      throw InputError("path data: expected a number at character " + std::to_string(i) + " of '" +
+                       d.substr(0, 60) + "'");
     return v;
   };
   while (i < d.size()) {
@@ -116,6 +125,10 @@ std::vector<glm::dvec2> PathPoints(const std::string& d) {
     const bool relative = std::islower((unsigned char)command);
     const char c = char(std::toupper((unsigned char)command));
     if (c == 'Z') {
+      // Z takes no numbers: one here would be read again and again.
+      while (i < d.size() && (std::isspace((unsigned char)d[i]) || d[i] == ',')) ++i;
+      if (i < d.size() && !std::isalpha((unsigned char)d[i]))
+        throw InputError("path data: a number after Z at character " + std::to_string(i));
       current = start;
       continue;
     }

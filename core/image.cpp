@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/file_util.h"
+#include "core/limits.h"
 
 namespace campelo {
 
@@ -47,6 +48,10 @@ Image ReadImage(const std::string& path) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw FileError(path, "cannot read the image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
+  // From the header, before anything is allocated: a 69-byte file may claim 20000².
+  CheckImageSize(path, spec.width, spec.height);
+  if (spec.nchannels < 1 || spec.nchannels > 16)
+    throw FileError(path, "the image claims " + std::to_string(spec.nchannels) + " channels");
   Image image(spec.width, spec.height, spec.nchannels);
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data())) {
     throw FileError(path, "cannot decode the image: " + in->geterror());

@@ -41,26 +41,27 @@ void BuildSurveyNotebook(Builder* nb, const std::string& setup, const std::strin
 
   std::ostringstream found;
   found << "## What was found\n\nCodes: ";
-  const nlohmann::json& counts = root["counts"];
-  if (!counts.is_object()) report.Fail("counts", "must be an object");
+  if (!root.contains("counts") || !root.at("counts").is_object())
+    report.Fail("counts", "must be an object");
+  const nlohmann::json& counts = root.at("counts");
   for (auto it = counts.begin(); it != counts.end(); ++it)
     found << it.key() << " " << it.value() << ", ";
   JsonReader rel = report.Object("reliability");
-  const nlohmann::json& r = root["reliability"];
-  if (!r.contains("icc") || !r["icc"].is_object() || !r.contains("friedman") ||
-      !r["friedman"].is_object())
+  const nlohmann::json& r = root.at("reliability");  // present: report.Object checked it
+  if (!r.contains("icc") || !r.at("icc").is_object() || !r.contains("friedman") ||
+      !r.at("friedman").is_object())
     rel.FailHere("needs \"icc\" and \"friedman\" objects");
   found << "\n\nReliability over the " << r.value("complete_subjects", nlohmann::json())
         << " subjects who answered every question: Cronbach's alpha "
         << r.value("cronbach_alpha", nlohmann::json()) << "; ICC1 "
-        << r["icc"].value("ICC1", nlohmann::json()) << ", ICC3k "
-        << r["icc"].value("ICC3k", nlohmann::json()) << "; Friedman chi-squared "
-        << r["friedman"].value("statistic", nlohmann::json()) << " (p "
-        << r["friedman"].value("p", nlohmann::json()) << ").\n";
-  const bool audited = root.contains("audit") && root["audit"].is_object();
+        << r.at("icc").value("ICC1", nlohmann::json()) << ", ICC3k "
+        << r.at("icc").value("ICC3k", nlohmann::json()) << "; Friedman chi-squared "
+        << r.at("friedman").value("statistic", nlohmann::json()) << " (p "
+        << r.at("friedman").value("p", nlohmann::json()) << ").\n";
+  const bool audited = root.contains("audit") && root.at("audit").is_object();
   if (audited) {
-    const nlohmann::json& a = root["audit"];
-    auto size = [&](const char* key) { return a.contains(key) ? a[key].size() : 0; };
+    const nlohmann::json& a = root.at("audit");
+    auto size = [&](const char* key) { return a.contains(key) ? a.at(key).size() : 0; };
     found << "\nAudit: Table 6's classification recomputed from the published averages agrees "
              "for "
           << a.value("published_class_reproduced", nlohmann::json()) << " of "
@@ -71,7 +72,7 @@ void BuildSurveyNotebook(Builder* nb, const std::string& setup, const std::strin
           << " entries of Table 6's expected row disagree with Tables 1–2.\n";
   }
   nb->Markdown(found.str());
-  nb->Text(Snippet("survey_audit"), audited ? root["audit"].dump(1).substr(0, 3000) : "{}");
+  nb->Text(Snippet("survey_audit"), audited ? root.at("audit").dump(1).substr(0, 3000) : "{}");
 }
 
 }  // namespace campelo::notebook

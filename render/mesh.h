@@ -11,6 +11,13 @@
 
 namespace campelo {
 
+// The renderer's working range in world units (meshes, cameras, targets). It works in float
+// with a few absolute tolerances; inside this range every stage was checked to draw the same
+// picture at any scale (a tetrahedron 1e-6 and 1e9 across), outside it Embree's traversal
+// asserts or stages stall. A mesh must be at least kMinWorldExtent across.
+inline constexpr float kMaxWorldCoordinate = 1e9f;
+inline constexpr float kMinWorldExtent = 1e-6f;
+
 inline constexpr uint32_t kNoFace = 0xffffffffu;
 
 // An undirected mesh edge and the (up to two) triangles that share it.

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/gtx/component_wise.hpp>
+#include <limits>
 
 #include "core/error.h"
+#include "core/format.h"
 
 namespace campelo {
 
@@ -37,6 +40,31 @@ Mesh MeshBuilder::Finish() {
     }
   }
   if (mesh_.triangles.empty()) throw FileError(path_, "the mesh has no triangles");
+  // The renderer's working range (render/mesh.h); and a shape smaller than a millionth of its
+  // distance from the origin has no float precision left to be drawn with.
+  glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+  for (const glm::uvec3& t : mesh_.triangles)
+    for (int k = 0; k < 3; ++k) {
+      lo = glm::min(lo, mesh_.positions[t[k]]);
+      hi = glm::max(hi, mesh_.positions[t[k]]);
+    }
+  const float reach = std::max(glm::compMax(glm::abs(lo)), glm::compMax(glm::abs(hi)));
+  const float extent = glm::compMax(hi - lo);
+  if (reach > kMaxWorldCoordinate)
+    throw FileError(path_, "a coordinate of the triangles reaches " + ShortestDecimal(reach) +
+                               "; coordinates must lie within ±1e9 (rescale the mesh)");
+  if (!(extent > 0.0f))
+    throw FileError(path_,
+                    "every vertex of the triangles lies at one point: the mesh has no "
+                    "extent");
+  if (extent < kMinWorldExtent)
+    throw FileError(path_, "the mesh is " + ShortestDecimal(extent) +
+                               " across; it must be at least 1e-6 (rescale the mesh)");
+  if (extent < 1e-6f * reach)
+    throw FileError(path_, "the mesh is " + ShortestDecimal(extent) + " across but " +
+                               ShortestDecimal(reach) +
+                               " from the origin: too small to draw in float precision "
+                               "(move it near the origin)");
   return std::move(mesh_);
 }
 

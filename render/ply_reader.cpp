@@ -172,6 +172,15 @@ class PlyBody {
 
  public:
   void SetLine(size_t line) { line_ = line; }
+  // What is left after the last declared element: bytes of a binary body, or the first byte of
+  // a non-space character in an ASCII one (npos: none).
+  size_t TrailingDataAt() const {
+    if (format_ != PlyFormat::kAscii) return pos_ < data_.size() ? pos_ : std::string::npos;
+    for (size_t i = pos_; i < data_.size(); ++i)
+      if (!std::isspace(static_cast<unsigned char>(data_[i]))) return i;
+    return std::string::npos;
+  }
+  size_t Size() const { return data_.size(); }
 
  private:
   const std::string& path_;
@@ -305,7 +314,9 @@ void ReadPlyElement(const std::string& path, const PlyElement& element, size_t d
         continue;
       }
       double count = body->Read(property.count_type, what);
-      if (count < 0 || count != std::floor(count)) {
+      // A list cannot hold more entries than the file has bytes.
+      if (!std::isfinite(count) || count < 0 || count != std::floor(count) ||
+          count > double(body->Size())) {
         throw FileError(path, what + ": invalid list length " + std::to_string(count));
       }
       const bool indices =
@@ -349,8 +360,13 @@ Mesh ReadPly(const std::string& path) {
   size_t declared_vertices = 0;
   for (const PlyElement& element : header.elements) {
     if (element.name == "vertex") declared_vertices = element.count;
+    // Rows without properties hold no data: nothing to read, however many are declared.
+    if (element.properties.empty()) continue;
     ReadPlyElement(path, element, declared_vertices, &body, &builder);
   }
+  if (const size_t at = body.TrailingDataAt(); at != std::string::npos)
+    throw FileError(path, "data after the last declared element, at byte " + std::to_string(at) +
+                              " (the header's counts are too small)");
   return builder.Finish();
 }
 

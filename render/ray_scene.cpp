@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <cstring>
+#include <glm/gtx/component_wise.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -13,6 +14,8 @@ namespace campelo {
 struct RayScene::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
+  glm::vec3 centre{0.0f};  // the canonical frame: p' = (p − centre) × scale
+  float scale = 1.0f;
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
     if (device) rtcReleaseDevice(device);
@@ -44,7 +47,17 @@ RayScene::RayScene(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
       rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                               3 * sizeof(uint32_t), mesh.triangles.size()));
   ThrowOnError(impl_->device, "buffer allocation");
-  std::memcpy(vertices, mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
+  // Embree sees the mesh in a canonical frame (centred, about 1 across), whatever its units:
+  // its traversal asserts on bounds it cannot represent (extents of 1e-25 or 1e19). Rays are
+  // mapped in and hit distances back out.
+  const Bounds3& bounds = mesh.Bounds();
+  const float extent = glm::compMax(bounds.Extent());
+  impl_->centre = bounds.Center();
+  impl_->scale = extent > 0.0f && std::isfinite(extent) ? 1.0f / extent : 1.0f;
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    const glm::vec3 p = (mesh.positions[i] - impl_->centre) * impl_->scale;
+    vertices[3 * i] = p.x, vertices[3 * i + 1] = p.y, vertices[3 * i + 2] = p.z;
+  }
   std::memcpy(indices, mesh.triangles.data(), mesh.triangles.size() * sizeof(glm::uvec3));
   rtcCommitGeometry(geometry);
   impl_->scene = rtcNewScene(impl_->device);
@@ -65,7 +78,8 @@ namespace {
 // Traces 4×4 packets over the camera's pixels in parallel tiles; store(x, y, hit, packet, k)
 // receives every pixel, hit or miss.
 template <typename Store>
-void TracePackets(RTCScene scene, const Camera& camera, const Store& store) {
+void TracePackets(RTCScene scene, glm::vec3 centre, float scale, const Camera& camera,
+                  const Store& store) {
   const int w = camera.width, h = camera.height;
   const int tiles_x = (w + kPacket - 1) / kPacket, tiles_y = (h + kPacket - 1) / kPacket;
   const CameraFrame frame = camera.Frame();
@@ -82,9 +96,10 @@ void TracePackets(RTCScene scene, const Camera& camera, const Store& store) {
               const int x = tx * kPacket + k % kPacket, y = ty * kPacket + k / kPacket;
               valid[k] = (x < w && y < h) ? -1 : 0;
               const Ray ray = frame.PrimaryRay(float(x) + 0.5f, float(y) + 0.5f);
-              packet.ray.org_x[k] = ray.origin.x;
-              packet.ray.org_y[k] = ray.origin.y;
-              packet.ray.org_z[k] = ray.origin.z;
+              const glm::vec3 origin = (ray.origin - centre) * scale;
+              packet.ray.org_x[k] = origin.x;
+              packet.ray.org_y[k] = origin.y;
+              packet.ray.org_z[k] = origin.z;
               packet.ray.dir_x[k] = ray.direction.x;
               packet.ray.dir_y[k] = ray.direction.y;
               packet.ray.dir_z[k] = ray.direction.z;
@@ -113,17 +128,23 @@ void TracePackets(RTCScene scene, const Camera& camera, const Store& store) {
 void RayScene::TraceCamera(const Camera& camera, std::vector<RayHit>* hits) const {
   hits->resize(size_t(camera.width) * camera.height);
   RayHit* out = hits->data();
-  TracePackets(impl_->scene, camera, [out](size_t i, bool hit, const RTCRayHit16& p, int k) {
-    out[i] = hit ? RayHit{p.ray.tfar[k], p.hit.primID[k], p.hit.u[k], p.hit.v[k]} : RayHit{};
-  });
+  const float to_world = 1.0f / impl_->scale;
+  TracePackets(impl_->scene, impl_->centre, impl_->scale, camera,
+               [out, to_world](size_t i, bool hit, const RTCRayHit16& p, int k) {
+                 out[i] =
+                     hit ? RayHit{p.ray.tfar[k] * to_world, p.hit.primID[k], p.hit.u[k], p.hit.v[k]}
+                         : RayHit{};
+               });
 }
 
 void RayScene::TraceDepth(const Camera& camera, std::vector<float>* depth) const {
   depth->resize(size_t(camera.width) * camera.height);
   float* out = depth->data();
-  TracePackets(impl_->scene, camera, [out](size_t i, bool hit, const RTCRayHit16& p, int k) {
-    out[i] = hit ? p.ray.tfar[k] : std::numeric_limits<float>::infinity();
-  });
+  const float to_world = 1.0f / impl_->scale;
+  TracePackets(impl_->scene, impl_->centre, impl_->scale, camera,
+               [out, to_world](size_t i, bool hit, const RTCRayHit16& p, int k) {
+                 out[i] = hit ? p.ray.tfar[k] * to_world : std::numeric_limits<float>::infinity();
+               });
 }
 
 }  // namespace campelo

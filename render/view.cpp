@@ -25,7 +25,7 @@ bool View::IsValid(std::string* why) const {
                 " must be between 8x8 and 16384x16384");
   if (!(fov_deg > 0.5f && fov_deg < 170.0f))
     return fail("view.fov_deg must be between 0.5 and 170 degrees");
-  if (!std::isfinite(ortho_height) || ortho_height < 0.0f || ortho_height > 1e15f)
+  if (!std::isfinite(ortho_height) || ortho_height < 0.0f || ortho_height > kMaxWorldCoordinate)
     return fail("view.ortho_height must be a positive, finite height");
   for (const auto& [name, angle] : {std::pair{"view.azimuth_deg", azimuth_deg},
                                     std::pair{"view.elevation_deg", elevation_deg}}) {
@@ -36,8 +36,8 @@ bool View::IsValid(std::string* why) const {
     return fail("view.elevation_deg must be between -90 and 90 degrees (exclusive)");
   for (const auto& [name, v] :
        {std::pair{"view.eye", eye}, std::pair{"view.target", target}, std::pair{"view.up", up}}) {
-    if (v && !(Finite(*v) && glm::length(*v) < 1e15f))
-      return fail(std::string(name) + " must be finite and below 1e15");
+    if (v && !(Finite(*v) && glm::length(*v) < kMaxWorldCoordinate))
+      return fail(std::string(name) + " must be finite and below 1e9");
   }
   if (eye && target && glm::length(*eye - *target) < 1e-9f)
     return fail("view.eye and view.target must differ");

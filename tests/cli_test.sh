@@ -181,6 +181,8 @@ check "calibrate match summary says how it ended" grep -q "^match: " "$tmp/match
 for f in contact_sheet.png convergence.png convergence.csv profile.csv style_diff.csv result.json summary.md; do
   check "calibrate match writes $f" test -s "$tmp/match_report/$f"
 done
+"$campelo" calibrate match "$tmp/match_drawing.png" "$match_mesh" --rect 8,8,80,80 --scan "$tmp/default.png" --rect 20,10,160,130 --budget 4 --size 48 --json -o "$tmp/matched2.json" >"$tmp/match2.json" 2>/dev/null
+check "calibrate match of two sheets" grep -q '"termination"' "$tmp/match2.json"
 "$campelo" render --size 64x64 --style "$tmp/matched.json" -o "$tmp/matched.png" >/dev/null
 check "render with the matched style" test -s "$tmp/matched.png"
 expect_error "match rect outside" "leaves the 96x96 image" "$tmp/never_match.json" -- calibrate match "$tmp/match_drawing.png" "$match_mesh" --rect 50,50,90,90 -o "$tmp/never_match.json"
@@ -190,6 +192,46 @@ expect_error "match budget 0" "budget must be at least 2" "$tmp/never_match.json
 expect_error "match report on bad input" "budget must be at least 2" "$tmp/never_report" -- calibrate match "$tmp/match_drawing.png" "$match_mesh" --budget 1 -o "$tmp/never_match.json" --report "$tmp/never_report"
 expect_error "match two rects for one scan" "--rect: given 2 times for 1 scans" "$tmp/never_match.json" -- calibrate match "$tmp/match_drawing.png" "$match_mesh" --rect 0,0,10,10 --rect 0,0,10,10 -o "$tmp/never_match.json"
 expect_error "match bad method" "is not bobyqa, neldermead or subplex" "$tmp/never_match.json" -- calibrate match "$tmp/match_drawing.png" "$match_mesh" --method simplex -o "$tmp/never_match.json"
+
+# Hostile inputs (hardening): each exits 2 naming the file and the problem, within the timeout.
+hostile() {  # hostile NAME NEEDLE ARGS...: expect_error with a 20 s limit
+  local name=$1 needle=$2
+  shift 2
+  timeout 20 "$campelo" "$@" >"$tmp/stdout" 2>"$tmp/stderr"
+  local rc=$?
+  check "$name: exit 2, got $rc" test $rc -eq 2
+  check "$name: message" grep -qF -- "$needle" "$tmp/stderr"
+  [ $rc -eq 2 ] && grep -qF -- "$needle" "$tmp/stderr" || cat "$tmp/stderr"
+}
+python3 - "$tmp" <<'PY'
+import struct, sys, zlib
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d) & 0xffffffff)
+png = b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', 20000, 20000, 8, 2, 0, 0, 0))
+png += chunk(b'IDAT', zlib.compress(b'\x00' * 100)) + chunk(b'IEND', b'')
+open(sys.argv[1] + '/bomb.png', 'wb').write(png)
+PY
+hostile "a 69-byte PNG claiming 20000x20000" "more than the limit of 150.0 Mpx (raise it with --max-image-mpx)" evaluate profile "$tmp/bomb.png"
+printf 'v 2 2 2\nv 2 2 2\nv 2 2 2\nf 1 2 3\n' >"$tmp/point.obj"
+hostile "all vertices at one point" "the mesh has no extent" render "$tmp/point.obj" -o "$tmp/none.png"
+printf 'v 0 0 0\nv 1e19 0 0\nv 0 1 0\nf 1 2 3\n' >"$tmp/huge.obj"
+hostile "a coordinate of 1e19" "coordinates must lie within ±1e9" render "$tmp/huge.obj" -o "$tmp/none.png"
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 2 1\n' >"$tmp/trail.ply"
+hostile "PLY data after the declared elements" "data after the last declared element" info "$tmp/trail.ply"
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list float int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\ninf 0 1 2\n' >"$tmp/inf.ply"
+hostile "PLY list length inf" "invalid list length inf" info "$tmp/inf.ply"
+printf 'ply\nformat ascii 1.0\nelement junk 1099511627776\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$tmp/junk.ply"
+timeout 20 "$campelo" info "$tmp/junk.ply" >"$tmp/junk.txt" 2>&1
+check "a PLY element of 2^40 rows without properties reads at once" grep -q "triangles *1" "$tmp/junk.txt"
+: >"$tmp/empty_script.txt"
+hostile "tune with an empty script" "the script has no commands" tune --script "$tmp/empty_script.txt" --size 32
+hostile "tune with a folder as script" "is a directory" tune --script "$tmp" --size 32
+hostile "tune --size 100000" "--size" tune --size 100000
+hostile "light accuracy with no trials" "--trials must be 1..1000000" calibrate light-accuracy --trials 0
+printf 'shadow_x,shadow_y,object_x,object_y\n0,0,10,10\n5,0,15,11\n10,10,20,30\n' >"$tmp/ok_guides.csv"
+hostile "light noise 1e-308" "--noise" calibrate light "$tmp/ok_guides.csv" --noise 1e-308
+printf '{"guides": [{"shadow": [0, 0], "object": [1e308, 1e308]}, {"shadow": [-1e308, 0], "object": [1e308, 0]}]}' >"$tmp/big_guides.json"
+hostile "guides of 1e308" "big_guides.json" calibrate light "$tmp/big_guides.json"
+hostile "a bootstrap of 2e9" "--bootstrap" survey report "$tmp/none.csv" --questions "$tmp/none.csv" --bootstrap 2000000000
 
 # Evaluate: a pairs file with a rect outside the image fails and writes nothing; a good one writes all.
 "$campelo" render --size 128x128 -o "$tmp/ev_render.png" >/dev/null

@@ -166,6 +166,19 @@ TEST(MeshIo, BadInputsNameFileAndProblem) {
   WriteFile(dir.File("empty.obj"), "v 0 0 0\nv 1 0 0\n");
   ExpectError(dir.File("empty.obj"), "no triangles");
 
+  // Outside the renderer's working range: refused before Embree sees it (it asserts on such
+  // bounds) and before any stage can stall.
+  const std::string tetra = "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+  WriteFile(dir.File("point.obj"), "v 2 2 2\nv 2 2 2\nv 2 2 2\nv 2 2 2\n" + tetra);
+  ExpectError(dir.File("point.obj"), "the mesh has no extent");
+  WriteFile(dir.File("tiny.obj"), "v 0 0 0\nv 1e-25 0 0\nv 0 1e-25 0\nv 0 0 1e-25\n" + tetra);
+  ExpectError(dir.File("tiny.obj"), "1e-25 across; it must be at least 1e-6");
+  WriteFile(dir.File("huge.obj"), "v 0 0 0\nv 1e19 0 0\nv 0 1 0\nv 0 0 1\n" + tetra);
+  ExpectError(dir.File("huge.obj"), "coordinates must lie within ±1e9");
+  WriteFile(dir.File("far.obj"),
+            "v 1e8 0 0\nv 100000000.01 0 0\nv 1e8 0.01 0\nv 1e8 0 0.01\n" + tetra);
+  ExpectError(dir.File("far.obj"), "too small to draw in float precision");
+
   WriteFile(dir.File("range.ply"),
             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty "
             "float z\n"

@@ -93,3 +93,31 @@ TEST(Passes, CompositeIsShadingDarkenedByLines) {
 
 }  // namespace
 }  // namespace campelo
+
+namespace campelo {
+namespace {
+
+// The ray tracer works in a canonical frame: the same shape at either end of the working range
+// (render/mesh.h) draws the same picture as at unit size.
+TEST(Passes, SameShapeDrawsTheSameAcrossTheWorkingRange) {
+  Mesh unit = MakeDefaultScene();
+  auto scaled = [&](float s) {
+    Mesh m;
+    m.triangles = unit.triangles;
+    for (const glm::vec3& p : unit.positions) m.positions.push_back(p * s);
+    return m;
+  };
+  View view;
+  view.width = view.height = 96;
+  const Image reference = Render(unit, PresetStyle("campelo"), view).final_image;
+  for (float s : {1e-5f, 1e8f}) {
+    const Image other = Render(scaled(s), PresetStyle("campelo"), view).final_image;
+    double diff = 0;
+    for (size_t i = 0; i < other.pixels.size(); ++i)
+      diff += std::abs(other.pixels[i] - reference.pixels[i]);
+    EXPECT_LT(diff / other.pixels.size(), 0.01) << "scale " << s;
+  }
+}
+
+}  // namespace
+}  // namespace campelo

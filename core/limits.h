@@ -1,0 +1,29 @@
+// The resource limits every reader and writer checks before it allocates from what an input
+// claims (an image header's size, a plot's extent, a resampling count): exceeding one is bad
+// input naming the limit and the flag that raises it. One process-wide set, raised from the
+// command line (`campelo --max-image-mpx N …`) or by a library user.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+namespace campelo {
+
+struct Limits {
+  // An image's width × height, in millions of pixels: 150 Mpx (a 12000 × 12500 scan) holds
+  // 1.8 GB as float RGB.
+  double max_image_mpx = 150.0;
+  // A report figure's width and height in pixels.
+  int max_plot_px = 8192;
+  // Resamplings of a bootstrap.
+  int max_bootstrap = 1000000;
+};
+
+const Limits& CurrentLimits();
+void SetLimits(const Limits& limits);
+
+// Throws InputError naming `source` when width × height exceeds max_image_mpx (or a side is
+// not positive).
+void CheckImageSize(const std::string& source, long long width, long long height);
+
+}  // namespace campelo
