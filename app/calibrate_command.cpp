@@ -13,6 +13,7 @@
 #include "calibrate/light_accuracy.h"
 #include "calibrate/style_fit.h"
 #include "core/error.h"
+#include "core/file_util.h"
 #include "core/parse.h"
 #include "core/provenance.h"
 #include "evaluate/match_job.h"
@@ -115,6 +116,9 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
 
   return [f, cal, command_line, match_az, match_el]() {
     const std::string which = cal->get_subcommands().front()->get_name();
+    // Output paths are checked before any work: a bad one fails with nothing written.
+    if (!f->report.empty() && which != "light-accuracy") CheckOutputDir(f->report);
+    if (which == "fit") CheckOutputFile(f->output);
     nlohmann::json result;
     if (which == "lines") {
       const Scan scan = LoadScan(f->scan);

@@ -7,6 +7,7 @@
 #include "app/cli_parse.h"
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/file_util.h"
 #include "core/parse.h"
 #include "core/provenance.h"
 #include "evaluate/evaluate_job.h"
@@ -56,6 +57,7 @@ Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
       }
       ProfileOptions options;
       options.height_px = f->height;
+      if (!f->strokes.empty()) CheckOutputFile(f->strokes);
       const StyleProfile p = ProfileImage(f->image, region, options, f->mask, f->erode);
       if (!f->strokes.empty()) WriteStrokeMap(p, f->strokes);
       if (f->json)
@@ -65,6 +67,7 @@ Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
       return 0;
     }
     if (f->pairs.empty()) throw InputError("evaluate needs PAIRS.json (or: evaluate profile)");
+    if (!f->out.empty()) CheckOutputDir(f->out);
     const std::vector<EvaluationPair> pairs = LoadPairs(f->pairs);
     const std::vector<PairResult> results = EvaluatePairs(pairs, f->pairs);
     if (!f->out.empty()) {

@@ -5,6 +5,7 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/file_util.h"
 #include "core/limits.h"
 #include "core/parse.h"
 #include "core/provenance.h"
@@ -52,6 +53,7 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
       if (q != std::floor(q) || q < 1 || q > 100000)
         throw InputError("--control: '" + f->control + "' is not two question numbers A,B");
     o.control_pair = {int(control[0]), int(control[1])};
+    if (!f->out_dir.empty()) CheckOutputDir(f->out_dir);
     const SurveyReport report = AnalyzeSurvey(o);
     if (!f->out_dir.empty()) {
       WriteSurveyReportDir(report, f->out_dir);

@@ -3,8 +3,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
 #include "core/error.h"
@@ -22,12 +26,82 @@ std::string ReadWholeFile(const std::string& path) {
   return buffer.str();
 }
 
+void CheckOutputFile(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (path.empty()) throw InputError("an output path is empty");
+  if (fs::is_directory(path, ec)) throw FileError(path, "is a folder; an output file was expected");
+  const fs::path parent = fs::path(path).parent_path();
+  if (!parent.empty() && !fs::is_directory(parent, ec))
+    throw FileError(path, "the output folder does not exist");
+}
+
+void CheckOutputDir(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (path.empty()) throw InputError("an output folder path is empty");
+  if (fs::exists(path, ec) && !fs::is_directory(path, ec))
+    throw FileError(path, "is a file; an output folder was expected");
+  for (fs::path p = fs::path(path).parent_path(); !p.empty(); p = p.parent_path()) {
+    if (fs::exists(p, ec)) {
+      if (!fs::is_directory(p, ec)) throw FileError(path, p.string() + " is a file, not a folder");
+      break;
+    }
+    if (p == p.parent_path()) break;
+  }
+}
+
 std::string LowerExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
+
+namespace {
+
+// The temporary files being written, so that SIGINT, SIGTERM or SIGHUP can remove them before
+// the process dies: a fixed table of slots (the handler may only touch what needs no allocation),
+// each holding a path written once before it is published.
+constexpr int kTempSlots = 64;
+struct TempSlot {
+  std::atomic<bool> used{false};
+  char path[4096] = {};
+};
+TempSlot g_temp_slots[kTempSlots];
+
+extern "C" void RemoveTempFilesAndDie(int signal_number) {
+  for (TempSlot& slot : g_temp_slots)
+    if (slot.used.load()) ::unlink(slot.path);
+  std::signal(signal_number, SIG_DFL);
+  std::raise(signal_number);
+}
+
+// The slot that now owns `temp` (-1 when the table is full or the path too long: the file is
+// then only removed on ordinary failure).
+int RegisterTemp(const std::string& temp) {
+  static std::once_flag handlers;
+  std::call_once(handlers, [] {
+    for (int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, RemoveTempFilesAndDie);
+  });
+  if (temp.size() >= sizeof(TempSlot::path)) return -1;
+  for (int i = 0; i < kTempSlots; ++i) {
+    bool expected = false;
+    if (g_temp_slots[i].used.load() ||
+        !g_temp_slots[i].used.compare_exchange_strong(expected, true))
+      continue;
+    // Filled after the claim; a signal in between may unlink a stale name, which is harmless.
+    std::memcpy(g_temp_slots[i].path, temp.c_str(), temp.size() + 1);
+    return i;
+  }
+  return -1;
+}
+
+void ReleaseTemp(int slot) {
+  if (slot >= 0) g_temp_slots[slot].used.store(false);
+}
+
+}  // namespace
 
 void WriteAtomically(const std::string& path,
                      const std::function<void(const std::string&)>& write) {
@@ -38,13 +112,16 @@ void WriteAtomically(const std::string& path,
   if (!fs::is_directory(dir, ec)) throw FileError(path, "the output folder does not exist");
   const fs::path temp = dir / ("." + target.stem().string() + ".tmp" + std::to_string(::getpid()) +
                                target.extension().string());
+  const int slot = RegisterTemp(temp.string());
   try {
     write(temp.string());
     fs::rename(temp, target);
   } catch (...) {
     fs::remove(temp, ec);
+    ReleaseTemp(slot);
     throw;
   }
+  ReleaseTemp(slot);
 }
 
 void WriteTextAtomically(const std::string& path, const std::string& text) {

@@ -19,6 +19,12 @@ void WriteAtomically(const std::string& path, const std::function<void(const std
 // Writes text atomically.
 void WriteTextAtomically(const std::string& path, const std::string& text);
 
+// Checks before a command writes anything, so that a bad output path fails before the work and
+// leaves nothing behind. A file: not an existing folder, in a folder that exists. A folder: not
+// an existing file, and the nearest existing ancestor a folder. Throw InputError naming the path.
+void CheckOutputFile(const std::string& path);
+void CheckOutputDir(const std::string& path);
+
 // Lower-case extension with the dot ("".ply"), or "" when there is none.
 std::string LowerExtension(const std::string& path);
 

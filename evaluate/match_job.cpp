@@ -4,6 +4,7 @@
 #include "calibrate/light_fit.h"
 #include "calibrate/scan_image.h"
 #include "core/error.h"
+#include "core/file_util.h"
 #include "evaluate/match_report.h"
 
 namespace campelo {
@@ -23,6 +24,8 @@ bool MatchJobOptions::IsValid(std::string* why) const {
 StyleMatchSummary RunMatchJob(const MatchJobOptions& o, const MatchProgress& progress) {
   std::string why;
   if (!o.IsValid(&why)) throw InputError(why);
+  CheckOutputFile(o.output_path);
+  if (!o.report_dir.empty()) CheckOutputDir(o.report_dir);
   std::vector<StyleProfile> profiles;
   ProfileOptions profile_options;
   profile_options.height_px = o.match.profile_height;

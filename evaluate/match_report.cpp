@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "core/csv.h"
 #include "core/file_util.h"
 #include "core/format.h"
 #include "core/mat_image.h"
@@ -183,7 +184,7 @@ void WriteMatchReport(const StyleMatchSummary& s, const std::string& dir) {
   std::ostringstream diff;
   diff << "key,start,matched\n";
   for (const auto& [key, a, b] : StyleDiff(s.start, s.style))
-    diff << key << ",\"" << a.dump() << "\",\"" << b.dump() << "\"\n";
+    diff << key << "," << CsvField(a.dump()) << "," << CsvField(b.dump()) << "\n";
   WriteTextAtomically(path("style_diff.csv"), diff.str());
   SaveStyle(s.style, path("style.json"));
   WriteTextAtomically(path("result.json"), MatchSummaryToJson(s).dump(2) + "\n");

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/csv.h"
 #include "core/file_util.h"
 #include "core/plot_canvas.h"
 #include "survey/survey_report.h"
@@ -106,7 +107,7 @@ void WriteSurveyReportDir(const SurveyReport& r, const std::string& dir) {
   for (int q : r.votes.questions) votes += ",q" + std::to_string(q);
   votes += "\n";
   for (size_t i = 0; i < r.votes.subjects.size(); ++i) {
-    votes += r.votes.subjects[i];
+    votes += CsvField(r.votes.subjects[i]);
     for (const auto& v : r.votes.votes[i]) votes += "," + (v ? std::to_string(*v) : std::string());
     votes += "\n";
   }

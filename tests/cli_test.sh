@@ -233,6 +233,14 @@ printf '{"guides": [{"shadow": [0, 0], "object": [1e308, 1e308]}, {"shadow": [-1
 hostile "guides of 1e308" "big_guides.json" calibrate light "$tmp/big_guides.json"
 hostile "a bootstrap of 2e9" "--bootstrap" survey report "$tmp/none.csv" --questions "$tmp/none.csv" --bootstrap 2000000000
 
+# Output paths are checked before the work: nothing is written when one is wrong.
+mkdir -p "$tmp/adir.png"
+: >"$tmp/afile"
+expect_error "render -o a folder with passes" "is a folder; an output file was expected" "$tmp/never_passes" -- render --size 32x32 --passes "$tmp/never_passes" -o "$tmp/adir.png"
+expect_error "render --passes a file" "is a file; an output folder was expected" "$tmp/never.png" -- render --size 32x32 --passes "$tmp/afile" -o "$tmp/never.png"
+expect_error "fit with --report a file" "is a file; an output folder was expected" "$tmp/never_fit.json" -- calibrate fit "$tmp/default.png" -o "$tmp/never_fit.json" --report "$tmp/afile"
+expect_error "evaluate --out inside a file" "afile is a file, not a folder" "$tmp/never_ev" -- evaluate "$tmp/pairs_bad.json" --out "$tmp/afile/x"
+
 # Evaluate: a pairs file with a rect outside the image fails and writes nothing; a good one writes all.
 "$campelo" render --size 128x128 -o "$tmp/ev_render.png" >/dev/null
 printf '{"pairs": [{"name": "bad", "render": {"image": "ev_render.png", "rect": [100, 100, 60, 60]}, "drawing": {"image": "ev_render.png"}}]}' >"$tmp/pairs_bad.json"

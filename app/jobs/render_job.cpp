@@ -15,14 +15,6 @@ bool IsImageExtension(const std::string& ext) {
          ext == ".exr";
 }
 
-void CheckOutputFolder(const std::string& path) {
-  const std::filesystem::path p(path);
-  std::error_code ec;
-  if (p.has_parent_path() && !std::filesystem::is_directory(p.parent_path(), ec)) {
-    throw FileError(path, "the output folder does not exist");
-  }
-}
-
 }  // namespace
 
 bool RenderJobOptions::IsValid(std::string* why) const {
@@ -84,8 +76,9 @@ std::vector<std::pair<std::string, Image>> PassImages(const RenderPasses& passes
 RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError(why);
-  CheckOutputFolder(options.output_path);
-  if (!options.svg_path.empty()) CheckOutputFolder(options.svg_path);
+  CheckOutputFile(options.output_path);
+  if (!options.svg_path.empty()) CheckOutputFile(options.svg_path);
+  if (!options.passes_dir.empty()) CheckOutputDir(options.passes_dir);
   Style style = ResolveStyle(options.style_path, options.preset);
   if (options.light_direction) style.light.direction = glm::normalize(*options.light_direction);
   if (options.seed) style.paper.seed = *options.seed;
