@@ -7,6 +7,7 @@
 #include "app/cli_parse.h"
 #include "app/commands.h"
 #include "app/jobs/bench.h"
+#include "core/file_util.h"
 #include "core/parse.h"
 #include "render/mesh_io.h"
 #include "render/subdivide.h"
@@ -95,6 +96,7 @@ Action AddMeshCommand(CLI::App& app) {
   sub->add_option("IN", f->in, "input mesh")->required();
   sub->add_option("OUT", f->out, "output .ply")->required();
   return [f]() {
+    CheckOutputFile(f->out);
     const Mesh out = SubdivideMidpoint(LoadMesh(f->in));
     WritePly(out, f->out);
     std::printf("wrote %s: %zu vertices, %zu triangles\n", f->out.c_str(), out.positions.size(),

@@ -48,6 +48,7 @@ Action AddTuneCommand(CLI::App& app) {
       for (std::string line; std::getline(in, line);)
         if (line.find_first_not_of(" \t\r") != std::string::npos) script.push_back(line);
       if (script.empty()) throw FileError(f->script, "the script has no commands");
+      session.CheckScript(script);
     }
     TuneWindowOptions options;
     options.scan_path = f->scan;

@@ -226,6 +226,9 @@ check "a PLY element of 2^40 rows without properties reads at once" grep -q "tri
 hostile "tune with an empty script" "the script has no commands" tune --script "$tmp/empty_script.txt" --size 32
 hostile "tune with a folder as script" "is a directory" tune --script "$tmp" --size 32
 hostile "tune --size 100000" "--size" tune --size 100000
+printf 'orbit 10 0\nsize axb\n' >"$tmp/bad_script.txt"
+hostile "a bad tune script fails before the window" "tune command 'size axb'" tune --script "$tmp/bad_script.txt" --size 32
+hostile "mesh subdivide into a folder" "is a folder; an output file was expected" mesh subdivide "$match_mesh" "$tmp"
 hostile "light accuracy with no trials" "--trials must be 1..1000000" calibrate light-accuracy --trials 0
 printf 'shadow_x,shadow_y,object_x,object_y\n0,0,10,10\n5,0,15,11\n10,10,20,30\n' >"$tmp/ok_guides.csv"
 hostile "light noise 1e-308" "--noise" calibrate light "$tmp/ok_guides.csv" --noise 1e-308

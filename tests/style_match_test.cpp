@@ -127,7 +127,7 @@ TEST(StyleMatch, JobBadInputFailsAndWritesNothing) {
   TempDir dir;
   MatchJobOptions o;
   o.targets = {{WriteTinyScan(dir), {}}};
-  o.output_path = dir.File("out/style.json");
+  o.output_path = dir.File("style.json");
   o.report_dir = dir.File("report");
   o.match.budget = 3;
   auto expect_fails = [&](const MatchJobOptions& job, const std::string& needle) {
@@ -155,6 +155,9 @@ TEST(StyleMatch, JobBadInputFailsAndWritesNothing) {
   MatchJobOptions missing_scan = o;
   missing_scan.targets[0].scan_path = dir.File("missing.png");
   expect_fails(missing_scan, "missing.png");
+  MatchJobOptions no_folder = o;
+  no_folder.output_path = dir.File("missing/style.json");
+  expect_fails(no_folder, "the output folder does not exist");
   MatchJobOptions missing_mesh = o;
   missing_mesh.mesh_path = dir.File("missing.ply");
   expect_fails(missing_mesh, "missing.ply");

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/file_util.h"
 #include "core/light_angles.h"
 #include "core/parse.h"
 #include "render/style_schema.h"
@@ -47,6 +48,20 @@ void TuneSession::SetKey(const std::string& key, double value) {
   style_ = next;
 }
 
+void TuneSession::CheckScript(const std::vector<std::string>& script) {
+  const Style style = style_;
+  const View view = view_;
+  const bool quit = quit_;
+  dry_run_ = true;
+  try {
+    for (const std::string& line : script) Execute(line);
+  } catch (...) {
+    style_ = style, view_ = view, quit_ = quit, dry_run_ = false;
+    throw;
+  }
+  style_ = style, view_ = view, quit_ = quit, dry_run_ = false;
+}
+
 void TuneSession::Execute(const std::string& line) {
   std::istringstream in(line);
   std::string verb;
@@ -80,9 +95,13 @@ void TuneSession::Execute(const std::string& line) {
     const ImageSize size = ParseSize(what, words(1, "WxH")[0], 16, 8192);
     view_.width = size.width, view_.height = size.height;
   } else if (verb == "save") {
-    SaveStyle(style_, words(1, "a file name")[0]);
+    const std::string file = words(1, "a file name")[0];
+    CheckOutputFile(file);
+    if (!dry_run_) SaveStyle(style_, file);
   } else if (verb == "screenshot") {
-    WriteImage(Render(1.0f), words(1, "a file name")[0]);
+    const std::string file = words(1, "a file name")[0];
+    CheckOutputFile(file);
+    if (!dry_run_) WriteImage(Render(1.0f), file);
   } else if (verb == "reset") {
     style_ = initial_style_;
     view_ = initial_view_;

@@ -26,6 +26,9 @@ class TuneSession {
   // style key, e.g. shading.ambient_brightness 0.5), "size WxH", "save STYLE.json",
   // "screenshot OUT.png", "reset", "quit". Throws InputError naming the command.
   void Execute(const std::string& command);
+  // Every line parsed and checked (numbers, keys, ranges, output paths) without effect: a script
+  // fails before the window opens. Throws InputError naming the first bad line.
+  void CheckScript(const std::vector<std::string>& script);
   bool quit_requested() const { return quit_; }
 
   // Renders the current state; scale < 1 renders smaller (while dragging).
@@ -45,6 +48,7 @@ class TuneSession {
   View view_, initial_view_;
   Image last_;
   bool quit_ = false;
+  bool dry_run_ = false;  // CheckScript: parse, change nothing outside the session
 };
 
 }  // namespace campelo
