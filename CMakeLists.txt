@@ -32,6 +32,15 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   target_compile_options(campelo_warnings INTERFACE -Wno-restrict -Wno-maybe-uninitialized)
 endif()
 
+# Fuzzing (scripts/fuzz.sh): clang's libFuzzer with AddressSanitizer and UndefinedBehavior-
+# Sanitizer over every library; only the libraries and the harnesses are built.
+option(CAMPELO_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang)" OFF)
+if(CAMPELO_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # The floor plan (README "Architecture"): dependencies run downward only.
 #   core ← render ← calibrate ← evaluate;  core ← survey;  core ← notebooks_export;  app uses all.
 add_subdirectory(core)
@@ -40,6 +49,10 @@ add_subdirectory(calibrate)
 add_subdirectory(evaluate)
 add_subdirectory(survey)
 add_subdirectory(notebooks_export)
+if(CAMPELO_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 add_subdirectory(app)
 
 # The public face (include/campelo/campelo.h): one target for library users.

@@ -42,6 +42,12 @@ json ParseJson(const std::string& text, const std::string& source) {
     const size_t cut = what.find(": syntax error");
     if (cut != std::string::npos) what = what.substr(cut + 2);
     throw FileError(source, "not valid JSON at " + LineColumn(text, byte) + ": " + what);
+  } catch (const json::exception& e) {
+    // A number too large for a double ("1e999999") is out_of_range, not parse_error.
+    std::string what = e.what();
+    const size_t cut = what.find("] ");
+    if (cut != std::string::npos) what = what.substr(cut + 2);
+    throw FileError(source, "not valid JSON: " + what);
   }
 }
 

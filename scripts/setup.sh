@@ -13,6 +13,7 @@ PACKAGES=(
   libembree-dev libopenimageio-dev openimageio-tools libopencv-dev libceres-dev
   libglm-dev libtbb-dev libcli11-dev nlohmann-json3-dev libgtest-dev libnlopt-cxx-dev
   xvfb xauth   # the tuning window's test runs under Xvfb
+  clang libclang-rt-14-dev   # scripts/fuzz.sh: libFuzzer, AddressSanitizer, UBSan
   jupyter-nbconvert python3-ipykernel python3-nbformat python3-pandas python3-matplotlib  # notebook tests
 )
 

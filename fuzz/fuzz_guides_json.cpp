@@ -1,0 +1,8 @@
+// Fuzzes the light-guide reader (JSON) with arbitrary bytes as a .json file.
+#include "calibrate/guides.h"
+#include "fuzz/fuzz_input.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  return campelo::fuzz::Run(data, size, ".json",
+                            [](const std::string& path) { campelo::LoadGuides(path); });
+}

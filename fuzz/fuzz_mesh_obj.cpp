@@ -1,0 +1,8 @@
+// Fuzzes the OBJ reader with arbitrary bytes as a .obj file.
+#include "fuzz/fuzz_input.h"
+#include "render/mesh_io.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  return campelo::fuzz::Run(data, size, ".obj",
+                            [](const std::string& path) { campelo::LoadMesh(path); });
+}

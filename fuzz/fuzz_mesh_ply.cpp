@@ -1,0 +1,8 @@
+// Fuzzes the PLY reader with arbitrary bytes as a .ply file.
+#include "fuzz/fuzz_input.h"
+#include "render/mesh_io.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  return campelo::fuzz::Run(data, size, ".ply",
+                            [](const std::string& path) { campelo::LoadMesh(path); });
+}

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses (fuzz/) with clang, AddressSanitizer and UBSan, and runs each
+# for a bounded time on a seed corpus made of real files (shared models, scans' formats, the
+# repository's own examples) and small hand-made cases. Any crash, hang (> 20 s on one input),
+# leak or memory blow-up (> 2 GB) fails, with the reproducer saved under build-fuzz/artifacts/.
+# Each run is seeded (-seed=1) and bounded by a number of inputs as well as by time, so a faster
+# machine retraces exactly the inputs a slower one tried and a CI run is reproducible.
+# Usage: scripts/fuzz.sh [SECONDS_EACH (20)] [SHARED_DIR (../shared)]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-20}
+shared=${2:-../shared}
+build=build-fuzz
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCAMPELO_FUZZ=ON \
+  -DCMAKE_CXX_COMPILER=clang++ -DBUILD_TESTING=OFF >/dev/null
+ninja -C "$build" >/dev/null  # the libraries and the harnesses only (CAMPELO_FUZZ)
+
+corpus=$build/corpus
+rm -rf "$corpus" && mkdir -p "$build/artifacts"
+seed() {  # seed NAME FILE... : copies the first 64 kB of each file into NAME's corpus
+  local name=$1
+  shift
+  mkdir -p "$corpus/$name"
+  for f in "$@"; do [ -f "$f" ] && head -c 65536 "$f" >"$corpus/$name/$(basename "$f")"; done
+  return 0
+}
+mkdir -p "$build/seeds"
+s=$build/seeds
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$s/a.ply"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\nf -3 -2 -1\n' >"$s/a.obj"
+printf 'solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n' >"$s/a.stl"
+printf '{"preset": "paper", "wash": {"depth": 0.5}, "light": {"direction": [-1, 1, 1]}}' >"$s/style.json"
+printf '{"guides": [{"shadow": [10, 10], "object": [40, 50]}, {"shadow": [100, 20], "object": [130, 60]}], "sizes": []}' >"$s/guides.json"
+printf 'shadow_x,shadow_y,object_x,object_y\n0,0,10,10\n5,0,15,11\n' >"$s/guides.csv"
+printf '{"pairs": [{"name": "a", "render": {"image": "r.png", "rect": [0, 0, 10, 10]}, "drawing": {"image": "d.png", "polygon": [[0, 0], [5, 0], [0, 5]], "paper": "outside"}}]}' >"$s/pairs.json"
+printf '{"regions": [{"label": "paper", "rect": [0, 0, 10, 10]}, {"label": "darkest", "polygon": [[1, 1], [5, 1], [1, 5]]}]}' >"$s/regions.json"
+printf 'subject,q1,q2\na,5,7\nb,,10\n' >"$s/votes.csv"
+printf 'P6\n4 4\n255\n%s' "$(head -c 48 /dev/zero | tr '\0' 'a')" >"$s/a.ppm"
+seed mesh_ply "$s/a.ply" "$shared/models/igea.ply"
+seed mesh_obj "$s/a.obj" "$shared/models/nefertiti.obj"
+seed mesh_stl "$s/a.stl"
+seed style_json "$s/style.json" docs/calibration/veronese_style.json
+seed guides_json "$s/guides.json"
+seed guides_csv "$s/guides.csv"
+seed guides_svg docs/calibration/veronese_guides.svg
+seed pairs_json "$s/pairs.json"
+seed regions_json "$s/regions.json"
+seed votes_csv "$s/votes.csv" "$shared/data/survey/votes.csv"
+seed published_csv "$shared/data/survey/published_tables.csv"
+seed published_subjects_csv "$shared/data/survey/published_subject_means.csv" "$s/votes.csv"
+seed image_png docs/gallery/survey_question_means.png tests/golden/paper_256.png
+seed image_ppm "$s/a.ppm"
+
+export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+failed=0
+for bin in "$build"/fuzz/fuzz_*; do
+  name=$(basename "$bin" | sed 's/^fuzz_//')
+  mkdir -p "$corpus/$name"
+  runs=20000
+  case $name in image_*) runs=250 ;; mesh_ply) runs=5000 ;; esac  # OpenImageIO opens are slow
+  if "$bin" "$corpus/$name" -seed=1 -runs=$runs -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
+      -max_len=65536 -artifact_prefix="$build/artifacts/$name-" -print_final_stats=0 \
+      >"$build/$name.log" 2>&1; then
+    echo "fuzz $name: $(grep -oE '#[0-9]+' "$build/$name.log" | tail -1) inputs, $(grep -o 'cov: [0-9]*' "$build/$name.log" | tail -1), no crash"
+  else
+    failed=1
+    echo "FUZZ FAILURE: $name (reproducer under $build/artifacts/, log $build/$name.log)"
+    grep -E "ERROR|SUMMARY|not an InputError|Test unit written" "$build/$name.log" | head -8
+  fi
+done
+exit $failed
