@@ -1,5 +1,6 @@
 // STL reader, ascii and binary. STL stores each triangle's corners separately; corners at the
 // same position are welded so that edge adjacency (silhouettes, borders) is meaningful.
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -17,7 +18,10 @@ namespace {
 class Welder {
  public:
   explicit Welder(MeshBuilder* builder) : builder_(builder) {}
-  uint32_t Index(const glm::vec3& p) {
+  uint32_t Index(glm::vec3 p) {
+    // Keyed by the bits, with -0 made +0 first: the two are the same corner.
+    for (int k = 0; k < 3; ++k)
+      if (p[k] == 0.0f) p[k] = 0.0f;
     std::string key(reinterpret_cast<const char*>(&p), sizeof(p));
     auto [it, inserted] = index_.try_emplace(key, uint32_t(builder_->VertexCount()));
     if (inserted) builder_->AddVertex(p);
@@ -86,14 +90,13 @@ Mesh ReadStl(const std::string& path) {
       words >> token[0] >> token[1] >> token[2];
       glm::vec3 p;
       for (int k = 0; k < 3; ++k) {
-        try {
-          size_t used = 0;
-          p[k] = std::stof(token[k], &used);
-          if (used != token[k].size()) throw std::invalid_argument("trailing");
-        } catch (const std::exception&) {
-          throw FileError(
-              path, "line " + std::to_string(line_no) + ": '" + token[k] + "' is not a number");
-        }
+        // Decimal only and locale-free: std::stof would read "0x10" as 16.
+        const std::string& t = token[k];
+        const size_t start = !t.empty() && t[0] == '+' ? 1 : 0;
+        const auto [end, ec] = std::from_chars(t.data() + start, t.data() + t.size(), p[k]);
+        if (t.empty() || ec != std::errc() || end != t.data() + t.size())
+          throw FileError(path,
+                          "line " + std::to_string(line_no) + ": '" + t + "' is not a number");
       }
       CheckFinite(path, p, "line " + std::to_string(line_no));
       if (corners == 3)

@@ -166,6 +166,19 @@ TEST(MeshIo, BadInputsNameFileAndProblem) {
   WriteFile(dir.File("empty.obj"), "v 0 0 0\nv 1 0 0\n");
   ExpectError(dir.File("empty.obj"), "no triangles");
 
+  // STL numbers are decimal (no hexadecimal) and -0 is the same corner as 0.
+  const std::string facet_head = "solid t\nfacet normal 0 0 1\nouter loop\n";
+  WriteFile(dir.File("hex.stl"), facet_head +
+                                     "vertex 0 0 0\nvertex 0x10 0 0\nvertex 0 1 0\nendloop\n"
+                                     "endfacet\nendsolid t\n");
+  ExpectError(dir.File("hex.stl"), "'0x10' is not a number");
+  WriteFile(dir.File("zero.stl"),
+            facet_head +
+                "vertex -0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nfacet normal 0 0 "
+                "1\nouter loop\nvertex 0 0 0\nvertex 0 -1 0\nvertex 1 0 0\nendloop\nendfacet\n"
+                "endsolid t\n");
+  EXPECT_EQ(LoadMesh(dir.File("zero.stl")).positions.size(), 4u);
+
   // Outside the renderer's working range: refused before Embree sees it (it asserts on such
   // bounds) and before any stage can stall.
   const std::string tetra = "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
