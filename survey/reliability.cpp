@@ -75,8 +75,9 @@ FriedmanResult FriedmanTest(const Matrix& y) {
   double sum_sq = 0.0;
   for (double s : rank_sums) sum_sq += (s - n * (k + 1) / 2.0) * (s - n * (k + 1) / 2.0);
   const double denominator = n * k * (k + 1) - ties / double(k - 1);
-  r.statistic = denominator > 0 ? 12.0 * sum_sq / denominator : 0.0;
   r.df = double(k - 1);
+  if (!(denominator > 0)) return r;  // every block tied throughout: undefined
+  r.statistic = 12.0 * sum_sq / denominator;
   r.p = stats::ChiSquareSurvival(r.statistic, r.df);
   return r;
 }

@@ -3,6 +3,7 @@
 // Y[target][rater] (questions as targets, subjects as raters).
 #pragma once
 
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -21,7 +22,9 @@ struct IccResult {
 std::map<std::string, IccResult> IntraclassCorrelations(const Matrix& y);
 
 struct FriedmanResult {
-  double statistic = 0, df = 0, p = 0;
+  // NaN when the test is not defined: no block (no subject answered every question), fewer
+  // than two groups, or every block tied throughout (R's friedman.test gives NaN there too).
+  double statistic = std::nan(""), df = std::nan(""), p = std::nan("");
 };
 // Blocks are the rows, groups the columns (R's friedman.test(y)); ties get average ranks and
 // the statistic is tie-corrected.

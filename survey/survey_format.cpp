@@ -77,7 +77,7 @@ json ReportToJson(const SurveyReport& r) {
              {"icc_tests", icc_tests},
              {"friedman",
               {{"statistic", Number(rel.friedman.statistic)},
-               {"df", rel.friedman.df},
+               {"df", Number(rel.friedman.df)},
                {"p", Number(rel.friedman.p)}}},
              {"control_pair",
               {{"questions", {r.options.control_pair.first, r.options.control_pair.second}},
@@ -164,8 +164,12 @@ std::string ReportToMarkdown(const SurveyReport& r) {
     md << "- " << name << " " << Fixed(v.value, 3) << " (F " << Fixed(v.f, 2) << ", df " << v.df1
        << "/" << v.df2 << ", p " << Fixed(v.p, 4) << ")\n";
   }
-  md << "- Friedman chi-squared " << Fixed(rel.friedman.statistic, 2) << ", df " << rel.friedman.df
-     << ", p " << Fixed(rel.friedman.p, 5) << "\n";
+  if (std::isfinite(rel.friedman.p))
+    md << "- Friedman chi-squared " << Fixed(rel.friedman.statistic, 2) << ", df "
+       << rel.friedman.df << ", p " << Fixed(rel.friedman.p, 5) << "\n";
+  else
+    md << "- Friedman: not computable (it needs a subject who answered every question, and "
+          "votes not all tied within each subject)\n";
   md << "- Control pair Q" << r.options.control_pair.first << " vs Q"
      << r.options.control_pair.second << ": " << rel.control_pairs << " subjects, mean difference "
      << Fixed(rel.control_mean_difference) << " (paired t " << Fixed(rel.control_t, 2) << ", p "

@@ -141,6 +141,18 @@ TEST_F(SurveyEdgeCases, ConstantQuestionBlankColumnAndThresholdTies) {
   EXPECT_EQ(r.reliability.complete_subjects, 0u);
   EXPECT_NO_THROW(ReportToMarkdown(r));
   EXPECT_TRUE(ReportToJson(r)["questions"][1]["mean"].is_null());
+  // No subject answered every question: the Friedman test is not computable (it printed p 0).
+  EXPECT_TRUE(std::isnan(r.reliability.friedman.p));
+  EXPECT_TRUE(ReportToJson(r)["reliability"]["friedman"]["p"].is_null());
+  EXPECT_NE(ReportToMarkdown(r).find("Friedman: not computable"), std::string::npos);
+}
+
+TEST_F(SurveyEdgeCases, FriedmanOfTiedBlocksIsNotComputable) {
+  const SurveyReport r = Run("subject,q1,q2,q3\nA,5,5,5\nB,7,7,7\n");
+  EXPECT_EQ(r.reliability.complete_subjects, 2u);
+  EXPECT_TRUE(std::isnan(r.reliability.friedman.statistic));
+  EXPECT_TRUE(std::isnan(r.reliability.friedman.p));
+  EXPECT_EQ(r.reliability.friedman.df, 2.0);
 }
 
 TEST_F(SurveyEdgeCases, BootstrapIsSeededAndCoversTheMean) {
