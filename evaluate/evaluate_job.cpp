@@ -118,21 +118,7 @@ ProfileRegion WithMask(const Scan& scan, const ProfileRegion& region, const std:
   ProfileRegion r = region;
   if (mask_path.empty()) return r;
   if (erode_px < 0 || erode_px > 64) throw InputError("the mask erosion must be 0..64 pixels");
-  r.figure_mask = LoadMask(mask_path, scan.rgb.cols, scan.rgb.rows);
-  if (erode_px > 0)
-    cv::erode(
-        r.figure_mask, r.figure_mask,
-        cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * erode_px + 1, 2 * erode_px + 1)));
-  std::vector<cv::Point> covered;
-  cv::findNonZero(r.figure_mask, covered);
-  if (r.rect.area() <= 0 && !covered.empty()) {
-    cv::Rect box = cv::boundingRect(covered);
-    const int margin = int(0.08 * std::max(box.width, box.height));
-    box =
-        cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) &
-        cv::Rect(0, 0, scan.rgb.cols, scan.rgb.rows);
-    r.rect = cv::Rect2d(box);
-  }
+  SetFigureMask(LoadMask(mask_path, scan.rgb.cols, scan.rgb.rows), erode_px, &r);
   return r;
 }
 

@@ -218,15 +218,8 @@ StyleProfile AverageProfiles(const std::vector<StyleProfile>& profiles) {
 StyleProfile ProfileRender(const cv::Mat& rgb, const cv::Mat& mask, int profile_height,
                            const std::string& name) {
   ProfileRegion region;
-  cv::erode(mask, region.figure_mask, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(3, 3)));
-  std::vector<cv::Point> covered;
-  cv::findNonZero(region.figure_mask, covered);
-  if (covered.empty()) throw InputError(name + ": the mesh covers no pixel of the render");
-  cv::Rect box = cv::boundingRect(covered);
-  const int margin = int(0.08 * std::max(box.width, box.height));
-  box = cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) &
-        cv::Rect(0, 0, rgb.cols, rgb.rows);
-  region.rect = cv::Rect2d(box);
+  if (SetFigureMask(mask, 1, &region) == 0)
+    throw InputError(name + ": the mesh covers no pixel of the render");
   region.paper_outside_figure = true;
   ProfileOptions options;
   options.height_px = profile_height;

@@ -346,6 +346,25 @@ bool ProfileOptions::IsValid(std::string* why) const {
 
 const std::vector<ProfileStatistic>& ProfileStatistics() { return kStatistics; }
 
+int SetFigureMask(const cv::Mat& mask, int erode_px, ProfileRegion* region) {
+  region->figure_mask = mask.clone();
+  if (erode_px > 0)
+    cv::erode(
+        mask, region->figure_mask,
+        cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * erode_px + 1, 2 * erode_px + 1)));
+  std::vector<cv::Point> covered;
+  cv::findNonZero(region->figure_mask, covered);
+  if (region->rect.area() <= 0 && !covered.empty()) {
+    cv::Rect box = cv::boundingRect(covered);
+    const int margin = int(0.08 * std::max(box.width, box.height));
+    box =
+        cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) &
+        cv::Rect(0, 0, mask.cols, mask.rows);
+    region->rect = cv::Rect2d(box);
+  }
+  return int(covered.size());
+}
+
 StyleProfile ComputeProfile(const cv::Mat& rgb, const ProfileRegion& region,
                             const std::string& source, const ProfileOptions& options) {
   std::string why;

@@ -57,6 +57,12 @@ struct StyleProfile {
   cv::Mat rgb, figure, dark_strokes, white_strokes;
 };
 
+// The figure given as a mask (CV_8UC1, the image's size; a render's mask pass): eroded by
+// erode_px first so that an anti-aliased rim is left out, and, when the region has no crop yet,
+// the crop set to the figure's bounding box with an 8% margin (within the image). Returns the
+// figure's pixel count after erosion.
+int SetFigureMask(const cv::Mat& mask, int erode_px, ProfileRegion* region);
+
 // Throws InputError naming `source` when the region leaves the image, is smaller than 8×8
 // pixels, or its figure is empty.
 StyleProfile ComputeProfile(const cv::Mat& rgb, const ProfileRegion& region,

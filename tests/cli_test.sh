@@ -16,7 +16,7 @@ check() {  # check NAME CONDITION...
 expect_error() {  # expect_error NAME NEEDLE OUTPUT_THAT_MUST_NOT_EXIST -- ARGS...
   local name=$1 needle=$2 out=$3
   shift 4
-  "$campelo" "$@" >"$tmp/stdout" 2>"$tmp/stderr"
+  timeout 20 "$campelo" "$@" >"$tmp/stdout" 2>"$tmp/stderr"  # no input may hang
   local rc=$?
   check "$name: exit 2 (bad input), got $rc" test $rc -eq 2
   check "$name: message" grep -qF -- "$needle" "$tmp/stderr"
@@ -194,14 +194,10 @@ expect_error "match two rects for one scan" "--rect: given 2 times for 1 scans" 
 expect_error "match bad method" "is not bobyqa, neldermead or subplex" "$tmp/never_match.json" -- calibrate match "$tmp/match_drawing.png" "$match_mesh" --method simplex -o "$tmp/never_match.json"
 
 # Hostile inputs (hardening): each exits 2 naming the file and the problem, within the timeout.
-hostile() {  # hostile NAME NEEDLE ARGS...: expect_error with a 20 s limit
+hostile() {  # hostile NAME NEEDLE ARGS...: expect_error for a command with no output path
   local name=$1 needle=$2
   shift 2
-  timeout 20 "$campelo" "$@" >"$tmp/stdout" 2>"$tmp/stderr"
-  local rc=$?
-  check "$name: exit 2, got $rc" test $rc -eq 2
-  check "$name: message" grep -qF -- "$needle" "$tmp/stderr"
-  [ $rc -eq 2 ] && grep -qF -- "$needle" "$tmp/stderr" || cat "$tmp/stderr"
+  expect_error "$name" "$needle" "$tmp/never_hostile" -- "$@"
 }
 python3 - "$tmp" <<'PY'
 import struct, sys, zlib
