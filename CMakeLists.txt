@@ -41,6 +41,14 @@ if(CAMPELO_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The whole build and test suite under AddressSanitizer + UBSan (scripts/sanitize.sh).
+option(CAMPELO_SANITIZE "Build everything with AddressSanitizer and UBSan" OFF)
+if(CAMPELO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # The floor plan (README "Architecture"): dependencies run downward only.
 #   core ← render ← calibrate ← evaluate;  core ← survey;  core ← notebooks_export;  app uses all.
 add_subdirectory(core)

@@ -1,5 +1,6 @@
 // `campelo tune MESH [--style S.json] [--scan SCAN] [--script FILE]`: flags → a TuneSession
 // (app/jobs/tune_session.h) shown in a TuneWindow (app/tune_window.h).
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -12,6 +13,29 @@
 #include "core/file_util.h"
 
 namespace campelo::cli {
+namespace {
+
+bool Set(const char* name) {
+  const char* v = std::getenv(name);
+  return v && *v;
+}
+
+// A script needs no screen: it runs on Qt's offscreen platform unless the user chose one, with
+// Qt's own chatter about the platform silenced. Without a script, the window needs a display.
+void PrepareDisplay(bool scripted) {
+  if (Set("QT_QPA_PLATFORM")) return;
+  if (scripted) {
+    setenv("QT_QPA_PLATFORM", "offscreen", 1);
+    if (!Set("QT_LOGGING_RULES")) setenv("QT_LOGGING_RULES", "*.debug=false;*.info=false;*.warning=false", 1);
+    return;
+  }
+  if (!Set("DISPLAY") && !Set("WAYLAND_DISPLAY"))
+    throw InputError(
+        "tune: no display (DISPLAY and WAYLAND_DISPLAY are unset); run it on a desktop, or give "
+        "--script FILE to run headless");
+}
+
+}  // namespace
 
 Action AddTuneCommand(CLI::App& app) {
   struct Flags {
@@ -50,7 +74,9 @@ Action AddTuneCommand(CLI::App& app) {
       if (script.empty()) throw FileError(f->script, "the script has no commands");
       session.CheckScript(script);
     }
+    PrepareDisplay(!script.empty());
     TuneWindowOptions options;
+    options.start_style = f->style;
     options.scan_path = f->scan;
     options.save_style = f->save_style;
     options.save_png = f->save_png;

@@ -146,8 +146,16 @@ void TuneWindow::Show() {
   dirty_ = preview;
 }
 
-void TuneWindow::PrintReproduction() const {
-  std::cout << "view: campelo render " << session_->RenderFlags() << "\n";
+void TuneWindow::PrintReproduction() {
+  std::string style_file = session_->SavedStyleFile(options_.start_style);
+  if (style_file.empty()) {
+    Execute("save " + options_.save_style);
+    if (!error_.empty()) return;
+    style_file = options_.save_style;
+    std::cout << "saved the current style to " << style_file << "\n";
+  }
+  std::cout << "reproduce with: campelo render " << session_->RenderFlags() << " --style "
+            << style_file << " -o OUT.png\n";
 }
 
 int TuneWindow::Run(const std::vector<std::string>& script) {
@@ -161,7 +169,7 @@ int TuneWindow::Run(const std::vector<std::string>& script) {
       this);
   PlaceTrackbars();
   ready_ = true;
-  std::cout << kHelp << "\n";
+  if (script.empty()) std::cout << kHelp << "\n";
   size_t next = 0;
   while (!session_->quit_requested()) {
     if (dirty_) Show();
@@ -176,8 +184,7 @@ int TuneWindow::Run(const std::vector<std::string>& script) {
     if (key == 'q' || key == 27) break;
     if (key == 's') {
       Execute("save " + options_.save_style);
-      std::cout << "saved " << options_.save_style << "; reproduce with: campelo render "
-                << session_->RenderFlags() << " --style " << options_.save_style << " -o OUT.png\n";
+      if (error_.empty()) PrintReproduction();
     }
     if (key == 'p')
       Execute("screenshot " + options_.save_png),

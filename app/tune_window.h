@@ -18,6 +18,7 @@ namespace campelo::cli {
 struct TuneWindowOptions {
   std::string scan_path;  // optional drawing shown beside the render
   std::string save_style = "campelo_tune_style.json", save_png = "campelo_tune.png";
+  std::string start_style;  // the --style file the session began from (may be empty)
 };
 
 class TuneWindow {
@@ -38,7 +39,9 @@ class TuneWindow {
   void OnTrackbar(const Trackbar& bar, int position);
   void OnMouse(int event, int x, int y, int flags);
   void Show();
-  void PrintReproduction() const;
+  // Prints the `campelo render` command that reproduces the last frame, style file included
+  // (the current style is saved to save_style first when no file holds it).
+  void PrintReproduction();
 
   TuneSession* session_;
   TuneWindowOptions options_;

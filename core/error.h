@@ -1,6 +1,6 @@
 // Error kinds kept apart, in the manner of pbrt-v4:
 //  - InputError: the user's file, flag or style is wrong. Exit 2, one line naming the file.
-//  - EnvironmentError: anything else the user can act on (a full disk, a missing display).
+//  - EnvironmentError: anything else the user can act on (a full disk, a missing tool).
 //    Exit 1.
 //  - Warnings: the result is usable but doubtful; they go through Warn() to one sink.
 //  - Programmer errors: CAMPELO_CHECK and std::logic_error. Bugs, not messages: exit 3.

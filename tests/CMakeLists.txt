@@ -52,8 +52,8 @@ add_test(NAME survey_r_golden
 set_tests_properties(survey_r_golden PROPERTIES SKIP_RETURN_CODE 77 LABELS "e2e;slow")
 
 # The tuning window under Xvfb (skipped without xvfb-run).
-add_test(NAME tune_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_test.sh $<TARGET_FILE:campelo>)
-set_tests_properties(tune_under_xvfb PROPERTIES SKIP_RETURN_CODE 77 LABELS e2e)
+add_test(NAME tune_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_test.sh $<TARGET_FILE:campelo>)
+set_tests_properties(tune_script PROPERTIES LABELS e2e)
 
 # Report folders exported as notebooks, validated and re-executed (skipped without Jupyter).
 add_test(NAME notebooks_execute

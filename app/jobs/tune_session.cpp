@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "core/error.h"
 #include "core/file_util.h"
 #include "core/light_angles.h"
@@ -36,6 +38,14 @@ std::string TuneSession::RenderFlags() const {
             : view_.model_up.x != 0 ? (view_.model_up.x > 0 ? "+x" : "-x")
                                     : (view_.model_up.y > 0 ? "+y" : "-y"));
   return flags.str();
+}
+
+std::string TuneSession::SavedStyleFile(const std::string& start_style_file) const {
+  const std::string now = StyleToJson(style_).dump();
+  if (!saved_file_.empty() && now == saved_json_) return saved_file_;
+  if (!start_style_file.empty() && now == StyleToJson(initial_style_).dump())
+    return start_style_file;
+  return "";
 }
 
 void TuneSession::SetKey(const std::string& key, double value) {
@@ -97,7 +107,11 @@ void TuneSession::Execute(const std::string& line) {
   } else if (verb == "save") {
     const std::string file = words(1, "a file name")[0];
     CheckOutputFile(file);
-    if (!dry_run_) SaveStyle(style_, file);
+    if (!dry_run_) {
+      SaveStyle(style_, file);
+      saved_file_ = file;
+      saved_json_ = StyleToJson(style_).dump();
+    }
   } else if (verb == "screenshot") {
     const std::string file = words(1, "a file name")[0];
     CheckOutputFile(file);

@@ -37,6 +37,10 @@ class TuneSession {
   const View& view() const { return view_; }
   // The `campelo render` flags that reproduce the current view with a saved style.
   std::string RenderFlags() const;
+  // The file that holds the current style: the last `save` target when nothing changed since,
+  // else empty. `start_style_file` (the --style the session began from) counts while the style
+  // is still the initial one.
+  std::string SavedStyleFile(const std::string& start_style_file) const;
   // A scalar style key (render/style_schema.h); InputError naming the key when out of range.
   void SetKey(const std::string& dotted_key, double value);
 
@@ -47,6 +51,7 @@ class TuneSession {
   Style style_, initial_style_;
   View view_, initial_view_;
   Image last_;
+  std::string saved_file_, saved_json_;  // the last save: its path and the style it wrote
   bool quit_ = false;
   bool dry_run_ = false;  // CheckScript: parse, change nothing outside the session
 };
