@@ -92,13 +92,13 @@ Action AddMeshCommand(CLI::App& app) {
   CLI::App* mesh = app.add_subcommand("mesh", "Mesh utilities");
   mesh->require_subcommand(1);
   CLI::App* sub =
-      mesh->add_subcommand("subdivide", "1-to-4 midpoint subdivision, written as binary PLY");
+      mesh->add_subcommand("subdivide", "1-to-4 midpoint subdivision, written in the format OUT names");
   sub->add_option("IN", f->in, "input mesh")->required();
-  sub->add_option("OUT", f->out, "output .ply")->required();
+  sub->add_option("OUT", f->out, "output .ply (binary), .obj or .stl (binary)")->required();
   return [f]() {
-    CheckOutputFile(f->out);
+    CheckMeshOutputPath(f->out);
     const Mesh out = SubdivideMidpoint(LoadMesh(f->in));
-    WritePly(out, f->out);
+    WriteMesh(out, f->out);
     std::printf("wrote %s: %zu vertices, %zu triangles\n", f->out.c_str(), out.positions.size(),
                 out.triangles.size());
     return 0;

@@ -1,7 +1,5 @@
 #include "render/mesh_io.h"
 
-#include <cstring>
-
 #include "core/error.h"
 #include "core/file_util.h"
 #include "render/mesh_readers.h"
@@ -27,29 +25,6 @@ MeshStats ComputeMeshStats(const Mesh& mesh) {
   stats.non_manifold_edges = topo.non_manifold_edges;
   stats.bbox = mesh.Bounds();
   return stats;
-}
-
-void WritePly(const Mesh& mesh, const std::string& path) {
-  std::string out =
-      "ply\nformat binary_little_endian 1.0\ncomment written by campelo\nelement vertex " +
-      std::to_string(mesh.positions.size()) +
-      "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
-      std::to_string(mesh.triangles.size()) +
-      "\nproperty list uchar int vertex_indices\nend_header\n";
-  const size_t header = out.size();
-  out.resize(header + mesh.positions.size() * 12 + mesh.triangles.size() * 13);
-  char* p = out.data() + header;
-  for (const glm::vec3& v : mesh.positions) {
-    std::memcpy(p, &v, 12);
-    p += 12;
-  }
-  for (const glm::uvec3& t : mesh.triangles) {
-    *p++ = 3;
-    const int32_t idx[3] = {int32_t(t.x), int32_t(t.y), int32_t(t.z)};
-    std::memcpy(p, idx, 12);
-    p += 12;
-  }
-  WriteTextAtomically(path, out);
 }
 
 }  // namespace campelo

@@ -1,4 +1,5 @@
-// Loading meshes by extension (.ply, .obj, .stl) and the statistics `campelo info` prints.
+// Loading and writing meshes by extension (.ply, .obj, .stl) and the statistics `campelo info`
+// prints.
 #pragma once
 
 #include <string>
@@ -22,7 +23,13 @@ struct MeshStats {
 
 MeshStats ComputeMeshStats(const Mesh& mesh);
 
-// Writes a binary little-endian PLY, atomically.
+// Writes the format the extension names, atomically: .ply (binary little-endian), .obj (text,
+// shortest round-trip decimals), .stl (binary). Any other extension is an InputError, raised by
+// CheckMeshOutputPath before any work is done.
+void WriteMesh(const Mesh& mesh, const std::string& path);
+void CheckMeshOutputPath(const std::string& path);  // extension known, folder writable
 void WritePly(const Mesh& mesh, const std::string& path);
+void WriteObj(const Mesh& mesh, const std::string& path);
+void WriteStl(const Mesh& mesh, const std::string& path);
 
 }  // namespace campelo

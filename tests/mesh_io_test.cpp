@@ -5,8 +5,10 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 
 #include "core/error.h"
+#include "core/file_util.h"
 #include "tests/test_util.h"
 
 namespace campelo {
@@ -234,14 +236,37 @@ TEST(MeshIo, SharedModelsLoadWithDeclaredCounts) {
   EXPECT_EQ(ComputeMeshStats(igea).border_edges, 0u);
 }
 
-TEST(MeshIo, WritePlyRoundTrips) {
+TEST(MeshIo, WritersRoundTripEachFormatTheExtensionNames) {
   TempDir dir;
-  WriteFile(dir.File("q.obj"), "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  // Coordinates that need every digit of a float (a text format must not round them).
+  WriteFile(dir.File("q.obj"),
+            "v 0 0 0\nv 1.1 0 0\nv 1 0.123456789 0\nv 0 1 1e-7\nf 1 2 3 4\n");
   const Mesh a = LoadMesh(dir.File("q.obj"));
-  WritePly(a, dir.File("q.ply"));
-  const Mesh b = LoadMesh(dir.File("q.ply"));
-  EXPECT_EQ(a.positions, b.positions);
-  EXPECT_EQ(a.triangles, b.triangles);
+  for (const char* name : {"out.ply", "out.obj", "out.stl", "OUT.OBJ"}) {
+    SCOPED_TRACE(name);
+    WriteMesh(a, dir.File(name));
+    const Mesh b = LoadMesh(dir.File(name));
+    ASSERT_EQ(a.triangles.size(), b.triangles.size());
+    // STL stores corners, so compare triangles by their corner positions.
+    for (size_t t = 0; t < a.triangles.size(); ++t)
+      for (int k = 0; k < 3; ++k)
+        EXPECT_EQ(a.positions[a.triangles[t][k]], b.positions[b.triangles[t][k]]);
+  }
+  // The first bytes say which format was written.
+  EXPECT_EQ(ReadWholeFile(dir.File("out.ply")).substr(0, 4), "ply\n");
+  EXPECT_EQ(ReadWholeFile(dir.File("out.obj")).substr(0, 1), "#");
+  EXPECT_EQ(ReadWholeFile(dir.File("out.stl")).substr(0, 6), "binary");
+}
+
+TEST(MeshIo, WriterRefusesAnExtensionItCannotWrite) {
+  TempDir dir;
+  WriteFile(dir.File("t.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const Mesh m = LoadMesh(dir.File("t.obj"));
+  for (const char* name : {"out.off", "out", "out.glb"}) {
+    SCOPED_TRACE(name);
+    EXPECT_THROW(WriteMesh(m, dir.File(name)), InputError);
+    EXPECT_FALSE(std::filesystem::exists(dir.File(name)));
+  }
 }
 
 }  // namespace
