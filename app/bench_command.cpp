@@ -26,11 +26,10 @@ Action AddBenchCommand(CLI::App& app) {
   sub->add_option("MESH", f->options.mesh_path, "mesh file; none: the built-in scene");
   sub->add_option("--subdivide", f->options.subdivide, "rounds of 1-to-4 splitting first")
       ->capture_default_str();
-  sub->add_option("--size", f->size, "WIDTHxHEIGHT")->capture_default_str();
+  sub->add_option("--size", f->size, "WIDTHxHEIGHT, or N for N×N")->capture_default_str();
   sub->add_option("--frames", f->options.frames, "frames of the orbit")->capture_default_str();
   sub->add_option("--model-up", f->model_up, "the model's up axis")->capture_default_str();
-  sub->add_option("--preset", f->options.preset, "the style timed: campelo | paper | ...")
-      ->capture_default_str();
+  AddPresetOption(sub, &f->options.preset, "the style timed")->capture_default_str();
   sub->add_option("--style", f->options.style_path, "style JSON (wins over --preset)");
   sub->add_flag("--json", f->json, "print JSON");
   return [f]() {
@@ -91,8 +90,8 @@ Action AddMeshCommand(CLI::App& app) {
   auto f = std::make_shared<Flags>();
   CLI::App* mesh = app.add_subcommand("mesh", "Mesh utilities");
   mesh->require_subcommand(1);
-  CLI::App* sub =
-      mesh->add_subcommand("subdivide", "1-to-4 midpoint subdivision, written in the format OUT names");
+  CLI::App* sub = mesh->add_subcommand(
+      "subdivide", "1-to-4 midpoint subdivision, written in the format OUT names");
   sub->add_option("IN", f->in, "input mesh")->required();
   sub->add_option("OUT", f->out, "output .ply (binary), .obj or .stl (binary)")->required();
   return [f]() {

@@ -39,8 +39,7 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
   cal->require_subcommand(1);
   auto common = [&](CLI::App* sub) {
     sub->add_flag("--json", f->json, "print the result as JSON");
-    sub->add_option("--report", f->report,
-                    "folder for CSV data, PNG/SVG plots and a Markdown summary");
+    AddReportOption(sub, &f->report, "CSV data, PNG/SVG plots and a Markdown summary");
   };
   CLI::App* lines = cal->add_subcommand("lines", "Line brightness range and stroke width");
   lines->add_option("SCAN", f->scan, "the drawing")->required();
@@ -62,7 +61,7 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
   fit->add_option("--mask", f->mask, "line mask");
   fit->add_option("--guides", f->guides, "light guides");
   fit->add_option("--regions", f->regions, "tone regions");
-  fit->add_option("--preset", f->preset, "base style")->capture_default_str();
+  AddPresetOption(fit, &f->preset, "base style")->capture_default_str();
   fit->add_option("-o,--output", f->output, "style .json to write")->required();
   common(fit);
   CLI::App* match = cal->add_subcommand(
@@ -88,7 +87,7 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
   match->add_option("--fov", f->fov, "vertical field of view, degrees")->capture_default_str();
   match->add_option("--guides", f->guides, "light guides (.json .csv .svg): the light is held");
   match->add_option("--start", f->start, "style .json to start from");
-  match->add_option("--preset", f->preset, "the preset to start from")->capture_default_str();
+  AddPresetOption(match, &f->preset, "the preset to start from")->capture_default_str();
   match->add_option("--keys", f->keys,
                     "comma-separated style keys to adjust (default: tone table, wash strength, "
                     "heightening, line weight, taper, density, paper grain and mottle)");
@@ -96,7 +95,7 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
                   "keep the start style's light (otherwise its azimuth and elevation are "
                   "adjusted too, unless --guides)");
   match->add_option("--budget", f->job.match.budget, "renders at most")->capture_default_str();
-  match->add_option("--size", f->job.match.render_height,
+  match->add_option("--height,--size", f->job.match.render_height,
                     "render height inside the loop, pixels (default: the crop's own height, "
                     "within 64..512)");
   match->add_option("--method", f->method, "subplex | neldermead | bobyqa")->capture_default_str();

@@ -1,12 +1,34 @@
 #include "app/cli_parse.h"
 
+#include <filesystem>
 #include <utility>
 
 #include "core/error.h"
+#include "core/file_util.h"
 #include "core/parse.h"
 #include "render/camera.h"
+#include "render/style.h"
 
 namespace campelo::cli {
+
+CLI::Option* AddPresetOption(CLI::App* sub, std::string* preset, const std::string& what) {
+  std::vector<std::string> names(std::begin(kPresetNames), std::end(kPresetNames));
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : " | ") + n;
+  return sub->add_option("--preset", *preset, what + ": " + list)->check(CLI::IsMember(names));
+}
+
+CLI::Option* AddReportOption(CLI::App* sub, std::string* dir, const std::string& what) {
+  return sub->add_option("--report,--out", *dir, "folder for " + what);
+}
+
+void CheckMainOutputFile(const std::string& path) {
+  std::error_code ec;
+  if (path.ends_with('/') || std::filesystem::is_directory(path, ec))
+    throw InputError("-o: '" + path +
+                     "' is a folder; -o names a file (a report folder is --report DIR)");
+  CheckOutputFile(path);
+}
 
 std::optional<glm::vec3> ParseOptionalVec3(const std::string& flag, const std::string& text) {
   if (text.empty()) return std::nullopt;

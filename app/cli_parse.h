@@ -3,6 +3,7 @@
 // (libraries name fields such as "view.fov_deg"; users typed "--fov").
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <glm/glm.hpp>
 #include <optional>
 #include <string>
@@ -19,6 +20,16 @@ glm::vec3 ParseModelUp(const std::string& text);
 // the crop) and --paper (x,y,w,h or a luma); empty texts are absent. InputError names the flag.
 ProfileRegion ParseProfileRegion(const std::string& rect, const std::string& polygon,
                                  const std::string& polygon_frac, const std::string& paper);
+// The flag conventions every subcommand shares (README "Command line"):
+//   --preset NAME   one of the presets, listed in the help and checked;
+//   --report DIR    a report folder (--out is kept as an alias);
+//   -o, --output F  the one main output file;
+//   --size WxH      an image size, or N for N×N.
+CLI::Option* AddPresetOption(CLI::App* sub, std::string* preset, const std::string& what);
+CLI::Option* AddReportOption(CLI::App* sub, std::string* dir, const std::string& what);
+// -o's path checked before any work: a file, not a folder (that is --report).
+void CheckMainOutputFile(const std::string& path);
+
 // A library message that starts with a field name, rewritten to start with its flag.
 std::string NameFlags(const std::string& message);
 

@@ -16,7 +16,7 @@ namespace campelo::cli {
 
 Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
   struct Flags {
-    std::string pairs, out, image, rect, polygon, polygon_frac, paper, mask, strokes;
+    std::string pairs, out, output, image, rect, polygon, polygon_frac, paper, mask, strokes;
     int height = 256, erode = 0;
     bool json = false;
   };
@@ -24,7 +24,10 @@ Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
   CLI::App* sub = app.add_subcommand(
       "evaluate", "Score renders against crops of drawings by their style profiles (paper §3.2)");
   sub->add_option("PAIRS", f->pairs, "pairs .json (see README: Scoring)");
-  sub->add_option("--out", f->out, "folder for results.json, scores.csv/.md and contact_sheet.png");
+  AddReportOption(sub, &f->out, "results.json, scores.csv/.md and contact_sheet.png");
+  sub->add_option("-o,--output", f->output,
+                  "write the scores to this file instead of printing them (.json: JSON, else "
+                  "Markdown)");
   sub->add_flag("--json", f->json, "print JSON");
   CLI::App* profile = sub->add_subcommand(
       "profile", "The style profile of a region: tone, wash, strokes, heightening, paper");
@@ -68,6 +71,7 @@ Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
     }
     if (f->pairs.empty()) throw InputError("evaluate needs PAIRS.json (or: evaluate profile)");
     if (!f->out.empty()) CheckOutputDir(f->out);
+    if (!f->output.empty()) CheckMainOutputFile(f->output);
     const std::vector<EvaluationPair> pairs = LoadPairs(f->pairs);
     const std::vector<PairResult> results = EvaluatePairs(pairs, f->pairs);
     if (!f->out.empty()) {
@@ -79,10 +83,15 @@ Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
       inputs.erase(std::unique(inputs.begin(), inputs.end()), inputs.end());
       WriteProvenance(f->out, *command_line, inputs);
     }
-    if (f->json)
-      std::cout << EvaluationToJson(results).dump(2) << "\n";
-    else
-      std::cout << EvaluationToMarkdown(results);
+    const bool json = f->output.empty() ? f->json : LowerExtension(f->output) == ".json";
+    const std::string text =
+        json ? EvaluationToJson(results).dump(2) + "\n" : EvaluationToMarkdown(results);
+    if (f->output.empty()) {
+      std::cout << text;
+    } else {
+      WriteTextAtomically(f->output, text);
+      std::cout << "wrote " << f->output << " (" << results.size() << " pairs)\n";
+    }
     return 0;
   };
 }

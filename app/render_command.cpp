@@ -30,10 +30,8 @@ Action AddRenderCommand(CLI::App& app) {
                   "folder for every pass (lines, shading, shadow, mask, depth, normal)");
   sub->add_option("--svg", f->job.svg_path, "SVG of the visible object-space lines");
   sub->add_option("--style", f->job.style_path, "style JSON (see `campelo style defaults`)");
-  sub->add_option("--preset", f->job.preset, "campelo | paper | phong | toon | lines")
-      ->check(CLI::IsMember(
-          std::vector<std::string>(std::begin(kPresetNames), std::end(kPresetNames))));
-  sub->add_option("--size", f->size, "WIDTHxHEIGHT")->capture_default_str();
+  AddPresetOption(sub, &f->job.preset, "the style to start from");
+  sub->add_option("--size", f->size, "WIDTHxHEIGHT, or N for N×N")->capture_default_str();
   auto* az = sub->add_option("--azimuth", f->azimuth, "orbit about the up axis, degrees");
   auto* el = sub->add_option("--elevation", f->elevation, "orbit up/down, degrees");
   sub->add_option("--eye", f->eye, "explicit camera position x,y,z (replaces framing)");
@@ -86,10 +84,7 @@ Action AddStyleCommand(CLI::App& app) {
   CLI::App* defaults = sub->add_subcommand("defaults", "Print the full default style JSON");
   CLI::App* keys =
       sub->add_subcommand("keys", "Every style key: default, range and meaning (Markdown)");
-  for (CLI::App* s : {defaults, keys})
-    s->add_option("--preset", *preset, "campelo | paper | phong | toon | lines")
-        ->check(CLI::IsMember(
-            std::vector<std::string>(std::begin(kPresetNames), std::end(kPresetNames))));
+  for (CLI::App* s : {defaults, keys}) AddPresetOption(s, preset.get(), "the preset");
   sub->require_subcommand(1);
   return [preset, keys]() {
     if (keys->parsed())

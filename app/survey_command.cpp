@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/cli_parse.h"
 #include "app/commands.h"
 #include "core/error.h"
 #include "core/file_util.h"
@@ -16,7 +17,7 @@ namespace campelo::cli {
 Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
   struct Flags {
     SurveyOptions options;
-    std::string thresholds = "4.5,6", format = "md", out_dir, control = "5,11";
+    std::string thresholds = "4.5,6", format = "md", out_dir, output, control = "5,11";
   };
   auto f = std::make_shared<Flags>();
   CLI::App* survey = app.add_subcommand("survey", "Questionnaire analysis (paper §4)");
@@ -39,12 +40,14 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
       ->check(CLI::Range(0, CurrentLimits().max_bootstrap))
       ->capture_default_str();
   sub->add_option("--seed", f->options.seed, "bootstrap seed")->capture_default_str();
-  sub->add_option("--format", f->format, "stdout format")
-      ->check(CLI::IsMember({"md", "csv", "json", "latex"}))
-      ->capture_default_str();
-  sub->add_option("--out", f->out_dir,
-                  "folder for every table (CSV, Markdown), the JSON and the plots");
-  return [f, command_line]() {
+  CLI::Option* format = sub->add_option("--format", f->format, "output format")
+                            ->check(CLI::IsMember({"md", "csv", "json", "latex"}))
+                            ->capture_default_str();
+  sub->add_option("-o,--output", f->output,
+                  "write the report to this file instead of printing it (format: --format, else "
+                  "the extension: .md .csv .json .tex)");
+  AddReportOption(sub, &f->out_dir, "every table (CSV, Markdown), the JSON and the plots");
+  return [f, command_line, format]() {
     SurveyOptions o = f->options;
     const std::vector<double> thresholds = ParseNumberList("--thresholds", f->thresholds, 2);
     o.low = thresholds[0], o.high = thresholds[1];
@@ -54,6 +57,13 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
         throw InputError("--control: '" + f->control + "' is not two question numbers A,B");
     o.control_pair = {int(control[0]), int(control[1])};
     if (!f->out_dir.empty()) CheckOutputDir(f->out_dir);
+    std::string fmt = f->format;
+    if (!f->output.empty()) {
+      CheckMainOutputFile(f->output);
+      const std::string ext = LowerExtension(f->output);
+      if (!format->count())
+        fmt = ext == ".json" ? "json" : ext == ".csv" ? "csv" : ext == ".tex" ? "latex" : "md";
+    }
     const SurveyReport report = AnalyzeSurvey(o);
     if (!f->out_dir.empty()) {
       WriteSurveyReportDir(report, f->out_dir);
@@ -61,14 +71,16 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
                       {o.votes_path, o.questions_path, o.published_path, o.published_subjects_path,
                        o.rules_path});
     }
-    if (f->format == "json")
-      std::cout << ReportToJson(report).dump(2) << "\n";
-    else if (f->format == "csv")
-      std::cout << QuestionsCsv(report);
-    else if (f->format == "latex")
-      std::cout << ReportToLatex(report);
-    else
-      std::cout << ReportToMarkdown(report);
+    const std::string text = fmt == "json"    ? ReportToJson(report).dump(2) + "\n"
+                             : fmt == "csv"   ? QuestionsCsv(report)
+                             : fmt == "latex" ? ReportToLatex(report)
+                                              : ReportToMarkdown(report);
+    if (f->output.empty()) {
+      std::cout << text;
+    } else {
+      WriteTextAtomically(f->output, text);
+      std::cout << "wrote " << f->output << " (" << fmt << ")\n";
+    }
     return 0;
   };
 }

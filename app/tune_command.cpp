@@ -11,6 +11,7 @@
 #include "app/tune_window.h"
 #include "core/error.h"
 #include "core/file_util.h"
+#include "core/parse.h"
 
 namespace campelo::cli {
 namespace {
@@ -26,7 +27,8 @@ void PrepareDisplay(bool scripted) {
   if (Set("QT_QPA_PLATFORM")) return;
   if (scripted) {
     setenv("QT_QPA_PLATFORM", "offscreen", 1);
-    if (!Set("QT_LOGGING_RULES")) setenv("QT_LOGGING_RULES", "*.debug=false;*.info=false;*.warning=false", 1);
+    if (!Set("QT_LOGGING_RULES"))
+      setenv("QT_LOGGING_RULES", "*.debug=false;*.info=false;*.warning=false", 1);
     return;
   }
   if (!Set("DISPLAY") && !Set("WAYLAND_DISPLAY"))
@@ -41,28 +43,28 @@ Action AddTuneCommand(CLI::App& app) {
   struct Flags {
     std::string mesh, style, scan, script, preset,
         model_up = "+y", save_style = "campelo_tune_style.json", save_png = "campelo_tune.png";
-    int size = 768;
+    std::string size = "768x768";
   };
   auto f = std::make_shared<Flags>();
   CLI::App* sub = app.add_subcommand("tune", "The live tuning window (paper Fig. 17)");
   sub->add_option("MESH", f->mesh, "mesh file; none: the built-in scene");
   sub->add_option("--style", f->style, "style JSON to start from");
-  sub->add_option("--preset", f->preset, "preset to start from");
+  AddPresetOption(sub, &f->preset, "preset to start from");
   sub->add_option("--scan", f->scan,
                   "a drawing to show beside the render, with the live crop score");
   sub->add_option(
       "--script", f->script,
       "commands to run instead of waiting for keys (orbit, set, save, screenshot, quit, ...)");
   sub->add_option("--model-up", f->model_up, "the model's up axis")->capture_default_str();
-  sub->add_option("--size", f->size, "render size (square), pixels")
-      ->check(CLI::Range(16, 4096))
+  sub->add_option("--size", f->size, "WIDTHxHEIGHT, or N for N×N (16..4096)")
       ->capture_default_str();
   sub->add_option("--save-style", f->save_style, "where 's' saves the style")
       ->capture_default_str();
   sub->add_option("--save-png", f->save_png, "where 'p' saves the image")->capture_default_str();
   return [f]() {
     View view;
-    view.width = view.height = f->size;
+    const ImageSize size = ParseSize("--size", f->size, 16, 4096);
+    view.width = size.width, view.height = size.height;
     view.model_up = ParseModelUp(f->model_up);
     TuneSession session(f->mesh, ResolveStyle(f->style, f->preset), view);
     std::vector<std::string> script;

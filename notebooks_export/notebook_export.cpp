@@ -56,9 +56,9 @@ ReportKind DetectReportKind(const std::string& dir_path) {
     return ReportKind::kEvaluation;
   }
   if (Has(dir, "result.json") && Has(dir, "summary.md")) return ReportKind::kCalibration;
-  throw FileError(
-      dir_path,
-      "is not a campelo report folder (survey report --out, calibrate --report or evaluate --out)");
+  throw FileError(dir_path,
+                  "is not a campelo report folder (survey report --report, calibrate --report or "
+                  "evaluate --report)");
 }
 
 json BuildNotebook(const std::string& dir_path, const std::string& notebook_dir) {

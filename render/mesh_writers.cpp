@@ -25,10 +25,10 @@ void AppendFloat(std::string* out, float v) {
 }  // namespace
 
 void CheckMeshOutputPath(const std::string& path) {
+  CheckOutputFile(path);
   const std::string ext = LowerExtension(path);
   if (ext != ".ply" && ext != ".obj" && ext != ".stl")
     throw FileError(path, "cannot write mesh format '" + ext + "' (use .ply, .obj or .stl)");
-  CheckOutputFile(path);
 }
 
 void WriteMesh(const Mesh& mesh, const std::string& path) {

@@ -144,6 +144,10 @@ if [ -f "$shared/data/survey/votes.csv" ]; then
   for f in questions.csv subjects.csv rules.csv report.md report.json questions.tex question_means.png question_means.svg votes_heatmap.png votes_heatmap.svg; do
     check "survey writes $f" test -s "$tmp/survey/$f"
   done
+  "$campelo" survey report "$s/votes.csv" --questions "$s/questions.csv" --bootstrap 100 -o "$tmp/survey_o.json" >/dev/null
+  check "survey -o x.json writes the JSON report" grep -q '"questions"' "$tmp/survey_o.json"
+  "$campelo" survey report "$s/votes.csv" --questions "$s/questions.csv" --bootstrap 100 -o "$tmp/survey_o.tex" >/dev/null
+  check "survey -o x.tex writes LaTeX" grep -q 'tabular' "$tmp/survey_o.tex"
 fi
 
 # Calibrate: bad guides fail clearly and write no report.
@@ -174,7 +178,7 @@ fi
 "$campelo" render --size 96x96 -o "$tmp/match_drawing.png" >/dev/null
 match_mesh="$tmp/match_mesh.obj"
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n' >"$match_mesh"
-"$campelo" calibrate match "$tmp/match_drawing.png" "$match_mesh" --rect 8,8,80,80 --budget 6 --size 64 -o "$tmp/matched.json" --report "$tmp/match_report" >"$tmp/match_log" 2>&1
+"$campelo" calibrate match "$tmp/match_drawing.png" "$match_mesh" --rect 8,8,80,80 --budget 6 --height 64 -o "$tmp/matched.json" --report "$tmp/match_report" >"$tmp/match_log" 2>&1
 check "calibrate match exits 0" test $? -eq 0
 check "calibrate match writes the style" test -s "$tmp/matched.json"
 check "calibrate match summary says how it ended" grep -q "^match: " "$tmp/match_log"
@@ -248,6 +252,19 @@ printf '{"pairs": [{"name": "self", "characteristic": "lines", "render": {"image
 "$campelo" evaluate "$tmp/pairs.json" --json --out "$tmp/ev" >"$tmp/ev.json"
 check "evaluate json" grep -q '"lines_score"' "$tmp/ev.json"
 for f in results.json scores.csv scores.md contact_sheet.png; do check "evaluate writes $f" test -s "$tmp/ev/$f"; done
+
+# One flag convention everywhere: --report DIR (with --out as its alias), -o FILE the main
+# output (never a folder), --size N meaning N×N, --preset checked in every subcommand.
+"$campelo" evaluate "$tmp/pairs.json" --report "$tmp/ev_report" -o "$tmp/scores.json" >/dev/null
+check "evaluate --report writes the folder" test -s "$tmp/ev_report/results.json"
+check "evaluate -o x.json writes JSON scores" grep -q '"lines_score"' "$tmp/scores.json"
+"$campelo" evaluate "$tmp/pairs.json" -o "$tmp/scores.md" >/dev/null
+check "evaluate -o x.md writes Markdown" grep -q '^|' "$tmp/scores.md"
+expect_error "evaluate -o a folder" "is a folder; -o names a file" "$tmp/never_ev2" -- evaluate "$tmp/pairs.json" -o "$tmp/adir.png" --report "$tmp/never_ev2"
+expect_error "tune with an unknown preset" "--preset" "$tmp/never_tune.json" -- tune --preset nope --script /dev/null --save-style "$tmp/never_tune.json"
+expect_error "bench with an unknown preset" "--preset" "$tmp/never_bench" -- bench --preset nope
+"$campelo" render --size 40 -o "$tmp/square.png" >/dev/null
+check "render --size N is N×N" grep -q ' 40 x   40,' <(oiiotool --info "$tmp/square.png")
 
 echo "$passed passed, $failed failed"
 [ $failed -eq 0 ]

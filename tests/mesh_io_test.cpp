@@ -239,8 +239,7 @@ TEST(MeshIo, SharedModelsLoadWithDeclaredCounts) {
 TEST(MeshIo, WritersRoundTripEachFormatTheExtensionNames) {
   TempDir dir;
   // Coordinates that need every digit of a float (a text format must not round them).
-  WriteFile(dir.File("q.obj"),
-            "v 0 0 0\nv 1.1 0 0\nv 1 0.123456789 0\nv 0 1 1e-7\nf 1 2 3 4\n");
+  WriteFile(dir.File("q.obj"), "v 0 0 0\nv 1.1 0 0\nv 1 0.123456789 0\nv 0 1 1e-7\nf 1 2 3 4\n");
   const Mesh a = LoadMesh(dir.File("q.obj"));
   for (const char* name : {"out.ply", "out.obj", "out.stl", "OUT.OBJ"}) {
     SCOPED_TRACE(name);

@@ -1,9 +1,8 @@
 #include "app/jobs/tune_session.h"
 
 #include <cmath>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/file_util.h"
