@@ -61,13 +61,15 @@ ReportKind DetectReportKind(const std::string& dir_path) {
                   "evaluate --report)");
 }
 
-json BuildNotebook(const std::string& dir_path, const std::string& notebook_dir) {
+json BuildNotebook(const std::string& dir_path, const std::string& notebook_dir,
+                   const std::string& figures_dir) {
   const fs::path dir(dir_path);
   const ReportKind kind = DetectReportKind(dir_path);
   std::string relative =
       fs::relative(fs::absolute(dir), fs::absolute(notebook_dir)).generic_string();
   if (relative.empty()) relative = ".";
-  const std::string setup = notebook::Snippet("setup", {{"REPORT", json(relative + "/").dump()}});
+  const std::string setup = notebook::Snippet(
+      "setup", {{"REPORT", json(relative + "/").dump()}, {"FIGURES", json(figures_dir + "/").dump()}});
   const std::string provenance = ProvenanceMarkdown(dir);
   notebook::Builder nb(dir);
   switch (kind) {
@@ -89,7 +91,7 @@ void ExportNotebook(const std::string& dir, const std::string& out_path) {
     throw FileError(out_path, "the notebook must be a .ipynb file");
   const fs::path out(out_path);
   const std::string notebook_dir = out.has_parent_path() ? out.parent_path().string() : ".";
-  const json notebook = BuildNotebook(dir, notebook_dir);
+  const json notebook = BuildNotebook(dir, notebook_dir, out.stem().string() + "_figures");
   WriteTextAtomically(out_path, notebook.dump(1) + "\n");
 }
 

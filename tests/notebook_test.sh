@@ -37,13 +37,14 @@ assert any('image/png' in o.get('data', {}) for c in nb.cells if c.cell_type == 
   (cd nb && $py -m nbconvert --to notebook --execute "$k.ipynb" --output "$k.executed.ipynb" >/dev/null 2>"$k.log")
   check "$k: re-executes cleanly" test -s "nb/$k.executed.ipynb"
 done
-check "evaluation figure redrawn" test -s nb/figure_scores.png
-check "match convergence redrawn" test -s nb/figure_match_convergence.png
+check "evaluation figure redrawn in its own folder" test -s nb/ev_figures/scores.png
+check "no figures beside the notebooks" test -z "$(ls nb/*.png 2>/dev/null)"
+check "match convergence redrawn" test -s nb/match_figures/match_convergence.png
 if [[ $kinds == *survey* ]]; then
-  check "survey figures redrawn" test -s nb/figure_question_means.png
-  check "survey heatmap redrawn" test -s nb/figure_votes_heatmap.png
-  check "calibration figures redrawn" test -s nb/figure_line_histogram.png
-  check "calibration guides redrawn" test -s nb/figure_guides.png
+  check "survey figures redrawn" test -s nb/survey_figures/question_means.png
+  check "survey heatmap redrawn" test -s nb/survey_figures/votes_heatmap.png
+  check "calibration figures redrawn" test -s nb/cal_figures/line_histogram.png
+  check "calibration guides redrawn" test -s nb/cal_figures/guides.png
 fi
 # Unknown and incomplete folders are errors that write nothing.
 mkdir empty

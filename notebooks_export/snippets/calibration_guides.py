@@ -5,4 +5,4 @@ for _, r in g.iterrows():
     ax.annotate('', xy=(r['object_x'], r['object_y']), xytext=(r['shadow_x'], r['shadow_y']), arrowprops=dict(color=c, width=1.5, headwidth=7, headlength=7))
 ax.set_xlim(g[['shadow_x', 'object_x']].values.min() - 50, g[['shadow_x', 'object_x']].values.max() + 50)
 ax.set_ylim(g[['shadow_y', 'object_y']].values.max() + 50, g[['shadow_y', 'object_y']].values.min() - 50)
-ax.set_aspect('equal'); fig.savefig('figure_guides.png', dpi=100); display(Image('figure_guides.png'))
+ax.set_aspect('equal'); fig.savefig(FIGURES + 'guides.png', dpi=100); display(Image(FIGURES + 'guides.png'))

@@ -5,4 +5,4 @@ ax.bar(h['bin_low'], h['fringe'], width=0.02, align='edge', bottom=h['core'], co
 for v in ({BRIGHTNESS_LOW}, {BRIGHTNESS_HIGH}):
     ax.axvline(v, ls='--')
 ax.set_xlabel('brightness'); ax.legend()
-fig.savefig('figure_line_histogram.png', dpi=100); display(Image('figure_line_histogram.png'))
+fig.savefig(FIGURES + 'line_histogram.png', dpi=100); display(Image(FIGURES + 'line_histogram.png'))
