@@ -14,6 +14,7 @@
 #include "calibrate/style_fit.h"
 #include "core/error.h"
 #include "core/file_util.h"
+#include "core/format.h"
 #include "core/parse.h"
 #include "core/provenance.h"
 #include "evaluate/match_job.h"
@@ -252,8 +253,10 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
     if (f->json) {
       std::cout << result.dump(2) << "\n";
     } else {
-      for (auto it = result.begin(); it != result.end(); ++it)
-        std::cout << it.key() << ": " << it.value().dump() << "\n";
+      // The style itself is in the file written; the text shows what was measured.
+      nlohmann::json shown = result;
+      if (shown.contains("style")) shown["style"] = "written to " + f->output;
+      std::cout << JsonAsText(shown);
       if (!f->report.empty()) std::cout << "report: " << f->report << "/summary.md\n";
     }
     return 0;

@@ -18,6 +18,7 @@ Action AddRenderCommand(CLI::App& app) {
     RenderJobOptions job;
     std::string size = "1024x1024", eye, target, up, light, model_up = "+y", seed;
     float azimuth = 0, elevation = 0;
+    bool quiet = false, json = false;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* sub =
@@ -48,6 +49,9 @@ Action AddRenderCommand(CLI::App& app) {
       "direction toward the light x,y,z in the camera frame (x right, y up, z to the viewer)");
   sub->add_option("--seed", f->seed,
                   "the sheet's random seed (paper.seed): another piece of paper");
+  auto* quiet = sub->add_flag("-q,--quiet", f->quiet, "print nothing but warnings and errors");
+  sub->add_flag("--json", f->json, "print the summary (times, counts, files written) as JSON")
+      ->excludes(quiet);
   return [sub, f, az, el]() {
     RenderJobOptions job = f->job;
     const ImageSize size = ParseSize("--size", f->size, 8, 16384);
@@ -62,6 +66,30 @@ Action AddRenderCommand(CLI::App& app) {
     job.view.model_up = ParseModelUp(f->model_up);
     const RenderJobSummary s = RunRenderJob(job);
     const StageTimings& t = s.timings;
+    if (f->quiet) return 0;
+    if (f->json) {
+      const nlohmann::json stages = {{"gbuffer", t.gbuffer_ms},
+                                     {"shadow_map", t.shadow_map_ms},
+                                     {"pcf", t.pcf_ms},
+                                     {"shading", t.shading_ms},
+                                     {"heightening", t.heightening_ms},
+                                     {"object_lines", t.object_lines_ms},
+                                     {"image_lines", t.image_lines_ms},
+                                     {"composite", t.composite_ms}};
+      const nlohmann::json j = {{"mesh", s.mesh_name},
+                                {"triangles", s.triangles},
+                                {"width", job.view.width},
+                                {"height", job.view.height},
+                                {"load_ms", s.load_ms},
+                                {"bvh_ms", s.bvh_ms},
+                                {"frame_ms", t.total_ms},
+                                {"stage_ms", stages},
+                                {"visible_line_segments", s.visible_segments},
+                                {"heightening_strokes", s.heightening_strokes},
+                                {"written", s.written}};
+      std::cout << j.dump(2) << "\n";
+      return 0;
+    }
     std::printf("rendered %s (%zu triangles) at %dx%d\n", s.mesh_name.c_str(), s.triangles,
                 job.view.width, job.view.height);
     std::printf("  load %.1f ms, BVH + adjacency %.1f ms, frame %.1f ms\n", s.load_ms, s.bvh_ms,

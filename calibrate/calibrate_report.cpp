@@ -50,28 +50,30 @@ json LinesToJson(const LineCalibration& c) {
 }
 
 json LightToJson(const LightFit& f) {
-  json j{{"model", f.model},
-         {"azimuth_deg", f.azimuth_deg},
-         {"azimuth_sigma_deg", Num(f.azimuth_sigma_deg)},
-         {"azimuth_ci95_deg", Num(f.azimuth_ci95_deg)},
-         {"elevation_deg", f.elevation_deg},
-         {"elevation_sigma_deg", Num(f.elevation_sigma_deg)},
-         {"elevation_measured", f.elevation_measured},
-         {"direction", {f.direction.x, f.direction.y, f.direction.z}},
-         {"outliers", f.outliers},
-         {"residuals_deg", f.residuals_deg},
-         {"residuals_px", f.residuals_px},
-         {"sigma_px", f.sigma_px},
-         {"directional_rss", f.directional_rss},
-         {"point_rss", f.point_rss},
-         {"point_model_p_value", f.point_model_p_value},
-         {"solver",
-          {{"termination", f.summary.termination},
-           {"iterations", f.summary.iterations},
-           {"initial_cost", f.summary.initial_cost},
-           {"final_cost", f.summary.final_cost},
-           {"usable", f.summary.usable},
-           {"message", f.summary.message}}}};
+  json j{
+      {"model", f.model},
+      {"azimuth_deg", f.azimuth_deg},
+      {"azimuth_sigma_deg", Num(f.azimuth_sigma_deg)},
+      {"azimuth_ci95_deg", Num(f.azimuth_ci95_deg)},
+      {"elevation_deg", f.elevation_deg},
+      {"elevation_sigma_deg", Num(f.elevation_sigma_deg)},
+      {"elevation_measured", f.elevation_measured},
+      {"direction", {f.direction.x, f.direction.y, f.direction.z}},
+      {"outliers", f.outliers},
+      {"residuals_deg", f.residuals_deg},
+      {"residuals_px", f.residuals_px},
+      {"sigma_px", f.sigma_px},
+      {"directional_rss", f.directional_rss},
+      {"point_rss", f.point_model_fitted ? json(f.point_rss) : json(nullptr)},
+      {"point_model_p_value", f.point_model_fitted ? json(f.point_model_p_value) : json(nullptr)},
+      {"solver",
+       {{"termination", f.summary.termination},
+        {"iterations", f.summary.iterations},
+        {"initial_cost", f.summary.initial_cost},
+        {"final_cost", f.summary.final_cost},
+        {"usable", f.summary.usable},
+        {"message", f.summary.message}}}};
+  if (!f.point_model_fitted) j["point_model_note"] = f.point_model_note;
   if (f.light_position_px)
     j["light_position_px"] = {f.light_position_px->x, f.light_position_px->y};
   return j;
@@ -215,14 +217,17 @@ std::string WriteLightReport(const std::string& dir, const GuideSet& guides, con
      << "- model: " << f.model
      << (f.model == "point"
              ? " (the guides converge; F-test p = " + F(f.point_model_p_value, 4) + ")"
-             : "")
+         : f.point_model_fitted
+             ? " (a point light was fitted too and did not do better; F-test p = " +
+                   F(f.point_model_p_value, 4) + ")"
+             : " (point light " + f.point_model_note + ")")
      << "\n- azimuth " << F(f.azimuth_deg, 2) << "° ± " << F(f.azimuth_sigma_deg, 2)
      << "° (σ; 95% interval ± " << F(f.azimuth_ci95_deg, 2)
      << "°), from shadow toward object, counter-clockwise from +x, y up\n"
      << "- elevation " << F(f.elevation_deg, 2) << "°"
      << (f.elevation_measured ? " ± " + F(f.elevation_sigma_deg, 2) + "° from " +
                                     std::to_string(guides.sizes.size()) + " size pairs"
-                              : " (no size pairs: the paper's 45°)")
+                              : " — NOT MEASURED (no size pairs): the paper's 45° assumed")
      << "\n- direction toward the light (camera frame): [" << F(f.direction.x) << ", "
      << F(f.direction.y) << ", " << F(f.direction.z) << "]\n"
      << "- " << guides.guides.size() << " guides, outliers: ";

@@ -40,19 +40,34 @@ GuideSet ReadJson(const std::string& path) {
   return set;
 }
 
+// Columns shadow_x,shadow_y,object_x,object_y: one guide per row. With a `kind` column, a row of
+// kind "size" is a size pair instead: the object from (object_x,object_y) to
+// (object_x2,object_y2) and its shadow from (shadow_x,shadow_y) to (shadow_x2,shadow_y2).
 GuideSet ReadCsvGuides(const std::string& path) {
   const CsvTable t = ReadCsv(path);
   const int sx = t.RequireColumn("shadow_x"), sy = t.RequireColumn("shadow_y"),
-            ox = t.RequireColumn("object_x"), oy = t.RequireColumn("object_y");
+            ox = t.RequireColumn("object_x"), oy = t.RequireColumn("object_y"),
+            kind = t.Column("kind");
   GuideSet set;
   set.source = path;
   for (size_t r = 0; r < t.rows.size(); ++r) {
+    const std::string where = path + ": line " + std::to_string(t.lines[r]);
     auto number = [&](int c) {
-      return ParseNumber(
-          path + ": line " + std::to_string(t.lines[r]) + ", column '" + t.header[c] + "'",
-          t.rows[r][c], -1e15, 1e15);
+      return ParseNumber(where + ", column '" + t.header[c] + "'", t.rows[r][c], -1e15, 1e15);
     };
-    set.guides.push_back({{number(sx), number(sy)}, {number(ox), number(oy)}});
+    const std::string k = kind >= 0 ? t.rows[r][kind] : "guide";
+    if (k == "guide" || k.empty()) {
+      set.guides.push_back({{number(sx), number(sy)}, {number(ox), number(oy)}});
+    } else if (k == "size") {
+      const int sx2 = t.RequireColumn("shadow_x2"), sy2 = t.RequireColumn("shadow_y2"),
+                ox2 = t.RequireColumn("object_x2"), oy2 = t.RequireColumn("object_y2");
+      set.sizes.push_back({{number(ox), number(oy)},
+                           {number(ox2), number(oy2)},
+                           {number(sx), number(sy)},
+                           {number(sx2), number(sy2)}});
+    } else {
+      throw InputError(where + ", column 'kind': '" + k + "' is not guide or size");
+    }
   }
   return set;
 }

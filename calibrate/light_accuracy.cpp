@@ -67,7 +67,9 @@ LightAccuracy MeasureLightAccuracy(const LightAccuracyOptions& o) {
           {jitter(a), jitter(a + object_length * glm::dvec2(std::cos(ang), std::sin(ang))),
            jitter(a), jitter(a + shadow_length * glm::dvec2(std::cos(ang2), std::sin(ang2)))});
     }
-    const LightFit fit = FitLight(set, fit_options);
+    LightFitOptions quiet = fit_options;
+    quiet.warn_assumed_elevation = false;  // trials without size pairs are measured on purpose
+    const LightFit fit = FitLight(set, quiet);
     const double error = AngleError(fit.azimuth_deg, az);
     if (with_outlier) {
       outlier_errors.push_back(error);

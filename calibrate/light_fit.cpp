@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/format.h"
 #include "core/light_angles.h"
 #include "core/stats.h"
 
@@ -180,7 +181,10 @@ std::vector<int> FlagOutliers(const std::vector<double>& miss, double sigma_perp
 void TryPointModel(const UpGuides& u, const std::vector<int>& inliers, double sigma_perp,
                    double point_model_p, LightFit* fit) {
   const size_t m = inliers.size(), n = u.g.size();
-  if (m < 4) return;
+  if (m < 4) {
+    fit->point_model_note = "not fitted: it needs 4 inlier guides, there are " + std::to_string(m);
+    return;
+  }
   glm::dmat2 a(0.0);
   glm::dvec2 b(0.0);
   for (int i : inliers) {
@@ -188,7 +192,10 @@ void TryPointModel(const UpGuides& u, const std::vector<int>& inliers, double si
     a += glm::outerProduct(normal, normal);
     b += normal * glm::dot(normal, u.s[i]);
   }
-  if (std::abs(glm::determinant(a)) <= 1e-9) return;
+  if (std::abs(glm::determinant(a)) <= 1e-9) {
+    fit->point_model_note = "not fitted: the guides are parallel";
+    return;
+  }
   const glm::dvec2 start = glm::inverse(a) * b;
   double p[2] = {start.x, start.y};
   ceres::Problem problem;
@@ -207,6 +214,7 @@ void TryPointModel(const UpGuides& u, const std::vector<int>& inliers, double si
     point_rss += r * r;
     in_front += glm::dot(l, u.g[i]) > glm::dot(u.g[i], u.g[i]);  // the light lies beyond
   }
+  fit->point_model_fitted = true;
   fit->point_rss = point_rss;
   const double df2 = double(m - 2);
   const double f = point_rss > 0 ? (fit->directional_rss - point_rss) / (point_rss / df2) : 1e9;
@@ -304,6 +312,10 @@ LightFit FitLight(const GuideSet& set, const LightFitOptions& o) {
   }
   TryPointModel(u, inliers, sigma_perp, o.point_model_p, &fit);
   FitElevation(set.sizes, o.endpoint_noise_px, &fit);
+  if (!fit.elevation_measured && o.warn_assumed_elevation)
+    Warn("the light's elevation was not measured (the guides carry no size pairs): " +
+         FormatFixed(fit.elevation_deg, 0) +
+         "° assumed; add size pairs (an object's length and its shadow's) to measure it");
   fit.direction = LightDirectionFromAngles(fit.azimuth_deg, fit.elevation_deg);
   return fit;
 }

@@ -20,6 +20,7 @@ struct LightFitOptions {
   // two-sided t quantile at this level, Bonferroni-corrected for the number of guides.
   double outlier_level = 0.01;
   double point_model_p = 0.01;  // the point model must beat the directional one at this level
+  bool warn_assumed_elevation = true;  // Warn() when no size pairs measure the elevation
   bool IsValid(std::string* why) const;
 };
 
@@ -47,7 +48,12 @@ struct LightFit {
   std::vector<double> residuals_px;   // per guide: perpendicular miss of the object point
   std::vector<int> outliers;          // 0-based guide indices
   double sigma_px = 0;                // noise estimated from the inliers
-  double directional_rss = 0, point_rss = 0, point_model_p_value = 1;
+  double directional_rss = 0;
+  // The point-light alternative: fitted only with 4 or more inlier guides in general position;
+  // when not, point_model_note says why and the two numbers below mean nothing.
+  bool point_model_fitted = false;
+  std::string point_model_note;
+  double point_rss = 0, point_model_p_value = 1;
   SolverSummary summary;
 };
 

@@ -3,6 +3,7 @@
 // 0.3, not 0.30000001192092896).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace campelo {
@@ -12,5 +13,10 @@ std::string FormatFixed(double value, int digits);
 // Shortest round-trip decimal of a float (std::to_chars).
 std::string ShortestDecimal(float value);
 std::string ShortestDecimal(double value);
+
+// A JSON result for a person to read on a terminal: one "key: value" per line, nested objects
+// indented, numbers to `significant` digits, short arrays of numbers inline, longer arrays
+// shortened to their first items and a count. (--json prints the exact JSON.)
+std::string JsonAsText(const nlohmann::json& value, int significant = 4);
 
 }  // namespace campelo

@@ -296,6 +296,36 @@ std::string Fitted(const std::string& text, double size, int width) {
   return t;
 }
 
+// Text broken at spaces into lines that fit `width` pixels, at most `max_lines` (the last one
+// cut to fit), so a long pair name is shown whole where it can be.
+std::vector<std::string> Wrapped(const std::string& text, double size, int width, int max_lines) {
+  std::vector<std::string> lines;
+  std::istringstream words(text);
+  int baseline = 0;
+  auto fits = [&](const std::string& t) {
+    return cv::getTextSize(t, cv::FONT_HERSHEY_SIMPLEX, size, 1, &baseline).width <= width;
+  };
+  std::string line;
+  for (std::string word; words >> word;) {
+    const std::string joined = line.empty() ? word : line + " " + word;
+    if (fits(joined) || line.empty()) {
+      line = joined;
+    } else {
+      lines.push_back(line);
+      line = word;
+    }
+  }
+  if (!line.empty()) lines.push_back(line);
+  if (int(lines.size()) > max_lines) {
+    std::string rest = lines[size_t(max_lines) - 1];
+    for (size_t i = size_t(max_lines); i < lines.size(); ++i) rest += " " + lines[i];
+    lines.resize(size_t(max_lines));
+    lines.back() = rest;
+  }
+  for (std::string& l : lines) l = Fitted(l, size, width);
+  return lines;
+}
+
 // The profile terms side by side: statistic, render value, drawing value, similarity bar.
 cv::Mat TermsPanel(const PairResult& r) {
   cv::Mat panel(RowHeight(), 420, CV_8UC3, cv::Scalar(255, 255, 255));
@@ -319,8 +349,12 @@ cv::Mat TermsPanel(const PairResult& r) {
 
 cv::Mat ScorePanel(const PairResult& r) {
   cv::Mat panel(RowHeight(), 220, CV_8UC3, cv::Scalar(255, 255, 255));
-  Text(&panel, Fitted(r.pair.name, 0.45, 210), 6, 30, 0.45);
-  int y = 80;
+  int y = 30;
+  for (const std::string& line : Wrapped(r.pair.name, 0.45, 210, 3)) {
+    Text(&panel, line, 6, y, 0.45);
+    y += 18;
+  }
+  y += 32;
   for (const char* c : {"lines", "illumination", "texture"}) {
     Text(&panel, std::string(c) + " " + F(r.comparison.Score(c)), 6, y, 0.55);
     y += 40;

@@ -69,7 +69,8 @@ json BuildNotebook(const std::string& dir_path, const std::string& notebook_dir,
       fs::relative(fs::absolute(dir), fs::absolute(notebook_dir)).generic_string();
   if (relative.empty()) relative = ".";
   const std::string setup = notebook::Snippet(
-      "setup", {{"REPORT", json(relative + "/").dump()}, {"FIGURES", json(figures_dir + "/").dump()}});
+      "setup",
+      {{"REPORT", json(relative + "/").dump()}, {"FIGURES", json(figures_dir + "/").dump()}});
   const std::string provenance = ProvenanceMarkdown(dir);
   notebook::Builder nb(dir);
   switch (kind) {

@@ -121,6 +121,34 @@ TEST(LightFit, ElevationFromSizePairs) {
   EXPECT_NEAR(p.direction.z, std::sqrt(0.5), 1e-6);
 }
 
+TEST(LightFit, AnAssumedElevationIsAWarningAndNoPointModelIsReportedUnfitted) {
+  std::vector<std::string> warnings;
+  const WarningSink previous = SetWarningSink([&](const std::string& w) { warnings.push_back(w); });
+  const LightFit fit = FitLight(GuidesToward(120, 3, 0.0, 5), LightFitOptions{});
+  SetWarningSink(previous);
+  EXPECT_FALSE(fit.elevation_measured);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("elevation was not measured"), std::string::npos);
+  // Three guides cannot test a point light: not fitted, and said so, not "p = 1".
+  EXPECT_FALSE(fit.point_model_fitted);
+  EXPECT_NE(fit.point_model_note.find("needs 4 inlier guides, there are 3"), std::string::npos);
+  // Size pairs measure it: no warning.
+  GuideSet measured = GuidesToward(120, 5, 0.5, 5);
+  measured.sizes.push_back({{0, 0}, {0, 80}, {0, 0}, {80, 0}});
+  warnings.clear();
+  const WarningSink again = SetWarningSink([&](const std::string& w) { warnings.push_back(w); });
+  const LightFit m = FitLight(measured, LightFitOptions{});
+  SetWarningSink(again);
+  EXPECT_TRUE(warnings.empty());
+  EXPECT_TRUE(m.point_model_fitted);
+  // Exactly parallel guides have no point to converge to.
+  GuideSet parallel = GuidesToward(120, 5, 0.0, 5);
+  parallel.sizes = measured.sizes;
+  const LightFit p = FitLight(parallel, LightFitOptions{});
+  EXPECT_FALSE(p.point_model_fitted);
+  EXPECT_NE(p.point_model_note.find("parallel"), std::string::npos);
+}
+
 TEST(LightFit, BadGuidesAreClearErrors) {
   GuideSet one = GuidesToward(10, 1, 0.0, 1);
   EXPECT_THROW(FitLight(one, LightFitOptions{}), InputError);
@@ -144,6 +172,10 @@ TEST(Guides, JsonCsvAndSvgWithTransformsAgree) {
       R"({"image": {"width": 800, "height": 600}, "guides": [{"shadow": [100, 200], "object": [150, 120]},
                      {"shadow": [300, 400], "object": [350, 320]}], "sizes": [{"object": [[0,0],[0,50]], "shadow": [[0,0],[50,0]]}]})");
   testing::WriteFile(dir.File("g.csv"),
+                     "kind,shadow_x,shadow_y,object_x,object_y,shadow_x2,shadow_y2,object_x2,"
+                     "object_y2\nguide,100,200,150,120,,,,\nguide,300,400,350,320,,,,\n"
+                     "size,0,0,0,0,50,0,0,50\n");
+  testing::WriteFile(dir.File("plain.csv"),
                      "shadow_x,shadow_y,object_x,object_y\n100,200,150,120\n300,400,350,320\n");
   // The same two guides through nested transforms: translate, scale, a rotation by 90° about a
   // point, and a matrix; one as a relative path, one as a line.
@@ -167,8 +199,20 @@ TEST(Guides, JsonCsvAndSvgWithTransformsAgree) {
       EXPECT_NEAR(glm::length(other->guides[i].object - j.guides[i].object), 0.0, 1e-9) << i;
     }
   }
-  ASSERT_EQ(s.sizes.size(), 1u);
-  EXPECT_NEAR(glm::length(s.sizes[0].object_b - glm::dvec2(0, 50)), 0.0, 1e-9);
+  EXPECT_EQ(LoadGuides(dir.File("plain.csv")).guides.size(), 2u);
+  for (const GuideSet* set : {&j, &c, &s}) {
+    ASSERT_EQ(set->sizes.size(), 1u);
+    EXPECT_NEAR(glm::length(set->sizes[0].object_b - glm::dvec2(0, 50)), 0.0, 1e-9);
+    EXPECT_NEAR(glm::length(set->sizes[0].shadow_b - glm::dvec2(50, 0)), 0.0, 1e-9);
+  }
+  testing::WriteFile(dir.File("badkind.csv"),
+                     "kind,shadow_x,shadow_y,object_x,object_y\nguide,1,2,3,4\nsizes,5,6,7,8\n");
+  try {
+    LoadGuides(dir.File("badkind.csv"));
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 3, column 'kind'"), std::string::npos) << e.what();
+  }
   EXPECT_EQ(s.image_width, 800);
   testing::WriteFile(dir.File("bad.json"), R"({"guides": [{"shadow": [1, 2], "objekt": [3, 4]}]})");
   EXPECT_THROW(LoadGuides(dir.File("bad.json")), InputError);
