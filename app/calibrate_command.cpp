@@ -22,6 +22,13 @@
 
 namespace campelo::cli {
 
+constexpr const char* kGuidesHelp =
+    "light guides .json, .csv or .svg, each from a shadow point to the object point casting it; "
+    "size pairs give the elevation (README: Input formats, docs/schemas/guides.schema.json)";
+constexpr const char* kRegionsHelp =
+    "tone regions .json: {\"regions\": [{\"label\": paper|darkest|light|specular, \"rect\": "
+    "[x,y,w,h] or \"polygon\"}]} (docs/schemas/regions.schema.json)";
+
 Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
   struct Flags {
     std::string which, scan, mask, guides, regions, report, output, preset = "campelo";
@@ -47,21 +54,20 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
   lines->add_option("--mask", f->mask, "line mask (white = line pixels), as painted by a person");
   common(lines);
   CLI::App* light = cal->add_subcommand("light", "Light direction from guide lines");
-  light->add_option("GUIDES", f->guides, "guides .json, .csv or .svg")->required();
+  light->add_option("GUIDES", f->guides, kGuidesHelp)->required();
   light->add_option("--scan", f->scan, "the drawing, to plot the guides over it");
   light->add_option("--noise", f->noise, "endpoint noise prior, pixels")->capture_default_str();
   common(light);
   CLI::App* tones =
       cal->add_subcommand("tones", "Paper colour, darkest tone, lit range, highlights");
   tones->add_option("SCAN", f->scan, "the drawing")->required();
-  tones->add_option("--regions", f->regions, "regions .json (paper, darkest, light, specular)")
-      ->required();
+  tones->add_option("--regions", f->regions, kRegionsHelp)->required();
   common(tones);
   CLI::App* fit = cal->add_subcommand("fit", "Everything available → a complete style file");
   fit->add_option("SCAN", f->scan, "the drawing")->required();
   fit->add_option("--mask", f->mask, "line mask");
-  fit->add_option("--guides", f->guides, "light guides");
-  fit->add_option("--regions", f->regions, "tone regions");
+  fit->add_option("--guides", f->guides, kGuidesHelp);
+  fit->add_option("--regions", f->regions, kRegionsHelp);
   AddPresetOption(fit, &f->preset, "base style")->capture_default_str();
   fit->add_option("-o,--output", f->output, "style .json to write")->required();
   common(fit);
@@ -86,7 +92,7 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
   auto* match_az = match->add_option("--azimuth", f->azimuth, "orbit about the up axis, degrees");
   auto* match_el = match->add_option("--elevation", f->elevation, "orbit up/down, degrees");
   match->add_option("--fov", f->fov, "vertical field of view, degrees")->capture_default_str();
-  match->add_option("--guides", f->guides, "light guides (.json .csv .svg): the light is held");
+  match->add_option("--guides", f->guides, std::string(kGuidesHelp) + "; the light is then held");
   match->add_option("--start", f->start, "style .json to start from");
   AddPresetOption(match, &f->preset, "the preset to start from")->capture_default_str();
   match->add_option("--keys", f->keys,

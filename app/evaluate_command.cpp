@@ -23,7 +23,10 @@ Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
   auto f = std::make_shared<Flags>();
   CLI::App* sub = app.add_subcommand(
       "evaluate", "Score renders against crops of drawings by their style profiles (paper §3.2)");
-  sub->add_option("PAIRS", f->pairs, "pairs .json (see README: Scoring)");
+  sub->add_option("PAIRS", f->pairs,
+                  "pairs .json: {\"pairs\": [{\"name\", \"characteristic\", \"render\": SIDE, "
+                  "\"drawing\": SIDE}]}, SIDE {\"image\", \"rect\", \"polygon\", \"mask\", "
+                  "\"paper\"} (README: Input formats, docs/schemas/pairs.schema.json)");
   AddReportOption(sub, &f->out, "results.json, scores.csv/.md and contact_sheet.png");
   sub->add_option("-o,--output", f->output,
                   "write the scores to this file instead of printing them (.json: JSON, else "

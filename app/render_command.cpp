@@ -112,9 +112,15 @@ Action AddStyleCommand(CLI::App& app) {
   CLI::App* defaults = sub->add_subcommand("defaults", "Print the full default style JSON");
   CLI::App* keys =
       sub->add_subcommand("keys", "Every style key: default, range and meaning (Markdown)");
-  for (CLI::App* s : {defaults, keys}) AddPresetOption(s, preset.get(), "the preset");
+  CLI::App* schema = sub->add_subcommand(
+      "schema", "The JSON Schema of a style file (docs/schemas/style.schema.json)");
+  for (CLI::App* s : {defaults, keys, schema}) AddPresetOption(s, preset.get(), "the preset");
   sub->require_subcommand(1);
-  return [preset, keys]() {
+  return [preset, keys, schema]() {
+    if (schema->parsed()) {
+      std::cout << StyleJsonSchema(PresetStyle(*preset)).dump(2) << "\n";
+      return 0;
+    }
     if (keys->parsed())
       std::cout << StyleKeysTable(PresetStyle(*preset));
     else

@@ -24,9 +24,13 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
   survey->require_subcommand(1);
   CLI::App* sub =
       survey->add_subcommand("report", "Tables 4–6 recomputed, intervals, reliability, audit");
-  sub->add_option("VOTES", f->options.votes_path, "votes CSV: subject,q1..qN; blank = not answered")
+  sub->add_option(
+         "VOTES", f->options.votes_path,
+         "votes CSV: subject,q1..qN, one row per subject, integers 0..10, blank = not answered")
       ->required();
-  sub->add_option("--questions", f->options.questions_path, "questions CSV (question,...,expected)")
+  sub->add_option(
+         "--questions", f->options.questions_path,
+         "questions CSV: question,characteristic,scope,render,drawing,expected (H, MH, M, ML, L)")
       ->required();
   sub->add_option("--published", f->options.published_path,
                   "the paper's Tables 4 and 6 (CSV), for the audit");

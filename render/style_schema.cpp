@@ -1,5 +1,6 @@
 #include "render/style_schema.h"
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -281,7 +282,90 @@ std::string ValueText(Style& s, const StyleKey& k) {
       k.field(s));
 }
 
+// A float as the double its shortest decimal names (0.3, not 0.30000001192092896).
+double AsDecimal(float v) {
+  const std::string text = ShortestDecimal(v);
+  double d = v;
+  std::from_chars(text.data(), text.data() + text.size(), d);
+  return d;
+}
+
+nlohmann::json KeySchema(Style& s, const StyleKey& k) {
+  using nlohmann::json;
+  json j;
+  auto component = [&] { return json{{"type", "number"}, {"minimum", k.lo}, {"maximum", k.hi}}; };
+  switch (k.kind) {
+    case K::kNumber:
+      j = component();
+      break;
+    case K::kInteger:
+      j = {{"type", "integer"}, {"minimum", int(k.lo)}, {"maximum", int(k.hi)}};
+      break;
+    case K::kBool:
+      j = {{"type", "boolean"}};
+      break;
+    case K::kColor:
+    case K::kDirection:
+      j = {{"type", "array"}, {"items", component()}, {"minItems", 3}, {"maxItems", 3}};
+      break;
+    case K::kShadingModel:
+      j = {{"enum", {"media", "campelo", "phong", "toon", "flat"}}};
+      break;
+    case K::kHeighteningMedium:
+      j = {{"enum", {"gouache", "chalk"}}};
+      break;
+  }
+  j["description"] = std::string(k.help) +
+                     (k.kind == K::kDirection ? " (normalised on reading; never all zero)" : "");
+  j["default"] = std::visit(
+      [](auto* p) -> json {
+        using T = std::remove_pointer_t<decltype(p)>;
+        if constexpr (std::is_same_v<T, glm::vec3>)
+          return json::array({AsDecimal(p->x), AsDecimal(p->y), AsDecimal(p->z)});
+        else if constexpr (std::is_same_v<T, float>)
+          return AsDecimal(*p);
+        else if constexpr (std::is_same_v<T, ShadingModel>)
+          return ShadingModelName(*p);
+        else if constexpr (std::is_same_v<T, HeighteningMedium>)
+          return HeighteningMediumName(*p);
+        else
+          return json(*p);
+      },
+      k.field(s));
+  return j;
+}
+
 }  // namespace
+
+nlohmann::json StyleJsonSchema(const Style& defaults) {
+  using nlohmann::json;
+  Style s = defaults;
+  json presets = json::array();
+  for (const char* name : kPresetNames) presets.push_back(name);
+  json properties = {{"$schema", {{"type", "string"}}},
+                     {"comment", {{"type", "string"}, {"description", "free text, ignored"}}},
+                     {"name", {{"type", "string"}, {"description", "the style's name"}}},
+                     {"preset",
+                      {{"enum", presets},
+                       {"description", "the preset the file's keys change (default campelo)"},
+                       {"default", "campelo"}}}};
+  for (const StyleKey& k : kKeys) {
+    json& section = properties[k.Section()];
+    if (section.is_null())
+      section = {
+          {"type", "object"}, {"properties", json::object()}, {"additionalProperties", false}};
+    section["properties"][k.Name()] = KeySchema(s, k);
+  }
+  return {{"$schema", "https://json-schema.org/draft/2020-12/schema"},
+          {"$id", "https://campelo.example/schemas/style.schema.json"},
+          {"title", "A campelo style file (render --style, calibrate fit/match -o, tune)"},
+          {"description",
+           "Every key is optional: a file changes its preset's values. Generated from the style "
+           "key table (render/style_schema.cpp) by `campelo style schema`."},
+          {"type", "object"},
+          {"properties", properties},
+          {"additionalProperties", false}};
+}
 
 std::string StyleKey::Section() const {
   const std::string k = key;

@@ -5,6 +5,7 @@
 // render/style.h (the `campelo` preset); the table reads them from a default `Style`.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <variant>
 #include <vector>
@@ -57,5 +58,8 @@ double ClampToStyleRange(const char* dotted_key, double value);
 
 // `campelo style keys`: a Markdown table of key, kind, default (of `defaults`), range, help.
 std::string StyleKeysTable(const Style& defaults);
+// `campelo style schema`: the same table as a JSON Schema (draft 2020-12) of a style file, with
+// the defaults of `defaults` (docs/schemas/style.schema.json is this, for the campelo preset).
+nlohmann::json StyleJsonSchema(const Style& defaults);
 
 }  // namespace campelo

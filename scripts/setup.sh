@@ -15,6 +15,7 @@ PACKAGES=(
   xvfb xauth   # the tuning window's test runs under Xvfb
   clang libclang-rt-14-dev   # scripts/fuzz.sh: libFuzzer, AddressSanitizer, UBSan
   jupyter-nbconvert python3-ipykernel python3-nbformat python3-pandas python3-matplotlib  # notebook tests
+  python3-jsonschema   # docs/schemas/ checked against the examples
 )
 
 if [[ "${CAMPELO_SKIP_APT:-0}" != 1 ]]; then

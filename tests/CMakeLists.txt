@@ -69,3 +69,5 @@ add_test(NAME media_statistics_in_drawings_range
 set_tests_properties(media_statistics_in_drawings_range PROPERTIES SKIP_RETURN_CODE 77 LABELS "e2e;slow")
 add_test(NAME readme_outputs_ignored COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_outputs_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(readme_outputs_ignored PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME input_schemas COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schemas_test.py $<TARGET_FILE:campelo> ${PROJECT_SOURCE_DIR})
+set_tests_properties(input_schemas PROPERTIES SKIP_RETURN_CODE 77)
