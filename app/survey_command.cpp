@@ -2,6 +2,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <tuple>
 
 #include "app/cli_parse.h"
 #include "app/commands.h"
@@ -17,29 +18,42 @@ namespace campelo::cli {
 Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
   struct Flags {
     SurveyOptions options;
-    std::string thresholds = "4.5,6", format = "md", out_dir, output, control = "5,11";
+    std::string thresholds = "4.5,6", format = "md", out_dir, output, control = "5,11",
+                layout = "auto", scale = "0..10";
+    std::vector<std::string> columns;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* survey = app.add_subcommand("survey", "Questionnaire analysis (paper §4)");
   survey->require_subcommand(1);
   CLI::App* sub =
       survey->add_subcommand("report", "Tables 4–6 recomputed, intervals, reliability, audit");
-  sub->add_option(
-         "VOTES", f->options.votes_path,
-         "votes CSV: subject,q1..qN, one row per subject, integers 0..10, blank = not answered")
+  sub->add_option("VOTES", f->options.votes_path,
+                  "votes CSV: wide (subject,q1..qN, one row per subject; blank = not answered; a "
+                  "form export's Timestamp column is ignored) or long (subject,question,vote)")
       ->required();
-  sub->add_option(
-         "--questions", f->options.questions_path,
-         "questions CSV: question,characteristic,scope,render,drawing,expected (H, MH, M, ML, L)")
-      ->required();
+  sub->add_option("--questions", f->options.questions_path,
+                  "questions CSV: question,characteristic,scope,render,drawing,expected,text (all "
+                  "but question optional; without it or its expected levels: statistics only)");
+  sub->add_option("--layout", f->layout, "votes layout: auto | wide | long")
+      ->check(CLI::IsMember({"auto", "wide", "long"}))
+      ->capture_default_str();
+  sub->add_option("--columns", f->columns,
+                  "ROLE=HEADER, repeatable: the column that holds the subject, question or vote "
+                  "(long), or question N (qN=HEADER, wide); HEADER may be #K, the K-th column")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sub->add_option("--scale", f->scale, "the vote scale LO..HI (integers)")->capture_default_str();
   sub->add_option("--published", f->options.published_path,
                   "the paper's Tables 4 and 6 (CSV), for the audit");
   sub->add_option("--published-subjects", f->options.published_subjects_path,
                   "the paper's Table 5 (CSV)");
   sub->add_option("--rules", f->options.rules_path, "rule table CSV: expected,class,code");
-  sub->add_option("--thresholds", f->thresholds, "LOW,HIGH class thresholds")
+  CLI::Option* thresholds =
+      sub->add_option("--thresholds", f->thresholds,
+                      "LOW,HIGH class thresholds (default 4.5,6 on 0..10, the same fractions of "
+                      "another --scale)");
+  sub->add_option("--control", f->control, "the control question pair A,B (asked twice), or none")
       ->capture_default_str();
-  sub->add_option("--control", f->control, "control question pair A,B")->capture_default_str();
   sub->add_option("--bootstrap", f->options.bootstrap_resamples, "bootstrap resamples")
       ->check(CLI::Range(0, CurrentLimits().max_bootstrap))
       ->capture_default_str();
@@ -51,15 +65,30 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
                   "write the report to this file instead of printing it (format: --format, else "
                   "the extension: .md .csv .json .tex)");
   AddReportOption(sub, &f->out_dir, "every table (CSV, Markdown), the JSON and the plots");
-  return [f, command_line, format]() {
+  return [f, command_line, format, thresholds]() {
     SurveyOptions o = f->options;
-    const std::vector<double> thresholds = ParseNumberList("--thresholds", f->thresholds, 2);
-    o.low = thresholds[0], o.high = thresholds[1];
-    const std::vector<double> control = ParseNumberList("--control", f->control, 2);
-    for (double q : control)
-      if (q != std::floor(q) || q < 1 || q > 100000)
-        throw InputError("--control: '" + f->control + "' is not two question numbers A,B");
-    o.control_pair = {int(control[0]), int(control[1])};
+    o.read.layout = ParseVoteLayout(f->layout);
+    for (const std::string& c : f->columns) o.read.columns.insert(ParseColumnMapping(c));
+    const size_t dots = f->scale.find("..");
+    if (dots == std::string::npos)
+      throw InputError("--scale: '" + f->scale + "' is not LO..HI (e.g. 1..7)");
+    o.read.scale.lo = int(ParseInteger("--scale", f->scale.substr(0, dots), -1000, 1000));
+    o.read.scale.hi = int(ParseInteger("--scale", f->scale.substr(dots + 2), -1000, 1000));
+    if (thresholds->count()) {
+      const std::vector<double> t = ParseNumberList("--thresholds", f->thresholds, 2);
+      o.low = t[0], o.high = t[1];
+    } else {
+      std::tie(o.low, o.high) = DefaultThresholds(o.read.scale);
+    }
+    if (f->control == "none") {
+      o.control_pair.reset();
+    } else {
+      const std::vector<double> control = ParseNumberList("--control", f->control, 2);
+      for (double q : control)
+        if (q != std::floor(q) || q < 1 || q > 100000)
+          throw InputError("--control: '" + f->control + "' is not two question numbers A,B");
+      o.control_pair = std::pair{int(control[0]), int(control[1])};
+    }
     if (!f->out_dir.empty()) CheckOutputDir(f->out_dir);
     std::string fmt = f->format;
     if (!f->output.empty()) {

@@ -1,3 +1,4 @@
+#include <map>
 #include <sstream>
 
 #include "core/format.h"
@@ -12,7 +13,16 @@ void BuildSurveyNotebook(Builder* nb, const std::string& setup, const std::strin
   // The report's own output: only the keys the notebook uses are checked (types and presence).
   JsonReader report(root, path);
   JsonReader thresholds = report.Object("thresholds");
-  const double low = thresholds.Number("low", 0, 10), high = thresholds.Number("high", 0, 10);
+  const double low = thresholds.Number("low", -1000, 1000),
+               high = thresholds.Number("high", -1000, 1000);
+  // The vote scale (reports before it was configurable were 0..10).
+  double scale_lo = 0, scale_hi = 10;
+  if (report.Has("scale")) {
+    const std::vector<double> scale = report.Numbers("scale", 2);
+    scale_lo = scale[0], scale_hi = scale[1];
+  }
+  const std::map<std::string, std::string> scale_values = {{"SCALE_LO", ShortestDecimal(scale_lo)},
+                                                           {"SCALE_HI", ShortestDecimal(scale_hi)}};
   nb->Markdown(
       "# Questionnaire analysis (paper §4)\n\nThe votes of the paper's Table 3 analysed by "
       "`campelo survey report`: per question (Table 4), per subject (Table 5), against "
@@ -29,15 +39,15 @@ void BuildSurveyNotebook(Builder* nb, const std::string& setup, const std::strin
   nb->Markdown(
       "The means with their intervals against the class thresholds (dashed). A point whose bar "
       "crosses a dashed line is undetermined.");
-  nb->Figure(Snippet("survey_question_means",
-                     {{"LOW", ShortestDecimal(low)}, {"HIGH", ShortestDecimal(high)}}),
-             "question_means.png");
+  std::map<std::string, std::string> means_values = scale_values;
+  means_values["LOW"] = ShortestDecimal(low), means_values["HIGH"] = ShortestDecimal(high);
+  nb->Figure(Snippet("survey_question_means", means_values), "question_means.png");
   nb->Markdown(
       "## Per subject (Table 5)\n\n`agreement` is the correlation with the other subjects' mean; "
       "the flags mark straight-lining, outliers and inconsistent answers on the control pair.");
   nb->Table("subjects = pd.read_csv(REPORT + 'subjects.csv')\nsubjects", "subjects.csv");
   nb->Markdown("The votes themselves (Table 3); blank cells were not answered.");
-  nb->Figure(Snippet("survey_votes_heatmap"), "votes_heatmap.png");
+  nb->Figure(Snippet("survey_votes_heatmap", scale_values), "votes_heatmap.png");
 
   std::ostringstream found;
   found << "## What was found\n\nCodes: ";

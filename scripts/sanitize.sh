@@ -8,7 +8,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build=build-asan
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCAMPELO_SANITIZE=ON >/dev/null
-cmake --build "$build" --parallel "$(nproc)" >/dev/null
+if ! cmake --build "$build" --parallel "$(nproc)" >"$build/build.log" 2>&1; then
+  grep -E "error|FAILED" "$build/build.log" | head -40
+  echo "sanitize: the build failed (whole log: $build/build.log)"
+  exit 1
+fi
 export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=0
 export LSAN_OPTIONS=suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

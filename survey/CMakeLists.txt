@@ -1,4 +1,4 @@
 # survey/: the questionnaire analysis of the paper's §4 (Tables 3–6) and beyond.
-add_library(campelo_survey reliability.cpp survey_data.cpp survey_format.cpp survey_plots.cpp
+add_library(campelo_survey reliability.cpp survey_data.cpp survey_format.cpp survey_plots.cpp votes_reader.cpp
   survey_report.cpp)
 target_link_libraries(campelo_survey PUBLIC campelo_core PRIVATE campelo_warnings)

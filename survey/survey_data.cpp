@@ -15,15 +15,6 @@ std::string Where(const CsvTable& t, size_t row, const std::string& column) {
          "), column '" + column + "'";
 }
 
-std::optional<int> ParseQuestionHeader(const std::string& h) {
-  std::string digits = (!h.empty() && (h[0] == 'q' || h[0] == 'Q')) ? h.substr(1) : h;
-  int q = 0;
-  auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), q);
-  if (ec != std::errc() || ptr != digits.data() + digits.size() || q <= 0 || digits.empty())
-    return std::nullopt;
-  return q;
-}
-
 double ParseNumber(const CsvTable& t, size_t row, int col) {
   const std::string& s = t.rows[row][col];
   std::string normalised = s;
@@ -45,91 +36,59 @@ bool IsExpectedClass(const std::string& s) {
   return s == "H" || s == "MH" || s == "M" || s == "ML" || s == "L";
 }
 
-VoteTable LoadVotes(const std::string& path) {
+std::map<int, QuestionInfo> LoadQuestionTable(const std::string& path) {
   const CsvTable t = ReadCsv(path);
-  VoteTable v;
-  v.path = path;
-  if (t.header.empty() || t.header[0] != "subject") {
-    throw FileError(path, "the first column must be 'subject'");
-  }
-  std::set<int> seen_questions;
-  for (size_t c = 1; c < t.header.size(); ++c) {
-    const auto q = ParseQuestionHeader(t.header[c]);
-    if (!q)
-      throw FileError(path, "column " + std::to_string(c + 1) + " ('" + t.header[c] +
-                                "') is not a question (q1, q2, …)");
-    if (!seen_questions.insert(*q).second)
-      throw FileError(path, "question " + std::to_string(*q) + " appears twice in the header");
-    v.questions.push_back(*q);
-  }
-  std::set<std::string> seen_subjects;
-  for (size_t r = 0; r < t.rows.size(); ++r) {
-    const std::string& subject = t.rows[r][0];
-    if (subject.empty()) throw FileError(path, Where(t, r, "subject") + ": empty subject");
-    if (!seen_subjects.insert(subject).second) {
-      throw FileError(path, Where(t, r, "subject") + ": duplicate subject '" + subject + "'");
-    }
-    v.subjects.push_back(subject);
-    std::vector<std::optional<int>> row;
-    for (size_t c = 1; c < t.header.size(); ++c) {
-      std::string s = t.rows[r][c];
-      while (!s.empty() && s.back() == ' ') s.pop_back();
-      while (!s.empty() && s.front() == ' ') s.erase(s.begin());
-      if (s.empty()) {
-        row.push_back(std::nullopt);
-        continue;
-      }
-      int vote = 0;
-      auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), vote);
-      if (ec != std::errc() || ptr != s.data() + s.size()) {
-        throw FileError(path,
-                        Where(t, r, t.header[c]) + ": vote '" + s + "' is not an integer 0..10");
-      }
-      if (vote < 0 || vote > 10) {
-        throw FileError(path, Where(t, r, t.header[c]) + ": vote " + s + " is outside 0..10");
-      }
-      row.push_back(vote);
-    }
-    v.votes.push_back(std::move(row));
-  }
-  if (v.subjects.empty()) throw FileError(path, "has no subjects");
-  return v;
-}
-
-std::vector<QuestionInfo> LoadQuestions(const std::string& path, const VoteTable& votes) {
-  const CsvTable t = ReadCsv(path);
-  const int cq = t.RequireColumn("question"), ce = t.RequireColumn("expected");
+  const int cq = t.RequireColumn("question"), ce = t.Column("expected");
   const int cc = t.Column("characteristic"), cs = t.Column("scope"), cr = t.Column("render"),
-            cd = t.Column("drawing");
+            cd = t.Column("drawing"), ct = t.Column("text");
   std::map<int, QuestionInfo> by_number;
   for (size_t r = 0; r < t.rows.size(); ++r) {
     QuestionInfo q;
     const double number = ParseNumber(t, r, cq);
+    if (number != std::floor(number) || number < 1 || number > 1e6)
+      throw FileError(path, Where(t, r, "question") + ": '" + t.rows[r][cq] +
+                                "' is not a question number (1, 2, …)");
     q.question = int(number);
-    q.expected = t.rows[r][ce];
-    if (!IsExpectedClass(q.expected)) {
-      throw FileError(
-          path, Where(t, r, "expected") + ": '" + q.expected + "' is not one of H, MH, M, ML, L");
+    if (ce >= 0) q.expected = t.rows[r][ce];
+    if (!q.expected.empty() && !IsExpectedClass(q.expected)) {
+      throw FileError(path, Where(t, r, "expected") + ": '" + q.expected +
+                                "' is not one of H, MH, M, ML, L (or blank: no expected level)");
     }
     if (cc >= 0) q.characteristic = t.rows[r][cc];
     if (cs >= 0) q.scope = t.rows[r][cs];
     if (cr >= 0) q.render = t.rows[r][cr];
     if (cd >= 0) q.drawing = t.rows[r][cd];
+    if (ct >= 0) q.text = t.rows[r][ct];
     if (!by_number.emplace(q.question, q).second) {
       throw FileError(path, Where(t, r, "question") + ": question " + std::to_string(q.question) +
                                 " is described twice");
     }
   }
+  return by_number;
+}
+
+std::vector<QuestionInfo> QuestionsFor(const std::map<int, QuestionInfo>& table,
+                                       const std::string& questions_path, const VoteTable& votes) {
   std::vector<QuestionInfo> out;
   for (int q : votes.questions) {
-    auto it = by_number.find(q);
-    if (it == by_number.end()) {
-      throw FileError(votes.path, "column 'q" + std::to_string(q) + "': unknown question (not in " +
-                                      path + ")");
+    if (questions_path.empty()) {  // no questions file: numbers only, no expected levels
+      QuestionInfo info;
+      info.question = q;
+      out.push_back(info);
+      continue;
+    }
+    auto it = table.find(q);
+    if (it == table.end()) {
+      throw FileError(votes.path, "question " + std::to_string(q) + ": unknown question (not in " +
+                                      questions_path + ")");
     }
     out.push_back(it->second);
   }
   return out;
+}
+
+std::vector<QuestionInfo> LoadQuestions(const std::string& path, const VoteTable& votes) {
+  return QuestionsFor(LoadQuestionTable(path), path, votes);
 }
 
 std::vector<PublishedRow> LoadPublished(const std::string& path) {

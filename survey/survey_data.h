@@ -9,25 +9,63 @@
 
 namespace campelo {
 
+// The vote scale: integers lo..hi (the paper's 0..10).
+struct VoteScale {
+  int lo = 0, hi = 10;
+  std::string Text() const { return std::to_string(lo) + ".." + std::to_string(hi); }
+  bool operator==(const VoteScale&) const = default;
+};
+
 struct VoteTable {
   std::string path;
   std::vector<std::string> subjects;  // one per row, unique
-  std::vector<int> questions;         // question numbers, from "q1"/"1" headers
+  std::vector<int> questions;         // question numbers, ascending for long files
   std::vector<std::vector<std::optional<int>>>
-      votes;  // [subject][question], 0..10; nullopt = blank
+      votes;  // [subject][question], in scale; nullopt = blank
+  VoteScale scale;
+  std::vector<std::string> ignored_columns;  // wide files: columns neither subject nor question
 };
 
-// Errors name the file, the row (line) and the column: a vote out of 0..10 or not an integer,
-// a duplicate subject, a header that is not a question.
-VoteTable LoadVotes(const std::string& path);
+// How a votes file is laid out:
+//  - wide: one row per subject, one column per question (q1, Q1, 1, "Q1. text…", a question's
+//    text from the questions file, or mapped); other columns (a Forms export's Timestamp) are
+//    ignored with a warning;
+//  - long: one row per vote, columns subject, question (a number, qN or a question's text) and
+//    vote;
+//  - auto: long when the header has subject, question and vote columns, else wide.
+enum class VoteLayout { kAuto, kWide, kLong };
+VoteLayout ParseVoteLayout(const std::string& text);  // "auto" | "wide" | "long"
+
+struct VoteReadOptions {
+  VoteLayout layout = VoteLayout::kAuto;
+  // Role → the header of the column that plays it: "subject", "question", "vote" (long) or
+  // "q7" (wide: that column holds question 7). A header "#3" means the third column.
+  std::map<std::string, std::string> columns;
+  VoteScale scale;
+  std::map<int, std::string> question_texts;  // question → its text (the questions file's)
+};
+
+// "ROLE=HEADER" → (role, header); InputError naming --columns otherwise.
+std::pair<std::string, std::string> ParseColumnMapping(const std::string& text);
+
+// Errors name the file, the row (line) and the column: a vote outside the scale or not an
+// integer, a duplicate subject (or a duplicate vote in a long file), no question column.
+VoteTable LoadVotes(const std::string& path, const VoteReadOptions& options = {});
 
 struct QuestionInfo {
   int question = 0;
   std::string characteristic, scope, render, drawing;
-  std::string expected;  // H, MH, M, ML or L (Tables 1–2)
+  std::string expected;   // H, MH, M, ML or L (Tables 1–2); empty: no expected level
+  std::string text = "";  // the question as asked (matches a form export's header)
 };
 
-// Every voted question must be described; an unknown expected class is an error.
+// The questions file by question number. Columns: question (required), expected, characteristic,
+// scope, render, drawing, text (each optional; a blank expected means none).
+std::map<int, QuestionInfo> LoadQuestionTable(const std::string& path);
+// One per voted question. Every voted question must be in the table, unless questions_path is
+// empty (no questions file: numbers only).
+std::vector<QuestionInfo> QuestionsFor(const std::map<int, QuestionInfo>& table,
+                                       const std::string& questions_path, const VoteTable& votes);
 std::vector<QuestionInfo> LoadQuestions(const std::string& path, const VoteTable& votes);
 
 struct PublishedRow {

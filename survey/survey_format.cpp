@@ -67,27 +67,32 @@ json ReportToJson(const SurveyReport& r) {
     icc[name] = Number(v.value);
     icc_tests[name] = {{"F", Number(v.f)}, {"df1", v.df1}, {"df2", v.df2}, {"p", Number(v.p)}};
   }
-  json out{{"questions", questions},
-           {"subjects", subjects},
-           {"reliability",
-            {{"complete_subjects", rel.complete_subjects},
-             {"complete_subject_names", rel.complete_subject_names},
-             {"cronbach_alpha", Number(rel.cronbach_alpha)},
-             {"icc", icc},
-             {"icc_tests", icc_tests},
-             {"friedman",
-              {{"statistic", Number(rel.friedman.statistic)},
-               {"df", Number(rel.friedman.df)},
-               {"p", Number(rel.friedman.p)}}},
-             {"control_pair",
-              {{"questions", {r.options.control_pair.first, r.options.control_pair.second}},
-               {"pairs", rel.control_pairs},
-               {"mean_difference", Number(rel.control_mean_difference)},
-               {"t", Number(rel.control_t)},
-               {"p", Number(rel.control_p)},
-               {"inconsistent_subjects", rel.control_inconsistent}}}}},
-           {"counts", r.counts},
-           {"thresholds", {{"low", r.options.low}, {"high", r.options.high}}}};
+  json out{
+      {"questions", questions},
+      {"subjects", subjects},
+      {"reliability",
+       {{"complete_subjects", rel.complete_subjects},
+        {"complete_subject_names", rel.complete_subject_names},
+        {"cronbach_alpha", Number(rel.cronbach_alpha)},
+        {"icc", icc},
+        {"icc_tests", icc_tests},
+        {"friedman",
+         {{"statistic", Number(rel.friedman.statistic)},
+          {"df", Number(rel.friedman.df)},
+          {"p", Number(rel.friedman.p)}}},
+        {"control_pair",
+         rel.control_note.empty()
+             ? json{{"questions", {r.options.control_pair->first, r.options.control_pair->second}},
+                    {"pairs", rel.control_pairs},
+                    {"mean_difference", Number(rel.control_mean_difference)},
+                    {"t", Number(rel.control_t)},
+                    {"p", Number(rel.control_p)},
+                    {"inconsistent_subjects", rel.control_inconsistent}}
+             : json{{"note", rel.control_note}}}}},
+      {"counts", r.counts},
+      {"scale", {r.votes.scale.lo, r.votes.scale.hi}},
+      {"thresholds", {{"low", r.options.low}, {"high", r.options.high}}}};
+  if (!r.votes.ignored_columns.empty()) out["ignored_columns"] = r.votes.ignored_columns;
   if (!r.audit.is_null()) out["audit"] = r.audit;
   return out;
 }
@@ -126,8 +131,10 @@ std::string SubjectsCsv(const SurveyReport& r) {
 std::string ReportToMarkdown(const SurveyReport& r) {
   std::ostringstream md;
   md << "# Questionnaire report\n\n";
-  md << "Classes: H mean > " << Fixed(r.options.high, 2) << ", L mean < " << Fixed(r.options.low, 2)
-     << ", M otherwise; *undetermined* when the 95% t interval straddles a boundary.\n\n";
+  md << "Votes " << r.votes.scale.Text() << ". Classes: H mean > " << Fixed(r.options.high, 2)
+     << ", L mean < " << Fixed(r.options.low, 2)
+     << ", M otherwise; *undetermined* when the 95% t interval straddles a boundary. A question "
+        "with no expected level gets a class but no code.\n\n";
   md << "## Per question (Table 4, Table 6)\n\n";
   md << "| question | n | mean | sd | 95% t interval | bootstrap 95% | class | expected | code |";
   const bool published = !r.audit.is_null();
@@ -170,10 +177,19 @@ std::string ReportToMarkdown(const SurveyReport& r) {
   else
     md << "- Friedman: not computable (it needs a subject who answered every question, and "
           "votes not all tied within each subject)\n";
-  md << "- Control pair Q" << r.options.control_pair.first << " vs Q"
-     << r.options.control_pair.second << ": " << rel.control_pairs << " subjects, mean difference "
-     << Fixed(rel.control_mean_difference) << " (paired t " << Fixed(rel.control_t, 2) << ", p "
-     << Fixed(rel.control_p, 4) << "), " << rel.control_inconsistent << " differ by 3 or more\n";
+  if (!rel.control_note.empty()) {
+    md << "- " << rel.control_note << "\n";
+  } else {
+    md << "- Control pair Q" << r.options.control_pair->first << " vs Q"
+       << r.options.control_pair->second << ": " << rel.control_pairs
+       << " subjects, mean difference " << Fixed(rel.control_mean_difference);
+    if (rel.control_pairs >= 2)
+      md << " (paired t " << Fixed(rel.control_t, 2) << ", p " << Fixed(rel.control_p, 4) << ")";
+    else
+      md << " (too few subjects answered both for a test)";
+    md << ", " << rel.control_inconsistent << " differ by "
+       << Fixed(0.3 * (r.votes.scale.hi - r.votes.scale.lo), 1) << " or more\n";
+  }
   if (published) {
     const json& a = r.audit;
     md << "\n## Audit of the published tables\n\n";

@@ -1,5 +1,6 @@
 // Figures of the survey report (per-question means with intervals and class thresholds, and a
 // heatmap of the votes) and the report folder.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -23,10 +24,15 @@ PlotCanvas IntervalPlot(const SurveyReport& r) {
   const float left = 60, right = 20, top = 40, bottom = 50, step = 28;
   const float width = left + right + step * n, height = 380;
   PlotCanvas c{int(width), int(height)};
-  auto y_of = [&](double v) { return float(top + (height - top - bottom) * (1.0 - v / 10.0)); };
+  const VoteScale& scale = r.votes.scale;
+  const double range = scale.hi - scale.lo;
+  auto y_of = [&](double v) {
+    return float(top + (height - top - bottom) * (1.0 - (v - scale.lo) / range));
+  };
+  const int tick = std::max(1, int(std::ceil(range / 5.0)));
   c.Text({left, 24},
          "Mean vote per question, 95% t interval (thin: bootstrap); dashed: class thresholds", 13);
-  for (int v = 0; v <= 10; v += 2) {
+  for (int v = scale.lo; v <= scale.hi; v += tick) {
     c.Line({left - 4, y_of(v)}, {width - right, y_of(v)}, glm::vec3(0.9f));
     c.Text({left - 8, y_of(v) + 4}, std::to_string(v), 11, 1.0f);
   }
@@ -55,6 +61,7 @@ PlotCanvas IntervalPlot(const SurveyReport& r) {
 
 PlotCanvas Heatmap(const SurveyReport& r) {
   const VoteTable& v = r.votes;
+  const int range = v.scale.hi - v.scale.lo;
   const float cell = 22, left = 60, top = 40;
   const float width = left + cell * v.questions.size() + 90,
               height = top + cell * v.subjects.size() + 40;
@@ -72,7 +79,7 @@ PlotCanvas Heatmap(const SurveyReport& r) {
         c.Rect(origin, {cell - 1, cell - 1}, glm::vec3(1.0f));
         continue;
       }
-      const float t = float(*v.votes[i][j]) / 10.0f;  // sepia (0) to blue (10)
+      const float t = float(*v.votes[i][j] - v.scale.lo) / float(range);  // sepia (low) to blue
       const glm::vec3 color =
           glm::mix(glm::vec3(0.55f, 0.35f, 0.20f), glm::vec3(0.20f, 0.40f, 0.75f), t) * 0.6f +
           glm::vec3(0.4f) * (1.0f - std::abs(t - 0.5f) * 2.0f) * 0.6f;
@@ -82,13 +89,15 @@ PlotCanvas Heatmap(const SurveyReport& r) {
     }
   }
   const float lx = left + cell * v.questions.size() + 20;
-  for (int k = 0; k <= 10; ++k) {
-    const float t = k / 10.0f;
+  const int steps = std::min(range, 10);
+  for (int k = 0; k <= steps; ++k) {
+    const float t = float(k) / float(steps);
+    const int value = v.scale.lo + int(std::lround(t * range));
     const glm::vec3 color =
         glm::mix(glm::vec3(0.55f, 0.35f, 0.20f), glm::vec3(0.20f, 0.40f, 0.75f), t) * 0.6f +
         glm::vec3(0.4f) * (1.0f - std::abs(t - 0.5f) * 2.0f) * 0.6f;
-    c.Rect({lx, top + cell * (10 - k) * 0.9f}, {16, cell * 0.9f - 1}, color);
-    c.Text({lx + 22, top + cell * (10 - k) * 0.9f + 13}, std::to_string(k), 10);
+    c.Rect({lx, top + cell * (steps - k) * 0.9f}, {16, cell * 0.9f - 1}, color);
+    c.Text({lx + 22, top + cell * (steps - k) * 0.9f + 13}, std::to_string(value), 10);
   }
   return c;
 }

@@ -14,13 +14,24 @@ std::string Classify(double mean, double low, double high) {
   return "M";
 }
 
+std::pair<double, double> DefaultThresholds(const VoteScale& scale) {
+  const double range = scale.hi - scale.lo;
+  return {scale.lo + 0.45 * range, scale.lo + 0.6 * range};
+}
+
 bool SurveyOptions::IsValid(std::string* why, bool need_paths) const {
-  if (need_paths && (votes_path.empty() || questions_path.empty())) {
-    *why = "survey.votes_path and survey.questions_path are both needed";
+  if (need_paths && votes_path.empty()) {
+    *why = "survey.votes_path is needed";
     return false;
   }
-  if (!(low < high) || low < 0 || high > 10) {
-    *why = "survey.thresholds must be LOW,HIGH with 0 <= LOW < HIGH <= 10";
+  const VoteScale& s = read.scale;
+  if (!(s.lo < s.hi)) {
+    *why = "--scale must be LO..HI with LO < HI";
+    return false;
+  }
+  if (!(low < high) || low < s.lo || high > s.hi) {
+    *why = "--thresholds must be LOW,HIGH with " + std::to_string(s.lo) +
+           " <= LOW < HIGH <= " + std::to_string(s.hi) + " (the vote scale)";
     return false;
   }
   if (bootstrap_resamples < 100) {
@@ -69,16 +80,28 @@ void AnalyzeQuestions(const SurveyOptions& o, const std::vector<QuestionInfo>& i
     // Straddling: the interval holds values of two classes (boundaries as Table 6 states them).
     q.undetermined = answers.size() < 2 || (q.ci95_low < o.low && q.ci95_high >= o.low) ||
                      (q.ci95_low <= o.high && q.ci95_high > o.high);
-    q.code = rules.Code(q.expected, q.cls);
-    ++report->counts[q.code];
+    if (!q.expected.empty()) {  // no expected level: statistics only, no classification code
+      q.code = rules.Code(q.expected, q.cls);
+      ++report->counts[q.code];
+    }
     report->questions.push_back(q);
   }
 }
 
 void AnalyzeSubjects(const SurveyOptions& o, SurveyReport* report) {
   const VoteTable& v = report->votes;
-  const int c1 = QuestionIndex(v, o.control_pair.first),
-            c2 = QuestionIndex(v, o.control_pair.second);
+  const int c1 = o.control_pair ? QuestionIndex(v, o.control_pair->first) : -1,
+            c2 = o.control_pair ? QuestionIndex(v, o.control_pair->second) : -1;
+  const double inconsistent_at = 0.3 * (v.scale.hi - v.scale.lo);
+  if (!o.control_pair) {
+    report->reliability.control_note = "no control pair (--control none)";
+  } else if (c1 < 0 || c2 < 0) {
+    report->reliability.control_note =
+        "control pair Q" + std::to_string(o.control_pair->first) + " vs Q" +
+        std::to_string(o.control_pair->second) + " left out: Q" +
+        std::to_string(c1 < 0 ? o.control_pair->first : o.control_pair->second) +
+        " is not in this survey (set the pair with --control A,B)";
+  }
   std::vector<double> means;
   for (size_t i = 0; i < v.subjects.size(); ++i) {
     SubjectResult s;
@@ -107,7 +130,7 @@ void AnalyzeSubjects(const SurveyOptions& o, SurveyReport* report) {
     s.straight_lining = s.n >= 5 && double(mode_count) >= 0.8 * double(s.n);
     if (c1 >= 0 && c2 >= 0 && v.votes[i][c1] && v.votes[i][c2]) {
       s.control_difference = double(*v.votes[i][c1] - *v.votes[i][c2]);
-      s.inconsistent = std::abs(*s.control_difference) >= 3.0;
+      s.inconsistent = std::abs(*s.control_difference) >= inconsistent_at;
     }
     if (!answers.empty()) means.push_back(s.mean);
     report->subjects.push_back(s);
@@ -271,8 +294,13 @@ SurveyReport AnalyzeSurvey(const SurveyOptions& o) {
   std::string why;
   if (!o.IsValid(&why)) throw InputError(why);
   SurveyInputs in;
-  in.votes = LoadVotes(o.votes_path);
-  in.questions = LoadQuestions(o.questions_path, in.votes);
+  const std::map<int, QuestionInfo> table = o.questions_path.empty()
+                                                ? std::map<int, QuestionInfo>{}
+                                                : LoadQuestionTable(o.questions_path);
+  VoteReadOptions read = o.read;
+  for (const auto& [q, info] : table) read.question_texts[q] = info.text;
+  in.votes = LoadVotes(o.votes_path, read);
+  in.questions = QuestionsFor(table, o.questions_path, in.votes);
   in.rules = o.rules_path.empty() ? RuleTable::Default() : RuleTable::Load(o.rules_path);
   if (!o.published_path.empty()) {
     in.published = LoadPublished(o.published_path);

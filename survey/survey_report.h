@@ -16,17 +16,26 @@
 namespace campelo {
 
 struct SurveyOptions {
-  std::string votes_path, questions_path;
+  std::string votes_path;
+  std::string questions_path;           // optional: without it, statistics only (no expected)
+  VoteReadOptions read;                 // layout, column mapping, vote scale
   std::string published_path;           // optional: the paper's Tables 4 and 6
   std::string published_subjects_path;  // optional: the paper's Table 5
   std::string rules_path;               // optional: expected,class,code
-  double low = 4.5, high = 6.0;         // L: mean < low; H: mean > high; M otherwise (Table 6)
+  // L: mean < low; H: mean > high; M otherwise (Table 6, on the 0..10 scale). For another
+  // scale, DefaultThresholds places them at the same fractions of it.
+  double low = 4.5, high = 6.0;
   int bootstrap_resamples = 10000;
   uint64_t seed = 2011;
-  std::pair<int, int> control_pair{5, 11};  // the paper's control questions
-  // need_paths: the votes and questions files must be named (false for in-memory inputs).
+  // The paper's control questions (one pair asked twice); none: no control pair. A pair whose
+  // questions are not in the survey is left out of the report, with a note.
+  std::optional<std::pair<int, int>> control_pair = std::pair{5, 11};
+  // need_paths: the votes file must be named (false for in-memory inputs).
   bool IsValid(std::string* why, bool need_paths = true) const;
 };
+
+// The paper's thresholds 4.5 and 6 on 0..10, as the same fractions of another scale.
+std::pair<double, double> DefaultThresholds(const VoteScale& scale);
 
 struct QuestionResult {
   int question = 0;
@@ -49,7 +58,7 @@ struct SubjectResult {
   bool straight_lining = false;  // ≥ 80% of the answers share one value
   bool outlier = false;          // agreement < 0, or mean more than 3.5 robust z from the others
   std::optional<double> control_difference;  // vote(control.first) - vote(control.second)
-  bool inconsistent = false;                 // |control difference| ≥ 3
+  bool inconsistent = false;  // |control difference| ≥ 3 on 0..10 (30% of another scale)
   std::optional<double> published_mean;
 };
 
@@ -61,6 +70,7 @@ struct ReliabilityResult {
   FriedmanResult friedman;
   double control_mean_difference = 0, control_t = 0, control_p = 0;
   size_t control_pairs = 0, control_inconsistent = 0;
+  std::string control_note;  // non-empty: why there is no control-pair result
 };
 
 struct SurveyReport {

@@ -136,6 +136,22 @@ fi
 printf 'subject,q1,q2\nA,5,11\n' >"$tmp/votes_bad.csv"
 printf 'question,expected\n1,H\n2,M\n' >"$tmp/questions.csv"
 expect_error "survey vote of 11" "column 'q2': vote 11 is outside 0..10" "$tmp/survey_bad" -- survey report "$tmp/votes_bad.csv" --questions "$tmp/questions.csv" --out "$tmp/survey_bad"
+# Survey layouts: a form export (Timestamp, question texts as headers), long format, a 1..7
+# scale, no questions file; a control pair the survey lacks is left out, not given p 0.
+printf 'question,expected,text\n1,H,Are the lines alike?\n2,M,Is the light alike?\n' >"$tmp/questions_text.csv"
+printf 'Timestamp,subject,Is the light alike?,Are the lines alike?\n2026-12-01,ana,3,6\n2026-12-02,rui,4,7\n' >"$tmp/votes_form.csv"
+"$campelo" survey report "$tmp/votes_form.csv" --questions "$tmp/questions_text.csv" --bootstrap 100 --format json >"$tmp/form.json" 2>"$tmp/form_err.txt"
+check "survey reads a form export" grep -q '"mean": 6.5' "$tmp/form.json"
+check "survey warns about the ignored Timestamp" grep -q "ignored column 'Timestamp'" "$tmp/form_err.txt"
+check "survey leaves out a control pair it does not have" grep -q 'Q5 vs Q11 left out: Q5 is not in this survey' "$tmp/form.json"
+printf 'subject,question,vote\nana,1,6\nana,2,3\nrui,1,7\nrui,2,4\n' >"$tmp/votes_long.csv"
+"$campelo" survey report "$tmp/votes_long.csv" --questions "$tmp/questions_text.csv" --bootstrap 100 --control 1,2 --format csv >"$tmp/long.csv"
+check "survey reads long format" grep -q "^1,2,6.5000" "$tmp/long.csv"
+printf 'subject,q1,q2\nana,7,1\nrui,6,2\n' >"$tmp/votes_7.csv"
+"$campelo" survey report "$tmp/votes_7.csv" --scale 1..7 --control none --bootstrap 100 --format md >"$tmp/seven.md"
+check "survey on a 1..7 scale without a questions file" grep -q 'Votes 1..7' "$tmp/seven.md"
+expect_error "survey vote outside --scale" "vote 11 is outside 1..7" "$tmp/survey_bad7" -- survey report "$tmp/votes_bad.csv" --scale 1..7 --report "$tmp/survey_bad7"
+expect_error "survey --columns of an absent header" "no column has that header" "$tmp/survey_badcol" -- survey report "$tmp/votes_long.csv" --columns vote=score --report "$tmp/survey_badcol"
 if [ -f "$shared/data/survey/votes.csv" ]; then
   s="$shared/data/survey"
   "$campelo" survey report "$s/votes.csv" --questions "$s/questions.csv" --published "$s/published_tables.csv" \

@@ -174,11 +174,126 @@ TEST_F(SurveyEdgeCases, BadVotesNameRowAndColumn) {
       std::string::npos);
   EXPECT_NE(ErrorOf("subject,q1,q2,q3\nA,5,6,7\nA,1,2,3\n").find("duplicate subject 'A'"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("subject,q1,q2,q9\nA,5,6,7\n").find("column 'q9': unknown question"),
+  EXPECT_NE(ErrorOf("subject,q1,q2,q9\nA,5,6,7\n").find("question 9: unknown question"),
             std::string::npos);
   EXPECT_NE(ErrorOf("subject,q1,q2,q3\nA,5,6\n").find("line 2: 3 fields, but the header has 4"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("subject,q1,q2,color\nA,5,6,7\n").find("is not a question"), std::string::npos);
+  EXPECT_NE(ErrorOf("subject,colour,size\nA,5,6\n").find("no column is a question"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("subject,q1,Q1\nA,5,6\n").find("question 1 has two columns"),
+            std::string::npos);
+}
+
+// The layouts people export: a form tool's (Timestamp first, the questions' texts as headers),
+// long format, another scale, no questions file, no expected levels, a control pair that the
+// survey does not have.
+class SurveyLayouts : public ::testing::Test {
+ protected:
+  SurveyReport Run(const std::string& votes, SurveyOptions o, const std::string& questions = "") {
+    testing::WriteFile(dir_.File("v.csv"), votes);
+    o.votes_path = dir_.File("v.csv");
+    if (!questions.empty()) {
+      testing::WriteFile(dir_.File("q.csv"), questions);
+      o.questions_path = dir_.File("q.csv");
+    }
+    o.bootstrap_resamples = 200;
+    return AnalyzeSurvey(o);
+  }
+  testing::TempDir dir_;
+};
+
+TEST_F(SurveyLayouts, AFormExportWithATimestampAndTheQuestionTextsAsHeaders) {
+  const std::string questions =
+      "question,characteristic,expected,text\n1,lines,H,\"How alike are the lines?\"\n"
+      "2,illumination,M,\"How alike is the light, overall?\"\n";
+  std::vector<std::string> warnings;
+  const WarningSink previous = SetWarningSink([&](const std::string& w) { warnings.push_back(w); });
+  const SurveyReport r =
+      Run("Timestamp,subject,\"How alike is the light, overall?\",How alike are the lines?\n"
+          "2026/12/01 10:00,ana,4,8\n2026/12/01 10:05,rui,6,9\n",
+          SurveyOptions{}, questions);
+  SetWarningSink(previous);
+  ASSERT_EQ(r.questions.size(), 2u);
+  EXPECT_EQ(r.votes.questions, (std::vector<int>{2, 1}));  // by the header's text
+  EXPECT_DOUBLE_EQ(r.questions[0].mean, 5.0);              // question 2
+  EXPECT_DOUBLE_EQ(r.questions[1].mean, 8.5);              // question 1
+  EXPECT_EQ(r.votes.ignored_columns, (std::vector<std::string>{"Timestamp"}));
+  ASSERT_FALSE(warnings.empty());
+  EXPECT_NE(warnings[0].find("ignored column 'Timestamp'"), std::string::npos);
+  // Form headers that start with the number count too: "Q1. …", "Question 2".
+  const SurveyReport numbered =
+      Run("Timestamp,subject,Q1. the lines,Question 2\nt,ana,4,8\n", SurveyOptions{});
+  EXPECT_EQ(numbered.votes.questions, (std::vector<int>{1, 2}));
+}
+
+TEST_F(SurveyLayouts, LongFormatGivesTheSameReportAsWide) {
+  const SurveyReport wide = Run("subject,q1,q2\nana,4,8\nrui,6,\nzé,7,9\n", SurveyOptions{});
+  const SurveyReport long_ =
+      Run("subject,question,vote\nana,1,4\nana,q2,8\nrui,1,6\nzé,2,9\nzé,1,7\n", SurveyOptions{});
+  EXPECT_EQ(long_.votes.subjects, wide.votes.subjects);
+  EXPECT_EQ(long_.votes.questions, wide.votes.questions);
+  EXPECT_EQ(long_.votes.votes, wide.votes.votes);
+  EXPECT_DOUBLE_EQ(long_.questions[1].mean, wide.questions[1].mean);
+  // A second vote by one subject on one question is an error naming its line.
+  testing::WriteFile(dir_.File("dup.csv"), "subject,question,vote\nana,1,4\nana,1,5\n");
+  try {
+    LoadVotes(dir_.File("dup.csv"));
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("already voted on question 1"), std::string::npos);
+  }
+  // Columns mapped by --columns: other names, or by position.
+  SurveyOptions mapped;
+  mapped.read.layout = VoteLayout::kLong;
+  mapped.read.columns = {{"subject", "who"}, {"question", "#3"}, {"vote", "score"}};
+  const SurveyReport m = Run("who,score,item\nana,4,1\nana,8,2\nrui,6,1\nzé,9,2\nzé,7,1\n", mapped);
+  EXPECT_EQ(m.votes.votes, wide.votes.votes);
+}
+
+TEST_F(SurveyLayouts, AnotherScaleNoQuestionsFileAndNoExpectedLevels) {
+  SurveyOptions o;
+  o.read.scale = {1, 7};
+  std::tie(o.low, o.high) = DefaultThresholds(o.read.scale);
+  EXPECT_DOUBLE_EQ(o.low, 1 + 0.45 * 6);
+  EXPECT_DOUBLE_EQ(o.high, 1 + 0.6 * 6);
+  const SurveyReport r = Run("subject,q1,q2\nana,7,1\nrui,6,2\nzé,7,1\n", o);
+  EXPECT_EQ(r.questions[0].cls, "H");
+  EXPECT_EQ(r.questions[1].cls, "L");
+  EXPECT_TRUE(r.questions[0].code.empty());  // no expected level: no code, nothing counted
+  EXPECT_EQ(r.counts.at("x") + r.counts.at("xx") + r.counts.at("x-") + r.counts.at("n"), 0);
+  EXPECT_EQ(ReportToJson(r)["scale"], nlohmann::json({1, 7}));
+  // 0 is outside 1..7.
+  testing::WriteFile(dir_.File("zero.csv"), "subject,q1\nana,0\n");
+  VoteReadOptions read;
+  read.scale = {1, 7};
+  try {
+    LoadVotes(dir_.File("zero.csv"), read);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("vote 0 is outside 1..7"), std::string::npos);
+  }
+  // A questions file with a blank expected level is statistics only for that question.
+  const SurveyReport partial =
+      Run("subject,q1,q2\nana,7,1\nrui,6,2\n", SurveyOptions{}, "question,expected\n1,H\n2,\n");
+  EXPECT_EQ(partial.questions[0].code, "x");
+  EXPECT_TRUE(partial.questions[1].code.empty());
+}
+
+TEST_F(SurveyLayouts, AControlPairTheSurveyDoesNotHaveIsLeftOutWithANote) {
+  const SurveyReport r =
+      Run("subject,q1,q2,q3,q4,q5\nana,7,1,3,4,5\nrui,6,2,3,4,5\n", SurveyOptions{});
+  EXPECT_EQ(r.reliability.control_pairs, 0u);
+  EXPECT_NE(r.reliability.control_note.find("Q11 is not in this survey"), std::string::npos);
+  const std::string md = ReportToMarkdown(r);
+  EXPECT_EQ(md.find("p 0.0000"), std::string::npos);
+  EXPECT_NE(md.find("left out"), std::string::npos);
+  EXPECT_TRUE(ReportToJson(r)["reliability"]["control_pair"].contains("note"));
+  SurveyOptions pair;
+  pair.control_pair = std::pair{1, 2};
+  const SurveyReport p = Run("subject,q1,q2\nana,7,1\nrui,6,2\nzé,5,5\n", pair);
+  EXPECT_EQ(p.reliability.control_pairs, 3u);
+  EXPECT_EQ(p.reliability.control_inconsistent, 2u);  // differences 6 and 4 ≥ 3
 }
 
 TEST(SurveyReliability, KnownSmallCase) {

@@ -1,6 +1,6 @@
 votes = pd.read_csv(REPORT + 'votes.csv', index_col='subject')
 fig, ax = plt.subplots(figsize=(11, 6))
-im = ax.imshow(votes.values, cmap='BrBG', vmin=0, vmax=10, aspect='auto')
+im = ax.imshow(votes.values, cmap='BrBG', vmin={SCALE_LO}, vmax={SCALE_HI}, aspect='auto')
 ax.set_xticks(range(votes.shape[1])); ax.set_xticklabels([c[1:] for c in votes.columns])
 ax.set_yticks(range(votes.shape[0])); ax.set_yticklabels(votes.index)
 fig.colorbar(im)
