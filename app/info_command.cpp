@@ -12,19 +12,27 @@ Action AddInfoCommand(CLI::App& app) {
   struct Options {
     std::string mesh;
     bool json = false;
+    float weld = 1e-6f;
   };
   auto options = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("info", "Print a mesh's counts, topology and bounding box");
   sub->add_option("MESH", options->mesh, "mesh file (.ply, .obj, .stl)")->required();
   sub->add_flag("--json", options->json, "print JSON");
+  sub->add_option("--weld", options->weld,
+                  "weld vertices closer than this fraction of the mesh's size (0: exact "
+                  "duplicates only, -1: none)")
+      ->capture_default_str();
   return [sub, options]() {
-    const Mesh mesh = LoadMesh(options->mesh);
+    MeshLoadOptions load;
+    load.weld_tolerance = options->weld;
+    const Mesh mesh = LoadMesh(options->mesh, load);
     const MeshStats s = ComputeMeshStats(mesh);
     if (options->json) {
       nlohmann::json j{{"file", options->mesh},
                        {"vertices", s.vertices},
                        {"triangles", s.triangles},
                        {"degenerate_dropped", s.degenerate_dropped},
+                       {"welded_vertices", s.welded_vertices},
                        {"edges", s.edges},
                        {"border_edges", s.border_edges},
                        {"non_manifold_edges", s.non_manifold_edges},
@@ -37,6 +45,7 @@ Action AddInfoCommand(CLI::App& app) {
                 << "  vertices            " << s.vertices << "\n"
                 << "  triangles           " << s.triangles << "\n"
                 << "  degenerate dropped  " << s.degenerate_dropped << "\n"
+                << "  welded vertices     " << s.welded_vertices << "\n"
                 << "  edges               " << s.edges << "\n"
                 << "  border edges        " << s.border_edges << "\n"
                 << "  non-manifold edges  " << s.non_manifold_edges << "\n"

@@ -49,6 +49,10 @@ Action AddRenderCommand(CLI::App& app) {
       "direction toward the light x,y,z in the camera frame (x right, y up, z to the viewer)");
   sub->add_option("--seed", f->seed,
                   "the sheet's random seed (paper.seed): another piece of paper");
+  sub->add_option("--weld", f->job.load.weld_tolerance,
+                  "weld vertices closer than this fraction of the mesh's size, so that patch "
+                  "seams are not drawn as borders (0: exact duplicates only, -1: none)")
+      ->capture_default_str();
   auto* quiet = sub->add_flag("-q,--quiet", f->quiet, "print nothing but warnings and errors");
   sub->add_flag("--json", f->json, "print the summary (times, counts, files written) as JSON")
       ->excludes(quiet);

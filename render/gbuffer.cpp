@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "render/crease_normals.h"
+
 namespace campelo {
 
 GBuffer RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera,
@@ -18,7 +20,6 @@ GBuffer RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& cam
 
 void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera,
                    float smooth_angle_deg, std::vector<RayHit>* hit_buffer, GBuffer* out) {
-  const float cos_smooth = std::cos(glm::radians(smooth_angle_deg));
   GBuffer& g = *out;
   g.width = camera.width;
   g.height = camera.height;
@@ -30,7 +31,7 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
   g.position.resize(n);
   g.prim.resize(n);
   g.coverage.resize(n);
-  const auto& vertex_normals = mesh.VertexNormals();
+  const CreaseNormals& creases = mesh.Creases(smooth_angle_deg);
   const auto& face_normals = mesh.FaceNormals();
   const CameraFrame frame = camera.Frame();
   const glm::vec3 forward = frame.forward;
@@ -46,16 +47,10 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
         continue;
       }
       const Ray ray = frame.PrimaryRay(float(x) + 0.5f, float(y) + 0.5f);
-      const glm::uvec3 t = mesh.triangles[hit.prim];
-      // Auto-smooth: a corner whose vertex normal strays past the crease angle from its face
-      // normal (the corner of a box) uses the face normal, so hard edges stay hard.
-      const glm::vec3 fn = face_normals[hit.prim];
-      auto corner = [&](uint32_t v) {
-        const glm::vec3& vn = vertex_normals[v];
-        return glm::dot(vn, fn) >= cos_smooth ? vn : fn;
-      };
-      glm::vec3 n =
-          (1.0f - hit.u - hit.v) * corner(t.x) + hit.u * corner(t.y) + hit.v * corner(t.z);
+      // Auto-smooth: faces meeting at more than the crease angle (a box's edge, a CAD rim)
+      // are not averaged together, so hard edges stay hard and their faces flat.
+      glm::vec3 n = (1.0f - hit.u - hit.v) * creases.Corner(hit.prim, 0) +
+                    hit.u * creases.Corner(hit.prim, 1) + hit.v * creases.Corner(hit.prim, 2);
       n = glm::length(n) > 1e-12f ? glm::normalize(n) : face_normals[hit.prim];
       // Seen from behind (open meshes): shade the side that faces the viewer.
       if (glm::dot(face_normals[hit.prim], ray.direction) > 0.0f) n = -n;

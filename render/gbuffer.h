@@ -23,7 +23,8 @@ struct GBuffer {
   bool Covered(int x, int y) const { return prim[Index(x, y)] != kNoFace; }
 };
 
-// smooth_angle_deg: vertex normals further than this from a face's normal are replaced by it.
+// smooth_angle_deg: faces meeting at more than this angle are not smoothed together (the crease
+// angle of render/crease_normals.h).
 // hits: scratch reused between frames; out: written in full (its buffers are reused).
 void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera,
                    float smooth_angle_deg, std::vector<RayHit>* hits, GBuffer* out);

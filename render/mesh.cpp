@@ -2,12 +2,15 @@
 
 #include <algorithm>
 
+#include "render/crease_normals.h"
+
 namespace campelo {
 
 Mesh& Mesh::operator=(const Mesh& other) {
   positions = other.positions;
   triangles = other.triangles;
   degenerate_dropped = other.degenerate_dropped;
+  welded_vertices = other.welded_vertices;
   InvalidateDerived();
   return *this;
 }
@@ -56,6 +59,13 @@ const std::vector<glm::vec3>& Mesh::VertexNormals() const {
     }
   });
   return derived_->vertex_normals;
+}
+
+const CreaseNormals& Mesh::Creases(float crease_angle_deg) const {
+  std::lock_guard<std::mutex> lock(derived_->creases_mutex);
+  if (!derived_->creases || derived_->creases->crease_angle_deg() != crease_angle_deg)
+    derived_->creases = std::make_shared<CreaseNormals>(*this, crease_angle_deg);
+  return *derived_->creases;
 }
 
 const EdgeTopology& Mesh::Edges() const {

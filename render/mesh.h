@@ -20,6 +20,8 @@ inline constexpr float kMinWorldExtent = 1e-6f;
 
 inline constexpr uint32_t kNoFace = 0xffffffffu;
 
+class CreaseNormals;
+
 // An undirected mesh edge and the (up to two) triangles that share it.
 struct MeshEdge {
   uint32_t v0 = 0, v1 = 0;    // vertex indices, v0 < v1
@@ -46,12 +48,14 @@ class Mesh {
   std::vector<glm::vec3> positions;   // world units, as stored in the file
   std::vector<glm::uvec3> triangles;  // counter-clockwise = front (right-handed)
   size_t degenerate_dropped = 0;      // triangles with a repeated vertex, dropped on load
+  size_t welded_vertices = 0;         // coincident vertices merged on load (render/mesh_weld.h)
 
   Mesh() = default;
   Mesh(const Mesh& other)
       : positions(other.positions),
         triangles(other.triangles),
-        degenerate_dropped(other.degenerate_dropped) {}
+        degenerate_dropped(other.degenerate_dropped),
+        welded_vertices(other.welded_vertices) {}
   Mesh& operator=(const Mesh& other);
   Mesh(Mesh&&) = default;
   Mesh& operator=(Mesh&&) = default;
@@ -63,6 +67,9 @@ class Mesh {
   // Area-weighted unit vertex normals, one per position.
   const std::vector<glm::vec3>& VertexNormals() const;
   const EdgeTopology& Edges() const;
+  // Shading normals with hard edges past `crease_angle_deg` (render/crease_normals.h); built
+  // on first use and kept until the angle changes.
+  const CreaseNormals& Creases(float crease_angle_deg) const;
   const Bounds3& Bounds() const;
 
   void InvalidateDerived() { derived_ = std::make_unique<Derived>(); }
@@ -74,6 +81,8 @@ class Mesh {
     std::vector<glm::vec3> face_normals, vertex_normals;
     std::vector<float> face_areas;
     EdgeTopology edges;
+    std::mutex creases_mutex;
+    std::shared_ptr<const CreaseNormals> creases;
   };
   std::unique_ptr<Derived> derived_ = std::make_unique<Derived>();
 };

@@ -1,12 +1,18 @@
 #include "render/mesh_io.h"
 
+#include <glm/gtx/component_wise.hpp>
+
 #include "core/error.h"
 #include "core/file_util.h"
+#include "core/format.h"
 #include "render/mesh_readers.h"
+#include "render/mesh_weld.h"
 
 namespace campelo {
 
-Mesh LoadMesh(const std::string& path) {
+namespace {
+
+Mesh ReadByExtension(const std::string& path) {
   const std::string ext = LowerExtension(path);
   if (ext == ".ply") return ReadPly(path);
   if (ext == ".obj") return ReadObj(path);
@@ -14,11 +20,28 @@ Mesh LoadMesh(const std::string& path) {
   throw FileError(path, "unsupported mesh format '" + ext + "' (use .ply, .obj or .stl)");
 }
 
+}  // namespace
+
+Mesh LoadMesh(const std::string& path, const MeshLoadOptions& options) {
+  if (!(options.weld_tolerance < 0.1f))
+    throw InputError("--weld: the tolerance must be below 0.1 of the mesh's size");
+  Mesh mesh = ReadByExtension(path);
+  if (options.weld_tolerance >= 0) {
+    const float size = glm::compMax(mesh.Bounds().Extent());
+    WeldVertices(&mesh, options.weld_tolerance * size);
+    if (mesh.triangles.empty())
+      throw FileError(path, "welding at " + ShortestDecimal(options.weld_tolerance) +
+                                " of its size collapsed every triangle (use a smaller --weld)");
+  }
+  return mesh;
+}
+
 MeshStats ComputeMeshStats(const Mesh& mesh) {
   MeshStats stats;
   stats.vertices = mesh.positions.size();
   stats.triangles = mesh.triangles.size();
   stats.degenerate_dropped = mesh.degenerate_dropped;
+  stats.welded_vertices = mesh.welded_vertices;
   const EdgeTopology& topo = mesh.Edges();
   stats.edges = topo.edges.size();
   stats.border_edges = topo.border_edges;

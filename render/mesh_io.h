@@ -8,13 +8,20 @@
 
 namespace campelo {
 
+struct MeshLoadOptions {
+  // Vertices closer than this fraction of the mesh's largest bounding-box side are welded
+  // (render/mesh_weld.h): patch seams are not borders. 0: exact duplicates only; < 0: no welding.
+  float weld_tolerance = 1e-6f;
+};
+
 // Throws InputError naming the file and the problem.
-Mesh LoadMesh(const std::string& path);
+Mesh LoadMesh(const std::string& path, const MeshLoadOptions& options = {});
 
 struct MeshStats {
   size_t vertices = 0;
   size_t triangles = 0;
   size_t degenerate_dropped = 0;  // triangles with a repeated vertex index
+  size_t welded_vertices = 0;     // coincident vertices merged on load
   size_t edges = 0;
   size_t border_edges = 0;        // edges with one adjacent triangle
   size_t non_manifold_edges = 0;  // edges with three or more adjacent triangles

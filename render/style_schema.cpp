@@ -131,7 +131,7 @@ const std::vector<StyleKey> kKeys = {
     {"shading.object_color", K::kColor, 0, 1, 0, 0, "phong model: the diffuse colour (RGB)",
      CAMPELO_FIELD(shading.object_color)},
     {"shading.smooth_angle_deg", K::kNumber, 0, 180, 0, 0,
-     "vertex normals further than this many degrees from the face normal shade faceted",
+     "crease angle, degrees: faces meeting at more than this are shaded apart (hard edges)",
      CAMPELO_FIELD(shading.smooth_angle_deg)},
     // §3.5 shadows.
     {"shadows.enabled", K::kBool, 0, 1, 0, 0, "cast shadows from the shadow map",

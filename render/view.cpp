@@ -78,8 +78,8 @@ View View::Scaled(float scale) const {
   return v;
 }
 
-Mesh LoadMeshForView(const std::string& path, View* view) {
-  if (!path.empty()) return LoadMesh(path);
+Mesh LoadMeshForView(const std::string& path, View* view, const MeshLoadOptions& load) {
+  if (!path.empty()) return LoadMesh(path, load);
   if (view) view->default_elevation_deg = kDefaultSceneElevationDeg;
   return MakeDefaultScene();
 }

@@ -9,6 +9,7 @@
 
 #include "render/camera.h"
 #include "render/mesh.h"
+#include "render/mesh_io.h"
 
 namespace campelo {
 
@@ -34,7 +35,7 @@ struct View {
 // The mesh at `path`, or the built-in scene (render/procedural.h) when the path is empty; the
 // built-in scene is looked at from kDefaultSceneElevationDeg, which goes into *view. Throws
 // InputError naming the file.
-Mesh LoadMeshForView(const std::string& path, View* view);
+Mesh LoadMeshForView(const std::string& path, View* view, const MeshLoadOptions& load = {});
 std::string MeshDescription(const std::string& path);
 
 }  // namespace campelo

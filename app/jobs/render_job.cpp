@@ -86,7 +86,7 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
   RenderJobSummary summary;
   Stopwatch clock;
   View view = options.view;
-  const Mesh mesh = LoadMeshForView(options.mesh_path, &view);
+  const Mesh mesh = LoadMeshForView(options.mesh_path, &view, options.load);
   summary.mesh_name = MeshDescription(options.mesh_path);
   summary.triangles = mesh.triangles.size();
   summary.load_ms = clock.LapMs();

@@ -14,6 +14,7 @@ namespace campelo {
 
 struct RenderJobOptions {
   std::string mesh_path;                     // empty: the built-in default scene
+  MeshLoadOptions load;                      // welding
   std::string output_path = "campelo.png";   // .png .jpg .tif .exr
   std::string passes_dir;                    // optional: every pass as an image
   std::string svg_path;                      // optional: visible object-space lines
