@@ -44,6 +44,8 @@ json LinesToJson(const LineCalibration& c) {
               {"brightness_median", Num(c.brightness_median)},
               {"width_px_median", Num(c.width_px_median)},
               {"width_px_p10", Num(c.width_px_p10)},
+              {"width_px_p25", Num(c.width_px_p25)},
+              {"width_px_p75", Num(c.width_px_p75)},
               {"width_px_p90", Num(c.width_px_p90)},
               {"width_px_distance_transform_median", Num(c.width_px_dt_median)},
               {"width_fraction_of_height", Num(c.width_fraction_of_height)}};
@@ -153,8 +155,10 @@ std::string WriteLinesReport(const std::string& dir, const LineCalibration& c) {
      << "- core brightness: " << F(c.brightness_low) << " – " << F(c.brightness_high)
      << " (p5–p95; median " << F(c.brightness_median) << "); the paper measured 0.4 – 0.8\n"
      << "- stroke width along the skeleton: median " << F(c.width_px_median, 2) << " px (p10 "
-     << F(c.width_px_p10, 2) << ", p90 " << F(c.width_px_p90, 2) << "), "
-     << F(100.0 * c.width_fraction_of_height, 3) << "% of the image height\n\n"
+     << F(c.width_px_p10, 2) << ", p25 " << F(c.width_px_p25, 2) << ", p75 " << F(c.width_px_p75, 2)
+     << ", p90 " << F(c.width_px_p90, 2) << "; every width in "
+     << "line_widths.csv), " << F(100.0 * c.width_fraction_of_height, 3)
+     << "% of the image height\n\n"
      << "![histogram](line_histogram.png)\n\n";
   return md.str();
 }

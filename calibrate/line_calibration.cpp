@@ -9,13 +9,15 @@
 #include "core/stats.h"
 
 namespace campelo {
-namespace {}  // namespace
+namespace {
 
-cv::Mat ExtractLineMask(const Scan& scan, const LineCalibrationOptions& o) {
-  const cv::Mat& b = scan.brightness;
+// One scale of the extraction: the top-hat of this size, its local threshold, and the ridge test
+// at the matching blur (the Hessian scale-normalised by σ², so one threshold serves all scales).
+cv::Mat LineMaskAtScale(const cv::Mat& b, int tophat_px, float ridge_sigma_px,
+                        const LineCalibrationOptions& o) {
   // Black top-hat: closing minus image is large on dark structures thinner than the element.
   const cv::Mat element =
-      cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(o.tophat_px, o.tophat_px));
+      cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(tophat_px, tophat_px));
   cv::Mat closed, tophat;
   cv::morphologyEx(b, closed, cv::MORPH_CLOSE, element);
   tophat = closed - b;
@@ -29,18 +31,34 @@ cv::Mat ExtractLineMask(const Scan& scan, const LineCalibrationOptions& o) {
   // Ridge filter: a pen stroke is a dark valley, curved strongly across and little along
   // (Hessian eigenvalues λ1 ≫ |λ2|); paper grain and halftone dots curve alike both ways.
   cv::Mat smooth, dxx, dyy, dxy;
-  cv::GaussianBlur(b, smooth, cv::Size(0, 0), o.ridge_sigma_px);
+  cv::GaussianBlur(b, smooth, cv::Size(0, 0), ridge_sigma_px);
   cv::Sobel(smooth, dxx, CV_32F, 2, 0, 3);
   cv::Sobel(smooth, dyy, CV_32F, 0, 2, 3);
   cv::Sobel(smooth, dxy, CV_32F, 1, 1, 3);
+  const float normalise = (ridge_sigma_px * ridge_sigma_px) / (o.ridge_sigma_px * o.ridge_sigma_px);
   for (int y = 0; y < b.rows; ++y) {
     for (int x = 0; x < b.cols; ++x) {
       if (!mask.at<uchar>(y, x)) continue;
       const float a = dxx.at<float>(y, x), c = dyy.at<float>(y, x), d = dxy.at<float>(y, x);
       const float root = std::sqrt(0.25f * (a - c) * (a - c) + d * d);
       const float l1 = 0.5f * (a + c) + root, l2 = 0.5f * (a + c) - root;  // l1 ≥ l2
-      if (l1 - std::abs(l2) < o.ridge_min) mask.at<uchar>(y, x) = 0;
+      if (normalise * (l1 - std::abs(l2)) < o.ridge_min) mask.at<uchar>(y, x) = 0;
     }
+  }
+  return mask;
+}
+
+}  // namespace
+
+cv::Mat ExtractLineMask(const Scan& scan, const LineCalibrationOptions& o) {
+  const cv::Mat& b = scan.brightness;
+  // A stroke is found at the scale that fits it: the pen's hairlines at the base scale, broad
+  // brush strokes at twice and four times it (a single 9 px top-hat misses an 8 px stroke's
+  // middle and reports its two edges as two thin lines).
+  cv::Mat mask = cv::Mat::zeros(b.size(), CV_8UC1);
+  for (int s = 0; s < std::max(1, o.scales); ++s) {
+    const int factor = 1 << s;
+    mask |= LineMaskAtScale(b, o.tophat_px * factor - (factor - 1), o.ridge_sigma_px * factor, o);
   }
   // Drop specks: connected components smaller than min_component_px.
   cv::Mat labels, stats, centroids;
@@ -89,26 +107,51 @@ LineCalibration CalibrateLines(const Scan& scan, const cv::Mat& given_mask,
   c.brightness_low = stats::Quantile(c.core_brightness, 0.05);
   c.brightness_high = stats::Quantile(c.core_brightness, 0.95);
   c.brightness_median = stats::Quantile(c.core_brightness, 0.5);
-  // Width along the skeleton. The distance transform gives 2d - 1 pixels across for a pixel-centre
-  // distance d to the background, which cannot tell a 2-pixel stroke from a 1-pixel one (both
-  // have d = 1); the mask area over the skeleton length in a 7×7 window around each skeleton
-  // pixel resolves that, and is the width reported. The distance-transform width is kept too.
-  cv::Mat distance, skeleton, area, length;
+  // Width along the skeleton: the ink across the stroke, summed in a window around each
+  // skeleton pixel and divided by the skeleton's length in it. Summing coverage (the share of
+  // the paper-to-ink contrast a pixel holds) rather than counting mask pixels measures an
+  // anti-aliased 1 px hairline as 1, not 2; the window grows with the stroke (from the distance
+  // transform) so that an 8 px brush stroke is not cut to the window's 7 px. The ink tone is the
+  // darkest line pixel within 15 px, so a hairline that never fills a pixel is still measured
+  // against the pen's full ink nearby. The distance-transform width (2d - 1) is kept too.
+  cv::Mat distance, skeleton;
   cv::distanceTransform(c.mask, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   cv::ximgproc::thinning(c.mask, skeleton, cv::ximgproc::THINNING_ZHANGSUEN);
-  cv::boxFilter(c.mask / 255, area, CV_32F, cv::Size(7, 7), cv::Point(-1, -1), false);
-  cv::boxFilter(skeleton / 255, length, CV_32F, cv::Size(7, 7), cv::Point(-1, -1), false);
+  cv::Mat ink_wide, near_line;
+  cv::erode(ink_only, ink_wide, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(15, 15)));
+  cv::dilate(c.mask, near_line, cv::Mat());  // the fringe just outside the mask counts too
+  cv::Mat coverage(b.size(), CV_32F, cv::Scalar(0));
+  for (int y = 0; y < b.rows; ++y)
+    for (int x = 0; x < b.cols; ++x) {
+      if (!near_line.at<uchar>(y, x)) continue;
+      const float p = paper.at<float>(y, x), k = ink_wide.at<float>(y, x);
+      if (p - k > 1e-3f)
+        coverage.at<float>(y, x) = std::clamp((p - b.at<float>(y, x)) / (p - k), 0.0f, 1.0f);
+    }
+  cv::Mat coverage_sum, skeleton_sum;
+  cv::integral(coverage, coverage_sum, CV_64F);
+  cv::integral(skeleton / 255, skeleton_sum, CV_64F);
+  auto box = [](const cv::Mat& sum, int x0, int y0, int x1, int y1) {  // [x0, x1) × [y0, y1)
+    return sum.at<double>(y1, x1) - sum.at<double>(y0, x1) - sum.at<double>(y1, x0) +
+           sum.at<double>(y0, x0);
+  };
   std::vector<float> dt_widths;
   for (int y = 0; y < b.rows; ++y)
     for (int x = 0; x < b.cols; ++x)
       if (skeleton.at<uchar>(y, x)) {
-        c.widths_px.push_back(
-            std::max(1.0f, area.at<float>(y, x) / std::max(length.at<float>(y, x), 1.0f)));
-        dt_widths.push_back(std::max(1.0f, 2.0f * distance.at<float>(y, x) - 1.0f));
+        const float d = distance.at<float>(y, x);
+        const int half = std::max(3, int(std::ceil(2.0f * d)) + 1);
+        const int x0 = std::max(0, x - half), x1 = std::min(b.cols, x + half + 1),
+                  y0 = std::max(0, y - half), y1 = std::min(b.rows, y + half + 1);
+        const double length = std::max(1.0, box(skeleton_sum, x0, y0, x1, y1));
+        c.widths_px.push_back(std::max(0.5f, float(box(coverage_sum, x0, y0, x1, y1) / length)));
+        dt_widths.push_back(std::max(1.0f, 2.0f * d - 1.0f));
       }
   c.width_px_dt_median = stats::Quantile(dt_widths, 0.5);
   c.width_px_median = stats::Quantile(c.widths_px, 0.5);
   c.width_px_p10 = stats::Quantile(c.widths_px, 0.1);
+  c.width_px_p25 = stats::Quantile(c.widths_px, 0.25);
+  c.width_px_p75 = stats::Quantile(c.widths_px, 0.75);
   c.width_px_p90 = stats::Quantile(c.widths_px, 0.9);
   c.width_fraction_of_height = c.width_px_median / double(c.image_height);
   return c;

@@ -20,6 +20,7 @@ struct LineCalibrationOptions {
   int min_component_px = 20;
   float ridge_sigma_px = 1.5f;  // scale of the ridge filter (Hessian of the blurred brightness)
   float ridge_min = 0.02f;      // λ1 - |λ2| of a stroke, brightness per pixel² (Sobel units)
+  int scales = 3;               // the top-hat and ridge scale ×1, ×2, ×4: pen to broad brush
   // A masked pixel is a stroke core when it covers at least this fraction of the local
   // paper-to-ink contrast; lighter ones are the fringe.
   float core_coverage = 0.5f;
@@ -33,7 +34,8 @@ struct LineCalibration {
   double brightness_low = 0, brightness_high = 0;         // p5 and p95 of the cores
   double brightness_median = 0;
   std::vector<float> widths_px;  // at each skeleton pixel
-  double width_px_median = 0, width_px_p10 = 0, width_px_p90 = 0;
+  double width_px_median = 0, width_px_p10 = 0, width_px_p25 = 0, width_px_p75 = 0,
+         width_px_p90 = 0;
   double width_fraction_of_height = 0;  // median width / image height
   double width_px_dt_median = 0;        // 2d - 1 from the distance transform
   int image_height = 0;

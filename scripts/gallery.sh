@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the README's gallery (docs/gallery/) from the current build: Igea, Nefertiti and
 # the built-in scene (a cast shadow) in the default style beside heads of the Veronese and
-# Parmigianino sheets; the presets on Igea; the built-in scene's passes.
+# Parmigianino sheets; the presets on Igea; the built-in scene's passes; the calibration example.
 # Usage: scripts/gallery.sh [BUILD_DIR] [SHARED_DIR]
 set -euo pipefail
 build=${1:-build}
@@ -83,4 +83,15 @@ oiiotool "$shared/scans/02_veronese_allegory_victory_pen_bistre_white_on_grey_bl
   --ch R,G,B --cut 110x110+405+365 --resize 384x384 -o "$tmp/hair_veronese.png"
 oiiotool "$tmp/hair_tile_off.png" "$tmp/hair_tile_on.png" "$tmp/hair_veronese.png" --mosaic 3x1 \
   -o "$out/hair_density.jpg"
-echo "wrote $out and docs/evaluation/renders"
+# The calibration example (README "Calibration"): the Veronese sheet fitted, its report's
+# figures, and Igea rendered in the fitted style.
+"$campelo" calibrate fit "$shared/scans/02_veronese_allegory_victory_pen_bistre_white_on_grey_blue.png" \
+  --guides docs/calibration/veronese_guides.svg -o docs/calibration/veronese_style.json \
+  --report "$tmp/calibration" >/dev/null 2>&1
+cp "$tmp/calibration/guides.png" docs/calibration/veronese_guides.png
+cp "$tmp/calibration/line_histogram.png" docs/calibration/veronese_line_histogram.png
+cp "$tmp/calibration/line_mask_extracted.png" docs/calibration/veronese_line_mask.png
+"$campelo" render "$shared/models/igea.ply" --style docs/calibration/veronese_style.json \
+  --size 1024x1024 -q -o "$tmp/igea_veronese.png"
+oiiotool "$tmp/igea_veronese.png" --ch R,G,B -o "$out/igea_veronese_style.jpg"
+echo "wrote $out, docs/calibration and docs/evaluation/renders"

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <random>
@@ -267,6 +268,49 @@ TEST(LineCalibration, AutomaticExtractionFindsTheStrokes) {
   EXPECT_NEAR(c.brightness_low, 0.30, 0.03);
   cv::Mat empty_mask = cv::Mat::zeros(truth.size(), CV_8UC1);
   EXPECT_THROW(CalibrateLines(scan, empty_mask, LineCalibrationOptions{}), InputError);
+}
+
+// Strokes of one known width: straight, slanted and curved pen lines (anti-aliased, 4×
+// supersampled) on a toned, grainy paper, spaced well apart.
+Scan StrokesOfWidth(double width_px, uint64_t seed) {
+  const int w = 480, h = 360, ss = 4;
+  cv::Mat coverage = cv::Mat::zeros(h * ss, w * ss, CV_32F);
+  const int thickness = std::max(1, int(std::lround(width_px * ss)));
+  for (int k = 0; k < 4; ++k) {
+    const int y = (50 + 80 * k) * ss;
+    cv::line(coverage, cv::Point(40 * ss, y), cv::Point(250 * ss, y + (k - 1) * 25 * ss),
+             cv::Scalar(1.0), thickness, cv::LINE_8);
+  }
+  for (int k = 0; k < 3; ++k)
+    cv::ellipse(coverage, cv::Point((330 + 40 * k) * ss, 180 * ss),
+                cv::Size((40 + 25 * k) * ss, (70 + 30 * k) * ss), 0, 200, 340, cv::Scalar(1.0),
+                thickness, cv::LINE_8);
+  cv::Mat small;
+  cv::resize(coverage, small, cv::Size(w, h), 0, 0, cv::INTER_AREA);
+  cv::Mat grain(h, w, CV_32F);
+  cv::RNG rng(seed);
+  rng.fill(grain, cv::RNG::NORMAL, 0.0, 0.015);
+  Scan scan;
+  scan.path = "strokes " + std::to_string(width_px) + " px";
+  scan.brightness = 0.62f - (0.62f - 0.25f) * small + grain;
+  std::vector<cv::Mat> channels = {scan.brightness * 0.9f + 0.05f, scan.brightness,
+                                   scan.brightness * 1.1f - 0.05f};
+  cv::merge(channels, scan.rgb);
+  return scan;
+}
+
+TEST(LineCalibration, WidthsOfKnownStrokesFrom1To8Px) {
+  for (double width : {1.0, 2.0, 4.0, 8.0}) {
+    SCOPED_TRACE(width);
+    const LineCalibration c =
+        CalibrateLines(StrokesOfWidth(width, 3), cv::Mat(), LineCalibrationOptions{});
+    std::printf("width %.0f: p10 %.2f p25 %.2f median %.2f p75 %.2f p90 %.2f (dt %.2f)\n", width,
+                c.width_px_p10, c.width_px_p25, c.width_px_median, c.width_px_p75, c.width_px_p90,
+                c.width_px_dt_median);
+    EXPECT_NEAR(c.width_px_median, width, 0.15 * width + 0.3);
+    EXPECT_LE(c.width_px_p25, c.width_px_median);
+    EXPECT_GE(c.width_px_p75, c.width_px_median);
+  }
 }
 
 TEST(ToneCalibration, RegionsGiveTheirTones) {
