@@ -49,6 +49,11 @@ Action AddRenderCommand(CLI::App& app) {
       "direction toward the light x,y,z in the camera frame (x right, y up, z to the viewer)");
   sub->add_option("--seed", f->seed,
                   "the sheet's random seed (paper.seed): another piece of paper");
+  sub->add_option("--view", f->job.view_choice,
+                  "default view when no --azimuth or --eye: auto (the front, unless another "
+                  "azimuth shows clearly more of the object) or front")
+      ->check(CLI::IsMember({"auto", "front"}))
+      ->capture_default_str();
   sub->add_option("--weld", f->job.load.weld_tolerance,
                   "weld vertices closer than this fraction of the mesh's size, so that patch "
                   "seams are not drawn as borders (0: exact duplicates only, -1: none)")
@@ -80,17 +85,20 @@ Action AddRenderCommand(CLI::App& app) {
                                      {"object_lines", t.object_lines_ms},
                                      {"image_lines", t.image_lines_ms},
                                      {"composite", t.composite_ms}};
-      const nlohmann::json j = {{"mesh", s.mesh_name},
-                                {"triangles", s.triangles},
-                                {"width", job.view.width},
-                                {"height", job.view.height},
-                                {"load_ms", s.load_ms},
-                                {"bvh_ms", s.bvh_ms},
-                                {"frame_ms", t.total_ms},
-                                {"stage_ms", stages},
-                                {"visible_line_segments", s.visible_segments},
-                                {"heightening_strokes", s.heightening_strokes},
-                                {"written", s.written}};
+      const nlohmann::json j = {
+          {"mesh", s.mesh_name},
+          {"triangles", s.triangles},
+          {"width", job.view.width},
+          {"height", job.view.height},
+          {"load_ms", s.load_ms},
+          {"bvh_ms", s.bvh_ms},
+          {"frame_ms", t.total_ms},
+          {"stage_ms", stages},
+          {"visible_line_segments", s.visible_segments},
+          {"heightening_strokes", s.heightening_strokes},
+          {"auto_azimuth_deg",
+           s.auto_azimuth_deg ? nlohmann::json(*s.auto_azimuth_deg) : nlohmann::json(nullptr)},
+          {"written", s.written}};
       std::cout << j.dump(2) << "\n";
       return 0;
     }
@@ -105,6 +113,11 @@ Action AddRenderCommand(CLI::App& app) {
         t.image_lines_ms, t.composite_ms);
     std::printf("  %zu visible line segments, %zu heightening strokes\n", s.visible_segments,
                 s.heightening_strokes);
+    if (s.auto_azimuth_deg)
+      std::printf(
+          "  view: azimuth %.0f° (--view auto: the front shows less of the object; "
+          "--view front or --azimuth to choose)\n",
+          *s.auto_azimuth_deg);
     for (const std::string& path : s.written) std::printf("  wrote %s\n", path.c_str());
     return 0;
   };

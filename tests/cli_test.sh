@@ -279,6 +279,12 @@ check "evaluate -o x.md writes Markdown" grep -q '^|' "$tmp/scores.md"
 expect_error "evaluate -o a folder" "is a folder; -o names a file" "$tmp/never_ev2" -- evaluate "$tmp/pairs.json" -o "$tmp/adir.png" --report "$tmp/never_ev2"
 expect_error "tune with an unknown preset" "--preset" "$tmp/never_tune.json" -- tune --preset nope --script /dev/null --save-style "$tmp/never_tune.json"
 expect_error "bench with an unknown preset" "--preset" "$tmp/never_bench" -- bench --preset nope
+# --view auto turns a slab seen flat-on to a three-quarter view; --view front keeps it.
+printf 'v -1 -1 -0.03\nv 1 -1 -0.03\nv 1 1 -0.03\nv -1 1 -0.03\nv -1 -1 0.03\nv 1 -1 0.03\nv 1 1 0.03\nv -1 1 0.03\nf 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n' >"$tmp/slab.obj"
+"$campelo" render "$tmp/slab.obj" --size 64 -o "$tmp/slab.png" >"$tmp/slab_log"
+check "--view auto turns a flat-on slab" grep -q "view: azimuth 45" "$tmp/slab_log"
+"$campelo" render "$tmp/slab.obj" --size 64 --view front -o "$tmp/slab_front.png" >"$tmp/slab_log2"
+check "--view front keeps the front" test -z "$(grep 'view: azimuth' "$tmp/slab_log2")"
 "$campelo" render --size 40 -o "$tmp/square.png" >/dev/null
 check "render --size N is N×N" grep -q ' 40 x   40,' <(oiiotool --info "$tmp/square.png")
 

@@ -6,6 +6,7 @@
 #include "core/file_util.h"
 #include "core/timer.h"
 #include "render/svg_writer.h"
+#include "render/view_choice.h"
 
 namespace campelo {
 namespace {
@@ -95,6 +96,14 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
   mesh.Edges();  // adjacency is part of the scene set-up, like the BVH
   summary.bvh_ms = clock.LapMs();
 
+  if (options.view_choice == "auto" && !view.azimuth_deg && !view.eye &&
+      !options.mesh_path.empty()) {
+    const AutoView chosen = ChooseAutoView(renderer, view);
+    if (!chosen.front_kept) {
+      view.azimuth_deg = chosen.azimuth_deg;
+      summary.auto_azimuth_deg = chosen.azimuth_deg;
+    }
+  }
   const RenderPasses& passes = renderer.Render(view, style);
   summary.timings = passes.timings;
   summary.visible_segments = passes.visible_lines.segments.size();

@@ -13,8 +13,11 @@
 namespace campelo {
 
 struct RenderJobOptions {
-  std::string mesh_path;                     // empty: the built-in default scene
-  MeshLoadOptions load;                      // welding
+  std::string mesh_path;  // empty: the built-in default scene
+  MeshLoadOptions load;   // welding
+  // "auto": the front view unless another azimuth shows clearly more (render/view_choice.h);
+  // "front": azimuth 0. Either only when no azimuth or explicit camera is given.
+  std::string view_choice = "auto";
   std::string output_path = "campelo.png";   // .png .jpg .tif .exr
   std::string passes_dir;                    // optional: every pass as an image
   std::string svg_path;                      // optional: visible object-space lines
@@ -32,7 +35,8 @@ struct RenderJobSummary {
   double load_ms = 0, bvh_ms = 0;
   StageTimings timings;
   size_t visible_segments = 0;
-  size_t heightening_strokes = 0;  // the media model's white strokes
+  size_t heightening_strokes = 0;         // the media model's white strokes
+  std::optional<float> auto_azimuth_deg;  // set when --view auto turned away from the front
   std::vector<std::string> written;
 };
 
