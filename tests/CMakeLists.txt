@@ -71,3 +71,4 @@ add_test(NAME readme_outputs_ignored COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/re
 set_tests_properties(readme_outputs_ignored PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME input_schemas COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schemas_test.py $<TARGET_FILE:campelo> ${PROJECT_SOURCE_DIR})
 set_tests_properties(input_schemas PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME setup_script_generator COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/setup_script_test.sh ${PROJECT_SOURCE_DIR})
