@@ -12,8 +12,11 @@ namespace {
 using Cell = std::array<int64_t, 3>;
 
 Cell CellOf(const glm::vec3& p, double cell_size) {
-  return {int64_t(std::floor(p.x / cell_size)), int64_t(std::floor(p.y / cell_size)),
-          int64_t(std::floor(p.z / cell_size))};
+  // Clamped: a stray vertex far outside the mesh (unreferenced, up to 3e38) must not overflow.
+  auto index = [&](float v) {
+    return int64_t(std::clamp(std::floor(double(v) / cell_size), -4e18, 4e18));
+  };
+  return {index(p.x), index(p.y), index(p.z)};
 }
 
 }  // namespace

@@ -105,6 +105,12 @@ TEST(Weld, LoadMeshWeldsByDefaultAndCanBeToldNotTo) {
   MeshLoadOptions none;
   none.weld_tolerance = -1;
   EXPECT_EQ(LoadMesh(dir.File("dome.obj"), none).Edges().border_edges, size_t(16 * 4));
+  // A stray unreferenced vertex far away changes neither the tolerance nor the result.
+  testing::WriteFile(dir.File("stray.obj"),
+                     "v 3e38 0 0\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 0 0\nf 2 3 4\nf 3 5 4\n");
+  const Mesh stray = LoadMesh(dir.File("stray.obj"));
+  EXPECT_EQ(stray.triangles.size(), 1u);  // the second triangle repeats vertex 3 once welded
+  EXPECT_EQ(stray.welded_vertices, 1u);
 }
 
 TEST(Weld, TheSharedScansHaveNothingToWeld) {
