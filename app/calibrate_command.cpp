@@ -125,6 +125,9 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
     // Output paths are checked before any work: a bad one fails with nothing written.
     if (!f->report.empty() && which != "light-accuracy") CheckOutputDir(f->report);
     if (which == "fit") CheckOutputFile(f->output);
+    // The report folder is written whole or not at all (core/file_util.h).
+    FolderTransaction report(which != "light-accuracy" ? f->report : "");
+    const std::string& report_dir = report.path();
     nlohmann::json result;
     if (which == "lines") {
       const Scan scan = LoadScan(f->scan);
@@ -132,8 +135,8 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
           f->mask.empty() ? cv::Mat() : LoadMask(f->mask, scan.rgb.cols, scan.rgb.rows);
       const LineCalibration c = CalibrateLines(scan, mask, LineCalibrationOptions{});
       result = LinesToJson(c);
-      if (!f->report.empty())
-        WriteCalibrationSummary(f->report, "Line calibration", WriteLinesReport(f->report, c),
+      if (!report_dir.empty())
+        WriteCalibrationSummary(report_dir, "Line calibration", WriteLinesReport(report_dir, c),
                                 result);
     } else if (which == "light") {
       const GuideSet guides = LoadGuides(f->guides);
@@ -141,11 +144,11 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
       options.endpoint_noise_px = f->noise;
       const LightFit fit = FitLight(guides, options);
       result = LightToJson(fit);
-      if (!f->report.empty()) {
+      if (!report_dir.empty()) {
         std::optional<Scan> scan;
         if (!f->scan.empty()) scan = LoadScan(f->scan);
-        WriteCalibrationSummary(f->report, "Light calibration",
-                                WriteLightReport(f->report, guides, fit, scan ? &*scan : nullptr),
+        WriteCalibrationSummary(report_dir, "Light calibration",
+                                WriteLightReport(report_dir, guides, fit, scan ? &*scan : nullptr),
                                 result);
       }
     } else if (which == "tones") {
@@ -153,8 +156,8 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
       const ToneCalibration t =
           CalibrateTones(scan, LoadRegions(f->regions, scan.rgb.cols, scan.rgb.rows), cv::Mat());
       result = TonesToJson(t);
-      if (!f->report.empty())
-        WriteCalibrationSummary(f->report, "Tone calibration", WriteTonesReport(f->report, t),
+      if (!report_dir.empty())
+        WriteCalibrationSummary(report_dir, "Tone calibration", WriteTonesReport(report_dir, t),
                                 result);
     } else if (which == "match") {
       MatchJobOptions& job = f->job;
@@ -184,7 +187,7 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
       job.start_style_path = f->start;
       job.preset = f->preset;
       job.guides_path = f->guides;
-      job.report_dir = f->report;
+      job.report_dir = report_dir;
       job.match.keys.clear();
       if (!f->keys.empty()) job.match.keys = SplitList("--keys", f->keys);
       if (f->method == "bobyqa")
@@ -211,13 +214,14 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
         return true;
       });
       if (tty) std::fprintf(stderr, "\n");
-      if (!f->report.empty()) {
+      if (!report_dir.empty()) {
         std::vector<std::string> inputs = scans;
         inputs.push_back(f->mesh);
         if (!f->start.empty()) inputs.push_back(f->start);
         if (!f->guides.empty()) inputs.push_back(f->guides);
-        WriteProvenance(f->report, *command_line, inputs);
+        WriteProvenance(report_dir, *command_line, inputs);
       }
+      report.Commit();
       if (f->json) {
         nlohmann::json j = MatchSummaryToJson(s);
         j.erase("style");
@@ -233,9 +237,9 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
       o.regions_path = f->regions;
       o.base_preset = f->preset;
       const StyleFitResult r = FitStyle(o);
-      SaveStyle(r.style, f->output);
       result = r.ToJson();
-      if (!f->report.empty()) WriteStyleFitReport(r, o, f->report);
+      if (!report_dir.empty()) WriteStyleFitReport(r, o, report_dir);
+      SaveStyle(r.style, f->output);
     } else {
       const LightAccuracy a = MeasureLightAccuracy(f->accuracy);
       result = {{"trials", f->accuracy.trials},
@@ -253,9 +257,10 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
                 {"elevation_p95_error_deg", a.elevation_p95_error_deg},
                 {"point_model_chosen_rate", a.point_model_chosen_rate}};
     }
-    if (!f->report.empty() && which != "light-accuracy") {
-      WriteProvenance(f->report, *command_line, {f->scan, f->mask, f->guides, f->regions});
+    if (!report_dir.empty() && which != "light-accuracy") {
+      WriteProvenance(report_dir, *command_line, {f->scan, f->mask, f->guides, f->regions});
     }
+    report.Commit();
     if (f->json) {
       std::cout << result.dump(2) << "\n";
     } else {

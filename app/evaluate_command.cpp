@@ -78,13 +78,15 @@ Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
     const std::vector<EvaluationPair> pairs = LoadPairs(f->pairs);
     const std::vector<PairResult> results = EvaluatePairs(pairs, f->pairs);
     if (!f->out.empty()) {
-      WriteEvaluationDir(results, f->out);
+      FolderTransaction report(f->out);
+      WriteEvaluationDir(results, report.path());
       std::vector<std::string> inputs = {f->pairs};
       for (const EvaluationPair& p : pairs)
         inputs.push_back(p.render.image), inputs.push_back(p.drawing.image);
       std::sort(inputs.begin(), inputs.end());
       inputs.erase(std::unique(inputs.begin(), inputs.end()), inputs.end());
-      WriteProvenance(f->out, *command_line, inputs);
+      WriteProvenance(report.path(), *command_line, inputs);
+      report.Commit();
     }
     const bool json = f->output.empty() ? f->json : LowerExtension(f->output) == ".json";
     const std::string text =

@@ -99,10 +99,12 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
     }
     const SurveyReport report = AnalyzeSurvey(o);
     if (!f->out_dir.empty()) {
-      WriteSurveyReportDir(report, f->out_dir);
-      WriteProvenance(f->out_dir, *command_line,
-                      {o.votes_path, o.questions_path, o.published_path, o.published_subjects_path,
-                       o.rules_path});
+      WriteFolderAtomically(f->out_dir, [&](const std::string& dir) {
+        WriteSurveyReportDir(report, dir);
+        WriteProvenance(dir, *command_line,
+                        {o.votes_path, o.questions_path, o.published_path,
+                         o.published_subjects_path, o.rules_path});
+      });
     }
     const std::string text = fmt == "json"    ? ReportToJson(report).dump(2) + "\n"
                              : fmt == "csv"   ? QuestionsCsv(report)

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/file_util.h"
+#include "core/utf8.h"
 
 namespace campelo {
 
@@ -18,7 +19,10 @@ int CsvTable::RequireColumn(const std::string& name) const {
 }
 
 CsvTable ReadCsv(const std::string& path) {
-  const std::string text = ReadWholeFile(path);
+  std::string text = ReadWholeFile(path);
+  // A spreadsheet's UTF-8 byte-order mark is not part of the first header.
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+  CheckUtf8(text, path);
   CsvTable table;
   table.path = path;
   std::vector<std::vector<std::string>> records;

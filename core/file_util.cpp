@@ -124,6 +124,59 @@ void WriteAtomically(const std::string& path,
   ReleaseTemp(slot);
 }
 
+FolderTransaction::FolderTransaction(const std::string& dir) : dir_(dir) {
+  namespace fs = std::filesystem;
+  if (dir.empty()) return;
+  fs::path target(dir);
+  if (target.filename().empty()) target = target.parent_path();  // "report/" names "report"
+  dir_ = target.string();
+  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (!fs::is_directory(parent, ec)) throw FileError(dir, "the output folder cannot be created");
+  if (fs::exists(target, ec) && !fs::is_directory(target, ec))
+    throw FileError(dir, "is a file; an output folder was expected");
+  const fs::path temp =
+      parent / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
+  fs::remove_all(temp, ec);
+  if (!fs::create_directory(temp, ec))
+    throw FileError(dir, "cannot create a folder beside it (" + ec.message() + ")");
+  temp_ = temp.string();
+}
+
+FolderTransaction::~FolderTransaction() {
+  if (temp_.empty() || committed_) return;
+  std::error_code ec;
+  std::filesystem::remove_all(temp_, ec);
+}
+
+void FolderTransaction::Commit() {
+  namespace fs = std::filesystem;
+  if (temp_.empty() || committed_) return;
+  const fs::path target(dir_);
+  const fs::path old = target.parent_path() /
+                       ("." + target.filename().string() + ".old" + std::to_string(::getpid()));
+  std::error_code ec;
+  fs::remove_all(old, ec);
+  const bool had_target = fs::exists(target, ec);
+  if (had_target) fs::rename(target, old);
+  try {
+    fs::rename(temp_, target);
+  } catch (...) {
+    if (had_target) fs::rename(old, target, ec);
+    throw;
+  }
+  committed_ = true;
+  fs::remove_all(old, ec);
+}
+
+void WriteFolderAtomically(const std::string& dir,
+                           const std::function<void(const std::string&)>& write) {
+  FolderTransaction folder(dir);
+  write(folder.path());
+  folder.Commit();
+}
+
 void WriteTextAtomically(const std::string& path, const std::string& text) {
   WriteAtomically(path, [&](const std::string& temp) {
     std::ofstream out(temp, std::ios::binary);

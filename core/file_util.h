@@ -16,6 +16,29 @@ std::string ReadWholeFile(const std::string& path);
 // throws, the temporary file is removed and the exception propagates.
 void WriteAtomically(const std::string& path, const std::function<void(const std::string&)>& write);
 
+// A report folder written whole or not at all: the writers fill path(), a hidden sibling folder,
+// which Commit() puts in place of `dir` (an earlier `dir` is removed only once the new one is
+// complete). Destroyed without Commit() (an exception halfway: a value that cannot be written,
+// a full disk), it removes the temporary folder: no half-written report is left behind. An
+// empty `dir` is no folder: path() is empty and Commit() does nothing.
+class FolderTransaction {
+ public:
+  explicit FolderTransaction(const std::string& dir);
+  ~FolderTransaction();
+  FolderTransaction(const FolderTransaction&) = delete;
+  FolderTransaction& operator=(const FolderTransaction&) = delete;
+  const std::string& path() const { return temp_; }
+  void Commit();
+
+ private:
+  std::string dir_, temp_;
+  bool committed_ = false;
+};
+
+// The same around one writer: write(temp_dir), then Commit().
+void WriteFolderAtomically(const std::string& dir,
+                           const std::function<void(const std::string&)>& write);
+
 // Writes text atomically.
 void WriteTextAtomically(const std::string& path, const std::string& text);
 

@@ -73,7 +73,8 @@ void WriteProvenance(const std::string& dir, const std::string& command_line,
   const nlohmann::json j{
       {"campelo_version", kCampeloVersion}, {"command_line", command_line}, {"inputs", files}};
   std::filesystem::create_directories(dir);
-  WriteTextAtomically((std::filesystem::path(dir) / "provenance.json").string(), j.dump(2) + "\n");
+  WriteTextAtomically((std::filesystem::path(dir) / "provenance.json").string(),
+                      j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace campelo

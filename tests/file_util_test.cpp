@@ -10,7 +10,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/csv.h"
 #include "core/error.h"
+#include "core/utf8.h"
 #include "tests/test_util.h"
 
 namespace campelo {
@@ -65,6 +67,61 @@ TEST(FileUtil, OutputPathsAreCheckedBeforeTheWork) {
   EXPECT_THROW(CheckOutputDir(dir.File("file/inside")), InputError);
   EXPECT_NO_THROW(CheckOutputDir(dir.File("new/deeper")));
   EXPECT_NO_THROW(CheckOutputDir(dir.File("folder")));
+}
+
+TEST(FolderTransaction, AReportFolderIsWrittenWholeOrNotAtAll) {
+  TempDir dir;
+  const std::string report = dir.File("report");
+  // A failure halfway leaves nothing: no folder, no hidden temporary.
+  EXPECT_THROW(WriteFolderAtomically(report,
+                                     [](const std::string& tmp) {
+                                       WriteTextAtomically(tmp + "/a.csv", "a\n");
+                                       throw InputError("a value that cannot be written");
+                                     }),
+               InputError);
+  EXPECT_FALSE(fs::exists(report));
+  EXPECT_EQ(Entries(dir.File("")), 0u);
+  // A success puts the folder in place; a rerun replaces it whole (no stale file survives).
+  WriteFolderAtomically(report, [](const std::string& tmp) {
+    WriteTextAtomically(tmp + "/a.csv", "1\n");
+    WriteTextAtomically(tmp + "/old_only.csv", "x\n");
+  });
+  WriteFolderAtomically(report,
+                        [](const std::string& tmp) { WriteTextAtomically(tmp + "/a.csv", "2\n"); });
+  EXPECT_EQ(ReadWholeFile(report + "/a.csv"), "2\n");
+  EXPECT_FALSE(fs::exists(report + "/old_only.csv"));
+  EXPECT_EQ(Entries(dir.File("")), 1u);
+  // A failed rerun keeps the earlier report as it was.
+  EXPECT_THROW(WriteFolderAtomically(report, [](const std::string&) { throw InputError("no"); }),
+               InputError);
+  EXPECT_EQ(ReadWholeFile(report + "/a.csv"), "2\n");
+  EXPECT_EQ(Entries(dir.File("")), 1u);
+}
+
+TEST(Utf8, WellFormedSequencesOnly) {
+  EXPECT_EQ(FirstInvalidUtf8("plain ascii"), std::string_view::npos);
+  EXPECT_EQ(FirstInvalidUtf8("Ant\xC3\xB3nio \xE2\x80\x94 \xF0\x9F\x8E\xA8"),
+            std::string_view::npos);
+  EXPECT_EQ(FirstInvalidUtf8("ab\xFF"), 2u);            // never in UTF-8
+  EXPECT_EQ(FirstInvalidUtf8("a\xC3"), 1u);             // truncated
+  EXPECT_EQ(FirstInvalidUtf8("\xC0\xAF"), 0u);          // overlong '/'
+  EXPECT_EQ(FirstInvalidUtf8("\xED\xA0\x80"), 0u);      // a surrogate
+  EXPECT_EQ(FirstInvalidUtf8("\xF4\x90\x80\x80"), 0u);  // above U+10FFFF
+  EXPECT_EQ(FirstInvalidUtf8("ok\xE2\x28\xA1"), 2u);    // a bad continuation
+}
+
+TEST(Utf8, CsvFilesMustBeUtf8AndMayStartWithAByteOrderMark) {
+  TempDir dir;
+  testing::WriteFile(dir.File("bom.csv"), "\xEF\xBB\xBFsubject,q1\nana,5\n");
+  EXPECT_EQ(ReadCsv(dir.File("bom.csv")).header[0], "subject");
+  testing::WriteFile(dir.File("latin1.csv"), "subject,q1\nana,5\nJo\xE3o,6\n");
+  try {
+    ReadCsv(dir.File("latin1.csv"));
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("latin1.csv: line 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not UTF-8"), std::string::npos);
+  }
 }
 
 }  // namespace
