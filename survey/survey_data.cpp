@@ -98,9 +98,13 @@ std::vector<PublishedRow> LoadPublished(const std::string& path) {
             ce = t.RequireColumn("expected_table6"), ct = t.RequireColumn("target_reached_table6"),
             c12 = t.RequireColumn("expected_tables1_2");
   std::vector<PublishedRow> rows;
+  std::set<int> seen;
   for (size_t r = 0; r < t.rows.size(); ++r) {
     PublishedRow p;
     p.question = int(ParseNumber(t, r, cq));
+    if (!seen.insert(p.question).second)
+      throw FileError(path, Where(t, r, "question") + ": question " + std::to_string(p.question) +
+                                " appears twice");
     p.average_table4 = ParseNumber(t, r, c4);
     p.average_table6 = ParseNumber(t, r, c6);
     p.classification_table6 = t.rows[r][cc];
@@ -118,7 +122,10 @@ std::map<std::string, double> LoadPublishedSubjectMeans(const std::string& path)
   const int cm =
       t.Column("average_table5") >= 0 ? t.Column("average_table5") : t.RequireColumn("mean");
   std::map<std::string, double> means;
-  for (size_t r = 0; r < t.rows.size(); ++r) means[t.rows[r][cs]] = ParseNumber(t, r, cm);
+  for (size_t r = 0; r < t.rows.size(); ++r)
+    if (!means.emplace(t.rows[r][cs], ParseNumber(t, r, cm)).second)
+      throw FileError(path, Where(t, r, "subject") + ": subject '" + t.rows[r][cs] +
+                                "' appears twice");
   return means;
 }
 

@@ -296,6 +296,23 @@ TEST_F(SurveyLayouts, AControlPairTheSurveyDoesNotHaveIsLeftOutWithANote) {
   EXPECT_EQ(p.reliability.control_inconsistent, 2u);  // differences 6 and 4 ≥ 3
 }
 
+TEST(SurveyPublished, ADuplicatedRowIsAnError) {
+  testing::TempDir dir;
+  const std::string header =
+      "question,average_table4,average_table6,classification_table6,expected_table6,"
+      "target_reached_table6,expected_tables1_2\n";
+  testing::WriteFile(dir.File("p.csv"), header + "1,6.85,6.85,H,H,x,H\n1,6.85,6.85,H,H,x,H\n");
+  try {
+    LoadPublished(dir.File("p.csv"));
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("question 1 appears twice"), std::string::npos);
+  }
+  testing::WriteFile(dir.File("s.csv"), "subject,mean\nS1,5\nS1,6\n");
+  EXPECT_THROW(LoadPublishedSubjectMeans(dir.File("s.csv")), InputError);
+}
+
 TEST(SurveyReliability, KnownSmallCase) {
   // Two raters in perfect agreement: every ICC is 1 and alpha is 1.
   const Matrix y = {{1, 1}, {2, 2}, {3, 3}, {5, 5}};
