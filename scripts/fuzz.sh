@@ -50,6 +50,16 @@ seed published_csv "$shared/data/survey/published_tables.csv"
 seed published_subjects_csv "$shared/data/survey/published_subject_means.csv" "$s/votes.csv"
 seed image_png docs/gallery/survey_question_means.png tests/golden/paper_256.png
 seed image_ppm "$s/a.ppm"
+seed style_json docs/examples/style.json
+seed guides_json docs/examples/guides.json
+seed guides_csv docs/examples/guides.csv
+seed regions_json docs/examples/regions.json
+seed pairs_json docs/examples/pairs.json
+printf 'subject,question,vote\nana,1,4\nana,q2,8\n' >"$s/long.csv"
+printf 'Timestamp,subject,Q1. lines,Question 2\nt,ana,4,8\n' >"$s/form.csv"
+seed votes_csv "$s/long.csv" "$s/form.csv"
+printf '{"thresholds": {"low": 4.5, "high": 6}, "scale": [0, 10], "counts": {"x": 1}, "questions": [], "subjects": [], "reliability": {}}' >"$s/report.json"
+seed survey_report_json "$s/report.json"
 
 export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
@@ -58,7 +68,7 @@ for bin in "$build"/fuzz/fuzz_*; do
   name=$(basename "$bin" | sed 's/^fuzz_//')
   mkdir -p "$corpus/$name"
   runs=20000
-  case $name in image_*) runs=250 ;; mesh_ply) runs=5000 ;; esac  # OpenImageIO opens are slow
+  case $name in image_*) runs=250 ;; mesh_ply | survey_report_json) runs=5000 ;; esac  # OpenImageIO opens are slow
   if "$bin" "$corpus/$name" -seed=1 -runs=$runs -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
       -max_len=65536 -artifact_prefix="$build/artifacts/$name-" -print_final_stats=0 \
       >"$build/$name.log" 2>&1; then
