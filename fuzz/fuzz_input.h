@@ -38,6 +38,7 @@ int Run(const uint8_t* data, size_t size, const std::string& extension, const Re
     Limits limits;
     limits.max_image_mpx = 4;  // memory-bounded like the CI machine, not like a museum scan
     SetLimits(limits);
+    SetWarningSink([](const std::string&) {});  // warnings are answers too; they need no printing
     return true;
   }();
   (void)limited;
