@@ -124,8 +124,8 @@ std::map<std::string, double> LoadPublishedSubjectMeans(const std::string& path)
   std::map<std::string, double> means;
   for (size_t r = 0; r < t.rows.size(); ++r)
     if (!means.emplace(t.rows[r][cs], ParseNumber(t, r, cm)).second)
-      throw FileError(path, Where(t, r, "subject") + ": subject '" + t.rows[r][cs] +
-                                "' appears twice");
+      throw FileError(path,
+                      Where(t, r, "subject") + ": subject '" + t.rows[r][cs] + "' appears twice");
   return means;
 }
 

@@ -13,6 +13,7 @@
 #include "render/object_lines.h"
 #include "render/procedural.h"
 #include "render/ray_scene.h"
+#include "render/view_choice.h"
 #include "tests/test_util.h"
 
 namespace campelo {
@@ -111,6 +112,19 @@ TEST(Weld, LoadMeshWeldsByDefaultAndCanBeToldNotTo) {
   const Mesh stray = LoadMesh(dir.File("stray.obj"));
   EXPECT_EQ(stray.triangles.size(), 1u);  // the second triangle repeats vertex 3 once welded
   EXPECT_EQ(stray.welded_vertices, 1u);
+}
+
+TEST(Weld, APatchMeshLoadsWeldedAndKeepsItsFrontView) {
+  // The teapot case end to end: a patch mesh through the OBJ reader, welded on load, then the
+  // default view. The dome is the same from every side (Z up), so the front is kept.
+  testing::TempDir dir;
+  WriteObj(PatchDome(6, 1e-7f), dir.File("patches.obj"));
+  const Mesh mesh = LoadMesh(dir.File("patches.obj"));
+  EXPECT_EQ(mesh.Edges().border_edges, size_t(8 * 6));
+  Renderer renderer(mesh);
+  View view;
+  view.model_up = {0, 0, 1};
+  EXPECT_TRUE(ChooseAutoView(renderer, view).front_kept);
 }
 
 TEST(Weld, TheSharedScansHaveNothingToWeld) {
