@@ -56,8 +56,10 @@ void BuildSurveyNotebook(Builder* nb, const std::string& setup, const std::strin
   const nlohmann::json& counts = root.at("counts");
   for (auto it = counts.begin(); it != counts.end(); ++it)
     found << it.key() << " " << it.value() << ", ";
+  if (!root.contains("reliability") || !root.at("reliability").is_object())
+    report.Fail("reliability", "must be an object");
   JsonReader rel = report.Object("reliability");
-  const nlohmann::json& r = root.at("reliability");  // present: report.Object checked it
+  const nlohmann::json& r = root.at("reliability");
   if (!r.contains("icc") || !r.at("icc").is_object() || !r.contains("friedman") ||
       !r.at("friedman").is_object())
     rel.FailHere("needs \"icc\" and \"friedman\" objects");
