@@ -12,6 +12,11 @@ int CsvTable::Column(const std::string& name) const {
   return -1;
 }
 
+std::string CsvTable::Where(size_t row, const std::string& column) const {
+  return "line " + std::to_string(lines[row]) + " (row " + std::to_string(row + 1) + "), column '" +
+         column + "'";
+}
+
 int CsvTable::RequireColumn(const std::string& name) const {
   const int c = Column(name);
   if (c < 0) throw FileError(path, "has no column '" + name + "'");

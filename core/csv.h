@@ -17,6 +17,8 @@ struct CsvTable {
   int Column(const std::string& name) const;
   // Column index by name; throws InputError naming the file when absent.
   int RequireColumn(const std::string& name) const;
+  // "line L (row R), column 'C'" for messages about a cell (row: 0-based index into rows).
+  std::string Where(size_t row, const std::string& column) const;
 };
 
 // Throws InputError naming the file (and line) when unreadable, empty or ragged.

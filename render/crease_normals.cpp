@@ -8,7 +8,7 @@
 namespace campelo {
 
 CreaseNormals::CreaseNormals(const Mesh& mesh, float crease_angle_deg)
-    : mesh_(mesh), vertex_normals_(mesh.VertexNormals()), crease_angle_deg_(crease_angle_deg) {
+    : vertex_normals_(mesh.VertexNormals()), crease_angle_deg_(crease_angle_deg) {
   const size_t nv = mesh.positions.size(), nf = mesh.triangles.size();
   const std::vector<glm::vec3>& fn = mesh.FaceNormals();
   const float cos_crease = std::cos(glm::radians(std::clamp(crease_angle_deg, 0.0f, 180.0f)));
@@ -62,8 +62,8 @@ CreaseNormals::CreaseNormals(const Mesh& mesh, float crease_angle_deg)
   }
 }
 
-glm::vec3 CreaseNormals::Corner(uint32_t face, int k) const {
-  const uint32_t v = mesh_.triangles[face][k];
+glm::vec3 CreaseNormals::Corner(const glm::uvec3& triangle, uint32_t face, int k) const {
+  const uint32_t v = triangle[k];
   if (!crease_vertex_[v]) return vertex_normals_[v];
   const auto it = std::lower_bound(crease_faces_.begin(), crease_faces_.end(), face);
   return corner_normals_[size_t(it - crease_faces_.begin()) * 3 + size_t(k)];

@@ -18,13 +18,14 @@ class CreaseNormals {
   // crease_angle_deg in [0, 180]: faces meeting at more than this are not smoothed together.
   CreaseNormals(const Mesh& mesh, float crease_angle_deg);
   float crease_angle_deg() const { return crease_angle_deg_; }
-  // The unit shading normal of corner k (0..2) of `face`.
-  glm::vec3 Corner(uint32_t face, int k) const;
+  // The unit shading normal of corner k (0..2) of `face`, whose vertices are `triangle`. (The
+  // triangle is passed rather than kept: this object lives in the mesh's derived data, which
+  // moves with the mesh, and must not point back at the Mesh object itself.)
+  glm::vec3 Corner(const glm::uvec3& triangle, uint32_t face, int k) const;
   size_t crease_vertices() const { return crease_vertex_count_; }
 
  private:
-  const Mesh& mesh_;
-  const std::vector<glm::vec3>& vertex_normals_;
+  const std::vector<glm::vec3>& vertex_normals_;  // the mesh's, in the same derived data
   float crease_angle_deg_;
   std::vector<bool> crease_vertex_;  // per vertex: faces around it meet at a crease
   size_t crease_vertex_count_ = 0;

@@ -49,8 +49,9 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
       const Ray ray = frame.PrimaryRay(float(x) + 0.5f, float(y) + 0.5f);
       // Auto-smooth: faces meeting at more than the crease angle (a box's edge, a CAD rim)
       // are not averaged together, so hard edges stay hard and their faces flat.
-      glm::vec3 n = (1.0f - hit.u - hit.v) * creases.Corner(hit.prim, 0) +
-                    hit.u * creases.Corner(hit.prim, 1) + hit.v * creases.Corner(hit.prim, 2);
+      const glm::uvec3& t = mesh.triangles[hit.prim];
+      glm::vec3 n = (1.0f - hit.u - hit.v) * creases.Corner(t, hit.prim, 0) +
+                    hit.u * creases.Corner(t, hit.prim, 1) + hit.v * creases.Corner(t, hit.prim, 2);
       n = glm::length(n) > 1e-12f ? glm::normalize(n) : face_normals[hit.prim];
       // Seen from behind (open meshes): shade the side that faces the viewer.
       if (glm::dot(face_normals[hit.prim], ray.direction) > 0.0f) n = -n;

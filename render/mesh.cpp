@@ -1,6 +1,7 @@
 #include "render/mesh.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "render/crease_normals.h"
 
@@ -106,6 +107,18 @@ const EdgeTopology& Mesh::Edges() const {
     }
   });
   return derived_->edges;
+}
+
+Bounds3 TriangleBounds(const Mesh& mesh) {
+  Bounds3 b;
+  b.lo = glm::vec3(std::numeric_limits<float>::max());
+  b.hi = glm::vec3(-std::numeric_limits<float>::max());
+  for (const glm::uvec3& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      b.lo = glm::min(b.lo, mesh.positions[t[k]]);
+      b.hi = glm::max(b.hi, mesh.positions[t[k]]);
+    }
+  return b;
 }
 
 const Bounds3& Mesh::Bounds() const {

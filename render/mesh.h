@@ -87,6 +87,9 @@ class Mesh {
   std::unique_ptr<Derived> derived_ = std::make_unique<Derived>();
 };
 
+// The bounds of the vertices the triangles use (an unreferenced vertex does not count).
+Bounds3 TriangleBounds(const Mesh& mesh);
+
 // Appends `other` to `mesh` (used to build analytic test scenes).
 void AppendMesh(Mesh& mesh, const Mesh& other);
 

@@ -42,12 +42,8 @@ Mesh MeshBuilder::Finish() {
   if (mesh_.triangles.empty()) throw FileError(path_, "the mesh has no triangles");
   // The renderer's working range (render/mesh.h); and a shape smaller than a millionth of its
   // distance from the origin has no float precision left to be drawn with.
-  glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-  for (const glm::uvec3& t : mesh_.triangles)
-    for (int k = 0; k < 3; ++k) {
-      lo = glm::min(lo, mesh_.positions[t[k]]);
-      hi = glm::max(hi, mesh_.positions[t[k]]);
-    }
+  const Bounds3 bounds = TriangleBounds(mesh_);
+  const glm::vec3 lo = bounds.lo, hi = bounds.hi;
   const float reach = std::max(glm::compMax(glm::abs(lo)), glm::compMax(glm::abs(hi)));
   const float extent = glm::compMax(hi - lo);
   if (reach > kMaxWorldCoordinate)

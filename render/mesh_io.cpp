@@ -1,7 +1,6 @@
 #include "render/mesh_io.h"
 
 #include <glm/gtx/component_wise.hpp>
-#include <limits>
 
 #include "core/error.h"
 #include "core/file_util.h"
@@ -28,14 +27,8 @@ Mesh LoadMesh(const std::string& path, const MeshLoadOptions& options) {
     throw InputError("--weld: the tolerance must be below 0.1 of the mesh's size");
   Mesh mesh = ReadByExtension(path);
   if (options.weld_tolerance >= 0) {
-    // The size of what is drawn: the triangles' vertices (an unreferenced stray does not count).
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-    for (const glm::uvec3& t : mesh.triangles)
-      for (int k = 0; k < 3; ++k) {
-        lo = glm::min(lo, mesh.positions[t[k]]);
-        hi = glm::max(hi, mesh.positions[t[k]]);
-      }
-    const float size = glm::compMax(hi - lo);
+    // The size of what is drawn (an unreferenced stray vertex does not count).
+    const float size = glm::compMax(TriangleBounds(mesh).Extent());
     WeldVertices(&mesh, options.weld_tolerance * size);
     if (mesh.triangles.empty())
       throw FileError(path, "welding at " + ShortestDecimal(options.weld_tolerance) +

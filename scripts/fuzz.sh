@@ -72,7 +72,7 @@ for bin in "$build"/fuzz/fuzz_*; do
   if "$bin" "$corpus/$name" -seed=1 -runs=$runs -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
       -max_len=65536 -artifact_prefix="$build/artifacts/$name-" -print_final_stats=0 \
       >"$build/$name.log" 2>&1; then
-    echo "fuzz $name: $(grep -aoE '#[0-9]+' "$build/$name.log" | tail -1) inputs, $(grep -ao 'cov: [0-9]*' "$build/$name.log" | tail -1), no crash"
+    echo "fuzz $name: $(grep -aoE 'Done [0-9]+ runs' "$build/$name.log" | grep -oE '[0-9]+') inputs, $(grep -ao 'cov: [0-9]*' "$build/$name.log" | tail -1), no crash"
   else
     failed=1
     echo "FUZZ FAILURE: $name (reproducer under $build/artifacts/, log $build/$name.log)"

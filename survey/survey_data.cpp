@@ -10,11 +10,6 @@
 namespace campelo {
 namespace {
 
-std::string Where(const CsvTable& t, size_t row, const std::string& column) {
-  return "line " + std::to_string(t.lines[row]) + " (row " + std::to_string(row + 1) +
-         "), column '" + column + "'";
-}
-
 double ParseNumber(const CsvTable& t, size_t row, int col) {
   const std::string& s = t.rows[row][col];
   std::string normalised = s;
@@ -23,7 +18,7 @@ double ParseNumber(const CsvTable& t, size_t row, int col) {
   double v = 0;
   auto [ptr, ec] = std::from_chars(normalised.data(), normalised.data() + normalised.size(), v);
   if (ec != std::errc() || ptr != normalised.data() + normalised.size() || !std::isfinite(v)) {
-    throw FileError(t.path, Where(t, row, t.header[col]) + ": '" + s + "' is not a number");
+    throw FileError(t.path, t.Where(row, t.header[col]) + ": '" + s + "' is not a number");
   }
   return v;
 }
@@ -46,12 +41,12 @@ std::map<int, QuestionInfo> LoadQuestionTable(const std::string& path) {
     QuestionInfo q;
     const double number = ParseNumber(t, r, cq);
     if (number != std::floor(number) || number < 1 || number > 1e6)
-      throw FileError(path, Where(t, r, "question") + ": '" + t.rows[r][cq] +
+      throw FileError(path, t.Where(r, "question") + ": '" + t.rows[r][cq] +
                                 "' is not a question number (1, 2, …)");
     q.question = int(number);
     if (ce >= 0) q.expected = t.rows[r][ce];
     if (!q.expected.empty() && !IsExpectedClass(q.expected)) {
-      throw FileError(path, Where(t, r, "expected") + ": '" + q.expected +
+      throw FileError(path, t.Where(r, "expected") + ": '" + q.expected +
                                 "' is not one of H, MH, M, ML, L (or blank: no expected level)");
     }
     if (cc >= 0) q.characteristic = t.rows[r][cc];
@@ -60,7 +55,7 @@ std::map<int, QuestionInfo> LoadQuestionTable(const std::string& path) {
     if (cd >= 0) q.drawing = t.rows[r][cd];
     if (ct >= 0) q.text = t.rows[r][ct];
     if (!by_number.emplace(q.question, q).second) {
-      throw FileError(path, Where(t, r, "question") + ": question " + std::to_string(q.question) +
+      throw FileError(path, t.Where(r, "question") + ": question " + std::to_string(q.question) +
                                 " is described twice");
     }
   }
@@ -103,7 +98,7 @@ std::vector<PublishedRow> LoadPublished(const std::string& path) {
     PublishedRow p;
     p.question = int(ParseNumber(t, r, cq));
     if (!seen.insert(p.question).second)
-      throw FileError(path, Where(t, r, "question") + ": question " + std::to_string(p.question) +
+      throw FileError(path, t.Where(r, "question") + ": question " + std::to_string(p.question) +
                                 " appears twice");
     p.average_table4 = ParseNumber(t, r, c4);
     p.average_table6 = ParseNumber(t, r, c6);
@@ -125,7 +120,7 @@ std::map<std::string, double> LoadPublishedSubjectMeans(const std::string& path)
   for (size_t r = 0; r < t.rows.size(); ++r)
     if (!means.emplace(t.rows[r][cs], ParseNumber(t, r, cm)).second)
       throw FileError(path,
-                      Where(t, r, "subject") + ": subject '" + t.rows[r][cs] + "' appears twice");
+                      t.Where(r, "subject") + ": subject '" + t.rows[r][cs] + "' appears twice");
   return means;
 }
 
@@ -159,11 +154,11 @@ RuleTable RuleTable::Load(const std::string& path) {
     const std::string& c = t.rows[r][cc];
     const std::string& code = t.rows[r][cd];
     if (!IsExpectedClass(e))
-      throw FileError(path, Where(t, r, "expected") + ": '" + e + "' is not H, MH, M, ML or L");
+      throw FileError(path, t.Where(r, "expected") + ": '" + e + "' is not H, MH, M, ML or L");
     if (c != "H" && c != "M" && c != "L")
-      throw FileError(path, Where(t, r, "class") + ": '" + c + "' is not H, M or L");
+      throw FileError(path, t.Where(r, "class") + ": '" + c + "' is not H, M or L");
     if (code != "x" && code != "x-" && code != "xx" && code != "n") {
-      throw FileError(path, Where(t, r, "code") + ": '" + code + "' is not x, x-, xx or n");
+      throw FileError(path, t.Where(r, "code") + ": '" + code + "' is not x, x-, xx or n");
     }
     rules.codes_[{e, c}] = code;
   }

@@ -13,11 +13,6 @@
 namespace campelo {
 namespace {
 
-std::string Where(const CsvTable& t, size_t row, const std::string& column) {
-  return "line " + std::to_string(t.lines[row]) + " (row " + std::to_string(row + 1) +
-         "), column '" + column + "'";
-}
-
 std::string Trimmed(std::string s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
   size_t i = 0;
@@ -85,12 +80,12 @@ std::optional<int> ParseVote(const CsvTable& t, size_t r, int c, const VoteScale
   int vote = 0;
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), vote);
   if (ec != std::errc() || ptr != s.data() + s.size()) {
-    throw FileError(t.path, Where(t, r, t.header[size_t(c)]) + ": vote '" + s +
+    throw FileError(t.path, t.Where(r, t.header[size_t(c)]) + ": vote '" + s +
                                 "' is not an integer " + scale.Text());
   }
   if (vote < scale.lo || vote > scale.hi) {
     throw FileError(
-        t.path, Where(t, r, t.header[size_t(c)]) + ": vote " + s + " is outside " + scale.Text());
+        t.path, t.Where(r, t.header[size_t(c)]) + ": vote " + s + " is outside " + scale.Text());
   }
   return vote;
 }
@@ -151,9 +146,9 @@ VoteTable ReadWide(const CsvTable& t, const VoteReadOptions& o) {
     const std::string subject = subject_column >= 0 ? Trimmed(t.rows[r][size_t(subject_column)])
                                                     : "row " + std::to_string(r + 1);
     if (subject.empty())
-      throw FileError(t.path, Where(t, r, t.header[size_t(subject_column)]) + ": empty subject");
+      throw FileError(t.path, t.Where(r, t.header[size_t(subject_column)]) + ": empty subject");
     if (!subjects.insert(subject).second)
-      throw FileError(t.path, Where(t, r, t.header[size_t(subject_column)]) +
+      throw FileError(t.path, t.Where(r, t.header[size_t(subject_column)]) +
                                   ": duplicate subject '" + subject + "'");
     v.subjects.push_back(subject);
     std::vector<std::optional<int>> row;
@@ -180,14 +175,14 @@ VoteTable ReadLong(const CsvTable& t, const VoteReadOptions& o) {
   for (size_t r = 0; r < t.rows.size(); ++r) {
     const std::string subject = Trimmed(t.rows[r][size_t(cs)]);
     if (subject.empty())
-      throw FileError(t.path, Where(t, r, t.header[size_t(cs)]) + ": empty subject");
+      throw FileError(t.path, t.Where(r, t.header[size_t(cs)]) + ": empty subject");
     const std::string question_text = t.rows[r][size_t(cq)];
     const auto q = matcher.Match(question_text);
     if (!q)
-      throw FileError(t.path, Where(t, r, t.header[size_t(cq)]) + ": '" + question_text +
+      throw FileError(t.path, t.Where(r, t.header[size_t(cq)]) + ": '" + question_text +
                                   "' is not a question (a number, qN or a question's text)");
     if (votes.count({subject, *q}))
-      throw FileError(t.path, Where(t, r, t.header[size_t(cq)]) + ": subject '" + subject +
+      throw FileError(t.path, t.Where(r, t.header[size_t(cq)]) + ": subject '" + subject +
                                   "' already voted on question " + std::to_string(*q));
     votes[{subject, *q}] = ParseVote(t, r, cv, o.scale);
     questions.insert(*q);

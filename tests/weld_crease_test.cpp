@@ -149,7 +149,8 @@ TEST(CreaseNormals, AWeldedCubeShadesFlatAndASphereSmooth) {
   const std::vector<glm::vec3>& fn = cube.FaceNormals();
   for (uint32_t f = 0; f < cube.triangles.size(); ++f)
     for (int k = 0; k < 3; ++k)
-      EXPECT_NEAR(glm::dot(creases.Corner(f, k), fn[f]), 1.0f, 1e-6f) << f << " " << k;
+      EXPECT_NEAR(glm::dot(creases.Corner(cube.triangles[f], f, k), fn[f]), 1.0f, 1e-6f)
+          << f << " " << k;
   // Through the G-buffer: every pixel of the cube has one of the six axis normals (the old
   // averaging gave 54.7° normals near the corners: bright and dark blotches along the rims).
   RayScene scene(cube);
@@ -169,7 +170,7 @@ TEST(CreaseNormals, AWeldedCubeShadesFlatAndASphereSmooth) {
   // Past 90°, the cube's faces smooth together: corners take the vertex normal.
   const CreaseNormals& smooth = cube.Creases(120.0f);
   EXPECT_EQ(smooth.crease_vertices(), 0u);
-  EXPECT_NEAR(std::abs(smooth.Corner(0, 0).x), 1.0f / std::sqrt(3.0f), 1e-5f);
+  EXPECT_NEAR(std::abs(smooth.Corner(cube.triangles[0], 0, 0).x), 1.0f / std::sqrt(3.0f), 1e-5f);
   // A sphere has no crease at 60°.
   const Mesh sphere = MakeSphere({0, 0, 0}, 1.0f, 24, 48);
   EXPECT_EQ(sphere.Creases(60.0f).crease_vertices(), 0u);
