@@ -251,6 +251,12 @@ hostile "light noise 1e-308" "--noise" calibrate light "$tmp/ok_guides.csv" --no
 printf '{"guides": [{"shadow": [0, 0], "object": [1e308, 1e308]}, {"shadow": [-1e308, 0], "object": [1e308, 0]}]}' >"$tmp/big_guides.json"
 hostile "guides of 1e308" "big_guides.json" calibrate light "$tmp/big_guides.json"
 hostile "a bootstrap of 2e9" "--bootstrap" survey report "$tmp/none.csv" --questions "$tmp/none.csv" --bootstrap 2000000000
+for weld in nan 0.5 1e30; do
+  expect_error "render --weld $weld" "--weld: the tolerance" "$tmp/never_weld.png" -- render "$shared/models/stanford-bunny.obj" --weld "$weld" -o "$tmp/never_weld.png"
+done
+hostile "survey --scale reversed" "--scale must be LO..HI" survey report "$tmp/votes_7.csv" --scale 7..1
+hostile "survey --scale not a range" "is not LO..HI" survey report "$tmp/votes_7.csv" --scale abc
+hostile "survey --columns without =" "is not ROLE=HEADER" survey report "$tmp/votes_7.csv" --columns subject
 
 # Output paths are checked before the work: nothing is written when one is wrong.
 mkdir -p "$tmp/adir.png"
