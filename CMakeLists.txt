@@ -65,10 +65,14 @@ add_subdirectory(app)
 
 # The public face (include/campelo/campelo.h): one target for library users.
 add_library(campelo_api INTERFACE)
-target_include_directories(campelo_api INTERFACE ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(campelo_api INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(campelo_api INTERFACE campelo_core campelo_render campelo_calibrate
   campelo_evaluate campelo_survey campelo_notebooks_export)
 add_library(campelo::campelo ALIAS campelo_api)
+set_target_properties(campelo_api PROPERTIES EXPORT_NAME campelo)
+
+include(cmake/install.cmake)
 
 include(CTest)
 if(BUILD_TESTING)

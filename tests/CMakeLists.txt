@@ -72,3 +72,7 @@ set_tests_properties(readme_outputs_ignored PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME input_schemas COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schemas_test.py $<TARGET_FILE:campelo> ${PROJECT_SOURCE_DIR})
 set_tests_properties(input_schemas PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME setup_script_generator COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/setup_script_test.sh ${PROJECT_SOURCE_DIR})
+# `cmake --install` + find_package(campelo CONFIG) from a project outside the tree.
+add_test(NAME install_and_find_package
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_and_find_package PROPERTIES LABELS "e2e;slow")

@@ -1,0 +1,32 @@
+# `cmake --install build --prefix P`: the executable, the static libraries, the headers (the
+# public face include/campelo/campelo.h, and the layers' headers under include/campelo/ in their
+# source layout, which the public header includes by path), and a CMake package so that
+# `find_package(campelo CONFIG)` gives `campelo::campelo`.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(CAMPELO_LIBRARIES campelo_core campelo_render campelo_calibrate campelo_evaluate
+  campelo_survey campelo_notebooks_export)
+install(TARGETS campelo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# campelo_warnings is linked privately (link-only, no flags reach a consumer), but a static
+# library's private links must be in the export set.
+install(TARGETS ${CAMPELO_LIBRARIES} campelo_api campelo_warnings EXPORT campelo-targets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES include/campelo/campelo.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/campelo)
+foreach(layer core render calibrate evaluate survey notebooks_export)
+  install(DIRECTORY ${layer}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/campelo/${layer}
+    FILES_MATCHING PATTERN "*.h")
+endforeach()
+install(FILES ${PROJECT_BINARY_DIR}/generated/core/version.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/campelo/core)
+
+set(CAMPELO_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/campelo)
+install(EXPORT campelo-targets NAMESPACE campelo:: DESTINATION ${CAMPELO_CMAKE_DIR})
+configure_package_config_file(cmake/campelo-config.cmake.in
+  ${PROJECT_BINARY_DIR}/campelo-config.cmake INSTALL_DESTINATION ${CAMPELO_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/campelo-config-version.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/campelo-config.cmake
+  ${PROJECT_BINARY_DIR}/campelo-config-version.cmake DESTINATION ${CAMPELO_CMAKE_DIR})
