@@ -5,6 +5,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The static libraries are linked into the Python module too.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -19,6 +21,7 @@ find_package(CLI11 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc ximgproc highgui)
 find_package(Ceres 2.1 REQUIRED)
 find_package(NLopt 2.7 REQUIRED)
+find_package(TinyGLTF REQUIRED)
 
 # Warnings for campelo's own code (linked PRIVATE by every target); CI builds with
 # -DCAMPELO_WERROR=ON so a new warning fails the run.
@@ -71,6 +74,11 @@ target_link_libraries(campelo_api INTERFACE campelo_core campelo_render campelo_
   campelo_evaluate campelo_survey campelo_notebooks_export)
 add_library(campelo::campelo ALIAS campelo_api)
 set_target_properties(campelo_api PROPERTIES EXPORT_NAME campelo)
+
+option(CAMPELO_PYTHON "Build the Python module (pybind11)" ON)
+if(CAMPELO_PYTHON)
+  add_subdirectory(python)
+endif()
 
 include(cmake/install.cmake)
 

@@ -77,7 +77,7 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
       "drawing's (closed loop)");
   match->add_option("SCAN", f->scan, "the drawing")->required();
   match->add_option("MESH", f->mesh,
-                    "the mesh to render (.ply .obj .stl; default: the built-in scene)");
+                    "the mesh to render (.ply .obj .stl .gltf .glb; default: the built-in scene)");
   match->add_option("--rect", f->rects,
                     "the crop x,y,w,h in the scan's pixels (once per scan, in order)");
   match->add_option("--polygon", f->polygons, "the figure x1,y1,x2,y2,... in the scan's pixels");

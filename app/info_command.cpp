@@ -16,7 +16,7 @@ Action AddInfoCommand(CLI::App& app) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("info", "Print a mesh's counts, topology and bounding box");
-  sub->add_option("MESH", options->mesh, "mesh file (.ply, .obj, .stl)")->required();
+  sub->add_option("MESH", options->mesh, "mesh file (.ply, .obj, .stl, .gltf, .glb)")->required();
   sub->add_flag("--json", options->json, "print JSON");
   sub->add_option("--weld", options->weld,
                   "weld vertices closer than this fraction of the mesh's size (0: exact "

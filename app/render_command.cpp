@@ -24,7 +24,7 @@ Action AddRenderCommand(CLI::App& app) {
   CLI::App* sub =
       app.add_subcommand("render", "Render a mesh (or the built-in scene) in the Campelo style");
   sub->add_option("MESH", f->job.mesh_path,
-                  "mesh file (.ply, .obj, .stl); none: the built-in scene");
+                  "mesh file (.ply, .obj, .stl, .gltf, .glb); none: the built-in scene");
   sub->add_option("-o,--output", f->job.output_path, "output image (.png .jpg .tif .exr)")
       ->capture_default_str();
   sub->add_option("--passes", f->job.passes_dir,

@@ -1,6 +1,6 @@
 # fuzz/: libFuzzer harnesses for every reader of user files (`-DCAMPELO_FUZZ=ON` with clang;
 # scripts/fuzz.sh builds and runs them). The libraries are built with the same sanitizers.
-set(CAMPELO_FUZZERS mesh_ply mesh_obj mesh_stl style_json guides_json guides_csv guides_svg
+set(CAMPELO_FUZZERS mesh_ply mesh_obj mesh_stl mesh_glb style_json guides_json guides_csv guides_svg
   pairs_json regions_json votes_csv published_csv published_subjects_csv image_png image_ppm
   survey_report_json)
 foreach(name ${CAMPELO_FUZZERS})

@@ -17,7 +17,9 @@ Mesh ReadByExtension(const std::string& path) {
   if (ext == ".ply") return ReadPly(path);
   if (ext == ".obj") return ReadObj(path);
   if (ext == ".stl") return ReadStl(path);
-  throw FileError(path, "unsupported mesh format '" + ext + "' (use .ply, .obj or .stl)");
+  if (ext == ".gltf" || ext == ".glb") return ReadGltf(path);
+  throw FileError(path,
+                  "unsupported mesh format '" + ext + "' (use .ply, .obj, .stl, .gltf or .glb)");
 }
 
 }  // namespace

@@ -11,5 +11,6 @@ namespace campelo {
 Mesh ReadPly(const std::string& path);
 Mesh ReadObj(const std::string& path);
 Mesh ReadStl(const std::string& path);
+Mesh ReadGltf(const std::string& path);  // .gltf and .glb
 
 }  // namespace campelo

@@ -39,6 +39,23 @@ printf 'P6\n4 4\n255\n%s' "$(head -c 48 /dev/zero | tr '\0' 'a')" >"$s/a.ppm"
 seed mesh_ply "$s/a.ply" "$shared/models/igea.ply"
 seed mesh_obj "$s/a.obj" "$shared/models/nefertiti.obj"
 seed mesh_stl "$s/a.stl"
+python3 - "$s/a.glb" <<'PY'  # one triangle, 16-bit indices, a node with a translation
+import json, struct, sys
+doc = {"asset": {"version": "2.0"}, "buffers": [{"byteLength": 44}],
+       "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36},
+                       {"buffer": 0, "byteOffset": 36, "byteLength": 6}],
+       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+                     {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}],
+       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+       "nodes": [{"mesh": 0, "translation": [1, 0, 0]}], "scenes": [{"nodes": [0]}]}
+text = json.dumps(doc).encode()
+text += b" " * (-len(text) % 4)
+binary = struct.pack("<9f3H2x", 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 2)
+out = (b"glTF" + struct.pack("<II", 2, 28 + len(text) + len(binary)) + struct.pack("<I", len(text)) +
+       b"JSON" + text + struct.pack("<I", len(binary)) + b"BIN\0" + binary)
+open(sys.argv[1], "wb").write(out)
+PY
+seed mesh_glb "$s/a.glb"
 seed style_json "$s/style.json" docs/calibration/veronese_style.json
 seed guides_json "$s/guides.json"
 seed guides_csv "$s/guides.csv"

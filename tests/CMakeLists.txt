@@ -4,7 +4,7 @@ add_executable(campelo_tests
   test_util.cpp mesh_io_test.cpp object_lines_test.cpp shadow_test.cpp passes_test.cpp
   style_test.cpp golden_test.cpp survey_test.cpp subdivide_test.cpp calibrate_test.cpp evaluate_test.cpp
   profile_test.cpp evaluate_acceptance_test.cpp paper_texture_test.cpp media_test.cpp
-  pen_strokes_test.cpp style_match_test.cpp file_util_test.cpp weld_crease_test.cpp view_choice_test.cpp)
+  pen_strokes_test.cpp style_match_test.cpp file_util_test.cpp weld_crease_test.cpp view_choice_test.cpp gltf_test.cpp)
 target_link_libraries(campelo_tests PRIVATE campelo_warnings campelo_jobs campelo_render campelo_survey
   campelo_calibrate campelo_evaluate GTest::gtest GTest::gtest_main)
 target_compile_definitions(campelo_tests PRIVATE
@@ -76,3 +76,10 @@ add_test(NAME setup_script_generator COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/se
 add_test(NAME install_and_find_package
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install_and_find_package PROPERTIES LABELS "e2e;slow")
+# The Python module (python/) with pytest, from the build tree.
+if(CAMPELO_PYTHON)
+  add_test(NAME python_module
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(python_module PROPERTIES LABELS e2e ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CAMPELO=$<TARGET_FILE:campelo>;CAMPELO_SHARED=${PROJECT_SOURCE_DIR}/../shared")
+endif()

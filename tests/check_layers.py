@@ -3,7 +3,8 @@
 point at the folder itself or at one below it (README "Architecture"):
 
     core <- render <- calibrate <- evaluate;  core <- survey;  core <- notebooks_export;
-    include/campelo (the public face) and app/ may use every library; tests/ may use anything.
+    include/campelo (the public face), app/ and python/ (the bindings) may use every library;
+    tests/ may use anything.
 
 Usage: check_layers.py SOURCE_DIR. Prints each violation and exits 1 when there is one."""
 import pathlib
@@ -21,6 +22,7 @@ ALLOWED = {
 LIBRARIES = set(ALLOWED)
 ALLOWED["include/campelo"] = LIBRARIES | {"include/campelo"}
 ALLOWED["app"] = LIBRARIES | {"app", "include/campelo"}
+ALLOWED["python"] = LIBRARIES | {"python", "include/campelo"}
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 LINK = re.compile(r"\bcampelo_(core|render|calibrate|evaluate|survey|notebooks_export)\b")

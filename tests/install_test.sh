@@ -30,4 +30,10 @@ fi
 "$work/prefix/bin/campelo" --version
 "$work/prefix/bin/campelo" render --size 96x96 -o "$work/default.png" --quiet
 [[ -s "$work/default.png" ]] || { echo "FAIL: the installed campelo wrote no image"; exit 1; }
+# The Python module, from the prefix alone (not the build tree).
+if [[ -d "$work/prefix/lib/python3/dist-packages/campelo" ]]; then
+  (cd "$work" && PYTHONPATH="$work/prefix/lib/python3/dist-packages" /usr/bin/python3 -c \
+    "import campelo; p = campelo.render(None, 'paper', width=64, height=64); \
+assert p['final'].shape == (64, 64, 3); print('python: campelo', campelo.__version__, campelo.__file__)")
+fi
 echo "install test: passed"

@@ -1,0 +1,440 @@
+// The Python face of include/campelo/campelo.h (pybind11): a thin layer, each function one call
+// of the C++ API. Passes come back as NumPy arrays that share the C++ buffers (each array keeps
+// the pass it views alive, no pixel is copied); images handed in are read in place when they
+// are C-contiguous float32. The GIL is released while C++ renders, profiles or analyses.
+// campelo::InputError becomes campelo.InputError (a ValueError) with the same message.
+#include <campelo/campelo.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "core/json_reader.h"
+#include "core/mat_image.h"
+#include "render/view_choice.h"
+
+namespace py = pybind11;
+
+namespace campelo {
+namespace {
+
+// nlohmann::json → Python objects, through the json module (a style or a report is small).
+py::object ToPython(const nlohmann::json& j) {
+  return py::module_::import("json").attr("loads")(j.dump());
+}
+nlohmann::json FromPython(const py::handle& o) {
+  const std::string text = py::module_::import("json").attr("dumps")(o).cast<std::string>();
+  return nlohmann::json::parse(text);
+}
+
+// An array that views `owner`'s floats; the capsule keeps the owner alive.
+template <typename Owner>
+py::array_t<float> ViewOf(std::shared_ptr<Owner> owner, const float* data,
+                          std::vector<py::ssize_t> shape) {
+  std::vector<py::ssize_t> strides(shape.size());
+  py::ssize_t stride = sizeof(float);
+  for (size_t k = shape.size(); k-- > 0;) strides[k] = stride, stride *= shape[k];
+  auto* keep = new std::shared_ptr<Owner>(std::move(owner));
+  py::capsule base(keep, [](void* p) { delete static_cast<std::shared_ptr<Owner>*>(p); });
+  return py::array_t<float>(shape, strides, data, base);
+}
+
+// A NumPy image (H×W×3 RGB or H×W grey, float in [0, 1] or uint8) as the CV_32FC3 RGB matrix
+// the scorer reads. Copies only when the array is not already float32 RGB.
+cv::Mat MatFromArray(const py::array& array, const std::string& what) {
+  if (array.ndim() != 2 && !(array.ndim() == 3 && (array.shape(2) == 3 || array.shape(2) == 4)))
+    throw InputError(what + ": an image is an H×W or H×W×3 array, not shape " +
+                     py::str(py::tuple(py::cast(std::vector<py::ssize_t>(
+                                 array.shape(), array.shape() + array.ndim()))))
+                         .cast<std::string>());
+  const bool bytes = array.dtype().is(py::dtype::of<uint8_t>());
+  auto floats = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(array);
+  if (!floats) throw InputError(what + ": the array is not numeric");
+  const int h = int(floats.shape(0)), w = int(floats.shape(1));
+  const int c = floats.ndim() == 3 ? int(floats.shape(2)) : 1;
+  if (h < 8 || w < 8) throw InputError(what + ": the image is smaller than 8×8 pixels");
+  cv::Mat src(h, w, CV_32FC(c), const_cast<float*>(floats.data()));
+  cv::Mat rgb;
+  if (c == 1) {
+    cv::merge(std::vector<cv::Mat>{src, src, src}, rgb);
+  } else {
+    std::vector<cv::Mat> channels;
+    cv::split(src, channels);  // copies: the array's buffer belongs to Python
+    channels.resize(3);        // RGBA: the alpha left out
+    cv::merge(channels, rgb);
+  }
+  if (bytes) rgb /= 255.0f;
+  cv::patchNaNs(rgb, 0.0);
+  return rgb;
+}
+
+ProfileRegion RegionFrom(const py::object& rect, const py::object& polygon, const py::object& paper,
+                         const py::object& mask) {
+  ProfileRegion region;
+  if (!rect.is_none()) {
+    const auto r = rect.cast<std::vector<double>>();
+    if (r.size() != 4) throw InputError("rect: (x, y, w, h)");
+    region.rect = cv::Rect2d(r[0], r[1], r[2], r[3]);
+  }
+  if (!polygon.is_none())
+    for (const auto& p : polygon.cast<std::vector<std::vector<double>>>()) {
+      if (p.size() != 2) throw InputError("polygon: a list of (x, y) points");
+      region.polygon.push_back({p[0], p[1]});
+    }
+  if (py::isinstance<py::str>(paper)) {
+    if (paper.cast<std::string>() != "outside")
+      throw InputError("paper: (x, y, w, h), a luma, or \"outside\" (the sheet outside the mask)");
+    region.paper_outside_figure = true;
+  } else if (py::isinstance<py::float_>(paper) || py::isinstance<py::int_>(paper)) {
+    region.paper_tone = paper.cast<double>();
+  } else if (!paper.is_none()) {
+    const auto r = paper.cast<std::vector<double>>();
+    if (r.size() != 4) throw InputError("paper: (x, y, w, h)");
+    region.paper_rect = cv::Rect2d(r[0], r[1], r[2], r[3]);
+  }
+  if (!mask.is_none()) {
+    auto m = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(mask);
+    if (!m || m.ndim() != 2) throw InputError("mask: an H×W array");
+    cv::Mat f(int(m.shape(0)), int(m.shape(1)), CV_32F, const_cast<float*>(m.data()));
+    cv::Mat bytes;
+    f.convertTo(bytes, CV_8U, m.dtype().is(py::dtype::of<uint8_t>()) ? 1.0 : 255.0);
+    SetFigureMask(bytes > 127, 0, &region);
+  }
+  return region;
+}
+
+py::dict ProfileDict(const StyleProfile& p) {
+  py::dict stats;
+  for (const auto& [name, value] : p.stats) stats[py::str(name)] = value;
+  py::dict out;
+  out["stats"] = stats;
+  out["paper"] = p.paper;
+  out["paper_rgb"] = py::make_tuple(p.paper_rgb.r, p.paper_rgb.g, p.paper_rgb.b);
+  out["paper_source"] = p.paper_source;
+  out["orientation_hist"] = p.orientation_hist;
+  out["warnings"] = p.warnings;
+  return out;
+}
+
+View MakeView(int width, int height, py::object azimuth, py::object elevation,
+              const std::string& model_up) {
+  View view;
+  view.width = width, view.height = height;
+  if (!azimuth.is_none()) view.azimuth_deg = azimuth.cast<float>();
+  if (!elevation.is_none()) view.elevation_deg = elevation.cast<float>();
+  if (model_up == "+y")
+    view.model_up = {0, 1, 0};
+  else if (model_up == "+z")
+    view.model_up = {0, 0, 1};
+  else if (model_up == "-z")
+    view.model_up = {0, 0, -1};
+  else if (model_up == "-y")
+    view.model_up = {0, -1, 0};
+  else if (model_up == "+x")
+    view.model_up = {1, 0, 0};
+  else if (model_up == "-x")
+    view.model_up = {-1, 0, 0};
+  else
+    throw InputError("model_up: one of +x -x +y -y +z -z, not '" + model_up + "'");
+  std::string why;
+  if (!view.IsValid(&why)) throw InputError(why);
+  return view;
+}
+
+Style StyleFrom(const py::object& style) {
+  if (style.is_none()) return PresetStyle("campelo");
+  if (py::isinstance<Style>(style)) return style.cast<Style>();
+  if (py::isinstance<py::str>(style)) return PresetStyle(style.cast<std::string>());
+  return StyleFromJson(FromPython(style), "style", "campelo");
+}
+
+// One render's mesh, renderer and passes, kept alive by the arrays that view the passes.
+struct RenderHold {
+  std::shared_ptr<Mesh> mesh;
+  std::unique_ptr<Renderer> renderer;
+  const RenderPasses* passes = nullptr;
+};
+
+// The view choice of `campelo render --view`, then the render.
+const RenderPasses& RenderView(Renderer& renderer, const Style& style, View* view,
+                               const std::string& choice) {
+  if (choice != "auto" && choice != "front")
+    throw InputError("view: 'auto' or 'front', not '" + choice + "'");
+  if (choice == "auto" && !view->azimuth_deg) {
+    const AutoView chosen = ChooseAutoView(renderer, *view);
+    if (!chosen.front_kept) view->azimuth_deg = chosen.azimuth_deg;
+  }
+  std::string why;
+  if (!style.IsValid(&why)) throw InputError("style: " + why);
+  return renderer.Render(*view, style);
+}
+
+// The passes as arrays viewing `owner`'s buffers (passes: inside owner; null: owner is the
+// RenderPasses itself).
+template <typename Owner>
+py::dict PassesDict(std::shared_ptr<Owner> owner, const RenderPasses* passes) {
+  const RenderPasses& p = passes ? *passes : *reinterpret_cast<const RenderPasses*>(owner.get());
+  auto image = [&](const Image& im) -> py::object {
+    if (im.pixels.empty()) return py::none();
+    std::vector<py::ssize_t> shape = {im.height, im.width};
+    if (im.channels > 1) shape.push_back(im.channels);
+    return ViewOf(owner, im.pixels.data(), shape);
+  };
+  const GBuffer& g = p.gbuffer;
+  py::dict out;
+  out["final"] = image(p.final_image);
+  out["lines"] = image(p.lines);
+  out["shading"] = image(p.shading);
+  out["shadow"] = image(p.shadow);
+  out["wash"] = image(p.wash);
+  out["heightening"] = image(p.heightening);
+  out["paper"] = image(p.paper);
+  out["lines_geometry"] = image(p.geometry_coverage);
+  out["lines_normal_depth"] = image(p.normal_depth_strength);
+  out["mask"] = ViewOf(owner, g.coverage.data(), {g.height, g.width});
+  out["depth"] = ViewOf(owner, g.depth.data(), {g.height, g.width});
+  out["normal"] = ViewOf(owner, &g.normal[0].x, {g.height, g.width, 3});
+  py::dict ms;
+  ms["total"] = p.timings.total_ms;
+  out["timings_ms"] = ms;
+  return out;
+}
+}  // namespace
+}  // namespace campelo
+
+PYBIND11_MODULE(_campelo, m) {
+  using namespace campelo;
+  m.doc() = "campelo: 3D scans drawn as Renaissance pen, wash and white heightening (C++ core)";
+  m.attr("__version__") = kCampeloVersion;
+  static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      PyErr_SetString(input_error.ptr(), e.what());
+    } catch (const EnvironmentError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
+    }
+  });
+
+  py::class_<Mesh, std::shared_ptr<Mesh>>(m, "Mesh", "A triangle mesh (world units).")
+      .def_property_readonly("vertex_count", [](const Mesh& mesh) { return mesh.positions.size(); })
+      .def_property_readonly("triangle_count",
+                             [](const Mesh& mesh) { return mesh.triangles.size(); })
+      .def_property_readonly(
+          "positions",
+          [](std::shared_ptr<Mesh> mesh) {
+            return ViewOf(mesh, &mesh->positions[0].x, {py::ssize_t(mesh->positions.size()), 3});
+          },
+          "V×3 float32, a view of the mesh's own buffer")
+      .def_property_readonly(
+          "triangles",
+          [](std::shared_ptr<Mesh> mesh) {
+            auto* keep = new std::shared_ptr<Mesh>(mesh);
+            py::capsule base(keep, [](void* p) { delete static_cast<std::shared_ptr<Mesh>*>(p); });
+            return py::array_t<uint32_t>({py::ssize_t(mesh->triangles.size()), py::ssize_t(3)},
+                                         &mesh->triangles[0].x, base);
+          },
+          "T×3 uint32 vertex indices, a view")
+      .def_property_readonly("bounds",
+                             [](const Mesh& mesh) {
+                               const Bounds3 b = mesh.Bounds();
+                               return py::make_tuple(py::make_tuple(b.lo.x, b.lo.y, b.lo.z),
+                                                     py::make_tuple(b.hi.x, b.hi.y, b.hi.z));
+                             })
+      .def("__repr__", [](const Mesh& mesh) {
+        return "<campelo.Mesh " + std::to_string(mesh.positions.size()) + " vertices, " +
+               std::to_string(mesh.triangles.size()) + " triangles>";
+      });
+
+  m.def(
+      "load_mesh",
+      [](const std::string& path, float weld) {
+        MeshLoadOptions options;
+        options.weld_tolerance = weld;
+        py::gil_scoped_release release;
+        return std::make_shared<Mesh>(LoadMesh(path, options));
+      },
+      py::arg("path"), py::arg("weld") = 1e-6f,
+      "A .ply, .obj, .stl, .gltf or .glb mesh; vertices closer than weld × its size are merged "
+      "(negative: none).");
+  m.def(
+      "default_scene", [] { return std::make_shared<Mesh>(MakeDefaultScene()); },
+      "The built-in scene (a bust on a plinth).");
+
+  py::class_<Style>(m, "Style", "A drawing style: every key of `campelo style defaults`.")
+      .def_static("defaults", &PresetStyle, py::arg("preset") = "campelo",
+                  "A preset: campelo, paper, phong, toon or lines.")
+      .def_static(
+          "from_dict",
+          [](const py::object& d, const std::string& preset) {
+            return StyleFromJson(FromPython(d), "style", preset);
+          },
+          py::arg("style"), py::arg("preset") = "campelo",
+          "Keys over a preset (a 'preset' key picks another); unknown keys and out-of-range "
+          "values raise InputError naming the dotted key.")
+      .def_static(
+          "from_json",
+          [](const std::string& text, const std::string& preset) {
+            return StyleFromJson(ParseJson(text, "style"), "style", preset);
+          },
+          py::arg("text"), py::arg("preset") = "campelo")
+      .def_static("load", &LoadStyle, py::arg("path"), py::arg("preset") = "campelo")
+      .def("to_dict", [](const Style& s) { return ToPython(StyleToJson(s)); })
+      .def("to_json", [](const Style& s) { return StyleToJson(s).dump(2); })
+      .def("__repr__", [](const Style& s) { return "<campelo.Style '" + s.name + "'>"; });
+
+  py::class_<Renderer, std::shared_ptr<Renderer>>(
+      m, "Renderer",
+      "A mesh made ready to render (its BVH built once): for many views or styles of one mesh.")
+      .def(py::init([](std::shared_ptr<Mesh> mesh) {
+             py::gil_scoped_release release;
+             return std::shared_ptr<Renderer>(new Renderer(*mesh), [mesh](Renderer* r) {
+               delete r;  // before the mesh it references
+             });
+           }),
+           py::arg("mesh"))
+      .def(
+          "render",
+          [](std::shared_ptr<Renderer> renderer, const py::object& style, int width, int height,
+             py::object azimuth, py::object elevation, const std::string& model_up,
+             const std::string& view_choice) {
+            View view = MakeView(width, height, azimuth, elevation, model_up);
+            const Style s = StyleFrom(style);
+            const RenderPasses* passes = nullptr;
+            {
+              py::gil_scoped_release release;
+              passes = &RenderView(*renderer, s, &view, view_choice);
+            }
+            // The next render overwrites these buffers: hand out copies.
+            return PassesDict(std::make_shared<RenderPasses>(*passes), nullptr);
+          },
+          py::arg("style") = py::none(), py::arg("width") = 512, py::arg("height") = 512,
+          py::arg("azimuth") = py::none(), py::arg("elevation") = py::none(),
+          py::arg("model_up") = "+y", py::arg("view") = "auto",
+          "As campelo.render, on this renderer's mesh; the arrays are copies (the renderer's "
+          "buffers are reused by its next render).");
+
+  m.def(
+      "render",
+      [](std::shared_ptr<Mesh> mesh, const py::object& style, int width, int height,
+         py::object azimuth, py::object elevation, const std::string& model_up,
+         const std::string& view_choice) {
+        View view = MakeView(width, height, azimuth, elevation, model_up);
+        const Style s = StyleFrom(style);
+        auto hold = std::make_shared<RenderHold>();
+        {
+          py::gil_scoped_release release;
+          // The built-in scene, looked at from its own elevation, as the command line does.
+          hold->mesh = mesh ? mesh : std::make_shared<Mesh>(LoadMeshForView("", &view));
+          hold->renderer = std::make_unique<Renderer>(*hold->mesh);
+          hold->passes = &RenderView(*hold->renderer, s, &view, mesh ? view_choice : "front");
+        }
+        return PassesDict(hold, hold->passes);
+      },
+      py::arg("mesh") = nullptr, py::arg("style") = py::none(), py::arg("width") = 512,
+      py::arg("height") = 512, py::arg("azimuth") = py::none(), py::arg("elevation") = py::none(),
+      py::arg("model_up") = "+y", py::arg("view") = "auto",
+      "Renders every pass, as `campelo render`: a dict of NumPy arrays (final H×W×3, lines, "
+      "shading, shadow, wash, heightening, paper, lines_geometry, lines_normal_depth, mask, "
+      "depth, normal H×W×3), each a view of the render's own buffers (no copy). mesh None: the "
+      "built-in scene. style: a Style, a preset name or a dict of keys over the campelo preset. "
+      "Angles in degrees; view 'auto' turns a mesh to its most telling azimuth unless its front "
+      "is as good, 'front' keeps azimuth 0.");
+
+  m.def(
+      "read_image",
+      [](const std::string& path) {
+        auto image = std::make_shared<Image>();
+        {
+          py::gil_scoped_release release;
+          *image = ReadImage(path);
+        }
+        std::vector<py::ssize_t> shape = {image->height, image->width};
+        if (image->channels > 1) shape.push_back(image->channels);
+        return ViewOf(image, image->pixels.data(), shape);
+      },
+      py::arg("path"), "An image file as an H×W×C float32 array in [0, 1] (OpenImageIO).");
+  m.def(
+      "write_image",
+      [](const std::string& path, const py::array& array) {
+        auto floats = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(array);
+        if (!floats || floats.ndim() < 2 || floats.ndim() > 3)
+          throw InputError(path + ": an image is an H×W or H×W×C numeric array");
+        Image image(int(floats.shape(1)), int(floats.shape(0)),
+                    floats.ndim() == 3 ? int(floats.shape(2)) : 1);
+        std::copy(floats.data(), floats.data() + floats.size(), image.pixels.begin());
+        py::gil_scoped_release release;
+        WriteImage(image, path);
+      },
+      py::arg("path"), py::arg("image"),
+      "Writes an H×W or H×W×C float array in [0, 1] (format by extension), atomically.");
+
+  m.def(
+      "profile",
+      [](const py::array& image, py::object rect, py::object polygon, py::object paper,
+         py::object mask, int height) {
+        const cv::Mat rgb = MatFromArray(image, "image");
+        const ProfileRegion region = RegionFrom(rect, polygon, paper, mask);
+        ProfileOptions options;
+        options.height_px = height;
+        std::string why;
+        if (!options.IsValid(&why)) throw InputError(why);
+        StyleProfile p;
+        {
+          py::gil_scoped_release release;
+          p = ComputeProfile(rgb, region, "image", options);
+        }
+        return ProfileDict(p);
+      },
+      py::arg("image"), py::arg("rect") = py::none(), py::arg("polygon") = py::none(),
+      py::arg("paper") = py::none(), py::arg("mask") = py::none(), py::arg("height") = 256,
+      "The style profile of an image region (as `campelo evaluate profile`): rect (x, y, w, h) "
+      "pixels, polygon [(x, y)…], paper (x, y, w, h) | luma | 'outside' (with mask H×W).");
+
+  m.def(
+      "evaluate",
+      [](const py::array& render, const py::array& drawing, py::object render_rect,
+         py::object render_mask, py::object drawing_rect, py::object drawing_polygon,
+         py::object drawing_paper, const std::string& characteristic) {
+        const cv::Mat r = MatFromArray(render, "render"), d = MatFromArray(drawing, "drawing");
+        ProfileRegion rr = RegionFrom(
+            render_rect, py::none(),
+            render_mask.is_none() ? py::object(py::none()) : py::object(py::str("outside")),
+            render_mask);
+        const ProfileRegion dr =
+            RegionFrom(drawing_rect, drawing_polygon, drawing_paper, py::none());
+        PairResult result;
+        {
+          py::gil_scoped_release release;
+          result = Evaluate(r, rr, d, dr, characteristic, "pair");
+        }
+        return ToPython(EvaluationToJson({result}).at("pairs").at(0));
+      },
+      py::arg("render"), py::arg("drawing"), py::arg("render_rect") = py::none(),
+      py::arg("render_mask") = py::none(), py::arg("drawing_rect") = py::none(),
+      py::arg("drawing_polygon") = py::none(), py::arg("drawing_paper") = py::none(),
+      py::arg("characteristic") = "both",
+      "Scores a render region against a drawing region (0–10), as `campelo evaluate`.");
+
+  m.def(
+      "survey_report",
+      [](const std::string& votes, const std::string& questions, int bootstrap, uint64_t seed) {
+        SurveyOptions options;
+        options.votes_path = votes, options.questions_path = questions;
+        options.bootstrap_resamples = bootstrap, options.seed = seed;
+        std::string why;
+        if (!options.IsValid(&why)) throw InputError(why);
+        nlohmann::json report;
+        {
+          py::gil_scoped_release release;
+          report = ReportToJson(AnalyzeSurvey(options));
+        }
+        return ToPython(report);
+      },
+      py::arg("votes"), py::arg("questions") = "", py::arg("bootstrap") = 10000,
+      py::arg("seed") = 2011, "Tables 4–6 of the paper from a votes file, as `campelo survey`.");
+}

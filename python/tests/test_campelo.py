@@ -1,0 +1,203 @@
+"""The Python module against the C++ library and the command-line tool it wraps.
+
+Run from the build tree: PYTHONPATH=build/python CAMPELO=build/campelo python3 -m pytest python/tests
+(ctest does this as `python_module`). Tests that need ../shared skip without it.
+"""
+import json
+import os
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import campelo
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SHARED = os.environ.get("CAMPELO_SHARED", os.path.join(HERE, "..", "..", "..", "shared"))
+CLI = os.environ.get("CAMPELO", "campelo")
+
+
+def shared(path):
+    full = os.path.join(SHARED, path)
+    if not os.path.exists(full):
+        pytest.skip(f"{full}: no shared data")
+    return full
+
+
+def square_obj(tmp_path):
+    path = tmp_path / "square.obj"
+    path.write_text("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n")
+    return str(path)
+
+
+def test_version_is_the_executables():
+    out = subprocess.run([CLI, "--version"], check=True, capture_output=True, text=True).stdout
+    assert out.split() == ["campelo", campelo.__version__]
+
+
+def test_render_returns_every_pass_as_float_views():
+    passes = campelo.render(None, "campelo", width=160, height=120)
+    assert passes["final"].shape == (120, 160, 3)
+    for name in ["lines", "shadow", "wash", "heightening", "mask", "depth", "lines_geometry"]:
+        assert passes[name].shape == (120, 160), name
+    assert passes["normal"].shape == (120, 160, 3)
+    final = passes["final"]
+    assert final.dtype == np.float32
+    assert 0.0 <= final.min() and final.max() <= 1.0
+    # Views of the render's own buffers, not copies.
+    assert not final.flags["OWNDATA"] and final.base is not None
+    mask = passes["mask"]
+    assert 0.05 < mask.mean() < 0.95  # the built-in scene fills part of the frame
+
+
+def test_arrays_outlive_the_dict_and_the_render():
+    final = campelo.render(None, "paper", width=64, height=64)["final"]
+    expected = final.copy()
+    for _ in range(3):  # other renders reuse no buffer the view holds
+        campelo.render(None, "toon", width=64, height=64)
+    np.testing.assert_array_equal(final, expected)
+
+
+def test_render_matches_the_command_line(tmp_path):
+    out = tmp_path / "cli.png"
+    subprocess.run([CLI, "render", "--size", "96x80", "--preset", "paper", "-o", str(out),
+                    "--quiet"], check=True)
+    cli = campelo.read_image(str(out))
+    py = campelo.render(None, "paper", width=96, height=80)["final"]
+    assert cli.shape == py.shape
+    # The PNG is quantised to 8 bits.
+    assert np.abs(cli - py).max() <= 1.0 / 255 + 1e-6
+
+
+def test_styles_round_trip_and_name_bad_keys():
+    style = campelo.Style.defaults("campelo")
+    d = style.to_dict()
+    assert campelo.Style.from_dict(d).to_dict() == d
+    assert campelo.Style.from_json(style.to_json()).to_dict() == d
+    d["wash"]["depth"] = 0.25
+    changed = campelo.Style.from_dict(d)
+    assert changed.to_dict()["wash"]["depth"] == 0.25
+    with pytest.raises(campelo.InputError, match="pen.ink"):
+        campelo.Style.from_dict({"pen": {"ink": "heavy"}})
+    with pytest.raises(campelo.InputError, match="wash.no_such_key"):
+        campelo.Style.from_dict({"wash": {"no_such_key": 1}})
+    with pytest.raises(ValueError):  # InputError is a ValueError
+        campelo.Style.defaults("no-such-preset")
+
+
+def test_presets_and_style_dicts_change_the_picture():
+    a = campelo.render(None, "campelo", width=96, height=96)["final"]
+    b = campelo.render(None, "paper", width=96, height=96)["final"]
+    c = campelo.render(None, {"paper": {"color": [0.9, 0.8, 0.6],
+                                        "background": [0.9, 0.8, 0.6]}}, width=96, height=96)["final"]
+    assert np.abs(a - b).mean() > 0.01
+    assert c[0, 0, 0] > c[0, 0, 2]  # the warm sheet the dict asked for
+
+
+def test_load_mesh_counts_views_and_errors(tmp_path):
+    mesh = campelo.load_mesh(square_obj(tmp_path))
+    assert (mesh.vertex_count, mesh.triangle_count) == (4, 2)
+    assert mesh.positions.shape == (4, 3) and mesh.positions.dtype == np.float32
+    assert mesh.triangles.shape == (2, 3) and mesh.triangles.max() == 3
+    assert mesh.bounds == ((0.0, 0.0, 0.0), (1.0, 1.0, 0.0))
+    passes = campelo.render(mesh, "paper", width=64, height=64)
+    assert passes["mask"].max() == 1.0
+    bad = tmp_path / "bad.obj"
+    bad.write_text("v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n")
+    with pytest.raises(campelo.InputError, match="bad.obj"):
+        campelo.load_mesh(str(bad))
+    with pytest.raises(campelo.InputError, match="no such file"):
+        campelo.load_mesh(str(tmp_path / "missing.ply"))
+
+
+def test_bad_views_are_input_errors():
+    with pytest.raises(campelo.InputError):
+        campelo.render(None, "paper", width=2, height=64)
+    with pytest.raises(campelo.InputError, match="model_up"):
+        campelo.render(None, "paper", width=64, height=64, model_up="sideways")
+
+
+def test_the_gil_is_released_while_rendering():
+    ticks = []
+    done = threading.Event()
+
+    def count():
+        while not done.is_set():
+            ticks.append(time.perf_counter())
+            time.sleep(0.001)
+
+    thread = threading.Thread(target=count)
+    thread.start()
+    time.sleep(0.01)
+    start = time.perf_counter()
+    campelo.render(None, "campelo", width=384, height=384)
+    end = time.perf_counter()
+    done.set()
+    thread.join()
+    # Python ran during the render: a held GIL would leave no tick strictly inside it.
+    inside = [t for t in ticks if start < t < end]
+    assert len(inside) >= 3, (len(inside), end - start)
+
+
+def test_profile_sees_a_drawing_and_not_blank_paper():
+    scan = campelo.read_image(shared(
+        "scans/02_veronese_allegory_victory_pen_bistre_white_on_grey_blue.png"))
+    head = campelo.profile(scan, rect=(410, 378, 100, 125), paper=(20, 20, 60, 60))
+    assert head["stats"]["dark_stroke_density"] > 0.02
+    blank = np.full((128, 128, 3), 0.6, np.float32)
+    flat = campelo.profile(blank, paper=0.6)
+    assert not flat["stats"]["dark_stroke_density"] > 0.001  # NaN or 0: nothing drawn
+    with pytest.raises(campelo.InputError):
+        campelo.profile(scan, rect=(5000, 0, 10, 10))
+    with pytest.raises(campelo.InputError, match="image"):
+        campelo.profile(np.zeros((4, 4, 3), np.float32))
+
+
+def test_evaluate_scores_like_the_command_line(tmp_path):
+    passes = campelo.render(None, "campelo", width=128, height=128)
+    result = campelo.evaluate(passes["final"], passes["final"])
+    for key in ["lines_score", "illumination_score", "overall_score"]:
+        assert 0.0 <= result[key] <= 10.0
+    assert result["overall_score"] > 9.9  # an image against itself
+    noise = np.random.default_rng(1).random((128, 128, 3)).astype(np.float32)
+    assert campelo.evaluate(passes["final"], noise)["overall_score"] < result["overall_score"]
+
+
+def test_survey_report_is_the_command_lines(tmp_path):
+    votes = shared("data/survey/votes.csv")
+    questions = shared("data/survey/questions.csv")
+    report = campelo.survey.report(votes, questions, bootstrap=500)
+    subprocess.run([CLI, "survey", "report", votes, "--questions", questions,
+                    "--bootstrap", "500", "--report", str(tmp_path / "r")], check=True,
+                   capture_output=True)
+    with open(tmp_path / "r" / "report.json") as f:
+        cli = json.load(f)
+    assert [q["mean"] for q in report["questions"]] == [q["mean"] for q in cli["questions"]]
+    assert report["reliability"] == cli["reliability"]
+    with pytest.raises(campelo.InputError, match="nope.csv"):
+        campelo.survey.report(str(tmp_path / "nope.csv"))
+
+
+def test_survey_frames_with_pandas():
+    pandas = pytest.importorskip("pandas")
+    report = campelo.survey.report(shared("data/survey/votes.csv"),
+                                   shared("data/survey/questions.csv"), bootstrap=200)
+    frame = campelo.survey.questions_frame(report)
+    assert isinstance(frame, pandas.DataFrame)
+    assert len(frame) == len(report["questions"])
+    assert frame["mean"].between(0, 10).all()
+
+
+def test_a_renderer_serves_many_views_with_arrays_of_their_own():
+    scene = campelo.default_scene()
+    renderer = campelo.Renderer(scene)
+    front = renderer.render("paper", width=72, height=72, azimuth=0, elevation=25)["final"]
+    side = renderer.render("paper", width=72, height=72, azimuth=90, elevation=25)["final"]
+    assert front.flags["OWNDATA"] or front.base is not None
+    assert np.abs(front - side).mean() > 0.005  # the second render did not overwrite the first
+    once = campelo.render(scene, "paper", width=72, height=72, azimuth=0, elevation=25)["final"]
+    np.testing.assert_array_equal(front, once)
+    with pytest.raises(campelo.InputError, match="view"):
+        renderer.render("paper", width=72, height=72, view="sideways")
