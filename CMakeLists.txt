@@ -22,6 +22,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc ximgproc highgui)
 find_package(Ceres 2.1 REQUIRED)
 find_package(NLopt 2.7 REQUIRED)
 find_package(TinyGLTF REQUIRED)
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 
 # Warnings for campelo's own code (linked PRIVATE by every target); CI builds with
 # -DCAMPELO_WERROR=ON so a new warning fails the run.

@@ -1,13 +1,13 @@
 # app/: the one `campelo` executable, and the path-based jobs it drives (app/jobs/: load files,
 # call the libraries' in-memory entry points, write files). Subcommands parse flags into
 # options structs and call one job or library function each. Built at build/campelo.
-add_library(campelo_jobs jobs/bench.cpp jobs/render_job.cpp jobs/tune_session.cpp)
+add_library(campelo_jobs jobs/batch_job.cpp jobs/bench.cpp jobs/render_job.cpp jobs/tune_session.cpp)
 target_link_libraries(campelo_jobs PUBLIC campelo_render campelo_core
   PRIVATE campelo_warnings TBB::tbb)
 
 add_executable(campelo main.cpp cli_parse.cpp info_command.cpp render_command.cpp
   survey_command.cpp bench_command.cpp calibrate_command.cpp evaluate_command.cpp
-  tune_command.cpp tune_window.cpp export_command.cpp)
+  tune_command.cpp tune_window.cpp export_command.cpp batch_command.cpp)
 target_link_libraries(campelo PRIVATE campelo_warnings campelo_jobs campelo_render campelo_survey
   campelo_calibrate campelo_evaluate campelo_notebooks_export CLI11::CLI11 opencv_highgui)
 set_target_properties(campelo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

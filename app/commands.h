@@ -22,5 +22,6 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line);
 Action AddEvaluateCommand(CLI::App& app, CommandLine command_line);
 Action AddTuneCommand(CLI::App& app);
 Action AddExportCommand(CLI::App& app);
+Action AddBatchCommand(CLI::App& app);
 
 }  // namespace campelo::cli

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   actions["evaluate"] = campelo::cli::AddEvaluateCommand(app, command_line);
   actions["tune"] = campelo::cli::AddTuneCommand(app);
   actions["export"] = campelo::cli::AddExportCommand(app);
+  actions["batch"] = campelo::cli::AddBatchCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

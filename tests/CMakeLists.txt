@@ -83,3 +83,7 @@ if(CAMPELO_PYTHON)
   set_tests_properties(python_module PROPERTIES LABELS e2e ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CAMPELO=$<TARGET_FILE:campelo>;CAMPELO_SHARED=${PROJECT_SOURCE_DIR}/../shared")
 endif()
+# `campelo batch`: a manifest whole, sharded and merged, resumed, and refused when bad.
+add_test(NAME batch_manifest_shards_resume
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch_test.sh $<TARGET_FILE:campelo>)
+set_tests_properties(batch_manifest_shards_resume PROPERTIES LABELS e2e)

@@ -1,0 +1,548 @@
+#include "app/jobs/batch_job.h"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <set>
+
+#include "core/error.h"
+#include "core/file_util.h"
+#include "core/json_reader.h"
+#include "core/sha256.h"
+#include "core/timer.h"
+#include "render/renderer.h"
+#include "render/view_choice.h"
+
+extern char** environ;
+
+namespace campelo {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+bool IsImageExtension(const std::string& ext) {
+  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tif" || ext == ".tiff" ||
+         ext == ".exr";
+}
+
+std::string Resolve(const std::string& dir, const std::string& path) {
+  return fs::path(path).is_absolute() || dir.empty() ? path : (fs::path(dir) / path).string();
+}
+
+glm::vec3 ParseUp(const JsonReader& r, const char* key, const std::string& text) {
+  static const std::map<std::string, glm::vec3> kAxes = {{"+x", {1, 0, 0}}, {"-x", {-1, 0, 0}},
+                                                         {"+y", {0, 1, 0}}, {"-y", {0, -1, 0}},
+                                                         {"+z", {0, 0, 1}}, {"-z", {0, 0, -1}}};
+  const auto it = kAxes.find(text);
+  if (it == kAxes.end()) r.Fail(key, "must be one of +x -x +y -y +z -z, not '" + text + "'");
+  return it->second;
+}
+
+// A name fit for a file name: what a template puts into a path.
+void CheckName(const JsonReader& r, const char* key, const std::string& name) {
+  if (name.empty() || name.find_first_of("/\\{}") != std::string::npos || name == "." ||
+      name == "..")
+    r.Fail(key, "must be a non-empty name without / \\ { } ('" + name + "')");
+}
+
+// "name" of every item unique within its list.
+template <typename T>
+void CheckUnique(const std::vector<T>& items, const JsonReader& r, const char* list) {
+  std::set<std::string> seen;
+  for (const T& item : items)
+    if (!seen.insert(item.name).second)
+      r.Fail(list, "two entries are named '" + item.name + "' (names must differ)");
+}
+
+BatchMesh ReadMesh(const json& value, size_t i, const BatchManifest& m) {
+  const std::string where = "meshes[" + std::to_string(i) + "]";
+  BatchMesh mesh;
+  if (value.is_string()) {
+    mesh.path = value.get<std::string>();
+    mesh.name = fs::path(mesh.path).stem().string();
+  } else {
+    if (!value.is_object())
+      throw FileError(m.path, "key '" + where + "' must be a path or an object");
+    JsonReader r(value, m.path, where);
+    r.Read("path", &mesh.path);
+    mesh.name = mesh.path.empty() ? "default" : fs::path(mesh.path).stem().string();
+    r.Read("name", &mesh.name);
+    std::string up;
+    if (r.Read("model_up", &up)) mesh.model_up = ParseUp(r, "model_up", up);
+    r.Read("weld", &mesh.weld, -1.0f, 0.099f);
+    r.Finish();
+  }
+  if (!mesh.path.empty()) {
+    mesh.path = Resolve(m.dir, mesh.path);
+    std::error_code ec;
+    if (!fs::is_regular_file(mesh.path, ec))
+      throw FileError(m.path, "key '" + where + "': mesh file '" + mesh.path + "' does not exist");
+  }
+  return mesh;
+}
+
+BatchStyle ReadStyle(const json& value, size_t i, const BatchManifest& m) {
+  const std::string where = "styles[" + std::to_string(i) + "]";
+  BatchStyle s;
+  std::string preset, file;
+  if (value.is_string()) {
+    const std::string text = value.get<std::string>();
+    (LowerExtension(text) == ".json" ? file : preset) = text;
+    s.name = file.empty() ? preset : fs::path(file).stem().string();
+  } else {
+    if (!value.is_object())
+      throw FileError(m.path, "key '" + where + "' must be a preset, a file or an object");
+    JsonReader r(value, m.path, where);
+    r.Read("preset", &preset);
+    r.Read("file", &file);
+    if (preset.empty() == file.empty()) r.FailHere("needs exactly one of 'preset' and 'file'");
+    s.name = file.empty() ? preset : fs::path(file).stem().string();
+    r.Read("name", &s.name);
+    r.Finish();
+  }
+  try {
+    s.style = file.empty() ? PresetStyle(preset) : LoadStyle(Resolve(m.dir, file));
+  } catch (const InputError& e) {
+    throw FileError(m.path, "key '" + where + "': " + e.what());
+  }
+  s.sha256 = Sha256Hex(StyleToJson(s.style).dump());
+  return s;
+}
+
+BatchView ReadView(const json& value, size_t i, const BatchManifest& m) {
+  const std::string where = "views[" + std::to_string(i) + "]";
+  if (!value.is_object()) throw FileError(m.path, "key '" + where + "' must be an object");
+  JsonReader r(value, m.path, where);
+  BatchView v;
+  v.name = r.String("name");
+  CheckName(r, "name", v.name);
+  float a = 0, e = 0;
+  if (r.Read("azimuth", &a, -360.0f, 360.0f)) v.azimuth_deg = a;
+  if (r.Read("elevation", &e, -89.0f, 89.0f)) v.elevation_deg = e;
+  r.ReadChoice("view", &v.choice, {"auto", "front"});
+  JsonReader turntable = r.Object("turntable");
+  if (r.Has("turntable")) {
+    v.frames = turntable.Integer("frames", 1, 3600);
+    if (turntable.Read("elevation", &e, -89.0f, 89.0f)) v.elevation_deg = e;
+    turntable.Read("start", &v.start_deg, -360.0f, 360.0f);
+    turntable.Finish();
+    if (v.azimuth_deg) r.Fail("azimuth", "a turntable turns through every azimuth; give 'start'");
+  }
+  if (r.ReadChoice("video", &v.video, {"mp4", "gif"}) && v.frames == 0)
+    r.Fail("video", "is a turntable's (add \"turntable\": {\"frames\": N})");
+  r.Read("fps", &v.fps, 1, 120);
+  r.Finish();
+  return v;
+}
+
+std::string Expand(const BatchManifest& m, const BatchJob& job) {
+  std::string out;
+  const std::string& t = m.output_template;
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (t[i] != '{') {
+      out += t[i];
+      continue;
+    }
+    const size_t close = t.find('}', i);
+    const std::string field = t.substr(i + 1, close == std::string::npos ? 0 : close - i - 1);
+    char frame[16];
+    std::snprintf(frame, sizeof frame, "%03d", std::max(job.frame, 0));
+    if (field == "mesh")
+      out += m.meshes[job.mesh].name;
+    else if (field == "style")
+      out += m.styles[job.style].name;
+    else if (field == "view")
+      out += m.views[job.view].name;
+    else if (field == "frame")
+      out += frame;
+    else if (field == "job")
+      out += std::to_string(job.number);
+    else
+      throw FileError(m.path, "key 'output': unknown field {" + field +
+                                  "} (use {mesh} {style} {view} {frame} {job})");
+    i = close;
+  }
+  return Resolve(m.dir, out);
+}
+
+// What a job's image depends on, besides the mesh file and the style.
+json ViewJson(const BatchManifest& m, const BatchJob& job) {
+  const BatchView& v = m.views[job.view];
+  json j = {{"name", v.name}, {"choice", v.choice}, {"size", {m.width, m.height}}};
+  if (v.azimuth_deg) j["azimuth"] = *v.azimuth_deg;
+  if (v.elevation_deg) j["elevation"] = *v.elevation_deg;
+  if (job.frame >= 0) j["frame"] = job.frame, j["frames"] = v.frames, j["start"] = v.start_deg;
+  const BatchMesh& mesh = m.meshes[job.mesh];
+  j["model_up"] = {mesh.model_up.x, mesh.model_up.y, mesh.model_up.z};
+  j["weld"] = mesh.weld;
+  return j;
+}
+
+}  // namespace
+
+BatchManifest LoadBatchManifest(const std::string& path) {
+  BatchManifest m;
+  m.path = path;
+  m.dir = fs::path(path).parent_path().string();
+  const json doc = ReadJsonFile(path);
+  if (!doc.is_object()) throw FileError(path, "a batch manifest is a JSON object");
+  JsonReader r(doc, path);
+  r.Skip("$schema");
+  r.Skip("comment");
+  m.output_template = r.String("output");
+  if (!IsImageExtension(LowerExtension(m.output_template)))
+    r.Fail("output", "must name an image (.png, .jpg, .tif or .exr)");
+  m.index_path = "index.json";
+  r.Read("index", &m.index_path);
+  if (LowerExtension(m.index_path) != ".json") r.Fail("index", "must name a .json file");
+  m.index_path = Resolve(m.dir, m.index_path);
+  if (r.IsNumber("size")) {
+    m.width = m.height = r.Integer("size", 8, 16384);
+  } else if (r.Has("size")) {
+    const std::vector<double> size = r.Numbers("size", 2);
+    for (double s : size)
+      if (!(s >= 8 && s <= 16384 && s == std::floor(s)))
+        r.Fail("size", "must be whole pixels, 8..16384");
+    m.width = int(size[0]), m.height = int(size[1]);
+  }
+  auto list = [&](const char* key, bool required) -> const json* {
+    r.Skip(key);
+    const auto it = doc.find(key);
+    if (it == doc.end()) {
+      if (required) r.Fail(key, "is missing");
+      return nullptr;
+    }
+    if (!it->is_array() || it->empty()) r.Fail(key, "must be a non-empty array");
+    return &*it;
+  };
+  if (const json* a = list("meshes", true))
+    for (size_t i = 0; i < a->size(); ++i) m.meshes.push_back(ReadMesh((*a)[i], i, m));
+  if (const json* a = list("styles", false))
+    for (size_t i = 0; i < a->size(); ++i) m.styles.push_back(ReadStyle((*a)[i], i, m));
+  else
+    m.styles.push_back(ReadStyle("campelo", 0, m));
+  if (const json* a = list("views", false))
+    for (size_t i = 0; i < a->size(); ++i) m.views.push_back(ReadView((*a)[i], i, m));
+  else
+    m.views.emplace_back().name = "auto";
+  r.Finish();
+  CheckUnique(m.meshes, r, "meshes");
+  CheckUnique(m.styles, r, "styles");
+  CheckUnique(m.views, r, "views");
+  for (const BatchMesh& mesh : m.meshes) CheckName(r, "meshes", mesh.name);
+  for (const BatchStyle& style : m.styles) CheckName(r, "styles", style.name);
+
+  std::map<std::string, int> owner;
+  for (int mi = 0; mi < int(m.meshes.size()); ++mi)
+    for (int vi = 0; vi < int(m.views.size()); ++vi)
+      for (int f = m.views[vi].frames ? 0 : -1; f < m.views[vi].frames; ++f)
+        for (int si = 0; si < int(m.styles.size()); ++si) {
+          BatchJob job{int(m.jobs.size()), mi, si, vi, f, ""};
+          job.output = Expand(m, job);
+          const auto [it, fresh] =
+              owner.emplace(fs::path(job.output).lexically_normal().string(), job.number);
+          if (!fresh)
+            r.Fail("output", "would write '" + job.output + "' for both jobs " +
+                                 std::to_string(it->second) + " and " + std::to_string(job.number) +
+                                 " (add {mesh} {style} {view} {frame} to the template)");
+          m.jobs.push_back(std::move(job));
+          if (m.jobs.size() > 1000000) r.Fail("views", "more than a million jobs");
+        }
+  return m;
+}
+
+bool BatchOptions::IsValid(std::string* why) const {
+  if (shards < 1 || shard < 1 || shard > shards) {
+    *why = "--shard I/N needs 1 ≤ I ≤ N (got " + std::to_string(shard) + "/" +
+           std::to_string(shards) + ")";
+    return false;
+  }
+  if (merge && resume) {
+    *why = "--merge joins the shards' indexes; it runs no job, so --resume does not apply";
+    return false;
+  }
+  return true;
+}
+
+std::pair<int, int> ParseShard(const std::string& text) {
+  int i = 0, n = 0;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &i, &n, &tail) != 2 || n < 1 || i < 1 || i > n ||
+      n > 100000)
+    throw InputError("--shard: expected I/N with 1 ≤ I ≤ N, not '" + text + "'");
+  return {i, n};
+}
+
+std::string ShardIndexPath(const BatchManifest& m, int shard, int shards) {
+  if (shards == 1) return m.index_path;
+  fs::path p(m.index_path);
+  return (p.parent_path() / (p.stem().string() + ".shard-" + std::to_string(shard) + "-of-" +
+                             std::to_string(shards) + p.extension().string()))
+      .string();
+}
+
+namespace {
+
+// The entries of an index file by job number; empty when there is none.
+std::map<int, json> ReadIndex(const std::string& path) {
+  std::map<int, json> entries;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return entries;
+  const json doc = ReadJsonFile(path);
+  if (!doc.is_object() || !doc.contains("jobs") || !doc["jobs"].is_array())
+    throw FileError(path, "not a campelo batch index (no 'jobs' array)");
+  for (const json& e : doc["jobs"]) {
+    if (!e.is_object() || !e.contains("job") || !e["job"].is_number_integer())
+      throw FileError(path, "a job entry has no 'job' number");
+    entries[e["job"].get<int>()] = e;
+  }
+  return entries;
+}
+
+void WriteIndex(const BatchManifest& m, const std::string& path, const std::map<int, json>& entries,
+                int shard, int shards) {
+  json jobs = json::array();
+  for (const auto& [number, e] : entries) jobs.push_back(e);
+  const json doc = {{"manifest", m.path},
+                    {"shard", {shard, shards}},
+                    {"jobs_in_manifest", m.jobs.size()},
+                    {"jobs", jobs}};
+  fs::create_directories(fs::path(path).parent_path().empty() ? "." : fs::path(path).parent_path());
+  WriteTextAtomically(path, doc.dump(1) + "\n");
+}
+
+std::string VideoPath(const BatchManifest& m, const BatchJob& first, const std::string& format) {
+  BatchManifest named = m;
+  std::string& t = named.output_template;
+  for (size_t at; (at = t.find("{frame}")) != std::string::npos;) t.replace(at, 7, "turntable");
+  BatchJob job = first;
+  job.frame = -1;
+  return fs::path(Expand(named, job)).replace_extension("." + format).string();
+}
+
+// The turntables' frames assembled with ffmpeg (Debian's `ffmpeg`), one video per mesh × style.
+std::vector<std::string> MakeVideos(const BatchManifest& m) {
+  std::vector<std::string> made;
+  for (int vi = 0; vi < int(m.views.size()); ++vi) {
+    const BatchView& v = m.views[vi];
+    if (v.video.empty()) continue;
+    for (int mi = 0; mi < int(m.meshes.size()); ++mi)
+      for (int si = 0; si < int(m.styles.size()); ++si) {
+        std::vector<const BatchJob*> frames;
+        for (const BatchJob& j : m.jobs)
+          if (j.mesh == mi && j.view == vi && j.style == si) frames.push_back(&j);
+        const fs::path temp =
+            fs::temp_directory_path() / ("campelo-video-" + std::to_string(getpid()));
+        fs::remove_all(temp);
+        fs::create_directories(temp);
+        for (size_t k = 0; k < frames.size(); ++k) {
+          char name[32];
+          std::snprintf(name, sizeof name, "%05zu%s", k,
+                        fs::path(frames[k]->output).extension().c_str());
+          fs::create_symlink(fs::absolute(frames[k]->output), temp / name);
+        }
+        const std::string out = VideoPath(m, *frames.front(), v.video);
+        const std::string ext = fs::path(frames.front()->output).extension().string();
+        const std::string tmp_out = out + ".part." + v.video;
+        std::vector<std::string> args = {"ffmpeg",     "-y",
+                                         "-loglevel",  "error",
+                                         "-framerate", std::to_string(v.fps),
+                                         "-i",         (temp / ("%05d" + ext)).string()};
+        if (v.video == "mp4")
+          args.insert(args.end(), {"-c:v", "libx264", "-pix_fmt", "yuv420p", "-vf",
+                                   "pad=ceil(iw/2)*2:ceil(ih/2)*2"});
+        args.push_back(tmp_out);
+        std::vector<char*> argv;
+        for (std::string& a : args) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        pid_t pid = 0;
+        int status = 0;
+        const int spawned = posix_spawnp(&pid, "ffmpeg", nullptr, nullptr, argv.data(), environ);
+        if (spawned == 0) waitpid(pid, &status, 0);
+        fs::remove_all(temp);
+        if (spawned != 0)
+          throw EnvironmentError(
+              "video: ffmpeg is not installed (apt-get install ffmpeg), needed for '" + out + "'");
+        if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+          fs::remove(tmp_out);
+          throw EnvironmentError("video: ffmpeg failed making '" + out + "'");
+        }
+        fs::rename(tmp_out, out);
+        made.push_back(out);
+      }
+  }
+  return made;
+}
+
+}  // namespace
+
+BatchSummary RunBatch(const BatchManifest& m, const BatchOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError(why);
+  BatchSummary summary;
+  Stopwatch total;
+  if (options.merge) {
+    std::map<int, json> all;
+    for (int s = 1; s <= options.shards; ++s) {
+      const std::string path = ShardIndexPath(m, s, options.shards);
+      std::error_code ec;
+      if (!fs::exists(path, ec))
+        throw FileError(path,
+                        "shard " + std::to_string(s) + "'s index is missing (did the shard run?)");
+      for (auto& [number, e] : ReadIndex(path)) {
+        if (all.count(number))
+          throw FileError(path, "job " + std::to_string(number) + " is in two shards' indexes");
+        all[number] = e;
+      }
+    }
+    for (const BatchJob& j : m.jobs)
+      if (!all.count(j.number))
+        throw InputError("--merge: job " + std::to_string(j.number) + " (" + j.output +
+                         ") is in no shard's index");
+    if (all.size() != m.jobs.size())
+      throw InputError("--merge: the indexes list jobs the manifest does not have");
+    WriteIndex(m, m.index_path, all, 1, 1);
+    summary.jobs = int(m.jobs.size());
+    summary.skipped = summary.jobs;
+    summary.index_path = m.index_path;
+    summary.videos = MakeVideos(m);
+    summary.total_ms = total.LapMs();
+    return summary;
+  }
+
+  const std::string index_path = ShardIndexPath(m, options.shard, options.shards);
+  std::map<int, json> previous = options.resume ? ReadIndex(index_path) : std::map<int, json>{};
+  if (options.resume && options.shards > 1)  // a merged index from an earlier run counts too
+    for (auto& [number, e] : ReadIndex(m.index_path)) previous.emplace(number, e);
+  std::vector<const BatchJob*> mine;
+  for (const BatchJob& j : m.jobs)
+    if (j.number % options.shards == options.shard - 1) mine.push_back(&j);
+  summary.jobs = int(mine.size());
+  for (const BatchJob* j : mine) {  // outputs' folders and writability, before any work
+    fs::create_directories(
+        fs::path(j->output).parent_path().empty() ? "." : fs::path(j->output).parent_path());
+    CheckOutputFile(j->output);
+  }
+
+  std::map<int, json> entries;
+  std::map<int, std::string> mesh_sha;
+  auto unchanged = [&](const BatchJob& j) {
+    const auto it = previous.find(j.number);
+    std::error_code ec;
+    if (it == previous.end() || !fs::is_regular_file(j.output, ec)) return false;
+    const json& e = it->second;
+    if (!mesh_sha.count(j.mesh))
+      mesh_sha[j.mesh] =
+          m.meshes[j.mesh].path.empty() ? "built-in" : FileSha256Hex(m.meshes[j.mesh].path);
+    return e.value("output", "") == j.output &&
+           e.value("output_sha256", "") == FileSha256Hex(j.output) && e.contains("inputs") &&
+           e["inputs"].value("mesh_sha256", "") == mesh_sha[j.mesh] &&
+           e["inputs"].value("style_sha256", "") == m.styles[j.style].sha256 &&
+           e["inputs"].value("view", json()) == ViewJson(m, j);
+  };
+  int done = 0;
+  auto report = [&](const BatchJob& j, const char* what, double ms) {
+    ++done;
+    if (options.quiet) return;
+    if (options.progress_bar) {
+      const int width = 30, filled = summary.jobs ? width * done / summary.jobs : width;
+      std::fprintf(stderr, "\r[%s%s] %d/%d %s", std::string(filled, '#').c_str(),
+                   std::string(width - filled, '.').c_str(), done, summary.jobs, j.output.c_str());
+      if (done == summary.jobs) std::fprintf(stderr, "\n");
+      std::fflush(stderr);
+    } else {
+      std::printf("[%d/%d] job %d %s %s (%.0f ms)\n", done, summary.jobs, j.number, what,
+                  j.output.c_str(), ms);
+      std::fflush(stdout);
+    }
+  };
+
+  size_t next = 0;
+  while (next < mine.size()) {
+    const int mi = mine[next]->mesh;
+    std::vector<const BatchJob*> group;
+    for (; next < mine.size() && mine[next]->mesh == mi; ++next) group.push_back(mine[next]);
+    std::vector<const BatchJob*> todo;
+    for (const BatchJob* j : group) {
+      if (options.resume && unchanged(*j)) {
+        entries[j->number] = previous[j->number];
+        ++summary.skipped;
+        report(*j, "unchanged", 0);
+      } else {
+        todo.push_back(j);
+      }
+    }
+    if (todo.empty()) continue;
+    // The mesh loaded and its BVH built once for all its views and styles.
+    const BatchMesh& bm = m.meshes[mi];
+    Stopwatch clock;
+    View base;
+    base.width = m.width, base.height = m.height, base.model_up = bm.model_up;
+    MeshLoadOptions load;
+    load.weld_tolerance = bm.weld;
+    const Mesh mesh = LoadMeshForView(bm.path, &base, load);
+    if (!mesh_sha.count(mi)) mesh_sha[mi] = bm.path.empty() ? "built-in" : FileSha256Hex(bm.path);
+    Renderer renderer(mesh);
+    mesh.Edges();
+    ++summary.meshes_loaded;
+    summary.load_ms += clock.LapMs();
+    std::map<int, std::optional<float>> auto_azimuth;  // per view, chosen once
+    for (const BatchJob* j : todo) {
+      const BatchView& v = m.views[j->view];
+      View view = base;
+      view.elevation_deg = v.elevation_deg;
+      if (j->frame >= 0)
+        view.azimuth_deg = v.start_deg + 360.0f * float(j->frame) / float(v.frames);
+      else
+        view.azimuth_deg = v.azimuth_deg;
+      if (!view.azimuth_deg && v.choice == "auto" && !bm.path.empty()) {
+        if (!auto_azimuth.count(j->view)) {
+          const AutoView chosen = ChooseAutoView(renderer, view);
+          auto_azimuth[j->view] =
+              chosen.front_kept ? std::nullopt : std::optional<float>(chosen.azimuth_deg);
+        }
+        view.azimuth_deg = auto_azimuth[j->view];
+      }
+      if (!view.IsValid(&why)) throw InputError(m.path + ": view '" + v.name + "': " + why);
+      clock.LapMs();
+      const RenderPasses& passes = renderer.Render(view, m.styles[j->style].style);
+      const double render_ms = clock.LapMs();
+      WriteImage(passes.final_image, j->output);
+      const double write_ms = clock.LapMs();
+      summary.render_ms += render_ms, summary.write_ms += write_ms;
+      ++summary.rendered;
+      entries[j->number] = {{"job", j->number},
+                            {"mesh", bm.name},
+                            {"style", m.styles[j->style].name},
+                            {"view", v.name},
+                            {"frame", j->frame >= 0 ? json(j->frame) : json()},
+                            {"azimuth_deg", view.azimuth_deg.value_or(0.0f)},
+                            {"output", j->output},
+                            {"output_sha256", FileSha256Hex(j->output)},
+                            {"inputs",
+                             {{"mesh", bm.path.empty() ? "built-in" : bm.path},
+                              {"mesh_sha256", mesh_sha[mi]},
+                              {"style_sha256", m.styles[j->style].sha256},
+                              {"view", ViewJson(m, *j)}}},
+                            {"timings_ms", {{"render", render_ms}, {"write", write_ms}}}};
+      report(*j, "rendered", render_ms + write_ms);
+      if (summary.rendered % 16 == 0)
+        WriteIndex(m, index_path, entries, options.shard, options.shards);
+    }
+  }
+  WriteIndex(m, index_path, entries, options.shard, options.shards);
+  summary.index_path = index_path;
+  if (options.shards == 1) summary.videos = MakeVideos(m);
+  summary.total_ms = total.LapMs();
+  return summary;
+}
+
+}  // namespace campelo

@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# `campelo batch` end to end: a manifest of two meshes (a GLB made here, the built-in scene) ×
+# a view and a 4-frame turntable × two styles (a preset, a style file) = 20 jobs; run whole, then
+# as 4 disjoint shards in parallel and merged (each job in the merged index once, every image
+# valid); --resume re-renders only what a changed style touches; bad manifests and flags fail
+# before any job runs (exit 2, nothing written).
+# Usage: batch_test.sh CAMPELO
+set -euo pipefail
+campelo=$(realpath "$1")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+
+python3 - tetra.glb <<'PY'  # a tetrahedron, 8-bit indices, under a node with a rotation
+import json, struct, sys
+doc = {"asset": {"version": "2.0"}, "buffers": [{"byteLength": 60}],
+       "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48},
+                       {"buffer": 0, "byteOffset": 48, "byteLength": 12}],
+       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3"},
+                     {"bufferView": 1, "componentType": 5121, "count": 12, "type": "SCALAR"}],
+       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+       "nodes": [{"mesh": 0, "rotation": [0, 0.3826834, 0, 0.9238795]}], "scenes": [{"nodes": [0]}]}
+text = json.dumps(doc).encode()
+text += b" " * (-len(text) % 4)
+binary = struct.pack("<12f", 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1) + bytes([0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3])
+open(sys.argv[1], "wb").write(b"glTF" + struct.pack("<II", 2, 28 + len(text) + len(binary)) +
+    struct.pack("<I", len(text)) + b"JSON" + text + struct.pack("<I", len(binary)) + b"BIN\0" + binary)
+PY
+"$campelo" info tetra.glb | grep -q "triangles           4" || fail "the GLB does not load as 4 triangles"
+echo '{"preset": "campelo", "wash": {"depth": 0.5}}' > light_wash.json
+cat > manifest.json <<'JSON'
+{
+  "output": "out/{mesh}/{style}/{view}_{frame}.png",
+  "size": [96, 80],
+  "meshes": [{"name": "tetra", "path": "tetra.glb"}, {"name": "scene"}],
+  "styles": ["paper", {"name": "wash", "file": "light_wash.json"}],
+  "views": [{"name": "front", "azimuth": 20, "elevation": 15},
+            {"name": "turn", "turntable": {"frames": 4, "elevation": 10}}]
+}
+JSON
+check_index() {  # every job once, each output a valid 96×80 image with the SHA-256 recorded
+  python3 - "$1" <<'PY'
+import hashlib, json, subprocess, sys
+index = json.load(open(sys.argv[1]))
+jobs = sorted(j["job"] for j in index["jobs"])
+assert jobs == list(range(20)), f"jobs listed: {jobs}"
+for j in index["jobs"]:
+    data = open(j["output"], "rb").read()
+    assert hashlib.sha256(data).hexdigest() == j["output_sha256"], j["output"]
+    info = subprocess.run(["oiiotool", "--info", j["output"]], capture_output=True, text=True).stdout
+    assert "96 x   80" in info, (j["output"], info)
+print(f"index: {len(jobs)} jobs, each once, images valid")
+PY
+}
+"$campelo" batch manifest.json > whole.log
+check_index index.json
+grep -q "2 mesh(es) loaded" whole.log || fail "each mesh should be loaded once: $(tail -2 whole.log)"
+mkdir whole && cp -r out whole/ && rm -rf out index.json
+
+for i in 1 2 3 4; do "$campelo" batch manifest.json --shard "$i/4" -q > "shard$i.log" & done
+wait
+for i in 1 2 3 4; do [[ -f index.shard-$i-of-4.json ]] || fail "shard $i wrote no index"; done
+"$campelo" batch manifest.json --shard 1/4 --merge > /dev/null
+check_index index.json
+# Shards render exactly what the whole run did.
+diff -r whole/out out > /dev/null || fail "sharded images differ from the whole run's"
+
+# --resume: nothing to do; then a changed style file re-renders its 10 jobs only.
+"$campelo" batch manifest.json --resume | grep -q "0 rendered, 20 unchanged" || fail "resume redid work"
+echo '{"preset": "campelo", "wash": {"depth": 0.3}}' > light_wash.json
+"$campelo" batch manifest.json --resume | grep -q "10 rendered, 10 unchanged" || fail "resume after a style change"
+rm out/scene/paper/front_000.png
+"$campelo" batch manifest.json --resume | grep -q "1 rendered, 19 unchanged" || fail "resume after a lost output"
+
+# Bad manifests and flags: exit 2 before any job, naming the problem, nothing written.
+expect_error() {  # NEEDLE MANIFEST_TEXT [FLAGS...]
+  local needle=$1 text=$2
+  shift 2
+  rm -rf bad && mkdir bad && cp tetra.glb bad/ && printf '%s' "$text" > bad/m.json
+  local rc=0
+  "$campelo" batch bad/m.json "$@" > bad.out 2>&1 || rc=$?
+  [[ $rc == 2 ]] || fail "expected exit 2, got $rc for: $text $* ($(cat bad.out))"
+  grep -q -- "$needle" bad.out || fail "message lacks '$needle': $(cat bad.out)"
+  [[ -z $(ls bad | grep -v -e m.json -e tetra.glb) ]] || fail "wrote $(ls bad) for: $text"
+}
+ok='"output": "o_{mesh}_{style}.png", "meshes": ["tetra.glb"]'
+expect_error "unknown key 'colour'" "{$ok, \"colour\": 1}"
+expect_error "does not exist" '{"output": "o.png", "meshes": ["missing.ply"]}'
+expect_error "1 ≤ I ≤ N" "{$ok}" --shard 5/4
+expect_error "1 ≤ I ≤ N" "{$ok}" --shard 0/4
+expect_error "for both jobs 0 and 1" '{"output": "o.png", "meshes": ["tetra.glb"], "styles": ["paper", "toon"]}'
+expect_error "unknown preset" "{$ok, \"styles\": [\"nope\"]}"
+expect_error "unknown field {colour}" '{"output": "o_{colour}.png", "meshes": ["tetra.glb"]}'
+expect_error "frames" "{$ok, \"views\": [{\"name\": \"t\", \"turntable\": {\"frames\": 0}}]}"
+expect_error "is a turntable's" "{$ok, \"views\": [{\"name\": \"t\", \"video\": \"mp4\"}]}"
+expect_error "elevation" "{$ok, \"views\": [{\"name\": \"t\", \"elevation\": \"high\"}]}"
+expect_error "must name an image" '{"output": "o.txt", "meshes": ["tetra.glb"]}'
+expect_error "is missing" '{"output": "o.png"}'
+expect_error "index is missing" "{$ok}" --shard 1/3 --merge
+echo "batch test: passed"
