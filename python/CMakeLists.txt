@@ -8,6 +8,8 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif()
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+# The interpreter the module is built for, which its tests must run under.
+set(CAMPELO_PYTHON_INTERPRETER ${Python3_EXECUTABLE} CACHE INTERNAL "")
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 # NO_EXTRAS: no link-time optimisation over the whole static library set (minutes, for nothing

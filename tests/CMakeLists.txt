@@ -79,7 +79,7 @@ set_tests_properties(install_and_find_package PROPERTIES LABELS "e2e;slow")
 # The Python module (python/) with pytest, from the build tree.
 if(CAMPELO_PYTHON)
   add_test(NAME python_module
-    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+    COMMAND ${CAMPELO_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
   set_tests_properties(python_module PROPERTIES LABELS e2e ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CAMPELO=$<TARGET_FILE:campelo>;CAMPELO_SHARED=${PROJECT_SOURCE_DIR}/../shared")
 endif()
