@@ -13,7 +13,8 @@ namespace campelo::cli {
 
 Action AddBatchCommand(CLI::App& app) {
   struct Flags {
-    std::string manifest, shard = "1/1";
+    std::string manifest, shard = "1/1", part;
+    int jobs = 1;
     bool resume = false, merge = false, quiet = false;
   };
   auto f = std::make_shared<Flags>();
@@ -26,6 +27,11 @@ Action AddBatchCommand(CLI::App& app) {
                   "I/N: run the jobs whose number is I-1 modulo N (each shard writes "
                   "index.shard-I-of-N.json; --merge joins them)")
       ->capture_default_str();
+  sub->add_option("--jobs,-j", f->jobs,
+                  "worker processes for this shard's jobs (each loads the meshes it needs)")
+      ->capture_default_str();
+  sub->add_option("--part", f->part, "k/K: a worker's part of the shard (set by --jobs)")
+      ->group("");
   sub->add_flag("--resume", f->resume,
                 "skip jobs whose output exists and whose inputs (mesh, style, view) and output "
                 "match the index");
@@ -35,7 +41,8 @@ Action AddBatchCommand(CLI::App& app) {
   return [f]() {
     BatchOptions options;
     std::tie(options.shard, options.shards) = ParseShard(f->shard);
-    options.resume = f->resume, options.merge = f->merge;
+    options.resume = f->resume, options.merge = f->merge, options.jobs = f->jobs;
+    if (!f->part.empty()) std::tie(options.part, options.parts) = ParseShard(f->part, "--part");
     options.progress_bar = !f->quiet && isatty(fileno(stderr)) && isatty(fileno(stdout));
     std::string why;
     if (!options.IsValid(&why)) throw InputError(why);

@@ -14,6 +14,8 @@ PACKAGES=(
   libglm-dev libtbb-dev libcli11-dev nlohmann-json3-dev libgtest-dev libnlopt-cxx-dev
   libtinygltf-dev   # glTF 2.0 / GLB meshes
   libssl-dev   # SHA-256 of a batch's inputs and outputs
+  ffmpeg   # turntable videos of campelo batch
+  slurm-wlm munge   # the Slurm test: a one-node cluster on localhost
   pybind11-dev python3-dev python3-numpy python3-pytest   # the Python module and its tests
   xvfb xauth   # the tuning window's test runs under Xvfb
   clang libclang-rt-14-dev   # scripts/fuzz.sh: libFuzzer, AddressSanitizer, UBSan

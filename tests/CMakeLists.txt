@@ -87,3 +87,7 @@ endif()
 add_test(NAME batch_manifest_shards_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch_test.sh $<TARGET_FILE:campelo>)
 set_tests_properties(batch_manifest_shards_resume PROPERTIES LABELS e2e)
+# scripts/slurm/ on a one-node Slurm cluster started by the test (skipped without root or Slurm).
+add_test(NAME slurm_job_array
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:campelo> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 LABELS "e2e;slow" TIMEOUT 600)

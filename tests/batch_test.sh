@@ -36,7 +36,7 @@ cat > manifest.json <<'JSON'
   "meshes": [{"name": "tetra", "path": "tetra.glb"}, {"name": "scene"}],
   "styles": ["paper", {"name": "wash", "file": "light_wash.json"}],
   "views": [{"name": "front", "azimuth": 20, "elevation": 15},
-            {"name": "turn", "turntable": {"frames": 4, "elevation": 10}}]
+            {"name": "turn", "turntable": {"frames": 4, "elevation": 10}, "video": "mp4", "fps": 4}]
 }
 JSON
 check_index() {  # every job once, each output a valid 96×80 image with the SHA-256 recorded
@@ -56,6 +56,13 @@ PY
 "$campelo" batch manifest.json > whole.log
 check_index index.json
 grep -q "2 mesh(es) loaded" whole.log || fail "each mesh should be loaded once: $(tail -2 whole.log)"
+# The turntables as videos (Debian's ffmpeg): one per mesh × style, 4 frames each.
+for video in out/tetra/paper/turn_turntable.mp4 out/scene/wash/turn_turntable.mp4; do
+  frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames \
+    -of csv=p=0 "$video") || fail "$video: not a video"
+  [[ $frames == 4 ]] || fail "$video has $frames frames, not 4"
+done
+[[ $(find out -name '*.mp4' | wc -l) == 4 ]] || fail "expected 4 videos: $(find out -name '*.mp4')"
 mkdir whole && cp -r out whole/ && rm -rf out index.json
 
 for i in 1 2 3 4; do "$campelo" batch manifest.json --shard "$i/4" -q > "shard$i.log" & done
@@ -64,7 +71,15 @@ for i in 1 2 3 4; do [[ -f index.shard-$i-of-4.json ]] || fail "shard $i wrote n
 "$campelo" batch manifest.json --shard 1/4 --merge > /dev/null
 check_index index.json
 # Shards render exactly what the whole run did.
-diff -r whole/out out > /dev/null || fail "sharded images differ from the whole run's"
+diff -r -x '*.mp4' whole/out out > /dev/null || fail "sharded images differ from the whole run's"
+[[ $(find out -name '*.mp4' | wc -l) == 4 ]] || fail "the merge made no videos"
+
+# --jobs: the same, over 3 worker processes in one command.
+rm -rf out index*.json
+"$campelo" batch manifest.json --jobs 3 > jobs.log
+check_index index.json
+diff -r -x '*.mp4' whole/out out > /dev/null || fail "--jobs images differ from the whole run's"
+[[ -z $(ls index.*part* 2> /dev/null) ]] || fail "--jobs left its workers' indexes: $(ls index.*)"
 
 # --resume: nothing to do; then a changed style file re-renders its 10 jobs only.
 "$campelo" batch manifest.json --resume | grep -q "0 rendered, 20 unchanged" || fail "resume redid work"
@@ -98,4 +113,5 @@ expect_error "elevation" "{$ok, \"views\": [{\"name\": \"t\", \"elevation\": \"h
 expect_error "must name an image" '{"output": "o.txt", "meshes": ["tetra.glb"]}'
 expect_error "is missing" '{"output": "o.png"}'
 expect_error "index is missing" "{$ok}" --shard 1/3 --merge
+expect_error "--jobs must be" "{$ok}" --jobs 0
 echo "batch test: passed"

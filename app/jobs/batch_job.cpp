@@ -265,6 +265,14 @@ bool BatchOptions::IsValid(std::string* why) const {
            std::to_string(shards) + ")";
     return false;
   }
+  if (jobs < 1 || jobs > 256) {
+    *why = "--jobs must be 1..256 (got " + std::to_string(jobs) + ")";
+    return false;
+  }
+  if (parts < 1 || part < 1 || part > parts || (parts > 1 && jobs > 1)) {
+    *why = "--part k/K needs 1 ≤ k ≤ K and no --jobs";
+    return false;
+  }
   if (merge && resume) {
     *why = "--merge joins the shards' indexes; it runs no job, so --resume does not apply";
     return false;
@@ -272,12 +280,12 @@ bool BatchOptions::IsValid(std::string* why) const {
   return true;
 }
 
-std::pair<int, int> ParseShard(const std::string& text) {
+std::pair<int, int> ParseShard(const std::string& text, const std::string& flag) {
   int i = 0, n = 0;
   char tail = 0;
   if (std::sscanf(text.c_str(), "%d/%d%c", &i, &n, &tail) != 2 || n < 1 || i < 1 || i > n ||
       n > 100000)
-    throw InputError("--shard: expected I/N with 1 ≤ I ≤ N, not '" + text + "'");
+    throw InputError(flag + ": expected I/N with 1 ≤ I ≤ N, not '" + text + "'");
   return {i, n};
 }
 
@@ -286,6 +294,14 @@ std::string ShardIndexPath(const BatchManifest& m, int shard, int shards) {
   fs::path p(m.index_path);
   return (p.parent_path() / (p.stem().string() + ".shard-" + std::to_string(shard) + "-of-" +
                              std::to_string(shards) + p.extension().string()))
+      .string();
+}
+
+std::string PartIndexPath(const BatchManifest& m, int shard, int shards, int part, int parts) {
+  if (parts == 1) return ShardIndexPath(m, shard, shards);
+  fs::path p(ShardIndexPath(m, shard, shards));
+  return (p.parent_path() / (p.stem().string() + ".part-" + std::to_string(part) + "-of-" +
+                             std::to_string(parts) + p.extension().string()))
       .string();
 }
 
@@ -308,13 +324,17 @@ std::map<int, json> ReadIndex(const std::string& path) {
 }
 
 void WriteIndex(const BatchManifest& m, const std::string& path, const std::map<int, json>& entries,
-                int shard, int shards) {
+                int shard, int shards, const BatchSummary* summary = nullptr) {
   json jobs = json::array();
   for (const auto& [number, e] : entries) jobs.push_back(e);
-  const json doc = {{"manifest", m.path},
-                    {"shard", {shard, shards}},
-                    {"jobs_in_manifest", m.jobs.size()},
-                    {"jobs", jobs}};
+  json doc = {{"manifest", m.path},
+              {"shard", {shard, shards}},
+              {"jobs_in_manifest", m.jobs.size()},
+              {"jobs", jobs}};
+  if (summary)
+    doc["summary"] = {{"rendered", summary->rendered},           {"skipped", summary->skipped},
+                      {"meshes_loaded", summary->meshes_loaded}, {"load_ms", summary->load_ms},
+                      {"render_ms", summary->render_ms},         {"write_ms", summary->write_ms}};
   fs::create_directories(fs::path(path).parent_path().empty() ? "." : fs::path(path).parent_path());
   WriteTextAtomically(path, doc.dump(1) + "\n");
 }
@@ -382,6 +402,65 @@ std::vector<std::string> MakeVideos(const BatchManifest& m) {
   return made;
 }
 
+// --jobs K: K copies of this executable, each a part of the shard, then their indexes joined.
+// Processes rather than threads: each render already uses every core through TBB, and a worker
+// of its own keeps the mesh's lazily derived data and the renderer's buffers unshared.
+BatchSummary RunWorkers(const BatchManifest& m, const BatchOptions& options) {
+  Stopwatch total;
+  const std::string self = fs::read_symlink("/proc/self/exe").string();
+  std::vector<pid_t> pids;
+  for (int k = 1; k <= options.jobs; ++k) {
+    std::vector<std::string> args = {
+        self,
+        "batch",
+        m.path,
+        "--shard",
+        std::to_string(options.shard) + "/" + std::to_string(options.shards),
+        "--part",
+        std::to_string(k) + "/" + std::to_string(options.jobs)};
+    if (options.resume) args.push_back("--resume");
+    if (options.quiet || options.progress_bar) args.push_back("-q");  // no bars over each other
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    if (posix_spawn(&pid, self.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
+      throw EnvironmentError("--jobs: cannot start a worker process");
+    pids.push_back(pid);
+  }
+  int failed = 0, failed_code = 0;
+  for (pid_t pid : pids) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+      ++failed, failed_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+  if (failed)
+    throw EnvironmentError("--jobs: " + std::to_string(failed) + " of " +
+                           std::to_string(options.jobs) + " workers failed (exit " +
+                           std::to_string(failed_code) + "; their messages are above)");
+  BatchSummary summary;
+  std::map<int, json> entries;
+  for (int k = 1; k <= options.jobs; ++k) {
+    const std::string part = PartIndexPath(m, options.shard, options.shards, k, options.jobs);
+    const json doc = ReadJsonFile(part);
+    for (auto& [number, e] : ReadIndex(part)) entries[number] = e;
+    const json& s = doc.at("summary");
+    summary.rendered += s.at("rendered").get<int>(), summary.skipped += s.at("skipped").get<int>();
+    summary.meshes_loaded += s.at("meshes_loaded").get<int>();
+    summary.load_ms += s.at("load_ms").get<double>(),
+        summary.render_ms += s.at("render_ms").get<double>();
+    summary.write_ms += s.at("write_ms").get<double>();
+    fs::remove(part);
+  }
+  summary.jobs = int(entries.size());
+  summary.index_path = ShardIndexPath(m, options.shard, options.shards);
+  WriteIndex(m, summary.index_path, entries, options.shard, options.shards, &summary);
+  if (options.shards == 1) summary.videos = MakeVideos(m);
+  summary.total_ms = total.LapMs();
+  return summary;
+}
+
 }  // namespace
 
 BatchSummary RunBatch(const BatchManifest& m, const BatchOptions& options) {
@@ -418,13 +497,21 @@ BatchSummary RunBatch(const BatchManifest& m, const BatchOptions& options) {
     return summary;
   }
 
-  const std::string index_path = ShardIndexPath(m, options.shard, options.shards);
+  if (options.jobs > 1) return RunWorkers(m, options);
+  const std::string index_path =
+      PartIndexPath(m, options.shard, options.shards, options.part, options.parts);
   std::map<int, json> previous = options.resume ? ReadIndex(index_path) : std::map<int, json>{};
-  if (options.resume && options.shards > 1)  // a merged index from an earlier run counts too
+  // A worker's part counts the shard's index (its earlier run), a shard the merged index.
+  if (options.resume && options.parts > 1)
+    for (auto& [number, e] : ReadIndex(ShardIndexPath(m, options.shard, options.shards)))
+      previous.emplace(number, e);
+  if (options.resume && options.shards > 1)
     for (auto& [number, e] : ReadIndex(m.index_path)) previous.emplace(number, e);
   std::vector<const BatchJob*> mine;
   for (const BatchJob& j : m.jobs)
-    if (j.number % options.shards == options.shard - 1) mine.push_back(&j);
+    if (j.number % options.shards == options.shard - 1 &&
+        (j.number / options.shards) % options.parts == options.part - 1)
+      mine.push_back(&j);
   summary.jobs = int(mine.size());
   for (const BatchJob* j : mine) {  // outputs' folders and writability, before any work
     fs::create_directories(
@@ -538,9 +625,9 @@ BatchSummary RunBatch(const BatchManifest& m, const BatchOptions& options) {
         WriteIndex(m, index_path, entries, options.shard, options.shards);
     }
   }
-  WriteIndex(m, index_path, entries, options.shard, options.shards);
+  WriteIndex(m, index_path, entries, options.shard, options.shards, &summary);
   summary.index_path = index_path;
-  if (options.shards == 1) summary.videos = MakeVideos(m);
+  if (options.shards == 1 && options.parts == 1) summary.videos = MakeVideos(m);
   summary.total_ms = total.LapMs();
   return summary;
 }

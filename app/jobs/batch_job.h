@@ -75,10 +75,14 @@ struct BatchOptions {
   bool merge = false;         // only join the shards' indexes into index.json
   bool progress_bar = false;  // a tty: one bar; otherwise one line per job
   bool quiet = false;         // neither
+  // --jobs K: this shard's jobs split over K worker processes (each loads its meshes), their
+  // indexes joined into the shard's. part/parts: which split a worker is (internal).
+  int jobs = 1;
+  int part = 1, parts = 1;
   bool IsValid(std::string* why) const;
 };
-// "I/N" → (I, N); InputError naming --shard unless 1 ≤ I ≤ N.
-std::pair<int, int> ParseShard(const std::string& text);
+// "I/N" → (I, N); InputError naming `flag` unless 1 ≤ I ≤ N.
+std::pair<int, int> ParseShard(const std::string& text, const std::string& flag = "--shard");
 
 struct BatchSummary {
   int jobs = 0, rendered = 0, skipped = 0;
@@ -92,7 +96,9 @@ struct BatchSummary {
 // every job (one shard, or --merge), index.json and the turntable videos.
 BatchSummary RunBatch(const BatchManifest& manifest, const BatchOptions& options);
 
-// The index file of shard I of N ("index.json" when N is 1).
+// The index file of shard I of N ("index.json" when N is 1), and of part k of K of it.
 std::string ShardIndexPath(const BatchManifest& manifest, int shard, int shards);
+std::string PartIndexPath(const BatchManifest& manifest, int shard, int shards, int part,
+                          int parts);
 
 }  // namespace campelo
