@@ -46,6 +46,10 @@ void BuildSurveyNotebook(Builder* nb, const std::string& setup, const std::strin
       "## Per subject (Table 5)\n\n`agreement` is the correlation with the other subjects' mean; "
       "the flags mark straight-lining, outliers and inconsistent answers on the control pair.");
   nb->Table("subjects = pd.read_csv(REPORT + 'subjects.csv')\nsubjects", "subjects.csv");
+  nb->Markdown(
+      "The same table recomputed from the votes with campelo's Python module, where the kernel "
+      "can import it.");
+  nb->Code(Snippet("survey_recompute"));
   nb->Markdown("The votes themselves (Table 3); blank cells were not answered.");
   nb->Figure(Snippet("survey_votes_heatmap", scale_values), "votes_heatmap.png");
 

@@ -34,7 +34,8 @@ for k in $kinds; do
   check "$k: figures readable unexecuted" $py -c "
 import nbformat; nb = nbformat.read('nb/$k.ipynb', as_version=4)
 assert any('image/png' in o.get('data', {}) for c in nb.cells if c.cell_type == 'code' for o in c.outputs)"
-  (cd nb && $py -m nbconvert --to notebook --execute "$k.ipynb" --output "$k.executed.ipynb" >/dev/null 2>"$k.log")
+  # The build tree's Python module on the kernel's path (the survey notebook recomputes with it).
+  (cd nb && PYTHONPATH="$(dirname "$campelo")/python" $py -m nbconvert --to notebook --execute "$k.ipynb" --output "$k.executed.ipynb" >/dev/null 2>"$k.log")
   check "$k: re-executes cleanly" test -s "nb/$k.executed.ipynb"
 done
 check "evaluation figure redrawn in its own folder" test -s nb/ev_figures/scores.png
@@ -43,6 +44,9 @@ check "match convergence redrawn" test -s nb/match_figures/match_convergence.png
 if [[ $kinds == *survey* ]]; then
   check "survey figures redrawn" test -s nb/survey_figures/question_means.png
   check "survey heatmap redrawn" test -s nb/survey_figures/votes_heatmap.png
+  if [[ -d "$(dirname "$campelo")/python/campelo" ]]; then
+    check "survey recomputed with the Python module" grep -q "question means all agree with questions.csv" nb/survey.executed.ipynb
+  fi
   check "calibration figures redrawn" test -s nb/cal_figures/line_histogram.png
   check "calibration guides redrawn" test -s nb/cal_figures/guides.png
 fi

@@ -91,16 +91,24 @@ TEST(Style, LoadStyleReportsFileProblems) {
 }  // namespace
 }  // namespace campelo
 
-#include "core/provenance.h"
+#include "core/sha256.h"
+#include "tests/test_util.h"
 
 namespace campelo {
 namespace {
 
-TEST(Provenance, Sha256KnownAnswers) {
-  EXPECT_EQ(Sha256(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
-  EXPECT_EQ(Sha256("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-  EXPECT_EQ(Sha256("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+TEST(Sha256, KnownAnswersAndFilesReadInBlocks) {
+  EXPECT_EQ(Sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(Sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(Sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
             "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  // A file longer than the 1 MiB read block digests as its bytes do.
+  testing::TempDir dir;
+  std::string bytes(3 * (1 << 20) + 17, '\0');
+  for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = char((i * 2654435761u) >> 13);
+  testing::WriteFile(dir.File("big.bin"), bytes);
+  EXPECT_EQ(FileSha256Hex(dir.File("big.bin")), Sha256Hex(bytes));
+  EXPECT_THROW(FileSha256Hex(dir.File("missing.bin")), InputError);
 }
 
 }  // namespace
