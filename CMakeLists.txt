@@ -23,6 +23,9 @@ find_package(Ceres 2.1 REQUIRED)
 find_package(NLopt 2.7 REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
+find_package(SQLite3 3.35 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib>=0.11)
 
 # Warnings for campelo's own code (linked PRIVATE by every target); CI builds with
 # -DCAMPELO_WERROR=ON so a new warning fails the run.
@@ -62,6 +65,7 @@ add_subdirectory(evaluate)
 add_subdirectory(survey)
 add_subdirectory(notebooks_export)
 if(CAMPELO_FUZZ)
+  add_subdirectory(app)  # the jobs library only (tune scripts are fuzzed)
   add_subdirectory(fuzz)
   return()
 endif()

@@ -23,5 +23,7 @@ Action AddEvaluateCommand(CLI::App& app, CommandLine command_line);
 Action AddTuneCommand(CLI::App& app);
 Action AddExportCommand(CLI::App& app);
 Action AddBatchCommand(CLI::App& app);
+// survey serve and survey export, under `survey`.
+Action AddStudyCommands(CLI::App* survey);
 
 }  // namespace campelo::cli

@@ -65,7 +65,9 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
                   "write the report to this file instead of printing it (format: --format, else "
                   "the extension: .md .csv .json .tex)");
   AddReportOption(sub, &f->out_dir, "every table (CSV, Markdown), the JSON and the plots");
-  return [f, command_line, format, thresholds]() {
+  const Action study = AddStudyCommands(survey);
+  return [f, command_line, format, thresholds, sub, study]() {
+    if (!sub->parsed()) return study();  // serve or export
     SurveyOptions o = f->options;
     o.read.layout = ParseVoteLayout(f->layout);
     for (const std::string& c : f->columns) o.read.columns.insert(ParseColumnMapping(c));

@@ -77,6 +77,8 @@ printf 'Timestamp,subject,Q1. lines,Question 2\nt,ana,4,8\n' >"$s/form.csv"
 seed votes_csv "$s/long.csv" "$s/form.csv"
 printf '{"thresholds": {"low": 4.5, "high": 6}, "scale": [0, 10], "counts": {"x": 1}, "questions": [], "subjects": [], "reliability": {}}' >"$s/report.json"
 seed survey_report_json "$s/report.json"
+printf 'orbit 10 -5\nzoom 1.25\nlight 135 40\nset shading.ambient_brightness 0.5\nset pen.enabled 0\nsize 64x48\nsave out.json\nscreenshot out.png\nreset\nquit\n' >"$s/script.txt"
+seed tune_script "$s/script.txt"
 
 export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"

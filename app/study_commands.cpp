@@ -1,0 +1,62 @@
+// `campelo survey serve STUDY_DIR --db votes.sqlite [--host H] [--port P]` and
+// `campelo survey export --db votes.sqlite [--study STUDY_DIR] -o votes.csv`: running the
+// questionnaire (survey/study_server.h) and handing its votes to `survey report`.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "app/cli_parse.h"
+#include "app/commands.h"
+#include "core/error.h"
+#include "core/file_util.h"
+#include "survey/study_server.h"
+
+namespace campelo::cli {
+
+Action AddStudyCommands(CLI::App* survey) {
+  auto serve = std::make_shared<StudyServerOptions>();
+  CLI::App* s = survey->add_subcommand(
+      "serve", "Run a study in the browser: one pair at a time, every vote kept in SQLite");
+  s->add_option("STUDY", serve->study_dir,
+                "study folder: questions.csv and pairs/q<N>_render.png, pairs/q<N>_drawing.png")
+      ->required();
+  s->add_option("--db", serve->db_path, "the votes database (SQLite; created when missing)")
+      ->required();
+  s->add_option("--host", serve->host, "address to listen on (127.0.0.1: this machine only)")
+      ->capture_default_str();
+  s->add_option("--port", serve->port, "port (0: any free one)")->capture_default_str();
+  s->add_option("--admin-token", serve->admin_token,
+                "the admin page's token (default: a random one, printed)");
+
+  struct ExportFlags {
+    std::string db, study, output;
+  };
+  auto ex = std::make_shared<ExportFlags>();
+  CLI::App* e = survey->add_subcommand(
+      "export", "A study database's votes as the wide CSV `survey report` reads");
+  e->add_option("--db", ex->db, "the votes database")->required();
+  e->add_option("--study", ex->study, "the study folder: every question a column, answered or not");
+  e->add_option("-o,--output", ex->output, "the CSV (default: printed)");
+
+  return [s, serve, ex]() {
+    if (s->parsed()) {
+      ServeStudy(*serve, [](const std::string& url, const std::string& admin) {
+        std::printf("survey serve: %s (admin: %sadmin?t=%s); Ctrl-C stops, votes are kept\n",
+                    url.c_str(), url.c_str(), admin.c_str());
+        std::fflush(stdout);
+      });
+      return 0;
+    }
+    if (!ex->output.empty()) CheckMainOutputFile(ex->output);
+    const std::string csv = ExportStudyVotes(ex->db, ex->study);
+    if (ex->output.empty()) {
+      std::cout << csv;
+    } else {
+      WriteTextAtomically(ex->output, csv);
+      std::cout << "wrote " << ex->output << "\n";
+    }
+    return 0;
+  };
+}
+
+}  // namespace campelo::cli

@@ -1,0 +1,223 @@
+#include "survey/study_db.h"
+
+#include <sqlite3.h>
+
+#include <algorithm>
+#include <random>
+#include <sstream>
+
+#include "core/csv.h"
+#include "core/error.h"
+
+namespace campelo {
+namespace {
+
+// A prepared statement, finalised when it goes out of scope.
+class Statement {
+ public:
+  Statement(sqlite3* db, const char* sql, const std::string& path) : path_(path) {
+    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK)
+      throw FileError(path, std::string("database: ") + sqlite3_errmsg(db));
+  }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement& Bind(int i, const std::string& text) {
+    sqlite3_bind_text(stmt_, i, text.c_str(), int(text.size()), SQLITE_TRANSIENT);
+    return *this;
+  }
+  Statement& Bind(int i, int value) {
+    sqlite3_bind_int(stmt_, i, value);
+    return *this;
+  }
+  bool Step() {  // true: a row
+    const int rc = sqlite3_step(stmt_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    throw FileError(path_, std::string("database: ") + sqlite3_errmsg(sqlite3_db_handle(stmt_)));
+  }
+  std::string Text(int column) const {
+    const auto* t = sqlite3_column_text(stmt_, column);
+    return t ? reinterpret_cast<const char*>(t) : "";
+  }
+  int Int(int column) const { return sqlite3_column_int(stmt_, column); }
+
+ private:
+  sqlite3_stmt* stmt_ = nullptr;
+  std::string path_;
+};
+
+std::string RandomToken() {
+  std::random_device device;  // the kernel's entropy: a token must not be guessable
+  static const char* kHex = "0123456789abcdef";
+  std::string token;
+  for (int i = 0; i < 8; ++i) {
+    const uint32_t v = device();
+    for (int k = 0; k < 4; ++k)
+      token += kHex[(v >> (8 * k + 4)) & 15], token += kHex[(v >> (8 * k)) & 15];
+  }
+  return token;
+}
+
+std::string JoinOrder(const std::vector<int>& order) {
+  std::string s;
+  for (int q : order) s += (s.empty() ? "" : ",") + std::to_string(q);
+  return s;
+}
+
+std::vector<int> SplitOrder(const std::string& s) {
+  std::vector<int> order;
+  std::istringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) order.push_back(std::stoi(item));
+  return order;
+}
+
+}  // namespace
+
+bool StudyDatabase::IsValidSubjectId(const std::string& id) {
+  return !id.empty() && id.size() <= 40 && std::all_of(id.begin(), id.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
+  });
+}
+
+StudyDatabase::StudyDatabase(const std::string& path) : path_(path) {
+  if (sqlite3_open_v2(path.c_str(), &db_,
+                      SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
+                      nullptr) != SQLITE_OK) {
+    const std::string why = db_ ? sqlite3_errmsg(db_) : "cannot open";
+    sqlite3_close(db_);
+    throw FileError(path, "cannot open the study database: " + why);
+  }
+  sqlite3_busy_timeout(db_, 5000);
+  try {
+    Exec("PRAGMA journal_mode=WAL");
+    Exec("PRAGMA synchronous=FULL");  // an acknowledged vote survives a power cut, not only a kill
+    Exec(
+        "CREATE TABLE IF NOT EXISTS subjects (id TEXT PRIMARY KEY, token TEXT NOT NULL, "
+        "question_order TEXT NOT NULL, started TEXT DEFAULT CURRENT_TIMESTAMP)");
+    Exec(
+        "CREATE TABLE IF NOT EXISTS votes (subject TEXT NOT NULL REFERENCES subjects(id), "
+        "question INTEGER NOT NULL, vote INTEGER NOT NULL, at TEXT DEFAULT CURRENT_TIMESTAMP, "
+        "PRIMARY KEY (subject, question))");
+  } catch (...) {
+    sqlite3_close(db_);
+    throw;
+  }
+}
+
+StudyDatabase::~StudyDatabase() { sqlite3_close(db_); }
+
+void StudyDatabase::Exec(const char* sql) {
+  char* error = nullptr;
+  if (sqlite3_exec(db_, sql, nullptr, nullptr, &error) != SQLITE_OK) {
+    const std::string why = error ? error : "error";
+    sqlite3_free(error);
+    throw FileError(path_, "not a campelo study database (" + why + ")");
+  }
+}
+
+StudySubject StudyDatabase::StartSubject(const std::string& id, const std::vector<int>& questions) {
+  if (!IsValidSubjectId(id)) throw InputError("a subject id is 1–40 letters, digits, '_' or '-'");
+  std::lock_guard lock(mutex_);
+  {
+    Statement find(db_, "SELECT token FROM subjects WHERE id = ?", path_);
+    find.Bind(1, id);
+    if (find.Step()) {
+      StudySubject s;
+      s.id = id, s.token = find.Text(0);
+      return s;  // the caller checks the token it was given; votes come with Subject()
+    }
+  }
+  StudySubject s;
+  s.id = id, s.token = RandomToken(), s.order = questions;
+  std::random_device device;
+  std::mt19937 rng(device());
+  std::shuffle(s.order.begin(), s.order.end(), rng);
+  Statement insert(db_, "INSERT INTO subjects (id, token, question_order) VALUES (?, ?, ?)", path_);
+  insert.Bind(1, id).Bind(2, s.token).Bind(3, JoinOrder(s.order));
+  insert.Step();
+  return s;
+}
+
+std::optional<StudySubject> StudyDatabase::Subject(const std::string& id,
+                                                   const std::string& token) {
+  std::lock_guard lock(mutex_);
+  Statement find(db_, "SELECT token, question_order FROM subjects WHERE id = ?", path_);
+  find.Bind(1, id);
+  if (!find.Step() || find.Text(0) != token || token.empty()) return std::nullopt;
+  StudySubject s;
+  s.id = id, s.token = token, s.order = SplitOrder(find.Text(1));
+  Statement votes(db_, "SELECT question, vote FROM votes WHERE subject = ?", path_);
+  votes.Bind(1, id);
+  while (votes.Step()) s.votes[votes.Int(0)] = votes.Int(1);
+  return s;
+}
+
+bool StudyDatabase::Vote(const std::string& id, const std::string& token, int question, int vote) {
+  std::lock_guard lock(mutex_);
+  Exec("BEGIN IMMEDIATE");
+  try {
+    Statement find(db_, "SELECT token FROM subjects WHERE id = ?", path_);
+    find.Bind(1, id);
+    if (!find.Step() || find.Text(0) != token) {
+      Exec("ROLLBACK");
+      return false;
+    }
+    Statement put(db_,
+                  "INSERT INTO votes (subject, question, vote) VALUES (?, ?, ?) "
+                  "ON CONFLICT (subject, question) DO UPDATE SET vote = excluded.vote, "
+                  "at = CURRENT_TIMESTAMP",
+                  path_);
+    put.Bind(1, id).Bind(2, question).Bind(3, vote);
+    put.Step();
+    Exec("COMMIT");
+    return true;
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+StudyDatabase::Progress StudyDatabase::Count(size_t questions) {
+  std::lock_guard lock(mutex_);
+  Progress p;
+  Statement subjects(db_, "SELECT COUNT(*) FROM subjects", path_);
+  if (subjects.Step()) p.subjects = subjects.Int(0);
+  Statement votes(db_, "SELECT COUNT(*) FROM votes", path_);
+  if (votes.Step()) p.votes = votes.Int(0);
+  Statement finished(
+      db_, "SELECT COUNT(*) FROM (SELECT subject FROM votes GROUP BY subject HAVING COUNT(*) >= ?)",
+      path_);
+  finished.Bind(1, int(questions));
+  if (finished.Step()) p.finished = finished.Int(0);
+  return p;
+}
+
+std::map<std::string, std::map<int, int>> StudyDatabase::AllVotes() {
+  std::lock_guard lock(mutex_);
+  std::map<std::string, std::map<int, int>> all;
+  Statement subjects(db_, "SELECT id FROM subjects", path_);
+  while (subjects.Step()) all[subjects.Text(0)];
+  Statement votes(db_, "SELECT subject, question, vote FROM votes", path_);
+  while (votes.Step()) all[votes.Text(0)][votes.Int(1)] = votes.Int(2);
+  return all;
+}
+
+std::string VotesToWideCsv(const std::map<std::string, std::map<int, int>>& votes,
+                           const std::vector<int>& questions) {
+  std::string out = "subject";
+  for (int q : questions) out += ",q" + std::to_string(q);
+  out += "\n";
+  for (const auto& [subject, answers] : votes) {
+    out += CsvField(subject);
+    for (int q : questions) {
+      out += ",";
+      const auto it = answers.find(q);
+      if (it != answers.end()) out += std::to_string(it->second);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace campelo

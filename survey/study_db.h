@@ -1,0 +1,65 @@
+// The votes of a running study (paper §4: each subject judges every pair 0–10), kept in SQLite:
+// one row per subject (an id the subject chose, a token only they hold, the order their
+// questions come in) and one per vote. WAL journal, and each vote its own transaction, committed
+// before the server answers, so a crash loses no acknowledged vote; the vote's primary key
+// (subject, question) makes a second answer replace the first, never duplicate it.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+struct sqlite3;
+
+namespace campelo {
+
+struct StudySubject {
+  std::string id, token;
+  std::vector<int> order;    // the questions in this subject's order
+  std::map<int, int> votes;  // question → vote
+};
+
+class StudyDatabase {
+ public:
+  // Opens (creating) the database; InputError naming the file when it is not a campelo study
+  // database or cannot be opened.
+  explicit StudyDatabase(const std::string& path);
+  ~StudyDatabase();
+  StudyDatabase(const StudyDatabase&) = delete;
+  StudyDatabase& operator=(const StudyDatabase&) = delete;
+
+  // A subject id is 1–40 characters of [A-Za-z0-9_-]. A new subject gets a random token and a
+  // random order of `questions`; an existing one is returned as it is (their token is checked
+  // by the caller: the id alone does not open another subject's votes).
+  StudySubject StartSubject(const std::string& id, const std::vector<int>& questions);
+  // The subject, when the token is theirs.
+  std::optional<StudySubject> Subject(const std::string& id, const std::string& token);
+  // Records (or replaces) a vote in one transaction. False when the token is not the subject's.
+  bool Vote(const std::string& id, const std::string& token, int question, int vote);
+
+  struct Progress {
+    int subjects = 0, finished = 0, votes = 0;
+  };
+  Progress Count(size_t questions);
+  // Every subject's votes, by subject id (sorted).
+  std::map<std::string, std::map<int, int>> AllVotes();
+
+  static bool IsValidSubjectId(const std::string& id);
+
+ private:
+  void Exec(const char* sql);
+  sqlite3* db_ = nullptr;
+  std::string path_;
+  std::mutex mutex_;  // one connection, serialised: SQLite's own locking covers other processes
+};
+
+// The wide CSV `survey report` reads: subject,q1..qN (every question of `questions`), blank
+// where a subject did not answer. Fields are quoted as needed.
+std::string VotesToWideCsv(const std::map<std::string, std::map<int, int>>& votes,
+                           const std::vector<int>& questions);
+
+}  // namespace campelo

@@ -1,0 +1,297 @@
+#include "survey/study_server.h"
+
+#include <httplib.h>
+
+#include <algorithm>
+#include <charconv>
+#include <filesystem>
+#include <random>
+#include <set>
+
+#include "core/error.h"
+#include "core/file_util.h"
+#include "survey/study_db.h"
+
+namespace campelo {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr size_t kMaxBody = 16 * 1024;
+
+std::string Html(std::string text) {  // escapes text for an HTML page
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string Page(const std::string& title, const std::string& body) {
+  return "<!doctype html><html lang=\"en\"><head><meta charset=\"utf-8\"><meta name=\"viewport\" "
+         "content=\"width=device-width\"><title>" +
+         Html(title) +
+         "</title><style>body{font-family:Georgia,serif;background:#f4efe4;color:#2b2118;"
+         "max-width:1100px;margin:2em auto;padding:0 1em}.pair{display:flex;gap:1.5em;"
+         "justify-content:center}.pair figure{margin:0;text-align:center}.pair img{max-width:48vw;"
+         "max-height:60vh;border:1px solid #8a7a66}.scale{display:flex;gap:.4em;justify-content:"
+         "center;margin:1.2em 0}.scale button{font-size:1.2em;min-width:2.6em;padding:.4em}"
+         ".ends{display:flex;justify-content:space-between;max-width:40em;margin:0 auto}"
+         "progress{width:100%}.error{color:#8b1a1a}</style></head><body>" +
+         body + "</body></html>";
+}
+
+// What a characteristic asks, in plain words.
+std::string Judge(const std::string& characteristic) {
+  if (characteristic == "lines")
+    return "How alike are the <b>lines</b> of the two images — their weight, length and how "
+           "they are drawn?";
+  if (characteristic == "illumination")
+    return "How alike is the <b>light and shade</b> of the two images — where the light falls, "
+           "how the shadows and highlights are laid?";
+  return "How alike are the two images as <b>drawings</b> — lines, light and shade together?";
+}
+
+bool ParseInt(const std::string& text, int* value) {
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, *value);
+  return ec == std::errc() && ptr == end && !text.empty();
+}
+
+void Fail(httplib::Response& res, int status, const std::string& why) {
+  res.status = status;
+  res.set_content(Page("Error", "<h1>Sorry</h1><p class=\"error\">" + Html(why) + "</p>"),
+                  "text/html; charset=utf-8");
+}
+
+std::string RandomToken() {
+  std::random_device device;
+  std::string token;
+  for (int i = 0; i < 4; ++i) {
+    char part[9];
+    std::snprintf(part, sizeof part, "%08x", device());
+    token += part;
+  }
+  return token;
+}
+
+}  // namespace
+
+bool StudyServerOptions::IsValid(std::string* why) const {
+  if (study_dir.empty()) return *why = "the study folder is missing", false;
+  if (db_path.empty()) return *why = "--db: the votes database is missing", false;
+  if (port < 0 || port > 65535) return *why = "--port must be 0..65535", false;
+  if (scale_lo >= scale_hi) return *why = "the vote scale must run from low to high", false;
+  return true;
+}
+
+StudyDefinition LoadStudyFolder(const std::string& dir) {
+  const std::string questions = (fs::path(dir) / "questions.csv").string();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw FileError(dir, "not a study folder");
+  if (!fs::is_regular_file(questions, ec))
+    throw FileError(dir, "a study folder needs questions.csv (the format survey report reads)");
+  StudyDefinition study;
+  for (const auto& [number, info] : LoadQuestionTable(questions)) {
+    for (const char* side : {"render", "drawing"}) {
+      const fs::path image =
+          fs::path(dir) / "pairs" / ("q" + std::to_string(number) + "_" + side + ".png");
+      if (!fs::is_regular_file(image, ec))
+        throw FileError(image.string(), "missing: each question needs its pair's images");
+    }
+    study.questions.push_back(info);
+    study.numbers.push_back(number);
+  }
+  if (study.numbers.empty()) throw FileError(questions, "the study has no questions");
+  return study;
+}
+
+void ServeStudy(const StudyServerOptions& options,
+                const std::function<void(const std::string&, const std::string&)>& ready) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError(why);
+  const StudyDefinition study = LoadStudyFolder(options.study_dir);
+  StudyDatabase db(options.db_path);
+  const std::string admin = options.admin_token.empty() ? RandomToken() : options.admin_token;
+  std::map<int, const QuestionInfo*> by_number;
+  std::set<std::string> images;  // the only names /img/ serves
+  for (const QuestionInfo& q : study.questions) {
+    by_number[q.question] = &q;
+    images.insert("q" + std::to_string(q.question) + "_render.png");
+    images.insert("q" + std::to_string(q.question) + "_drawing.png");
+  }
+  const fs::path pairs = fs::path(options.study_dir) / "pairs";
+
+  httplib::Server server;
+  server.set_payload_max_length(kMaxBody);
+  server.set_exception_handler(
+      [](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
+        try {
+          std::rethrow_exception(ep);
+        } catch (const InputError& e) {
+          Fail(res, 400, e.what());
+        } catch (const std::exception& e) {
+          Fail(res, 500, std::string("the server failed: ") + e.what());
+        }
+      });
+  auto link = [](const std::string& id, const std::string& token) {
+    return "/q?s=" + id + "&t=" + token;  // both from safe alphabets: nothing to escape
+  };
+
+  server.Get("/", [&](const httplib::Request&, httplib::Response& res) {
+    res.set_content(
+        Page("A drawing study",
+             "<h1>Comparing drawings</h1><p>You will see " + std::to_string(study.numbers.size()) +
+                 " pairs of images: on the left a computer rendering, on the right a detail of an "
+                 "old drawing. For each pair you give one mark from " +
+                 std::to_string(options.scale_lo) + " (not alike at all) to " +
+                 std::to_string(options.scale_hi) +
+                 " (alike in every way). There are no right answers.</p>"
+                 "<form method=\"post\" action=\"/start\"><label>Your participant code "
+                 "<input name=\"subject\" required pattern=\"[A-Za-z0-9_-]{1,40}\" autofocus>"
+                 "</label> <button>Start</button></form>"),
+        "text/html; charset=utf-8");
+  });
+
+  server.Post("/start", [&](const httplib::Request& req, httplib::Response& res) {
+    const std::string id = req.get_param_value("subject");
+    if (!StudyDatabase::IsValidSubjectId(id))
+      return Fail(res, 400, "a participant code is 1–40 letters, digits, '_' or '-'");
+    const StudySubject s = db.StartSubject(id, study.numbers);
+    if (!s.order.empty()) return res.set_redirect(link(id, s.token), 303);  // a new subject
+    // An existing code: only its own link resumes it.
+    if (req.get_param_value("token") == s.token) return res.set_redirect(link(id, s.token), 303);
+    Fail(res, 403, "this participant code is taken; to continue, use the link you were given");
+  });
+
+  server.Get("/q", [&](const httplib::Request& req, httplib::Response& res) {
+    const auto s = db.Subject(req.get_param_value("s"), req.get_param_value("t"));
+    if (!s)
+      return Fail(res, 403, "this link is not valid (participant code and token do not match)");
+    const auto next =
+        std::find_if(s->order.begin(), s->order.end(), [&](int q) { return !s->votes.count(q); });
+    const size_t answered = s->votes.size(), total = s->order.size();
+    if (next == s->order.end()) {
+      res.set_content(
+          Page("Thank you", "<h1>Thank you</h1><p>You have answered all " + std::to_string(total) +
+                                " pairs. You can close this page.</p>"),
+          "text/html; charset=utf-8");
+      return;
+    }
+    const QuestionInfo& q = *by_number.at(*next);
+    std::string buttons;
+    for (int v = options.scale_lo; v <= options.scale_hi; ++v)
+      buttons += "<button name=\"vote\" value=\"" + std::to_string(v) + "\">" + std::to_string(v) +
+                 "</button>";
+    const std::string n = std::to_string(q.question);
+    res.set_content(
+        Page("Pair " + std::to_string(answered + 1) + " of " + std::to_string(total),
+             "<p>Pair " + std::to_string(answered + 1) + " of " + std::to_string(total) +
+                 " <progress value=\"" + std::to_string(answered) + "\" max=\"" +
+                 std::to_string(total) + "\"></progress></p><h2>" + Judge(q.characteristic) +
+                 "</h2>" + (q.text.empty() ? "" : "<p>" + Html(q.text) + "</p>") +
+                 "<div class=\"pair\"><figure><img src=\"/img/q" + n +
+                 "_render.png\" alt=\"rendering\">"
+                 "<figcaption>rendering</figcaption></figure><figure><img src=\"/img/q" +
+                 n +
+                 "_drawing.png\" alt=\"drawing\"><figcaption>drawing</figcaption></figure></div>"
+                 "<form method=\"post\" action=\"/vote\" id=\"vote\"><input type=\"hidden\" "
+                 "name=\"s\" value=\"" +
+                 s->id + "\"><input type=\"hidden\" name=\"t\" value=\"" + s->token +
+                 "\"><input type=\"hidden\" name=\"q\" value=\"" + n + "\"><div class=\"scale\">" +
+                 buttons +
+                 "</div><div class=\"ends\"><span>not alike at all</span><span>alike in every "
+                 "way</span>"
+                 "</div></form><p>Keys: the digits " +
+                 std::to_string(options.scale_lo) + "–" +
+                 std::to_string(std::min(9, options.scale_hi)) +
+                 " answer at once; Tab moves between the marks and Enter gives the one chosen. "
+                 "Your link resumes where you stop: <a href=\"" +
+                 link(s->id, s->token) +
+                 "\">keep it</a>.</p><script>document.addEventListener('keydown',function(e){"
+                 "if(e.key>='0'&&e.key<='9'){var "
+                 "b=document.querySelector('button[value=\"'+e.key+'\"]');"
+                 "if(b){e.preventDefault();b.click();}}});</script>"),
+        "text/html; charset=utf-8");
+  });
+
+  server.Post("/vote", [&](const httplib::Request& req, httplib::Response& res) {
+    int question = 0, vote = 0;
+    if (!ParseInt(req.get_param_value("q"), &question) || !by_number.count(question))
+      return Fail(res, 400, "no such question in this study");
+    if (!ParseInt(req.get_param_value("vote"), &vote) || vote < options.scale_lo ||
+        vote > options.scale_hi)
+      return Fail(res, 400,
+                  "a mark is a whole number from " + std::to_string(options.scale_lo) + " to " +
+                      std::to_string(options.scale_hi));
+    const std::string id = req.get_param_value("s"), token = req.get_param_value("t");
+    if (!StudyDatabase::IsValidSubjectId(id)) return Fail(res, 400, "not a participant code");
+    if (!db.Vote(id, token, question, vote))
+      return Fail(res, 403, "this link is not valid (participant code and token do not match)");
+    res.set_redirect(link(id, token), 303);  // the vote is committed: now the next page
+  });
+
+  server.Get(R"(/img/([^/]+))", [&](const httplib::Request& req, httplib::Response& res) {
+    const std::string name = req.matches[1];
+    if (!images.count(name)) return Fail(res, 404, "no such image in this study");
+    res.set_content(ReadWholeFile((pairs / name).string()), "image/png");
+  });
+
+  server.Get("/admin", [&](const httplib::Request& req, httplib::Response& res) {
+    if (req.get_param_value("t") != admin) return Fail(res, 403, "the admin page needs its token");
+    const StudyDatabase::Progress p = db.Count(study.numbers.size());
+    res.set_content(
+        Page("Study progress", "<h1>Study progress</h1><p>" + std::to_string(p.subjects) +
+                                   " participants started, " + std::to_string(p.finished) +
+                                   " finished; " + std::to_string(p.votes) + " votes.</p>"),
+        "text/html; charset=utf-8");
+  });
+
+  int port = options.port;
+  if (port == 0) {
+    port = server.bind_to_any_port(options.host);
+    if (port < 0) throw EnvironmentError("survey serve: cannot bind " + options.host);
+  } else if (!server.bind_to_port(options.host, port)) {
+    throw EnvironmentError("survey serve: cannot listen on " + options.host + ":" +
+                           std::to_string(port) + " (in use? try another --port)");
+  }
+  ready("http://" + options.host + ":" + std::to_string(port) + "/", admin);
+  server.listen_after_bind();
+}
+
+std::string ExportStudyVotes(const std::string& db_path, const std::string& study_dir) {
+  std::error_code ec;
+  if (!fs::is_regular_file(db_path, ec)) throw FileError(db_path, "no such study database");
+  StudyDatabase db(db_path);
+  const auto votes = db.AllVotes();
+  std::vector<int> questions;
+  if (!study_dir.empty()) {
+    questions = LoadStudyFolder(study_dir).numbers;
+  } else {
+    std::set<int> seen;
+    for (const auto& [subject, answers] : votes)
+      for (const auto& [q, v] : answers) seen.insert(q);
+    questions.assign(seen.begin(), seen.end());
+  }
+  return VotesToWideCsv(votes, questions);
+}
+
+}  // namespace campelo

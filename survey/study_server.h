@@ -1,0 +1,48 @@
+// `campelo survey serve`: the paper's questionnaire (§4) run in a browser. A subject enters an id,
+// then sees one pair at a time — the render crop beside the drawing crop, what to judge in plain
+// words, a 0–10 scale of buttons (mouse, Tab and Enter, or the digit keys) — in an order of
+// their own, with their progress; the link they are given resumes where they stopped. Every vote
+// is committed (survey/study_db.h) before the next page is served.
+//
+// The study folder: questions.csv (the format `survey report` reads: question, characteristic,
+// scope, render, drawing, expected, text) and pairs/q<N>_render.png, pairs/q<N>_drawing.png for
+// every question. Requests are checked: a vote is an integer on the scale, a subject id from
+// [A-Za-z0-9_-], a token that is that subject's, images only by their exact names in the study,
+// bodies at most 16 kB. Binds to 127.0.0.1 unless told otherwise.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "survey/survey_data.h"
+
+namespace campelo {
+
+struct StudyServerOptions {
+  std::string study_dir;
+  std::string db_path;
+  std::string host = "127.0.0.1";
+  int port = 8080;          // 0: any free port (the ready callback says which)
+  std::string admin_token;  // empty: a random one, reported by the ready callback
+  int scale_lo = 0, scale_hi = 10;
+  bool IsValid(std::string* why) const;
+};
+
+struct StudyDefinition {
+  std::vector<QuestionInfo> questions;  // by question number
+  std::vector<int> numbers;
+};
+// The study folder checked: questions.csv read, every pair image present. InputError naming the
+// missing file otherwise.
+StudyDefinition LoadStudyFolder(const std::string& dir);
+
+// Serves until the process is stopped. ready(url, admin_token) is called once listening.
+void ServeStudy(const StudyServerOptions& options,
+                const std::function<void(const std::string&, const std::string&)>& ready);
+
+// `campelo survey export`: the database's votes as the wide CSV survey report reads; the study's
+// questions give the columns (every question, answered or not), else the questions voted on.
+std::string ExportStudyVotes(const std::string& db_path, const std::string& study_dir);
+
+}  // namespace campelo

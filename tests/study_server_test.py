@@ -1,0 +1,222 @@
+#!/usr/bin/env python3
+"""`campelo survey serve` and `survey export` end to end, over plain HTTP on 127.0.0.1.
+
+A 6-question study folder (renders of the built-in scene beside crops of a shared scan, or beside
+other renders without ../shared) is served on a free port. One subject answers every question;
+the export holds those votes and `survey report` gives their means. Then 20 subjects answer
+concurrently: no vote lost, none duplicated, the p95 latency printed. Then the server is killed
+(SIGKILL) in the middle of a second load and restarted on the same database: every acknowledged
+vote is there and each subject resumes at the question after their last acknowledged one. Bad
+requests get a 4xx and change nothing.
+Usage: study_server_test.py CAMPELO SHARED_DIR
+"""
+import concurrent.futures
+import csv
+import io
+import json
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import urllib.error
+import urllib.parse
+import urllib.request
+
+CAMPELO, SHARED = sys.argv[1], sys.argv[2]
+work = tempfile.mkdtemp()
+
+
+class NoRedirect(urllib.request.HTTPRedirectHandler):
+    def redirect_request(self, *args):
+        return None
+
+
+opener = urllib.request.build_opener(NoRedirect)
+
+
+def request(url, data=None):
+    """(status, location, body) without following redirects."""
+    body = urllib.parse.urlencode(data).encode() if isinstance(data, dict) else data
+    try:
+        with opener.open(urllib.request.Request(url, data=body), timeout=20) as r:
+            return r.status, r.headers.get("Location", ""), r.read().decode(errors="replace")
+    except urllib.error.HTTPError as e:
+        return e.code, e.headers.get("Location", ""), e.read().decode(errors="replace")
+
+
+def make_study(folder):
+    os.makedirs(os.path.join(folder, "pairs"))
+    scan = os.path.join(SHARED, "scans/02_veronese_allegory_victory_pen_bistre_white_on_grey_blue.png")
+    rows = ["question,characteristic,scope,render,drawing,expected,text"]
+    for q in range(1, 7):
+        kind = ["lines", "illumination", "both"][q % 3]
+        render = os.path.join(folder, "pairs", f"q{q}_render.png")
+        subprocess.run([CAMPELO, "render", "--size", "96x120", "--azimuth", str(20 * q), "-o", render,
+                        "--quiet"], check=True)
+        drawing = os.path.join(folder, "pairs", f"q{q}_drawing.png")
+        if os.path.exists(scan):
+            subprocess.run(["oiiotool", scan, "--cut", f"100x125+{380 + 5 * q}+378", "-o", drawing],
+                           check=True)
+        else:
+            shutil.copy(render, drawing)
+        rows.append(f"{q},{kind},face,scene,veronese,,")
+    open(os.path.join(folder, "questions.csv"), "w").write("\n".join(rows) + "\n")
+
+
+def start(study, db):
+    proc = subprocess.Popen([CAMPELO, "survey", "serve", study, "--db", db, "--port", "0"],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    line = proc.stdout.readline()
+    m = re.search(r"(http://127\.0\.0\.1:\d+/) \(admin: \S+t=([0-9a-f]+)\)", line)
+    assert m, f"no URL from the server: {line!r}"
+    return proc, m.group(1), m.group(2)
+
+
+def export(db, study):
+    out = subprocess.run([CAMPELO, "survey", "export", "--db", db, "--study", study],
+                         check=True, capture_output=True, text=True).stdout
+    return list(csv.DictReader(io.StringIO(out)))
+
+
+def begin(base, subject):
+    status, location, _ = request(base + "start", {"subject": subject})
+    assert status == 303, (status, subject)
+    return urllib.parse.urljoin(base, location)
+
+
+def answer_all(base, link, vote_of, acked=None, latencies=None):
+    """Answers until done; vote_of(question) → vote. Records acknowledged votes."""
+    query = urllib.parse.parse_qs(urllib.parse.urlparse(link).query)
+    s, t = query["s"][0], query["t"][0]
+    while True:
+        status, _, page = request(link)
+        assert status == 200, status
+        m = re.search(r'name="q" value="(\d+)"', page)
+        if not m:
+            assert "Thank you" in page
+            return
+        q = int(m.group(1))
+        start_time = time.perf_counter()
+        status, location, _ = request(base + "vote", {"s": s, "t": t, "q": q, "vote": vote_of(q)})
+        if latencies is not None:
+            latencies.append(time.perf_counter() - start_time)
+        assert status == 303, (status, s, q)
+        if acked is not None:
+            acked.append((s, q, vote_of(q)))
+
+
+def main():
+    study, db = os.path.join(work, "study"), os.path.join(work, "votes.sqlite")
+    make_study(study)
+    proc, base, admin = start(study, db)
+    try:
+        # One subject, every question.
+        link = begin(base, "first")
+        status, _, page = request(link)
+        assert status == 200 and "Pair 1 of 6" in page and "/img/q" in page
+        open(os.path.join(work, "question_page.html"), "w").write(page)
+        votes = {q: (q * 3) % 11 for q in range(1, 7)}
+        answer_all(base, link, votes.get)
+        rows = export(db, study)
+        assert [r["subject"] for r in rows] == ["first"]
+        assert {int(k[1:]): int(v) for k, v in rows[0].items() if k != "subject"} == votes
+        csv_path = os.path.join(work, "votes.csv")
+        subprocess.run([CAMPELO, "survey", "export", "--db", db, "--study", study, "-o", csv_path],
+                       check=True, capture_output=True)
+        report = json.loads(subprocess.run(
+            [CAMPELO, "survey", "report", csv_path, "--questions", os.path.join(study, "questions.csv"),
+             "--format", "json", "--bootstrap", "100", "--control", "none"],
+            check=True, capture_output=True, text=True).stdout)
+        means = {q["question"]: q["mean"] for q in report["questions"]}
+        assert means == {q: float(v) for q, v in votes.items()}, means
+        print("one subject: 6 votes exported, report means equal the votes")
+
+        # 20 subjects at once.
+        acked, latencies = [], []
+        with concurrent.futures.ThreadPoolExecutor(20) as pool:
+            futures = [pool.submit(lambda i=i: answer_all(base, begin(base, f"s{i:02d}"),
+                                                           lambda q, i=i: (i + q) % 11, acked, latencies))
+                       for i in range(20)]
+            for f in futures:
+                f.result()
+        rows = export(db, study)
+        assert len(rows) == 21 and len({r["subject"] for r in rows}) == 21
+        stored = {(r["subject"], int(k[1:])): int(v) for r in rows for k, v in r.items()
+                  if k != "subject" and v != ""}
+        assert all(stored[(s, q)] == v for s, q, v in acked) and len(acked) == 120
+        latencies.sort()
+        p95 = latencies[int(0.95 * len(latencies)) - 1] * 1000
+        print(f"20 concurrent subjects: 120 votes acknowledged, 120 stored, no duplicate; "
+              f"p95 vote latency {p95:.1f} ms")
+        status, _, page = request(base + f"admin?t={admin}")
+        assert status == 200 and "21 participants started, 21 finished" in page, page[-200:]
+
+        # Bad requests: 4xx, nothing changes.
+        before = export(db, study)
+        s_token = urllib.parse.parse_qs(urllib.parse.urlparse(link).query)["t"][0]
+        bad = [
+            ("vote 11", base + "vote", {"s": "first", "t": s_token, "q": 1, "vote": 11}, 400),
+            ("vote x", base + "vote", {"s": "first", "t": s_token, "q": 1, "vote": "x"}, 400),
+            ("vote 5.5", base + "vote", {"s": "first", "t": s_token, "q": 1, "vote": "5.5"}, 400),
+            ("another's token", base + "vote", {"s": "s01", "t": s_token, "q": 1, "vote": 0}, 403),
+            ("no such question", base + "vote", {"s": "first", "t": s_token, "q": 99, "vote": 1}, 400),
+            ("bad subject id", base + "start", {"subject": "../etc"}, 400),
+            ("taken id", base + "start", {"subject": "s01"}, 403),
+            ("traversal", base + "img/..%2Fquestions.csv", None, 404),
+            ("traversal 2", base + "img/../questions.csv", None, 404),
+            ("10 MB body", base + "vote", b"s=first&vote=" + b"5" * (10 << 20), 413),
+            ("admin without token", base + "admin", None, 403),
+        ]
+        for name, url, data, expected in bad:
+            status, _, _ = request(url, data)
+            assert status == expected, (name, status)
+        assert export(db, study) == before, "a bad request changed the votes"
+        print(f"{len(bad)} bad requests: each {', '.join(str(b[3]) for b in bad)}; votes unchanged")
+
+        # Killed mid-load, restarted on the same database.
+        acked2, links = [], {}
+        stop = threading.Event()
+
+        def subject(i):
+            links[i] = begin(base, f"k{i:02d}")
+            try:
+                answer_all(base, links[i], lambda q: 5, acked2)
+            except Exception:
+                pass  # the server died under us
+        threads = [threading.Thread(target=subject, args=(i,)) for i in range(10)]
+        for t in threads:
+            t.start()
+        while len(acked2) < 15:
+            time.sleep(0.002)
+        proc.send_signal(signal.SIGKILL)
+        proc.wait()
+        for t in threads:
+            t.join()
+        proc, base2, _ = start(study, db)
+        stored = {(r["subject"], int(k[1:])) for r in export(db, study) for k, v in r.items()
+                  if k != "subject" and v != ""}
+        lost = [a for a in acked2 if (a[0], a[1]) not in stored]
+        assert not lost, f"acknowledged votes lost: {lost}"
+        for i, link in links.items():
+            mine = sum(1 for s, q, v in acked2 if s == f"k{i:02d}")
+            status, _, page = request(base2 + link.split("/", 3)[3])
+            assert status == 200
+            if mine < 6:
+                m = re.search(r"Pair (\d+) of 6", page)
+                assert m and int(m.group(1)) >= mine + 1, (i, mine, page[:300])
+        print(f"SIGKILL after {len(acked2)} acknowledged votes: none lost after the restart; "
+              f"{len(links)} subjects resume")
+    finally:
+        proc.kill()
+        proc.wait()
+        shutil.rmtree(work, ignore_errors=True)
+    print("study server test: passed")
+
+
+if __name__ == "__main__":
+    main()
