@@ -25,5 +25,6 @@ Action AddExportCommand(CLI::App& app);
 Action AddBatchCommand(CLI::App& app);
 // survey serve and survey export, under `survey`.
 Action AddStudyCommands(CLI::App* survey);
+Action AddStudyBuildCommand(CLI::App& app);
 
 }  // namespace campelo::cli

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   actions["tune"] = campelo::cli::AddTuneCommand(app);
   actions["export"] = campelo::cli::AddExportCommand(app);
   actions["batch"] = campelo::cli::AddBatchCommand(app);
+  actions["study"] = campelo::cli::AddStudyBuildCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -7,6 +7,7 @@
 
 #include "app/cli_parse.h"
 #include "app/commands.h"
+#include "app/jobs/study_build.h"
 #include "core/error.h"
 #include "core/file_util.h"
 #include "survey/study_server.h"
@@ -55,6 +56,25 @@ Action AddStudyCommands(CLI::App* survey) {
       WriteTextAtomically(ex->output, csv);
       std::cout << "wrote " << ex->output << "\n";
     }
+    return 0;
+  };
+}
+
+Action AddStudyBuildCommand(CLI::App& app) {
+  struct Flags {
+    std::string study, out;
+  };
+  auto f = std::make_shared<Flags>();
+  CLI::App* study = app.add_subcommand("study", "Make a questionnaire's material (paper §4)");
+  study->require_subcommand(1);
+  CLI::App* build = study->add_subcommand(
+      "build", "Render and crop every pair of a study file into the folder `survey serve` runs");
+  build->add_option("STUDY", f->study, "study file (JSON; README \"Running a study\")")->required();
+  build->add_option("-o,--out", f->out, "the study folder to write")->required();
+  return [f]() {
+    const StudyBuildSummary s = BuildStudy(f->study, f->out);
+    std::printf("study build: %d questions (%d controls), %d renders, %d mesh(es) loaded -> %s\n",
+                s.questions, s.controls, s.renders, s.meshes_loaded, f->out.c_str());
     return 0;
   };
 }

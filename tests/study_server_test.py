@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """`campelo survey serve` and `survey export` end to end, over plain HTTP on 127.0.0.1.
 
-A 6-question study folder (renders of the built-in scene beside crops of a shared scan, or beside
-other renders without ../shared) is served on a free port. One subject answers every question;
+A 6-question study (`campelo study build`: renders of the built-in scene beside crops of a
+shared scan, or of a render without ../shared; one control pair) is served on a free port. One subject answers every question;
 the export holds those votes and `survey report` gives their means. Then 20 subjects answer
 concurrently: no vote lost, none duplicated, the p95 latency printed. Then the server is killed
 (SIGKILL) in the middle of a second load and restarted on the same database: every acknowledged
@@ -50,22 +50,35 @@ def request(url, data=None):
 
 
 def make_study(folder):
-    os.makedirs(os.path.join(folder, "pairs"))
+    """6 questions through `campelo study build`: the built-in scene from five azimuths beside
+    crops of a shared scan (or of a render without ../shared), and a control repeating q2."""
     scan = os.path.join(SHARED, "scans/02_veronese_allegory_victory_pen_bistre_white_on_grey_blue.png")
-    rows = ["question,characteristic,scope,render,drawing,expected,text"]
+    if not os.path.exists(scan):
+        scan = os.path.join(work, "stand_in_scan.png")
+        subprocess.run([CAMPELO, "render", "--size", "600x600", "-o", scan, "--quiet"], check=True)
+    questions = [{"question": q, "characteristic": ["lines", "illumination", "both"][q % 3],
+                  "scope": "face", "expected": "M",
+                  "render": {"azimuth": 20 * q, "elevation": 15, "crop": [10, 10, 96, 120]},
+                  "drawing": {"scan": scan, "crop": [380 + 5 * q, 378, 100, 125]}}
+                 for q in range(1, 6)]
+    spec = os.path.join(work, "study.json")
+    json.dump({"size": 160, "questions": questions, "controls": [{"question": 6, "repeats": 2}]},
+              open(spec, "w"))
+    out = subprocess.run([CAMPELO, "study", "build", spec, "-o", folder], check=True,
+                         capture_output=True, text=True).stdout
+    assert "6 questions (1 controls), 5 renders, 1 mesh(es) loaded" in out, out
     for q in range(1, 7):
-        kind = ["lines", "illumination", "both"][q % 3]
-        render = os.path.join(folder, "pairs", f"q{q}_render.png")
-        subprocess.run([CAMPELO, "render", "--size", "96x120", "--azimuth", str(20 * q), "-o", render,
-                        "--quiet"], check=True)
-        drawing = os.path.join(folder, "pairs", f"q{q}_drawing.png")
-        if os.path.exists(scan):
-            subprocess.run(["oiiotool", scan, "--cut", f"100x125+{380 + 5 * q}+378", "-o", drawing],
-                           check=True)
-        else:
-            shutil.copy(render, drawing)
-        rows.append(f"{q},{kind},face,scene,veronese,,")
-    open(os.path.join(folder, "questions.csv"), "w").write("\n".join(rows) + "\n")
+        for side in ("render", "drawing"):
+            assert os.path.getsize(os.path.join(folder, "pairs", f"q{q}_{side}.png")) > 0
+    assert open(os.path.join(folder, "pairs", "q6_render.png"), "rb").read() == \
+        open(os.path.join(folder, "pairs", "q2_render.png"), "rb").read()
+    # A bad study file writes nothing.
+    bad = os.path.join(work, "bad.json")
+    json.dump({"questions": [dict(questions[0], render={"crop": [0, 0, 9999, 10]})]}, open(bad, "w"))
+    r = subprocess.run([CAMPELO, "study", "build", bad, "-o", os.path.join(work, "bad_out")],
+                       capture_output=True, text=True)
+    assert r.returncode == 2 and "crop" in r.stderr and not os.path.exists(os.path.join(work, "bad_out")), r.stderr
+    print("study build: 6 questions, 5 renders from one mesh load, the control a copy of q2")
 
 
 def start(study, db):
