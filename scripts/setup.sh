@@ -17,6 +17,7 @@ PACKAGES=(
   ffmpeg   # turntable videos of campelo batch
   slurm-wlm munge   # the Slurm test: a one-node cluster on localhost
   libsqlite3-dev libcpp-httplib-dev   # survey serve: the votes in SQLite, the pages over HTTP
+  chromium chromium-driver python3-selenium   # the study server's headless-browser test
   pybind11-dev python3-dev python3-numpy python3-pytest   # the Python module and its tests
   xvfb xauth   # the tuning window's test runs under Xvfb
   clang libclang-rt-14-dev   # scripts/fuzz.sh: libFuzzer, AddressSanitizer, UBSan

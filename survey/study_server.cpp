@@ -51,8 +51,9 @@ std::string Page(const std::string& title, const std::string& body) {
          Html(title) +
          "</title><style>body{font-family:Georgia,serif;background:#f4efe4;color:#2b2118;"
          "max-width:1100px;margin:2em auto;padding:0 1em}.pair{display:flex;gap:1.5em;"
-         "justify-content:center}.pair figure{margin:0;text-align:center}.pair img{max-width:48vw;"
-         "max-height:60vh;border:1px solid #8a7a66}.scale{display:flex;gap:.4em;justify-content:"
+         "justify-content:center}.pair figure{margin:0;text-align:center}.pair "
+         "img{height:min(60vh,420px);width:auto;max-width:48vw;"
+         "border:1px solid #8a7a66}.scale{display:flex;gap:.4em;justify-content:"
          "center;margin:1.2em 0}.scale button{font-size:1.2em;min-width:2.6em;padding:.4em}"
          ".ends{display:flex;justify-content:space-between;max-width:40em;margin:0 auto}"
          "progress{width:100%}.error{color:#8b1a1a}</style></head><body>" +

@@ -96,3 +96,10 @@ add_test(NAME study_server
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_server_test.py $<TARGET_FILE:campelo>
     ${PROJECT_SOURCE_DIR}/../shared)
 set_tests_properties(study_server PROPERTIES LABELS e2e TIMEOUT 300)
+# survey serve in headless chromium through selenium (skipped without them); its screenshot of a
+# question page is the README's: `tests/study_browser_test.py build/campelo ../shared
+# docs/gallery/study_question.png` regenerates it.
+add_test(NAME study_in_a_browser
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_browser_test.py $<TARGET_FILE:campelo>
+    ${PROJECT_SOURCE_DIR}/../shared)
+set_tests_properties(study_in_a_browser PROPERTIES SKIP_RETURN_CODE 77 LABELS "e2e;slow" TIMEOUT 300)
