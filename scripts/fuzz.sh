@@ -79,6 +79,9 @@ printf '{"thresholds": {"low": 4.5, "high": 6}, "scale": [0, 10], "counts": {"x"
 seed survey_report_json "$s/report.json"
 printf 'orbit 10 -5\nzoom 1.25\nlight 135 40\nset shading.ambient_brightness 0.5\nset pen.enabled 0\nsize 64x48\nsave out.json\nscreenshot out.png\nreset\nquit\n' >"$s/script.txt"
 seed tune_script "$s/script.txt"
+# Report folders' JSON as `campelo evaluate --out` and `campelo calibrate fit --report` wrote them.
+seed evaluation_report_json fuzz/seeds/evaluation_results.json
+seed calibration_report_json fuzz/seeds/calibration_result.json
 
 export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
@@ -87,7 +90,7 @@ for bin in "$build"/fuzz/fuzz_*; do
   name=$(basename "$bin" | sed 's/^fuzz_//')
   mkdir -p "$corpus/$name"
   runs=20000
-  case $name in image_*) runs=250 ;; mesh_ply | survey_report_json) runs=5000 ;; esac  # OpenImageIO opens are slow
+  case $name in image_*) runs=250 ;; mesh_ply | *_report_json) runs=5000 ;; esac  # OpenImageIO opens are slow
   if "$bin" "$corpus/$name" -seed=1 -runs=$runs -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
       -max_len=65536 -artifact_prefix="$build/artifacts/$name-" -print_final_stats=0 \
       >"$build/$name.log" 2>&1; then
