@@ -14,6 +14,7 @@
 
 #include "core/json_reader.h"
 #include "core/mat_image.h"
+#include "render/camera.h"
 #include "render/view_choice.h"
 
 namespace py = pybind11;
@@ -125,20 +126,8 @@ View MakeView(int width, int height, py::object azimuth, py::object elevation,
   view.width = width, view.height = height;
   if (!azimuth.is_none()) view.azimuth_deg = azimuth.cast<float>();
   if (!elevation.is_none()) view.elevation_deg = elevation.cast<float>();
-  if (model_up == "+y")
-    view.model_up = {0, 1, 0};
-  else if (model_up == "+z")
-    view.model_up = {0, 0, 1};
-  else if (model_up == "-z")
-    view.model_up = {0, 0, -1};
-  else if (model_up == "-y")
-    view.model_up = {0, -1, 0};
-  else if (model_up == "+x")
-    view.model_up = {1, 0, 0};
-  else if (model_up == "-x")
-    view.model_up = {-1, 0, 0};
-  else
-    throw InputError("model_up: one of +x -x +y -y +z -z, not '" + model_up + "'");
+  if (!ParseAxis(model_up, &view.model_up))
+    throw InputError("model_up: an axis (+x, -y, +z, ...), not '" + model_up + "'");
   std::string why;
   if (!view.IsValid(&why)) throw InputError(why);
   return view;

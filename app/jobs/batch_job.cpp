@@ -17,6 +17,7 @@
 #include "core/json_reader.h"
 #include "core/sha256.h"
 #include "core/timer.h"
+#include "render/camera.h"
 #include "render/renderer.h"
 #include "render/view_choice.h"
 
@@ -38,12 +39,9 @@ std::string Resolve(const std::string& dir, const std::string& path) {
 }
 
 glm::vec3 ParseUp(const JsonReader& r, const char* key, const std::string& text) {
-  static const std::map<std::string, glm::vec3> kAxes = {{"+x", {1, 0, 0}}, {"-x", {-1, 0, 0}},
-                                                         {"+y", {0, 1, 0}}, {"-y", {0, -1, 0}},
-                                                         {"+z", {0, 0, 1}}, {"-z", {0, 0, -1}}};
-  const auto it = kAxes.find(text);
-  if (it == kAxes.end()) r.Fail(key, "must be one of +x -x +y -y +z -z, not '" + text + "'");
-  return it->second;
+  glm::vec3 axis;
+  if (!ParseAxis(text, &axis)) r.Fail(key, "must be an axis (+x, -y, +z, ...), not '" + text + "'");
+  return axis;
 }
 
 // A name fit for a file name: what a template puts into a path.

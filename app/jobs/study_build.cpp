@@ -11,6 +11,7 @@
 #include "core/file_util.h"
 #include "core/json_reader.h"
 #include "core/mat_image.h"
+#include "render/camera.h"
 #include "render/renderer.h"
 #include "render/style.h"
 #include "render/view.h"
@@ -43,12 +44,10 @@ std::string Resolve(const std::string& dir, const std::string& path) {
 }
 
 glm::vec3 UpAxis(JsonReader& r, const std::string& text) {
-  static const std::map<std::string, glm::vec3> kAxes = {{"+x", {1, 0, 0}}, {"-x", {-1, 0, 0}},
-                                                         {"+y", {0, 1, 0}}, {"-y", {0, -1, 0}},
-                                                         {"+z", {0, 0, 1}}, {"-z", {0, 0, -1}}};
-  const auto it = kAxes.find(text);
-  if (it == kAxes.end()) r.Fail("model_up", "must be one of +x -x +y -y +z -z");
-  return it->second;
+  glm::vec3 axis;
+  if (!ParseAxis(text, &axis))
+    r.Fail("model_up", "must be an axis (+x, -y, +z, ...), not '" + text + "'");
+  return axis;
 }
 
 void RequireFile(JsonReader& r, const char* key, const std::string& path) {
