@@ -22,6 +22,11 @@ int main(int argc, char** argv) {
                  "the largest image any command reads, in millions of pixels")
       ->check(CLI::Range(0.001, 100000.0))
       ->capture_default_str();
+  app.add_option("--max-render-mpx", limits.max_render_mpx,
+                 "the largest picture any command renders, in millions of pixels (about 180 "
+                 "bytes a pixel)")
+      ->check(CLI::Range(0.001, 268.5))
+      ->capture_default_str();
   auto command_line = std::make_shared<std::string>();
   for (int i = 0; i < argc; ++i) *command_line += (i ? " " : "") + std::string(argv[i]);
   std::map<std::string, campelo::cli::Action> actions;

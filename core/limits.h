@@ -13,6 +13,9 @@ struct Limits {
   // An image's width × height, in millions of pixels: 150 Mpx (a 12000 × 12500 scan) holds
   // 1.8 GB as float RGB.
   double max_image_mpx = 150.0;
+  // A render's width × height, in millions of pixels. An untiled frame holds about 180 bytes a
+  // pixel of passes (G-buffer, shading, lines, media, the sheet): 36 Mpx (6000²) is about 6.5 GB.
+  double max_render_mpx = 36.0;
   // A report figure's width and height in pixels.
   int max_plot_px = 8192;
   // Resamplings of a bootstrap.

@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/format.h"
+#include "core/limits.h"
 #include "render/mesh_io.h"
 #include "render/procedural.h"
 
@@ -23,6 +25,12 @@ bool View::IsValid(std::string* why) const {
   if (width < 8 || height < 8 || width > 16384 || height > 16384)
     return fail("view.size " + std::to_string(width) + "x" + std::to_string(height) +
                 " must be between 8x8 and 16384x16384");
+  const double mpx = double(width) * double(height) / 1e6;
+  if (mpx > CurrentLimits().max_render_mpx)
+    return fail("view.size " + std::to_string(width) + "x" + std::to_string(height) + " is " +
+                FormatFixed(mpx, 1) + " Mpx, more than the render limit of " +
+                FormatFixed(CurrentLimits().max_render_mpx, 1) +
+                " Mpx (about 180 bytes a pixel; raise it with --max-render-mpx)");
   if (!(fov_deg > 0.5f && fov_deg < 170.0f))
     return fail("view.fov_deg must be between 0.5 and 170 degrees");
   if (!std::isfinite(ortho_height) || ortho_height < 0.0f || ortho_height > kMaxWorldCoordinate)

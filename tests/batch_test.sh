@@ -114,4 +114,5 @@ expect_error "must name an image" '{"output": "o.txt", "meshes": ["tetra.glb"]}'
 expect_error "is missing" '{"output": "o.png"}'
 expect_error "index is missing" "{$ok}" --shard 1/3 --merge
 expect_error "--jobs must be" "{$ok}" --jobs 0
+expect_error "render limit" "{$ok, \"size\": 16384}"
 echo "batch test: passed"

@@ -58,6 +58,8 @@ check "style keys lists the sheet" grep -q 'paper.mottle' "$tmp/keys.md"
 check "another seed, another sheet" bash -c "! cmp -s '$tmp/seed7.png' '$tmp/seed8.png'"
 expect_error "unknown flag" "campelo: error:" "$tmp/never.png" -- render --bogus -o "$tmp/never.png"
 expect_error "no subcommand" "A subcommand is required" "$tmp/never.png" --
+expect_error "render over the pixel limit" "more than the render limit of 36.0 Mpx" "$tmp/never.png" -- render --size 16384x16384 -o "$tmp/never.png"
+expect_error "render limit flag out of range" "max-render-mpx" "$tmp/never.png" -- --max-render-mpx 1e9 render -o "$tmp/never.png"
 "$campelo" --version | grep -q "^campelo [0-9]"
 check "--version" test $? -eq 0
 # The style profile's inputs.

@@ -211,6 +211,12 @@ BatchManifest LoadBatchManifest(const std::string& path) {
         r.Fail("size", "must be whole pixels, 8..16384");
     m.width = int(size[0]), m.height = int(size[1]);
   }
+  {
+    View size_check;
+    size_check.width = m.width, size_check.height = m.height;
+    std::string why;
+    if (!size_check.IsValid(&why)) r.Fail("size", why.substr(why.find(' ') + 1));
+  }
   auto list = [&](const char* key, bool required) -> const json* {
     r.Skip(key);
     const auto it = doc.find(key);
