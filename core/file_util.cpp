@@ -26,6 +26,13 @@ std::string ReadWholeFile(const std::string& path) {
   return buffer.str();
 }
 
+std::string ResolveBeside(const std::string& dir, const std::string& path) {
+  namespace fs = std::filesystem;
+  return path.empty() || dir.empty() || fs::path(path).is_absolute()
+             ? path
+             : (fs::path(dir) / path).string();
+}
+
 void CheckOutputFile(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;

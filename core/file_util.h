@@ -48,6 +48,10 @@ void WriteTextAtomically(const std::string& path, const std::string& text);
 void CheckOutputFile(const std::string& path);
 void CheckOutputDir(const std::string& path);
 
+// A path as written in a file whose folder is `dir`: a relative path is taken from that folder
+// (as pairs, batch manifests and study files say); absolute and empty paths are kept.
+std::string ResolveBeside(const std::string& dir, const std::string& path);
+
 // Lower-case extension with the dot ("".ply"), or "" when there is none.
 std::string LowerExtension(const std::string& path);
 

@@ -13,10 +13,14 @@
 
 namespace campelo {
 
+bool IsImageExtension(const std::string& ext) {
+  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tif" || ext == ".tiff" ||
+         ext == ".exr";
+}
+
 void WriteImage(const Image& image, const std::string& path) {
   const std::string ext = LowerExtension(path);
-  if (ext != ".png" && ext != ".jpg" && ext != ".jpeg" && ext != ".tif" && ext != ".tiff" &&
-      ext != ".exr") {
+  if (!IsImageExtension(ext)) {
     throw FileError(path, "unsupported image format '" + ext + "' (use .png, .jpg, .tif or .exr)");
   }
   WriteAtomically(path, [&](const std::string& temp) {

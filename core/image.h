@@ -37,6 +37,9 @@ struct Image {
   }
 };
 
+// True for the extensions WriteImage writes (lower case, with the dot: LowerExtension).
+bool IsImageExtension(const std::string& ext);
+
 // Writes through OpenImageIO (format from the extension: png, jpg, tif, exr), atomically.
 // 8-bit formats are quantised from [0, 1]; EXR keeps float values. Throws InputError.
 void WriteImage(const Image& image, const std::string& path);

@@ -223,6 +223,20 @@ std::string JsonReader::String(const char* key) {
 
 glm::dvec2 JsonReader::Point(const char* key) { return PointOf(Require(key), Where(key)); }
 
+bool JsonReader::ReadSize(const char* key, int lo, int hi, int* width, int* height) {
+  if (!Has(key)) return false;
+  if (IsNumber(key)) {
+    *width = *height = Integer(key, lo, hi);
+    return true;
+  }
+  const std::vector<double> size = Numbers(key, 2);
+  for (double v : size)
+    if (!(v >= lo && v <= hi && v == std::floor(v)))
+      Fail(key, "must be whole pixels, " + std::to_string(lo) + ".." + std::to_string(hi));
+  *width = int(size[0]), *height = int(size[1]);
+  return true;
+}
+
 std::vector<double> JsonReader::Numbers(const char* key, size_t count) {
   const json& v = Require(key);
   const std::string shape =

@@ -40,6 +40,9 @@ class JsonReader {
   bool Read(const char* key, std::string* value);
   bool Read(const char* key, glm::vec3* value, float lo, float hi);  // [x, y, z]
   bool ReadPoint(const char* key, glm::dvec2* value);                // [x, y], finite
+  // A picture size: N (square) or [W, H], whole pixels in [lo, hi]; *width, *height untouched
+  // when the key is absent.
+  bool ReadSize(const char* key, int lo, int hi, int* width, int* height);
   // One of `choices`; the message lists them.
   bool ReadChoice(const char* key, std::string* value, std::initializer_list<const char*> choices);
 

@@ -32,15 +32,14 @@ nlohmann::json FromPython(const py::handle& o) {
 }
 
 // An array that views `owner`'s floats; the capsule keeps the owner alive.
-template <typename Owner>
-py::array_t<float> ViewOf(std::shared_ptr<Owner> owner, const float* data,
-                          std::vector<py::ssize_t> shape) {
+template <typename Owner, typename T>
+py::array_t<T> ViewOf(std::shared_ptr<Owner> owner, const T* data, std::vector<py::ssize_t> shape) {
   std::vector<py::ssize_t> strides(shape.size());
-  py::ssize_t stride = sizeof(float);
+  py::ssize_t stride = sizeof(T);
   for (size_t k = shape.size(); k-- > 0;) strides[k] = stride, stride *= shape[k];
   auto* keep = new std::shared_ptr<Owner>(std::move(owner));
   py::capsule base(keep, [](void* p) { delete static_cast<std::shared_ptr<Owner>*>(p); });
-  return py::array_t<float>(shape, strides, data, base);
+  return py::array_t<T>(shape, strides, data, base);
 }
 
 // A NumPy image (H×W×3 RGB or H×W grey, float in [0, 1] or uint8) as the CV_32FC3 RGB matrix
@@ -161,11 +160,9 @@ const RenderPasses& RenderView(Renderer& renderer, const Style& style, View* vie
   return renderer.Render(*view, style);
 }
 
-// The passes as arrays viewing `owner`'s buffers (passes: inside owner; null: owner is the
-// RenderPasses itself).
+// The passes `p` as arrays viewing their buffers, which `owner` keeps alive.
 template <typename Owner>
-py::dict PassesDict(std::shared_ptr<Owner> owner, const RenderPasses* passes) {
-  const RenderPasses& p = passes ? *passes : *reinterpret_cast<const RenderPasses*>(owner.get());
+py::dict PassesDict(std::shared_ptr<Owner> owner, const RenderPasses& p) {
   auto image = [&](const Image& im) -> py::object {
     if (im.pixels.empty()) return py::none();
     std::vector<py::ssize_t> shape = {im.height, im.width};
@@ -222,10 +219,7 @@ PYBIND11_MODULE(_campelo, m) {
       .def_property_readonly(
           "triangles",
           [](std::shared_ptr<Mesh> mesh) {
-            auto* keep = new std::shared_ptr<Mesh>(mesh);
-            py::capsule base(keep, [](void* p) { delete static_cast<std::shared_ptr<Mesh>*>(p); });
-            return py::array_t<uint32_t>({py::ssize_t(mesh->triangles.size()), py::ssize_t(3)},
-                                         &mesh->triangles[0].x, base);
+            return ViewOf(mesh, &mesh->triangles[0].x, {py::ssize_t(mesh->triangles.size()), 3});
           },
           "T×3 uint32 vertex indices, a view")
       .def_property_readonly("bounds",
@@ -299,7 +293,8 @@ PYBIND11_MODULE(_campelo, m) {
               passes = &RenderView(*renderer, s, &view, view_choice);
             }
             // The next render overwrites these buffers: hand out copies.
-            return PassesDict(std::make_shared<RenderPasses>(*passes), nullptr);
+            auto copy = std::make_shared<RenderPasses>(*passes);
+            return PassesDict(copy, *copy);
           },
           py::arg("style") = py::none(), py::arg("width") = 512, py::arg("height") = 512,
           py::arg("azimuth") = py::none(), py::arg("elevation") = py::none(),
@@ -322,7 +317,7 @@ PYBIND11_MODULE(_campelo, m) {
           hold->renderer = std::make_unique<Renderer>(*hold->mesh);
           hold->passes = &RenderView(*hold->renderer, s, &view, mesh ? view_choice : "front");
         }
-        return PassesDict(hold, hold->passes);
+        return PassesDict(hold, *hold->passes);
       },
       py::arg("mesh") = nullptr, py::arg("style") = py::none(), py::arg("width") = 512,
       py::arg("height") = 512, py::arg("azimuth") = py::none(), py::arg("elevation") = py::none(),

@@ -86,6 +86,13 @@ View View::Scaled(float scale) const {
   return v;
 }
 
+bool ReadModelUp(JsonReader& r, const char* key, glm::vec3* up) {
+  std::string text;
+  if (!r.Read(key, &text)) return false;
+  if (!ParseAxis(text, up)) r.Fail(key, "must be an axis (+x, -y, +z, ...), not '" + text + "'");
+  return true;
+}
+
 Mesh LoadMeshForView(const std::string& path, View* view, const MeshLoadOptions& load) {
   if (!path.empty()) return LoadMesh(path, load);
   if (view) view->default_elevation_deg = kDefaultSceneElevationDeg;

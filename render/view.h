@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "core/json_reader.h"
 #include "render/camera.h"
 #include "render/mesh.h"
 #include "render/mesh_io.h"
@@ -31,6 +32,9 @@ struct View {
   // The same view at `scale` times the size (at least 16 px a side): previews while dragging.
   View Scaled(float scale) const;
 };
+
+// A model-up axis ("+y", "-z", …) read from a JSON file's key; false when absent.
+bool ReadModelUp(JsonReader& reader, const char* key, glm::vec3* up);
 
 // The mesh at `path`, or the built-in scene (render/procedural.h) when the path is empty; the
 // built-in scene is looked at from kDefaultSceneElevationDeg, which goes into *view. Throws

@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <random>
 #include <sstream>
 
@@ -45,18 +46,6 @@ class Statement {
   std::string path_;
 };
 
-std::string RandomToken() {
-  std::random_device device;  // the kernel's entropy: a token must not be guessable
-  static const char* kHex = "0123456789abcdef";
-  std::string token;
-  for (int i = 0; i < 8; ++i) {
-    const uint32_t v = device();
-    for (int k = 0; k < 4; ++k)
-      token += kHex[(v >> (8 * k + 4)) & 15], token += kHex[(v >> (8 * k)) & 15];
-  }
-  return token;
-}
-
 std::string JoinOrder(const std::vector<int>& order) {
   std::string s;
   for (int q : order) s += (s.empty() ? "" : ",") + std::to_string(q);
@@ -72,6 +61,17 @@ std::vector<int> SplitOrder(const std::string& s) {
 }
 
 }  // namespace
+
+std::string RandomToken() {
+  std::random_device device;
+  std::string token;
+  for (int i = 0; i < 4; ++i) {
+    char part[9];
+    std::snprintf(part, sizeof part, "%08x", unsigned(device()));
+    token += part;
+  }
+  return token;
+}
 
 bool StudyDatabase::IsValidSubjectId(const std::string& id) {
   return !id.empty() && id.size() <= 40 && std::all_of(id.begin(), id.end(), [](char c) {
@@ -129,7 +129,7 @@ StudySubject StudyDatabase::StartSubject(const std::string& id, const std::vecto
     }
   }
   StudySubject s;
-  s.id = id, s.token = RandomToken(), s.order = questions;
+  s.id = id, s.token = RandomToken(), s.order = questions, s.created = true;
   std::random_device device;
   std::mt19937 rng(device());
   std::shuffle(s.order.begin(), s.order.end(), rng);

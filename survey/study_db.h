@@ -19,6 +19,7 @@ namespace campelo {
 
 struct StudySubject {
   std::string id, token;
+  bool created = false;      // StartSubject made this subject now
   std::vector<int> order;    // the questions in this subject's order
   std::map<int, int> votes;  // question → vote
 };
@@ -56,6 +57,9 @@ class StudyDatabase {
   std::string path_;
   std::mutex mutex_;  // one connection, serialised: SQLite's own locking covers other processes
 };
+
+// 128 random bits from the kernel as 32 hex digits: a token no one can guess.
+std::string RandomToken();
 
 // The wide CSV `survey report` reads: subject,q1..qN (every question of `questions`), blank
 // where a subject did not answer. Fields are quoted as needed.

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <charconv>
 #include <filesystem>
-#include <random>
 #include <set>
 
 #include "core/error.h"
@@ -81,17 +80,6 @@ void Fail(httplib::Response& res, int status, const std::string& why) {
   res.status = status;
   res.set_content(Page("Error", "<h1>Sorry</h1><p class=\"error\">" + Html(why) + "</p>"),
                   "text/html; charset=utf-8");
-}
-
-std::string RandomToken() {
-  std::random_device device;
-  std::string token;
-  for (int i = 0; i < 4; ++i) {
-    char part[9];
-    std::snprintf(part, sizeof part, "%08x", device());
-    token += part;
-  }
-  return token;
 }
 
 }  // namespace
@@ -177,7 +165,7 @@ void ServeStudy(const StudyServerOptions& options,
     if (!StudyDatabase::IsValidSubjectId(id))
       return Fail(res, 400, "a participant code is 1–40 letters, digits, '_' or '-'");
     const StudySubject s = db.StartSubject(id, study.numbers);
-    if (!s.order.empty()) return res.set_redirect(link(id, s.token), 303);  // a new subject
+    if (s.created) return res.set_redirect(link(id, s.token), 303);
     // An existing code: only its own link resumes it.
     if (req.get_param_value("token") == s.token) return res.set_redirect(link(id, s.token), 303);
     Fail(res, 403, "this participant code is taken; to continue, use the link you were given");

@@ -29,21 +29,6 @@ using nlohmann::json;
 
 namespace {
 
-bool IsImageExtension(const std::string& ext) {
-  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tif" || ext == ".tiff" ||
-         ext == ".exr";
-}
-
-std::string Resolve(const std::string& dir, const std::string& path) {
-  return fs::path(path).is_absolute() || dir.empty() ? path : (fs::path(dir) / path).string();
-}
-
-glm::vec3 ParseUp(const JsonReader& r, const char* key, const std::string& text) {
-  glm::vec3 axis;
-  if (!ParseAxis(text, &axis)) r.Fail(key, "must be an axis (+x, -y, +z, ...), not '" + text + "'");
-  return axis;
-}
-
 // A name fit for a file name: what a template puts into a path.
 void CheckName(const JsonReader& r, const char* key, const std::string& name) {
   if (name.empty() || name.find_first_of("/\\{}") != std::string::npos || name == "." ||
@@ -73,13 +58,12 @@ BatchMesh ReadMesh(const json& value, size_t i, const BatchManifest& m) {
     r.Read("path", &mesh.path);
     mesh.name = mesh.path.empty() ? "default" : fs::path(mesh.path).stem().string();
     r.Read("name", &mesh.name);
-    std::string up;
-    if (r.Read("model_up", &up)) mesh.model_up = ParseUp(r, "model_up", up);
+    ReadModelUp(r, "model_up", &mesh.model_up);
     r.Read("weld", &mesh.weld, -1.0f, 0.099f);
     r.Finish();
   }
   if (!mesh.path.empty()) {
-    mesh.path = Resolve(m.dir, mesh.path);
+    mesh.path = ResolveBeside(m.dir, mesh.path);
     std::error_code ec;
     if (!fs::is_regular_file(mesh.path, ec))
       throw FileError(m.path, "key '" + where + "': mesh file '" + mesh.path + "' does not exist");
@@ -107,7 +91,7 @@ BatchStyle ReadStyle(const json& value, size_t i, const BatchManifest& m) {
     r.Finish();
   }
   try {
-    s.style = file.empty() ? PresetStyle(preset) : LoadStyle(Resolve(m.dir, file));
+    s.style = file.empty() ? PresetStyle(preset) : LoadStyle(ResolveBeside(m.dir, file));
   } catch (const InputError& e) {
     throw FileError(m.path, "key '" + where + "': " + e.what());
   }
@@ -141,9 +125,9 @@ BatchView ReadView(const json& value, size_t i, const BatchManifest& m) {
   return v;
 }
 
-std::string Expand(const BatchManifest& m, const BatchJob& job) {
+// The output template `t` filled in for a job.
+std::string Expand(const BatchManifest& m, const std::string& t, const BatchJob& job) {
   std::string out;
-  const std::string& t = m.output_template;
   for (size_t i = 0; i < t.size(); ++i) {
     if (t[i] != '{') {
       out += t[i];
@@ -168,7 +152,7 @@ std::string Expand(const BatchManifest& m, const BatchJob& job) {
                                   "} (use {mesh} {style} {view} {frame} {job})");
     i = close;
   }
-  return Resolve(m.dir, out);
+  return ResolveBeside(m.dir, out);
 }
 
 // What a job's image depends on, besides the mesh file and the style.
@@ -201,16 +185,8 @@ BatchManifest LoadBatchManifest(const std::string& path) {
   m.index_path = "index.json";
   r.Read("index", &m.index_path);
   if (LowerExtension(m.index_path) != ".json") r.Fail("index", "must name a .json file");
-  m.index_path = Resolve(m.dir, m.index_path);
-  if (r.IsNumber("size")) {
-    m.width = m.height = r.Integer("size", 8, 16384);
-  } else if (r.Has("size")) {
-    const std::vector<double> size = r.Numbers("size", 2);
-    for (double s : size)
-      if (!(s >= 8 && s <= 16384 && s == std::floor(s)))
-        r.Fail("size", "must be whole pixels, 8..16384");
-    m.width = int(size[0]), m.height = int(size[1]);
-  }
+  m.index_path = ResolveBeside(m.dir, m.index_path);
+  r.ReadSize("size", 8, 16384, &m.width, &m.height);
   {
     View size_check;
     size_check.width = m.width, size_check.height = m.height;
@@ -250,7 +226,7 @@ BatchManifest LoadBatchManifest(const std::string& path) {
       for (int f = m.views[vi].frames ? 0 : -1; f < m.views[vi].frames; ++f)
         for (int si = 0; si < int(m.styles.size()); ++si) {
           BatchJob job{int(m.jobs.size()), mi, si, vi, f, ""};
-          job.output = Expand(m, job);
+          job.output = Expand(m, m.output_template, job);
           const auto [it, fresh] =
               owner.emplace(fs::path(job.output).lexically_normal().string(), job.number);
           if (!fresh)
@@ -311,12 +287,9 @@ std::string PartIndexPath(const BatchManifest& m, int shard, int shards, int par
 
 namespace {
 
-// The entries of an index file by job number; empty when there is none.
-std::map<int, json> ReadIndex(const std::string& path) {
+// The entries of an index document by job number.
+std::map<int, json> IndexEntries(const json& doc, const std::string& path) {
   std::map<int, json> entries;
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return entries;
-  const json doc = ReadJsonFile(path);
   if (!doc.is_object() || !doc.contains("jobs") || !doc["jobs"].is_array())
     throw FileError(path, "not a campelo batch index (no 'jobs' array)");
   for (const json& e : doc["jobs"]) {
@@ -325,6 +298,13 @@ std::map<int, json> ReadIndex(const std::string& path) {
     entries[e["job"].get<int>()] = e;
   }
   return entries;
+}
+
+// The entries of an index file by job number; empty when there is none.
+std::map<int, json> ReadIndex(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return {};
+  return IndexEntries(ReadJsonFile(path), path);
 }
 
 void WriteIndex(const BatchManifest& m, const std::string& path, const std::map<int, json>& entries,
@@ -344,12 +324,27 @@ void WriteIndex(const BatchManifest& m, const std::string& path, const std::map<
 }
 
 std::string VideoPath(const BatchManifest& m, const BatchJob& first, const std::string& format) {
-  BatchManifest named = m;
-  std::string& t = named.output_template;
+  std::string t = m.output_template;
   for (size_t at; (at = t.find("{frame}")) != std::string::npos;) t.replace(at, 7, "turntable");
-  BatchJob job = first;
-  job.frame = -1;
-  return fs::path(Expand(named, job)).replace_extension("." + format).string();
+  return fs::path(Expand(m, t, first)).replace_extension("." + format).string();
+}
+
+// Starts a process (search_path: find argv[0] on PATH); -1 when it cannot be started.
+pid_t Spawn(std::vector<std::string> args, bool search_path) {
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = search_path ? posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ)
+                             : posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ);
+  return rc == 0 ? pid : -1;
+}
+
+// A started process's exit code (128 + the signal when one killed it).
+int Wait(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 // The turntables' frames assembled with ffmpeg (Debian's `ffmpeg`), one video per mesh × style.
@@ -384,18 +379,13 @@ std::vector<std::string> MakeVideos(const BatchManifest& m) {
           args.insert(args.end(), {"-c:v", "libx264", "-pix_fmt", "yuv420p", "-vf",
                                    "pad=ceil(iw/2)*2:ceil(ih/2)*2"});
         args.push_back(tmp_out);
-        std::vector<char*> argv;
-        for (std::string& a : args) argv.push_back(a.data());
-        argv.push_back(nullptr);
-        pid_t pid = 0;
-        int status = 0;
-        const int spawned = posix_spawnp(&pid, "ffmpeg", nullptr, nullptr, argv.data(), environ);
-        if (spawned == 0) waitpid(pid, &status, 0);
+        const pid_t pid = Spawn(args, true);
+        const int code = pid < 0 ? -1 : Wait(pid);
         fs::remove_all(temp);
-        if (spawned != 0)
+        if (pid < 0)
           throw EnvironmentError(
               "video: ffmpeg is not installed (apt-get install ffmpeg), needed for '" + out + "'");
-        if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        if (code != 0) {
           fs::remove(tmp_out);
           throw EnvironmentError("video: ffmpeg failed making '" + out + "'");
         }
@@ -424,21 +414,13 @@ BatchSummary RunWorkers(const BatchManifest& m, const BatchOptions& options) {
         std::to_string(k) + "/" + std::to_string(options.jobs)};
     if (options.resume) args.push_back("--resume");
     if (options.quiet || options.progress_bar) args.push_back("-q");  // no bars over each other
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    if (posix_spawn(&pid, self.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
-      throw EnvironmentError("--jobs: cannot start a worker process");
+    const pid_t pid = Spawn(args, false);
+    if (pid < 0) throw EnvironmentError("--jobs: cannot start a worker process");
     pids.push_back(pid);
   }
   int failed = 0, failed_code = 0;
-  for (pid_t pid : pids) {
-    int status = 0;
-    waitpid(pid, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-      ++failed, failed_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  }
+  for (pid_t pid : pids)
+    if (const int code = Wait(pid); code != 0) ++failed, failed_code = code;
   if (failed)
     throw EnvironmentError("--jobs: " + std::to_string(failed) + " of " +
                            std::to_string(options.jobs) + " workers failed (exit " +
@@ -448,7 +430,7 @@ BatchSummary RunWorkers(const BatchManifest& m, const BatchOptions& options) {
   for (int k = 1; k <= options.jobs; ++k) {
     const std::string part = PartIndexPath(m, options.shard, options.shards, k, options.jobs);
     const json doc = ReadJsonFile(part);
-    for (auto& [number, e] : ReadIndex(part)) entries[number] = e;
+    for (auto& [number, e] : IndexEntries(doc, part)) entries[number] = e;
     const json& s = doc.at("summary");
     summary.rendered += s.at("rendered").get<int>(), summary.skipped += s.at("skipped").get<int>();
     summary.meshes_loaded += s.at("meshes_loaded").get<int>();

@@ -9,15 +9,6 @@
 #include "render/view_choice.h"
 
 namespace campelo {
-namespace {
-
-bool IsImageExtension(const std::string& ext) {
-  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tif" || ext == ".tiff" ||
-         ext == ".exr";
-}
-
-}  // namespace
-
 bool RenderJobOptions::IsValid(std::string* why) const {
   if (!view.IsValid(why)) return false;
   if (!IsImageExtension(LowerExtension(output_path))) {

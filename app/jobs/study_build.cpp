@@ -37,19 +37,6 @@ struct StudyQuestion {
   int repeats = 0;  // > 0: a control showing that question's pair again
 };
 
-std::string Resolve(const std::string& dir, const std::string& path) {
-  return path.empty() || fs::path(path).is_absolute() || dir.empty()
-             ? path
-             : (fs::path(dir) / path).string();
-}
-
-glm::vec3 UpAxis(JsonReader& r, const std::string& text) {
-  glm::vec3 axis;
-  if (!ParseAxis(text, &axis))
-    r.Fail("model_up", "must be an axis (+x, -y, +z, ...), not '" + text + "'");
-  return axis;
-}
-
 void RequireFile(JsonReader& r, const char* key, const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) r.Fail(key, "names '" + path + "', which does not exist");
@@ -58,20 +45,19 @@ void RequireFile(JsonReader& r, const char* key, const std::string& path) {
 Side ReadRender(JsonReader r, const std::string& dir) {
   Side s;
   s.where = r.Where("crop");
-  std::string up;
   if (r.Read("image", &s.image)) {
-    s.image = Resolve(dir, s.image);
+    s.image = ResolveBeside(dir, s.image);
     RequireFile(r, "image", s.image);
   } else {
     if (r.Read("mesh", &s.mesh)) {
-      s.mesh = Resolve(dir, s.mesh);
+      s.mesh = ResolveBeside(dir, s.mesh);
       RequireFile(r, "mesh", s.mesh);
     }
-    if (r.Read("model_up", &up)) s.model_up = UpAxis(r, up);
+    ReadModelUp(r, "model_up", &s.model_up);
     r.Read("azimuth", &s.azimuth, -360.0f, 360.0f);
     s.has_elevation = r.Read("elevation", &s.elevation, -89.0f, 89.0f);
     if (r.Read("style", &s.style) && LowerExtension(s.style) == ".json") {
-      s.style = Resolve(dir, s.style);
+      s.style = ResolveBeside(dir, s.style);
       RequireFile(r, "style", s.style);
     }
   }
@@ -83,7 +69,7 @@ Side ReadRender(JsonReader r, const std::string& dir) {
 Side ReadDrawing(JsonReader r, const std::string& dir) {
   Side s;
   s.where = r.Where("crop");
-  s.image = Resolve(dir, r.String("scan"));
+  s.image = ResolveBeside(dir, r.String("scan"));
   RequireFile(r, "scan", s.image);
   if (r.Has("crop")) s.crop = r.Rect("crop");
   r.Finish();
@@ -150,15 +136,7 @@ StudyBuildSummary BuildStudy(const std::string& path, const std::string& out_dir
   r.Skip("$schema");
   r.Skip("comment");
   int width = 512, height = 512;
-  if (r.IsNumber("size")) {
-    width = height = r.Integer("size", 16, 4096);
-  } else if (r.Has("size")) {
-    const std::vector<double> size = r.Numbers("size", 2);
-    for (double v : size)
-      if (!(v >= 16 && v <= 4096 && v == std::floor(v)))
-        r.Fail("size", "must be whole pixels, 16..4096");
-    width = int(size[0]), height = int(size[1]);
-  }
+  r.ReadSize("size", 16, 4096, &width, &height);
   std::vector<StudyQuestion> questions;
   std::set<int> numbers;
   for (JsonReader q : r.Objects("questions", true)) {
