@@ -82,6 +82,7 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
       MakeWashTexture(style, scale, w, h, &wash_texture_);
       wash_texture_key_ = key;
     }
+    LayCavityWash(g, camera, style, scale, &passes.wash, &blurred_, &scratch_);
     WorkWash(g, style, scale, wash_texture_, &passes.wash, &blurred_, &scratch_);
     WashOverPaper(g, passes.wash, style, &passes.shading);
     t.shading_ms = clock.LapMs();

@@ -142,6 +142,11 @@ struct WashStyle {
   float granulation = 0.35f;        // pigment settling in the paper's tooth (share)
   float cast_shadow = 0.75f;        // density in a cast shadow on a lit surface
   float shadow_soften_px = 2.5f;    // sigma of the blur that softens cast-shadow edges
+  // Wash laid in the recesses, whatever the light (between curls, in the eye socket, at the
+  // lips' corners), as the artist fills them: density added where the surface lies behind its
+  // neighbourhood (depth unsharp masking). 0 = none.
+  float cavity = 1.0f;
+  float cavity_radius_px = 6.0f;  // sigma in pixels of the neighbourhood a recess is measured in
 
   bool operator==(const WashStyle&) const = default;
 };

@@ -201,6 +201,14 @@ const std::vector<StyleKey> kKeys = {
     {"wash.shadow_soften_px", K::kNumber, 0, 64, 0, 10,
      "sigma in pixels (at lines.reference_height_px) of the blur that softens cast-shadow edges",
      CAMPELO_FIELD(wash.shadow_soften_px)},
+    {"wash.cavity", K::kNumber, 0, 1, 0, 1,
+     "wash density laid in recesses whatever the light (depth unsharp masking, Luft et al. "
+     "2006): at 1, a recess as deep as it is wide takes the full wash; 0 = none",
+     CAMPELO_FIELD(wash.cavity)},
+    {"wash.cavity_radius_px", K::kNumber, 0.5, 64, 1, 12,
+     "sigma in pixels (at lines.reference_height_px) of the neighbourhood a recess is measured "
+     "against: small finds the gaps between curls, large the eye sockets",
+     CAMPELO_FIELD(wash.cavity_radius_px)},
     // The media model's white heightening (render/heightening.h).
     {"heightening.medium", K::kHeighteningMedium, 0, 0, 0, 0,
      "gouache (opaque white laid with the brush) or chalk (strokes broken by the paper's tooth)",

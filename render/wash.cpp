@@ -57,6 +57,64 @@ void MakeWashTexture(const Style& style, float scale, int width, int height, Ima
   });
 }
 
+void LayCavityWash(const GBuffer& g, const Camera& camera, const Style& style, float scale,
+                   Image* density, Image* a, Image* b) {
+  const WashStyle& w = style.wash;
+  if (w.cavity <= 0) return;
+  const float sigma = std::max(w.cavity_radius_px * scale, 0.5f);
+  const CameraFrame frame = camera.Frame();
+  // The neighbourhood's width in world units at a pixel's depth.
+  auto width_at = [&](float depth) {
+    return std::max(2.0f * sigma * frame.PixelWorldSize(depth), 1e-12f);
+  };
+  // One blur of (depth × coverage, coverage, occluded): the figure's own mean depth, how much of
+  // the neighbourhood is figure, and how near the far side of a large depth jump lies (a
+  // surface passing behind another: it reads as behind its neighbourhood, but is no recess).
+  const int W = g.width, H = g.height;
+  a->Resize(W, H, 3);
+  tbb::parallel_for(0, H, [&](int y) {
+    for (int x = 0; x < W; ++x) {
+      const size_t i = g.Index(x, y);
+      float* out = &a->pixels[3 * i];
+      if (g.prim[i] == kNoFace) {
+        out[0] = out[1] = out[2] = 0.0f;
+        continue;
+      }
+      const float d = g.depth[i], jump = 1.5f * width_at(d);
+      bool occluded = false;
+      for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+        const int u = x + dx, v = y + dy;
+        if (u < 0 || v < 0 || u >= W || v >= H) continue;
+        const size_t j = g.Index(u, v);
+        occluded |= g.prim[j] != kNoFace && d - g.depth[j] > jump;
+      }
+      out[0] = d, out[1] = 1.0f, out[2] = occluded ? 1.0f : 0.0f;
+    }
+  });
+  GaussianBlur(*a, sigma, b, a);
+  // The blurred line of far-side pixels peaks near 0.4 / sigma on the line itself.
+  const float occlusion_gain = 12.0f * sigma;
+  tbb::parallel_for(0, H, [&](int y) {
+    for (int x = 0; x < W; ++x) {
+      const size_t i = g.Index(x, y);
+      if (g.prim[i] == kNoFace) continue;
+      const float* blurred = &a->pixels[3 * i];
+      const float cover = std::max(blurred[1], 1e-3f);
+      const float behind = g.depth[i] - blurred[0] / cover;
+      // Near the figure's edge the neighbourhood is one-sided, all of it inward, so a convex
+      // rim (closer inside) would read as a recess: the wash fades out where the neighbourhood
+      // is less than nine tenths figure (about 1.3 sigma from the edge).
+      const float inside = std::clamp((blurred[1] - 0.75f) / 0.15f, 0.0f, 1.0f);
+      const float open = std::max(0.0f, 1.0f - occlusion_gain * blurred[2]);
+      if (behind <= 0.0f || inside <= 0.0f || open <= 0.0f) continue;
+      const float c = w.cavity * inside * inside * (3.0f - 2.0f * inside) * open *
+                      std::min(behind / width_at(g.depth[i]), 1.0f);
+      float& d = density->pixels[i];
+      d += (1.0f - d) * c;
+    }
+  });
+}
+
 void WorkWash(const GBuffer& g, const Style& style, float scale, const Image& texture,
               Image* density, Image* a, Image* b) {
   const WashStyle& w = style.wash;

@@ -34,6 +34,17 @@ struct WashTextureKey {
   bool operator==(const WashTextureKey&) const = default;
 };
 
+// density: H×W from ToneImage, in place: wash laid in the recesses whatever the light, after Luft,
+// Colditz and Deussen, "Image enhancement by unsharp masking the depth buffer" (SIGGRAPH 2006).
+// A pixel whose depth lies behind its neighbourhood's mean (sigma wash.cavity_radius_px × scale)
+// by d takes wash.cavity × d / w more density, w the neighbourhood's width in world units, so a
+// recess as deep as it is wide takes the full amount at any image size or distance. Within about
+// 1.3 sigma of the figure's outer edge none is laid (a convex rim would read as a recess there),
+// nor on a surface within about 1.5 sigma of passing behind another by more than 1.5 widths
+// (Luft et al.'s halo: a sphere standing on a floor is no recess in the floor).
+void LayCavityWash(const GBuffer& gbuffer, const Camera& camera, const Style& style, float scale,
+                   Image* density, Image* scratch_a, Image* scratch_b);
+
 // density: H×W from ToneImage, in place: edge darkening, then the pigment texture.
 void WorkWash(const GBuffer& gbuffer, const Style& style, float scale, const Image& texture,
               Image* density, Image* scratch_a, Image* scratch_b);

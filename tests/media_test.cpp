@@ -17,6 +17,7 @@
 #include "render/style.h"
 #include "render/svg_writer.h"
 #include "render/tone_table.h"
+#include "render/wash.h"
 #include "tests/test_util.h"
 
 namespace campelo {
@@ -75,6 +76,76 @@ TEST(ToneTable, ThreeMediaByTheLight) {
     EXPECT_LE(passes.Lookup(l, 0.0f).heightening,
               passes.Lookup(l + 0.01f, 0.0f).heightening + 1e-6f);
   }
+}
+
+// A G-buffer of orthographic-like size: every pixel covered, depth given by `depth(x, y)`.
+template <typename DepthFn>
+GBuffer DepthScene(int size, DepthFn depth) {
+  GBuffer g;
+  g.width = g.height = size;
+  const size_t n = size_t(size) * size;
+  g.depth.resize(n);
+  g.normal.assign(n, glm::vec3(0, 0, 1));
+  g.position.assign(n, glm::vec3(0));
+  g.prim.assign(n, 0);
+  g.coverage.assign(n, 1.0f);
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) g.depth[g.Index(x, y)] = depth(x, y);
+  return g;
+}
+
+TEST(CavityWash, InRecessesOnlyAndScaledByTheirDepth) {
+  Camera camera;
+  camera.width = camera.height = 96;
+  camera.ortho_height = 2.0f;  // one pixel = 2/96 world units at any depth
+  Style style;
+  style.wash.cavity = 1.0f;
+  style.wash.cavity_radius_px = 4.0f;
+  const float pixel = 2.0f / 96, width = 2.0f * 4.0f * pixel;  // the neighbourhood's width
+  auto bump = [](int x, int y) {
+    const float r2 = (x - 47.5f) * (x - 47.5f) + (y - 47.5f) * (y - 47.5f);
+    return std::exp(-r2 / (2.0f * 5.0f * 5.0f));
+  };
+  auto cavity_at_centre = [&](float amplitude, float* largest) {
+    const GBuffer g = DepthScene(96, [&](int x, int y) { return 5.0f + amplitude * bump(x, y); });
+    Image density(96, 96, 1), a, b;
+    LayCavityWash(g, camera, style, 1.0f, &density, &a, &b);
+    *largest = *std::max_element(density.pixels.begin(), density.pixels.end());
+    return density.At(48, 48, 0);
+  };
+  float largest = 0;
+  // A flat plane and a dome standing toward the eye take none.
+  EXPECT_NEAR(cavity_at_centre(0.0f, &largest), 0.0f, 1e-5f);
+  EXPECT_NEAR(largest, 0.0f, 1e-5f);
+  EXPECT_NEAR(cavity_at_centre(-0.2f * width, &largest), 0.0f, 1e-5f);
+  EXPECT_LT(largest, 0.02f);  // the dome's foot is a little behind its neighbourhood
+  // A pit takes wash at its bottom, more for a deeper pit, all of it once it is as deep as wide.
+  const float shallow = cavity_at_centre(0.1f * width, &largest);
+  const float deeper = cavity_at_centre(0.2f * width, &largest);
+  EXPECT_GT(shallow, 0.02f);
+  EXPECT_NEAR(deeper / shallow, 2.0f, 0.05f);  // linear in the depth below the neighbourhood
+  EXPECT_NEAR(cavity_at_centre(10.0f * width, &largest), 1.0f, 1e-5f);
+  // A disc standing well in front of a plane: the plane passes behind it, and is no recess there
+  // (no Luft halo); nor is the disc's own rim.
+  {
+    const GBuffer g = DepthScene(96, [&](int x, int y) {
+      return (x - 47.5f) * (x - 47.5f) + (y - 47.5f) * (y - 47.5f) < 15.0f * 15.0f ? 4.0f : 5.0f;
+    });
+    Image density(96, 96, 1), a, b;
+    LayCavityWash(g, camera, style, 1.0f, &density, &a, &b);
+    EXPECT_LT(*std::max_element(density.pixels.begin(), density.pixels.end()), 0.05f);
+  }
+  // On existing density it adds to what is left: d + (1 − d) c; 0 turns it off.
+  const GBuffer pit =
+      DepthScene(96, [&](int x, int y) { return 5.0f + 0.1f * width * bump(x, y); });
+  Image half(96, 96, 1), a, b;
+  half.pixels.assign(half.pixels.size(), 0.5f);
+  LayCavityWash(pit, camera, style, 1.0f, &half, &a, &b);
+  EXPECT_NEAR(half.At(48, 48, 0), 0.5f + 0.5f * shallow, 1e-4f);
+  style.wash.cavity = 0.0f;
+  half.pixels.assign(half.pixels.size(), 0.5f);
+  LayCavityWash(pit, camera, style, 1.0f, &half, &a, &b);
+  EXPECT_EQ(half.At(48, 48, 0), 0.5f);
 }
 
 TEST(StrokeRaster, WidthTaperAndOpacity) {
