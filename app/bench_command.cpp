@@ -61,7 +61,12 @@ Action AddBenchCommand(CLI::App& app) {
                        {"visibility_only_ms", stat(r.visibility_only)},
                        {"style_over_visibility", r.frame.median / r.visibility_only.median},
                        {"stages", stages},
-                       {"peak_rss_mb", r.peak_rss_mb}};
+                       {"peak_rss_mb", r.peak_rss_mb},
+                       {"rss_start_mb", r.rss_start_mb},
+                       {"peak_load_mb", r.peak_load_mb},
+                       {"peak_render_mb", r.peak_render_mb},
+                       {"frame_buffers_mb", r.frame_buffers_mb},
+                       {"render_bytes_per_triangle", r.render_bytes_per_triangle}};
       std::cout << j.dump(2) << "\n";
       return 0;
     }
@@ -70,6 +75,11 @@ Action AddBenchCommand(CLI::App& app) {
     std::printf(
         "  load %.0f ms, subdivide %.0f ms, BVH + adjacency + normals %.0f ms, peak RSS %.0f MB\n",
         r.load_ms, r.subdivide_ms, r.bvh_ms, r.peak_rss_mb);
+    std::printf(
+        "  memory: %.0f MB at start, peak %.0f MB reading the mesh, %.0f MB with BVH and frames "
+        "(frame buffers %.0f MB; %.0f B per triangle besides)\n",
+        r.rss_start_mb, r.peak_load_mb, r.peak_render_mb, r.frame_buffers_mb,
+        r.render_bytes_per_triangle);
     std::printf("  %-28s %9s %9s %9s\n", "", "median", "min", "max");
     auto row = [](const char* name, const BenchStat& s) {
       std::printf("  %-28s %9.1f %9.1f %9.1f ms\n", name, s.median, s.min, s.max);
@@ -86,6 +96,7 @@ Action AddBenchCommand(CLI::App& app) {
 Action AddMeshCommand(CLI::App& app) {
   struct Flags {
     std::string in, out;
+    int rounds = 1;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* mesh = app.add_subcommand("mesh", "Mesh utilities");
@@ -94,9 +105,14 @@ Action AddMeshCommand(CLI::App& app) {
       "subdivide", "1-to-4 midpoint subdivision, written in the format OUT names");
   sub->add_option("IN", f->in, "input mesh")->required();
   sub->add_option("OUT", f->out, "output .ply (binary), .obj or .stl (binary)")->required();
+  sub->add_option("--rounds", f->rounds, "rounds of splitting (each ×4 the triangles)")
+      ->check(CLI::Range(1, 4));
   return [f]() {
     CheckMeshOutputPath(f->out);
-    const Mesh out = SubdivideMidpoint(LoadMesh(f->in));
+    Mesh out = LoadMesh(f->in);
+    // Each round's input is released before the next one (a 17M-triangle result keeps one
+    // 4M-triangle mesh beside it, not every generation).
+    for (int r = 0; r < f->rounds; ++r) out = SubdivideMidpoint(out);
     WriteMesh(out, f->out);
     std::printf("wrote %s: %zu vertices, %zu triangles\n", f->out.c_str(), out.positions.size(),
                 out.triangles.size());

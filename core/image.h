@@ -21,9 +21,13 @@ struct Image {
     pixels.assign(size_t(w) * h * c, fill);
   }
   // Resizes without filling: for stages that write every pixel.
+  // Keeps the buffer when it is large enough; grows it to exactly the new size otherwise (a
+  // vector grown by doubling kept a 4-channel buffer for 3 channels at every frame size).
   void Resize(int w, int h, int c) {
     width = w, height = h, channels = c;
-    pixels.resize(size_t(w) * h * c);
+    const size_t n = size_t(w) * h * c;
+    if (n > pixels.capacity()) pixels.reserve(n);
+    pixels.resize(n);
   }
   float& At(int x, int y, int c = 0) { return pixels[(size_t(y) * width + x) * channels + c]; }
   float At(int x, int y, int c = 0) const { return pixels[(size_t(y) * width + x) * channels + c]; }

@@ -13,24 +13,25 @@ namespace campelo {
 GBuffer RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera,
                       float smooth_angle_deg) {
   GBuffer g;
-  std::vector<RayHit> hits;
-  RenderGBuffer(scene, mesh, camera, smooth_angle_deg, &hits, &g);
+  RenderGBuffer(scene, mesh, camera, smooth_angle_deg, &g);
   return g;
 }
 
 void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera,
-                   float smooth_angle_deg, std::vector<RayHit>* hit_buffer, GBuffer* out) {
+                   float smooth_angle_deg, GBuffer* out) {
   GBuffer& g = *out;
   g.width = camera.width;
   g.height = camera.height;
   const size_t n = size_t(g.width) * g.height;
-  scene.TraceCamera(camera, hit_buffer);
-  const std::vector<RayHit>& hits = *hit_buffer;
   g.depth.resize(n);
   g.normal.resize(n);
   g.position.resize(n);
   g.prim.resize(n);
   g.coverage.resize(n);
+  // The hits land in the normal array (t, u, v) and the prim array; each pixel below reads its
+  // own hit before overwriting it with the normal.
+  static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
+  scene.TraceCamera(camera, &g.normal[0].x, g.prim.data());
   const CreaseNormals& creases = mesh.Creases(smooth_angle_deg);
   const auto& face_normals = mesh.FaceNormals();
   const CameraFrame frame = camera.Frame();
@@ -38,7 +39,7 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
   tbb::parallel_for(0, g.height, [&](int y) {
     for (int x = 0; x < g.width; ++x) {
       const size_t i = g.Index(x, y);
-      const RayHit& hit = hits[i];
+      const RayHit hit{g.normal[i].x, g.prim[i], g.normal[i].y, g.normal[i].z};
       if (hit.prim == kNoFace) {
         g.depth[i] = std::numeric_limits<float>::infinity();
         g.normal[i] = g.position[i] = glm::vec3(0.0f);

@@ -25,9 +25,9 @@ struct GBuffer {
 
 // smooth_angle_deg: faces meeting at more than this angle are not smoothed together (the crease
 // angle of render/crease_normals.h).
-// hits: scratch reused between frames; out: written in full (its buffers are reused).
+// out: written in full (its buffers are reused between frames).
 void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera,
-                   float smooth_angle_deg, std::vector<RayHit>* hits, GBuffer* out);
+                   float smooth_angle_deg, GBuffer* out);
 GBuffer RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera,
                       float smooth_angle_deg);
 

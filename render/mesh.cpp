@@ -1,5 +1,7 @@
 #include "render/mesh.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <limits>
 
@@ -69,42 +71,61 @@ const CreaseNormals& Mesh::Creases(float crease_angle_deg) const {
   return *derived_->creases;
 }
 
+// Edges grouped by their lower vertex (a counting sort, CSR): each vertex's few (upper vertex,
+// face) pairs sorted in place. It needs 8 bytes per half-edge and one offset per vertex, where a
+// global sort of (edge key, face) records took 16 bytes per half-edge — 800 MB at 17M triangles.
 const EdgeTopology& Mesh::Edges() const {
   std::call_once(derived_->edges_once, [this] {
-    struct HalfEdge {
-      uint64_t key;
-      uint32_t face;
+    const size_t nv = positions.size(), nt = triangles.size();
+    struct Upper {
+      uint32_t vertex, face;
+      bool operator<(const Upper& o) const {
+        return vertex != o.vertex ? vertex < o.vertex : face < o.face;
+      }
     };
-    std::vector<HalfEdge> half_edges;
-    half_edges.reserve(triangles.size() * 3);
-    for (uint32_t f = 0; f < triangles.size(); ++f) {
-      const glm::uvec3& t = triangles[f];
-      const uint32_t v[3] = {t.x, t.y, t.z};
-      for (int i = 0; i < 3; ++i) {
-        uint32_t a = v[i], b = v[(i + 1) % 3];
-        if (a > b) std::swap(a, b);
-        half_edges.push_back({(uint64_t(a) << 32) | b, f});
+    std::vector<uint32_t> start(nv + 1, 0);
+    for (const glm::uvec3& t : triangles)
+      for (int i = 0; i < 3; ++i) ++start[std::min(t[i], t[(i + 1) % 3]) + 1];
+    for (size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+    std::vector<Upper> uppers(3 * nt);
+    {
+      std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+      for (uint32_t f = 0; f < nt; ++f) {
+        const glm::uvec3& t = triangles[f];
+        for (int i = 0; i < 3; ++i) {
+          const uint32_t a = t[i], b = t[(i + 1) % 3];
+          uppers[fill[std::min(a, b)]++] = {std::max(a, b), f};
+        }
       }
     }
-    std::sort(half_edges.begin(), half_edges.end(), [](const HalfEdge& a, const HalfEdge& b) {
-      return a.key != b.key ? a.key < b.key : a.face < b.face;
+    tbb::parallel_for(size_t(0), nv, [&](size_t v) {
+      std::sort(uppers.begin() + start[v], uppers.begin() + start[v + 1]);
     });
+    // Each run of one upper vertex within a lower vertex's list is one edge.
+    auto for_each_edge = [&](auto&& visit) {
+      for (uint32_t v = 0; v < nv; ++v) {
+        for (uint32_t i = start[v]; i < start[v + 1];) {
+          uint32_t j = i;
+          while (j < start[v + 1] && uppers[j].vertex == uppers[i].vertex) ++j;
+          visit(v, i, j);
+          i = j;
+        }
+      }
+    };
+    size_t count = 0;
+    for_each_edge([&](uint32_t, uint32_t, uint32_t) { ++count; });
     EdgeTopology& topo = derived_->edges;
-    topo.edges.reserve(half_edges.size() / 2 + 1);
-    for (size_t i = 0; i < half_edges.size();) {
-      size_t j = i;
-      while (j < half_edges.size() && half_edges[j].key == half_edges[i].key) ++j;
+    topo.edges.reserve(count);
+    for_each_edge([&](uint32_t v, uint32_t i, uint32_t j) {
       MeshEdge e;
-      e.v0 = uint32_t(half_edges[i].key >> 32);
-      e.v1 = uint32_t(half_edges[i].key & 0xffffffffu);
-      e.f0 = half_edges[i].face;
-      if (j - i >= 2) e.f1 = half_edges[i + 1].face;
-      e.non_manifold = (j - i) > 2;
+      e.v0 = v;
+      e.v1 = uppers[i].vertex;
+      e.f0 = uppers[i].face;
+      if (j - i >= 2) e.f1 = uppers[i + 1].face;
       topo.border_edges += (j - i) == 1;
-      topo.non_manifold_edges += e.non_manifold;
+      topo.non_manifold_edges += (j - i) > 2;
       topo.edges.push_back(e);
-      i = j;
-    }
+    });
   });
   return derived_->edges;
 }

@@ -24,16 +24,15 @@ class CreaseNormals;
 
 // An undirected mesh edge and the (up to two) triangles that share it.
 struct MeshEdge {
-  uint32_t v0 = 0, v1 = 0;    // vertex indices, v0 < v1
-  uint32_t f0 = kNoFace;      // first adjacent triangle
-  uint32_t f1 = kNoFace;      // second adjacent triangle; kNoFace on a border edge
-  bool non_manifold = false;  // more than two triangles share this edge
+  uint32_t v0 = 0, v1 = 0;  // vertex indices, v0 < v1
+  uint32_t f0 = kNoFace;    // first adjacent triangle
+  uint32_t f1 = kNoFace;    // second adjacent triangle; kNoFace on a border edge
 };
 
 struct EdgeTopology {
   std::vector<MeshEdge> edges;
   size_t border_edges = 0;
-  size_t non_manifold_edges = 0;
+  size_t non_manifold_edges = 0;  // edges shared by more than two triangles (f0, f1: the first two)
 };
 
 struct Bounds3 {

@@ -13,6 +13,14 @@ class MeshBuilder {
   explicit MeshBuilder(std::string path) : path_(std::move(path)) {}
 
   void AddVertex(const glm::vec3& p) { mesh_.positions.push_back(p); }
+  // n more vertices, to be written through the pointer before the next call (bulk readers).
+  glm::vec3* AppendVertices(size_t n) {
+    const size_t at = mesh_.positions.size();
+    mesh_.positions.resize(at + n);
+    return mesh_.positions.data() + at;
+  }
+  // Room for n more triangles: the reader's arrays grow once, not by doubling.
+  void ReserveTriangles(size_t n) { mesh_.triangles.reserve(mesh_.triangles.size() + n); }
   // Fan-triangulates a convex polygon; triangles that repeat a vertex are dropped and counted.
   void AddPolygon(const uint32_t* indices, size_t count);
   void AddTriangle(uint32_t a, uint32_t b, uint32_t c);

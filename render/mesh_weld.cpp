@@ -1,7 +1,11 @@
 #include "render/mesh_weld.h"
 
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <numeric>
 #include <tuple>
@@ -19,44 +23,104 @@ Cell CellOf(const glm::vec3& p, double cell_size) {
   return {index(p.x), index(p.y), index(p.z)};
 }
 
+// A cell as one sortable 64-bit key: equal cells, equal keys. Distinct cells may share a key
+// (a hash collision); the distance test then tells their vertices apart, at some cost in time.
+uint64_t KeyOf(const Cell& c) {
+  uint64_t h = 0x9e3779b97f4a7c15ull;
+  for (int64_t v : c) {
+    h ^= uint64_t(v) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+    h *= 0xff51afd7ed558ccdull;
+  }
+  return h ^ (h >> 33);
+}
+
 }  // namespace
 
-// A spatial hash would do the same; a sorted array of cells needs no hashing of 17M keys and
-// no per-bucket allocation, and finds a cell's vertices by binary search.
+// A sorted array of 16-byte (cell key, vertex) pairs, each key's run found through a flat
+// open-addressing table: no per-bucket allocation for 17M keys, unlike a node-based hash map. The
+// search is in two passes: in parallel, which vertices have any earlier vertex within reach (scans:
+// none or few); then, in order, only those choose their keeper, exactly as one ordered pass would.
 WeldResult WeldVertices(Mesh* mesh, float tolerance) {
   WeldResult result;
   const size_t n = mesh->positions.size();
   if (n == 0) return result;
   const std::vector<glm::vec3>& p = mesh->positions;
-  // Cells at least `tolerance` wide: two vertices within it lie in the same or adjacent cells.
-  const double cell = tolerance > 0 ? double(tolerance) : 0.0;
+  // Cells sixteen tolerances wide: a vertex's partners lie in its own cell (found beside it in
+  // the sorted array), or across a face, edge or corner it is within `tolerance` of (0.4 other
+  // cells to look up on average, where cells one tolerance wide needed 7).
+  const double cell = tolerance > 0 ? 16.0 * double(tolerance) : 0.0;
   std::vector<uint32_t> keep(n);
   std::iota(keep.begin(), keep.end(), 0u);
   if (cell > 0) {
-    std::vector<std::pair<Cell, uint32_t>> cells(n);
-    for (uint32_t i = 0; i < n; ++i) cells[i] = {CellOf(p[i], cell), i};
-    std::sort(cells.begin(), cells.end());
+    using Entry = std::pair<uint64_t, uint32_t>;
+    std::vector<Entry> cells(n);
+    tbb::parallel_for(size_t(0), n, [&](size_t i) {
+      cells[i] = {KeyOf(CellOf(p[i], cell)), uint32_t(i)};
+    });
+    tbb::parallel_sort(cells.begin(), cells.end());
+    // Each key's run of entries, found by open addressing on the run's first entry (4 bytes a
+    // slot: the key is read from the entry; a 19-step binary search per neighbour cell cost more
+    // than the rest of the load).
+    constexpr uint32_t kEmpty = 0xffffffffu;
+    size_t runs = 0;
+    for (size_t k = 0; k < n; ++k) runs += k == 0 || cells[k].first != cells[k - 1].first;
+    const size_t capacity = std::bit_ceil(runs + runs / 2 + 1);
+    std::vector<uint32_t> table(capacity, kEmpty);
+    for (size_t k = 0; k < n; ++k) {
+      if (k > 0 && cells[k].first == cells[k - 1].first) continue;
+      size_t slot = cells[k].first & (capacity - 1);
+      while (table[slot] != kEmpty) slot = (slot + 1) & (capacity - 1);
+      table[slot] = uint32_t(k);
+    }
+    // The first entry of the key's run, or n when no vertex has that key.
+    auto run_of = [&](uint64_t key) -> size_t {
+      for (size_t slot = key & (capacity - 1);; slot = (slot + 1) & (capacity - 1)) {
+        if (table[slot] == kEmpty) return n;
+        if (cells[table[slot]].first == key) return table[slot];
+      }
+    };
     const double tol2 = double(tolerance) * tolerance;
-    for (uint32_t i = 0; i < n; ++i) {
+    std::vector<uint32_t> sorted_at(n);  // where each vertex lies in `cells`
+    tbb::parallel_for(size_t(0), n, [&](size_t k) { sorted_at[cells[k].second] = uint32_t(k); });
+    // Calls visit(j) for every earlier vertex j < i within reach of p[i]: in its own cell (the
+    // entries just before it, sorted by vertex within a key), then in the cells across the faces,
+    // edges and corners it is near. Stops when visit returns false.
+    auto neighbours = [&](uint32_t i, auto&& visit) {
+      auto near = [&](uint32_t j) {
+        const glm::dvec3 d = glm::dvec3(p[i]) - glm::dvec3(p[j]);
+        return glm::dot(d, d) <= tol2;
+      };
+      const uint64_t own = cells[sorted_at[i]].first;
+      for (uint32_t k = sorted_at[i]; k > 0 && cells[k - 1].first == own;)
+        if (const uint32_t j = cells[--k].second; near(j) && !visit(j)) return;
       const Cell c = CellOf(p[i], cell);
-      uint32_t best = i;
-      // The neighbouring cells toward which the point lies (2×2×2 of them).
-      int64_t step[3];
+      int64_t step[3];  // toward the nearer face of the cell on each axis; 0 when out of reach
       for (int k = 0; k < 3; ++k) {
-        const double f = p[i][k] / cell - std::floor(p[i][k] / cell);
-        step[k] = f < 0.5 ? -1 : 1;
+        const double at = double(p[i][k]) - double(c[k]) * cell;  // in [0, cell)
+        step[k] = at < tolerance ? -1 : at > cell - tolerance ? 1 : 0;
       }
-      for (int mask = 0; mask < 8; ++mask) {
-        const Cell q = {c[0] + ((mask & 1) ? step[0] : 0), c[1] + ((mask & 2) ? step[1] : 0),
-                        c[2] + ((mask & 4) ? step[2] : 0)};
-        auto it = std::lower_bound(cells.begin(), cells.end(), std::pair<Cell, uint32_t>{q, 0});
-        for (; it != cells.end() && it->first == q && it->second < best; ++it) {
-          const uint32_t j = it->second;
-          if (keep[j] != j) continue;  // merged already: its keeper is in reach too
-          const glm::dvec3 d = glm::dvec3(p[i]) - glm::dvec3(p[j]);
-          if (glm::dot(d, d) <= tol2) best = j;
-        }
+      for (int mask = 1; mask < 8; ++mask) {
+        if (((mask & 1) && !step[0]) || ((mask & 2) && !step[1]) || ((mask & 4) && !step[2]))
+          continue;
+        const uint64_t key =
+            KeyOf({c[0] + ((mask & 1) ? step[0] : 0), c[1] + ((mask & 2) ? step[1] : 0),
+                   c[2] + ((mask & 4) ? step[2] : 0)});
+        if (key == own) continue;  // a collision with its own cell's key: seen already
+        for (size_t k = run_of(key); k < n && cells[k].first == key && cells[k].second < i; ++k)
+          if (near(cells[k].second) && !visit(cells[k].second)) return;
       }
+    };
+    std::vector<uint8_t> has_earlier(n, 0);
+    tbb::parallel_for(size_t(0), n, [&](size_t i) {
+      neighbours(uint32_t(i), [&](uint32_t) { return has_earlier[i] = 1, false; });
+    });
+    for (uint32_t i = 0; i < n; ++i) {
+      if (!has_earlier[i]) continue;
+      uint32_t best = i;
+      neighbours(i, [&](uint32_t j) {
+        if (keep[j] == j && j < best) best = j;  // merged already: its keeper is in reach too
+        return true;
+      });
       keep[i] = best;
     }
   } else {
@@ -65,7 +129,7 @@ WeldResult WeldVertices(Mesh* mesh, float tolerance) {
     auto less = [&](uint32_t a, uint32_t b) {
       return std::tie(p[a].x, p[a].y, p[a].z, a) < std::tie(p[b].x, p[b].y, p[b].z, b);
     };
-    std::sort(order.begin(), order.end(), less);
+    tbb::parallel_sort(order.begin(), order.end(), less);
     for (size_t k = 1; k < n; ++k)
       if (p[order[k]] == p[order[k - 1]]) keep[order[k]] = keep[order[k - 1]];
   }

@@ -47,15 +47,16 @@ FeatureEdgeFinder::FeatureEdgeFinder(const Mesh& mesh) : mesh_(mesh) {
     plane_offset_[f] = glm::dot(normals[f], centroid);
   });
   const EdgeTopology& topo = mesh.Edges();
-  for (uint32_t e = 0; e < topo.edges.size(); ++e) {
+  // One cosine per edge, in the edges' order (a border's is never read): scans have nearly no
+  // border, so a list of the interior edges beside their cosines cost twice the memory.
+  edge_cos_.resize(topo.edges.size());
+  tbb::parallel_for(size_t(0), topo.edges.size(), [&](size_t e) {
     const MeshEdge& edge = topo.edges[e];
-    if (edge.f1 == kNoFace) {
-      border_edges_.push_back(e);
-    } else {
-      interior_edges_.push_back(e);
-      interior_cos_.push_back(glm::dot(normals[edge.f0], normals[edge.f1]));
-    }
-  }
+    edge_cos_[e] = edge.f1 == kNoFace ? 1.0f : glm::dot(normals[edge.f0], normals[edge.f1]);
+  });
+  border_edges_.reserve(topo.border_edges);
+  for (uint32_t e = 0; e < topo.edges.size(); ++e)
+    if (topo.edges[e].f1 == kNoFace) border_edges_.push_back(e);
 }
 
 void FeatureEdgeFinder::Find(const Camera& camera, const LineStyle& style,
@@ -75,14 +76,15 @@ void FeatureEdgeFinder::Find(const Camera& camera, const LineStyle& style,
                       }
                     });
   const float cos_crease = std::cos(glm::radians(style.crease_angle_deg));
-  ParallelCollect<FeatureEdge>(interior_edges_.size(), out,
+  ParallelCollect<FeatureEdge>(topo.edges.size(), out,
                                [&](size_t begin, size_t end, std::vector<FeatureEdge>* part) {
-                                 for (size_t k = begin; k < end; ++k) {
-                                   const MeshEdge& edge = topo.edges[interior_edges_[k]];
+                                 for (size_t e = begin; e < end; ++e) {
+                                   const MeshEdge& edge = topo.edges[e];
+                                   if (edge.f1 == kNoFace) continue;
                                    if (style.silhouettes && front_[edge.f0] != front_[edge.f1]) {
-                                     part->push_back({interior_edges_[k], LineKind::kSilhouette});
-                                   } else if (style.creases && interior_cos_[k] < cos_crease) {
-                                     part->push_back({interior_edges_[k], LineKind::kCrease});
+                                     part->push_back({uint32_t(e), LineKind::kSilhouette});
+                                   } else if (style.creases && edge_cos_[e] < cos_crease) {
+                                     part->push_back({uint32_t(e), LineKind::kCrease});
                                    }
                                  }
                                });

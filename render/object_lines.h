@@ -33,9 +33,8 @@ class FeatureEdgeFinder {
 
  private:
   const Mesh& mesh_;
-  std::vector<float> plane_offset_;       // n_f · centroid_f
-  std::vector<uint32_t> interior_edges_;  // edges with two faces
-  std::vector<float> interior_cos_;       // cos of the angle between their face normals
+  std::vector<float> plane_offset_;  // n_f · centroid_f
+  std::vector<float> edge_cos_;      // per edge: cos of the angle between its faces' normals
   std::vector<uint32_t> border_edges_;
   std::vector<uint8_t> front_;  // per-frame scratch
 };

@@ -1,6 +1,7 @@
 // PLY reader: ascii, binary_little_endian and binary_big_endian; `face` lists of any arity
 // (fan-triangulated) and `tristrips` (restart at -1, alternating winding). Unknown elements and
 // properties are parsed and skipped. Errors name the file and the byte offset or line.
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cstring>
@@ -11,6 +12,7 @@
 
 #include "core/error.h"
 #include "core/file_util.h"
+#include "core/mapped_file.h"
 #include "render/mesh_builder.h"
 #include "render/mesh_readers.h"
 
@@ -69,24 +71,33 @@ struct PlyElement {
 
 enum class PlyFormat { kAscii, kBinaryLittle, kBinaryBig };
 
+// Which row a value belongs to, spelled out only when an error names it.
+struct PlyRow {
+  const std::string& element;
+  size_t row;
+  std::string Name() const { return "element '" + element + "' #" + std::to_string(row); }
+};
+
 // Reads values of the body, binary or ascii, with positions for error messages.
 class PlyBody {
  public:
-  PlyBody(const std::string& path, const std::string& data, size_t start, PlyFormat format)
+  PlyBody(const std::string& path, std::string_view data, size_t start, PlyFormat format)
       : path_(path), data_(data), pos_(start), format_(format) {}
 
-  double Read(PlyType type, const std::string& what) {
+  double Read(PlyType type, const PlyRow& what) {
     return format_ == PlyFormat::kAscii ? ReadAscii(what) : ReadBinary(type, what);
   }
 
+  [[noreturn]] void ThrowTruncated(size_t at, const std::string& what) const {
+    throw FileError(path_, "unexpected end of file at byte " + std::to_string(at) +
+                               " while reading " + what +
+                               " (the header declares more data than the file holds)");
+  }
+
  private:
-  double ReadBinary(PlyType type, const std::string& what) {
+  double ReadBinary(PlyType type, const PlyRow& what) {
     const size_t size = PlyTypeSize(type);
-    if (pos_ + size > data_.size()) {
-      throw FileError(path_, "unexpected end of file at byte " + std::to_string(pos_) +
-                                 " while reading " + what +
-                                 " (the header declares more data than the file holds)");
-    }
+    if (pos_ + size > data_.size()) ThrowTruncated(pos_, what.Name());
     unsigned char bytes[8];
     std::memcpy(bytes, data_.data() + pos_, size);
     pos_ += size;
@@ -139,14 +150,14 @@ class PlyBody {
     return 0.0;
   }
 
-  double ReadAscii(const std::string& what) {
+  double ReadAscii(const PlyRow& what) {
     while (pos_ < data_.size() && std::isspace(static_cast<unsigned char>(data_[pos_]))) {
       if (data_[pos_] == '\n') ++line_;
       ++pos_;
     }
     if (pos_ >= data_.size()) {
       throw FileError(path_, "unexpected end of file at line " + std::to_string(line_) +
-                                 " while reading " + what +
+                                 " while reading " + what.Name() +
                                  " (the header declares more data than the file holds)");
     }
     size_t end = pos_;
@@ -156,14 +167,14 @@ class PlyBody {
     if (ec != std::errc() || ptr != data_.data() + end) {
       // from_chars rejects "nan"/"inf" spellings like "-nan(ind)"; accept the common ones so
       // that the finite-coordinate check can name them.
-      std::string token = data_.substr(pos_, end - pos_);
+      const std::string token(data_.substr(pos_, end - pos_));
       if (token == "nan" || token == "-nan" || token == "NaN") {
         value = std::nan("");
       } else if (token == "inf" || token == "-inf") {
         value = token[0] == '-' ? -HUGE_VAL : HUGE_VAL;
       } else {
         throw FileError(path_, "line " + std::to_string(line_) + ": '" + token +
-                                   "' is not a number (reading " + what + ")");
+                                   "' is not a number (reading " + what.Name() + ")");
       }
     }
     pos_ = end;
@@ -181,10 +192,18 @@ class PlyBody {
     return std::string::npos;
   }
   size_t Size() const { return data_.size(); }
+  bool Binary() const { return format_ != PlyFormat::kAscii; }
+  bool SwapBytes() const {
+    return (format_ == PlyFormat::kBinaryLittle) != (std::endian::native == std::endian::little);
+  }
+  // The binary body from the current position; Skip moves past bytes read through it.
+  std::string_view Rest() const { return data_.substr(pos_); }
+  size_t Position() const { return pos_; }
+  void Skip(size_t bytes) { pos_ += bytes; }
 
  private:
   const std::string& path_;
-  const std::string& data_;
+  std::string_view data_;
   size_t pos_;
   PlyFormat format_;
   size_t line_ = 1;
@@ -198,7 +217,7 @@ struct PlyHeader {
 };
 
 // The header, from "ply" to "end_header": format, elements and their properties.
-PlyHeader ParsePlyHeader(const std::string& path, const std::string& data) {
+PlyHeader ParsePlyHeader(const std::string& path, std::string_view data) {
   if (data.compare(0, 3, "ply") != 0) throw FileError(path, "not a PLY file (no 'ply' magic)");
   const size_t header_end = data.find("end_header");
   if (header_end == std::string::npos) throw FileError(path, "PLY header has no 'end_header'");
@@ -208,7 +227,7 @@ PlyHeader ParsePlyHeader(const std::string& path, const std::string& data) {
     throw FileError(path, "PLY file ends right after its header");
   ++h.body_start;
 
-  std::istringstream header(data.substr(0, header_end));
+  std::istringstream header{std::string(data.substr(0, header_end))};
   std::string line;
   bool have_format = false;
   while (std::getline(header, line)) {
@@ -284,6 +303,123 @@ void AddStrips(const std::vector<uint32_t>& list, MeshBuilder* builder) {
   }
 }
 
+template <typename T>
+T LoadScalar(const char* bytes, bool swap) {
+  char b[sizeof(T)];
+  std::memcpy(b, bytes, sizeof(T));
+  if (swap) std::reverse(b, b + sizeof(T));
+  T v;
+  std::memcpy(&v, b, sizeof(T));
+  return v;
+}
+
+double LoadAs(PlyType type, const char* bytes, bool swap) {
+  switch (type) {
+    case PlyType::kInt8:
+      return LoadScalar<int8_t>(bytes, swap);
+    case PlyType::kUint8:
+      return LoadScalar<uint8_t>(bytes, swap);
+    case PlyType::kInt16:
+      return LoadScalar<int16_t>(bytes, swap);
+    case PlyType::kUint16:
+      return LoadScalar<uint16_t>(bytes, swap);
+    case PlyType::kInt32:
+      return LoadScalar<int32_t>(bytes, swap);
+    case PlyType::kUint32:
+      return LoadScalar<uint32_t>(bytes, swap);
+    case PlyType::kFloat32:
+      return LoadScalar<float>(bytes, swap);
+    case PlyType::kFloat64:
+      return LoadScalar<double>(bytes, swap);
+  }
+  return 0.0;
+}
+
+// The binary vertex rows when every property is a scalar (fixed-size rows, as scanners write
+// them): x, y, z decoded straight from the mapped bytes into the mesh's positions, sized once.
+// The row-by-row reader below handles every other layout. False: not this layout.
+bool ReadPlyVerticesFast(const PlyElement& element, PlyBody* body, MeshBuilder* builder) {
+  if (!body->Binary()) return false;
+  size_t row_size = 0, offset[3] = {0, 0, 0};
+  PlyType type[3] = {PlyType::kFloat32, PlyType::kFloat32, PlyType::kFloat32};
+  int found = 0;
+  for (const PlyProperty& p : element.properties) {
+    if (p.is_list) return false;
+    for (int k = 0; k < 3; ++k)
+      if (p.name == std::string(1, char('x' + k)))
+        offset[k] = row_size, type[k] = p.value_type, ++found;
+    row_size += PlyTypeSize(p.value_type);
+  }
+  if (found != 3) return false;
+  const std::string_view rest = body->Rest();
+  if (element.count > rest.size() / row_size) {
+    const size_t whole = rest.size() / row_size;
+    body->ThrowTruncated(body->Position() + whole * row_size, PlyRow{element.name, whole}.Name());
+  }
+  glm::vec3* out = builder->AppendVertices(element.count);
+  const bool swap = body->SwapBytes();
+  const char* row = rest.data();
+  const bool plain = !swap && type[0] == PlyType::kFloat32 && type[1] == PlyType::kFloat32 &&
+                     type[2] == PlyType::kFloat32;
+  for (size_t i = 0; i < element.count; ++i, row += row_size) {
+    if (plain) {
+      float v[3];
+      for (int k = 0; k < 3; ++k) std::memcpy(&v[k], row + offset[k], 4);
+      out[i] = glm::vec3(v[0], v[1], v[2]);
+    } else {
+      out[i] = glm::vec3(float(LoadAs(type[0], row + offset[0], swap)),
+                         float(LoadAs(type[1], row + offset[1], swap)),
+                         float(LoadAs(type[2], row + offset[2], swap)));
+    }
+  }
+  body->Skip(element.count * row_size);
+  return true;
+}
+
+// The binary face rows when the index list is their only property (integer counts and
+// indices): polygons fan-triangulated straight from the mapped bytes, the triangle array
+// reserved once (bounded by what the file's bytes can hold). False: not this layout.
+bool ReadPlyFacesFast(const std::string& path, const PlyElement& element, size_t declared_vertices,
+                      PlyBody* body, MeshBuilder* builder) {
+  if (!body->Binary() || element.properties.size() != 1) return false;
+  const PlyProperty& list = element.properties[0];
+  if (!list.is_list || (list.name != "vertex_indices" && list.name != "vertex_index")) return false;
+  const PlyType ct = list.count_type, vt = list.value_type;
+  const auto integral = [](PlyType t) { return t != PlyType::kFloat32 && t != PlyType::kFloat64; };
+  if (!integral(ct) || !integral(vt)) return false;
+  const size_t count_size = PlyTypeSize(ct), index_size = PlyTypeSize(vt);
+  const std::string_view rest = body->Rest();
+  const bool swap = body->SwapBytes();
+  builder->ReserveTriangles(std::min(element.count, rest.size() / (count_size + 3 * index_size)));
+  std::vector<uint32_t> polygon;
+  size_t at = 0;
+  for (size_t row = 0; row < element.count; ++row) {
+    if (at + count_size > rest.size())
+      body->ThrowTruncated(body->Position() + at, PlyRow{element.name, row}.Name());
+    const double n = LoadAs(ct, rest.data() + at, swap);
+    at += count_size;
+    if (n < 0 || n * index_size > double(rest.size() - at)) {
+      if (n >= 0)
+        body->ThrowTruncated(body->Position() + rest.size(), PlyRow{element.name, row}.Name());
+      throw FileError(
+          path, PlyRow{element.name, row}.Name() + ": invalid list length " + std::to_string(n));
+    }
+    polygon.resize(size_t(n));
+    for (size_t k = 0; k < polygon.size(); ++k, at += index_size) {
+      const double v = LoadAs(vt, rest.data() + at, swap);
+      if (v < 0 || v >= double(declared_vertices))
+        throw FileError(path, PlyRow{element.name, row}.Name() + ": vertex index " +
+                                  std::to_string((long long)v) +
+                                  " is out of range (the file declares " +
+                                  std::to_string(declared_vertices) + " vertices)");
+      polygon[k] = uint32_t(v);
+    }
+    builder->AddPolygon(polygon.data(), polygon.size());
+  }
+  body->Skip(at);
+  return true;
+}
+
 // One element's rows: vertices become positions, face and tristrips lists become triangles,
 // anything else is read past.
 void ReadPlyElement(const std::string& path, const PlyElement& element, size_t declared_vertices,
@@ -305,7 +441,7 @@ void ReadPlyElement(const std::string& path, const PlyElement& element, size_t d
     glm::vec3 position(0.0f);
     for (size_t p = 0; p < element.properties.size(); ++p) {
       const PlyProperty& property = element.properties[p];
-      const std::string what = "element '" + element.name + "' #" + std::to_string(row);
+      const PlyRow what{element.name, row};
       if (!property.is_list) {
         double v = body->Read(property.value_type, what);
         if (int(p) == ix) position.x = float(v);
@@ -317,7 +453,7 @@ void ReadPlyElement(const std::string& path, const PlyElement& element, size_t d
       // A list cannot hold more entries than the file has bytes.
       if (!std::isfinite(count) || count < 0 || count != std::floor(count) ||
           count > double(body->Size())) {
-        throw FileError(path, what + ": invalid list length " + std::to_string(count));
+        throw FileError(path, what.Name() + ": invalid list length " + std::to_string(count));
       }
       const bool indices =
           (is_face && (property.name == "vertex_indices" || property.name == "vertex_index")) ||
@@ -331,7 +467,7 @@ void ReadPlyElement(const std::string& path, const PlyElement& element, size_t d
           continue;
         }
         if (v < 0 || v >= double(declared_vertices) || v != std::floor(v)) {
-          throw FileError(path, what + ": vertex index " + std::to_string((long long)v) +
+          throw FileError(path, what.Name() + ": vertex index " + std::to_string((long long)v) +
                                     " is out of range (the file declares " +
                                     std::to_string(declared_vertices) + " vertices)");
         }
@@ -350,7 +486,8 @@ void ReadPlyElement(const std::string& path, const PlyElement& element, size_t d
 }  // namespace
 
 Mesh ReadPly(const std::string& path) {
-  const std::string data = ReadWholeFile(path);
+  const MappedFile file(path);
+  const std::string_view data = file.bytes();
   const PlyHeader header = ParsePlyHeader(path, data);
   // Binary bodies can be checked against the file size up front when all rows have fixed size,
   // which catches a lying vertex count before anything is parsed.
@@ -362,6 +499,10 @@ Mesh ReadPly(const std::string& path) {
     if (element.name == "vertex") declared_vertices = element.count;
     // Rows without properties hold no data: nothing to read, however many are declared.
     if (element.properties.empty()) continue;
+    if (element.name == "vertex" && ReadPlyVerticesFast(element, &body, &builder)) continue;
+    if (element.name == "face" &&
+        ReadPlyFacesFast(path, element, declared_vertices, &body, &builder))
+      continue;
     ReadPlyElement(path, element, declared_vertices, &body, &builder);
   }
   if (const size_t at = body.TrailingDataAt(); at != std::string::npos)

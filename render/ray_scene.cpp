@@ -43,9 +43,10 @@ RayScene::RayScene(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
   auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
                                                                RTC_FORMAT_FLOAT3, 3 * sizeof(float),
                                                                mesh.positions.size()));
-  auto* indices = static_cast<uint32_t*>(
-      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                              3 * sizeof(uint32_t), mesh.triangles.size()));
+  // The indices are the mesh's own (the mesh outlives the scene, as the renderer's does): an
+  // index buffer needs no padding and no change of frame, so Embree reads it in place.
+  rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                             mesh.triangles.data(), 0, sizeof(glm::uvec3), mesh.triangles.size());
   ThrowOnError(impl_->device, "buffer allocation");
   // Embree sees the mesh in a canonical frame (centred, about 1 across), whatever its units:
   // its traversal asserts on bounds it cannot represent (extents of 1e-25 or 1e19). Rays are
@@ -58,13 +59,17 @@ RayScene::RayScene(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
     const glm::vec3 p = (mesh.positions[i] - impl_->centre) * impl_->scale;
     vertices[3 * i] = p.x, vertices[3 * i + 1] = p.y, vertices[3 * i + 2] = p.z;
   }
-  std::memcpy(indices, mesh.triangles.data(), mesh.triangles.size() * sizeof(glm::uvec3));
   rtcCommitGeometry(geometry);
   impl_->scene = rtcNewScene(impl_->device);
   rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_MEDIUM);
   // Robust mode keeps the triangle test watertight: without it a ray through a shared vertex can
   // slip between triangles and hit the back of the model (a speck of a line inside a surface).
-  rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
+  // Compact mode stores leaves as indices into the vertex buffer rather than copies of the
+  // triangles: on a 1M-triangle scan the BVH took 62 B per triangle without it and 37 B with it,
+  // and rays cost about 15% more. Large meshes take it, where memory is what runs out.
+  const bool compact = mesh.triangles.size() >= kCompactSceneTriangles;
+  rtcSetSceneFlags(impl_->scene, compact ? RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT
+                                         : RTC_SCENE_FLAG_ROBUST);
   rtcAttachGeometry(impl_->scene, geometry);
   rtcReleaseGeometry(geometry);
   rtcCommitScene(impl_->scene);
@@ -134,6 +139,17 @@ void RayScene::TraceCamera(const Camera& camera, std::vector<RayHit>* hits) cons
                  out[i] =
                      hit ? RayHit{p.ray.tfar[k] * to_world, p.hit.primID[k], p.hit.u[k], p.hit.v[k]}
                          : RayHit{};
+               });
+}
+
+void RayScene::TraceCamera(const Camera& camera, float* tuv, uint32_t* prim) const {
+  const float to_world = 1.0f / impl_->scale;
+  TracePackets(impl_->scene, impl_->centre, impl_->scale, camera,
+               [tuv, prim, to_world](size_t i, bool hit, const RTCRayHit16& p, int k) {
+                 tuv[3 * i] = hit ? p.ray.tfar[k] * to_world : 0.0f;
+                 tuv[3 * i + 1] = hit ? p.hit.u[k] : 0.0f;
+                 tuv[3 * i + 2] = hit ? p.hit.v[k] : 0.0f;
+                 prim[i] = hit ? p.hit.primID[k] : kNoFace;
                });
 }
 

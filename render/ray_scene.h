@@ -17,10 +17,14 @@ struct RayHit {
   float u = 0.0f, v = 0.0f;                          // barycentrics of corners 1 and 2
 };
 
+// From this many triangles the BVH is built compact (smaller, a little slower to trace).
+inline constexpr size_t kCompactSceneTriangles = 2'000'000;
+
 class RayScene {
  public:
-  // Builds the BVH over the mesh (copied into Embree's buffers). Throws std::runtime_error when
-  // Embree fails.
+  // Builds the BVH over the mesh: its vertices copied into Embree's frame, its triangles read in
+  // place, so the mesh must outlive the scene and keep its triangles unchanged. Throws
+  // std::runtime_error when Embree fails.
   explicit RayScene(const Mesh& mesh);
   ~RayScene();
   RayScene(const RayScene&) = delete;
@@ -29,6 +33,10 @@ class RayScene {
   // One ray through the centre of every pixel of the camera; hits: width*height, row-major.
   // Traced as 4×4 coherent packets in parallel tiles.
   void TraceCamera(const Camera& camera, std::vector<RayHit>* hits) const;
+  // The same rays, each hit written where the caller keeps it: t, u, v at tuv[3 i .. 3 i + 2]
+  // and the triangle at prim[i] (the G-buffer traces into its own normal and prim arrays, which
+  // then become the normals: no W×H hit buffer beside them).
+  void TraceCamera(const Camera& camera, float* tuv, uint32_t* prim) const;
   // Hit distances only (inf = miss), for the shadow map: width*height, row-major.
   void TraceDepth(const Camera& camera, std::vector<float>* depth) const;
 

@@ -57,7 +57,7 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
   StageClock total, clock;
   const int w = camera.width, h = camera.height;
 
-  RenderGBuffer(scene_, mesh_, camera, style.shading.smooth_angle_deg, &hits_, &passes.gbuffer);
+  RenderGBuffer(scene_, mesh_, camera, style.shading.smooth_angle_deg, &passes.gbuffer);
   const GBuffer& g = passes.gbuffer;
   t.gbuffer_ms = clock.LapMs();
 

@@ -85,7 +85,6 @@ class Renderer {
   RenderPasses passes_;
   FeatureEdgeFinder feature_finder_;
   std::vector<FeatureEdge> features_;
-  std::vector<RayHit> hits_;
   Image blurred_, scratch_, light_, soft_shadow_, density_a_, density_b_;
   HeighteningBuffers heightening_buffers_;
   // The wash's pigment texture and what it was made for.

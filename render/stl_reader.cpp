@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/file_util.h"
+#include "core/mapped_file.h"
 #include "render/mesh_builder.h"
 #include "render/mesh_readers.h"
 
@@ -42,14 +43,15 @@ void CheckFinite(const std::string& path, const glm::vec3& p, const std::string&
 }  // namespace
 
 Mesh ReadStl(const std::string& path) {
-  const std::string data = ReadWholeFile(path);
+  const MappedFile file(path);
+  const std::string_view data = file.bytes();
   MeshBuilder builder(path);
   Welder welder(&builder);
   uint32_t declared = 0;
   if (data.size() >= 84) std::memcpy(&declared, data.data() + 80, 4);
   const bool binary = data.size() >= 84 && data.size() == 84 + size_t(declared) * 50;
   const bool looks_ascii =
-      data.compare(0, 5, "solid") == 0 && data.find("facet") != std::string::npos;
+      data.substr(0, 5) == "solid" && data.find("facet") != std::string_view::npos;
   if (binary) {
     for (uint32_t f = 0; f < declared; ++f) {
       const char* record = data.data() + 84 + size_t(f) * 50;
@@ -57,9 +59,10 @@ Mesh ReadStl(const std::string& path) {
       for (int k = 0; k < 3; ++k) {
         glm::vec3 p;
         std::memcpy(&p, record + 12 + 12 * k, 12);
-        CheckFinite(path, p,
-                    "triangle " + std::to_string(f) + " (byte " +
-                        std::to_string(84 + size_t(f) * 50) + ")");
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+          CheckFinite(path, p,
+                      "triangle " + std::to_string(f) + " (byte " +
+                          std::to_string(84 + size_t(f) * 50) + ")");
         corner[k] = welder.Index(p);
       }
       builder.AddTriangle(corner[0], corner[1], corner[2]);
@@ -75,7 +78,7 @@ Mesh ReadStl(const std::string& path) {
     }
     throw FileError(path, "not an STL file (too short for binary, no 'solid ... facet' for ascii)");
   }
-  std::istringstream in(data);
+  std::istringstream in{std::string(data)};
   std::string line;
   size_t line_no = 0;
   uint32_t corner[3];

@@ -70,35 +70,56 @@ void LayCavityWash(const GBuffer& g, const Camera& camera, const Style& style, f
   // One blur of (depth × coverage, coverage, occluded): the figure's own mean depth, how much of
   // the neighbourhood is figure, and how near the far side of a large depth jump lies (a
   // surface passing behind another: it reads as behind its neighbourhood, but is no recess).
+  // The means are smooth, so they are taken at 1/f of the resolution (block averages, then the
+  // blur at sigma / f, read back bilinearly): at 1024² the full-resolution blur was a quarter of
+  // the frame.
   const int W = g.width, H = g.height;
-  a->Resize(W, H, 3);
-  tbb::parallel_for(0, H, [&](int y) {
-    for (int x = 0; x < W; ++x) {
-      const size_t i = g.Index(x, y);
-      float* out = &a->pixels[3 * i];
-      if (g.prim[i] == kNoFace) {
-        out[0] = out[1] = out[2] = 0.0f;
-        continue;
-      }
-      const float d = g.depth[i], jump = 1.5f * width_at(d);
-      bool occluded = false;
-      for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
-        const int u = x + dx, v = y + dy;
-        if (u < 0 || v < 0 || u >= W || v >= H) continue;
-        const size_t j = g.Index(u, v);
-        occluded |= g.prim[j] != kNoFace && d - g.depth[j] > jump;
-      }
-      out[0] = d, out[1] = 1.0f, out[2] = occluded ? 1.0f : 0.0f;
+  const int f = std::clamp(int(sigma / 2.0f), 1, 8);
+  const int w_low = (W + f - 1) / f, h_low = (H + f - 1) / f;
+  a->Resize(w_low, h_low, 3);
+  tbb::parallel_for(0, h_low, [&](int by) {
+    for (int bx = 0; bx < w_low; ++bx) {
+      float sum[3] = {0, 0, 0};
+      int count = 0;
+      for (int y = by * f; y < std::min(H, by * f + f); ++y)
+        for (int x = bx * f; x < std::min(W, bx * f + f); ++x, ++count) {
+          const size_t i = g.Index(x, y);
+          if (g.prim[i] == kNoFace) continue;
+          const float d = g.depth[i], jump = 1.5f * width_at(d);
+          bool occluded = false;
+          for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+            const int u = x + dx, v = y + dy;
+            if (u < 0 || v < 0 || u >= W || v >= H) continue;
+            const size_t j = g.Index(u, v);
+            occluded |= g.prim[j] != kNoFace && d - g.depth[j] > jump;
+          }
+          sum[0] += d, sum[1] += 1.0f, sum[2] += occluded ? 1.0f : 0.0f;
+        }
+      float* out = &a->pixels[3 * (size_t(by) * w_low + bx)];
+      for (int c = 0; c < 3; ++c) out[c] = sum[c] / float(count);
     }
   });
-  GaussianBlur(*a, sigma, b, a);
+  GaussianBlur(*a, sigma / float(f), b, a);
+  // The blurred means at a full-resolution pixel (bilinear between block centres).
+  auto mean_at = [&](int x, int y, float out[3]) {
+    const float u = std::clamp((x + 0.5f) / f - 0.5f, 0.0f, float(w_low - 1)),
+                v = std::clamp((y + 0.5f) / f - 0.5f, 0.0f, float(h_low - 1));
+    const int x0 = int(u), y0 = int(v), x1 = std::min(x0 + 1, w_low - 1),
+              y1 = std::min(y0 + 1, h_low - 1);
+    const float tx = u - x0, ty = v - y0;
+    auto at = [&](int px, int py, int c) { return a->pixels[3 * (size_t(py) * w_low + px) + c]; };
+    for (int c = 0; c < 3; ++c)
+      out[c] = (1 - ty) * ((1 - tx) * at(x0, y0, c) + tx * at(x1, y0, c)) +
+               ty * ((1 - tx) * at(x0, y1, c) + tx * at(x1, y1, c));
+  };
   // The blurred line of far-side pixels peaks near 0.4 / sigma on the line itself.
   const float occlusion_gain = 12.0f * sigma;
   tbb::parallel_for(0, H, [&](int y) {
     for (int x = 0; x < W; ++x) {
       const size_t i = g.Index(x, y);
       if (g.prim[i] == kNoFace) continue;
-      const float* blurred = &a->pixels[3 * i];
+      float blurred[3];
+      mean_at(x, y, blurred);
       const float cover = std::max(blurred[1], 1e-3f);
       const float behind = g.depth[i] - blurred[0] / cover;
       // Near the figure's edge the neighbourhood is one-sided, all of it inward, so a convex

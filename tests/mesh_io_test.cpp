@@ -66,6 +66,88 @@ TEST(MeshIo, PlyAsciiAndBinaryBothEndiansAgree) {
   }
 }
 
+// Each bad input fails with a message naming the file and the problem.
+void ExpectError(const std::string& path, const std::string& needle) {
+  try {
+    LoadMesh(path);
+    ADD_FAILURE() << "no error for " << path;
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path), std::string::npos) << what;
+    EXPECT_NE(what.find(needle), std::string::npos) << "expected '" << needle << "' in: " << what;
+  }
+}
+
+// The binary reader's fast paths (fixed-size vertex rows, index-only face rows) and its general
+// reader agree with the ASCII reading of the same mesh, for every layout and byte order.
+TEST(MeshIo, PlyBinaryLayoutsAgreeWithAscii) {
+  TempDir dir;
+  // A quad and a triangle over five vertices with awkward coordinates.
+  const double v[5][3] = {{0.1, -2.5, 3e-3}, {1.25, 0, 7}, {1, 1.5, -0.75}, {0, 1, 2}, {2, 2, 2}};
+  const std::vector<std::vector<uint32_t>> faces = {{0, 1, 2, 3}, {1, 4, 2}};
+  std::string ascii_body;
+  for (const auto& p : v)
+    ascii_body +=
+        std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + "\n";
+  for (const auto& f : faces) {
+    ascii_body += std::to_string(f.size());
+    for (uint32_t i : f) ascii_body += " " + std::to_string(i);
+    ascii_body += "\n";
+  }
+  const std::string vertex_d = "property double x\nproperty double y\nproperty double z\n";
+  WriteFile(dir.File("ascii.ply"), "ply\nformat ascii 1.0\nelement vertex 5\n" + vertex_d +
+                                       "element face 2\nproperty list uchar int vertex_indices\n"
+                                       "end_header\n" +
+                                       ascii_body);
+  const Mesh expected = LoadMesh(dir.File("ascii.ply"));
+  ASSERT_EQ(expected.triangles.size(), 3u);
+  struct Layout {
+    const char* name;
+    bool doubles, extra_vertex_property, extra_face_property, big;
+  };
+  for (const Layout& l : {Layout{"floats", false, false, false, false},
+                          Layout{"doubles-big", true, false, false, true},
+                          Layout{"normals-first", false, true, false, false},
+                          Layout{"face-flags-big", false, true, true, true}}) {
+    std::string header = "ply\nformat " +
+                         std::string(l.big ? "binary_big_endian" : "binary_little_endian") +
+                         " 1.0\nelement vertex 5\n";
+    if (l.extra_vertex_property) header += "property float nx\nproperty uchar quality\n";
+    const std::string type = l.doubles ? "double" : "float";
+    for (const char* axis : {"x", "y", "z"}) header += "property " + type + " " + axis + "\n";
+    header += "element face 2\nproperty list uchar uint vertex_indices\n";
+    if (l.extra_face_property) header += "property ushort flags\n";
+    header += "end_header\n";
+    std::string body;
+    for (const auto& p : v) {
+      if (l.extra_vertex_property) body += Bytes(0.5f, l.big) + char(7);
+      for (double c : p) body += l.doubles ? Bytes(c, l.big) : Bytes(float(c), l.big);
+    }
+    for (const auto& f : faces) {
+      body += char(f.size());
+      for (uint32_t i : f) body += Bytes(i, l.big);
+      if (l.extra_face_property) body += Bytes(uint16_t(3), l.big);
+    }
+    const std::string path = dir.File(std::string(l.name) + ".ply");
+    WriteFile(path, header + body);
+    const Mesh got = LoadMesh(path);
+    ASSERT_EQ(got.positions.size(), expected.positions.size()) << l.name;
+    for (size_t i = 0; i < got.positions.size(); ++i)
+      EXPECT_EQ(got.positions[i], expected.positions[i]) << l.name << " vertex " << i;
+    EXPECT_EQ(got.triangles, expected.triangles) << l.name;
+    // Cut anywhere in the body: an error naming the end of the file, never a crash.
+    for (size_t cut : {size_t(1), size_t(10), body.size() / 2, body.size() - 1}) {
+      WriteFile(path, header + body.substr(0, body.size() - cut));
+      ExpectError(path, "unexpected end of file");
+    }
+    // An index past the declared vertices.
+    std::string bad = body;
+    bad.replace(bad.size() - (l.extra_face_property ? 6 : 4), 4, Bytes(uint32_t(9), l.big));
+    WriteFile(path, header + bad);
+    ExpectError(path, "vertex index 9 is out of range");
+  }
+}
+
 TEST(MeshIo, PlyTristripsRestartAlternateAndDropDegenerates) {
   TempDir dir;
   // Strip 0 1 2 3 gives (0,1,2) and (2,1,3); "-1" restarts; 4 4 5 is degenerate (dropped).
@@ -126,18 +208,6 @@ TEST(MeshIo, StlAsciiAndBinaryWeldCorners) {
   Mesh b = LoadMesh(binary);
   EXPECT_EQ(b.positions.size(), 4u);
   EXPECT_EQ(b.triangles.size(), 2u);
-}
-
-// Each bad input fails with a message naming the file and the problem.
-void ExpectError(const std::string& path, const std::string& needle) {
-  try {
-    LoadMesh(path);
-    ADD_FAILURE() << "no error for " << path;
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(path), std::string::npos) << what;
-    EXPECT_NE(what.find(needle), std::string::npos) << "expected '" << needle << "' in: " << what;
-  }
 }
 
 TEST(MeshIo, BadInputsNameFileAndProblem) {

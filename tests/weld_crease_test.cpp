@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "core/file_util.h"
 #include "render/crease_normals.h"
@@ -94,6 +95,47 @@ TEST(Weld, ToleranceIsRespectedAndExactDuplicatesAlwaysMerge) {
   EXPECT_EQ(r.collapsed_triangles, 1u);
   EXPECT_EQ(sliver.triangles.size(), 1u);
   EXPECT_EQ(sliver.degenerate_dropped, 1u);
+}
+
+// The documented rule, by brute force: each vertex merges into the lowest-numbered earlier vertex
+// within the tolerance that was itself kept. Points are clustered across cell boundaries.
+TEST(Weld, MatchesTheRuleByBruteForce) {
+  std::mt19937 random(11);
+  for (float tolerance : {0.0f, 1e-3f, 0.05f}) {
+    Mesh mesh;
+    std::uniform_real_distribution<float> coarse(-1.0f, 1.0f), jitter(-0.03f, 0.03f);
+    for (int c = 0; c < 60; ++c) {
+      const glm::vec3 centre(std::round(coarse(random) * 20) / 20, coarse(random), coarse(random));
+      for (int k = 0; k < 5; ++k)
+        mesh.positions.push_back(
+            k == 4 ? centre
+                   : centre + glm::vec3(jitter(random), jitter(random), jitter(random)) * float(k));
+    }
+    mesh.positions.push_back(mesh.positions[3]);  // an exact duplicate, far from its twin
+    for (uint32_t i = 0; i + 2 < mesh.positions.size(); i += 3)
+      mesh.triangles.push_back({i, i + 1, i + 2});
+    const size_t n = mesh.positions.size();
+    std::vector<uint32_t> keep(n);
+    for (uint32_t i = 0; i < n; ++i) {
+      keep[i] = i;
+      for (uint32_t j = 0; j < i; ++j) {
+        const glm::dvec3 d = glm::dvec3(mesh.positions[i]) - glm::dvec3(mesh.positions[j]);
+        if (keep[j] == j && glm::dot(d, d) <= double(tolerance) * tolerance) {
+          keep[i] = j;
+          break;
+        }
+      }
+    }
+    std::vector<glm::vec3> kept;
+    for (uint32_t i = 0; i < n; ++i)
+      if (keep[i] == i) kept.push_back(mesh.positions[i]);
+    Mesh welded = mesh;
+    const WeldResult r = WeldVertices(&welded, tolerance);
+    EXPECT_EQ(r.merged_vertices, n - kept.size()) << tolerance;
+    if (r.merged_vertices) {
+      EXPECT_EQ(welded.positions, kept) << tolerance;
+    }
+  }
 }
 
 TEST(Weld, LoadMeshWeldsByDefaultAndCanBeToldNotTo) {

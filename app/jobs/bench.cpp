@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/memory_stats.h"
 #include "core/timer.h"
 #include "render/camera.h"
 #include "render/mesh_io.h"
@@ -43,19 +44,29 @@ BenchResult RunBench(const BenchOptions& o) {
   BenchResult r;
   r.width = o.view.width, r.height = o.view.height, r.frames = o.frames;
   r.threads = tbb::this_task_arena::max_concurrency();
+  constexpr double kMb = 1024.0 * 1024.0;
+  ResetPeakRss();
+  r.rss_start_mb = CurrentRssBytes() / kMb;
   Stopwatch clock;
   View view = o.view;
   Mesh mesh = LoadMeshForView(o.mesh_path, &view);
   r.load_ms = clock.LapMs();
+  r.peak_load_mb = PeakRssBytes() / kMb;
   r.mesh = o.mesh_path.empty() ? "built-in scene" : o.mesh_path;
   for (int i = 0; i < o.subdivide; ++i) mesh = SubdivideMidpoint(mesh);
   r.subdivide_ms = clock.LapMs();
   r.triangles = mesh.triangles.size();
+  if (o.subdivide > 0) {
+    mesh.positions.shrink_to_fit();
+    mesh.triangles.shrink_to_fit();
+    ResetPeakRss();
+  }
 
   Renderer renderer(mesh);
   mesh.Edges();
   mesh.VertexNormals();
   r.bvh_ms = clock.LapMs();
+  const double before_frame_mb = CurrentRssBytes() / kMb;
 
   const Style style = ResolveStyle(o.style_path, o.preset);
   const Camera reference = view.LightReferenceFor(renderer.bounds());
@@ -64,6 +75,7 @@ BenchResult RunBench(const BenchOptions& o) {
   std::map<std::string, std::vector<double>> stages;
   std::vector<RayHit> hits;
   renderer.Render(reference, to_light, style);  // warm-up: page in, build the shadow map once
+  r.frame_buffers_mb = std::max(0.0, CurrentRssBytes() / kMb - before_frame_mb);
   for (int k = 0; k < o.frames; ++k) {
     const float azimuth =
         o.frames > 1 ? -0.5f * o.orbit_deg + o.orbit_deg * k / (o.frames - 1) : 0.0f;
@@ -95,6 +107,10 @@ BenchResult RunBench(const BenchOptions& o) {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   r.peak_rss_mb = double(usage.ru_maxrss) / 1024.0;
+  r.peak_render_mb = PeakRssBytes() / kMb;
+  r.render_bytes_per_triangle =
+      std::max(0.0, r.peak_render_mb - r.rss_start_mb - r.frame_buffers_mb) * kMb /
+      std::max<size_t>(1, r.triangles);
   return r;
 }
 

@@ -34,8 +34,14 @@ struct BenchResult {
   double load_ms = 0, subdivide_ms = 0, bvh_ms = 0;
   BenchStat frame, frame_full, visibility_only;
   std::map<std::string, BenchStat>
-      stages;  // from the reused-shadow-map frames (shadow map: full frames)
-  double peak_rss_mb = 0;
+      stages;              // from the reused-shadow-map frames (shadow map: full frames)
+  double peak_rss_mb = 0;  // the whole run's high-water mark (ru_maxrss)
+  // Resident memory by phase (MB; 0 where /proc is unreadable): before the mesh is read, the
+  // peak while reading it, and the peak of the mesh in memory with its BVH, derived data and
+  // frames — after any in-memory subdivision, whose copies a file of that mesh would not need.
+  double rss_start_mb = 0, peak_load_mb = 0, peak_render_mb = 0;
+  double render_bytes_per_triangle = 0;  // (peak_render − rss_start − frame buffers) / triangles
+  double frame_buffers_mb = 0;  // what one frame's buffers added on top of the mesh and BVH
 };
 
 BenchResult RunBench(const BenchOptions& options);
