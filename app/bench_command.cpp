@@ -66,7 +66,7 @@ Action AddBenchCommand(CLI::App& app) {
                        {"peak_load_mb", r.peak_load_mb},
                        {"peak_render_mb", r.peak_render_mb},
                        {"frame_buffers_mb", r.frame_buffers_mb},
-                       {"render_bytes_per_triangle", r.render_bytes_per_triangle}};
+                       {"bytes_per_triangle", r.bytes_per_triangle}};
       std::cout << j.dump(2) << "\n";
       return 0;
     }
@@ -77,9 +77,8 @@ Action AddBenchCommand(CLI::App& app) {
         r.load_ms, r.subdivide_ms, r.bvh_ms, r.peak_rss_mb);
     std::printf(
         "  memory: %.0f MB at start, peak %.0f MB reading the mesh, %.0f MB with BVH and frames "
-        "(frame buffers %.0f MB; %.0f B per triangle besides)\n",
-        r.rss_start_mb, r.peak_load_mb, r.peak_render_mb, r.frame_buffers_mb,
-        r.render_bytes_per_triangle);
+        "(mesh, BVH and derived data %.0f B per triangle; frames %.0f MB above them)\n",
+        r.rss_start_mb, r.peak_load_mb, r.peak_render_mb, r.bytes_per_triangle, r.frame_buffers_mb);
     std::printf("  %-28s %9s %9s %9s\n", "", "median", "min", "max");
     auto row = [](const char* name, const BenchStat& s) {
       std::printf("  %-28s %9.1f %9.1f %9.1f ms\n", name, s.median, s.min, s.max);

@@ -67,6 +67,10 @@ BenchResult RunBench(const BenchOptions& o) {
   mesh.VertexNormals();
   r.bvh_ms = clock.LapMs();
   const double before_frame_mb = CurrentRssBytes() / kMb;
+  r.bytes_per_triangle =
+      std::max(0.0, before_frame_mb - r.rss_start_mb) * kMb / std::max<size_t>(1, r.triangles);
+  const double peak_before_frames_mb = PeakRssBytes() / kMb;
+  ResetPeakRss();
 
   const Style style = ResolveStyle(o.style_path, o.preset);
   const Camera reference = view.LightReferenceFor(renderer.bounds());
@@ -75,7 +79,6 @@ BenchResult RunBench(const BenchOptions& o) {
   std::map<std::string, std::vector<double>> stages;
   std::vector<RayHit> hits;
   renderer.Render(reference, to_light, style);  // warm-up: page in, build the shadow map once
-  r.frame_buffers_mb = std::max(0.0, CurrentRssBytes() / kMb - before_frame_mb);
   for (int k = 0; k < o.frames; ++k) {
     const float azimuth =
         o.frames > 1 ? -0.5f * o.orbit_deg + o.orbit_deg * k / (o.frames - 1) : 0.0f;
@@ -107,10 +110,9 @@ BenchResult RunBench(const BenchOptions& o) {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   r.peak_rss_mb = double(usage.ru_maxrss) / 1024.0;
-  r.peak_render_mb = PeakRssBytes() / kMb;
-  r.render_bytes_per_triangle =
-      std::max(0.0, r.peak_render_mb - r.rss_start_mb - r.frame_buffers_mb) * kMb /
-      std::max<size_t>(1, r.triangles);
+  const double peak_frames_mb = PeakRssBytes() / kMb;
+  r.frame_buffers_mb = std::max(0.0, peak_frames_mb - before_frame_mb);
+  r.peak_render_mb = std::max(peak_before_frames_mb, peak_frames_mb);
   return r;
 }
 

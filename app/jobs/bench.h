@@ -36,12 +36,13 @@ struct BenchResult {
   std::map<std::string, BenchStat>
       stages;              // from the reused-shadow-map frames (shadow map: full frames)
   double peak_rss_mb = 0;  // the whole run's high-water mark (ru_maxrss)
-  // Resident memory by phase (MB; 0 where /proc is unreadable): before the mesh is read, the
-  // peak while reading it, and the peak of the mesh in memory with its BVH, derived data and
-  // frames — after any in-memory subdivision, whose copies a file of that mesh would not need.
+  // Resident memory by phase (MB; 0 where /proc is unreadable): before the mesh is read (the
+  // libraries), the peak while reading it, and the peak of the mesh in memory with its BVH,
+  // derived data and frames — after any in-memory subdivision, whose copies a file of that mesh
+  // would not need.
   double rss_start_mb = 0, peak_load_mb = 0, peak_render_mb = 0;
-  double render_bytes_per_triangle = 0;  // (peak_render − rss_start − frame buffers) / triangles
-  double frame_buffers_mb = 0;  // what one frame's buffers added on top of the mesh and BVH
+  double bytes_per_triangle = 0;  // resident before the first frame, less rss_start, per triangle
+  double frame_buffers_mb = 0;    // the frames' peak above what was resident before them
 };
 
 BenchResult RunBench(const BenchOptions& options);
