@@ -12,6 +12,7 @@ Usage: study_server_test.py CAMPELO SHARED_DIR
 """
 import concurrent.futures
 import csv
+import http.client
 import io
 import json
 import os
@@ -39,14 +40,26 @@ class NoRedirect(urllib.request.HTTPRedirectHandler):
 opener = urllib.request.build_opener(NoRedirect)
 
 
+# Connections the server's side reset, retried as a browser would. On this 2-core VM, with a
+# build beside it, about one run in five had one reset among 20 concurrent subjects (Debian's
+# cpp-httplib listens with a backlog of 5, compiled into its library). Every request here is
+# idempotent (a vote repeated is the same vote); more than a few resets fail the test.
+resets = []
+
+
 def request(url, data=None):
     """(status, location, body) without following redirects."""
     body = urllib.parse.urlencode(data).encode() if isinstance(data, dict) else data
-    try:
-        with opener.open(urllib.request.Request(url, data=body), timeout=20) as r:
-            return r.status, r.headers.get("Location", ""), r.read().decode(errors="replace")
-    except urllib.error.HTTPError as e:
-        return e.code, e.headers.get("Location", ""), e.read().decode(errors="replace")
+    for attempt in range(3):
+        try:
+            with opener.open(urllib.request.Request(url, data=body), timeout=20) as r:
+                return r.status, r.headers.get("Location", ""), r.read().decode(errors="replace")
+        except urllib.error.HTTPError as e:
+            return e.code, e.headers.get("Location", ""), e.read().decode(errors="replace")
+        except (ConnectionResetError, http.client.RemoteDisconnected):
+            if attempt == 2:
+                raise
+            resets.append(url)
 
 
 def make_study(folder):
@@ -162,6 +175,9 @@ def main():
         stored = {(r["subject"], int(k[1:])): int(v) for r in rows for k, v in r.items()
                   if k != "subject" and v != ""}
         assert all(stored[(s, q)] == v for s, q, v in acked) and len(acked) == 120
+        assert len(resets) <= 3, f"{len(resets)} connections reset under load"
+        if resets:
+            print(f"{len(resets)} connection(s) reset by the server and retried")
         latencies.sort()
         p95 = latencies[int(0.95 * len(latencies)) - 1] * 1000
         print(f"20 concurrent subjects: 120 votes acknowledged, 120 stored, no duplicate; "
