@@ -113,10 +113,14 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
       t.object_lines_ms = clock.LapMs();
       NormalDepthLines(g, camera, glm::length(bounds_.Extent()), style.lines, step,
                        &passes.normal_depth_strength);
+      SuggestiveContours(g, camera, style.lines, scale, &passes.normal_depth_strength, &blurred_,
+                         &scratch_);
       t.image_lines_ms = clock.LapMs();
     } else {
       NormalDepthLines(g, camera, glm::length(bounds_.Extent()), style.lines, step,
                        &passes.normal_depth_strength);
+      SuggestiveContours(g, camera, style.lines, scale, &passes.normal_depth_strength, &blurred_,
+                         &scratch_);
       if (style.shading.model != ShadingModel::kMedia) LightImage(g, to_light, &light_);
       // The image-space lines under the same light rule as the strokes.
       Image& nd = passes.normal_depth_strength;

@@ -19,6 +19,7 @@
 #include "render/shadow_map.h"
 #include "render/stroke_raster.h"
 #include "render/style.h"
+#include "render/suggestive_contours.h"
 #include "render/view.h"
 #include "render/wash.h"
 

@@ -40,6 +40,10 @@ struct LineStyle {
   float geometry_weight = 0.3f;
   float normal_depth_weight = 0.7f;
   float geometry_blur_px = 0.6f;  // Gaussian sigma of the slight blur on geometry lines
+  // Suggestive contours (render/suggestive_contours.h), beyond the paper: off in every preset.
+  bool suggestive = false;
+  float suggestive_threshold = 0.03f;  // how much lower n·v lies than across the valley
+  float suggestive_radius_px = 4.0f;   // how far across the valley it is compared
   // Tone (§3.3.1): the strongest line has brightness `brightness_dark`; lines proper lie in
   // [brightness_dark, brightness_light]; lighter values are the anti-aliased fringe.
   float brightness_dark = 0.4f;

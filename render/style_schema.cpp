@@ -48,6 +48,19 @@ const std::vector<StyleKey> kKeys = {
     {"lines.normal_depth_weight", K::kNumber, 0, 1, 0, 1,
      "share of the normal-depth lines in the composite (0.7)",
      CAMPELO_FIELD(lines.normal_depth_weight)},
+    {"lines.suggestive", K::kBool, 0, 1, 0, 0,
+     "suggestive contours (DeCarlo et al. 2003, image space): valleys of n·v, where the surface "
+     "turns away and back without a contour; a third family beside the object-space and "
+     "normal-depth lines, off in every preset",
+     CAMPELO_FIELD(lines.suggestive)},
+    {"lines.suggestive_threshold", K::kNumber, 1e-3, 1, 1e-3, 0.2,
+     "how much lower n·v must lie at a valley's floor than suggestive_radius_px across it for a "
+     "suggestive contour to begin (full strength at twice it); lower draws more",
+     CAMPELO_FIELD(lines.suggestive_threshold)},
+    {"lines.suggestive_radius_px", K::kNumber, 0.5, 256, 1, 32,
+     "pixels (at lines.reference_height_px) across a valley of n·v at which its depth is "
+     "measured: small finds fine folds, large broad ones",
+     CAMPELO_FIELD(lines.suggestive_radius_px)},
     {"lines.geometry_blur_px", K::kNumber, 0, 20, 0, 0,
      "Gaussian sigma, pixels, of the slight blur on the object-space lines",
      CAMPELO_FIELD(lines.geometry_blur_px)},
