@@ -2,6 +2,7 @@
 // Values are encoded brightness 0..1 unless a pass says otherwise (depth.exr: view depth).
 #pragma once
 
+#include <algorithm>
 #include <glm/glm.hpp>
 #include <string>
 #include <vector>
@@ -31,6 +32,16 @@ struct Image {
   }
   float& At(int x, int y, int c = 0) { return pixels[(size_t(y) * width + x) * channels + c]; }
   float At(int x, int y, int c = 0) const { return pixels[(size_t(y) * width + x) * channels + c]; }
+  // Channel c at (x, y) in pixel-index coordinates (pixel i's value at x = i), interpolated
+  // bilinearly and clamped to the edge pixels.
+  float Bilinear(float x, float y, int c = 0) const {
+    x = std::clamp(x, 0.0f, float(width - 1)), y = std::clamp(y, 0.0f, float(height - 1));
+    const int x0 = int(x), y0 = int(y), x1 = std::min(x0 + 1, width - 1),
+              y1 = std::min(y0 + 1, height - 1);
+    const float tx = x - x0, ty = y - y0;
+    return (1 - ty) * ((1 - tx) * At(x0, y0, c) + tx * At(x1, y0, c)) +
+           ty * ((1 - tx) * At(x0, y1, c) + tx * At(x1, y1, c));
+  }
   glm::vec3 Rgb(int x, int y) const {
     const float* p = &pixels[(size_t(y) * width + x) * channels];
     return channels >= 3 ? glm::vec3(p[0], p[1], p[2]) : glm::vec3(p[0]);

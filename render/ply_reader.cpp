@@ -71,6 +71,39 @@ struct PlyElement {
 
 enum class PlyFormat { kAscii, kBinaryLittle, kBinaryBig };
 
+// One binary value of `type` at `bytes`, byte-swapped when the file's order is not ours.
+template <typename T>
+T LoadScalar(const char* bytes, bool swap) {
+  char b[sizeof(T)];
+  std::memcpy(b, bytes, sizeof(T));
+  if (swap) std::reverse(b, b + sizeof(T));
+  T v;
+  std::memcpy(&v, b, sizeof(T));
+  return v;
+}
+
+double LoadAs(PlyType type, const char* bytes, bool swap) {
+  switch (type) {
+    case PlyType::kInt8:
+      return LoadScalar<int8_t>(bytes, swap);
+    case PlyType::kUint8:
+      return LoadScalar<uint8_t>(bytes, swap);
+    case PlyType::kInt16:
+      return LoadScalar<int16_t>(bytes, swap);
+    case PlyType::kUint16:
+      return LoadScalar<uint16_t>(bytes, swap);
+    case PlyType::kInt32:
+      return LoadScalar<int32_t>(bytes, swap);
+    case PlyType::kUint32:
+      return LoadScalar<uint32_t>(bytes, swap);
+    case PlyType::kFloat32:
+      return LoadScalar<float>(bytes, swap);
+    case PlyType::kFloat64:
+      return LoadScalar<double>(bytes, swap);
+  }
+  return 0.0;
+}
+
 // Which row a value belongs to, spelled out only when an error names it.
 struct PlyRow {
   const std::string& element;
@@ -98,56 +131,9 @@ class PlyBody {
   double ReadBinary(PlyType type, const PlyRow& what) {
     const size_t size = PlyTypeSize(type);
     if (pos_ + size > data_.size()) ThrowTruncated(pos_, what.Name());
-    unsigned char bytes[8];
-    std::memcpy(bytes, data_.data() + pos_, size);
+    const double v = LoadAs(type, data_.data() + pos_, SwapBytes());
     pos_ += size;
-    const bool file_little = format_ == PlyFormat::kBinaryLittle;
-    if (file_little != (std::endian::native == std::endian::little)) {
-      for (size_t i = 0; i < size / 2; ++i) std::swap(bytes[i], bytes[size - 1 - i]);
-    }
-    switch (type) {
-      case PlyType::kInt8: {
-        int8_t v;
-        std::memcpy(&v, bytes, 1);
-        return v;
-      }
-      case PlyType::kUint8: {
-        uint8_t v;
-        std::memcpy(&v, bytes, 1);
-        return v;
-      }
-      case PlyType::kInt16: {
-        int16_t v;
-        std::memcpy(&v, bytes, 2);
-        return v;
-      }
-      case PlyType::kUint16: {
-        uint16_t v;
-        std::memcpy(&v, bytes, 2);
-        return v;
-      }
-      case PlyType::kInt32: {
-        int32_t v;
-        std::memcpy(&v, bytes, 4);
-        return v;
-      }
-      case PlyType::kUint32: {
-        uint32_t v;
-        std::memcpy(&v, bytes, 4);
-        return v;
-      }
-      case PlyType::kFloat32: {
-        float v;
-        std::memcpy(&v, bytes, 4);
-        return v;
-      }
-      case PlyType::kFloat64: {
-        double v;
-        std::memcpy(&v, bytes, 8);
-        return v;
-      }
-    }
-    return 0.0;
+    return v;
   }
 
   double ReadAscii(const PlyRow& what) {
@@ -303,36 +289,12 @@ void AddStrips(const std::vector<uint32_t>& list, MeshBuilder* builder) {
   }
 }
 
-template <typename T>
-T LoadScalar(const char* bytes, bool swap) {
-  char b[sizeof(T)];
-  std::memcpy(b, bytes, sizeof(T));
-  if (swap) std::reverse(b, b + sizeof(T));
-  T v;
-  std::memcpy(&v, b, sizeof(T));
-  return v;
-}
-
-double LoadAs(PlyType type, const char* bytes, bool swap) {
-  switch (type) {
-    case PlyType::kInt8:
-      return LoadScalar<int8_t>(bytes, swap);
-    case PlyType::kUint8:
-      return LoadScalar<uint8_t>(bytes, swap);
-    case PlyType::kInt16:
-      return LoadScalar<int16_t>(bytes, swap);
-    case PlyType::kUint16:
-      return LoadScalar<uint16_t>(bytes, swap);
-    case PlyType::kInt32:
-      return LoadScalar<int32_t>(bytes, swap);
-    case PlyType::kUint32:
-      return LoadScalar<uint32_t>(bytes, swap);
-    case PlyType::kFloat32:
-      return LoadScalar<float>(bytes, swap);
-    case PlyType::kFloat64:
-      return LoadScalar<double>(bytes, swap);
-  }
-  return 0.0;
+// A face's vertex index past the vertices the header declares.
+InputError IndexOutOfRange(const std::string& path, const PlyRow& row, double index,
+                           size_t declared_vertices) {
+  return FileError(path, row.Name() + ": vertex index " + std::to_string((long long)index) +
+                             " is out of range (the file declares " +
+                             std::to_string(declared_vertices) + " vertices)");
 }
 
 // The binary vertex rows when every property is a scalar (fixed-size rows, as scanners write
@@ -346,7 +308,7 @@ bool ReadPlyVerticesFast(const PlyElement& element, PlyBody* body, MeshBuilder* 
   for (const PlyProperty& p : element.properties) {
     if (p.is_list) return false;
     for (int k = 0; k < 3; ++k)
-      if (p.name == std::string(1, char('x' + k)))
+      if (p.name.size() == 1 && p.name[0] == char('x' + k))
         offset[k] = row_size, type[k] = p.value_type, ++found;
     row_size += PlyTypeSize(p.value_type);
   }
@@ -408,10 +370,7 @@ bool ReadPlyFacesFast(const std::string& path, const PlyElement& element, size_t
     for (size_t k = 0; k < polygon.size(); ++k, at += index_size) {
       const double v = LoadAs(vt, rest.data() + at, swap);
       if (v < 0 || v >= double(declared_vertices))
-        throw FileError(path, PlyRow{element.name, row}.Name() + ": vertex index " +
-                                  std::to_string((long long)v) +
-                                  " is out of range (the file declares " +
-                                  std::to_string(declared_vertices) + " vertices)");
+        throw IndexOutOfRange(path, PlyRow{element.name, row}, v, declared_vertices);
       polygon[k] = uint32_t(v);
     }
     builder->AddPolygon(polygon.data(), polygon.size());
@@ -466,11 +425,8 @@ void ReadPlyElement(const std::string& path, const PlyElement& element, size_t d
           list.push_back(kNoFace);  // strip restart marker
           continue;
         }
-        if (v < 0 || v >= double(declared_vertices) || v != std::floor(v)) {
-          throw FileError(path, what.Name() + ": vertex index " + std::to_string((long long)v) +
-                                    " is out of range (the file declares " +
-                                    std::to_string(declared_vertices) + " vertices)");
-        }
+        if (v < 0 || v >= double(declared_vertices) || v != std::floor(v))
+          throw IndexOutOfRange(path, what, v, declared_vertices);
         list.push_back(uint32_t(v));
       }
       if (!indices) continue;

@@ -32,14 +32,7 @@ void SuggestiveContours(const GBuffer& g, const Camera& camera, const LineStyle&
   const int step = std::max(1, int(std::lround(scale)));
   const float reach = std::max(float(step), style.suggestive_radius_px * scale);
   const float depth_min = style.suggestive_threshold;
-  auto smooth = [&](float x, float y) {  // bilinear, clamped to the image
-    x = std::clamp(x, 0.0f, float(W - 1)), y = std::clamp(y, 0.0f, float(H - 1));
-    const int x0 = int(x), y0 = int(y), x1 = std::min(x0 + 1, W - 1), y1 = std::min(y0 + 1, H - 1);
-    const float tx = x - x0, ty = y - y0;
-    auto at = [&](int px, int py) { return a->pixels[2 * g.Index(px, py)]; };
-    return (1 - ty) * ((1 - tx) * at(x0, y0) + tx * at(x1, y0)) +
-           ty * ((1 - tx) * at(x0, y1) + tx * at(x1, y1));
-  };
+  auto smooth = [&](float x, float y) { return a->Bilinear(x, y, 0); };
   auto inside = [&](float fx, float fy) {
     const int x = int(std::lround(fx)), y = int(std::lround(fy));
     return x >= 0 && y >= 0 && x < W && y < H && g.prim[g.Index(x, y)] != kNoFace &&

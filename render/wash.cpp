@@ -100,26 +100,15 @@ void LayCavityWash(const GBuffer& g, const Camera& camera, const Style& style, f
     }
   });
   GaussianBlur(*a, sigma / float(f), b, a);
-  // The blurred means at a full-resolution pixel (bilinear between block centres).
-  auto mean_at = [&](int x, int y, float out[3]) {
-    const float u = std::clamp((x + 0.5f) / f - 0.5f, 0.0f, float(w_low - 1)),
-                v = std::clamp((y + 0.5f) / f - 0.5f, 0.0f, float(h_low - 1));
-    const int x0 = int(u), y0 = int(v), x1 = std::min(x0 + 1, w_low - 1),
-              y1 = std::min(y0 + 1, h_low - 1);
-    const float tx = u - x0, ty = v - y0;
-    auto at = [&](int px, int py, int c) { return a->pixels[3 * (size_t(py) * w_low + px) + c]; };
-    for (int c = 0; c < 3; ++c)
-      out[c] = (1 - ty) * ((1 - tx) * at(x0, y0, c) + tx * at(x1, y0, c)) +
-               ty * ((1 - tx) * at(x0, y1, c) + tx * at(x1, y1, c));
-  };
   // The blurred line of far-side pixels peaks near 0.4 / sigma on the line itself.
   const float occlusion_gain = 12.0f * sigma;
   tbb::parallel_for(0, H, [&](int y) {
     for (int x = 0; x < W; ++x) {
       const size_t i = g.Index(x, y);
       if (g.prim[i] == kNoFace) continue;
-      float blurred[3];
-      mean_at(x, y, blurred);
+      // The blurred means here: bilinear between the block centres.
+      const float u = (x + 0.5f) / f - 0.5f, v = (y + 0.5f) / f - 0.5f;
+      const float blurred[3] = {a->Bilinear(u, v, 0), a->Bilinear(u, v, 1), a->Bilinear(u, v, 2)};
       const float cover = std::max(blurred[1], 1e-3f);
       const float behind = g.depth[i] - blurred[0] / cover;
       // Near the figure's edge the neighbourhood is one-sided, all of it inward, so a convex
