@@ -82,6 +82,7 @@ Action AddRenderCommand(CLI::App& app) {
                                      {"pcf", t.pcf_ms},
                                      {"shading", t.shading_ms},
                                      {"heightening", t.heightening_ms},
+                                     {"hatching", t.hatching_ms},
                                      {"object_lines", t.object_lines_ms},
                                      {"image_lines", t.image_lines_ms},
                                      {"composite", t.composite_ms}};
@@ -108,9 +109,9 @@ Action AddRenderCommand(CLI::App& app) {
                 t.total_ms);
     std::printf(
         "  stages: gbuffer %.1f, shadow map %.1f, pcf %.1f, shading %.1f, heightening %.1f, "
-        "object lines %.1f, image lines %.1f, composite %.1f ms\n",
-        t.gbuffer_ms, t.shadow_map_ms, t.pcf_ms, t.shading_ms, t.heightening_ms, t.object_lines_ms,
-        t.image_lines_ms, t.composite_ms);
+        "hatching %.1f, object lines %.1f, image lines %.1f, composite %.1f ms\n",
+        t.gbuffer_ms, t.shadow_map_ms, t.pcf_ms, t.shading_ms, t.heightening_ms, t.hatching_ms,
+        t.object_lines_ms, t.image_lines_ms, t.composite_ms);
     std::printf("  %zu visible line segments, %zu heightening strokes\n", s.visible_segments,
                 s.heightening_strokes);
     if (s.auto_azimuth_deg)

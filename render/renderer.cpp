@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/timer.h"
 #include "render/composite.h"
+#include "render/hatching.h"
 #include "render/image_lines.h"
 #include "render/paper_texture.h"
 #include "render/pen_strokes.h"
@@ -50,7 +51,7 @@ const ShadowMap& Renderer::ShadowMapFor(const glm::vec3& to_light, const Camera&
 }
 
 const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_light,
-                                     const Style& style) {
+                                     const Style& style, const Camera* reference) {
   RenderPasses& passes = passes_;
   StageTimings& t = passes.timings;
   t = StageTimings{};
@@ -92,10 +93,25 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
                    &passes.heightening_strokes, &passes.heightening);
     LayWhite(passes.heightening, style.heightening.color, &passes.shading);
     t.heightening_ms = clock.LapMs();
+    const Camera& frame_camera = reference ? *reference : camera;
+    HatchGeometry hatch;
+    hatch.layer = HatchFrameFor(style.hatching.angle_deg, frame_camera);
+    hatch.cross = HatchFrameFor(style.hatching.cross_angle_deg, frame_camera);
+    hatch.origin = bounds_.Center();
+    // Measured at the model's centre, as the heightening's seed spacing is, so the lines keep
+    // their place on the surface as the camera moves.
+    const float pixel_world = camera.PixelWorldSize(std::max(reference_depth, 1e-6f));
+    hatch.spacing_world = style.hatching.spacing_px * scale * pixel_world;
+    hatch.period_world =
+        style.hatching.length_px * scale * pixel_world / std::max(1.0f - style.hatching.gap, 0.1f);
+    LayHatching(g, camera, passes.wash, hatch, style.hatching, scale, uint32_t(style.paper.seed),
+                &passes.hatching);
+    t.hatching_ms = clock.LapMs();
   } else {
     ShadeImage(g, camera, to_light, style, &passes.shading);
     ApplyShadows(g, passes.shadow.pixels, style, &passes.shading);
-    for (Image* unused : {&passes.wash, &passes.heightening_share, &passes.heightening})
+    for (Image* unused :
+         {&passes.wash, &passes.heightening_share, &passes.heightening, &passes.hatching})
       *unused = Image();
     passes.heightening_strokes.clear();
     t.shading_ms = clock.LapMs();
@@ -155,6 +171,7 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
   if (style.pen.enabled) composite.geometry_weight = style.pen.ink;
   CompositeLines(passes.geometry_coverage, passes.normal_depth_strength, composite, &blurred_,
                  &scratch_, &passes.lines);
+  DarkenLinesByHatching(passes.hatching, style.lines.brightness_dark, &passes.lines);
   // The sheet's texture depends only on the paper keys and the size (the scale follows from
   // the height and lines.reference_height_px): kept between frames.
   if (!paper_style_ || !(*paper_style_ == style.paper) || paper_width_ != w || paper_height_ != h ||
@@ -186,7 +203,8 @@ namespace campelo {
 
 const RenderPasses& Renderer::Render(const View& view, const Style& style) {
   const Camera camera = view.CameraFor(bounds_);
-  return Render(camera, LightToWorld(style, view.LightReferenceFor(bounds_)), style);
+  const Camera reference = view.LightReferenceFor(bounds_);
+  return Render(camera, LightToWorld(style, reference), style, &reference);
 }
 
 RenderPasses Render(const Mesh& mesh, const Style& style, const View& view) {

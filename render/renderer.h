@@ -27,7 +27,7 @@ namespace campelo {
 
 struct StageTimings {
   double gbuffer_ms = 0, shadow_map_ms = 0, pcf_ms = 0, shading_ms = 0, heightening_ms = 0,
-         object_lines_ms = 0, image_lines_ms = 0, composite_ms = 0, total_ms = 0;
+         hatching_ms = 0, object_lines_ms = 0, image_lines_ms = 0, composite_ms = 0, total_ms = 0;
 };
 
 struct RenderPasses {
@@ -44,6 +44,7 @@ struct RenderPasses {
   Image heightening_share;                  // H×W the tone table's heightening share, 0 .. 1
   Image heightening;                        // H×W white opacity laid (strokes, ridge lines, body)
   std::vector<Stroke> heightening_strokes;  // the strokes, image pixels
+  Image hatching;                           // H×W pen hatching ink in the shade, 0 .. 1
   Image final_image;                        // H×W×3
   Image paper;  // H×W×3 texture factors of the sheet; empty when it has none
   StageTimings timings;
@@ -53,10 +54,12 @@ class Renderer {
  public:
   explicit Renderer(const Mesh& mesh);  // builds the BVH (the mesh must outlive the renderer)
 
-  // to_light_world: unit direction toward the light in world space. The passes live in the
-  // renderer and are overwritten by the next call (frames reuse their buffers).
+  // to_light_world: unit direction toward the light in world space. reference: the camera the
+  // style's hatch directions are given in (View::LightReferenceFor; null: `camera` itself, so
+  // the hatching turns with the view). The passes live in the renderer and are overwritten by
+  // the next call (frames reuse their buffers).
   const RenderPasses& Render(const Camera& camera, const glm::vec3& to_light_world,
-                             const Style& style);
+                             const Style& style, const Camera* reference = nullptr);
   // The view's camera, and the style's light through the view's light reference.
   const RenderPasses& Render(const View& view, const Style& style);
 

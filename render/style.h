@@ -186,6 +186,27 @@ struct HeighteningStyle {
   bool operator==(const HeighteningStyle&) const = default;
 };
 
+// The media model's pen hatching in the shade (render/hatching.h). Sizes in pixels at
+// lines.reference_height_px.
+struct HatchingStyle {
+  float density = 0.85f;    // share of the hatch strokes drawn in full shade, 0 = no hatching
+  float threshold = 0.2f;   // wash density above which hatching begins
+  float softness = 0.45f;   // wash density range over which it grows to full
+  float spacing_px = 6.0f;  // distance between neighbouring hatch lines on a plane facing the eye
+  float length_px = 28.0f;  // length of a stroke along its line
+  float gap = 0.25f;        // mean share of each line left as a gap between its strokes
+  float width_px = 1.1f;    // stroke width at its widest
+  float taper = 0.3f;       // share of the length over which each end narrows to a point
+  float opacity = 0.6f;     // ink of a stroke (1 = as dark as the pen lines)
+  float angle_deg = 55.0f;  // stroke direction on a plane facing the reference camera,
+                            // counter-clockwise from its x axis
+  float cross = 0.4f;       // share of the strokes of a second, crossing layer in the deepest shade
+  float cross_angle_deg = 15.0f;  // that layer's direction, as angle_deg
+  float wobble_px = 0.4f;         // sideways waver of the pen
+
+  bool operator==(const HatchingStyle&) const = default;
+};
+
 struct LightStyle {
   // Direction toward the light in the reference camera frame (x right, y up, z toward the
   // viewer). Default §3.4.1: 45° above the horizontal, from the upper left and in front.
@@ -201,6 +222,7 @@ struct Style {
   PaperStyle paper;
   WashStyle wash;
   HeighteningStyle heightening;
+  HatchingStyle hatching;
   LightStyle light;
 
   // False and an explanation naming the key when a value is out of range.

@@ -41,6 +41,10 @@ TEST(StyleMatch, RecoversTheKeysOfASyntheticDrawing) {
   known.wash.depth = 0.45f;
   known.heightening.density = 0.5f;
   known.pen.ink = 0.5f;
+  // At 160² the shade's hatching lines are under three pixels apart and are laid as their mean
+  // tone, which a profile cannot tell from wash depth and pen ink (tried: hatching.opacity 0.3
+  // came back as 0.83, pen.ink 0.5 as 0.72). This is a test of the loop: no hatching.
+  known.hatching.density = 0.0f;
   const StyleProfile target = ProfileOf(mesh, view, known);
 
   StyleMatchOptions options;
@@ -49,7 +53,9 @@ TEST(StyleMatch, RecoversTheKeysOfASyntheticDrawing) {
   options.budget = 150;
   options.render_height = options.render_width = 160;  // the "drawing's" own frame
   options.seed = uint32_t(known.paper.seed);
-  const StyleMatchSummary s = MatchStyle(mesh, view, PresetStyle("campelo"), target, options);
+  Style start = PresetStyle("campelo");
+  start.hatching.density = 0.0f;
+  const StyleMatchSummary s = MatchStyle(mesh, view, start, target, options);
   std::printf(
       "recovered wash.depth %.3f heightening.density %.3f pen.ink %.3f, distance %.3f -> "
       "%.3f after %d renders (%s)\n",
@@ -64,7 +70,7 @@ TEST(StyleMatch, RecoversTheKeysOfASyntheticDrawing) {
   // Deterministic for the seed: a shorter run retraces the same first renders.
   StyleMatchOptions shorter = options;
   shorter.budget = 30;
-  const StyleMatchSummary again = MatchStyle(mesh, view, PresetStyle("campelo"), target, shorter);
+  const StyleMatchSummary again = MatchStyle(mesh, view, start, target, shorter);
   ASSERT_EQ(again.history.size(), 30u);
   for (size_t i = 0; i < again.history.size(); ++i)
     EXPECT_EQ(again.history[i].distance, s.history[i].distance) << i;

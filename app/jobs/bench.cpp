@@ -78,7 +78,8 @@ BenchResult RunBench(const BenchOptions& o) {
   std::vector<double> frame, full, visibility;
   std::map<std::string, std::vector<double>> stages;
   std::vector<RayHit> hits;
-  renderer.Render(reference, to_light, style);  // warm-up: page in, build the shadow map once
+  renderer.Render(reference, to_light, style,
+                  &reference);  // warm-up: page in, build the shadow map once
   for (int k = 0; k < o.frames; ++k) {
     const float azimuth =
         o.frames > 1 ? -0.5f * o.orbit_deg + o.orbit_deg * k / (o.frames - 1) : 0.0f;
@@ -89,16 +90,17 @@ BenchResult RunBench(const BenchOptions& o) {
     Stopwatch visibility_clock;
     renderer.TraceVisibility(camera, &hits);
     visibility.push_back(visibility_clock.ElapsedMs());
-    const StageTimings t = renderer.Render(camera, to_light, style).timings;
+    const StageTimings t = renderer.Render(camera, to_light, style, &reference).timings;
     frame.push_back(t.total_ms);
     renderer.InvalidateShadowMap();
-    const StageTimings rebuilt = renderer.Render(camera, to_light, style).timings;
+    const StageTimings rebuilt = renderer.Render(camera, to_light, style, &reference).timings;
     full.push_back(rebuilt.total_ms);
     stages["gbuffer"].push_back(t.gbuffer_ms);
     stages["shadow_map"].push_back(rebuilt.shadow_map_ms);
     stages["pcf"].push_back(t.pcf_ms);
     stages["shading"].push_back(t.shading_ms);
     stages["heightening"].push_back(t.heightening_ms);
+    stages["hatching"].push_back(t.hatching_ms);
     stages["object_lines"].push_back(t.object_lines_ms);
     stages["image_lines"].push_back(t.image_lines_ms);
     stages["composite"].push_back(t.composite_ms);

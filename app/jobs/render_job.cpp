@@ -55,6 +55,10 @@ std::vector<std::pair<std::string, Image>> PassImages(const RenderPasses& passes
     for (float& v : wash.pixels) v = 1.0f - v;
     images.emplace_back("wash.png", std::move(wash));
     images.emplace_back("heightening.png", passes.heightening);
+    // The hatching as ink on white.
+    Image hatching = passes.hatching;
+    for (float& v : hatching.pixels) v = 1.0f - v;
+    images.emplace_back("hatching.png", std::move(hatching));
   }
   if (!passes.paper.pixels.empty()) {
     // The bare sheet: the paper colour under its texture.

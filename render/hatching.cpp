@@ -1,0 +1,172 @@
+#include "render/hatching.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/noise.h"
+
+namespace campelo {
+namespace {
+
+// Salts of the per-stroke random numbers.
+enum Salt : uint32_t {
+  kOffset = 0x11000,  // where a line's first stroke begins
+  kKeep = 0x12000,    // whether a stroke is drawn at all (hatching.density)
+  kGap = 0x13000,     // its gap's share of the period
+  kShade = 0x14000,   // the wash share it needs to appear
+  kWobble = 0x15000,  // its waver
+  kCross = 0x16000    // the crossing layer's salt
+};
+
+// Overlap of a line of `width` centred `distance` away with the pixel's unit box: the exact
+// anti-aliased coverage of a straight edge-on line, right for widths below one pixel too.
+float BoxCoverage(float distance, float width) {
+  const float d = std::abs(distance), half = 0.5f * width;
+  return std::max(0.0f, std::min(d + half, 0.5f) - std::max(d - half, -0.5f));
+}
+
+// Lines per patch of strokes laid together.
+constexpr int kPatchLines = 5;
+
+int FloorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+struct Layer {
+  glm::vec3 normal, along;
+  uint32_t salt;
+  float keep;  // share of its strokes drawn
+};
+
+}  // namespace
+
+HatchFrame HatchFrameFor(float angle_deg, const Camera& reference) {
+  const float a = glm::radians(angle_deg);
+  HatchFrame f;
+  f.along = glm::normalize(reference.CameraToWorld(glm::vec3(std::cos(a), std::sin(a), 0.0f)));
+  f.normal = glm::normalize(reference.CameraToWorld(glm::vec3(-std::sin(a), std::cos(a), 0.0f)));
+  return f;
+}
+
+void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
+                 const HatchGeometry& geo, const HatchingStyle& style, float scale, uint32_t seed,
+                 Image* out) {
+  const int w = g.width, h = g.height;
+  out->Reset(w, h, 1, 0.0f);
+  if (style.density <= 0 || style.opacity <= 0 || !(geo.spacing_world > 0) ||
+      !(geo.period_world > 0))
+    return;
+  const CameraFrame frame = camera.Frame();
+  const float inv_spacing = 1.0f / geo.spacing_world, inv_period = 1.0f / geo.period_world;
+  const float full_width = std::max(style.width_px * scale, 0.3f);
+  const float wobble_px = style.wobble_px * scale;
+  const Layer layers[2] = {
+      {geo.layer.normal, geo.layer.along, 0u, style.density},
+      {geo.cross.normal, geo.cross.along, kCross, style.density * style.cross}};
+  const int layer_count = style.cross > 0 ? 2 : 1;
+  // Lines less than about three pixels apart cannot be drawn as lines (a thumbnail, a zoomed-out
+  // orbit): they give way to their mean tone, which is what the eye sees of them.
+  const float as_lines = Smoothstep(1.5f, 3.0f, style.spacing_px * scale);
+  const float stroke_share = (1.0f - style.gap) * (1.0f - style.taper);
+
+  tbb::parallel_for(0, h, [&](int y) {
+    for (int x = 0; x < w; ++x) {
+      const size_t i = g.Index(x, y);
+      if (g.prim[i] == kNoFace) continue;
+      const float share =
+          Smoothstep(style.threshold, style.threshold + style.softness, wash.pixels[i]);
+      if (share <= 0.0f) continue;
+      const glm::vec3 p = g.position[i] - geo.origin;
+      const float depth = g.depth[i];
+      // A neighbour counts for the screen gradient only on the same surface.
+      const float jump = 3.0f * frame.PixelWorldSize(depth);
+      auto same = [&](int nx, int ny) {
+        if (nx < 0 || ny < 0 || nx >= w || ny >= h) return false;
+        const size_t j = g.Index(nx, ny);
+        return g.prim[j] != kNoFace && std::abs(g.depth[j] - depth) < jump;
+      };
+      const bool l = same(x - 1, y), r = same(x + 1, y), u = same(x, y - 1), d = same(x, y + 1);
+      if (!(l || r) || !(u || d)) continue;  // a single pixel of surface: no direction to hatch
+      const glm::vec3 px0 = l ? g.position[g.Index(x - 1, y)] - geo.origin : p;
+      const glm::vec3 px1 = r ? g.position[g.Index(x + 1, y)] - geo.origin : p;
+      const glm::vec3 py0 = u ? g.position[g.Index(x, y - 1)] - geo.origin : p;
+      const glm::vec3 py1 = d ? g.position[g.Index(x, y + 1)] - geo.origin : p;
+      const glm::vec3 dpdx = (px1 - px0) / float(int(l) + int(r));
+      const glm::vec3 dpdy = (py1 - py0) / float(int(u) + int(d));
+
+      float ink = 0.0f;
+      for (int k = 0; k < layer_count; ++k) {
+        const Layer& layer = layers[k];
+        // The crossing layer only in the deepest shade.
+        const float layer_share = k == 0 ? share : Smoothstep(0.7f, 1.0f, share);
+        if (layer_share <= 0.0f) continue;
+        const float phi = glm::dot(p, layer.normal) * inv_spacing;
+        const float gradient =
+            std::hypot(glm::dot(dpdx, layer.normal), glm::dot(dpdy, layer.normal)) *
+            inv_spacing;  // lines per pixel across them
+        if (!(gradient > 1e-6f)) continue;
+        // Where the surface turns away the lines crowd together; they fade before they merge.
+        const float crowding = Smoothstep(1.5f * full_width, 3.0f * full_width, 1.0f / gradient);
+        if (crowding <= 0.0f) continue;
+        float tone = 0.0f;
+        if (as_lines < 1.0f) {
+          // The mean over the strokes: their share of the line times the share of them that
+          // appear at this shade (the thresholds are uniform on 0..0.8, each fading over 0.2).
+          const float appear = std::clamp((layer_share - 0.1f) / 0.8f, 0.0f, 1.0f);
+          tone =
+              std::min(1.0f, full_width * gradient) * stroke_share * layer.keep * appear * crowding;
+        }
+        if (as_lines <= 0.0f) {
+          ink = 1.0f - (1.0f - ink) * (1.0f - tone);
+          continue;
+        }
+        const float psi = glm::dot(p, layer.along) * inv_period;
+        float line_ink = 0.0f;
+        const int first = int(std::floor(phi));
+        for (int line = first; line <= first + 1; ++line) {
+          const uint32_t li = uint32_t(line) + layer.salt;
+          // The hand lays strokes in patches of neighbouring lines that start and end nearly
+          // together; each line is off its patch by a little.
+          const uint32_t patch = uint32_t(FloorDiv(line, kPatchLines)) + layer.salt;
+          const float along = psi + HashUnit(patch, kOffset, seed) +
+                              0.12f * (HashUnit(li, kOffset + 1, seed) - 0.5f);
+          const int stroke = int(std::floor(along));
+          const uint32_t si = uint32_t(stroke);
+          if (HashUnit(li, si + kKeep, seed) >= layer.keep) continue;
+          const float gap =
+              std::min(0.9f, style.gap * (0.4f + 1.2f * HashUnit(li, si + kGap, seed)));
+          const float t = (along - float(stroke)) / (1.0f - gap);  // 0..1 over the stroke
+          if (t >= 1.0f) continue;
+          // The stroke appears where the shade passes its own threshold and thins out as the
+          // shade fades: fewer, finer strokes toward the light.
+          const float need = 0.8f * HashUnit(li, si + kShade, seed);
+          const float presence = Smoothstep(need, need + 0.2f, layer_share);
+          if (presence <= 0.0f) continue;
+          const float taper =
+              style.taper > 0 ? std::min({1.0f, t / style.taper, (1.0f - t) / style.taper}) : 1.0f;
+          const float waver = wobble_px * gradient *
+                              ValueNoise(2.0f * along, float(line & 0xffff), seed ^ (kWobble + li));
+          const float distance_px = (phi - float(line) - waver) / gradient;
+          const float c = BoxCoverage(distance_px, full_width * taper * presence);
+          line_ink = std::max(line_ink, c * crowding);
+        }
+        // Ink over ink: a crossing stroke darkens what it crosses.
+        const float layer_ink = as_lines * line_ink + (1.0f - as_lines) * tone;
+        ink = 1.0f - (1.0f - ink) * (1.0f - layer_ink);
+      }
+      out->pixels[i] = style.opacity * ink;
+    }
+  });
+}
+
+void DarkenLinesByHatching(const Image& hatching, float floor, Image* lines) {
+  if (hatching.pixels.size() != lines->pixels.size()) return;
+  tbb::parallel_for(size_t(0), lines->pixels.size(), [&](size_t i) {
+    const float hatch = hatching.pixels[i];
+    if (hatch <= 0.0f) return;
+    float& v = lines->pixels[i];
+    v = std::max(std::min(v, floor), v * (1.0f - hatch));
+  });
+}
+
+}  // namespace campelo

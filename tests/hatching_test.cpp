@@ -1,0 +1,280 @@
+// Pen hatching in the shade (render/hatching.h). Known answers on a plane facing the eye: the
+// lines run at the hand's angle and lie hatching.spacing_px apart; no ink where the wash is
+// below the threshold and more as it deepens; the crossing layer only in the deepest shade;
+// each stroke's ends thinner than its middle; the strokes fixed to the model when the camera
+// moves. Through the renderer: only on a sphere's shade side, and none in the paper preset.
+#include "render/hatching.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "core/image.h"
+#include "render/procedural.h"
+#include "render/renderer.h"
+#include "render/style.h"
+
+namespace campelo {
+namespace {
+
+constexpr int kSize = 160;
+
+// An orthographic camera over the plane z = 0, one pixel = 1/80 world units.
+Camera PlaneCamera(float pan_x = 0.0f) {
+  Camera c;
+  c.width = c.height = kSize;
+  c.ortho_height = 2.0f;
+  c.eye = glm::vec3(pan_x, 0.0f, 5.0f);
+  c.target = glm::vec3(pan_x, 0.0f, 0.0f);
+  return c;
+}
+
+// The G-buffer of the plane z = 0 seen by `camera`.
+GBuffer PlaneGBuffer(const Camera& camera) {
+  GBuffer g;
+  g.width = camera.width, g.height = camera.height;
+  const size_t n = size_t(g.width) * g.height;
+  g.depth.resize(n);
+  g.position.resize(n);
+  g.normal.assign(n, glm::vec3(0, 0, 1));
+  g.prim.assign(n, 0);
+  g.coverage.assign(n, 1.0f);
+  const CameraFrame frame = camera.Frame();
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      const Ray r = frame.PrimaryRay(x + 0.5f, y + 0.5f);
+      const float t = -r.origin.z / r.direction.z;
+      const size_t i = g.Index(x, y);
+      g.position[i] = r.origin + t * r.direction;
+      g.depth[i] = t;
+    }
+  return g;
+}
+
+// Plain, continuous, untapered lines: every stroke drawn, no gaps, no waver, no crossing.
+HatchingStyle PlainLines(float angle_deg) {
+  HatchingStyle s;
+  s.angle_deg = angle_deg;
+  s.density = 1.0f;
+  s.gap = 0.0f;
+  s.taper = 0.0f;
+  s.wobble_px = 0.0f;
+  s.cross = 0.0f;
+  s.opacity = 1.0f;
+  s.width_px = 1.5f;
+  s.spacing_px = 8.0f;
+  s.threshold = 0.0f;
+  s.softness = 0.01f;
+  return s;
+}
+
+Image Hatch(const Camera& camera, const Camera& reference, const HatchingStyle& style,
+            const Image& wash) {
+  const GBuffer g = PlaneGBuffer(camera);
+  HatchGeometry geo;
+  geo.layer = HatchFrameFor(style.angle_deg, reference);
+  geo.cross = HatchFrameFor(style.cross_angle_deg, reference);
+  const float pixel = 2.0f / kSize;
+  geo.spacing_world = style.spacing_px * pixel;
+  geo.period_world = style.length_px * pixel / std::max(1.0f - style.gap, 0.1f);
+  Image out;
+  LayHatching(g, camera, wash, geo, style, 1.0f, 7u, &out);
+  return out;
+}
+
+Image Uniform(float v) { return Image(kSize, kSize, 1, v); }
+
+// The ink's line direction in the image (y up), degrees: the angle whose projection of the ink
+// across it is sharpest (the peak of the Radon transform), searched in 0.1° steps about `guess`.
+double LineAngleDeg(const Image& ink, double guess) {
+  double best = guess, best_sharpness = -1;
+  for (double a = guess - 10; a <= guess + 10; a += 0.1) {
+    const double r = glm::radians(a);
+    std::vector<double> bins(4 * 4 * kSize, 0.0);  // quarter-pixel bins of the normal coordinate
+    for (int y = 0; y < ink.height; ++y)
+      for (int x = 0; x < ink.width; ++x) {
+        const double u = -(x + 0.5) * std::sin(r) + (kSize - y - 0.5) * std::cos(r);
+        bins[size_t(std::floor(4 * (u + 2 * kSize)))] += ink.At(x, y);
+      }
+    double sharpness = 0;
+    for (double b : bins) sharpness += b * b;
+    if (sharpness > best_sharpness) best_sharpness = sharpness, best = a;
+  }
+  return best;
+}
+
+TEST(Hatching, ParallelLinesAtTheHandsAngleAndSpacing) {
+  const Camera camera = PlaneCamera();
+  for (float angle : {0.0f, 30.0f, 55.0f, -40.0f}) {
+    const Image ink = Hatch(camera, camera, PlainLines(angle), Uniform(1.0f));
+    EXPECT_NEAR(LineAngleDeg(ink, angle + 4.0), angle, 0.3) << angle;
+  }
+  // Horizontal lines: the rows' ink peaks lie spacing_px apart, each line as wide as asked.
+  const HatchingStyle style = PlainLines(0.0f);
+  const Image ink = Hatch(camera, camera, style, Uniform(1.0f));
+  std::vector<double> rows(kSize, 0.0);
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) rows[y] += ink.At(x, y) / kSize;
+  std::vector<double> centres;
+  for (int y = 0; y < kSize;) {
+    if (rows[y] < 0.05) {
+      ++y;
+      continue;
+    }
+    const int begin = y;
+    double mass = 0, moment = 0;
+    for (; y < kSize && rows[y] >= 0.05; ++y) mass += rows[y], moment += rows[y] * y;
+    if (begin == 0 || y == kSize) continue;   // cut by the image's edge
+    EXPECT_NEAR(mass, style.width_px, 0.02);  // the ink across one line: its width
+    centres.push_back(moment / mass);
+  }
+  ASSERT_GE(centres.size(), 18u);
+  for (size_t k = 1; k < centres.size(); ++k)
+    EXPECT_NEAR(centres[k] - centres[k - 1], style.spacing_px, 0.02);
+}
+
+TEST(Hatching, FollowsTheShadeAndCrossesOnlyInTheDeepest) {
+  const Camera camera = PlaneCamera();
+  HatchingStyle style;  // the default strokes
+  style.cross = 0.0f;
+  // Wash rising from 0 on the left to 1 on the right.
+  Image wash(kSize, kSize, 1);
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) wash.At(x, y) = float(x) / (kSize - 1);
+  const Image ink = Hatch(camera, camera, style, wash);
+  auto mean_ink = [&](const Image& im, float lo, float hi) {
+    double sum = 0;
+    int n = 0;
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x)
+        if (wash.At(x, y) >= lo && wash.At(x, y) < hi) sum += im.At(x, y), ++n;
+    return sum / std::max(n, 1);
+  };
+  EXPECT_EQ(mean_ink(ink, 0.0f, style.threshold), 0.0);
+  const double light = mean_ink(ink, style.threshold, style.threshold + 0.15f);
+  const double middle = mean_ink(ink, style.threshold + 0.15f, style.threshold + 0.3f);
+  const double deep = mean_ink(ink, style.threshold + style.softness, 1.01f);
+  std::printf("mean hatching ink: %.3f, %.3f, %.3f from the lightest shade to the deepest\n", light,
+              middle, deep);
+  EXPECT_LT(light, middle);
+  EXPECT_LT(middle, deep);
+  // In full shade: ink = width / spacing × opacity × density × (1 − gap) × (1 − taper), the
+  // share of a line the strokes cover times the mean of their tapered width.
+  const double expected = style.width_px / style.spacing_px * style.opacity * style.density *
+                          (1.0 - style.gap) * (1.0 - style.taper);
+  EXPECT_NEAR(deep, expected, 0.2 * expected);
+  // The crossing layer adds ink only where the hatching share is above 0.7.
+  style.cross = 1.0f;
+  const Image crossed = Hatch(camera, camera, style, wash);
+  const float start = style.threshold + 0.5f * style.softness;  // share 0.5 lies here
+  double before = 0, after = 0;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      const double added = crossed.At(x, y) - ink.At(x, y);
+      EXPECT_GE(added, -1e-6);
+      (wash.At(x, y) < start ? before : after) += added;
+    }
+  EXPECT_EQ(before, 0.0);
+  EXPECT_GT(after, 0.0);
+}
+
+TEST(Hatching, StrokeEndsThinnerThanTheirMiddles) {
+  const Camera camera = PlaneCamera();
+  HatchingStyle style = PlainLines(0.0f);
+  style.gap = 0.3f;
+  style.taper = 0.3f;
+  style.length_px = 40.0f;
+  const Image ink = Hatch(camera, camera, style, Uniform(1.0f));
+  // Each line's width along x: the ink summed over its band of rows. Line k lies at world
+  // y = k·spacing, the pixel edge 80 − 8k: the bands are the rows 8k + 4 .. 8k + 11.
+  int strokes = 0;
+  for (int band = 4; band + 8 <= kSize; band += 8) {
+    std::vector<double> width(kSize, 0.0);
+    for (int y = band; y < band + 8; ++y)
+      for (int x = 0; x < kSize; ++x) width[x] += ink.At(x, y);
+    for (int x = 0; x < kSize;) {
+      if (width[x] < 0.02) {
+        ++x;
+        continue;
+      }
+      const int begin = x;
+      while (x < kSize && width[x] >= 0.02) ++x;
+      const int end = x, n = end - begin;
+      if (begin == 0 || end == kSize || n < 20) continue;  // cut by the image
+      // Mean width over a tenth at each tip against over the middle 40%.
+      const int tip = std::max(1, n / 10);
+      double tips = 0, middle = 0;
+      for (int k = 0; k < tip; ++k) tips += width[begin + k] + width[end - 1 - k];
+      for (int k = n * 3 / 10; k < n * 7 / 10; ++k) middle += width[begin + k];
+      tips /= 2.0 * tip;
+      middle /= n * 7 / 10 - n * 3 / 10;
+      EXPECT_LT(tips, 0.6 * middle) << "stroke at x " << begin << ".." << end;
+      EXPECT_NEAR(middle, style.width_px, 0.05);
+      ++strokes;
+    }
+  }
+  EXPECT_GE(strokes, 20);
+}
+
+TEST(Hatching, FixedToTheModelWhenTheCameraMoves) {
+  // The camera pans 12 pixels to the right; the reference frame stays. The same surface points
+  // take the same ink, 12 pixels further left in the image.
+  const Camera reference = PlaneCamera();
+  const Camera panned = PlaneCamera(12 * 2.0f / kSize);
+  HatchingStyle style;
+  const Image a = Hatch(reference, reference, style, Uniform(1.0f));
+  const Image b = Hatch(panned, reference, style, Uniform(1.0f));
+  double diff = 0, ink = 0;
+  for (int y = 1; y < kSize - 1; ++y)
+    for (int x = 1; x + 12 < kSize - 1; ++x) {
+      diff = std::max(diff, double(std::abs(b.At(x, y) - a.At(x + 12, y))));
+      ink += a.At(x + 12, y);
+    }
+  EXPECT_GT(ink, 100.0);
+  EXPECT_LT(diff, 2e-3);
+  // Another seed is another hand.
+  const GBuffer g = PlaneGBuffer(reference);
+  HatchGeometry geo;
+  geo.layer = HatchFrameFor(style.angle_deg, reference);
+  geo.cross = HatchFrameFor(style.cross_angle_deg, reference);
+  geo.spacing_world = style.spacing_px * 2.0f / kSize;
+  geo.period_world = style.length_px * 2.0f / kSize / (1.0f - style.gap);
+  Image other;
+  LayHatching(g, reference, Uniform(1.0f), geo, style, 1.0f, 8u, &other);
+  double changed = 0;
+  for (size_t i = 0; i < a.pixels.size(); ++i) changed += std::abs(a.pixels[i] - other.pixels[i]);
+  EXPECT_GT(changed, 0.3 * ink);
+}
+
+TEST(Hatching, OnASpheresShadeSideAndNotInThePaperPreset) {
+  const Mesh sphere = MakeSphere(glm::vec3(0), 1.0f, 96, 192);
+  Renderer renderer(sphere);
+  View view;
+  view.width = view.height = 256;
+  Style style = PresetStyle("campelo");
+  style.shadows.enabled = false;
+  style.wash.cavity = 0.0f;
+  const RenderPasses& p = renderer.Render(view, style);
+  const glm::vec3 light = LightToWorld(style, view.LightReferenceFor(renderer.bounds()));
+  double lit_ink = 0, shade_ink = 0;
+  for (size_t i = 0; i < p.hatching.pixels.size(); ++i) {
+    if (p.gbuffer.prim[i] == kNoFace) {
+      EXPECT_EQ(p.hatching.pixels[i], 0.0f);
+      continue;
+    }
+    (glm::dot(p.gbuffer.normal[i], light) > style.wash.threshold ? lit_ink : shade_ink) +=
+        p.hatching.pixels[i];
+  }
+  EXPECT_EQ(lit_ink, 0.0);
+  EXPECT_GT(shade_ink, 50.0);
+  style.hatching.density = 0.0f;
+  const std::vector<float>& none = renderer.Render(view, style).hatching.pixels;
+  EXPECT_EQ(*std::max_element(none.begin(), none.end()), 0.0f);
+  EXPECT_TRUE(renderer.Render(view, PresetStyle("paper")).hatching.pixels.empty());
+}
+
+}  // namespace
+}  // namespace campelo
