@@ -12,24 +12,48 @@ CreaseNormals::CreaseNormals(const Mesh& mesh, float crease_angle_deg)
   const size_t nv = mesh.positions.size(), nf = mesh.triangles.size();
   const std::vector<glm::vec3>& fn = mesh.FaceNormals();
   const float cos_crease = std::cos(glm::radians(std::clamp(crease_angle_deg, 0.0f, 180.0f)));
-  // Faces around each vertex (compressed rows).
-  std::vector<uint32_t> start(nv + 1, 0);
-  for (const glm::uvec3& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) ++start[t[k] + 1];
-  for (size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
-  std::vector<uint32_t> faces(start[nv]), fill(start.begin(), start.end() - 1);
-  for (uint32_t f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) faces[fill[mesh.triangles[f][k]]++] = f;
-
   auto is_zero = [&](uint32_t f) { return fn[f] == glm::vec3(0.0f); };
+  // A vertex whose faces all lie within half the crease angle of its normal has no two faces
+  // further apart than the crease angle (the triangle inequality on the sphere): only the
+  // others, few on a scan, need their faces listed and compared pair by pair. A list of every
+  // vertex's faces was 12 B per triangle for a few crease vertices.
+  const std::vector<glm::vec3>& vertex_normals = vertex_normals_;
+  std::vector<float> closest(nv, 1.0f);  // the lowest cos between a face and the vertex normal
+  for (uint32_t f = 0; f < nf; ++f) {
+    if (is_zero(f)) continue;
+    const glm::uvec3& t = mesh.triangles[f];
+    for (int k = 0; k < 3; ++k)
+      closest[t[k]] = std::min(closest[t[k]], glm::dot(fn[f], vertex_normals[t[k]]));
+  }
+  const float half_crease = 0.5f * glm::radians(std::clamp(crease_angle_deg, 0.0f, 180.0f));
+  const float margin = 1e-3f;  // radians: rounding must not hide a crease
   crease_vertex_.assign(nv, false);
-  for (size_t v = 0; v < nv; ++v) {
+  for (size_t v = 0; v < nv; ++v)
+    crease_vertex_[v] = std::acos(std::clamp(closest[v], -1.0f, 1.0f)) > half_crease - margin;
+  closest = std::vector<float>();
+  // The candidates' faces, grouped by vertex.
+  struct VertexFace {
+    uint32_t vertex, face;
+    bool operator<(const VertexFace& o) const {
+      return vertex != o.vertex ? vertex < o.vertex : face < o.face;
+    }
+  };
+  std::vector<VertexFace> around;
+  for (uint32_t f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k)
+      if (crease_vertex_[mesh.triangles[f][k]]) around.push_back({mesh.triangles[f][k], f});
+  std::sort(around.begin(), around.end());
+  for (size_t a = 0; a < around.size();) {
+    size_t b = a;
+    while (b < around.size() && around[b].vertex == around[a].vertex) ++b;
     bool crease = false;
-    for (uint32_t a = start[v]; a < start[v + 1] && !crease; ++a)
-      for (uint32_t b = a + 1; b < start[v + 1] && !crease; ++b)
-        crease = !is_zero(faces[a]) && !is_zero(faces[b]) &&
-                 glm::dot(fn[faces[a]], fn[faces[b]]) < cos_crease;
-    if (crease) crease_vertex_[v] = true, ++crease_vertex_count_;
+    for (size_t i = a; i < b && !crease; ++i)
+      for (size_t j = i + 1; j < b && !crease; ++j)
+        crease = !is_zero(around[i].face) && !is_zero(around[j].face) &&
+                 glm::dot(fn[around[i].face], fn[around[j].face]) < cos_crease;
+    crease_vertex_[around[a].vertex] = crease;
+    crease_vertex_count_ += crease;
+    a = b;
   }
   if (crease_vertex_count_ == 0) return;
   for (uint32_t f = 0; f < nf; ++f) {
@@ -37,7 +61,6 @@ CreaseNormals::CreaseNormals(const Mesh& mesh, float crease_angle_deg)
     if (crease_vertex_[t.x] || crease_vertex_[t.y] || crease_vertex_[t.z])
       crease_faces_.push_back(f);
   }
-  const std::vector<glm::vec3>& vertex_normals = vertex_normals_;
   corner_normals_.resize(crease_faces_.size() * 3);
   for (size_t i = 0; i < crease_faces_.size(); ++i) {
     const uint32_t f = crease_faces_[i];
@@ -48,8 +71,9 @@ CreaseNormals::CreaseNormals(const Mesh& mesh, float crease_angle_deg)
         continue;
       }
       glm::vec3 sum(0.0f);
-      for (uint32_t a = start[v]; a < start[v + 1]; ++a) {
-        const uint32_t g = faces[a];
+      auto it = std::lower_bound(around.begin(), around.end(), VertexFace{v, 0});
+      for (; it != around.end() && it->vertex == v; ++it) {
+        const uint32_t g = it->face;
         if (glm::dot(fn[f], fn[g]) < cos_crease) continue;
         const glm::uvec3& u = mesh.triangles[g];
         // The unnormalised cross product weights each face by its area.

@@ -37,19 +37,22 @@ void HeighteningSeeds(const Mesh& mesh, const GBuffer& g, const Camera& camera, 
                       std::vector<StrokeSeed>* out) {
   out->clear();
   if (style.density <= 0 || !(spacing_world > 0)) return;
-  const std::vector<float>& areas = mesh.FaceAreas();
   const CameraFrame frame = camera.Frame();
   const float per_area = 1.0f / (spacing_world * spacing_world);
+  const float most_expected = mesh.MaxFaceArea() * per_area;
   tbb::enumerable_thread_specific<std::vector<StrokeSeed>> local;
   tbb::parallel_for(
       tbb::blocked_range<size_t>(0, mesh.triangles.size(), 4096),
       [&](const tbb::blocked_range<size_t>& range) {
         std::vector<StrokeSeed>& found = local.local();
         for (size_t f = range.begin(); f != range.end(); ++f) {
-          const float expected = areas[f] * per_area;
-          // Candidate k exists when k + 1 <= expected, or with the fractional remainder's
-          // probability: a prefix of one fixed list, so a zoom keeps the earlier points.
           const uint32_t face = uint32_t(f);
+          // Candidate k exists when k + 1 <= expected, or with the fractional remainder's
+          // probability: a prefix of one fixed list, so a zoom keeps the earlier points. Where
+          // even the largest face would hold under one candidate, the first one's draw decides
+          // most faces before their area is needed.
+          if (most_expected < 1.0f && Unit(face, 0, kKeep, seed) >= most_expected) continue;
+          const float expected = mesh.FaceArea(f) * per_area;
           for (uint32_t k = 0; float(k) < expected; ++k) {
             if (float(k + 1) > expected && Unit(face, k, kKeep, seed) >= expected - float(k)) break;
             float u = Unit(face, k, kBaryU, seed), v = Unit(face, k, kBaryV, seed);

@@ -1,10 +1,12 @@
 #include "render/mesh.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <limits>
 
+#include "core/error.h"
 #include "render/crease_normals.h"
 
 namespace campelo {
@@ -32,17 +34,23 @@ const std::vector<glm::vec3>& Mesh::FaceNormals() const {
   return derived_->face_normals;
 }
 
-const std::vector<float>& Mesh::FaceAreas() const {
-  std::call_once(derived_->face_areas_once, [this] {
-    auto& areas = derived_->face_areas;
-    areas.resize(triangles.size());
-    for (size_t f = 0; f < triangles.size(); ++f) {
-      const glm::uvec3& t = triangles[f];
-      areas[f] = 0.5f * glm::length(glm::cross(positions[t.y] - positions[t.x],
-                                               positions[t.z] - positions[t.x]));
-    }
+float Mesh::FaceArea(size_t f) const {
+  const glm::uvec3& t = triangles[f];
+  return 0.5f *
+         glm::length(glm::cross(positions[t.y] - positions[t.x], positions[t.z] - positions[t.x]));
+}
+
+float Mesh::MaxFaceArea() const {
+  std::call_once(derived_->max_face_area_once, [this] {
+    derived_->max_face_area = tbb::parallel_reduce(
+        tbb::blocked_range<size_t>(0, triangles.size(), 16384), 0.0f,
+        [&](const tbb::blocked_range<size_t>& r, float m) {
+          for (size_t f = r.begin(); f < r.end(); ++f) m = std::max(m, FaceArea(f));
+          return m;
+        },
+        [](float a, float b) { return std::max(a, b); });
   });
-  return derived_->face_areas;
+  return derived_->max_face_area;
 }
 
 const std::vector<glm::vec3>& Mesh::VertexNormals() const {
@@ -77,10 +85,15 @@ const CreaseNormals& Mesh::Creases(float crease_angle_deg) const {
 const EdgeTopology& Mesh::Edges() const {
   std::call_once(derived_->edges_once, [this] {
     const size_t nv = positions.size(), nt = triangles.size();
+    if (nt > kMaxEdgeTriangles)
+      throw InputError("a mesh of " + std::to_string(nt) + " triangles is more than the " +
+                       std::to_string(kMaxEdgeTriangles) + " whose edges can be found");
     struct Upper {
-      uint32_t vertex, face;
+      uint32_t vertex, face_corner;  // as MeshEdge::face_corner
       bool operator<(const Upper& o) const {
-        return vertex != o.vertex ? vertex < o.vertex : face < o.face;
+        return vertex != o.vertex
+                   ? vertex < o.vertex
+                   : (face_corner & MeshEdge::kFaceMask) < (o.face_corner & MeshEdge::kFaceMask);
       }
     };
     std::vector<uint32_t> start(nv + 1, 0);
@@ -94,7 +107,8 @@ const EdgeTopology& Mesh::Edges() const {
         const glm::uvec3& t = triangles[f];
         for (int i = 0; i < 3; ++i) {
           const uint32_t a = t[i], b = t[(i + 1) % 3];
-          uppers[fill[std::min(a, b)]++] = {std::max(a, b), f};
+          uppers[fill[std::min(a, b)]++] = {std::max(a, b),
+                                            f | (uint32_t(i) << MeshEdge::kFaceBits)};
         }
       }
     }
@@ -116,12 +130,10 @@ const EdgeTopology& Mesh::Edges() const {
     for_each_edge([&](uint32_t, uint32_t, uint32_t) { ++count; });
     EdgeTopology& topo = derived_->edges;
     topo.edges.reserve(count);
-    for_each_edge([&](uint32_t v, uint32_t i, uint32_t j) {
+    for_each_edge([&](uint32_t, uint32_t i, uint32_t j) {
       MeshEdge e;
-      e.v0 = v;
-      e.v1 = uppers[i].vertex;
-      e.f0 = uppers[i].face;
-      if (j - i >= 2) e.f1 = uppers[i + 1].face;
+      e.face_corner = uppers[i].face_corner;
+      if (j - i >= 2) e.f1 = uppers[i + 1].face_corner & MeshEdge::kFaceMask;
       topo.border_edges += (j - i) == 1;
       topo.non_manifold_edges += (j - i) > 2;
       topo.edges.push_back(e);

@@ -22,15 +22,23 @@ inline constexpr uint32_t kNoFace = 0xffffffffu;
 
 class CreaseNormals;
 
-// An undirected mesh edge and the (up to two) triangles that share it.
+// An undirected mesh edge and the (up to two) triangles that share it, in 8 bytes: its vertices
+// are those of the first triangle's corner `corner()` and the next one (EdgeVertices). Scans
+// have 1.5 edges per triangle; two more vertex indices per edge were 12 B per triangle, 200 MB
+// on a 17M-triangle scan.
 struct MeshEdge {
-  uint32_t v0 = 0, v1 = 0;  // vertex indices, v0 < v1
-  uint32_t f0 = kNoFace;    // first adjacent triangle
-  uint32_t f1 = kNoFace;    // second adjacent triangle; kNoFace on a border edge
+  static constexpr uint32_t kFaceBits = 30, kFaceMask = (1u << kFaceBits) - 1;
+  uint32_t face_corner = kNoFace;  // the first triangle (low 30 bits) and the corner (top 2)
+  uint32_t f1 = kNoFace;           // the second adjacent triangle; kNoFace on a border edge
+
+  uint32_t f0() const { return face_corner & kFaceMask; }
+  int corner() const { return int(face_corner >> kFaceBits); }
 };
+// Meshes of more triangles than this cannot be given edges (MeshEdge packs the face index).
+inline constexpr size_t kMaxEdgeTriangles = MeshEdge::kFaceMask;
 
 struct EdgeTopology {
-  std::vector<MeshEdge> edges;
+  std::vector<MeshEdge> edges;  // sorted by (lower vertex, upper vertex)
   size_t border_edges = 0;
   size_t non_manifold_edges = 0;  // edges shared by more than two triangles (f0, f1: the first two)
 };
@@ -61,8 +69,11 @@ class Mesh {
 
   // Unit face normals, one per triangle (zero for zero-area triangles).
   const std::vector<glm::vec3>& FaceNormals() const;
-  // Triangle areas, world units squared (surface sampling: render/heightening.h).
-  const std::vector<float>& FaceAreas() const;
+  // A triangle's area, world units squared (surface sampling: render/heightening.h), computed
+  // when asked: a stored array was 4 B per triangle for a stage that needs few of them.
+  float FaceArea(size_t face) const;
+  // The largest triangle area (the sampler's bound: most faces need no area at all).
+  float MaxFaceArea() const;
   // Area-weighted unit vertex normals, one per position.
   const std::vector<glm::vec3>& VertexNormals() const;
   const EdgeTopology& Edges() const;
@@ -75,16 +86,25 @@ class Mesh {
 
  private:
   struct Derived {
-    std::once_flag face_normals_once, face_areas_once, vertex_normals_once, edges_once, bounds_once;
+    std::once_flag face_normals_once, max_face_area_once, vertex_normals_once, edges_once,
+        bounds_once;
     Bounds3 bounds;
     std::vector<glm::vec3> face_normals, vertex_normals;
-    std::vector<float> face_areas;
+    float max_face_area = 0;
     EdgeTopology edges;
     std::mutex creases_mutex;
     std::shared_ptr<const CreaseNormals> creases;
   };
   std::unique_ptr<Derived> derived_ = std::make_unique<Derived>();
 };
+
+// An edge's vertex indices, the lower first.
+inline glm::uvec2 EdgeVertices(const Mesh& mesh, const MeshEdge& edge) {
+  const glm::uvec3& t = mesh.triangles[edge.f0()];
+  const int c = edge.corner();
+  const uint32_t a = t[c], b = t[(c + 1) % 3];
+  return a < b ? glm::uvec2(a, b) : glm::uvec2(b, a);
+}
 
 // The bounds of the vertices the triangles use (an unreferenced vertex does not count).
 Bounds3 TriangleBounds(const Mesh& mesh);

@@ -16,6 +16,8 @@ class MeshBuilder {
   // n more vertices, to be written through the pointer before the next call (bulk readers).
   glm::vec3* AppendVertices(size_t n) {
     const size_t at = mesh_.positions.size();
+    // One spare vertex of capacity: Embree may then read the positions in place (RayScene).
+    if (mesh_.positions.capacity() < at + n + 1) mesh_.positions.reserve(at + n + 1);
     mesh_.positions.resize(at + n);
     return mesh_.positions.data() + at;
   }

@@ -136,7 +136,7 @@ WeldResult WeldVertices(Mesh* mesh, float tolerance) {
   // Compact: kept vertices in their original order.
   std::vector<uint32_t> index(n);
   std::vector<glm::vec3> positions;
-  positions.reserve(n);
+  positions.reserve(n + 1);  // a spare vertex: Embree may read them in place (RayScene)
   for (uint32_t i = 0; i < n; ++i) {
     if (keep[i] == i) {
       index[i] = uint32_t(positions.size());

@@ -52,7 +52,7 @@ FeatureEdgeFinder::FeatureEdgeFinder(const Mesh& mesh) : mesh_(mesh) {
   edge_cos_.resize(topo.edges.size());
   tbb::parallel_for(size_t(0), topo.edges.size(), [&](size_t e) {
     const MeshEdge& edge = topo.edges[e];
-    edge_cos_[e] = edge.f1 == kNoFace ? 1.0f : glm::dot(normals[edge.f0], normals[edge.f1]);
+    edge_cos_[e] = edge.f1 == kNoFace ? 1.0f : glm::dot(normals[edge.f0()], normals[edge.f1]);
   });
   border_edges_.reserve(topo.border_edges);
   for (uint32_t e = 0; e < topo.edges.size(); ++e)
@@ -81,7 +81,7 @@ void FeatureEdgeFinder::Find(const Camera& camera, const LineStyle& style,
                                  for (size_t e = begin; e < end; ++e) {
                                    const MeshEdge& edge = topo.edges[e];
                                    if (edge.f1 == kNoFace) continue;
-                                   if (style.silhouettes && front_[edge.f0] != front_[edge.f1]) {
+                                   if (style.silhouettes && front_[edge.f0()] != front_[edge.f1]) {
                                      part->push_back({uint32_t(e), LineKind::kSilhouette});
                                    } else if (style.creases && edge_cos_[e] < cos_crease) {
                                      part->push_back({uint32_t(e), LineKind::kCrease});
@@ -137,7 +137,8 @@ LineSet VisibleSegments(const Mesh& mesh, const std::vector<FeatureEdge>& featur
       [&](size_t begin, size_t end, std::vector<LineSegment>* part) {
         for (size_t k = begin; k < end; ++k) {
           const MeshEdge& edge = topo.edges[features[k].edge];
-          const glm::vec3 wa = mesh.positions[edge.v0], wb = mesh.positions[edge.v1];
+          const glm::uvec2 v = EdgeVertices(mesh, edge);
+          const glm::vec3 wa = mesh.positions[v.x], wb = mesh.positions[v.y];
           const glm::vec3 pa = frame.Project(wa), pb = frame.Project(wb);
           if (pa.z <= near_depth || pb.z <= near_depth) continue;  // behind the eye: not drawn
           const float length_px = glm::length(glm::vec2(pb) - glm::vec2(pa));
@@ -152,7 +153,8 @@ LineSet VisibleSegments(const Mesh& mesh, const std::vector<FeatureEdge>& featur
           for (int s = 0; s < samples; ++s) {
             const glm::vec3 p = frame.Project(glm::mix(wa, wb, (float(s) + 0.5f) / samples));
             const float tolerance = style.visibility_tolerance_px * frame.PixelWorldSize(p.z);
-            const bool visible = SampleVisible(gbuffer, p.x, p.y, p.z, tolerance, edge.f0, edge.f1);
+            const bool visible =
+                SampleVisible(gbuffer, p.x, p.y, p.z, tolerance, edge.f0(), edge.f1);
             if (visible && run_start < 0) run_start = s;
             if (!visible && run_start >= 0) close_run(s);
           }

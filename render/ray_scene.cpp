@@ -16,6 +16,7 @@ struct RayScene::Impl {
   RTCScene scene = nullptr;
   glm::vec3 centre{0.0f};  // the canonical frame: p' = (p − centre) × scale
   float scale = 1.0f;
+  bool shares_positions = false;  // Embree reads the mesh's positions in place
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
     if (device) rtcReleaseDevice(device);
@@ -33,6 +34,8 @@ void ThrowOnError(RTCDevice device, const char* what) {
 }
 
 constexpr int kPacket = 4;  // 4×4 pixels per rtcIntersect16 packet
+// Extents Embree is given in the mesh's own units; outside them, the canonical frame.
+constexpr float kTameExtentMin = 1e-2f, kTameExtentMax = 1e4f;
 
 }  // namespace
 
@@ -40,24 +43,38 @@ RayScene::RayScene(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
   impl_->device = rtcNewDevice(nullptr);
   if (!impl_->device) throw std::runtime_error("Embree: cannot create a device");
   RTCGeometry geometry = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                               RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                                               mesh.positions.size()));
   // The indices are the mesh's own (the mesh outlives the scene, as the renderer's does): an
   // index buffer needs no padding and no change of frame, so Embree reads it in place.
   rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                              mesh.triangles.data(), 0, sizeof(glm::uvec3), mesh.triangles.size());
-  ThrowOnError(impl_->device, "buffer allocation");
-  // Embree sees the mesh in a canonical frame (centred, about 1 across), whatever its units:
-  // its traversal asserts on bounds it cannot represent (extents of 1e-25 or 1e19). Rays are
-  // mapped in and hit distances back out.
+  // Embree sees the mesh in a canonical frame (centred, about 1 across) unless its own units are
+  // already tame: its traversal asserts on bounds it cannot represent (extents of 1e-25 or
+  // 1e19). Rays are mapped in and hit distances back out.
   const Bounds3& bounds = mesh.Bounds();
   const float extent = glm::compMax(bounds.Extent());
-  impl_->centre = bounds.Center();
-  impl_->scale = extent > 0.0f && std::isfinite(extent) ? 1.0f / extent : 1.0f;
-  for (size_t i = 0; i < mesh.positions.size(); ++i) {
-    const glm::vec3 p = (mesh.positions[i] - impl_->centre) * impl_->scale;
-    vertices[3 * i] = p.x, vertices[3 * i + 1] = p.y, vertices[3 * i + 2] = p.z;
+  const float offset = glm::compMax(glm::abs(bounds.Center()));
+  const bool tame = extent >= kTameExtentMin && extent <= kTameExtentMax && offset <= 8 * extent;
+  // In its own frame the mesh's positions serve as the vertex buffer, when a spare element of
+  // capacity lets Embree's 16-byte loads read past the last vertex (the readers reserve it):
+  // 12 B per vertex saved, 100 MB on a 17M-triangle scan.
+  if (tame && mesh.positions.capacity() > mesh.positions.size()) {
+    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                               mesh.positions.data(), 0, sizeof(glm::vec3), mesh.positions.size());
+    ThrowOnError(impl_->device, "buffer allocation");
+    impl_->shares_positions = true;
+  } else {
+    auto* vertices = static_cast<float*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                3 * sizeof(float), mesh.positions.size()));
+    ThrowOnError(impl_->device, "buffer allocation");
+    if (!tame) {
+      impl_->centre = bounds.Center();
+      impl_->scale = extent > 0.0f && std::isfinite(extent) ? 1.0f / extent : 1.0f;
+    }
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+      const glm::vec3 p = (mesh.positions[i] - impl_->centre) * impl_->scale;
+      vertices[3 * i] = p.x, vertices[3 * i + 1] = p.y, vertices[3 * i + 2] = p.z;
+    }
   }
   rtcCommitGeometry(geometry);
   impl_->scene = rtcNewScene(impl_->device);
@@ -77,6 +94,8 @@ RayScene::RayScene(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
 }
 
 RayScene::~RayScene() = default;
+
+bool RayScene::SharesPositions() const { return impl_->shares_positions; }
 
 namespace {
 

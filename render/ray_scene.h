@@ -22,9 +22,11 @@ inline constexpr size_t kCompactSceneTriangles = 2'000'000;
 
 class RayScene {
  public:
-  // Builds the BVH over the mesh: its vertices copied into Embree's frame, its triangles read in
-  // place, so the mesh must outlive the scene and keep its triangles unchanged. Throws
-  // std::runtime_error when Embree fails.
+  // Builds the BVH over the mesh: its triangles read in place, its vertices too when the mesh's
+  // units are tame (extent 0.01..1e4, centre within 8 extents of the origin) and its positions
+  // have a spare element of capacity, else copied into a canonical frame. The mesh must outlive
+  // the scene and keep its positions and triangles unchanged. Throws std::runtime_error when
+  // Embree fails.
   explicit RayScene(const Mesh& mesh);
   ~RayScene();
   RayScene(const RayScene&) = delete;
@@ -39,6 +41,8 @@ class RayScene {
   void TraceCamera(const Camera& camera, float* tuv, uint32_t* prim) const;
   // Hit distances only (inf = miss), for the shadow map: width*height, row-major.
   void TraceDepth(const Camera& camera, std::vector<float>* depth) const;
+  // Whether Embree reads the mesh's positions in place (no copy of the vertices).
+  bool SharesPositions() const;
 
  private:
   struct Impl;

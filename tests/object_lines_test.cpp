@@ -55,14 +55,14 @@ TEST(ObjectLines, CubeFromACornerShowsNineEdgesAndHidesThree) {
   const EdgeTopology& topo = cube.Edges();
   int shown = 0, hidden = 0;
   for (const FeatureEdge& f : result.features) {
-    const MeshEdge& e = topo.edges[f.edge];
-    const glm::vec3 a = camera.Project(cube.positions[e.v0]),
-                    b = camera.Project(cube.positions[e.v1]);
+    const glm::uvec2 e = EdgeVertices(cube, topo.edges[f.edge]);
+    const glm::vec3 a = camera.Project(cube.positions[e.x]),
+                    b = camera.Project(cube.positions[e.y]);
     const float full = glm::length(glm::vec2(b) - glm::vec2(a));
     const float seen = visible.count(f.edge) ? visible.at(f.edge) : 0.0f;
     // Edges touching the far corner (-,-,-) are the hidden ones.
     const bool touches_far_corner =
-        cube.positions[e.v0] == glm::vec3(-0.5f) || cube.positions[e.v1] == glm::vec3(-0.5f);
+        cube.positions[e.x] == glm::vec3(-0.5f) || cube.positions[e.y] == glm::vec3(-0.5f);
     if (touches_far_corner) {
       EXPECT_LT(seen, 2.5f) << "hidden edge " << f.edge << " shows " << seen << " of " << full
                             << " px";

@@ -8,6 +8,7 @@
 #include "core/color.h"
 #include "render/mesh_io.h"
 #include "render/procedural.h"
+#include "render/ray_scene.h"
 #include "render/renderer.h"
 #include "tests/test_util.h"
 
@@ -117,6 +118,42 @@ TEST(Passes, SameShapeDrawsTheSameAcrossTheWorkingRange) {
       diff += std::abs(other.pixels[i] - reference.pixels[i]);
     EXPECT_LT(diff / other.pixels.size(), 0.01) << "scale " << s;
   }
+}
+
+// Embree reads a tame mesh's positions in place (no vertex copy) and sees the same surfaces as
+// through the canonical frame's copy; a mesh far from the origin or without spare capacity is
+// copied.
+TEST(Passes, SharedVertexBufferTracesAsTheCopy) {
+  Mesh shared = MakeDefaultScene();
+  shared.positions.reserve(shared.positions.size() + 1);
+  Mesh copied = shared;  // a copy's capacity is its size
+  copied.positions.shrink_to_fit();
+  ASSERT_EQ(copied.positions.capacity(), copied.positions.size());
+  const RayScene a(shared), b(copied);
+  EXPECT_TRUE(a.SharesPositions());
+  EXPECT_FALSE(b.SharesPositions());
+  Mesh far = shared;
+  for (glm::vec3& p : far.positions) p += glm::vec3(1e5f, 0.0f, 0.0f);
+  far.positions.reserve(far.positions.size() + 1);
+  EXPECT_FALSE(RayScene(far).SharesPositions());
+
+  View view;
+  view.width = view.height = 128;
+  const Camera camera = view.CameraFor(shared.Bounds());
+  std::vector<RayHit> ha, hb;
+  a.TraceCamera(camera, &ha);
+  b.TraceCamera(camera, &hb);
+  ASSERT_EQ(ha.size(), hb.size());
+  size_t hits = 0, same_prim = 0;
+  for (size_t i = 0; i < ha.size(); ++i) {
+    ASSERT_EQ(std::isinf(ha[i].t), std::isinf(hb[i].t)) << i;
+    if (std::isinf(ha[i].t)) continue;
+    ++hits;
+    same_prim += ha[i].prim == hb[i].prim;
+    EXPECT_NEAR(ha[i].t, hb[i].t, 1e-4f * ha[i].t) << i;
+  }
+  EXPECT_GT(hits, 1500u);
+  EXPECT_GE(double(same_prim), 0.999 * double(hits));  // a ray along a shared edge may differ
 }
 
 }  // namespace

@@ -68,8 +68,8 @@ TEST(Weld, PatchSeamsAreNotBorders) {
   size_t borders = 0;
   for (const FeatureEdge& e : features) {
     if (e.kind != LineKind::kBorder) continue;
-    const MeshEdge& edge = mesh.Edges().edges[e.edge];
-    const glm::vec3 mid = 0.5f * (mesh.positions[edge.v0] + mesh.positions[edge.v1]);
+    const glm::uvec2 edge = EdgeVertices(mesh, mesh.Edges().edges[e.edge]);
+    const glm::vec3 mid = 0.5f * (mesh.positions[edge.x] + mesh.positions[edge.y]);
     EXPECT_GT(std::max(std::abs(mid.x), std::abs(mid.y)), 0.99f) << mid.x << "," << mid.y;
     ++borders;
   }
@@ -228,6 +228,38 @@ TEST(CreaseNormals, TheSharedScansAreNearlyCreaseFree) {
     const Mesh mesh = LoadMesh(testing::SharedPath(name));
     EXPECT_LT(mesh.Creases(60.0f).crease_vertices(), mesh.positions.size() / 10);
   }
+}
+
+// The crease vertices by their definition, every pair of faces around every vertex compared.
+size_t BruteForceCreaseVertices(const Mesh& mesh, float crease_angle_deg) {
+  const std::vector<glm::vec3>& fn = mesh.FaceNormals();
+  const float cos_crease = std::cos(glm::radians(crease_angle_deg));
+  std::vector<std::vector<uint32_t>> faces(mesh.positions.size());
+  for (uint32_t f = 0; f < mesh.triangles.size(); ++f)
+    if (fn[f] != glm::vec3(0.0f))
+      for (int k = 0; k < 3; ++k) faces[mesh.triangles[f][k]].push_back(f);
+  size_t count = 0;
+  for (const std::vector<uint32_t>& around : faces) {
+    bool crease = false;
+    for (size_t i = 0; i < around.size() && !crease; ++i)
+      for (size_t j = i + 1; j < around.size() && !crease; ++j)
+        crease = glm::dot(fn[around[i]], fn[around[j]]) < cos_crease;
+    count += crease;
+  }
+  return count;
+}
+
+TEST(CreaseNormals, CreaseVerticesMatchTheirDefinitionByBruteForce) {
+  std::vector<std::pair<std::string, Mesh>> meshes = {{"default scene", MakeDefaultScene()},
+                                                      {"sphere", MakeSphere({}, 1.0f, 12, 24)}};
+  if (testing::SharedAvailable())
+    for (const char* name : {"models/igea.ply", "models/nefertiti.obj"})
+      meshes.emplace_back(name, LoadMesh(testing::SharedPath(name)));
+  for (const auto& [name, mesh] : meshes)
+    for (float angle : {5.0f, 20.0f, 40.0f, 60.0f, 120.0f}) {
+      const size_t expected = BruteForceCreaseVertices(mesh, angle);
+      EXPECT_EQ(CreaseNormals(mesh, angle).crease_vertices(), expected) << name << " at " << angle;
+    }
 }
 
 }  // namespace
