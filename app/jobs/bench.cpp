@@ -57,7 +57,8 @@ BenchResult RunBench(const BenchOptions& o) {
   r.subdivide_ms = clock.LapMs();
   r.triangles = mesh.triangles.size();
   if (o.subdivide > 0) {
-    mesh.positions.shrink_to_fit();
+    // SubdivideMidpoint reserves exactly, with the spare vertex that lets Embree read the
+    // positions in place; a shrink would take it away.
     mesh.triangles.shrink_to_fit();
     ResetPeakRss();
   }
