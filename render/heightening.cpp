@@ -39,7 +39,7 @@ void HeighteningSeeds(const Mesh& mesh, const GBuffer& g, const Camera& camera, 
   if (style.density <= 0 || !(spacing_world > 0)) return;
   const CameraFrame frame = camera.Frame();
   const float per_area = 1.0f / (spacing_world * spacing_world);
-  const float most_expected = mesh.MaxFaceArea() * per_area;
+  const std::vector<float>& area_bounds = mesh.FaceAreaBounds();
   tbb::enumerable_thread_specific<std::vector<StrokeSeed>> local;
   tbb::parallel_for(
       tbb::blocked_range<size_t>(0, mesh.triangles.size(), 4096),
@@ -49,9 +49,10 @@ void HeighteningSeeds(const Mesh& mesh, const GBuffer& g, const Camera& camera, 
           const uint32_t face = uint32_t(f);
           // Candidate k exists when k + 1 <= expected, or with the fractional remainder's
           // probability: a prefix of one fixed list, so a zoom keeps the earlier points. Where
-          // even the largest face would hold under one candidate, the first one's draw decides
-          // most faces before their area is needed.
-          if (most_expected < 1.0f && Unit(face, 0, kKeep, seed) >= most_expected) continue;
+          // even the largest face of its block would hold under one candidate, the first one's
+          // draw decides most faces before their area is needed.
+          const float most = area_bounds[f / Mesh::kAreaBlock] * per_area;
+          if (most < 1.0f && Unit(face, 0, kKeep, seed) >= most) continue;
           const float expected = mesh.FaceArea(f) * per_area;
           for (uint32_t k = 0; float(k) < expected; ++k) {
             if (float(k + 1) > expected && Unit(face, k, kKeep, seed) >= expected - float(k)) break;

@@ -1,7 +1,6 @@
 #include "render/mesh.h"
 
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <limits>
@@ -34,23 +33,17 @@ const std::vector<glm::vec3>& Mesh::FaceNormals() const {
   return derived_->face_normals;
 }
 
-float Mesh::FaceArea(size_t f) const {
-  const glm::uvec3& t = triangles[f];
-  return 0.5f *
-         glm::length(glm::cross(positions[t.y] - positions[t.x], positions[t.z] - positions[t.x]));
-}
-
-float Mesh::MaxFaceArea() const {
-  std::call_once(derived_->max_face_area_once, [this] {
-    derived_->max_face_area = tbb::parallel_reduce(
-        tbb::blocked_range<size_t>(0, triangles.size(), 16384), 0.0f,
-        [&](const tbb::blocked_range<size_t>& r, float m) {
-          for (size_t f = r.begin(); f < r.end(); ++f) m = std::max(m, FaceArea(f));
-          return m;
-        },
-        [](float a, float b) { return std::max(a, b); });
+const std::vector<float>& Mesh::FaceAreaBounds() const {
+  std::call_once(derived_->area_bounds_once, [this] {
+    const size_t blocks = (triangles.size() + kAreaBlock - 1) / kAreaBlock;
+    std::vector<float>& bounds = derived_->area_bounds;
+    bounds.assign(blocks, 0.0f);
+    tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
+      const size_t end = std::min(triangles.size(), (b + 1) * kAreaBlock);
+      for (size_t f = b * kAreaBlock; f < end; ++f) bounds[b] = std::max(bounds[b], FaceArea(f));
+    });
   });
-  return derived_->max_face_area;
+  return derived_->area_bounds;
 }
 
 const std::vector<glm::vec3>& Mesh::VertexNormals() const {

@@ -71,9 +71,15 @@ class Mesh {
   const std::vector<glm::vec3>& FaceNormals() const;
   // A triangle's area, world units squared (surface sampling: render/heightening.h), computed
   // when asked: a stored array was 4 B per triangle for a stage that needs few of them.
-  float FaceArea(size_t face) const;
-  // The largest triangle area (the sampler's bound: most faces need no area at all).
-  float MaxFaceArea() const;
+  float FaceArea(size_t face) const {
+    const glm::uvec3& t = triangles[face];
+    return 0.5f * glm::length(
+                      glm::cross(positions[t.y] - positions[t.x], positions[t.z] - positions[t.x]));
+  }
+  // The largest area in each block of kAreaBlock consecutive triangles (the sampler's bound:
+  // scans store neighbouring triangles together, so most faces need no area at all).
+  static constexpr size_t kAreaBlock = 256;
+  const std::vector<float>& FaceAreaBounds() const;
   // Area-weighted unit vertex normals, one per position.
   const std::vector<glm::vec3>& VertexNormals() const;
   const EdgeTopology& Edges() const;
@@ -86,11 +92,11 @@ class Mesh {
 
  private:
   struct Derived {
-    std::once_flag face_normals_once, max_face_area_once, vertex_normals_once, edges_once,
+    std::once_flag face_normals_once, area_bounds_once, vertex_normals_once, edges_once,
         bounds_once;
     Bounds3 bounds;
     std::vector<glm::vec3> face_normals, vertex_normals;
-    float max_face_area = 0;
+    std::vector<float> area_bounds;  // FaceAreaBounds
     EdgeTopology edges;
     std::mutex creases_mutex;
     std::shared_ptr<const CreaseNormals> creases;
