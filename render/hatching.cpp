@@ -48,6 +48,17 @@ HatchFrame HatchFrameFor(float angle_deg, const Camera& reference) {
   return f;
 }
 
+HatchGeometry MakeHatchGeometry(const HatchingStyle& style, const Camera& reference,
+                                const glm::vec3& origin, float pixel_world) {
+  HatchGeometry geo;
+  geo.layer = HatchFrameFor(style.angle_deg, reference);
+  geo.cross = HatchFrameFor(style.cross_angle_deg, reference);
+  geo.origin = origin;
+  geo.spacing_world = style.spacing_px * pixel_world;
+  geo.period_world = style.length_px * pixel_world / std::max(1.0f - style.gap, 0.1f);
+  return geo;
+}
+
 void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
                  const HatchGeometry& geo, const HatchingStyle& style, float scale, uint32_t seed,
                  Image* out) {

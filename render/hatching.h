@@ -43,6 +43,11 @@ struct HatchGeometry {
   float spacing_world = 0;  // hatch line spacing on a plane at the reference depth, world units
   float period_world = 0;   // stroke + gap along a line, world units
 };
+// The geometry of `style` in the frame of `reference`, about `origin`. pixel_world: the world size
+// of one pixel at lines.reference_height_px, at the depth where spacing is measured (the model's
+// centre, so the lines keep their place on the surface as the camera moves).
+HatchGeometry MakeHatchGeometry(const HatchingStyle& style, const Camera& reference,
+                                const glm::vec3& origin, float pixel_world);
 
 // out: H×W ink coverage 0..1 (hatching.opacity included); zero where the wash density is below
 // hatching.threshold or hatching.density is 0. wash: H×W wash density. scale: pixels per

@@ -93,17 +93,9 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
                    &passes.heightening_strokes, &passes.heightening);
     LayWhite(passes.heightening, style.heightening.color, &passes.shading);
     t.heightening_ms = clock.LapMs();
-    const Camera& frame_camera = reference ? *reference : camera;
-    HatchGeometry hatch;
-    hatch.layer = HatchFrameFor(style.hatching.angle_deg, frame_camera);
-    hatch.cross = HatchFrameFor(style.hatching.cross_angle_deg, frame_camera);
-    hatch.origin = bounds_.Center();
-    // Measured at the model's centre, as the heightening's seed spacing is, so the lines keep
-    // their place on the surface as the camera moves.
-    const float pixel_world = camera.PixelWorldSize(std::max(reference_depth, 1e-6f));
-    hatch.spacing_world = style.hatching.spacing_px * scale * pixel_world;
-    hatch.period_world =
-        style.hatching.length_px * scale * pixel_world / std::max(1.0f - style.hatching.gap, 0.1f);
+    const HatchGeometry hatch =
+        MakeHatchGeometry(style.hatching, reference ? *reference : camera, bounds_.Center(),
+                          scale * camera.PixelWorldSize(std::max(reference_depth, 1e-6f)));
     LayHatching(g, camera, passes.wash, hatch, style.hatching, scale, uint32_t(style.paper.seed),
                 &passes.hatching);
     t.hatching_ms = clock.LapMs();

@@ -72,16 +72,10 @@ HatchingStyle PlainLines(float angle_deg) {
 }
 
 Image Hatch(const Camera& camera, const Camera& reference, const HatchingStyle& style,
-            const Image& wash) {
-  const GBuffer g = PlaneGBuffer(camera);
-  HatchGeometry geo;
-  geo.layer = HatchFrameFor(style.angle_deg, reference);
-  geo.cross = HatchFrameFor(style.cross_angle_deg, reference);
-  const float pixel = 2.0f / kSize;
-  geo.spacing_world = style.spacing_px * pixel;
-  geo.period_world = style.length_px * pixel / std::max(1.0f - style.gap, 0.1f);
+            const Image& wash, uint32_t seed = 7u) {
+  const HatchGeometry geo = MakeHatchGeometry(style, reference, glm::vec3(0.0f), 2.0f / kSize);
   Image out;
-  LayHatching(g, camera, wash, geo, style, 1.0f, 7u, &out);
+  LayHatching(PlaneGBuffer(camera), camera, wash, geo, style, 1.0f, seed, &out);
   return out;
 }
 
@@ -236,14 +230,7 @@ TEST(Hatching, FixedToTheModelWhenTheCameraMoves) {
   EXPECT_GT(ink, 100.0);
   EXPECT_LT(diff, 2e-3);
   // Another seed is another hand.
-  const GBuffer g = PlaneGBuffer(reference);
-  HatchGeometry geo;
-  geo.layer = HatchFrameFor(style.angle_deg, reference);
-  geo.cross = HatchFrameFor(style.cross_angle_deg, reference);
-  geo.spacing_world = style.spacing_px * 2.0f / kSize;
-  geo.period_world = style.length_px * 2.0f / kSize / (1.0f - style.gap);
-  Image other;
-  LayHatching(g, reference, Uniform(1.0f), geo, style, 1.0f, 8u, &other);
+  const Image other = Hatch(reference, reference, style, Uniform(1.0f), 8u);
   double changed = 0;
   for (size_t i = 0; i < a.pixels.size(); ++i) changed += std::abs(a.pixels[i] - other.pixels[i]);
   EXPECT_GT(changed, 0.3 * ink);

@@ -79,8 +79,8 @@ BenchResult RunBench(const BenchOptions& o) {
   std::vector<double> frame, full, visibility;
   std::map<std::string, std::vector<double>> stages;
   std::vector<RayHit> hits;
-  renderer.Render(reference, to_light, style,
-                  &reference);  // warm-up: page in, build the shadow map once
+  // Warm-up: page in, build the shadow map once.
+  renderer.Render(reference, to_light, style, &reference);
   for (int k = 0; k < o.frames; ++k) {
     const float azimuth =
         o.frames > 1 ? -0.5f * o.orbit_deg + o.orbit_deg * k / (o.frames - 1) : 0.0f;

@@ -51,14 +51,9 @@ std::vector<std::pair<std::string, Image>> PassImages(const RenderPasses& passes
   // The media: wash density as the pigment on white (dark = dense), the white laid as white on
   // black.
   if (!passes.wash.pixels.empty()) {
-    Image wash = passes.wash;
-    for (float& v : wash.pixels) v = 1.0f - v;
-    images.emplace_back("wash.png", std::move(wash));
+    images.emplace_back("wash.png", LineTone(passes.wash));
     images.emplace_back("heightening.png", passes.heightening);
-    // The hatching as ink on white.
-    Image hatching = passes.hatching;
-    for (float& v : hatching.pixels) v = 1.0f - v;
-    images.emplace_back("hatching.png", std::move(hatching));
+    images.emplace_back("hatching.png", LineTone(passes.hatching));  // ink on white
   }
   if (!passes.paper.pixels.empty()) {
     // The bare sheet: the paper colour under its texture.
