@@ -304,6 +304,9 @@ TEST(MediaStyle, BadValuesNameTheKey) {
   ExpectBadStyle(R"({"heightening": {"density": 1.5}})", "heightening.density");
   ExpectBadStyle(R"({"heightening": {"medium": "oil"}})", "heightening.medium");
   ExpectBadStyle(R"({"wash": {"passes": 0}})", "wash.passes");
+  ExpectBadStyle(R"({"hatching": {"spacing_px": "wide"}})", "hatching.spacing_px");
+  ExpectBadStyle(R"({"hatching": {"opacity": 1e30}})", "hatching.opacity");
+  ExpectBadStyle(R"({"hatching": {"angel_deg": 3}})", "hatching.angel_deg");
   ExpectBadStyle(R"({"wash": {"color": [0.8, "brown", 0.5]}})", "wash.color");
   ExpectBadStyle(R"({"shading": {"model": "watercolour"}})", "shading.model");
   // A style built in code is checked against the same ranges.
