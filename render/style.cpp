@@ -161,14 +161,15 @@ bool Style::IsValid(std::string* why) const {
   Style copy = *this;
   for (const StyleKey& key : StyleKeys()) {
     if (key.IsScalar()) {
-      const double v = GetStyleScalar(copy, key);
-      if (!(v >= key.lo && v <= key.hi))
+      // Compared as floats, the values' type: 0.99 as a float lies just above the double 0.99.
+      const float v = float(GetStyleScalar(copy, key));
+      if (!(v >= float(key.lo) && v <= float(key.hi)))
         return fail(std::string(key.key) + " = " + ShortestDecimal(v) + " is outside " +
                     ShortestDecimal(key.lo) + "..." + ShortestDecimal(key.hi));
     } else if (key.kind == StyleKeyKind::kColor) {
       const glm::vec3 c = *std::get<glm::vec3*>(key.field(copy));
       for (int i = 0; i < 3; ++i)
-        if (!(c[i] >= key.lo && c[i] <= key.hi))
+        if (!(c[i] >= float(key.lo) && c[i] <= float(key.hi)))
           return fail(std::string(key.key) + " component " + std::to_string(i) + " = " +
                       ShortestDecimal(c[i]) + " is outside " + ShortestDecimal(key.lo) + "..." +
                       ShortestDecimal(key.hi));

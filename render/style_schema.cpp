@@ -460,17 +460,23 @@ void SetStyleScalar(Style* style, const StyleKey& key, double value, const std::
     **b = value != 0;
     return;
   }
+  if (auto* f = std::get_if<float*>(&field)) {
+    // Checked as the float it is stored as: the bounds are floats, and a bound like 0.1f is
+    // written "0.1", which as a double lies just below it.
+    const float v = float(value);
+    if (!std::isfinite(v) || v < float(key.lo) || v > float(key.hi))
+      fail("is " + ShortestDecimal(value) + ", outside [" + ShortestDecimal(float(key.lo)) + ", " +
+           ShortestDecimal(float(key.hi)) + "]");
+    **f = v;
+    return;
+  }
   if (value < key.lo || value > key.hi)
     fail("is " + ShortestDecimal(value) + ", outside [" + ShortestDecimal(key.lo) + ", " +
          ShortestDecimal(key.hi) + "]");
-  if (auto* f = std::get_if<float*>(&field)) {
-    **f = float(value);
-  } else if (auto* i = std::get_if<int*>(&field)) {
-    if (value != std::floor(value)) fail("must be an integer");
-    **i = int(value);
-  } else {
-    fail("is not a number key");
-  }
+  auto* i = std::get_if<int*>(&field);
+  if (!i) fail("is not a number key");
+  if (value != std::floor(value)) fail("must be an integer");
+  **i = int(value);
 }
 
 double ClampToStyleRange(const char* dotted_key, double value) {

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "render/style_schema.h"
 #include "tests/test_util.h"
 
 namespace campelo {
@@ -29,6 +30,23 @@ TEST(Style, DefaultsRoundTripThroughJson) {
     const json dumped = StyleToJson(a);
     const Style b = StyleFromJson(dumped, "roundtrip");
     EXPECT_EQ(StyleToJson(b), dumped) << preset;
+  }
+}
+
+// A matched or tuned style may sit on a range's end; written with the shortest decimal of the
+// float (0.1f as "0.1", a double just below 0.1f), it must read back.
+TEST(Style, EveryScalarKeyAtEitherEndOfItsRangeRoundTrips) {
+  for (const StyleKey& key : StyleKeys()) {
+    if (!key.IsScalar() || key.kind == StyleKeyKind::kBool) continue;
+    for (const double end : {key.lo, key.hi}) {
+      Style style = PresetStyle("campelo");
+      SetStyleScalar(&style, key, end, "test");
+      if (!style.IsValid(nullptr)) continue;  // a rule between keys (dark above light)
+      const json dumped = StyleToJson(style);
+      Style back;
+      ASSERT_NO_THROW(back = StyleFromJson(dumped, "roundtrip")) << key.key << " = " << end;
+      EXPECT_EQ(GetStyleScalar(back, key), GetStyleScalar(style, key)) << key.key;
+    }
   }
 }
 
