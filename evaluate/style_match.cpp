@@ -119,6 +119,7 @@ const std::vector<std::string>& DefaultMatchKeys() {
                                                 "heightening.length_px",
                                                 "heightening.width_px",
                                                 "heightening.highlight_lines",
+                                                "heightening.body",
                                                 "pen.ink",
                                                 "pen.width_scale",
                                                 "pen.taper",
