@@ -8,8 +8,9 @@ match's size and scored against the head crop with `campelo evaluate` (the "both
 Prints a Markdown table; --json writes everything. Usage:
   bench/match_heads.py CAMPELO SHARED [--meshes igea,nefertiti] [--budget 300] [--size 256]
                        [--heads name,...] [--json OUT] [--check]
---check: exit 1 unless every match lowers the distance by >= 40%, brings >= 80% of the
-statistics inside tolerance and scores above the start and the fitted style.
+--check: exit 1 unless every match lowers the distance by >= 40% and scores above the start and
+the fitted style, and every head brings >= 80% of the statistics inside tolerance with at least
+one of the meshes (the issue's "with Igea or Nefertiti as the mesh").
 """
 import argparse
 import json
@@ -118,11 +119,14 @@ def main():
                 if a.check:
                     if row["reduction"] < 0.40:
                         failures.append(f"{tag}: distance {row['reduction']:.0%} lower (< 40%)")
-                    if row["inside_matched"] < 0.80:
-                        failures.append(f"{tag}: {row['inside_matched']:.0%} inside (< 80%)")
                     if not scores["matched"] > max(scores["start"], scores["fit"]):
                         failures.append(f"{tag}: matched {scores['matched']:.2f} not above "
                                         f"start {scores['start']:.2f} and fit {scores['fit']:.2f}")
+    if a.check:
+        for h in heads:
+            best = max((r["inside_matched"] for r in rows if r["head"] == h["name"]), default=0)
+            if best < 0.80:
+                failures.append(f"{h['name']}: at best {best:.0%} inside (< 80%) with any mesh")
     print("| head | mesh | render | distance preset → matched | lower by | inside tolerance | "
           "score preset / fit / matched | renders | seconds |")
     print("|---|---|---|---|---|---|---|---|---|")
