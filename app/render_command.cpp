@@ -16,7 +16,7 @@ namespace campelo::cli {
 Action AddRenderCommand(CLI::App& app) {
   struct Flags {
     RenderJobOptions job;
-    std::string size = "1024x1024", eye, target, up, light, model_up = "+y", seed;
+    std::string size = "1024x1024", eye, target, up, light, model_up = "+y", seed, tile;
     float azimuth = 0, elevation = 0;
     bool quiet = false, json = false;
   };
@@ -49,6 +49,10 @@ Action AddRenderCommand(CLI::App& app) {
       "direction toward the light x,y,z in the camera frame (x right, y up, z to the viewer)");
   sub->add_option("--seed", f->seed,
                   "the sheet's random seed (paper.seed): another piece of paper");
+  sub->add_option("--tile", f->tile,
+                  "render in tiles of N pixels a side, streamed to the file (print-size sheets "
+                  "in bounded memory); 0: the whole sheet at once; default: tiles of 1024 above "
+                  "2048x2048");
   sub->add_option("--view", f->job.view_choice,
                   "default view when no --azimuth or --eye: auto (the front, unless another "
                   "azimuth shows clearly more of the object) or front")
@@ -72,6 +76,7 @@ Action AddRenderCommand(CLI::App& app) {
     job.view.up = ParseOptionalVec3("--up", f->up);
     job.light_direction = ParseOptionalVec3("--light", f->light);
     if (!f->seed.empty()) job.seed = int(ParseInteger("--seed", f->seed, 0, 1000000));
+    if (!f->tile.empty()) job.tile_px = int(ParseInteger("--tile", f->tile, 0, 16384));
     job.view.model_up = ParseModelUp(f->model_up);
     const RenderJobSummary s = RunRenderJob(job);
     const StageTimings& t = s.timings;
@@ -97,6 +102,11 @@ Action AddRenderCommand(CLI::App& app) {
           {"stage_ms", stages},
           {"visible_line_segments", s.visible_segments},
           {"heightening_strokes", s.heightening_strokes},
+          {"tiles", s.tile_px ? nlohmann::json({{"tile_px", s.tile_px},
+                                                {"columns", s.tiles_x},
+                                                {"rows", s.tiles_y},
+                                                {"margin_px", s.margin_px}})
+                              : nlohmann::json(nullptr)},
           {"auto_azimuth_deg",
            s.auto_azimuth_deg ? nlohmann::json(*s.auto_azimuth_deg) : nlohmann::json(nullptr)},
           {"written", s.written}};
@@ -107,6 +117,9 @@ Action AddRenderCommand(CLI::App& app) {
                 job.view.width, job.view.height);
     std::printf("  load %.1f ms, BVH + adjacency %.1f ms, frame %.1f ms\n", s.load_ms, s.bvh_ms,
                 t.total_ms);
+    if (s.tile_px)
+      std::printf("  in %d x %d tiles of %d px, each with a %d px margin (stages summed)\n",
+                  s.tiles_x, s.tiles_y, s.tile_px, s.margin_px);
     std::printf(
         "  stages: gbuffer %.1f, shadow map %.1f, pcf %.1f, shading %.1f, heightening %.1f, "
         "hatching %.1f, object lines %.1f, image lines %.1f, composite %.1f ms\n",

@@ -59,7 +59,7 @@ TextureResponse MeasureTextureResponse() {
     p.edge_darkening = p.foxing = 0;
     constexpr int kSize = 512;
     Image factors;
-    MakePaperTexture(p, 1.0f, kSize, kSize, &factors);
+    MakePaperTexture(p, 1.0f, kSize, kSize, {}, &factors);
     cv::Mat y(kSize, kSize, CV_32FC1);
     for (int i = 0; i < kSize * kSize; ++i)
       y.at<float>(i / kSize, i % kSize) = factors.pixels[3 * i];

@@ -18,6 +18,19 @@ bool IsImageExtension(const std::string& ext) {
          ext == ".exr";
 }
 
+namespace {
+
+// Quantises explicitly (rounding, clamping) rather than rely on the library's conversion.
+void Quantise(const float* pixels, size_t n, std::vector<unsigned char>* bytes) {
+  bytes->resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const float v = std::isfinite(pixels[i]) ? pixels[i] : 0.0f;
+    (*bytes)[i] = static_cast<unsigned char>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+  }
+}
+
+}  // namespace
+
 void WriteImage(const Image& image, const std::string& path) {
   const std::string ext = LowerExtension(path);
   if (!IsImageExtension(ext)) {
@@ -35,15 +48,46 @@ void WriteImage(const Image& image, const std::string& path) {
     if (is_float) {
       ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
     } else {
-      // Quantise explicitly (rounding, clamping) rather than rely on the library's conversion.
-      std::vector<unsigned char> bytes(image.pixels.size());
-      for (size_t i = 0; i < bytes.size(); ++i) {
-        const float v = std::isfinite(image.pixels[i]) ? image.pixels[i] : 0.0f;
-        bytes[i] = static_cast<unsigned char>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
-      }
+      std::vector<unsigned char> bytes;
+      Quantise(image.pixels.data(), image.pixels.size(), &bytes);
       ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
     }
     if (!ok || !out->close()) throw FileError(path, "write failed: " + out->geterror());
+  });
+}
+
+void WriteImageInBands(const std::string& path, int width, int height, int channels,
+                       const std::function<int(int y0, Image* band)>& next_band) {
+  const std::string ext = LowerExtension(path);
+  if (!IsImageExtension(ext)) {
+    throw FileError(path, "unsupported image format '" + ext + "' (use .png, .jpg, .tif or .exr)");
+  }
+  WriteAtomically(path, [&](const std::string& temp) {
+    auto out = OIIO::ImageOutput::create(temp);
+    if (!out) throw FileError(path, "OpenImageIO cannot write this format: " + OIIO::geterror());
+    const bool is_float = ext == ".exr";
+    OIIO::ImageSpec spec(width, height, channels,
+                         is_float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
+    if (!out->open(temp, spec))
+      throw FileError(path, "cannot open for writing: " + out->geterror());
+    Image band;
+    std::vector<unsigned char> bytes;
+    for (int y0 = 0; y0 < height;) {
+      const int rows = next_band(y0, &band);
+      if (rows <= 0 || y0 + rows > height || band.width != width || band.channels != channels ||
+          band.pixels.size() < size_t(rows) * width * channels)
+        throw std::logic_error("WriteImageInBands: a band that does not fit the image");
+      bool ok;
+      if (is_float) {
+        ok = out->write_scanlines(y0, y0 + rows, 0, OIIO::TypeDesc::FLOAT, band.pixels.data());
+      } else {
+        Quantise(band.pixels.data(), size_t(rows) * width * channels, &bytes);
+        ok = out->write_scanlines(y0, y0 + rows, 0, OIIO::TypeDesc::UINT8, bytes.data());
+      }
+      if (!ok) throw FileError(path, "write failed: " + out->geterror());
+      y0 += rows;
+    }
+    if (!out->close()) throw FileError(path, "write failed: " + out->geterror());
   });
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <glm/glm.hpp>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,12 @@ bool IsImageExtension(const std::string& ext);
 // Writes through OpenImageIO (format from the extension: png, jpg, tif, exr), atomically.
 // 8-bit formats are quantised from [0, 1]; EXR keeps float values. Throws InputError.
 void WriteImage(const Image& image, const std::string& path);
+// The same for an image made a band of rows at a time (a tiled sheet too large to hold whole):
+// next_band(y0, band) fills `band` (width wide, any channel count equal to `channels`) with the
+// rows from y0 on, and returns their count (> 0); it is called until height rows are written.
+// The file appears only when complete.
+void WriteImageInBands(const std::string& path, int width, int height, int channels,
+                       const std::function<int(int y0, Image* band)>& next_band);
 Image ReadImage(const std::string& path);
 
 // Separable Gaussian blur of every channel, edges clamped. scratch: reused between calls.

@@ -12,8 +12,10 @@ CameraFrame Camera::Frame() const {
   c.right = Right();
   c.up = TrueUp();
   c.ortho = IsOrtho();
-  c.width = float(width);
-  c.height = float(height);
+  c.width = float(SheetWidth());
+  c.height = float(SheetHeight());
+  c.window_x = float(window_x);
+  c.window_y = float(window_y);
   const float aspect = c.width / c.height;
   // Half the view height: at unit depth (perspective) or in world units (ortho).
   const float half = c.ortho ? 0.5f * ortho_height : std::tan(glm::radians(fov_deg) * 0.5f);
@@ -25,6 +27,14 @@ CameraFrame Camera::Frame() const {
   c.proj_y = 1.0f / half;
   c.pixel_size_per_depth = 2.0f * half / c.height;
   c.ortho_pixel_size = 2.0f * half / c.height;
+  return c;
+}
+
+Camera Camera::Window(int x, int y, int w, int h) const {
+  Camera c = *this;
+  c.sheet_width = SheetWidth(), c.sheet_height = SheetHeight();
+  c.window_x = window_x + x, c.window_y = window_y + y;
+  c.width = w, c.height = h;
   return c;
 }
 

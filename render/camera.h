@@ -26,11 +26,14 @@ struct CameraFrame {
                           // d00 + px * dx + py * dy
   bool ortho = false;
   float proj_x = 1, proj_y = 1;  // camera-space x, y (over depth when perspective) → pixel scale
-  float width = 1, height = 1;
+  float width = 1, height = 1;   // the whole sheet's
+  float window_x = 0, window_y = 0;  // the window's corner on the sheet (Camera::window_x, _y)
   float pixel_size_per_depth = 0, ortho_pixel_size = 0;
 
   Ray PrimaryRay(float px, float py) const {
-    const glm::vec3 v = d00 + px * dx + py * dy;
+    // px + window_x is exact for the sheet's half-pixel centres, so a window's rays are the
+    // sheet's, bit for bit.
+    const glm::vec3 v = d00 + (px + window_x) * dx + (py + window_y) * dy;
     if (ortho) return {eye + v, forward};
     return {eye, v * (1.0f / std::sqrt(glm::dot(v, v)))};
   }
@@ -38,7 +41,8 @@ struct CameraFrame {
     const glm::vec3 d = world - eye;
     const float x = glm::dot(d, right), y = glm::dot(d, up), z = glm::dot(d, forward);
     const float s = ortho ? 1.0f : 1.0f / z;
-    return {(x * s * proj_x + 1.0f) * 0.5f * width, (1.0f - y * s * proj_y) * 0.5f * height, z};
+    return {(x * s * proj_x + 1.0f) * 0.5f * width - window_x,
+            (1.0f - y * s * proj_y) * 0.5f * height - window_y, z};
   }
   float PixelWorldSize(float depth) const {
     return ortho ? ortho_pixel_size : depth * pixel_size_per_depth;
@@ -51,10 +55,19 @@ struct Camera {
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   float fov_deg = 30.0f;      // vertical field of view (perspective)
   float ortho_height = 0.0f;  // > 0: orthographic with this view height in world units
-  int width = 1024;
+  int width = 1024;  // the image's pixels (a window's, when it is a window of a sheet)
   int height = 1024;
+  // A window of a larger sheet (a tile): the sheet's size, and where the window's top-left
+  // pixel lies on it. 0 × 0: the image is the whole sheet. Rays, projections and the pixel size
+  // are the sheet's; pixel coordinates are the window's.
+  int sheet_width = 0, sheet_height = 0;
+  int window_x = 0, window_y = 0;
 
   bool IsOrtho() const { return ortho_height > 0.0f; }
+  int SheetWidth() const { return sheet_width > 0 ? sheet_width : width; }
+  int SheetHeight() const { return sheet_height > 0 ? sheet_height : height; }
+  // The window [x, x + w) × [y, y + h) of this camera's whole sheet.
+  Camera Window(int x, int y, int w, int h) const;
   glm::vec3 Forward() const { return glm::normalize(target - eye); }
   glm::vec3 Right() const { return glm::normalize(glm::cross(Forward(), up)); }
   glm::vec3 TrueUp() const { return glm::cross(Right(), Forward()); }

@@ -94,7 +94,7 @@ void TraceHeighteningStrokes(const std::vector<StrokeSeed>& seeds, const GBuffer
   const glm::vec2 hand(std::cos(hand_angle), -std::sin(hand_angle));  // image y points down
   // The light's gradient that counts as a form (below it the hand's angle takes over): N·L
   // changing by 2 over a quarter of the image height.
-  const float strong = 8.0f / float(g.height);
+  const float strong = 8.0f / float(camera.SheetHeight());
   // The field at a pixel: false off the figure.
   auto field = [&](int x, int y, glm::vec2* dir, glm::vec3* normal) {
     if (x < 1 || y < 1 || x >= g.width - 1 || y >= g.height - 1) return false;
@@ -220,7 +220,9 @@ void LayHeightening(const Mesh& mesh, const GBuffer& g, const Camera& camera, co
       // The body gathers on the very top of the light, where the white is laid thickest.
       float c = std::max({coverage->pixels[i], buf->ridges.pixels[i], hs.body * s * s * s});
       // Chalk catches on the tooth's ridges and skips its valleys.
-      if (chalk) c *= Smoothstep(-0.45f, 0.35f, PaperTooth(float(x), float(y), grain_inv, seed));
+      if (chalk)
+        c *= Smoothstep(-0.45f, 0.35f, PaperTooth(float(x + camera.window_x),
+                                                  float(y + camera.window_y), grain_inv, seed));
       coverage->pixels[i] = c;
     }
   });

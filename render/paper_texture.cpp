@@ -20,7 +20,8 @@ bool HasPaperTexture(const PaperStyle& p) {
   return p.grain > 0 || p.mottle > 0 || p.edge_darkening > 0 || p.foxing > 0;
 }
 
-void MakePaperTexture(const PaperStyle& p, float scale, int width, int height, Image* out) {
+void MakePaperTexture(const PaperStyle& p, float scale, int width, int height,
+                      const SheetWindow& window, Image* out) {
   if (!HasPaperTexture(p)) {
     *out = Image();
     return;
@@ -35,8 +36,11 @@ void MakePaperTexture(const PaperStyle& p, float scale, int width, int height, I
   const float cell = 48.0f * scale;
   const float mean_spot_area = float(M_PI) * 30.0f * scale * scale;  // E[r²] for r in 2..9
   const float spot_probability = std::min(1.0f, p.foxing * cell * cell / mean_spot_area);
-  tbb::parallel_for(0, height, [&](int y) {
-    for (int x = 0; x < width; ++x) {
+  const int sheet_w = window.sheet_width > 0 ? window.sheet_width : width;
+  const int sheet_h = window.sheet_height > 0 ? window.sheet_height : height;
+  tbb::parallel_for(0, height, [&](int row) {
+    for (int column = 0; column < width; ++column) {
+      const int x = column + window.x, y = row + window.y;  // on the sheet
       float f = 1.0f;
       if (p.grain > 0) {
         // Two octaves: fibres along x, and a finer tooth.
@@ -50,7 +54,7 @@ void MakePaperTexture(const PaperStyle& p, float scale, int width, int height, I
         f *= 1.0f + p.mottle * n;
       }
       if (p.edge_darkening > 0) {
-        const float du = (x + 0.5f) / width - 0.5f, dv = (y + 0.5f) / height - 0.5f;
+        const float du = (x + 0.5f) / sheet_w - 0.5f, dv = (y + 0.5f) / sheet_h - 0.5f;
         const float r = std::sqrt(du * du + dv * dv) / 0.7071f;  // 1 at the corners
         f *= 1.0f - p.edge_darkening * Smoothstep(0.45f, 1.0f, r);
       }
@@ -67,7 +71,7 @@ void MakePaperTexture(const PaperStyle& p, float scale, int width, int height, I
             fox = std::max(fox, 1.0f - Smoothstep(0.5f, 1.0f, d));
           }
       }
-      float* dst = &out->pixels[(size_t(y) * width + x) * 3];
+      float* dst = &out->pixels[(size_t(row) * width + column) * 3];
       for (int c = 0; c < 3; ++c) dst[c] = f * (1.0f + fox * (kFoxing[c] - 1.0f));
     }
   });

@@ -22,11 +22,20 @@ inline float PaperTooth(float x, float y, float grain_inv, uint32_t seed) {
          0.35f * ValueNoise(x * grain_inv * 2.0f + 17.0f, y * grain_inv * 2.0f, seed);
 }
 
+// Where an image lies on the sheet: its top-left pixel's sheet coordinates and the sheet's size
+// (a tile of a large render). The default, 0 × 0, is an image that is the whole sheet.
+struct SheetWindow {
+  int x = 0, y = 0, sheet_width = 0, sheet_height = 0;
+  bool operator==(const SheetWindow&) const = default;
+};
+
 // False when every texture term is off (the texture would be all ones).
 bool HasPaperTexture(const PaperStyle& paper);
 
 // out: width × height × 3 factors, or empty when !HasPaperTexture. scale: image height over the
 // reference height.
-void MakePaperTexture(const PaperStyle& paper, float scale, int width, int height, Image* out);
+// window: where the image lies on the sheet (the texture is the sheet's, cut to the window).
+void MakePaperTexture(const PaperStyle& paper, float scale, int width, int height,
+                      const SheetWindow& window, Image* out);
 
 }  // namespace campelo

@@ -36,14 +36,16 @@ Renderer::Renderer(const Mesh& mesh)
 const ShadowMap& Renderer::ShadowMapFor(const glm::vec3& to_light, const Camera& camera,
                                         const ShadowStyle& style, double* ms) {
   StageClock clock;
-  if (!shadow_valid_ || !shadow_map_ || to_light != shadow_light_ || camera.width != shadow_w_ ||
-      camera.height != shadow_h_ || style.map_scale != shadow_scale_) {
+  // Made for the whole sheet: every window of it shares one map.
+  const int sheet_w = camera.SheetWidth(), sheet_h = camera.SheetHeight();
+  if (!shadow_valid_ || !shadow_map_ || to_light != shadow_light_ || sheet_w != shadow_w_ ||
+      sheet_h != shadow_h_ || style.map_scale != shadow_scale_) {
     if (!shadow_map_) shadow_map_.emplace();
-    BuildShadowMap(scene_, bounds_, to_light, camera.width, camera.height, style, &*shadow_map_);
+    BuildShadowMap(scene_, bounds_, to_light, sheet_w, sheet_h, style, &*shadow_map_);
     shadow_valid_ = true;
     shadow_light_ = to_light;
-    shadow_w_ = camera.width;
-    shadow_h_ = camera.height;
+    shadow_w_ = sheet_w;
+    shadow_h_ = sheet_h;
     shadow_scale_ = style.map_scale;
   }
   *ms = clock.LapMs();
@@ -57,6 +59,10 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
   t = StageTimings{};
   StageClock total, clock;
   const int w = camera.width, h = camera.height;
+  // Sizes in the style are given at lines.reference_height_px of the whole sheet; a window of
+  // it draws at the sheet's scale, with its textures at the sheet's coordinates.
+  const int sheet_h = camera.SheetHeight();
+  const SheetWindow window{camera.window_x, camera.window_y, camera.SheetWidth(), sheet_h};
 
   RenderGBuffer(scene_, mesh_, camera, style.shading.smooth_angle_deg, &passes.gbuffer);
   const GBuffer& g = passes.gbuffer;
@@ -72,15 +78,15 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
     passes.shadow.Reset(w, h, 1, 0.0f);
   }
 
-  const float scale = float(h) / style.lines.reference_height_px;
+  const float scale = float(sheet_h) / style.lines.reference_height_px;
   if (style.shading.model == ShadingModel::kMedia) {
     SoftenShadow(g, style.wash.shadow_soften_px * scale, passes.shadow, &soft_shadow_, &blurred_,
                  &scratch_);
     const ToneTable table(style);
     ToneImage(g, to_light, soft_shadow_, table, &passes.wash, &passes.heightening_share, &light_);
-    const WashTextureKey key(style, scale, w, h);
+    const WashTextureKey key(style, scale, w, h, window);
     if (!wash_texture_key_ || !(*wash_texture_key_ == key)) {
-      MakeWashTexture(style, scale, w, h, &wash_texture_);
+      MakeWashTexture(style, scale, w, h, window, &wash_texture_);
       wash_texture_key_ = key;
     }
     LayCavityWash(g, camera, style, scale, &passes.wash, &blurred_, &scratch_);
@@ -114,9 +120,9 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
   if (style.lines.enabled) {
     feature_finder_.Find(camera, style.lines, &features_);
     passes.visible_lines = VisibleSegments(mesh_, features_, camera, g, style.lines);
-    const int step = std::max(1, int(std::lround(float(h) / style.lines.reference_height_px)));
+    const int step = std::max(1, int(std::lround(scale)));
     if (!style.pen.enabled) {
-      RasterizeLines(passes.visible_lines, w, h, ScaledLineWidth(style.lines, h),
+      RasterizeLines(passes.visible_lines, w, h, ScaledLineWidth(style.lines, sheet_h),
                      &passes.geometry_coverage);
       t.object_lines_ms = clock.LapMs();
       NormalDepthLines(g, camera, glm::length(bounds_.Extent()), style.lines, step,
@@ -167,9 +173,10 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
   // The sheet's texture depends only on the paper keys and the size (the scale follows from
   // the height and lines.reference_height_px): kept between frames.
   if (!paper_style_ || !(*paper_style_ == style.paper) || paper_width_ != w || paper_height_ != h ||
-      paper_scale_ != scale) {
-    MakePaperTexture(style.paper, scale, w, h, &passes.paper);
+      paper_scale_ != scale || !(paper_window_ == window)) {
+    MakePaperTexture(style.paper, scale, w, h, window, &passes.paper);
     paper_style_ = style.paper, paper_width_ = w, paper_height_ = h, paper_scale_ = scale;
+    paper_window_ = window;
   }
   DarkenByLines(passes.shading, passes.lines, passes.paper, style.lines, &passes.final_image);
   t.composite_ms = clock.LapMs();

@@ -98,6 +98,7 @@ class Renderer {
   std::optional<PaperStyle> paper_style_;
   int paper_width_ = 0, paper_height_ = 0;
   float paper_scale_ = 0;
+  SheetWindow paper_window_;
 };
 
 // One frame from nothing (the library's entry point): builds the BVH, renders, returns the

@@ -15,8 +15,13 @@ void BuildShadowMap(const RayScene& scene, const Bounds3& bounds, const glm::vec
   const glm::vec3 center = bounds.Center();
   const float radius = std::max(bounds.Radius(), 1e-6f) * 1.01f;
   Camera& view = map.light_view;
-  view.width = std::max(1, int(std::lround(viewport_width * style.map_scale)));
-  view.height = std::max(1, int(std::lround(viewport_height * style.map_scale)));
+  // At most kMaxShadowMapSide texels a side: a print-size sheet at map_scale 2 would otherwise
+  // take a 16384² map (1 GiB); PCF's radius then covers more of the sheet's pixels.
+  const float map_scale =
+      std::min(style.map_scale,
+               float(kMaxShadowMapSide) / float(std::max({viewport_width, viewport_height, 1})));
+  view.width = std::max(1, int(std::lround(viewport_width * map_scale)));
+  view.height = std::max(1, int(std::lround(viewport_height * map_scale)));
   const float aspect = float(view.width) / float(view.height);
   view.ortho_height = 2.0f * radius * std::max(1.0f, 1.0f / aspect);
   view.target = center;

@@ -20,7 +20,10 @@ struct ShadowMap {
   glm::vec3 to_light{0.0f};  // unit world direction toward the light
 };
 
-// bounds: the scene's bounds (the map covers its bounding sphere). width/height: viewport pixels.
+inline constexpr int kMaxShadowMapSide = 8192;
+
+// bounds: the scene's bounds (the map covers its bounding sphere). width/height: viewport pixels
+// (the whole sheet's); the map is style.map_scale times that, at most kMaxShadowMapSide a side.
 // Rebuilds `map` in place (its depth buffer is reused).
 void BuildShadowMap(const RayScene& scene, const Bounds3& bounds, const glm::vec3& to_light,
                     int viewport_width, int viewport_height, const ShadowStyle& style,

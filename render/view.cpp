@@ -17,7 +17,7 @@ bool Finite(const glm::vec3& v) {
 
 }  // namespace
 
-bool View::IsValid(std::string* why) const {
+bool View::IsValid(std::string* why, long long held_pixels) const {
   auto fail = [&](const std::string& s) {
     if (why) *why = s;
     return false;
@@ -25,10 +25,11 @@ bool View::IsValid(std::string* why) const {
   if (width < 8 || height < 8 || width > 16384 || height > 16384)
     return fail("view.size " + std::to_string(width) + "x" + std::to_string(height) +
                 " must be between 8x8 and 16384x16384");
-  const double mpx = double(width) * double(height) / 1e6;
+  const double mpx = double(held_pixels > 0 ? held_pixels : (long long)width * height) / 1e6;
   if (mpx > CurrentLimits().max_render_mpx)
-    return fail("view.size " + std::to_string(width) + "x" + std::to_string(height) + " is " +
-                FormatFixed(mpx, 1) + " Mpx, more than the render limit of " +
+    return fail("view.size " + std::to_string(width) + "x" + std::to_string(height) +
+                (held_pixels > 0 ? " in tiles holds " : " is ") + FormatFixed(mpx, 1) +
+                " Mpx, more than the render limit of " +
                 FormatFixed(CurrentLimits().max_render_mpx, 1) +
                 " Mpx (about 180 bytes a pixel; raise it with --max-render-mpx)");
   if (!(fov_deg > 0.5f && fov_deg < 170.0f))

@@ -23,7 +23,9 @@ struct View {
   glm::vec3 model_up{0.0f, 1.0f, 0.0f};             // the model's up axis for framing
   float default_elevation_deg = 0.0f;               // when elevation_deg is not given
 
-  bool IsValid(std::string* why) const;
+  // held_pixels: the pixels rendered at once, checked against the render limit
+  // (CurrentLimits().max_render_mpx); 0: the whole view (a tiled render holds one window).
+  bool IsValid(std::string* why, long long held_pixels = 0) const;
   // The camera, framed on `bounds`. Throws InputError when up is parallel to the view.
   Camera CameraFor(const Bounds3& bounds) const;
   // The frame of the style's light: the auto-framed view at azimuth 0 and elevation 0 (looking

@@ -26,23 +26,26 @@ void SoftenShadow(const GBuffer& g, float sigma_px, const Image& shadow, Image* 
   });
 }
 
-WashTextureKey::WashTextureKey(const Style& style, float s, int w, int h)
+WashTextureKey::WashTextureKey(const Style& style, float s, int w, int h, const SheetWindow& win)
     : pigment_variation(style.wash.pigment_variation),
       granulation(style.wash.granulation),
       grain_scale_px(style.paper.grain_scale_px),
       scale(s),
       seed(style.paper.seed),
       width(w),
-      height(h) {}
+      height(h),
+      window(win) {}
 
-void MakeWashTexture(const Style& style, float scale, int width, int height, Image* out) {
+void MakeWashTexture(const Style& style, float scale, int width, int height,
+                     const SheetWindow& window, Image* out) {
   const WashStyle& w = style.wash;
   const float variation_inv = 1.0f / std::max(60.0f * scale, 1e-3f);
   const float grain_inv = 1.0f / std::max(style.paper.grain_scale_px * scale, 1e-3f);
   const uint32_t seed = uint32_t(style.paper.seed);
   out->Resize(width, height, 1);
-  tbb::parallel_for(0, height, [&](int y) {
-    for (int x = 0; x < width; ++x) {
+  tbb::parallel_for(0, height, [&](int row) {
+    for (int column = 0; column < width; ++column) {
+      const float x = float(column + window.x), y = float(row + window.y);  // on the sheet
       float f = 1.0f;
       if (w.pigment_variation > 0) {
         const float n = 0.7f * ValueNoise(x * variation_inv, y * variation_inv, seed + 811) +
@@ -51,8 +54,8 @@ void MakeWashTexture(const Style& style, float scale, int width, int height, Ima
       }
       // More pigment in the tooth's valleys (where the sheet's texture is darker).
       if (w.granulation > 0)
-        f *= 1.0f - w.granulation * PaperTooth(float(x), float(y), grain_inv, seed);
-      out->pixels[size_t(y) * width + x] = f;
+        f *= 1.0f - w.granulation * PaperTooth(x, y, grain_inv, seed);
+      out->pixels[size_t(row) * width + column] = f;
     }
   });
 }
@@ -75,14 +78,17 @@ void LayCavityWash(const GBuffer& g, const Camera& camera, const Style& style, f
   // the frame.
   const int W = g.width, H = g.height;
   const int f = std::clamp(int(sigma / 2.0f), 1, 8);
-  const int w_low = (W + f - 1) / f, h_low = (H + f - 1) / f;
+  // The blocks lie on the sheet's grid of f × f, so a window of the sheet (a tile) takes the
+  // sheet's blocks: (sx, sy) is the window's offset within its first block.
+  const int sx = camera.window_x % f, sy = camera.window_y % f;
+  const int w_low = (W + sx + f - 1) / f, h_low = (H + sy + f - 1) / f;
   a->Resize(w_low, h_low, 3);
   tbb::parallel_for(0, h_low, [&](int by) {
     for (int bx = 0; bx < w_low; ++bx) {
       float sum[3] = {0, 0, 0};
       int count = 0;
-      for (int y = by * f; y < std::min(H, by * f + f); ++y)
-        for (int x = bx * f; x < std::min(W, bx * f + f); ++x, ++count) {
+      for (int y = std::max(0, by * f - sy); y < std::min(H, by * f + f - sy); ++y)
+        for (int x = std::max(0, bx * f - sx); x < std::min(W, bx * f + f - sx); ++x, ++count) {
           const size_t i = g.Index(x, y);
           if (g.prim[i] == kNoFace) continue;
           const float d = g.depth[i], jump = 1.5f * width_at(d);
@@ -107,7 +113,7 @@ void LayCavityWash(const GBuffer& g, const Camera& camera, const Style& style, f
       const size_t i = g.Index(x, y);
       if (g.prim[i] == kNoFace) continue;
       // The blurred means here: bilinear between the block centres.
-      const float u = (x + 0.5f) / f - 0.5f, v = (y + 0.5f) / f - 0.5f;
+      const float u = (x + sx + 0.5f) / f - 0.5f, v = (y + sy + 0.5f) / f - 0.5f;
       const float blurred[3] = {a->Bilinear(u, v, 0), a->Bilinear(u, v, 1), a->Bilinear(u, v, 2)};
       const float cover = std::max(blurred[1], 1e-3f);
       const float behind = g.depth[i] - blurred[0] / cover;

@@ -9,6 +9,7 @@
 
 #include "core/image.h"
 #include "render/gbuffer.h"
+#include "render/paper_texture.h"
 #include "render/style.h"
 
 namespace campelo {
@@ -23,14 +24,16 @@ void SoftenShadow(const GBuffer& gbuffer, float sigma_px, const Image& shadow, I
 // × (1 − granulation × the paper's tooth). Fixed to the sheet (as the paper's texture is),
 // seeded by paper.seed, and a function of the style and size only, so frames keep it.
 // scale: image height over lines.reference_height_px.
-void MakeWashTexture(const Style& style, float scale, int width, int height, Image* out);
+void MakeWashTexture(const Style& style, float scale, int width, int height,
+                     const SheetWindow& window, Image* out);
 
 // What MakeWashTexture reads: frames keep the texture while it is equal (the wash's depth or
 // colour, tuned live, do not rebuild it).
 struct WashTextureKey {
   float pigment_variation = 0, granulation = 0, grain_scale_px = 0, scale = 0;
   int seed = 0, width = 0, height = 0;
-  WashTextureKey(const Style& style, float scale, int width, int height);
+  SheetWindow window;
+  WashTextureKey(const Style& style, float scale, int width, int height, const SheetWindow& window);
   bool operator==(const WashTextureKey&) const = default;
 };
 

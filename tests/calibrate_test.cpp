@@ -385,7 +385,7 @@ TEST(MediaCalibration, KnownWashToothAndStrokes) {
   PaperStyle fitted = base.paper;
   fitted.grain = m.grain, fitted.mottle = 0;
   Image factors;
-  MakePaperTexture(fitted, 1.0f, 400, 400, &factors);
+  MakePaperTexture(fitted, 1.0f, 400, 400, {}, &factors);
   cv::Mat y(400, 400, CV_32FC1), low;
   for (int i = 0; i < 400 * 400; ++i) y.at<float>(i / 400, i % 400) = factors.pixels[3 * i];
   cv::GaussianBlur(y, low, cv::Size(0, 0), 8.0);

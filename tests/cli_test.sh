@@ -58,7 +58,17 @@ check "style keys lists the sheet" grep -q 'paper.mottle' "$tmp/keys.md"
 check "another seed, another sheet" bash -c "! cmp -s '$tmp/seed7.png' '$tmp/seed8.png'"
 expect_error "unknown flag" "campelo: error:" "$tmp/never.png" -- render --bogus -o "$tmp/never.png"
 expect_error "no subcommand" "A subcommand is required" "$tmp/never.png" --
-expect_error "render over the pixel limit" "more than the render limit of 36.0 Mpx" "$tmp/never.png" -- render --size 16384x16384 -o "$tmp/never.png"
+expect_error "render over the pixel limit" "more than the render limit of 36.0 Mpx" "$tmp/never.png" -- render --size 16384x16384 --tile 0 -o "$tmp/never.png"
+expect_error "tiles held over the pixel limit" "in tiles holds" "$tmp/never.png" -- --max-render-mpx 1 render --size 4096x4096 -o "$tmp/never.png"
+expect_error "a tile too small" "tile must be" "$tmp/never.png" -- render --tile 8 -o "$tmp/never.png"
+expect_error "a tile of text" "--tile" "$tmp/never.png" -- render --tile big -o "$tmp/never.png"
+expect_error "passes of a tiled sheet" "--passes needs the whole sheet" "$tmp/never.png" -- render --size 4096 --passes "$tmp/never_passes" -o "$tmp/never.png"
+expect_error "svg of a tiled sheet" "--svg needs the whole sheet" "$tmp/never.png" -- render --size 256 --tile 128 --svg "$tmp/never.svg" -o "$tmp/never.png"
+# A sheet in tiles, streamed to the file: the whole image, the tiles reported.
+"$campelo" render --size 320x256 --tile 128 -o "$tmp/tiled.png" >"$tmp/tiled.log"
+check "tiled render exits 0" test $? -eq 0
+check "tiled render reports its tiles" grep -q "in 3 x 2 tiles of 128 px" "$tmp/tiled.log"
+check "tiled render writes the whole sheet" bash -c "oiiotool --info '$tmp/tiled.png' | grep -Eq '320 x +256,'"
 expect_error "render limit flag out of range" "max-render-mpx" "$tmp/never.png" -- --max-render-mpx 1e9 render -o "$tmp/never.png"
 "$campelo" --version | grep -q "^campelo [0-9]"
 check "--version" test $? -eq 0

@@ -26,17 +26,17 @@ TEST(PaperTexture, OffMeansNone) {
   p.grain = p.mottle = p.edge_darkening = p.foxing = 0;
   EXPECT_FALSE(HasPaperTexture(p));
   Image out(4, 4, 3, 0.5f);
-  MakePaperTexture(p, 1.0f, 64, 64, &out);
+  MakePaperTexture(p, 1.0f, 64, 64, {}, &out);
   EXPECT_TRUE(out.pixels.empty());
 }
 
 TEST(PaperTexture, DeterministicForASeed) {
   PaperStyle p;
   Image a, b, c;
-  MakePaperTexture(p, 0.5f, 128, 96, &a);
-  MakePaperTexture(p, 0.5f, 128, 96, &b);
+  MakePaperTexture(p, 0.5f, 128, 96, {}, &a);
+  MakePaperTexture(p, 0.5f, 128, 96, {}, &b);
   p.seed = 2;
-  MakePaperTexture(p, 0.5f, 128, 96, &c);
+  MakePaperTexture(p, 0.5f, 128, 96, {}, &c);
   EXPECT_EQ(a.pixels, b.pixels);
   size_t differ = 0;
   for (size_t i = 0; i < a.pixels.size(); ++i)
@@ -48,8 +48,8 @@ TEST(PaperTexture, ScalesWithTheResolution) {
   // The same sheet at 512 and at 1024 px, each brought to 256 px: about the same texture.
   const PaperStyle p;
   Image small, large;
-  MakePaperTexture(p, 0.5f, 512, 512, &small);
-  MakePaperTexture(p, 1.0f, 1024, 1024, &large);
+  MakePaperTexture(p, 0.5f, 512, 512, {}, &small);
+  MakePaperTexture(p, 1.0f, 1024, 1024, {}, &large);
   Image a(256, 256, 1), b(256, 256, 1);
   for (int y = 0; y < 256; ++y)
     for (int x = 0; x < 256; ++x) {
@@ -66,12 +66,12 @@ TEST(PaperTexture, AgeingDarkensTheEdgesAndFoxesTheSheet) {
   p.grain = p.mottle = 0;
   p.edge_darkening = 0.3f;
   Image out;
-  MakePaperTexture(p, 1.0f, 200, 200, &out);
+  MakePaperTexture(p, 1.0f, 200, 200, {}, &out);
   EXPECT_NEAR(out.At(100, 100, 0), 1.0f, 1e-6f);
   EXPECT_NEAR(out.At(0, 0, 0), 0.7f, 0.02f);
   p.edge_darkening = 0;
   p.foxing = 0.02f;
-  MakePaperTexture(p, 1.0f, 1024, 1024, &out);
+  MakePaperTexture(p, 1.0f, 1024, 1024, {}, &out);
   size_t foxed = 0;
   for (int y = 0; y < 1024; ++y)
     for (int x = 0; x < 1024; ++x) foxed += out.At(x, y, 2) < 0.9f;  // brown: blue absorbed

@@ -25,9 +25,17 @@ struct RenderJobOptions {
   std::string preset;                        // optional preset (the style file's own preset wins)
   std::optional<glm::vec3> light_direction;  // optional override, reference camera frame
   std::optional<int> seed;                   // optional override of paper.seed (0..1000000)
+  // Tiles a side (render/tiled_render.h); 0: the whole sheet at once; unset: tiles of
+  // kAutoTilePx when the sheet is over kUntiledMaxPixels. A tiled sheet is streamed to the
+  // output, so --passes and --svg (which need the whole sheet's buffers) need an untiled one.
+  std::optional<int> tile_px;
   View view;
   bool IsValid(std::string* why) const;
+  int TilePx() const;  // the tile size this job renders with; 0: untiled
 };
+
+inline constexpr int kAutoTilePx = 1024;
+inline constexpr long long kUntiledMaxPixels = 2048LL * 2048LL;
 
 struct RenderJobSummary {
   std::string mesh_name;
@@ -37,6 +45,7 @@ struct RenderJobSummary {
   size_t visible_segments = 0;
   size_t heightening_strokes = 0;         // the media model's white strokes
   std::optional<float> auto_azimuth_deg;  // set when --view auto turned away from the front
+  int tile_px = 0, tiles_x = 0, tiles_y = 0, margin_px = 0;  // a tiled render (tile_px > 0)
   std::vector<std::string> written;
 };
 
