@@ -3,8 +3,8 @@
 #pragma once
 
 #include <algorithm>
-#include <functional>
 #include <glm/glm.hpp>
+#include <functional>
 #include <string>
 #include <vector>
 

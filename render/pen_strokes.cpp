@@ -73,18 +73,23 @@ float ValueNoise3(const glm::vec3& p, uint32_t seed) {
   return lerp(a, b, s.z);
 }
 
-// The chain with every link cut into equal steps of at most a pixel. Each link's steps depend on
-// its own ends only (not on the arc length from the chain's start), so the same line seen whole
-// or in part, or walked the other way, is sampled at the same points.
+// The chain resampled every pixel along its length.
 std::vector<glm::vec2> Resample(const std::vector<glm::vec2>& points) {
   std::vector<glm::vec2> out;
   if (points.empty()) return out;
+  out.push_back(points[0]);
+  float carried = 0.0f;
   for (size_t i = 1; i < points.size(); ++i) {
     const glm::vec2 a = points[i - 1], b = points[i];
-    const int steps = std::max(1, int(std::ceil(glm::length(b - a))));
-    for (int k = 0; k < steps; ++k) out.push_back(a + (b - a) * (float(k) / float(steps)));
+    const float len = glm::length(b - a);
+    float t = 1.0f - carried;
+    while (t <= len) {
+      out.push_back(a + (b - a) * (t / len));
+      t += 1.0f;
+    }
+    carried = len - (t - 1.0f);
   }
-  out.push_back(points.back());
+  if (glm::length(out.back() - points.back()) > 0.25f) out.push_back(points.back());
   return out;
 }
 
@@ -125,10 +130,6 @@ void BuildPenStrokes(const std::vector<Polyline>& chains, const GBuffer& g, cons
   const float wavelength_world =
       std::max(pen.wobble_scale_px * scale, 1.0f) * camera.PixelWorldSize(reference_depth);
   const float cos_split = std::cos(glm::radians(pen.split_angle_deg));
-  // The noise whose lows place the cuts: value noise has about one low in three lattice cells
-  // along a line, so cells of a third of the stroke length give a cut about every stroke length.
-  const float split_wavelength_world =
-      std::max(pen.max_length_px * scale / 3.0f, 1.0f) * camera.PixelWorldSize(reference_depth);
   std::vector<std::vector<Stroke>> per_chain(chains.size());
   tbb::parallel_for(size_t(0), chains.size(), [&](size_t c) {
     const std::vector<glm::vec2> points = Resample(chains[c].points);
@@ -161,48 +162,30 @@ void BuildPenStrokes(const std::vector<Polyline>& chains, const GBuffer& g, cons
       const float len = glm::length(d);
       return len > 1e-6f ? d / len : glm::vec2(1.0f, 0.0f);
     };
-    // Split: lost in the light, sharp turns, and about every pen.max_length_px where a noise
-    // fixed to the surface is lowest. Each cut is decided by the points around it alone, never
-    // by where the chain began, so a stroke breaks at the same place on the surface whichever
-    // part of the line is in view: an orbit does not move the breaks, and a tile of a sheet
-    // (render/tiled_render.h) breaks its strokes where the whole render does.
-    std::vector<uint8_t> lost(n), cut(n, 0);
-    for (size_t i = 0; i < n; ++i) lost[i] = smooth[i] < 0.25f * std::max(pen.shade_weight, 0.25f);
-    const float target = pen.max_length_px * scale;
-    const int reach = std::max(1, int(0.3f * target));  // a cut is the lowest within this
-    std::vector<float> phase(n);
-    for (size_t i = 0; i < n; ++i)
-      phase[i] = ValueNoise3(world[i] / split_wavelength_world, seed + 71);
-    for (size_t i = 1; i + 1 < n; ++i) {
-      if (i >= 2 && i + 2 < n && glm::dot(direction(i - 2), direction(i + 2)) < cos_split) {
-        cut[i] = 1;
+    // Split: lost in the light, sharp turns, a jittered maximum length.
+    std::vector<std::pair<size_t, size_t>> pieces;
+    size_t start = n;
+    float limit = 0.0f;
+    for (size_t i = 0; i < n; ++i) {
+      const bool lost = smooth[i] < 0.25f * std::max(pen.shade_weight, 0.25f);
+      if (start == n) {
+        if (lost) continue;
+        start = i;
+        const float jitter = 0.5f * (ValueNoise3(world[i] / wavelength_world, seed + 71) + 1.0f);
+        limit = pen.max_length_px * scale * (0.65f + 0.7f * jitter);
         continue;
       }
-      bool lowest = true;
-      for (size_t j = i >= size_t(reach) ? i - reach : 0; j <= std::min(n - 1, i + reach) && lowest;
-           ++j)
-        lowest = j == i || (j < i ? phase[j] > phase[i] : phase[j] >= phase[i]);
-      cut[i] = lowest ? 1 : 0;
-    }
-    // Runs of ink between cuts; one longer than 1.35 × the length is shared out evenly.
-    std::vector<std::pair<size_t, size_t>> pieces;
-    auto add = [&](size_t first, size_t last) {
-      if (last <= first) return;
-      const size_t parts = size_t(std::ceil(float(last - first) / (1.35f * target)));
-      for (size_t k = 0; k < parts; ++k)
-        pieces.emplace_back(first + (last - first) * k / parts,
-                            first + (last - first) * (k + 1) / parts);
-    };
-    size_t start = n;
-    for (size_t i = 0; i < n; ++i) {
-      if (lost[i]) {
-        if (start != n) add(start, i - 1);
-        start = n;
-      } else if (start == n) {
-        start = i;
-      } else if (cut[i] || i + 1 == n) {
-        add(start, i);
-        start = i;
+      const bool turn =
+          i + 2 < n && i >= 2 && glm::dot(direction(i - 2), direction(i + 2)) < cos_split;
+      const bool too_long = float(i - start) >= limit;
+      if (lost || turn || too_long || i + 1 == n) {
+        const size_t end = (lost ? i - 1 : i);
+        if (end > start) pieces.emplace_back(start, end);
+        start = lost ? n : i;
+        if (!lost) {
+          const float jitter = 0.5f * (ValueNoise3(world[i] / wavelength_world, seed + 71) + 1.0f);
+          limit = pen.max_length_px * scale * (0.65f + 0.7f * jitter);
+        }
       }
     }
     for (const auto& [a, b] : pieces) {
@@ -211,12 +194,9 @@ void BuildPenStrokes(const std::vector<Polyline>& chains, const GBuffer& g, cons
       for (size_t i = a; i <= b; ++i) {
         glm::vec2 p = points[i];
         if (pen.wobble_px > 0) {
-          // Sideways by the part of a noise vector fixed to the surface across the line: the
-          // same whichever way the chain runs.
-          const glm::vec2 d = direction(i), across(-d.y, d.x);
-          const glm::vec3 q = world[i] / wavelength_world;
-          const glm::vec2 waver(ValueNoise3(q, seed + 17), ValueNoise3(q, seed + 19));
-          p += across * (pen.wobble_px * scale * glm::dot(waver, across));
+          const glm::vec2 d = direction(i);
+          p += glm::vec2(-d.y, d.x) * (pen.wobble_px * scale) *
+               ValueNoise3(world[i] / wavelength_world, seed + 17);
         }
         arc.push_back(s.points.empty() ? 0.0f : arc.back() + glm::length(p - s.points.back()));
         s.points.push_back(p);

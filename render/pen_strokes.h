@@ -3,9 +3,7 @@
 // lines, such as the exterior contour lines"), in the manner of Freestyle's chains and stroke
 // shaders (Grabli et al., "Programmable rendering of line drawing from 3D scenes", TOG 2010):
 // the visible segments chained, the chains split into strokes (sharp turns, lines lost in the
-// light, and about every pen.max_length_px where a noise fixed to the surface is lowest — each
-// cut decided by the points around it, so a line breaks at the same places on the surface
-// whichever part of it is in view), each stroke given a width along its length — tapering at
+// light, a jittered maximum length), each stroke given a width along its length — tapering at
 // both ends, heavier on the shade side and thinning to nothing in strong light (after Goodwin et
 // al., "Isophote distance", NPAR 2007) — and a small waver fixed to the surface; then, where
 // lines crowd, the short interior strokes dropped and the rest thinned (after Grabli, Durand &

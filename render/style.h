@@ -69,7 +69,7 @@ struct PenStyle {
   // for its uniform lines laid under the normal-depth lines): the quill's line is the darkest
   // mark of these drawings.
   float ink = 0.9f;
-  float max_length_px = 60.0f;    // strokes are split about every this length (at most 1.35×)
+  float max_length_px = 60.0f;    // strokes are split at about this length (jittered ±35%)
   float split_angle_deg = 50.0f;  // and where the chain turns by more than this
   float width_scale = 1.8f;       // stroke width over lines.width_px at its heaviest
   float taper = 0.3f;             // share of the length over which each end narrows

@@ -88,8 +88,7 @@ const std::vector<StyleKey> kKeys = {
      "the strokes' darkening weight in the line composite (in place of lines.geometry_weight)",
      CAMPELO_FIELD(pen.ink)},
     {"pen.max_length_px", K::kNumber, 4, 4096, 4, 300,
-     "strokes are split about every this length (pixels at lines.reference_height_px), where a "
-     "noise fixed to the surface is lowest; none is longer than 1.35 times it",
+     "strokes are split at about this length (pixels at lines.reference_height_px, ±35%)",
      CAMPELO_FIELD(pen.max_length_px)},
     {"pen.split_angle_deg", K::kNumber, 1, 180, 1, 180,
      "strokes are split where the chain turns by more than this",

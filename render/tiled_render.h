@@ -4,10 +4,9 @@
 // strokes, the line-density window), and only its core is kept. Peak memory is the mesh, one
 // window's buffers and one band of output rows, whatever the sheet's size.
 //
-// The pen strokes are tile-safe too: their chains are resampled link by link, split where the
-// surface's noise says (never by the distance from the chain's start) and wavered by a field
-// fixed to the surface across the line, so a chain cut by a window's edge is drawn as the whole
-// render draws it, except within about one stroke of the cut.
+// What a margin cannot make exact: a pen stroke is split along its chain of visible lines from
+// the chain's start (render/pen_strokes.h), and a chain that leaves a window starts anew in the
+// next one, so near a tile's edge a stroke may be split elsewhere than in one whole render.
 #pragma once
 
 #include <string>
@@ -20,8 +19,8 @@
 namespace campelo {
 
 struct TiledRenderOptions {
-  int tile_px = 1024;  // the core of each tile, pixels a side (16..16384)
-  int margin_px = -1;  // the window's extra pixels on each side; < 0: TileMargin(style, height)
+  int tile_px = 1024;   // the core of each tile, pixels a side (16..16384)
+  int margin_px = -1;   // the window's extra pixels on each side; < 0: TileMargin(style, height)
   bool IsValid(std::string* why) const;
 };
 
