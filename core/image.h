@@ -3,8 +3,8 @@
 #pragma once
 
 #include <algorithm>
-#include <glm/glm.hpp>
 #include <functional>
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
 

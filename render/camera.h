@@ -55,7 +55,7 @@ struct Camera {
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   float fov_deg = 30.0f;      // vertical field of view (perspective)
   float ortho_height = 0.0f;  // > 0: orthographic with this view height in world units
-  int width = 1024;  // the image's pixels (a window's, when it is a window of a sheet)
+  int width = 1024;           // the image's pixels (a window's, when it is a window of a sheet)
   int height = 1024;
   // A window of a larger sheet (a tile): the sheet's size, and where the window's top-left
   // pixel lies on it. 0 × 0: the image is the whole sheet. Rays, projections and the pixel size

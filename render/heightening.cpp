@@ -221,8 +221,9 @@ void LayHeightening(const Mesh& mesh, const GBuffer& g, const Camera& camera, co
       float c = std::max({coverage->pixels[i], buf->ridges.pixels[i], hs.body * s * s * s});
       // Chalk catches on the tooth's ridges and skips its valleys.
       if (chalk)
-        c *= Smoothstep(-0.45f, 0.35f, PaperTooth(float(x + camera.window_x),
-                                                  float(y + camera.window_y), grain_inv, seed));
+        c *= Smoothstep(
+            -0.45f, 0.35f,
+            PaperTooth(float(x + camera.window_x), float(y + camera.window_y), grain_inv, seed));
       coverage->pixels[i] = c;
     }
   });

@@ -19,8 +19,8 @@
 namespace campelo {
 
 struct TiledRenderOptions {
-  int tile_px = 1024;   // the core of each tile, pixels a side (16..16384)
-  int margin_px = -1;   // the window's extra pixels on each side; < 0: TileMargin(style, height)
+  int tile_px = 1024;  // the core of each tile, pixels a side (16..16384)
+  int margin_px = -1;  // the window's extra pixels on each side; < 0: TileMargin(style, height)
   bool IsValid(std::string* why) const;
 };
 

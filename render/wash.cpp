@@ -53,8 +53,7 @@ void MakeWashTexture(const Style& style, float scale, int width, int height,
         f *= 1.0f + w.pigment_variation * n;
       }
       // More pigment in the tooth's valleys (where the sheet's texture is darker).
-      if (w.granulation > 0)
-        f *= 1.0f - w.granulation * PaperTooth(x, y, grain_inv, seed);
+      if (w.granulation > 0) f *= 1.0f - w.granulation * PaperTooth(x, y, grain_inv, seed);
       out->pixels[size_t(row) * width + column] = f;
     }
   });

@@ -26,7 +26,8 @@ Difference Compare(const Image& a, const Image& b) {
   const size_t n = size_t(a.width) * a.height;
   for (size_t i = 0; i < n; ++i) {
     float d = 0;
-    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(a.pixels[3 * i + c] - b.pixels[3 * i + c]));
+    for (int c = 0; c < 3; ++c)
+      d = std::max(d, std::abs(a.pixels[3 * i + c] - b.pixels[3 * i + c]));
     within += d <= 1.0f / 255.0f + 1e-6f;
     most = std::max(most, d);
   }
@@ -46,8 +47,10 @@ Difference TiledAgainstWhole(const Mesh& mesh, const glm::vec3& model_up, int si
   TiledRenderOptions options;
   options.tile_px = tile;
   TiledRenderSummary summary;
-  const Image tiled = RenderTiledImage(renderer, camera, light, style, &reference, options, &summary);
-  EXPECT_EQ(summary.tiles_x * summary.tiles_y, (size + tile - 1) / tile * ((size + tile - 1) / tile));
+  const Image tiled =
+      RenderTiledImage(renderer, camera, light, style, &reference, options, &summary);
+  EXPECT_EQ(summary.tiles_x * summary.tiles_y,
+            (size + tile - 1) / tile * ((size + tile - 1) / tile));
   const Difference d = Compare(whole, tiled);
   std::printf("%d² in %d×%d tiles of %d (margin %d): %.4f%% of pixels within 1/255, max %.4f\n",
               size, summary.tiles_x, summary.tiles_y, tile, summary.margin_px, 100.0 * d.within,
@@ -74,8 +77,8 @@ TEST(TiledRender, SharedScansInFourTilesEqualOneRender) {
                                             {0, 1, 0}, 1024, 512, PresetStyle("campelo"));
   EXPECT_GE(igea.within, 0.999);
   const Difference nefertiti =
-      TiledAgainstWhole(LoadMesh(testing::SharedPath("models/nefertiti.obj")), {0, 0, 1}, 1024,
-                        512, PresetStyle("campelo"));
+      TiledAgainstWhole(LoadMesh(testing::SharedPath("models/nefertiti.obj")), {0, 0, 1}, 1024, 512,
+                        PresetStyle("campelo"));
   EXPECT_GE(nefertiti.within, 0.999);
 }
 
