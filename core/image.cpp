@@ -29,35 +29,10 @@ void Quantise(const float* pixels, size_t n, std::vector<unsigned char>* bytes) 
   }
 }
 
-}  // namespace
-
-void WriteImage(const Image& image, const std::string& path) {
-  const std::string ext = LowerExtension(path);
-  if (!IsImageExtension(ext)) {
-    throw FileError(path, "unsupported image format '" + ext + "' (use .png, .jpg, .tif or .exr)");
-  }
-  WriteAtomically(path, [&](const std::string& temp) {
-    auto out = OIIO::ImageOutput::create(temp);
-    if (!out) throw FileError(path, "OpenImageIO cannot write this format: " + OIIO::geterror());
-    const bool is_float = ext == ".exr";
-    OIIO::ImageSpec spec(image.width, image.height, image.channels,
-                         is_float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
-    if (!out->open(temp, spec))
-      throw FileError(path, "cannot open for writing: " + out->geterror());
-    bool ok;
-    if (is_float) {
-      ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
-    } else {
-      std::vector<unsigned char> bytes;
-      Quantise(image.pixels.data(), image.pixels.size(), &bytes);
-      ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
-    }
-    if (!ok || !out->close()) throw FileError(path, "write failed: " + out->geterror());
-  });
-}
-
-void WriteImageInBands(const std::string& path, int width, int height, int channels,
-                       const std::function<int(int y0, Image* band)>& next_band) {
+// Writes width × height × channels through OpenImageIO, atomically. next_rows(y0, &rows)
+// returns the pixels of the rows from y0 on (floats, row-major) and sets how many they are.
+void WriteRows(const std::string& path, int width, int height, int channels,
+               const std::function<const float*(int y0, int* rows)>& next_rows) {
   const std::string ext = LowerExtension(path);
   if (!IsImageExtension(ext)) {
     throw FileError(path, "unsupported image format '" + ext + "' (use .png, .jpg, .tif or .exr)");
@@ -70,24 +45,42 @@ void WriteImageInBands(const std::string& path, int width, int height, int chann
                          is_float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
     if (!out->open(temp, spec))
       throw FileError(path, "cannot open for writing: " + out->geterror());
-    Image band;
     std::vector<unsigned char> bytes;
     for (int y0 = 0; y0 < height;) {
-      const int rows = next_band(y0, &band);
-      if (rows <= 0 || y0 + rows > height || band.width != width || band.channels != channels ||
-          band.pixels.size() < size_t(rows) * width * channels)
-        throw std::logic_error("WriteImageInBands: a band that does not fit the image");
+      int rows = 0;
+      const float* pixels = next_rows(y0, &rows);
       bool ok;
       if (is_float) {
-        ok = out->write_scanlines(y0, y0 + rows, 0, OIIO::TypeDesc::FLOAT, band.pixels.data());
+        ok = out->write_scanlines(y0, y0 + rows, 0, OIIO::TypeDesc::FLOAT, pixels);
       } else {
-        Quantise(band.pixels.data(), size_t(rows) * width * channels, &bytes);
+        Quantise(pixels, size_t(rows) * width * channels, &bytes);
         ok = out->write_scanlines(y0, y0 + rows, 0, OIIO::TypeDesc::UINT8, bytes.data());
       }
       if (!ok) throw FileError(path, "write failed: " + out->geterror());
       y0 += rows;
     }
     if (!out->close()) throw FileError(path, "write failed: " + out->geterror());
+  });
+}
+
+}  // namespace
+
+void WriteImage(const Image& image, const std::string& path) {
+  WriteRows(path, image.width, image.height, image.channels, [&](int, int* rows) {
+    *rows = image.height;
+    return image.pixels.data();
+  });
+}
+
+void WriteImageInBands(const std::string& path, int width, int height, int channels,
+                       const std::function<int(int y0, Image* band)>& next_band) {
+  Image band;
+  WriteRows(path, width, height, channels, [&](int y0, int* rows) {
+    *rows = next_band(y0, &band);
+    if (*rows <= 0 || y0 + *rows > height || band.width != width || band.channels != channels ||
+        band.pixels.size() < size_t(*rows) * width * channels)
+      throw std::logic_error("WriteImageInBands: a band that does not fit the image");
+    return band.pixels.data();
   });
 }
 

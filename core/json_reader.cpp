@@ -1,6 +1,7 @@
 #include "core/json_reader.h"
 
 #include <cmath>
+#include <limits>
 
 #include "core/error.h"
 #include "core/file_util.h"
@@ -113,16 +114,15 @@ bool JsonReader::Read(const char* key, double* value, double lo, double hi) {
 }
 
 bool JsonReader::Read(const char* key, float* value, float lo, float hi) {
-  const json* v = Find(key);
-  if (!v) return false;
-  if (!v->is_number()) Fail(key, "must be a number, not " + Quote(*v));
+  double d = 0;
+  if (!Read(key, &d, std::numeric_limits<double>::lowest(), std::numeric_limits<double>::max()))
+    return false;
   // Checked as the float it is stored as: a bound like 0.1f is written "0.1", which as a double
   // lies just below the bound.
-  const double d = v->get<double>();
   const float f = float(d);
-  if (!std::isfinite(d) || !std::isfinite(f) || f < lo || f > hi)
-    Fail(key, "is " + Quote(*v) + ", outside [" + ShortestDecimal(lo) + ", " + ShortestDecimal(hi) +
-                  "]");
+  if (!std::isfinite(f) || f < lo || f > hi)
+    Fail(key, "is " + Quote(*Find(key)) + ", outside [" + ShortestDecimal(lo) + ", " +
+                  ShortestDecimal(hi) + "]");
   *value = f;
   return true;
 }

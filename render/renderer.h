@@ -28,6 +28,13 @@ namespace campelo {
 struct StageTimings {
   double gbuffer_ms = 0, shadow_map_ms = 0, pcf_ms = 0, shading_ms = 0, heightening_ms = 0,
          hatching_ms = 0, object_lines_ms = 0, image_lines_ms = 0, composite_ms = 0, total_ms = 0;
+  StageTimings& operator+=(const StageTimings& o) {  // the stages of several frames (tiles)
+    gbuffer_ms += o.gbuffer_ms, shadow_map_ms += o.shadow_map_ms, pcf_ms += o.pcf_ms;
+    shading_ms += o.shading_ms, heightening_ms += o.heightening_ms, hatching_ms += o.hatching_ms;
+    object_lines_ms += o.object_lines_ms, image_lines_ms += o.image_lines_ms;
+    composite_ms += o.composite_ms, total_ms += o.total_ms;
+    return *this;
+  }
 };
 
 struct RenderPasses {

@@ -40,6 +40,7 @@ TiledRenderSummary PlanTiles(const Camera& camera, const Style& style,
   std::string why;
   if (!options.IsValid(&why)) throw InputError(why);
   TiledRenderSummary plan;
+  plan.tile_px = options.tile_px;
   plan.margin_px = options.margin_px >= 0 ? options.margin_px : TileMargin(style, camera.height);
   plan.tiles_x = (camera.width + options.tile_px - 1) / options.tile_px;
   plan.tiles_y = (camera.height + options.tile_px - 1) / options.tile_px;
@@ -47,9 +48,9 @@ TiledRenderSummary PlanTiles(const Camera& camera, const Style& style,
 }
 
 int RenderTileRow(Renderer& renderer, const Camera& camera, const glm::vec3& to_light_world,
-                  const Style& style, const Camera* reference, int tile, int tile_row,
+                  const Style& style, const Camera* reference, int tile_row,
                   TiledRenderSummary* plan, Image* rows) {
-  const int W = camera.width, H = camera.height, margin = plan->margin_px;
+  const int W = camera.width, H = camera.height, tile = plan->tile_px, margin = plan->margin_px;
   const int y0 = tile_row * tile, y1 = std::min(H, y0 + tile);
   rows->Resize(W, y1 - y0, 3);
   for (int tx = 0; tx < plan->tiles_x; ++tx) {
@@ -60,14 +61,7 @@ int RenderTileRow(Renderer& renderer, const Camera& camera, const glm::vec3& to_
     const int wx1 = std::min(W, x1 + margin), wy1 = std::min(H, y1 + margin);
     const Camera window = camera.Window(wx0, wy0, wx1 - wx0, wy1 - wy0);
     const RenderPasses& passes = renderer.Render(window, to_light_world, style, reference);
-    plan->window_pixels = std::max(plan->window_pixels, size_t(window.width) * window.height);
-    const StageTimings& t = passes.timings;
-    StageTimings& s = plan->timings;
-    s.gbuffer_ms += t.gbuffer_ms, s.shadow_map_ms += t.shadow_map_ms, s.pcf_ms += t.pcf_ms;
-    s.shading_ms += t.shading_ms, s.heightening_ms += t.heightening_ms;
-    s.hatching_ms += t.hatching_ms, s.object_lines_ms += t.object_lines_ms;
-    s.image_lines_ms += t.image_lines_ms, s.composite_ms += t.composite_ms;
-    s.total_ms += t.total_ms;
+    plan->timings += passes.timings;
     plan->visible_segments += passes.visible_lines.segments.size();
     plan->heightening_strokes += passes.heightening_strokes.size();
     const Image& image = passes.final_image;
@@ -85,8 +79,7 @@ Image RenderTiledImage(Renderer& renderer, const Camera& camera, const glm::vec3
   TiledRenderSummary plan = PlanTiles(camera, style, options);
   Image out(camera.width, camera.height, 3), rows;
   for (int ty = 0; ty < plan.tiles_y; ++ty) {
-    RenderTileRow(renderer, camera, to_light_world, style, reference, options.tile_px, ty, &plan,
-                  &rows);
+    RenderTileRow(renderer, camera, to_light_world, style, reference, ty, &plan, &rows);
     std::copy(rows.pixels.begin(), rows.pixels.end(),
               out.pixels.begin() + ptrdiff_t(size_t(ty) * options.tile_px * camera.width * 3));
   }

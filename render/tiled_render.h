@@ -25,10 +25,9 @@ struct TiledRenderOptions {
 };
 
 struct TiledRenderSummary {
-  int tiles_x = 0, tiles_y = 0;
+  int tile_px = 0, tiles_x = 0, tiles_y = 0;
   int margin_px = 0;
-  size_t window_pixels = 0;  // the largest window rendered (core and margins)
-  StageTimings timings;      // every stage summed over the tiles
+  StageTimings timings;                                  // every stage summed over the tiles
   size_t visible_segments = 0, heightening_strokes = 0;  // summed over the tiles (margins too)
 };
 
@@ -43,7 +42,7 @@ TiledRenderSummary PlanTiles(const Camera& camera, const Style& style,
 // Renders row `tile_row` of the plan's tiles into `rows` (the sheet's width × the tiles'
 // height × 3, final RGB); adds its stages' times and counts to `plan`. Returns the row count.
 int RenderTileRow(Renderer& renderer, const Camera& camera, const glm::vec3& to_light_world,
-                  const Style& style, const Camera* reference, int tile_px, int tile_row,
+                  const Style& style, const Camera* reference, int tile_row,
                   TiledRenderSummary* plan, Image* rows);
 
 // The same, gathered into one image (tests; small sheets).

@@ -11,13 +11,14 @@
 
 namespace campelo {
 bool RenderJobOptions::IsValid(std::string* why) const {
-  if (tile_px && (*tile_px < 0 || (*tile_px > 0 && *tile_px < 16) || *tile_px > 16384)) {
-    *why = "tile must be 0 (untiled) or 16..16384 pixels, not " + std::to_string(*tile_px);
-    return false;
+  const int tile = TilePx();
+  if (tile_px && tile != 0) {
+    TiledRenderOptions tiles;
+    tiles.tile_px = tile;
+    if (!tiles.IsValid(why)) return false;
   }
   // A tiled render holds one window, at least the tile (its margins follow from the style: the
   // job checks the whole window once the style is read).
-  const int tile = TilePx();
   const long long core =
       tile > 0 ? (long long)std::min(view.width, tile) * std::min(view.height, tile) : 0;
   if (!view.IsValid(why, core)) return false;
@@ -38,7 +39,7 @@ bool RenderJobOptions::IsValid(std::string* why) const {
     *why = "seed must be between 0 and 1000000";
     return false;
   }
-  if (TilePx() > 0 && (!passes_dir.empty() || !svg_path.empty())) {
+  if (tile > 0 && (!passes_dir.empty() || !svg_path.empty())) {
     *why = std::string(passes_dir.empty() ? "--svg" : "--passes") +
            " needs the whole sheet in memory: render at most 2048x2048 pixels, or give --tile 0";
     return false;
@@ -116,21 +117,19 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
   }
   const int tile = options.TilePx();
   if (tile > 0) {
-    const int margin = TileMargin(style, view.height);
-    const long long window = (long long)std::min(view.width, tile + 2 * margin) *
-                             std::min(view.height, tile + 2 * margin);
-    if (!view.IsValid(&why, window)) throw InputError(why);
     const Camera camera = view.CameraFor(renderer.bounds());
     const Camera reference = view.LightReferenceFor(renderer.bounds());
     const glm::vec3 light = LightToWorld(style, reference);
     TiledRenderOptions tiles;
     tiles.tile_px = tile;
     TiledRenderSummary plan = PlanTiles(camera, style, tiles);
-    WriteImageInBands(options.output_path, camera.width, camera.height, 3,
-                      [&](int y0, Image* band) {
-                        return RenderTileRow(renderer, camera, light, style, &reference, tile,
-                                             y0 / tile, &plan, band);
-                      });
+    const int side = tile + 2 * plan.margin_px;
+    if (!view.IsValid(&why, (long long)std::min(view.width, side) * std::min(view.height, side)))
+      throw InputError(why);
+    WriteImageInBands(
+        options.output_path, camera.width, camera.height, 3, [&](int y0, Image* band) {
+          return RenderTileRow(renderer, camera, light, style, &reference, y0 / tile, &plan, band);
+        });
     summary.timings = plan.timings;
     summary.visible_segments = plan.visible_segments;
     summary.heightening_strokes = plan.heightening_strokes;
