@@ -4,7 +4,7 @@
 add_library(campelo_jobs jobs/batch_job.cpp jobs/bench.cpp jobs/render_job.cpp jobs/study_build.cpp
   jobs/tune_session.cpp)
 target_link_libraries(campelo_jobs PUBLIC campelo_render campelo_core
-  PRIVATE campelo_warnings TBB::tbb ${OpenCV_LIBS})
+  PRIVATE campelo_warnings TBB::tbb opencv_core opencv_imgproc)
 if(CAMPELO_FUZZ)
   return()  # the harnesses need the jobs, not the executable (nor Qt)
 endif()

@@ -2,5 +2,5 @@
 add_library(campelo_calibrate guides.cpp light_accuracy.cpp light_fit.cpp line_calibration.cpp
   media_calibration.cpp scan_image.cpp svg_guides.cpp tone_calibration.cpp calibrate_report.cpp
   style_fit.cpp)
-target_link_libraries(campelo_calibrate PUBLIC campelo_render campelo_core ${OpenCV_LIBS}
+target_link_libraries(campelo_calibrate PUBLIC campelo_render campelo_core opencv_core opencv_imgproc
   PRIVATE campelo_warnings Ceres::ceres)

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/ximgproc.hpp>
 
 #include "core/error.h"
 #include "core/stats.h"
+#include "core/thinning.h"
 
 namespace campelo {
 namespace {
@@ -116,7 +116,7 @@ LineCalibration CalibrateLines(const Scan& scan, const cv::Mat& given_mask,
   // against the pen's full ink nearby. The distance-transform width (2d - 1) is kept too.
   cv::Mat distance, skeleton;
   cv::distanceTransform(c.mask, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  cv::ximgproc::thinning(c.mask, skeleton, cv::ximgproc::THINNING_ZHANGSUEN);
+  skeleton = ZhangSuenThinning(c.mask);
   cv::Mat ink_wide, near_line;
   cv::erode(ink_only, ink_wide, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(15, 15)));
   cv::dilate(c.mask, near_line, cv::Mat());  // the fringe just outside the mask counts too

@@ -1,6 +1,5 @@
 #include "core/image.h"
 
-#include <OpenImageIO/imageio.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -9,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/file_util.h"
+#include "core/image_codec.h"
 #include "core/limits.h"
 
 namespace campelo {
@@ -29,7 +29,7 @@ void Quantise(const float* pixels, size_t n, std::vector<unsigned char>* bytes) 
   }
 }
 
-// Writes width × height × channels through OpenImageIO, atomically. next_rows(y0, &rows)
+// Writes width × height × channels through the image codec, atomically. next_rows(y0, &rows)
 // returns the pixels of the rows from y0 on (floats, row-major) and sets how many they are.
 void WriteRows(const std::string& path, int width, int height, int channels,
                const std::function<const float*(int y0, int* rows)>& next_rows) {
@@ -37,29 +37,27 @@ void WriteRows(const std::string& path, int width, int height, int channels,
   if (!IsImageExtension(ext)) {
     throw FileError(path, "unsupported image format '" + ext + "' (use .png, .jpg, .tif or .exr)");
   }
+  const ImageCodec& codec = LoadedImageCodec();
   WriteAtomically(path, [&](const std::string& temp) {
-    auto out = OIIO::ImageOutput::create(temp);
-    if (!out) throw FileError(path, "OpenImageIO cannot write this format: " + OIIO::geterror());
     const bool is_float = ext == ".exr";
-    OIIO::ImageSpec spec(width, height, channels,
-                         is_float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
-    if (!out->open(temp, spec))
-      throw FileError(path, "cannot open for writing: " + out->geterror());
+    std::string error;
+    auto out = codec.OpenForWriting(temp, {width, height, channels}, is_float, &error);
+    if (!out) throw FileError(path, error);
     std::vector<unsigned char> bytes;
     for (int y0 = 0; y0 < height;) {
       int rows = 0;
       const float* pixels = next_rows(y0, &rows);
       bool ok;
       if (is_float) {
-        ok = out->write_scanlines(y0, y0 + rows, 0, OIIO::TypeDesc::FLOAT, pixels);
+        ok = out->WriteRows(y0, y0 + rows, pixels, &error);
       } else {
         Quantise(pixels, size_t(rows) * width * channels, &bytes);
-        ok = out->write_scanlines(y0, y0 + rows, 0, OIIO::TypeDesc::UINT8, bytes.data());
+        ok = out->WriteRows(y0, y0 + rows, bytes.data(), &error);
       }
-      if (!ok) throw FileError(path, "write failed: " + out->geterror());
+      if (!ok) throw FileError(path, "write failed: " + error);
       y0 += rows;
     }
-    if (!out->close()) throw FileError(path, "write failed: " + out->geterror());
+    if (!out->Close(&error)) throw FileError(path, "write failed: " + error);
   });
 }
 
@@ -86,18 +84,17 @@ void WriteImageInBands(const std::string& path, int width, int height, int chann
 
 Image ReadImage(const std::string& path) {
   ReadWholeFile(path).size();  // uniform "no such file" message
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw FileError(path, "cannot read the image: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
+  std::string error;
+  auto in = LoadedImageCodec().OpenForReading(path, &error);
+  if (!in) throw FileError(path, "cannot read the image: " + error);
+  const ImageFileSpec& spec = in->Spec();
   // From the header, before anything is allocated: a 69-byte file may claim 20000².
   CheckImageSize(path, spec.width, spec.height);
-  if (spec.nchannels < 1 || spec.nchannels > 16)
-    throw FileError(path, "the image claims " + std::to_string(spec.nchannels) + " channels");
-  Image image(spec.width, spec.height, spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data())) {
-    throw FileError(path, "cannot decode the image: " + in->geterror());
-  }
-  in->close();
+  if (spec.channels < 1 || spec.channels > 16)
+    throw FileError(path, "the image claims " + std::to_string(spec.channels) + " channels");
+  Image image(spec.width, spec.height, spec.channels);
+  if (!in->ReadFloats(image.pixels.data(), &error))
+    throw FileError(path, "cannot decode the image: " + error);
   return image;
 }
 

@@ -5,12 +5,12 @@
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/ximgproc.hpp>
 
 #include "core/error.h"
 #include "core/format.h"
 #include "core/mat_image.h"
 #include "core/stats.h"
+#include "core/thinning.h"
 
 namespace campelo {
 namespace {
@@ -262,7 +262,7 @@ Skeleton AddStrokeShape(const std::string& family, const cv::Mat& strokes, Style
   const std::string ends_key = family + "_endpoints_per_100px",
                     length_key = family + "_stroke_length_p90";
   cv::Mat skeleton;
-  cv::ximgproc::thinning(strokes, skeleton, cv::ximgproc::THINNING_ZHANGSUEN);
+  skeleton = ZhangSuenThinning(strokes);
   const int skeleton_pixels = cv::countNonZero(skeleton);
   const double density = double(cv::countNonZero(strokes)) / std::max<size_t>(1, p->figure_pixels);
   if (skeleton_pixels < 10 || density < kMinStrokeDensity) {

@@ -26,4 +26,6 @@ endforeach()
 set(CAMPELO_PYTHON_INSTALL_DIR lib/python3/dist-packages/campelo CACHE STRING
   "where `cmake --install` puts the Python package, under the prefix")
 install(TARGETS _campelo LIBRARY DESTINATION ${CAMPELO_PYTHON_INSTALL_DIR})
+# The image codec module beside _campelo, where the package finds it (core/image_codec.h).
+install(TARGETS campelo_image_io LIBRARY DESTINATION ${CAMPELO_PYTHON_INSTALL_DIR})
 install(FILES ${CAMPELO_PYTHON_SOURCES} DESTINATION ${CAMPELO_PYTHON_INSTALL_DIR})

@@ -6,4 +6,4 @@ add_library(campelo_render
   subdivide.cpp suggestive_contours.cpp svg_writer.cpp tiled_render.cpp tone_table.cpp view.cpp wash.cpp)
 target_link_libraries(campelo_render
   PUBLIC campelo_core
-  PRIVATE campelo_warnings embree TBB::tbb TinyGLTF::TinyGLTF ${OpenCV_LIBS})
+  PRIVATE campelo_warnings embree TBB::tbb TinyGLTF::TinyGLTF opencv_core opencv_imgproc)

@@ -5,10 +5,11 @@ add_executable(campelo_tests
   style_test.cpp golden_test.cpp survey_test.cpp subdivide_test.cpp calibrate_test.cpp evaluate_test.cpp
   profile_test.cpp evaluate_acceptance_test.cpp paper_texture_test.cpp media_test.cpp
   pen_strokes_test.cpp style_match_test.cpp file_util_test.cpp weld_crease_test.cpp view_choice_test.cpp gltf_test.cpp
-  suggestive_contours_test.cpp hatching_test.cpp tiled_render_test.cpp
+  suggestive_contours_test.cpp hatching_test.cpp tiled_render_test.cpp thinning_test.cpp
   ${PROJECT_SOURCE_DIR}/core/large_pages.cpp)
 target_link_libraries(campelo_tests PRIVATE campelo_warnings campelo_jobs campelo_render campelo_survey
-  campelo_calibrate campelo_evaluate GTest::gtest GTest::gtest_main)
+  campelo_calibrate campelo_evaluate GTest::gtest GTest::gtest_main
+  opencv_ximgproc)  # only thinning_test.cpp's reference
 target_compile_definitions(campelo_tests PRIVATE
   CAMPELO_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   CAMPELO_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
