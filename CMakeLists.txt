@@ -18,7 +18,7 @@ find_package(TBB REQUIRED)
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc ximgproc highgui)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc ximgproc highgui)  # ximgproc: tests only
 find_package(Ceres 2.1 REQUIRED)
 find_package(NLopt 2.7 REQUIRED)
 find_package(TinyGLTF REQUIRED)

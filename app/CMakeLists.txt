@@ -14,5 +14,13 @@ add_executable(campelo main.cpp cli_parse.cpp info_command.cpp render_command.cp
   tune_command.cpp tune_window.cpp export_command.cpp batch_command.cpp study_commands.cpp
   ${PROJECT_SOURCE_DIR}/core/large_pages.cpp)
 target_link_libraries(campelo PRIVATE campelo_warnings campelo_jobs campelo_render campelo_survey
-  campelo_calibrate campelo_evaluate campelo_notebooks_export CLI11::CLI11 opencv_highgui)
+  campelo_calibrate campelo_evaluate campelo_notebooks_export CLI11::CLI11 opencv_imgproc)
+# The tuning window's highgui (Qt, OpenGL, X11) in a module opened with the window
+# (app/highgui_module.h).
+add_library(campelo_window MODULE highgui_module.cpp)
+set_target_properties(campelo_window PROPERTIES PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY ${CAMPELO_MODULE_BUILD_DIR})
+target_include_directories(campelo_window PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(campelo_window PRIVATE campelo_warnings opencv_highgui)
+add_dependencies(campelo campelo_window)
 set_target_properties(campelo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -3,13 +3,14 @@
 #include <cmath>
 #include <iostream>
 #include <map>
-#include <opencv2/highgui.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "app/highgui_module.h"
 #include "calibrate/scan_image.h"
 #include "core/error.h"
 #include "core/format.h"
 #include "core/light_angles.h"
+#include "core/module_loader.h"
 #include "evaluate/evaluate_job.h"
 #include "render/style_schema.h"
 
@@ -34,6 +35,13 @@ cv::Mat ToBgr(const Image& image) {
 }
 
 }  // namespace
+
+const HighGui& LoadedHighGui() {
+  using Entry = const HighGui* (*)();
+  static const HighGui* const table =
+      reinterpret_cast<Entry>(LoadModuleEntry("campelo_window.so", "campelo_highgui"))();
+  return *table;
+}
 
 TuneWindow::TuneWindow(TuneSession* session, const TuneWindowOptions& options)
     : session_(session), options_(options) {
@@ -83,7 +91,7 @@ void TuneWindow::OnMouse(int event, int x, int y, int flags) {
     last_x_ = x, last_y_ = y;
   }
   if (event == cv::EVENT_MOUSEWHEEL)
-    Execute(cv::getMouseWheelDelta(flags) > 0 ? "zoom 1.1" : "zoom 0.9090909");
+    Execute(LoadedHighGui().mouse_wheel_delta(flags) > 0 ? "zoom 1.1" : "zoom 0.9090909");
 }
 
 void TuneWindow::PlaceTrackbars() {
@@ -92,12 +100,12 @@ void TuneWindow::PlaceTrackbars() {
   for (Trackbar& bar : trackbars_) {
     const std::string window = "campelo " + bar.stage;
     if (!made[window]) {
-      cv::namedWindow(window, cv::WINDOW_NORMAL);
+      LoadedHighGui().named_window(window, cv::WINDOW_NORMAL);
       // Stack the control windows to the right of the render (and the scan, when shown).
       const int right =
           session_->view().width + (scan_.empty() ? 0 : scan_.cols * size / scan_.rows) + 16;
-      cv::moveWindow(window, right, 40 + 260 * int(made.size()));
-      cv::imshow(window, cv::Mat(10, 400, CV_8UC3, cv::Scalar(235, 235, 235)));
+      LoadedHighGui().move_window(window, right, 40 + 260 * int(made.size()));
+      LoadedHighGui().imshow(window, cv::Mat(10, 400, CV_8UC3, cv::Scalar(235, 235, 235)));
       made[window] = true;
     }
     double value = bar.key == "light.azimuth" ? light_azimuth_
@@ -105,15 +113,15 @@ void TuneWindow::PlaceTrackbars() {
                        ? light_elevation_
                        : GetStyleScalar(session_->style(), *FindStyleKey(bar.key));
     const std::string name = bar.key.substr(bar.key.find('.') + 1);
-    cv::createTrackbar(
-        name, window, nullptr, kSteps,
+    LoadedHighGui().create_trackbar(
+        name, window, kSteps,
         [](int position, void* data) {
           const auto* b = static_cast<const Trackbar*>(data);
           b->window->OnTrackbar(*b, position);
         },
         &bar);
     const int position = int(std::lround((value - bar.lo) / (bar.hi - bar.lo) * kSteps));
-    cv::setTrackbarPos(name, window, std::clamp(position, 0, kSteps));
+    LoadedHighGui().set_trackbar_pos(name, window, std::clamp(position, 0, kSteps));
   }
 }
 
@@ -142,7 +150,7 @@ void TuneWindow::Show() {
   if (!error_.empty())
     cv::putText(frame, error_.substr(0, 90), cv::Point(12, frame.rows - 14),
                 cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 200), 1, cv::LINE_AA);
-  cv::imshow(kWindow, frame);
+  LoadedHighGui().imshow(kWindow, frame);
   dirty_ = preview;
 }
 
@@ -159,9 +167,9 @@ void TuneWindow::PrintReproduction() {
 }
 
 int TuneWindow::Run(const std::vector<std::string>& script) {
-  cv::namedWindow(kWindow, cv::WINDOW_AUTOSIZE);
-  cv::moveWindow(kWindow, 0, 0);
-  cv::setMouseCallback(
+  LoadedHighGui().named_window(kWindow, cv::WINDOW_AUTOSIZE);
+  LoadedHighGui().move_window(kWindow, 0, 0);
+  LoadedHighGui().set_mouse_callback(
       kWindow,
       [](int event, int x, int y, int flags, void* data) {
         static_cast<TuneWindow*>(data)->OnMouse(event, x, y, flags);
@@ -174,13 +182,13 @@ int TuneWindow::Run(const std::vector<std::string>& script) {
   while (!session_->quit_requested()) {
     if (dirty_) Show();
     if (!script.empty()) {
-      cv::waitKey(1);
+      LoadedHighGui().wait_key(1);
       if (next >= script.size()) break;
       Execute(script[next++]);
       if (!error_.empty()) return 2;  // a bad script line is an error, as on the command line
       continue;
     }
-    const int key = cv::waitKey(30);
+    const int key = LoadedHighGui().wait_key(30);
     if (key == 'q' || key == 27) break;
     if (key == 's') {
       Execute("save " + options_.save_style);
@@ -191,10 +199,10 @@ int TuneWindow::Run(const std::vector<std::string>& script) {
           std::cout << "saved " << options_.save_png << "\n";
     if (key == 'r') Execute("reset");
     if (key == 'h') std::cout << kHelp << "\n";
-    if (cv::getWindowProperty(kWindow, cv::WND_PROP_VISIBLE) < 1) break;
+    if (LoadedHighGui().window_property(kWindow, cv::WND_PROP_VISIBLE) < 1) break;
   }
   PrintReproduction();
-  cv::destroyAllWindows();
+  LoadedHighGui().destroy_all_windows();
   return 0;
 }
 

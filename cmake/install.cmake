@@ -8,8 +8,8 @@ include(CMakePackageConfigHelpers)
 set(CAMPELO_LIBRARIES campelo_core campelo_render campelo_calibrate campelo_evaluate
   campelo_survey campelo_notebooks_export)
 install(TARGETS campelo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# The image codec module (core/image_codec.h), found by the executable at ../lib/campelo/.
-install(TARGETS campelo_image_io LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/campelo)
+# The loadable modules (core/module_loader.h), found by the executable at ../lib/campelo/.
+install(TARGETS campelo_image_io campelo_window LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/campelo)
 # campelo_warnings is linked privately (link-only, no flags reach a consumer), but a static
 # library's private links must be in the export set.
 install(TARGETS ${CAMPELO_LIBRARIES} campelo_api campelo_warnings EXPORT campelo-targets

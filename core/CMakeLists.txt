@@ -4,7 +4,7 @@
 configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/core/version.h @ONLY)
 add_library(campelo_core
   csv.cpp error.cpp file_util.cpp format.cpp image.cpp image_codec.cpp json_reader.cpp light_angles.cpp
-  mapped_file.cpp
+  mapped_file.cpp module_loader.cpp
   limits.cpp mat_image.cpp memory_stats.cpp parse.cpp plot_canvas.cpp provenance.cpp sha256.cpp stats.cpp thinning.cpp utf8.cpp)
 # Installed, the layers' headers keep their layout under include/campelo/ ("core/error.h").
 target_include_directories(campelo_core PUBLIC
@@ -12,17 +12,20 @@ target_include_directories(campelo_core PUBLIC
   $<INSTALL_INTERFACE:include/campelo>)
 target_link_libraries(campelo_core
   PUBLIC glm::glm nlohmann_json::nlohmann_json opencv_core
-  PRIVATE campelo_warnings opencv_imgproc OpenSSL::Crypto ${CMAKE_DL_LIBS})
+  PRIVATE campelo_warnings opencv_imgproc TBB::tbb OpenSSL::Crypto ${CMAKE_DL_LIBS})
 
-# OpenImageIO lives in a module opened on the first image read or write (core/image_codec.h):
-# linked into every binary it cost each process ~130 MB and ~0.4 s before main().
+# Loadable modules (core/module_loader.h) are built into lib/campelo/ of the build tree and
+# installed into lib/campelo/ of the prefix. OpenImageIO lives in one, opened on the first image
+# read or write (core/image_codec.h): linked into every binary it cost each process ~130 MB and
+# ~0.4 s before main().
 include(GNUInstallDirs)
+set(CAMPELO_MODULE_BUILD_DIR ${PROJECT_BINARY_DIR}/lib/campelo CACHE INTERNAL "")
 add_library(campelo_image_io MODULE image_codec_oiio.cpp)
 set_target_properties(campelo_image_io PROPERTIES PREFIX ""
-  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/campelo)
+  LIBRARY_OUTPUT_DIRECTORY ${CAMPELO_MODULE_BUILD_DIR})
 target_include_directories(campelo_image_io PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(campelo_image_io PRIVATE campelo_warnings OpenImageIO::OpenImageIO)
 add_dependencies(campelo_core campelo_image_io)
 target_compile_definitions(campelo_core PRIVATE
-  CAMPELO_IMAGE_IO_BUILD_PATH="$<TARGET_FILE:campelo_image_io>"
-  CAMPELO_IMAGE_IO_INSTALL_PATH="${CMAKE_INSTALL_FULL_LIBDIR}/campelo/campelo_image_io.so")
+  CAMPELO_BUILD_TREE="${PROJECT_BINARY_DIR}" CAMPELO_MODULE_BUILD_DIR="${CAMPELO_MODULE_BUILD_DIR}"
+  CAMPELO_MODULE_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/campelo")

@@ -6,6 +6,7 @@ add_executable(campelo_tests
   profile_test.cpp evaluate_acceptance_test.cpp paper_texture_test.cpp media_test.cpp
   pen_strokes_test.cpp style_match_test.cpp file_util_test.cpp weld_crease_test.cpp view_choice_test.cpp gltf_test.cpp
   suggestive_contours_test.cpp hatching_test.cpp tiled_render_test.cpp thinning_test.cpp
+  module_loader_test.cpp
   ${PROJECT_SOURCE_DIR}/core/large_pages.cpp)
 target_link_libraries(campelo_tests PRIVATE campelo_warnings campelo_jobs campelo_render campelo_survey
   campelo_calibrate campelo_evaluate GTest::gtest GTest::gtest_main

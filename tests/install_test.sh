@@ -9,7 +9,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
 for f in bin/campelo include/campelo/campelo.h include/campelo/core/version.h \
-  lib/cmake/campelo/campelo-config.cmake lib/cmake/campelo/campelo-config-version.cmake; do
+  lib/cmake/campelo/campelo-config.cmake lib/cmake/campelo/campelo-config-version.cmake \
+  lib/campelo/campelo_image_io.so lib/campelo/campelo_window.so; do
   [[ -f "$work/prefix/$f" ]] || { echo "FAIL: $f not installed"; exit 1; }
 done
 generator=()
@@ -19,6 +20,9 @@ cmake -S "$source/tests/install_consumer" -B "$work/consumer" "${generator[@]}" 
   { cat "$work/configure.log"; exit 1; }
 cmake --build "$work/consumer" > "$work/build.log" 2>&1 || { tail -40 "$work/build.log"; exit 1; }
 "$work/consumer/consumer"
+# Images from the installed package: the consumer is told the prefix's module folder (the build
+# tree's modules are for the build tree's own binaries only).
+"$work/consumer/image_io_consumer" "$work"
 # A version the package does not satisfy is refused.
 sed 's/find_package(campelo 0.1/find_package(campelo 99.0/' \
   "$source/tests/install_consumer/CMakeLists.txt" > "$work/CMakeLists.txt"
@@ -34,6 +38,8 @@ fi
 if [[ -d "$work/prefix/lib/python3/dist-packages/campelo" ]]; then
   (cd "$work" && PYTHONPATH="$work/prefix/lib/python3/dist-packages" /usr/bin/python3 -c \
     "import campelo; p = campelo.render(None, 'paper', width=64, height=64); \
-assert p['final'].shape == (64, 64, 3); print('python: campelo', campelo.__version__, campelo.__file__)")
+assert p['final'].shape == (64, 64, 3); \
+assert campelo.read_image('$work/default.png').shape == (96, 96, 3); \
+print('python: campelo', campelo.__version__, campelo.__file__)")
 fi
 echo "install test: passed"

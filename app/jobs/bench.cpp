@@ -78,19 +78,29 @@ BenchResult RunBench(const BenchOptions& o) {
   const glm::vec3 to_light = LightToWorld(style, reference);
   std::vector<double> frame, full, visibility;
   std::map<std::string, std::vector<double>> stages;
-  std::vector<RayHit> hits;
+  const auto camera_of_frame = [&](int k) {
+    View frame_view = view;
+    frame_view.azimuth_deg =
+        o.frames > 1 ? -0.5f * o.orbit_deg + o.orbit_deg * k / (o.frames - 1) : 0.0f;
+    frame_view.elevation_deg = 10.0f;
+    return frame_view.CameraFor(renderer.bounds());
+  };
+  {
+    // The visibility-only frames first, before the renderer allocates its passes, so that their
+    // hit buffer (16 B per pixel) is not counted in the styled frames' peak: a renderer that only
+    // traced would not hold both.
+    std::vector<RayHit> hits;
+    renderer.TraceVisibility(camera_of_frame(0), &hits);  // warm-up: page the BVH in
+    for (int k = 0; k < o.frames; ++k) {
+      Stopwatch visibility_clock;
+      renderer.TraceVisibility(camera_of_frame(k), &hits);
+      visibility.push_back(visibility_clock.ElapsedMs());
+    }
+  }
   // Warm-up: page in, build the shadow map once.
   renderer.Render(reference, to_light, style, &reference);
   for (int k = 0; k < o.frames; ++k) {
-    const float azimuth =
-        o.frames > 1 ? -0.5f * o.orbit_deg + o.orbit_deg * k / (o.frames - 1) : 0.0f;
-    View frame_view = view;
-    frame_view.azimuth_deg = azimuth;
-    frame_view.elevation_deg = 10.0f;
-    const Camera camera = frame_view.CameraFor(renderer.bounds());
-    Stopwatch visibility_clock;
-    renderer.TraceVisibility(camera, &hits);
-    visibility.push_back(visibility_clock.ElapsedMs());
+    const Camera camera = camera_of_frame(k);
     const StageTimings t = renderer.Render(camera, to_light, style, &reference).timings;
     frame.push_back(t.total_ms);
     renderer.InvalidateShadowMap();
