@@ -198,18 +198,20 @@ void HighlightLines(const Image& smooth, const HeighteningStyle& style, float si
 
 void LayHeightening(const Mesh& mesh, const GBuffer& g, const Camera& camera, const Image& share,
                     const Image& light, const Style& style, float scale, float reference_depth,
-                    HeighteningBuffers* buf, std::vector<Stroke>* strokes, Image* coverage) {
+                    HeighteningBuffers* buf, Image* scratch_a, Image* scratch_b,
+                    std::vector<Stroke>* strokes, Image* coverage) {
   const HeighteningStyle& hs = style.heightening;
   const uint32_t seed = uint32_t(style.paper.seed);
   coverage->Reset(g.width, g.height, 1, 0.0f);
   const float spacing_world = hs.spacing_px * scale * camera.PixelWorldSize(reference_depth);
   const float sigma = std::max(1.5f * scale, 0.7f);
-  BlurWithinFigure(g, light, sigma, &buf->smooth_light, &buf->scratch);
+  // The smoothed light lives in the caller's scratch: it is not needed after this stage.
+  Image& smooth_light = *scratch_a;
+  BlurWithinFigure(g, light, sigma, &smooth_light, scratch_b);
   HeighteningSeeds(mesh, g, camera, share, hs, seed, spacing_world, &buf->seeds);
-  TraceHeighteningStrokes(buf->seeds, g, camera, share, buf->smooth_light, hs, seed, scale,
-                          strokes);
+  TraceHeighteningStrokes(buf->seeds, g, camera, share, smooth_light, hs, seed, scale, strokes);
   RasterizeStrokes(*strokes, coverage);
-  HighlightLines(buf->smooth_light, hs, sigma, &buf->ridges);
+  HighlightLines(smooth_light, hs, sigma, &buf->ridges);
   const float grain_inv = 1.0f / std::max(style.paper.grain_scale_px * scale, 1e-3f);
   const bool chalk = hs.medium == HeighteningMedium::kChalk;
   tbb::parallel_for(0, g.height, [&](int y) {

@@ -68,11 +68,11 @@ void HighlightLines(const Image& smooth_light, const HeighteningStyle& style, fl
 // so it does not change as the camera orbits). coverage: H×W white opacity 0..1.
 struct HeighteningBuffers {
   std::vector<StrokeSeed> seeds;
-  Image smooth_light, ridges, scratch;
+  Image ridges;
 };
 void LayHeightening(const Mesh& mesh, const GBuffer& gbuffer, const Camera& camera,
                     const Image& share, const Image& light, const Style& style, float scale,
-                    float reference_depth, HeighteningBuffers* buffers,
-                    std::vector<Stroke>* strokes, Image* coverage);
+                    float reference_depth, HeighteningBuffers* buffers, Image* scratch_a,
+                    Image* scratch_b, std::vector<Stroke>* strokes, Image* coverage);
 
 }  // namespace campelo

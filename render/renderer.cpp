@@ -95,7 +95,7 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
     t.shading_ms = clock.LapMs();
     const float reference_depth = camera.Frame().Project(bounds_.Center()).z;
     LayHeightening(mesh_, g, camera, passes.heightening_share, light_, style, scale,
-                   std::max(reference_depth, 1e-6f), &heightening_buffers_,
+                   std::max(reference_depth, 1e-6f), &heightening_buffers_, &blurred_, &scratch_,
                    &passes.heightening_strokes, &passes.heightening);
     LayWhite(passes.heightening, style.heightening.color, &passes.shading);
     t.heightening_ms = clock.LapMs();
@@ -156,7 +156,7 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
       BuildPenStrokes(ChainSegments(passes.visible_lines), g, light_, camera, style, scale,
                       reference_depth, &passes.pen_strokes);
       ControlLineDensity(style.pen, scale, g, &passes.pen_strokes, &passes.normal_depth_strength,
-                         &density_a_, &density_b_);
+                         &blurred_, &scratch_);
       passes.geometry_coverage.Reset(w, h, 1, 0.0f);
       RasterizeStrokes(passes.pen_strokes.strokes, &passes.geometry_coverage);
       t.object_lines_ms = clock.LapMs();

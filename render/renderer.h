@@ -96,7 +96,10 @@ class Renderer {
   RenderPasses passes_;
   FeatureEdgeFinder feature_finder_;
   std::vector<FeatureEdge> features_;
-  Image blurred_, scratch_, light_, soft_shadow_, density_a_, density_b_;
+  // Scratch shared by the stages (blurs, the heightening's smoothed light, the line density):
+  // each stage's use ends within it.
+  Image blurred_, scratch_;
+  Image light_, soft_shadow_;
   HeighteningBuffers heightening_buffers_;
   // The wash's pigment texture and what it was made for.
   Image wash_texture_;
