@@ -11,6 +11,9 @@ add_executable(campelo_tests
 target_link_libraries(campelo_tests PRIVATE campelo_warnings campelo_jobs campelo_render campelo_survey
   campelo_calibrate campelo_evaluate GTest::gtest GTest::gtest_main
   opencv_ximgproc)  # only thinning_test.cpp's reference
+# The loadable modules the tests open (core/module_loader.h), also when only this target is built
+# (scripts/sanitize.sh --unit): the window module otherwise comes with the executable.
+add_dependencies(campelo_tests campelo_window)
 target_compile_definitions(campelo_tests PRIVATE
   CAMPELO_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   CAMPELO_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
