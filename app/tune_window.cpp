@@ -37,10 +37,8 @@ cv::Mat ToBgr(const Image& image) {
 }  // namespace
 
 const HighGui& LoadedHighGui() {
-  using Entry = const HighGui* (*)();
-  static const HighGui* const table =
-      reinterpret_cast<Entry>(LoadModuleEntry("campelo_window.so", "campelo_highgui"))();
-  return *table;
+  static const HighGui& table = LoadModuleTable<HighGui>("campelo_window.so", "campelo_highgui");
+  return table;
 }
 
 TuneWindow::TuneWindow(TuneSession* session, const TuneWindowOptions& options)

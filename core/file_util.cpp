@@ -15,12 +15,23 @@
 
 namespace campelo {
 
-std::string ReadWholeFile(const std::string& path) {
+namespace {
+
+std::ifstream OpenReadable(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw FileError(path, "no such file");
   if (std::filesystem::is_directory(path, ec)) throw FileError(path, "is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError(path, "cannot open the file for reading");
+  return in;
+}
+
+}  // namespace
+
+void CheckReadableFile(const std::string& path) { OpenReadable(path); }
+
+std::string ReadWholeFile(const std::string& path) {
+  std::ifstream in = OpenReadable(path);
   std::ostringstream buffer;
   buffer << in.rdbuf();
   return buffer.str();

@@ -10,6 +10,9 @@ namespace campelo {
 
 // Throws InputError naming the file when it cannot be read.
 std::string ReadWholeFile(const std::string& path);
+// The same checks without reading it (for readers that open the file themselves): InputError
+// when it does not exist, is a directory or cannot be opened.
+void CheckReadableFile(const std::string& path);
 
 // Calls write(temp_path) and renames temp_path onto path. The temporary name keeps the
 // extension so that format-by-extension writers (OpenImageIO) pick the right format. If write

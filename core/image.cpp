@@ -83,7 +83,7 @@ void WriteImageInBands(const std::string& path, int width, int height, int chann
 }
 
 Image ReadImage(const std::string& path) {
-  ReadWholeFile(path).size();  // uniform "no such file" message
+  CheckReadableFile(path);  // the uniform "no such file" and "is a directory" messages
   std::string error;
   auto in = LoadedImageCodec().OpenForReading(path, &error);
   if (!in) throw FileError(path, "cannot read the image: " + error);

@@ -6,10 +6,9 @@
 namespace campelo {
 
 const ImageCodec& LoadedImageCodec() {
-  using Entry = const ImageCodec* (*)();
-  static const ImageCodec* const codec =
-      reinterpret_cast<Entry>(LoadModuleEntry("campelo_image_io.so", "campelo_image_codec"))();
-  return *codec;
+  static const ImageCodec& codec =
+      LoadModuleTable<ImageCodec>("campelo_image_io.so", "campelo_image_codec");
+  return codec;
 }
 
 }  // namespace campelo

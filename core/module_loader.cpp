@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -56,7 +57,11 @@ std::vector<std::filesystem::path> SearchDirectories() {
 #ifdef CAMPELO_MODULE_INSTALL_DIR
   dirs.emplace_back(CAMPELO_MODULE_INSTALL_DIR);
 #endif
-  return dirs;
+  // The binary holding this code is often the executable itself: each folder once.
+  std::vector<std::filesystem::path> unique;
+  for (const auto& dir : dirs)
+    if (std::find(unique.begin(), unique.end(), dir) == unique.end()) unique.push_back(dir);
+  return unique;
 }
 
 void* Load(const std::string& module_file, const std::string& entry, std::string* why) {
@@ -82,13 +87,15 @@ void* Load(const std::string& module_file, const std::string& entry, std::string
 
 void* LoadModuleEntry(const std::string& module_file, const std::string& entry) {
   static std::mutex mutex;
-  static std::map<std::string, std::pair<void*, std::string>> loaded;  // file → (entry, why)
+  static std::map<std::string, std::pair<void*, std::string>>
+      loaded;  // file:entry → (function, why)
   std::lock_guard lock(mutex);
-  auto it = loaded.find(module_file + ":" + entry);
+  const std::string key = module_file + ":" + entry;
+  auto it = loaded.find(key);
   if (it == loaded.end()) {
     std::string why;
     void* function = Load(module_file, entry, &why);
-    it = loaded.emplace(module_file + ":" + entry, std::make_pair(function, why)).first;
+    it = loaded.emplace(key, std::make_pair(function, why)).first;
   }
   if (!it->second.first) {
     throw EnvironmentError("cannot load " + module_file +

@@ -16,4 +16,11 @@ namespace campelo {
 // names every place looked in (a broken installation, not the user's input).
 void* LoadModuleEntry(const std::string& module_file, const std::string& entry);
 
+// The table of functions a module's entry point `const T* entry()` returns, loaded once.
+template <class T>
+const T& LoadModuleTable(const std::string& module_file, const std::string& entry) {
+  using Entry = const T* (*)();
+  return *reinterpret_cast<Entry>(LoadModuleEntry(module_file, entry))();
+}
+
 }  // namespace campelo

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "core/error.h"
 #include "core/image_codec.h"
 
@@ -28,6 +31,13 @@ TEST(ModuleLoader, AMissingModuleNamesEveryPlaceLookedIn) {
     EXPECT_NE(what.find("/nonexistent/campelo-modules/campelo_no_such_module.so: not there"),
               std::string::npos)
         << what;
+    // Each folder is named once, though the executable is also the binary that holds the code.
+    std::vector<std::string> lines;
+    for (size_t at = what.find("\n  "); at != std::string::npos; at = what.find("\n  ", at + 1))
+      lines.push_back(what.substr(at + 3, what.find('\n', at + 1) - at - 3));
+    EXPECT_GE(lines.size(), 3u) << what;
+    for (size_t i = 0; i < lines.size(); ++i)
+      for (size_t j = i + 1; j < lines.size(); ++j) EXPECT_NE(lines[i], lines[j]) << what;
   }
   unsetenv("CAMPELO_MODULE_DIR");
 }
