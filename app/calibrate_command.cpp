@@ -97,10 +97,15 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
   AddPresetOption(match, &f->preset, "the preset to start from")->capture_default_str();
   match->add_option("--keys", f->keys,
                     "comma-separated style keys to adjust (default: tone table, wash strength, "
-                    "heightening, line weight, taper, density, paper grain and mottle)");
+                    "heightening, line weight, taper, density, hatching restraint, paper grain and "
+                    "mottle)");
   match->add_flag("!--no-light", f->job.match.match_light,
                   "keep the start style's light (otherwise its azimuth and elevation are "
                   "adjusted too, unless --guides)");
+  match->add_flag(
+      "!--no-probe", f->job.match.probe_far_ends,
+      "skip the first look halfway to each key's far end (one render per key) before the "
+      "local search");
   match->add_option("--budget", f->job.match.budget, "renders at most")->capture_default_str();
   match->add_option("--height,--size", f->job.match.render_height,
                     "render height inside the loop, pixels (default: the crop's own height, "

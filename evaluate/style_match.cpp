@@ -127,7 +127,8 @@ const std::vector<std::string>& DefaultMatchKeys() {
                                                 "pen.max_length_px",
                                                 "pen.density_target",
                                                 "paper.grain",
-                                                "paper.mottle"};
+                                                "paper.mottle",
+                                                "hatching.restraint"};
   return keys;
 }
 
@@ -359,7 +360,18 @@ StyleMatchSummary MatchStyle(const Mesh& mesh, const View& view_in, const Style&
     // until two restarts in a row gain less than 0.1%.
     double step_size = options.initial_step;
     int stalls = 0;
-    while (int(sum.history.size()) < options.budget) {
+    try {
+      for (size_t i = 0;
+           options.probe_far_ends && i < dims.size() && int(sum.history.size()) < options.budget;
+           ++i) {
+        std::vector<double> x = best_x;
+        x[i] = x[i] > 0.5 ? 0.5 * x[i] : 0.5 * (x[i] + 1.0);  // halfway to the far end
+        context.f(x);  // keeps x as best_x when it lowers the distance
+      }
+    } catch (const nlopt::forced_stop&) {
+      sum.termination = "stopped";
+    }
+    while (sum.termination != "stopped" && int(sum.history.size()) < options.budget) {
       nlopt::opt opt(algorithm, unsigned(dims.size()));
       opt.set_lower_bounds(std::vector<double>(dims.size(), 0.0));
       opt.set_upper_bounds(std::vector<double>(dims.size(), 1.0));

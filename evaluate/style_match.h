@@ -26,7 +26,7 @@ namespace campelo {
 
 // The keys a match adjusts when none are named: the tone table, the wash's strength, the
 // heightening's density, opacity and spacing, the line weight, taper and density target, the
-// paper's grain and mottle.
+// hatching's restraint, the paper's grain and mottle.
 const std::vector<std::string>& DefaultMatchKeys();
 
 enum class MatchMethod { kBobyqa, kNelderMead, kSubplex };
@@ -49,8 +49,14 @@ struct StyleMatchOptions {
   // quadratic model and stalls a single simplex in twenty dimensions.
   MatchMethod method = MatchMethod::kSubplex;
   double initial_step = 0.15;  // the optimiser's first step, in units of each key's slider range
-  uint32_t seed = 1;           // paper.seed of every render in the loop (the result is
-                               // deterministic for it)
+  // Before the local search, render each key once halfway to the far end of its range from the
+  // start and keep the change when the distance falls (greedy, one key after another): a key whose
+  // effect is not monotone — a switch-like key such as hatching.restraint, whose statistics move
+  // only past a threshold — can leave the start in a valley a simplex never climbs out of.
+  // One render per key.
+  bool probe_far_ends = true;
+  uint32_t seed = 1;                     // paper.seed of every render in the loop (the result is
+                                         // deterministic for it)
   bool IsValid(std::string* why) const;  // names the option
 };
 

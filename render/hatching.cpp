@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/color.h"
 #include "core/noise.h"
 
 namespace campelo {
@@ -170,13 +171,28 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
   });
 }
 
-void DarkenLinesByHatching(const Image& hatching, float floor, Image* lines) {
+void DarkenLinesByHatching(const Image& hatching, const Image& wash, const Style& style,
+                           Image* lines) {
   if (hatching.pixels.size() != lines->pixels.size()) return;
+  const float floor = style.lines.brightness_dark;
+  const float restraint =
+      wash.pixels.size() == lines->pixels.size() ? style.hatching.restraint : 0.0f;
+  const glm::vec3 paper = style.paper.color;
+  const float paper_luma = std::max(Luma(paper), 1e-4f);
+  const float absorbed =
+      std::clamp(Luma(paper * (glm::vec3(1.0f) - style.wash.color)) / paper_luma, 0.0f, 0.999f);
+  const float ink = std::max(Luma(paper * style.lines.ink_color) / paper_luma, 1e-3f);
   tbb::parallel_for(size_t(0), lines->pixels.size(), [&](size_t i) {
     const float hatch = hatching.pixels[i];
     if (hatch <= 0.0f) return;
+    float lowest = floor;
+    if (restraint > 0.0f) {
+      const float d = std::clamp(wash.pixels[i], 0.0f, 1.0f);
+      const float darkening = (1.0f - (1.0f - absorbed) / (1.0f - d * absorbed)) / ink;
+      lowest += restraint * std::max(0.0f, 1.0f - darkening - floor);
+    }
     float& v = lines->pixels[i];
-    v = std::max(std::min(v, floor), v * (1.0f - hatch));
+    v = std::max(std::min(v, lowest), v * (1.0f - hatch));
   });
 }
 

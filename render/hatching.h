@@ -57,7 +57,12 @@ void LayHatching(const GBuffer& gbuffer, const Camera& camera, const Image& wash
                  uint32_t seed, Image* out);
 
 // The lines' tone darkened by the hatching: lines × (1 − hatching), kept at or above `floor`
-// (lines.brightness_dark, the darkest tone the composite may take).
-void DarkenLinesByHatching(const Image& hatching, float floor, Image* lines);
+// (lines.brightness_dark, the darkest tone the composite may take). With style.restraint r > 0 the
+// floor rises where the wash is light, so a hatched pixel gets no darker than the full wash:
+// (1 − d·a)(1 − (1 − L)·k) ≥ 1 − a, with d the wash density, a the share of the paper's luma the
+// full wash absorbs, k the ink's share (lines.ink_color); r blends that floor with `floor`.
+// wash: H×W density; may be empty (no restraint).
+void DarkenLinesByHatching(const Image& hatching, const Image& wash, const Style& style,
+                           Image* lines);
 
 }  // namespace campelo

@@ -169,7 +169,7 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
   if (style.pen.enabled) composite.geometry_weight = style.pen.ink;
   CompositeLines(passes.geometry_coverage, passes.normal_depth_strength, composite, &blurred_,
                  &scratch_, &passes.lines);
-  DarkenLinesByHatching(passes.hatching, style.lines.brightness_dark, &passes.lines);
+  DarkenLinesByHatching(passes.hatching, passes.wash, style, &passes.lines);
   // The sheet's texture depends only on the paper keys and the size (the scale follows from
   // the height and lines.reference_height_px): kept between frames.
   if (!paper_style_ || !(*paper_style_ == style.paper) || paper_width_ != w || paper_height_ != h ||

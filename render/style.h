@@ -203,6 +203,8 @@ struct HatchingStyle {
   float cross = 0.4f;       // share of the strokes of a second, crossing layer in the deepest shade
   float cross_angle_deg = 15.0f;  // that layer's direction, as angle_deg
   float wobble_px = 0.4f;         // sideways waver of the pen
+  float restraint = 1.0f;  // 1: the ink takes no pixel below the tone of the full wash (§1.1:
+                           // "the areas that were darkest do not become darker"); 0: unbounded
 
   bool operator==(const HatchingStyle&) const = default;
 };

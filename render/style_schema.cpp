@@ -297,6 +297,10 @@ const std::vector<StyleKey> kKeys = {
      CAMPELO_FIELD(hatching.cross_angle_deg)},
     {"hatching.wobble_px", K::kNumber, 0, 16, 0, 2, "sideways waver of the hatch strokes, pixels",
      CAMPELO_FIELD(hatching.wobble_px)},
+    {"hatching.restraint", K::kNumber, 0, 1, 0, 1,
+     "1: the hatching takes no pixel below the tone of the full wash, so the darkest shade does "
+     "not become darker (paper §1.1) and strokes fade into the deepest wash; 0: unbounded",
+     CAMPELO_FIELD(hatching.restraint)},
     // §3.4.1 light.
     {"light.direction", K::kDirection, -1e3, 1e3, 0, 0,
      "toward the light in the reference camera frame (x right, y up, z toward the viewer); "

@@ -2,7 +2,9 @@
 // lines run at the hand's angle and lie hatching.spacing_px apart; no ink where the wash is
 // below the threshold and more as it deepens; the crossing layer only in the deepest shade;
 // each stroke's ends thinner than its middle; the strokes fixed to the model when the camera
-// moves. Through the renderer: only on a sphere's shade side, and none in the paper preset.
+// moves. The restraint: with it no hatched pixel is darker than the full wash (paper §1.1), a
+// pen line under the hatching keeps its own tone. Through the renderer: only on a sphere's shade
+// side, and none in the paper preset.
 #include "render/hatching.h"
 
 #include <gtest/gtest.h>
@@ -12,7 +14,9 @@
 #include <cstdio>
 #include <vector>
 
+#include "core/color.h"
 #include "core/image.h"
+#include "render/composite.h"
 #include "render/procedural.h"
 #include "render/renderer.h"
 #include "render/style.h"
@@ -234,6 +238,50 @@ TEST(Hatching, FixedToTheModelWhenTheCameraMoves) {
   double changed = 0;
   for (size_t i = 0; i < a.pixels.size(); ++i) changed += std::abs(a.pixels[i] - other.pixels[i]);
   EXPECT_GT(changed, 0.3 * ink);
+}
+
+// Ink of 0.6 over a wash that deepens from 0 to 1 along x, composited as the renderer does
+// (WashOverPaper's paper × (1 − density × absorption), then DarkenByLines); column 0 holds a
+// pen line of tone 0.3 under the hatching. Returns the composite's luma.
+Image HatchedWashLuma(const Style& style) {
+  constexpr int kWidth = 101, kHeight = 2;
+  Image wash(kWidth, kHeight, 1, 0.0f), hatching(kWidth, kHeight, 1, 0.6f),
+      lines(kWidth, kHeight, 1, 1.0f), shaded(kWidth, kHeight, 3, 0.0f), out;
+  const glm::vec3 absorb = glm::vec3(1.0f) - style.wash.color;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      wash.At(x, y) = float(x) / (kWidth - 1);
+      shaded.SetRgb(x, y, style.paper.color * (glm::vec3(1.0f) - wash.At(x, y) * absorb));
+    }
+  lines.At(0, 0) = 0.3f;
+  DarkenLinesByHatching(hatching, wash, style, &lines);
+  DarkenByLines(shaded, lines, Image(), style.lines, &out);
+  Image luma(kWidth, kHeight, 1, 0.0f);
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x)
+      luma.At(x, y) = Luma(glm::vec3(out.At(x, y, 0), out.At(x, y, 1), out.At(x, y, 2)));
+  return luma;
+}
+
+TEST(Hatching, RestraintKeepsTheShadeNoDarkerThanTheFullWash) {
+  Style style = PresetStyle("campelo");
+  ASSERT_EQ(style.hatching.restraint, 1.0f);
+  const float full_wash = Luma(style.paper.color * style.wash.color);  // the wash alone at most
+  const Image restrained = HatchedWashLuma(style);
+  for (int x = 1; x < restrained.width; ++x) {
+    EXPECT_GE(restrained.At(x, 1), full_wash - 2e-3f) << "wash density " << x / 100.0;
+  }
+  // On light wash the ink still marks: down to the full wash's tone.
+  EXPECT_NEAR(restrained.At(1, 1), full_wash, 5e-3f);
+  // In the full wash it adds nothing.
+  EXPECT_NEAR(restrained.At(100, 1), full_wash, 2e-3f);
+  // A pen line under the hatching keeps its own darker tone.
+  EXPECT_LT(restrained.At(0, 0), full_wash - 0.1f);
+  // Without the restraint the same ink goes well below the full wash on deep wash.
+  style.hatching.restraint = 0.0f;
+  const Image free = HatchedWashLuma(style);
+  EXPECT_LT(free.At(100, 1), full_wash - 0.1f);
+  for (int x = 1; x < free.width; ++x) EXPECT_LE(free.At(x, 1), restrained.At(x, 1) + 1e-6f);
 }
 
 TEST(Hatching, OnASpheresShadeSideAndNotInThePaperPreset) {

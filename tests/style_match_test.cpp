@@ -76,6 +76,41 @@ TEST(StyleMatch, RecoversTheKeysOfASyntheticDrawing) {
     EXPECT_EQ(again.history[i].distance, s.history[i].distance) << i;
 }
 
+// The probe's renders: after the start, one per key, each changing that key alone (over the
+// best so far) to halfway toward the far end of its range; a change is kept only when it lowers
+// the distance. Without it the search begins at once.
+TEST(StyleMatch, ProbesEachKeyHalfwayToItsFarEndFirst) {
+  View view;
+  const Mesh mesh = LoadMeshForView("", &view);
+  view.width = view.height = 96;
+  Style known = PresetStyle("campelo");
+  known.wash.depth = 0.3f;
+  const StyleProfile target = ProfileOf(mesh, view, known);
+  StyleMatchOptions options;
+  options.keys = {"wash.depth", "pen.ink", "hatching.restraint"};
+  options.match_light = false;
+  options.budget = 8;
+  options.render_height = options.render_width = 96;
+  const StyleMatchSummary s = MatchStyle(mesh, view, PresetStyle("campelo"), target, options);
+  ASSERT_GE(s.history.size(), 4u);
+  std::vector<double> best = s.history[0].x;
+  double best_distance = s.history[0].distance;
+  for (size_t k = 0; k < options.keys.size(); ++k) {
+    const MatchEvaluation& e = s.history[k + 1];
+    for (size_t i = 0; i < best.size(); ++i) {
+      const double expected = i != k          ? best[i]
+                              : best[i] > 0.5 ? 0.5 * best[i]
+                                              : 0.5 * (best[i] + 1);
+      EXPECT_DOUBLE_EQ(e.x[i], expected) << options.keys[k] << " render, key " << options.keys[i];
+    }
+    if (e.distance < best_distance) best = e.x, best_distance = e.distance;
+    EXPECT_DOUBLE_EQ(e.best, best_distance);
+  }
+  options.probe_far_ends = false;
+  const StyleMatchSummary plain = MatchStyle(mesh, view, PresetStyle("campelo"), target, options);
+  EXPECT_NE(plain.history[1].x, s.history[1].x);
+}
+
 TEST(StyleMatch, OptionsNameWhatIsWrong) {
   std::string why;
   StyleMatchOptions o;
