@@ -61,8 +61,8 @@ HatchGeometry MakeHatchGeometry(const HatchingStyle& style, const Camera& refere
 }
 
 void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
-                 const HatchGeometry& geo, const HatchingStyle& style, float scale, uint32_t seed,
-                 Image* out) {
+                 const HatchGeometry& geo, const HatchingStyle& style,
+                 const HatchRestraint& restraint, float scale, uint32_t seed, Image* out) {
   const int w = g.width, h = g.height;
   out->Reset(w, h, 1, 0.0f);
   if (style.density <= 0 || style.opacity <= 0 || !(geo.spacing_world > 0) ||
@@ -80,6 +80,9 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
   // orbit): they give way to their mean tone, which is what the eye sees of them.
   const float as_lines = Smoothstep(1.5f, 3.0f, style.spacing_px * scale);
   const float stroke_share = (1.0f - style.gap) * (1.0f - style.taper);
+  const float inv_opacity = 1.0f / style.opacity;
+  // The share of a stroke's ink the restraint leaves over wash density d.
+  auto allowed = [&](float d) { return std::min(1.0f, restraint.MaxInk(d) * inv_opacity); };
 
   tbb::parallel_for(0, h, [&](int y) {
     for (int x = 0; x < w; ++x) {
@@ -107,6 +110,7 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
       const glm::vec3 dpdy = (py1 - py0) / float(int(u) + int(d));
 
       float ink = 0.0f;
+      float most = 0.0f;  // the largest restrained weight of the strokes laid here
       for (int k = 0; k < layer_count; ++k) {
         const Layer& layer = layers[k];
         // The crossing layer only in the deepest shade.
@@ -125,14 +129,20 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
           // The mean over the strokes: their share of the line times the share of them that
           // appear at this shade (the thresholds are uniform on 0..0.8, each fading over 0.2).
           const float appear = std::clamp((layer_share - 0.1f) / 0.8f, 0.0f, 1.0f);
-          tone =
-              std::min(1.0f, full_width * gradient) * stroke_share * layer.keep * appear * crowding;
+          const float weight = allowed(wash.pixels[i]);
+          most = std::max(most, weight);
+          tone = std::min(1.0f, full_width * gradient) * stroke_share * layer.keep * appear *
+                 crowding * weight;
         }
         if (as_lines <= 0.0f) {
           ink = 1.0f - (1.0f - ink) * (1.0f - tone);
           continue;
         }
         const float psi = glm::dot(p, layer.along) * inv_period;
+        // psi's screen gradient: how far (pixels) the stroke's middle lies from this pixel.
+        const float psi_x = glm::dot(dpdx, layer.along) * inv_period,
+                    psi_y = glm::dot(dpdy, layer.along) * inv_period;
+        const float psi_g2 = psi_x * psi_x + psi_y * psi_y;
         float line_ink = 0.0f;
         const int first = int(std::floor(phi));
         for (int line = first; line <= first + 1; ++line) {
@@ -160,39 +170,60 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
                               ValueNoise(2.0f * along, float(line & 0xffff), seed ^ (kWobble + li));
           const float distance_px = (phi - float(line) - waver) / gradient;
           const float c = BoxCoverage(distance_px, full_width * taper * presence);
-          line_ink = std::max(line_ink, c * crowding);
+          if (c <= 0.0f) continue;
+          float weight = 1.0f;
+          if (restraint.restraint > 0.0f) {
+            // The wash under the stroke's middle (this pixel's where the surface ends first).
+            float under = wash.pixels[i];
+            if (psi_g2 > 1e-12f) {
+              const float to_middle = (0.5f - t) * (1.0f - gap);  // in psi
+              const int mx = int(std::lround(float(x) + to_middle * psi_x / psi_g2));
+              const int my = int(std::lround(float(y) + to_middle * psi_y / psi_g2));
+              if (mx >= 0 && my >= 0 && mx < w && my < h && g.prim[g.Index(mx, my)] != kNoFace)
+                under = wash.pixels[g.Index(mx, my)];
+            }
+            weight = allowed(under);
+          }
+          most = std::max(most, weight);
+          line_ink = std::max(line_ink, c * crowding * weight);
         }
         // Ink over ink: a crossing stroke darkens what it crosses.
         const float layer_ink = as_lines * line_ink + (1.0f - as_lines) * tone;
         ink = 1.0f - (1.0f - ink) * (1.0f - layer_ink);
       }
-      out->pixels[i] = style.opacity * ink;
+      // Ink over ink darkens a crossing, but not past what the restraint allows one stroke.
+      out->pixels[i] = style.opacity * std::min(ink, most);
     }
   });
 }
 
-void DarkenLinesByHatching(const Image& hatching, const Image& wash, const Style& style,
-                           Image* lines) {
-  if (hatching.pixels.size() != lines->pixels.size()) return;
-  const float floor = style.lines.brightness_dark;
-  const float restraint =
-      wash.pixels.size() == lines->pixels.size() ? style.hatching.restraint : 0.0f;
+float HatchRestraint::MaxInk(float d) const {
+  const float most = 1.0f - floor;
+  if (restraint <= 0.0f) return most;
+  d = std::clamp(d, 0.0f, 1.0f);
+  const float bound = (1.0f - (1.0f - absorbed) / (1.0f - d * absorbed)) / ink;
+  return most - restraint * std::max(0.0f, most - bound);
+}
+
+HatchRestraint HatchRestraintFor(const Style& style) {
+  HatchRestraint r;
+  r.restraint = style.hatching.restraint;
+  r.floor = style.lines.brightness_dark;
   const glm::vec3 paper = style.paper.color;
   const float paper_luma = std::max(Luma(paper), 1e-4f);
-  const float absorbed =
+  r.absorbed =
       std::clamp(Luma(paper * (glm::vec3(1.0f) - style.wash.color)) / paper_luma, 0.0f, 0.999f);
-  const float ink = std::max(Luma(paper * style.lines.ink_color) / paper_luma, 1e-3f);
+  r.ink = std::max(Luma(paper * style.lines.ink_color) / paper_luma, 1e-3f);
+  return r;
+}
+
+void DarkenLinesByHatching(const Image& hatching, float floor, Image* lines) {
+  if (hatching.pixels.size() != lines->pixels.size()) return;
   tbb::parallel_for(size_t(0), lines->pixels.size(), [&](size_t i) {
     const float hatch = hatching.pixels[i];
     if (hatch <= 0.0f) return;
-    float lowest = floor;
-    if (restraint > 0.0f) {
-      const float d = std::clamp(wash.pixels[i], 0.0f, 1.0f);
-      const float darkening = (1.0f - (1.0f - absorbed) / (1.0f - d * absorbed)) / ink;
-      lowest += restraint * std::max(0.0f, 1.0f - darkening - floor);
-    }
     float& v = lines->pixels[i];
-    v = std::max(std::min(v, lowest), v * (1.0f - hatch));
+    v = std::max(std::min(v, floor), v * (1.0f - hatch));
   });
 }
 

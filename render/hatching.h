@@ -49,20 +49,33 @@ struct HatchGeometry {
 HatchGeometry MakeHatchGeometry(const HatchingStyle& style, const Camera& reference,
                                 const glm::vec3& origin, float pixel_world);
 
+// The restraint of paper §1.1 ("the areas that were darkest do not become darker … dark regions
+// but not too dark"): with hatching.restraint r = 1 the ink takes no pixel below the tone of the
+// full wash. Over wash density d a hatch of ink h composites (WashOverPaper, DarkenByLines) to
+// (1 − d·a)(1 − h·k) of the paper's luma, with a the share of it the full wash absorbs and k the
+// ink's share (lines.ink_color); that stays ≥ 1 − a while h ≤ (1 − (1 − a)/(1 − d·a))/k. r blends
+// that bound with the composite's own floor (lines.brightness_dark).
+struct HatchRestraint {
+  float restraint = 0;  // hatching.restraint
+  float floor = 0.4f;   // lines.brightness_dark: no ink beyond 1 − floor in any case
+  float absorbed = 0;   // a
+  float ink = 1;        // k
+  // The most ink a stroke may lay over wash density d, 0 .. 1 − floor.
+  float MaxInk(float d) const;
+};
+HatchRestraint HatchRestraintFor(const Style& style);
+
 // out: H×W ink coverage 0..1 (hatching.opacity included); zero where the wash density is below
 // hatching.threshold or hatching.density is 0. wash: H×W wash density. scale: pixels per
-// reference pixel (image height / lines.reference_height_px).
+// reference pixel (image height / lines.reference_height_px). Each stroke's ink is capped by
+// restraint.MaxInk of the wash under the stroke's middle, so it is one weight along its length,
+// as a pen stroke is, rather than fading where the wash under it deepens.
 void LayHatching(const GBuffer& gbuffer, const Camera& camera, const Image& wash,
-                 const HatchGeometry& geometry, const HatchingStyle& style, float scale,
-                 uint32_t seed, Image* out);
+                 const HatchGeometry& geometry, const HatchingStyle& style,
+                 const HatchRestraint& restraint, float scale, uint32_t seed, Image* out);
 
 // The lines' tone darkened by the hatching: lines × (1 − hatching), kept at or above `floor`
-// (lines.brightness_dark, the darkest tone the composite may take). With style.restraint r > 0 the
-// floor rises where the wash is light, so a hatched pixel gets no darker than the full wash:
-// (1 − d·a)(1 − (1 − L)·k) ≥ 1 − a, with d the wash density, a the share of the paper's luma the
-// full wash absorbs, k the ink's share (lines.ink_color); r blends that floor with `floor`.
-// wash: H×W density; may be empty (no restraint).
-void DarkenLinesByHatching(const Image& hatching, const Image& wash, const Style& style,
-                           Image* lines);
+// (lines.brightness_dark, the darkest tone the composite may take).
+void DarkenLinesByHatching(const Image& hatching, float floor, Image* lines);
 
 }  // namespace campelo

@@ -102,8 +102,8 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
     const HatchGeometry hatch =
         MakeHatchGeometry(style.hatching, reference ? *reference : camera, bounds_.Center(),
                           scale * camera.PixelWorldSize(std::max(reference_depth, 1e-6f)));
-    LayHatching(g, camera, passes.wash, hatch, style.hatching, scale, uint32_t(style.paper.seed),
-                &passes.hatching);
+    LayHatching(g, camera, passes.wash, hatch, style.hatching, HatchRestraintFor(style), scale,
+                uint32_t(style.paper.seed), &passes.hatching);
     t.hatching_ms = clock.LapMs();
   } else {
     ShadeImage(g, camera, to_light, style, &passes.shading);
@@ -169,7 +169,7 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
   if (style.pen.enabled) composite.geometry_weight = style.pen.ink;
   CompositeLines(passes.geometry_coverage, passes.normal_depth_strength, composite, &blurred_,
                  &scratch_, &passes.lines);
-  DarkenLinesByHatching(passes.hatching, passes.wash, style, &passes.lines);
+  DarkenLinesByHatching(passes.hatching, style.lines.brightness_dark, &passes.lines);
   // The sheet's texture depends only on the paper keys and the size (the scale follows from
   // the height and lines.reference_height_px): kept between frames.
   if (!paper_style_ || !(*paper_style_ == style.paper) || paper_width_ != w || paper_height_ != h ||

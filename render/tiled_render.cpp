@@ -28,7 +28,11 @@ int TileMargin(const Style& style, int sheet_height) {
   const float reach = std::max(
       {3.0f * style.wash.shadow_soften_px, 3.0f * style.wash.cavity_radius_px + 8.0f,
        0.91f * style.heightening.length_px + style.heightening.width_px + 4.5f,
-       style.hatching.length_px, 6.0f + 3.0f + 2.0f, 3.0f * style.lines.suggestive_radius_px + 3.0f,
+       style.hatching.length_px,
+       // a hatch stroke reads the wash under its middle, half a period away
+       0.5f * style.hatching.length_px / std::max(1.0f - style.hatching.gap, 0.1f) +
+           std::max(3.0f * style.wash.shadow_soften_px, 3.0f * style.wash.cavity_radius_px + 8.0f),
+       6.0f + 3.0f + 2.0f, 3.0f * style.lines.suggestive_radius_px + 3.0f,
        // half a pen stroke: a chain cut there is split as in one render
        0.675f * style.pen.max_length_px});
   const float px = reach * scale + 3.0f * style.lines.geometry_blur_px + 8.0f;

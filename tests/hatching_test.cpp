@@ -76,10 +76,10 @@ HatchingStyle PlainLines(float angle_deg) {
 }
 
 Image Hatch(const Camera& camera, const Camera& reference, const HatchingStyle& style,
-            const Image& wash, uint32_t seed = 7u) {
+            const Image& wash, uint32_t seed = 7u, const HatchRestraint& restraint = {}) {
   const HatchGeometry geo = MakeHatchGeometry(style, reference, glm::vec3(0.0f), 2.0f / kSize);
   Image out;
-  LayHatching(PlaneGBuffer(camera), camera, wash, geo, style, 1.0f, seed, &out);
+  LayHatching(PlaneGBuffer(camera), camera, wash, geo, style, restraint, 1.0f, seed, &out);
   return out;
 }
 
@@ -240,25 +240,27 @@ TEST(Hatching, FixedToTheModelWhenTheCameraMoves) {
   EXPECT_GT(changed, 0.3 * ink);
 }
 
-// Ink of 0.6 over a wash that deepens from 0 to 1 along x, composited as the renderer does
-// (WashOverPaper's paper × (1 − density × absorption), then DarkenByLines); column 0 holds a
-// pen line of tone 0.3 under the hatching. Returns the composite's luma.
-Image HatchedWashLuma(const Style& style) {
-  constexpr int kWidth = 101, kHeight = 2;
-  Image wash(kWidth, kHeight, 1, 0.0f), hatching(kWidth, kHeight, 1, 0.6f),
-      lines(kWidth, kHeight, 1, 1.0f), shaded(kWidth, kHeight, 3, 0.0f), out;
+// The campelo preset's hatching (opacity 1, so the restraint is what bounds the ink) over a
+// uniform wash of density d on the plane, composited as the renderer does (WashOverPaper's paper
+// × (1 − d × absorption), then DarkenByLines); pixel (0, 0) holds a pen line of tone 0.3 under
+// it. Returns the composite's luma and, in *ink, the most hatching ink laid.
+Image HatchedWashLuma(const Style& style, float d, float* ink) {
+  HatchingStyle hatching = style.hatching;
+  hatching.opacity = 1.0f;
+  const Camera camera = PlaneCamera();
+  Image lines(kSize, kSize, 1, 1.0f), shaded(kSize, kSize, 3, 0.0f), out;
+  const Image ink_image = Hatch(camera, camera, hatching, Uniform(d), 7u, HatchRestraintFor(style));
+  *ink = *std::max_element(ink_image.pixels.begin(), ink_image.pixels.end());
   const glm::vec3 absorb = glm::vec3(1.0f) - style.wash.color;
-  for (int y = 0; y < kHeight; ++y)
-    for (int x = 0; x < kWidth; ++x) {
-      wash.At(x, y) = float(x) / (kWidth - 1);
-      shaded.SetRgb(x, y, style.paper.color * (glm::vec3(1.0f) - wash.At(x, y) * absorb));
-    }
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x)
+      shaded.SetRgb(x, y, style.paper.color * (glm::vec3(1.0f) - d * absorb));
   lines.At(0, 0) = 0.3f;
-  DarkenLinesByHatching(hatching, wash, style, &lines);
+  DarkenLinesByHatching(ink_image, style.lines.brightness_dark, &lines);
   DarkenByLines(shaded, lines, Image(), style.lines, &out);
-  Image luma(kWidth, kHeight, 1, 0.0f);
-  for (int y = 0; y < kHeight; ++y)
-    for (int x = 0; x < kWidth; ++x)
+  Image luma(kSize, kSize, 1, 0.0f);
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x)
       luma.At(x, y) = Luma(glm::vec3(out.At(x, y, 0), out.At(x, y, 1), out.At(x, y, 2)));
   return luma;
 }
@@ -267,21 +269,32 @@ TEST(Hatching, RestraintKeepsTheShadeNoDarkerThanTheFullWash) {
   Style style = PresetStyle("campelo");
   ASSERT_EQ(style.hatching.restraint, 1.0f);
   const float full_wash = Luma(style.paper.color * style.wash.color);  // the wash alone at most
-  const Image restrained = HatchedWashLuma(style);
-  for (int x = 1; x < restrained.width; ++x) {
-    EXPECT_GE(restrained.At(x, 1), full_wash - 2e-3f) << "wash density " << x / 100.0;
+  for (const float d : {0.3f, 0.5f, 0.7f, 0.9f, 1.0f}) {
+    float ink = 0;
+    const Image restrained = HatchedWashLuma(style, d, &ink);
+    float darkest = 1.0f;
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x)
+        if (x || y) darkest = std::min(darkest, restrained.At(x, y));
+    std::printf("wash %.1f: most ink %.3f, darkest %.4f (full wash %.4f)\n", d, ink, darkest,
+                full_wash);
+    EXPECT_GE(darkest, full_wash - 2e-3f) << "wash density " << d;
+    if (d <= 0.7f) {
+      // Over lighter wash the strokes still mark, down to the full wash's tone.
+      EXPECT_GT(ink, 0.05f) << d;
+      EXPECT_NEAR(darkest, full_wash, 0.1f * d + 0.02f) << d;
+    }
+    if (d == 1.0f) {
+      EXPECT_EQ(ink, 0.0f);  // in the full wash it adds nothing
+    }
+    // A pen line under the hatching keeps its own darker tone.
+    EXPECT_LT(restrained.At(0, 0), full_wash - 0.1f) << d;
   }
-  // On light wash the ink still marks: down to the full wash's tone.
-  EXPECT_NEAR(restrained.At(1, 1), full_wash, 5e-3f);
-  // In the full wash it adds nothing.
-  EXPECT_NEAR(restrained.At(100, 1), full_wash, 2e-3f);
-  // A pen line under the hatching keeps its own darker tone.
-  EXPECT_LT(restrained.At(0, 0), full_wash - 0.1f);
-  // Without the restraint the same ink goes well below the full wash on deep wash.
+  // Without the restraint the same ink goes well below the full wash.
   style.hatching.restraint = 0.0f;
-  const Image free = HatchedWashLuma(style);
-  EXPECT_LT(free.At(100, 1), full_wash - 0.1f);
-  for (int x = 1; x < free.width; ++x) EXPECT_LE(free.At(x, 1), restrained.At(x, 1) + 1e-6f);
+  float ink = 0;
+  const Image free = HatchedWashLuma(style, 1.0f, &ink);
+  EXPECT_LT(*std::min_element(free.pixels.begin() + 1, free.pixels.end()), full_wash - 0.1f);
 }
 
 TEST(Hatching, OnASpheresShadeSideAndNotInThePaperPreset) {
