@@ -103,7 +103,7 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
                   "keep the start style's light (otherwise its azimuth and elevation are "
                   "adjusted too, unless --guides)");
   match->add_flag(
-      "!--no-probe", f->job.match.probe_far_ends,
+      "!--no-probe", f->job.match.probe_halfway,
       "skip the first look halfway to each key's far end (one render per key) before the "
       "local search");
   match->add_option("--budget", f->job.match.budget, "renders at most")->capture_default_str();

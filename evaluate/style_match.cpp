@@ -362,7 +362,7 @@ StyleMatchSummary MatchStyle(const Mesh& mesh, const View& view_in, const Style&
     int stalls = 0;
     try {
       for (size_t i = 0;
-           options.probe_far_ends && i < dims.size() && int(sum.history.size()) < options.budget;
+           options.probe_halfway && i < dims.size() && int(sum.history.size()) < options.budget;
            ++i) {
         std::vector<double> x = best_x;
         x[i] = x[i] > 0.5 ? 0.5 * x[i] : 0.5 * (x[i] + 1.0);  // halfway to the far end
@@ -370,8 +370,9 @@ StyleMatchSummary MatchStyle(const Mesh& mesh, const View& view_in, const Style&
       }
     } catch (const nlopt::forced_stop&) {
       sum.termination = "stopped";
+      stopped = true;
     }
-    while (sum.termination != "stopped" && int(sum.history.size()) < options.budget) {
+    while (!stopped && int(sum.history.size()) < options.budget) {
       nlopt::opt opt(algorithm, unsigned(dims.size()));
       opt.set_lower_bounds(std::vector<double>(dims.size(), 0.0));
       opt.set_upper_bounds(std::vector<double>(dims.size(), 1.0));

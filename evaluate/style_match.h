@@ -54,7 +54,7 @@ struct StyleMatchOptions {
   // effect is not monotone — a switch-like key such as hatching.restraint, whose statistics move
   // only past a threshold — can leave the start in a valley a simplex never climbs out of.
   // One render per key.
-  bool probe_far_ends = true;
+  bool probe_halfway = true;
   uint32_t seed = 1;                     // paper.seed of every render in the loop (the result is
                                          // deterministic for it)
   bool IsValid(std::string* why) const;  // names the option

@@ -81,8 +81,11 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
   const float as_lines = Smoothstep(1.5f, 3.0f, style.spacing_px * scale);
   const float stroke_share = (1.0f - style.gap) * (1.0f - style.taper);
   const float inv_opacity = 1.0f / style.opacity;
-  // The share of a stroke's ink the restraint leaves over wash density d.
-  auto allowed = [&](float d) { return std::min(1.0f, restraint.MaxInk(d) * inv_opacity); };
+  // The share of a stroke's ink the restraint leaves over wash density d (all of it without one).
+  const bool restrained = restraint.restraint > 0.0f;
+  auto allowed = [&](float d) {
+    return restrained ? std::min(1.0f, restraint.MaxInk(d) * inv_opacity) : 1.0f;
+  };
 
   tbb::parallel_for(0, h, [&](int y) {
     for (int x = 0; x < w; ++x) {
@@ -172,7 +175,7 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
           const float c = BoxCoverage(distance_px, full_width * taper * presence);
           if (c <= 0.0f) continue;
           float weight = 1.0f;
-          if (restraint.restraint > 0.0f) {
+          if (restrained) {
             // The wash under the stroke's middle (this pixel's where the surface ends first).
             float under = wash.pixels[i];
             if (psi_g2 > 1e-12f) {

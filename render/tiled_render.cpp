@@ -25,13 +25,13 @@ int TileMargin(const Style& style, int sheet_height) {
   // Each reach in pixels at the reference height: three sigmas of a Gaussian, a stroke's
   // longest half (heightening strokes are up to 1.3 × their length, split at most 70 / 30),
   // the line-density window's half plus the exterior contour's 3 px, the cavity's blocks.
+  const float wash_reach =
+      std::max(3.0f * style.wash.shadow_soften_px, 3.0f * style.wash.cavity_radius_px + 8.0f);
   const float reach = std::max(
-      {3.0f * style.wash.shadow_soften_px, 3.0f * style.wash.cavity_radius_px + 8.0f,
-       0.91f * style.heightening.length_px + style.heightening.width_px + 4.5f,
+      {wash_reach, 0.91f * style.heightening.length_px + style.heightening.width_px + 4.5f,
        style.hatching.length_px,
        // a hatch stroke reads the wash under its middle, half a period away
-       0.5f * style.hatching.length_px / std::max(1.0f - style.hatching.gap, 0.1f) +
-           std::max(3.0f * style.wash.shadow_soften_px, 3.0f * style.wash.cavity_radius_px + 8.0f),
+       0.5f * style.hatching.length_px / std::max(1.0f - style.hatching.gap, 0.1f) + wash_reach,
        6.0f + 3.0f + 2.0f, 3.0f * style.lines.suggestive_radius_px + 3.0f,
        // half a pen stroke: a chain cut there is split as in one render
        0.675f * style.pen.max_length_px});

@@ -32,6 +32,16 @@ StyleProfile ProfileOf(const Mesh& mesh, const View& view, const Style& style) {
   return ProfileRender(ToMat(passes.final_image), mask > 127, 256, "known style");
 }
 
+// A loop over `keys` in the "drawing's" own frame (size² pixels), the light held.
+StyleMatchOptions LoopOptions(std::vector<std::string> keys, int budget, int size) {
+  StyleMatchOptions options;
+  options.keys = std::move(keys);
+  options.match_light = false;
+  options.budget = budget;
+  options.render_height = options.render_width = size;
+  return options;
+}
+
 // The "drawing" is a render of known keys; starting from the preset, the match recovers them.
 TEST(StyleMatch, RecoversTheKeysOfASyntheticDrawing) {
   View view;
@@ -47,11 +57,8 @@ TEST(StyleMatch, RecoversTheKeysOfASyntheticDrawing) {
   known.hatching.density = 0.0f;
   const StyleProfile target = ProfileOf(mesh, view, known);
 
-  StyleMatchOptions options;
-  options.keys = {"wash.depth", "heightening.density", "pen.ink"};
-  options.match_light = false;
-  options.budget = 150;
-  options.render_height = options.render_width = 160;  // the "drawing's" own frame
+  StyleMatchOptions options =
+      LoopOptions({"wash.depth", "heightening.density", "pen.ink"}, 150, 160);
   options.seed = uint32_t(known.paper.seed);
   Style start = PresetStyle("campelo");
   start.hatching.density = 0.0f;
@@ -86,11 +93,7 @@ TEST(StyleMatch, ProbesEachKeyHalfwayToItsFarEndFirst) {
   Style known = PresetStyle("campelo");
   known.wash.depth = 0.3f;
   const StyleProfile target = ProfileOf(mesh, view, known);
-  StyleMatchOptions options;
-  options.keys = {"wash.depth", "pen.ink", "hatching.restraint"};
-  options.match_light = false;
-  options.budget = 8;
-  options.render_height = options.render_width = 96;
+  StyleMatchOptions options = LoopOptions({"wash.depth", "pen.ink", "hatching.restraint"}, 8, 96);
   const StyleMatchSummary s = MatchStyle(mesh, view, PresetStyle("campelo"), target, options);
   ASSERT_GE(s.history.size(), 4u);
   std::vector<double> best = s.history[0].x;
@@ -106,7 +109,7 @@ TEST(StyleMatch, ProbesEachKeyHalfwayToItsFarEndFirst) {
     if (e.distance < best_distance) best = e.x, best_distance = e.distance;
     EXPECT_DOUBLE_EQ(e.best, best_distance);
   }
-  options.probe_far_ends = false;
+  options.probe_halfway = false;
   const StyleMatchSummary plain = MatchStyle(mesh, view, PresetStyle("campelo"), target, options);
   EXPECT_NE(plain.history[1].x, s.history[1].x);
 }
