@@ -41,40 +41,60 @@ void HeighteningSeeds(const Mesh& mesh, const GBuffer& g, const Camera& camera, 
   const float per_area = 1.0f / (spacing_world * spacing_world);
   const std::vector<float>& area_bounds = mesh.FaceAreaBounds();
   tbb::enumerable_thread_specific<std::vector<StrokeSeed>> local;
+  const size_t faces = mesh.triangles.size();
   tbb::parallel_for(
-      tbb::blocked_range<size_t>(0, mesh.triangles.size(), 4096),
-      [&](const tbb::blocked_range<size_t>& range) {
+      tbb::blocked_range<size_t>(0, area_bounds.size(), 16),
+      [&](const tbb::blocked_range<size_t>& blocks) {
         std::vector<StrokeSeed>& found = local.local();
-        for (size_t f = range.begin(); f != range.end(); ++f) {
-          const uint32_t face = uint32_t(f);
+        uint32_t candidates[Mesh::kAreaBlock];
+        for (size_t block = blocks.begin(); block != blocks.end(); ++block) {
+          const uint32_t begin = uint32_t(block * Mesh::kAreaBlock);
+          const uint32_t end = uint32_t(std::min(faces, (block + 1) * Mesh::kAreaBlock));
           // Candidate k exists when k + 1 <= expected, or with the fractional remainder's
           // probability: a prefix of one fixed list, so a zoom keeps the earlier points. Where
           // even the largest face of its block would hold under one candidate, the first one's
-          // draw decides most faces before their area is needed.
-          const float most = area_bounds[f / Mesh::kAreaBlock] * per_area;
-          if (most < 1.0f && Unit(face, 0, kKeep, seed) >= most) continue;
-          const float expected = mesh.FaceArea(f) * per_area;
-          for (uint32_t k = 0; float(k) < expected; ++k) {
-            if (float(k + 1) > expected && Unit(face, k, kKeep, seed) >= expected - float(k)) break;
-            float u = Unit(face, k, kBaryU, seed), v = Unit(face, k, kBaryV, seed);
-            if (u + v > 1.0f) u = 1.0f - u, v = 1.0f - v;
-            const glm::uvec3& t = mesh.triangles[f];
-            const glm::vec3 p = mesh.positions[t.x] +
-                                u * (mesh.positions[t.y] - mesh.positions[t.x]) +
-                                v * (mesh.positions[t.z] - mesh.positions[t.x]);
-            const glm::vec3 q = frame.Project(p);
-            if (!(q.z > 0) && !frame.ortho) continue;
-            const int x = int(std::floor(q.x)), y = int(std::floor(q.y));
-            if (x < 0 || y < 0 || x >= g.width || y >= g.height) continue;
-            const size_t i = g.Index(x, y);
-            if (g.prim[i] == kNoFace) continue;
-            // Visible: on the face the pixel sees, or within a couple of pixels of its depth.
-            if (g.prim[i] != face && std::abs(g.depth[i] - q.z) > 2.0f * frame.PixelWorldSize(q.z))
-              continue;
-            const float s = share.pixels[i];
-            // Density grows faster than the light: white gathers on the most lit planes.
-            if (s <= 0.0f || Unit(face, k, kDensity, seed) >= style.density * s * s) continue;
-            found.push_back({face, k, glm::vec2(q.x, q.y), s});
+          // draw decides most faces before their area is needed: Unit(face, 0) < most, tested
+          // on the draw's 24 bits in one tight loop over the block (Unit is (bits >> 8) / 2^24,
+          // exact in a float, so the test is bits >> 8 < ceil(most · 2^24)).
+          const float most = area_bounds[block] * per_area;
+          uint32_t count = 0;
+          if (most < 1.0f) {
+            const uint32_t below = uint32_t(std::ceil(most * 16777216.0f));
+            for (uint32_t face = begin; face < end; ++face) {
+              candidates[count] = face;
+              count += (Mix(face, 0, kKeep, seed) >> 8) < below;
+            }
+          } else {
+            for (uint32_t face = begin; face < end; ++face) candidates[count++] = face;
+          }
+          for (uint32_t c = 0; c < count; ++c) {
+            const uint32_t face = candidates[c];
+            const size_t f = face;
+            const float expected = mesh.FaceArea(f) * per_area;
+            for (uint32_t k = 0; float(k) < expected; ++k) {
+              if (float(k + 1) > expected && Unit(face, k, kKeep, seed) >= expected - float(k))
+                break;
+              float u = Unit(face, k, kBaryU, seed), v = Unit(face, k, kBaryV, seed);
+              if (u + v > 1.0f) u = 1.0f - u, v = 1.0f - v;
+              const glm::uvec3& t = mesh.triangles[f];
+              const glm::vec3 p = mesh.positions[t.x] +
+                                  u * (mesh.positions[t.y] - mesh.positions[t.x]) +
+                                  v * (mesh.positions[t.z] - mesh.positions[t.x]);
+              const glm::vec3 q = frame.Project(p);
+              if (!(q.z > 0) && !frame.ortho) continue;
+              const int x = int(std::floor(q.x)), y = int(std::floor(q.y));
+              if (x < 0 || y < 0 || x >= g.width || y >= g.height) continue;
+              const size_t i = g.Index(x, y);
+              if (g.prim[i] == kNoFace) continue;
+              // Visible: on the face the pixel sees, or within a couple of pixels of its depth.
+              if (g.prim[i] != face &&
+                  std::abs(g.depth[i] - q.z) > 2.0f * frame.PixelWorldSize(q.z))
+                continue;
+              const float s = share.pixels[i];
+              // Density grows faster than the light: white gathers on the most lit planes.
+              if (s <= 0.0f || Unit(face, k, kDensity, seed) >= style.density * s * s) continue;
+              found.push_back({face, k, glm::vec2(q.x, q.y), s});
+            }
           }
         }
       });

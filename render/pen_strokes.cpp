@@ -4,38 +4,54 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <opencv2/imgproc.hpp>
-#include <tuple>
 
 #include "core/noise.h"
 
 namespace campelo {
 namespace {
 
-using PointKey = std::tuple<int, long long, long long>;
+// An endpoint quantised to 1/100 pixel, with its line kind: ends that meet share a key.
+struct PointKey {
+  int kind;
+  long long x, y;
+  auto operator<=>(const PointKey&) const = default;
+};
 
 PointKey Key(LineKind kind, const glm::vec2& p) {
   return {int(kind), std::llround(p.x * 100.0), std::llround(p.y * 100.0)};
 }
 
+struct KeyedEnd {
+  PointKey key;
+  uint32_t segment;
+};
+
 }  // namespace
 
 std::vector<Polyline> ChainSegments(const LineSet& lines) {
   const auto& segs = lines.segments;
-  std::multimap<PointKey, size_t> ends;  // endpoint → segment index
+  // A sorted table of the ends rather than a std::multimap: one allocation instead of one per
+  // end (the map was 4 ms a frame at 1M triangles). The stable sort keeps the segments of one
+  // end in index order, the order the map's equal_range gave.
+  std::vector<KeyedEnd> ends;
+  ends.reserve(2 * segs.size());
   for (size_t i = 0; i < segs.size(); ++i) {
-    ends.emplace(Key(segs[i].kind, segs[i].a), i);
-    ends.emplace(Key(segs[i].kind, segs[i].b), i);
+    ends.push_back({Key(segs[i].kind, segs[i].a), uint32_t(i)});
+    ends.push_back({Key(segs[i].kind, segs[i].b), uint32_t(i)});
   }
+  std::stable_sort(ends.begin(), ends.end(),
+                   [](const KeyedEnd& l, const KeyedEnd& r) { return l.key < r.key; });
   std::vector<bool> used(segs.size(), false);
   auto take_next = [&](LineKind kind, const glm::vec2& at, glm::vec2* other) {
-    auto range = ends.equal_range(Key(kind, at));
-    for (auto it = range.first; it != range.second; ++it) {
-      if (used[it->second]) continue;
-      used[it->second] = true;
-      const LineSegment& s = segs[it->second];
-      *other = Key(kind, s.a) == Key(kind, at) ? s.b : s.a;
+    const PointKey key = Key(kind, at);
+    auto it = std::lower_bound(ends.begin(), ends.end(), key,
+                               [](const KeyedEnd& e, const PointKey& k) { return e.key < k; });
+    for (; it != ends.end() && it->key == key; ++it) {
+      if (used[it->segment]) continue;
+      used[it->segment] = true;
+      const LineSegment& s = segs[it->segment];
+      *other = Key(kind, s.a) == key ? s.b : s.a;
       return true;
     }
     return false;
@@ -246,13 +262,19 @@ void ControlLineDensity(const PenStyle& pen, float scale, const GBuffer& g, PenS
   // contour, where the normal-depth lines are never weakened.
   a->Reset(w, h, 1, 0.0f);
   b->Reset(w, h, 1, 0.0f);
+  // The contour's neighbourhood stamped as squares around its points: the same set as a
+  // dilation of the points by a (2r + 1)² rectangle, at the cost of the contour alone.
+  const int r = std::max(1, int(std::lround(3.0f * scale)));
   for (size_t s = 0; s < strokes->strokes.size(); ++s) {
     const Stroke& stroke = strokes->strokes[s];
     for (size_t k = 0; k < stroke.points.size(); ++k) {
       const int x = int(stroke.points[k].x), y = int(stroke.points[k].y);
       if (x < 0 || y < 0 || x >= w || y >= h) continue;
       a->pixels[size_t(y) * w + x] += stroke.widths[k] * stroke.opacity;
-      if (exterior[s]) b->pixels[size_t(y) * w + x] = 1.0f;
+      if (!exterior[s]) continue;
+      for (int sy = std::max(0, y - r); sy <= std::min(h - 1, y + r); ++sy)
+        std::fill_n(&b->pixels[size_t(sy) * w + std::max(0, x - r)],
+                    std::min(w - 1, x + r) - std::max(0, x - r) + 1, 1.0f);
     }
   }
   tbb::parallel_for(size_t(0), a->pixels.size(),
@@ -261,9 +283,6 @@ void ControlLineDensity(const PenStyle& pen, float scale, const GBuffer& g, PenS
     const int k = 2 * std::max(1, int(std::lround(6.0f * scale))) + 1;
     cv::Mat m(h, w, CV_32FC1, a->pixels.data());
     cv::boxFilter(m, m, -1, cv::Size(k, k), cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
-    const int r = std::max(1, int(std::lround(3.0f * scale)));
-    cv::Mat c(h, w, CV_32FC1, b->pixels.data());
-    cv::dilate(c, c, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * r + 1, 2 * r + 1)));
   }
   const Image& contour_coverage = *b;
   const Image& density = *a;

@@ -51,14 +51,23 @@ void FilteredShadow(const GBuffer& g, const ShadowMap& map, const ShadowStyle& s
       const float bias =
           map.texel_world * (style.bias_texels + style.slope_bias * tan_theta * (1.0f + r));
       const int cx = int(std::floor(p.x)), cy = int(std::floor(p.y));
+      const float receiver = p.z - bias;
       int failed = 0;
+      if (cx >= r && cy >= r && cx + r < map_w && cy + r < map_h) {
+        // Inside the map (nearly every pixel): the taps without bounds checks.
+        const float* row = &map.depth[size_t(cy - r) * map_w + (cx - r)];
+        for (int dy = 0; dy <= 2 * r; ++dy, row += map_w)
+          for (int dx = 0; dx <= 2 * r; ++dx) failed += receiver > row[dx];
+        shadow[i] = float(failed) / taps;
+        continue;
+      }
       for (int dy = -r; dy <= r; ++dy) {
         const int sy = cy + dy;
         if (sy < 0 || sy >= map_h) continue;
         for (int dx = -r; dx <= r; ++dx) {
           const int sx = cx + dx;
           if (sx < 0 || sx >= map_w) continue;
-          failed += p.z - bias > map.depth[size_t(sy) * map_w + sx];
+          failed += receiver > map.depth[size_t(sy) * map_w + sx];
         }
       }
       shadow[i] = float(failed) / taps;

@@ -45,13 +45,32 @@ void RasterizeStrokes(const std::vector<Stroke>& strokes, Image* coverage) {
   for (size_t s = 0; s < strokes.size(); ++s) boxes[s] = StrokeBox(strokes[s]);
   // Bands of rows in parallel: each band draws the strokes that reach it, so no two threads
   // write one pixel.
+  // The strokes of each band listed first (compressed rows: the bands' lists end to end), so a
+  // band visits only its own strokes, in their order.
   constexpr int kBand = 16;
-  tbb::parallel_for(0, (h + kBand - 1) / kBand, [&](int band) {
+  const int bands = (h + kBand - 1) / kBand;
+  auto band_range = [&](const Box& box, int* first, int* last) {
+    if (box.y1 < 0 || box.y0 >= h || box.x1 < 0 || box.x0 >= w) return false;
+    *first = std::max(0, box.y0) / kBand, *last = std::min(h - 1, box.y1) / kBand;
+    return true;
+  };
+  std::vector<uint32_t> band_start(size_t(bands) + 1, 0);
+  int first = 0, last = 0;
+  for (const Box& box : boxes)
+    if (band_range(box, &first, &last))
+      for (int b = first; b <= last; ++b) ++band_start[size_t(b) + 1];
+  for (int b = 0; b < bands; ++b) band_start[size_t(b) + 1] += band_start[size_t(b)];
+  std::vector<uint32_t> band_strokes(band_start.back());
+  {
+    std::vector<uint32_t> fill(band_start.begin(), band_start.end() - 1);
+    for (size_t s = 0; s < boxes.size(); ++s)
+      if (band_range(boxes[s], &first, &last))
+        for (int b = first; b <= last; ++b) band_strokes[fill[size_t(b)]++] = uint32_t(s);
+  }
+  tbb::parallel_for(0, bands, [&](int band) {
     const int band_y0 = band * kBand, band_y1 = std::min(h, band_y0 + kBand) - 1;
-    for (size_t s = 0; s < strokes.size(); ++s) {
-      const Box& box = boxes[s];
-      if (box.y1 < band_y0 || box.y0 > band_y1 || box.x1 < 0 || box.x0 >= w) continue;
-      const Stroke& stroke = strokes[s];
+    for (uint32_t j = band_start[size_t(band)]; j < band_start[size_t(band) + 1]; ++j) {
+      const Stroke& stroke = strokes[band_strokes[j]];
       for (size_t i = 0; i + 1 < stroke.points.size(); ++i) {
         const glm::vec2 a = stroke.points[i], b = stroke.points[i + 1];
         const float ra = 0.5f * stroke.widths[i], rb = 0.5f * stroke.widths[i + 1];
