@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
 #include <cmath>
 
@@ -63,27 +64,44 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
   // it draws at the sheet's scale, with its textures at the sheet's coordinates.
   const int sheet_h = camera.SheetHeight();
   const SheetWindow window{camera.window_x, camera.window_y, camera.SheetWidth(), sheet_h};
+  const float scale = float(sheet_h) / style.lines.reference_height_px;
+  const bool media = style.shading.model == ShadingModel::kMedia;
 
   RenderGBuffer(scene_, mesh_, camera, style.shading.smooth_angle_deg, &passes.gbuffer);
   const GBuffer& g = passes.gbuffer;
+  // N·L, read by the media and by the pen's light rule alike.
+  if (media || (style.lines.enabled && style.pen.enabled)) LightImage(g, to_light, &light_);
   t.gbuffer_ms = clock.LapMs();
 
-  passes.shadow.Resize(w, h, 1);
-  if (style.shadows.enabled) {
-    const ShadowMap& map = ShadowMapFor(to_light, camera, style.shadows, &t.shadow_map_ms);
-    clock.LapMs();
-    FilteredShadow(g, map, style.shadows, &passes.shadow.pixels);
-    t.pcf_ms = clock.LapMs();
-  } else {
-    passes.shadow.Reset(w, h, 1, 0.0f);
-  }
-
-  const float scale = float(sheet_h) / style.lines.reference_height_px;
-  if (style.shading.model == ShadingModel::kMedia) {
+  // The shading (shadow, wash, white, hatching) and the lines depend only on the G-buffer and
+  // the light, so they run side by side: each stage is parallel within itself, and the lines'
+  // serial steps (chaining, the strokes' density) fill the other core. Each branch has its own
+  // buffers; the lines use their two output passes as scratch until they write them.
+  auto shade = [&] {
+    StageClock clock;
+    passes.shadow.Resize(w, h, 1);
+    if (style.shadows.enabled) {
+      const ShadowMap& map = ShadowMapFor(to_light, camera, style.shadows, &t.shadow_map_ms);
+      clock.LapMs();
+      FilteredShadow(g, map, style.shadows, &passes.shadow.pixels);
+      t.pcf_ms = clock.LapMs();
+    } else {
+      passes.shadow.Reset(w, h, 1, 0.0f);
+    }
+    if (!media) {
+      ShadeImage(g, camera, to_light, style, &passes.shading);
+      ApplyShadows(g, passes.shadow.pixels, style, &passes.shading);
+      for (Image* unused :
+           {&passes.wash, &passes.heightening_share, &passes.heightening, &passes.hatching})
+        *unused = Image();
+      passes.heightening_strokes.clear();
+      t.shading_ms = clock.LapMs();
+      return;
+    }
     SoftenShadow(g, style.wash.shadow_soften_px * scale, passes.shadow, &soft_shadow_, &blurred_,
                  &scratch_);
     const ToneTable table(style);
-    ToneImage(g, to_light, soft_shadow_, table, &passes.wash, &passes.heightening_share, &light_);
+    ToneImage(g, to_light, soft_shadow_, table, &passes.wash, &passes.heightening_share, nullptr);
     const WashTextureKey key(style, scale, w, h, window);
     if (!wash_texture_key_ || !(*wash_texture_key_ == key)) {
       MakeWashTexture(style, scale, w, h, window, &wash_texture_);
@@ -105,37 +123,28 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
     LayHatching(g, camera, passes.wash, hatch, style.hatching, HatchRestraintFor(style), scale,
                 uint32_t(style.paper.seed), &passes.hatching);
     t.hatching_ms = clock.LapMs();
-  } else {
-    ShadeImage(g, camera, to_light, style, &passes.shading);
-    ApplyShadows(g, passes.shadow.pixels, style, &passes.shading);
-    for (Image* unused :
-         {&passes.wash, &passes.heightening_share, &passes.heightening, &passes.hatching})
-      *unused = Image();
-    passes.heightening_strokes.clear();
-    t.shading_ms = clock.LapMs();
-  }
+  };
 
-  passes.visible_lines.segments.clear();
-  passes.pen_strokes.Clear();
-  if (style.lines.enabled) {
+  auto draw_lines = [&] {
+    passes.visible_lines.segments.clear();
+    passes.pen_strokes.Clear();
+    if (!style.lines.enabled) {
+      passes.geometry_coverage.Reset(w, h, 1, 0.0f);
+      passes.normal_depth_strength.Reset(w, h, 1, 0.0f);
+      return;
+    }
+    StageClock clock;
     feature_finder_.Find(camera, style.lines, &features_);
     passes.visible_lines = VisibleSegments(mesh_, features_, camera, g, style.lines);
+    const double find_ms = clock.LapMs();
+    Image* scratch_a = &passes.lines;              // written by the composite, after the join
+    Image* scratch_b = &passes.geometry_coverage;  // written below, after its last use here
     const int step = std::max(1, int(std::lround(scale)));
-    if (!style.pen.enabled) {
-      RasterizeLines(passes.visible_lines, w, h, ScaledLineWidth(style.lines, sheet_h),
-                     &passes.geometry_coverage);
-      t.object_lines_ms = clock.LapMs();
-      NormalDepthLines(g, camera, glm::length(bounds_.Extent()), style.lines, step,
-                       &passes.normal_depth_strength);
-      SuggestiveContours(g, camera, style.lines, scale, &passes.normal_depth_strength, &blurred_,
-                         &scratch_);
-      t.image_lines_ms = clock.LapMs();
-    } else {
-      NormalDepthLines(g, camera, glm::length(bounds_.Extent()), style.lines, step,
-                       &passes.normal_depth_strength);
-      SuggestiveContours(g, camera, style.lines, scale, &passes.normal_depth_strength, &blurred_,
-                         &scratch_);
-      if (style.shading.model != ShadingModel::kMedia) LightImage(g, to_light, &light_);
+    NormalDepthLines(g, camera, glm::length(bounds_.Extent()), style.lines, step,
+                     &passes.normal_depth_strength);
+    SuggestiveContours(g, camera, style.lines, scale, &passes.normal_depth_strength, scratch_a,
+                       scratch_b);
+    if (style.pen.enabled) {
       // The image-space lines under the same light rule as the strokes.
       Image& nd = passes.normal_depth_strength;
       tbb::parallel_for(0, h, [&](int y) {
@@ -151,20 +160,36 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
             v = std::min(1.0f, v * InkWeight(style.pen, l));
         }
       });
-      t.image_lines_ms = clock.LapMs();
+    }
+    t.image_lines_ms = clock.LapMs();
+    if (!style.pen.enabled) {
+      RasterizeLines(passes.visible_lines, w, h, ScaledLineWidth(style.lines, sheet_h),
+                     &passes.geometry_coverage);
+    } else {
       const float reference_depth = std::max(camera.Frame().Project(bounds_.Center()).z, 1e-6f);
       BuildPenStrokes(ChainSegments(passes.visible_lines), g, light_, camera, style, scale,
                       reference_depth, &passes.pen_strokes);
       ControlLineDensity(style.pen, scale, g, &passes.pen_strokes, &passes.normal_depth_strength,
-                         &blurred_, &scratch_);
+                         scratch_a, scratch_b);
       passes.geometry_coverage.Reset(w, h, 1, 0.0f);
       RasterizeStrokes(passes.pen_strokes.strokes, &passes.geometry_coverage);
-      t.object_lines_ms = clock.LapMs();
     }
-  } else {
-    passes.geometry_coverage.Reset(w, h, 1, 0.0f);
-    passes.normal_depth_strength.Reset(w, h, 1, 0.0f);
+    t.object_lines_ms = find_ms + clock.LapMs();
+  };
+
+  {
+    tbb::task_group side_by_side;
+    side_by_side.run(draw_lines);
+    try {
+      shade();
+    } catch (...) {
+      side_by_side.wait();  // the lines still use the G-buffer: let them end first
+      throw;
+    }
+    side_by_side.wait();  // rethrows the lines' exception, if any
   }
+  clock.LapMs();
+
   LineStyle composite = style.lines;
   if (style.pen.enabled) composite.geometry_weight = style.pen.ink;
   CompositeLines(passes.geometry_coverage, passes.normal_depth_strength, composite, &blurred_,
