@@ -98,8 +98,8 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
       t.shading_ms = clock.LapMs();
       return;
     }
-    SoftenShadow(g, style.wash.shadow_soften_px * scale, passes.shadow, &soft_shadow_, &blurred_,
-                 &scratch_);
+    SoftenShadow(g, window, style.wash.shadow_soften_px * scale, passes.shadow, &soft_shadow_,
+                 &blurred_, &scratch_);
     const ToneTable table(style);
     ToneImage(g, to_light, soft_shadow_, table, &passes.wash, &passes.heightening_share, nullptr);
     const WashTextureKey key(style, scale, w, h, window);

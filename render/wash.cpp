@@ -10,8 +10,8 @@
 
 namespace campelo {
 
-void SoftenShadow(const GBuffer& g, float sigma_px, const Image& shadow, Image* out, Image* a,
-                  Image* b) {
+void SoftenShadow(const GBuffer& g, const SheetWindow& window, float sigma_px, const Image& shadow,
+                  Image* out, Image* a, Image* b) {
   const size_t n = shadow.pixels.size();
   const bool any =
       std::any_of(shadow.pixels.begin(), shadow.pixels.end(), [](float v) { return v > 0.0f; });
@@ -19,10 +19,52 @@ void SoftenShadow(const GBuffer& g, float sigma_px, const Image& shadow, Image* 
     *out = shadow;
     return;
   }
-  BlurWithinFigure(g, shadow, sigma_px, a, b);
   out->Resize(g.width, g.height, 1);
-  tbb::parallel_for(size_t(0), n, [&](size_t i) {
-    out->pixels[i] = g.prim[i] == kNoFace ? 0.0f : std::clamp(a->pixels[2 * i], 0.0f, 1.0f);
+  // The blocks' side: the low-resolution blur keeps at least 1.25 of its pixels in sigma.
+  const int f = std::clamp(int(sigma_px / 1.25f), 1, 8);
+  if (f == 1) {
+    BlurWithinFigure(g, shadow, sigma_px, a, b);
+    tbb::parallel_for(size_t(0), n, [&](size_t i) {
+      out->pixels[i] = g.prim[i] == kNoFace ? 0.0f : std::clamp(a->pixels[2 * i], 0.0f, 1.0f);
+    });
+    return;
+  }
+  // Block means of (shadow × coverage, coverage), blurred, read back bilinearly and divided:
+  // the figure's own average, as BlurWithinFigure gives. The blocks' box and the bilinear
+  // read-back (a tent of half-width f) blur too, so the low-resolution Gaussian makes up the
+  // rest of sigma²: at 1024² the full-resolution blur was 5 ms of the frame.
+  const int W = g.width, H = g.height;
+  const int sx = window.x % f, sy = window.y % f;
+  const int w_low = (W + sx + f - 1) / f, h_low = (H + sy + f - 1) / f;
+  a->Resize(w_low, h_low, 2);
+  tbb::parallel_for(0, h_low, [&](int by) {
+    for (int bx = 0; bx < w_low; ++bx) {
+      float value = 0.0f, cover = 0.0f;
+      int count = 0;
+      for (int y = std::max(0, by * f - sy); y < std::min(H, by * f + f - sy); ++y)
+        for (int x = std::max(0, bx * f - sx); x < std::min(W, bx * f + f - sx); ++x, ++count) {
+          const size_t i = g.Index(x, y);
+          if (g.prim[i] == kNoFace) continue;
+          value += shadow.pixels[i], cover += 1.0f;
+        }
+      float* block = &a->pixels[2 * (size_t(by) * w_low + bx)];
+      block[0] = value / float(count), block[1] = cover / float(count);
+    }
+  });
+  const float ff = float(f * f);
+  const float rest = sigma_px * sigma_px - (ff - 1.0f) / 12.0f - ff / 6.0f;
+  GaussianBlur(*a, std::sqrt(std::max(rest, 0.25f)) / float(f), b, a);
+  tbb::parallel_for(0, H, [&](int y) {
+    for (int x = 0; x < W; ++x) {
+      const size_t i = g.Index(x, y);
+      if (g.prim[i] == kNoFace) {
+        out->pixels[i] = 0.0f;
+        continue;
+      }
+      const float u = (x + sx + 0.5f) / f - 0.5f, v = (y + sy + 0.5f) / f - 0.5f;
+      const float cover = std::max(a->Bilinear(u, v, 1), 1e-3f);
+      out->pixels[i] = std::clamp(a->Bilinear(u, v, 0) / cover, 0.0f, 1.0f);
+    }
   });
 }
 

@@ -15,10 +15,12 @@
 namespace campelo {
 
 // Softens the cast-shadow edges: a Gaussian blur of sigma_px restricted to the figure
-// (normalised by the blurred coverage, so the background does not lighten the rim).
-// shadow: H×W in [0, 1]; out: H×W. scratch: reused buffers.
-void SoftenShadow(const GBuffer& gbuffer, float sigma_px, const Image& shadow, Image* out,
-                  Image* scratch_a, Image* scratch_b);
+// (normalised by the blurred coverage, so the background does not lighten the rim). From
+// sigma_px 2.5 the blur is taken at 1/f of the resolution, on blocks of the sheet's f × f grid
+// (window: the image's place on the sheet, so tiles agree). shadow: H×W in [0, 1]; out: H×W.
+// scratch: reused buffers.
+void SoftenShadow(const GBuffer& gbuffer, const SheetWindow& window, float sigma_px,
+                  const Image& shadow, Image* out, Image* scratch_a, Image* scratch_b);
 
 // The pigment's own texture: H×W factors on the density, (1 + variation × low-frequency noise)
 // × (1 − granulation × the paper's tooth). Fixed to the sheet (as the paper's texture is),
