@@ -280,9 +280,19 @@ void ControlLineDensity(const PenStyle& pen, float scale, const GBuffer& g, PenS
   tbb::parallel_for(size_t(0), a->pixels.size(),
                     [&](size_t i) { a->pixels[i] += normal_depth->pixels[i]; });
   {
+    // In bands of rows in parallel, from a copy: a band's filter reads the rows around it from
+    // the whole image (an OpenCV ROI keeps its parent), so the bands join seamlessly.
     const int k = 2 * std::max(1, int(std::lround(6.0f * scale))) + 1;
-    cv::Mat m(h, w, CV_32FC1, a->pixels.data());
-    cv::boxFilter(m, m, -1, cv::Size(k, k), cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
+    const std::vector<float> ink = a->pixels;
+    const cv::Mat from(h, w, CV_32FC1, const_cast<float*>(ink.data()));
+    cv::Mat to(h, w, CV_32FC1, a->pixels.data());
+    constexpr int kBand = 64;
+    tbb::parallel_for(0, (h + kBand - 1) / kBand, [&](int band) {
+      const cv::Range rows(band * kBand, std::min(h, (band + 1) * kBand));
+      cv::Mat band_to = to.rowRange(rows);
+      cv::boxFilter(from.rowRange(rows), band_to, -1, cv::Size(k, k), cv::Point(-1, -1), true,
+                    cv::BORDER_REPLICATE);
+    });
   }
   const Image& contour_coverage = *b;
   const Image& density = *a;
