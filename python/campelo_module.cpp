@@ -180,7 +180,13 @@ py::dict PassesDict(std::shared_ptr<Owner> owner, const RenderPasses& p) {
   out["paper"] = image(p.paper);
   out["lines_geometry"] = image(p.geometry_coverage);
   out["lines_normal_depth"] = image(p.normal_depth_strength);
-  out["mask"] = ViewOf(owner, g.coverage.data(), {g.height, g.width});
+  {
+    // The figure's coverage, made from the triangle indices (the G-buffer keeps no copy).
+    py::array_t<float> mask({py::ssize_t(g.height), py::ssize_t(g.width)});
+    float* m = mask.mutable_data();
+    for (size_t i = 0; i < g.prim.size(); ++i) m[i] = g.prim[i] != kNoFace ? 1.0f : 0.0f;
+    out["mask"] = mask;
+  }
   out["depth"] = ViewOf(owner, g.depth.data(), {g.height, g.width});
   out["normal"] = ViewOf(owner, &g.normal[0].x, {g.height, g.width, 3});
   py::dict ms;

@@ -27,7 +27,6 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
   g.normal.resize(n);
   g.position.resize(n);
   g.prim.resize(n);
-  g.coverage.resize(n);
   // The hits land in the normal array (t, u, v) and the prim array; each pixel below reads its
   // own hit before overwriting it with the normal.
   static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
@@ -44,7 +43,6 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
         g.depth[i] = std::numeric_limits<float>::infinity();
         g.normal[i] = g.position[i] = glm::vec3(0.0f);
         g.prim[i] = kNoFace;
-        g.coverage[i] = 0.0f;
         continue;
       }
       const Ray ray = frame.PrimaryRay(float(x) + 0.5f, float(y) + 0.5f);
@@ -60,7 +58,6 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
       g.depth[i] = glm::dot(g.position[i] - camera.eye, forward);
       g.normal[i] = n;
       g.prim[i] = hit.prim;
-      g.coverage[i] = 1.0f;
     }
   });
 }
@@ -70,8 +67,9 @@ void BlurWithinFigure(const GBuffer& g, const Image& values, float sigma_px, Ima
   out->Resize(g.width, g.height, 2);
   const size_t n = values.pixels.size();
   tbb::parallel_for(size_t(0), n, [&](size_t i) {
-    out->pixels[2 * i] = values.pixels[i] * g.coverage[i];
-    out->pixels[2 * i + 1] = g.coverage[i];
+    const float covered = g.prim[i] != kNoFace ? 1.0f : 0.0f;
+    out->pixels[2 * i] = values.pixels[i] * covered;
+    out->pixels[2 * i + 1] = covered;
   });
   GaussianBlur(*out, sigma_px, scratch, out);
   tbb::parallel_for(size_t(0), n, [&](size_t i) {

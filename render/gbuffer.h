@@ -16,8 +16,8 @@ struct GBuffer {
   std::vector<float> depth;         // H×W, view depth along the camera axis; +inf = background
   std::vector<glm::vec3> normal;    // H×W, unit world-space shading normal, turned toward the eye
   std::vector<glm::vec3> position;  // H×W, world-space hit point
-  std::vector<uint32_t> prim;       // H×W, triangle index; kNoFace = background
-  std::vector<float> coverage;      // H×W, 1 where the object covers the pixel centre, else 0
+  std::vector<uint32_t> prim;       // H×W, triangle index; kNoFace = background (the figure's
+                                    // coverage: CoverageMask)
 
   size_t Index(int x, int y) const { return size_t(y) * width + x; }
   bool Covered(int x, int y) const { return prim[Index(x, y)] != kNoFace; }

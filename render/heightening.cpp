@@ -190,29 +190,30 @@ void TraceHeighteningStrokes(const std::vector<StrokeSeed>& seeds, const GBuffer
       out->end());
 }
 
+float HighlightLineAt(const Image& smooth, const HeighteningStyle& style, float sigma_px, int x,
+                      int y) {
+  const size_t i = size_t(y) * smooth.width + x, row = 2 * size_t(smooth.width);
+  const float* p = &smooth.pixels[2 * i];
+  if (p[1] < 0.97f) return 0.0f;  // near the silhouette: a step, not a ridge
+  const float c = p[0], lit = style.threshold;
+  if (c < lit) return 0.0f;
+  const float dxx = p[2] - 2 * c + p[-2], dyy = p[row] - 2 * c + p[-row];
+  const float dxy = 0.25f * (p[row + 2] - p[row - 2] - p[-row + 2] + p[-row - 2]);
+  const float lambda =
+      0.5f * (dxx + dyy) - std::sqrt(0.25f * (dxx - dyy) * (dxx - dyy) + dxy * dxy);
+  const float ridge = -lambda * (sigma_px * sigma_px);  // scale-normalised downward curvature
+  return style.highlight_lines * Smoothstep(0.015f, 0.04f, ridge) *
+         Smoothstep(lit, lit + style.softness, c);
+}
+
 void HighlightLines(const Image& smooth, const HeighteningStyle& style, float sigma_px,
                     Image* out) {
   const int w = smooth.width, h = smooth.height;
   out->Reset(w, h, 1, 0.0f);
   if (style.highlight_lines <= 0) return;
-  const float s2 = sigma_px * sigma_px;
-  const float lit = style.threshold;
-  const size_t row = 2 * size_t(w);
   tbb::parallel_for(1, h - 1, [&](int y) {
-    for (int x = 1; x < w - 1; ++x) {
-      const size_t i = size_t(y) * w + x;
-      const float* p = &smooth.pixels[2 * i];
-      if (p[1] < 0.97f) continue;  // near the silhouette: a step, not a ridge
-      const float c = p[0];
-      if (c < lit) continue;
-      const float dxx = p[2] - 2 * c + p[-2], dyy = p[row] - 2 * c + p[-row];
-      const float dxy = 0.25f * (p[row + 2] - p[row - 2] - p[-row + 2] + p[-row - 2]);
-      const float lambda =
-          0.5f * (dxx + dyy) - std::sqrt(0.25f * (dxx - dyy) * (dxx - dyy) + dxy * dxy);
-      const float ridge = -lambda * s2;  // scale-normalised downward curvature
-      out->pixels[i] = style.highlight_lines * Smoothstep(0.015f, 0.04f, ridge) *
-                       Smoothstep(lit, lit + style.softness, c);
-    }
+    for (int x = 1; x < w - 1; ++x)
+      out->pixels[size_t(y) * w + x] = HighlightLineAt(smooth, style, sigma_px, x, y);
   });
 }
 
@@ -231,7 +232,6 @@ void LayHeightening(const Mesh& mesh, const GBuffer& g, const Camera& camera, co
   HeighteningSeeds(mesh, g, camera, share, hs, seed, spacing_world, &buf->seeds);
   TraceHeighteningStrokes(buf->seeds, g, camera, share, smooth_light, hs, seed, scale, strokes);
   RasterizeStrokes(*strokes, coverage);
-  HighlightLines(smooth_light, hs, sigma, &buf->ridges);
   const float grain_inv = 1.0f / std::max(style.paper.grain_scale_px * scale, 1e-3f);
   const bool chalk = hs.medium == HeighteningMedium::kChalk;
   tbb::parallel_for(0, g.height, [&](int y) {
@@ -240,7 +240,10 @@ void LayHeightening(const Mesh& mesh, const GBuffer& g, const Camera& camera, co
       if (g.prim[i] == kNoFace) continue;
       const float s = share.pixels[i];
       // The body gathers on the very top of the light, where the white is laid thickest.
-      float c = std::max({coverage->pixels[i], buf->ridges.pixels[i], hs.body * s * s * s});
+      const bool inner = x >= 1 && y >= 1 && x < g.width - 1 && y < g.height - 1;
+      const float ridge =
+          hs.highlight_lines > 0 && inner ? HighlightLineAt(smooth_light, hs, sigma, x, y) : 0.0f;
+      float c = std::max({coverage->pixels[i], ridge, hs.body * s * s * s});
       // Chalk catches on the tooth's ridges and skips its valleys.
       if (chalk)
         c *= Smoothstep(

@@ -58,8 +58,11 @@ void TraceHeighteningStrokes(const std::vector<StrokeSeed>& seeds, const GBuffer
                              std::vector<Stroke>* out);
 
 // White lines on thin bright ridges of the light term: where the largest downward curvature of
-// the smoothed N·L (BlurWithinFigure) is strong on a lit part of the figure. out: H×W line
-// opacity 0..1.
+// the smoothed N·L (BlurWithinFigure) is strong on a lit part of the figure. The line opacity
+// 0..1 at pixel (x, y), 1 ≤ x < W − 1 and 1 ≤ y < H − 1 (LayHeightening takes it per pixel,
+// without an image of its own); HighlightLines: all of it, H×W, zero on the border.
+float HighlightLineAt(const Image& smooth_light, const HeighteningStyle& style, float sigma_px,
+                      int x, int y);
 void HighlightLines(const Image& smooth_light, const HeighteningStyle& style, float sigma_px,
                     Image* out);
 
@@ -68,7 +71,6 @@ void HighlightLines(const Image& smooth_light, const HeighteningStyle& style, fl
 // so it does not change as the camera orbits). coverage: H×W white opacity 0..1.
 struct HeighteningBuffers {
   std::vector<StrokeSeed> seeds;
-  Image ridges;
 };
 void LayHeightening(const Mesh& mesh, const GBuffer& gbuffer, const Camera& camera,
                     const Image& share, const Image& light, const Style& style, float scale,

@@ -255,36 +255,28 @@ void ControlLineDensity(const PenStyle& pen, float scale, const GBuffer& g, PenS
   tbb::parallel_for(size_t(0), exterior.size(),
                     [&](size_t s) { exterior[s] = IsExteriorContour(strokes->strokes[s], g); });
   const int w = normal_depth->width, h = normal_depth->height;
-  // a: the lines' ink — each stroke point splats its width into its pixel, the normal-depth
-  // lines add their strength — then its mean over a 13 × 13 px window (at the reference
-  // height): a box, because a density measure is a count in a window (Grabli et al.) and
-  // OpenCV's box filter costs the same at any size. b: pixels within 3 px of the exterior
-  // contour, where the normal-depth lines are never weakened.
-  a->Reset(w, h, 1, 0.0f);
+  // b, first: the lines' ink — each stroke point splats its width into its pixel, the
+  // normal-depth lines add their strength. a: its mean over a 13 × 13 px window (at the
+  // reference height): a box, because a density measure is a count in a window (Grabli et al.)
+  // and OpenCV's box filter costs the same at any size. Then b: pixels within 3 px of the
+  // exterior contour, where the normal-depth lines are never weakened.
   b->Reset(w, h, 1, 0.0f);
-  // The contour's neighbourhood stamped as squares around its points: the same set as a
-  // dilation of the points by a (2r + 1)² rectangle, at the cost of the contour alone.
-  const int r = std::max(1, int(std::lround(3.0f * scale)));
   for (size_t s = 0; s < strokes->strokes.size(); ++s) {
     const Stroke& stroke = strokes->strokes[s];
     for (size_t k = 0; k < stroke.points.size(); ++k) {
       const int x = int(stroke.points[k].x), y = int(stroke.points[k].y);
       if (x < 0 || y < 0 || x >= w || y >= h) continue;
-      a->pixels[size_t(y) * w + x] += stroke.widths[k] * stroke.opacity;
-      if (!exterior[s]) continue;
-      for (int sy = std::max(0, y - r); sy <= std::min(h - 1, y + r); ++sy)
-        std::fill_n(&b->pixels[size_t(sy) * w + std::max(0, x - r)],
-                    std::min(w - 1, x + r) - std::max(0, x - r) + 1, 1.0f);
+      b->pixels[size_t(y) * w + x] += stroke.widths[k] * stroke.opacity;
     }
   }
-  tbb::parallel_for(size_t(0), a->pixels.size(),
-                    [&](size_t i) { a->pixels[i] += normal_depth->pixels[i]; });
+  tbb::parallel_for(size_t(0), b->pixels.size(),
+                    [&](size_t i) { b->pixels[i] += normal_depth->pixels[i]; });
   {
-    // In bands of rows in parallel, from a copy: a band's filter reads the rows around it from
-    // the whole image (an OpenCV ROI keeps its parent), so the bands join seamlessly.
+    // In bands of rows in parallel: a band's filter reads the rows around it from the whole
+    // image (an OpenCV ROI keeps its parent), so the bands join seamlessly.
     const int k = 2 * std::max(1, int(std::lround(6.0f * scale))) + 1;
-    const std::vector<float> ink = a->pixels;
-    const cv::Mat from(h, w, CV_32FC1, const_cast<float*>(ink.data()));
+    a->Resize(w, h, 1);
+    const cv::Mat from(h, w, CV_32FC1, b->pixels.data());
     cv::Mat to(h, w, CV_32FC1, a->pixels.data());
     constexpr int kBand = 64;
     tbb::parallel_for(0, (h + kBand - 1) / kBand, [&](int band) {
@@ -294,13 +286,28 @@ void ControlLineDensity(const PenStyle& pen, float scale, const GBuffer& g, PenS
                     cv::BORDER_REPLICATE);
     });
   }
+  // The contour's neighbourhood stamped as squares around its points: the same set as a
+  // dilation of the points by a (2r + 1)² rectangle, at the cost of the contour alone.
+  b->Reset(w, h, 1, 0.0f);
+  const int r = std::max(1, int(std::lround(3.0f * scale)));
+  for (size_t s = 0; s < strokes->strokes.size(); ++s) {
+    if (!exterior[s]) continue;
+    for (const glm::vec2& point : strokes->strokes[s].points) {
+      const int x = int(point.x), y = int(point.y);
+      if (x < 0 || y < 0 || x >= w || y >= h) continue;
+      for (int sy = std::max(0, y - r); sy <= std::min(h - 1, y + r); ++sy)
+        std::fill_n(&b->pixels[size_t(sy) * w + std::max(0, x - r)],
+                    std::min(w - 1, x + r) - std::max(0, x - r) + 1, 1.0f);
+    }
+  }
   const Image& contour_coverage = *b;
   const Image& density = *a;
   auto density_at = [&](glm::vec2 p) {
     const int x = std::clamp(int(p.x), 0, w - 1), y = std::clamp(int(p.y), 0, h - 1);
     return density.pixels[size_t(y) * w + x];
   };
-  PenStrokes kept;
+  // The kept strokes compacted in place, in their order.
+  size_t kept = 0;
   for (size_t s = 0; s < strokes->strokes.size(); ++s) {
     Stroke& stroke = strokes->strokes[s];
     if (!exterior[s]) {
@@ -316,10 +323,14 @@ void ControlLineDensity(const PenStyle& pen, float scale, const GBuffer& g, PenS
         for (float& width : stroke.widths) width *= thin;
       }
     }
-    kept.strokes.push_back(std::move(stroke));
-    kept.kinds.push_back(strokes->kinds[s]);
+    if (kept != s) {
+      strokes->strokes[kept] = std::move(stroke);
+      strokes->kinds[kept] = strokes->kinds[s];
+    }
+    ++kept;
   }
-  *strokes = std::move(kept);
+  strokes->strokes.resize(kept);
+  strokes->kinds.resize(kept);
   // The normal-depth lines where crowded, away from the contour.
   tbb::parallel_for(0, h, [&](int y) {
     for (int x = 0; x < w; ++x) {

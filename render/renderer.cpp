@@ -217,7 +217,7 @@ Image LineTone(const Image& strength) {
 
 Image CoverageMask(const GBuffer& g) {
   Image mask(g.width, g.height, 1);
-  mask.pixels = g.coverage;
+  for (size_t i = 0; i < mask.pixels.size(); ++i) mask.pixels[i] = g.prim[i] != kNoFace;
   return mask;
 }
 

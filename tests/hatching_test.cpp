@@ -45,7 +45,6 @@ GBuffer PlaneGBuffer(const Camera& camera) {
   g.position.resize(n);
   g.normal.assign(n, glm::vec3(0, 0, 1));
   g.prim.assign(n, 0);
-  g.coverage.assign(n, 1.0f);
   const CameraFrame frame = camera.Frame();
   for (int y = 0; y < g.height; ++y)
     for (int x = 0; x < g.width; ++x) {

@@ -88,7 +88,6 @@ GBuffer DepthScene(int size, DepthFn depth) {
   g.normal.assign(n, glm::vec3(0, 0, 1));
   g.position.assign(n, glm::vec3(0));
   g.prim.assign(n, 0);
-  g.coverage.assign(n, 1.0f);
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) g.depth[g.Index(x, y)] = depth(x, y);
   return g;
