@@ -25,7 +25,6 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
   const size_t n = size_t(g.width) * g.height;
   g.depth.resize(n);
   g.normal.resize(n);
-  g.position.resize(n);
   g.prim.resize(n);
   // The hits land in the normal array (t, u, v) and the prim array; each pixel below reads its
   // own hit before overwriting it with the normal.
@@ -34,6 +33,7 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
   const CreaseNormals& creases = mesh.Creases(smooth_angle_deg);
   const auto& face_normals = mesh.FaceNormals();
   const CameraFrame frame = camera.Frame();
+  g.frame = frame;
   const glm::vec3 forward = frame.forward;
   tbb::parallel_for(0, g.height, [&](int y) {
     for (int x = 0; x < g.width; ++x) {
@@ -41,7 +41,7 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
       const RayHit hit{g.normal[i].x, g.prim[i], g.normal[i].y, g.normal[i].z};
       if (hit.prim == kNoFace) {
         g.depth[i] = std::numeric_limits<float>::infinity();
-        g.normal[i] = g.position[i] = glm::vec3(0.0f);
+        g.normal[i] = glm::vec3(0.0f);
         g.prim[i] = kNoFace;
         continue;
       }
@@ -54,8 +54,7 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
       n = glm::length(n) > 1e-12f ? glm::normalize(n) : face_normals[hit.prim];
       // Seen from behind (open meshes): shade the side that faces the viewer.
       if (glm::dot(face_normals[hit.prim], ray.direction) > 0.0f) n = -n;
-      g.position[i] = ray.origin + hit.t * ray.direction;
-      g.depth[i] = glm::dot(g.position[i] - camera.eye, forward);
+      g.depth[i] = glm::dot(ray.origin + hit.t * ray.direction - camera.eye, forward);
       g.normal[i] = n;
       g.prim[i] = hit.prim;
     }

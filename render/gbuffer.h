@@ -13,14 +13,24 @@ namespace campelo {
 
 struct GBuffer {
   int width = 0, height = 0;
-  std::vector<float> depth;         // H×W, view depth along the camera axis; +inf = background
-  std::vector<glm::vec3> normal;    // H×W, unit world-space shading normal, turned toward the eye
-  std::vector<glm::vec3> position;  // H×W, world-space hit point
-  std::vector<uint32_t> prim;       // H×W, triangle index; kNoFace = background (the figure's
-                                    // coverage: CoverageMask)
+  std::vector<float> depth;       // H×W, view depth along the camera axis; +inf = background
+  std::vector<glm::vec3> normal;  // H×W, unit world-space shading normal, turned toward the eye
+  std::vector<uint32_t> prim;     // H×W, triangle index; kNoFace = background (the figure's
+                                  // coverage: CoverageMask)
+  CameraFrame frame{};            // the camera's: a hit point follows from its depth
 
   size_t Index(int x, int y) const { return size_t(y) * width + x; }
   bool Covered(int x, int y) const { return prim[Index(x, y)] != kNoFace; }
+  // The world-space hit point of a covered pixel: on its primary ray, at its depth. Derived
+  // rather than stored: a stored copy was 12 B per pixel (12 MB at 1024²).
+  glm::vec3 Position(int x, int y) const {
+    const glm::vec3 v = frame.d00 + (float(x) + 0.5f + frame.window_x) * frame.dx +
+                        (float(y) + 0.5f + frame.window_y) * frame.dy;
+    const float z = depth[Index(x, y)];
+    if (frame.ortho) return frame.eye + v + (z - glm::dot(v, frame.forward)) * frame.forward;
+    return frame.eye + v * (z / glm::dot(v, frame.forward));
+  }
+  glm::vec3 Position(size_t i) const { return Position(int(i % width), int(i / width)); }
 };
 
 // smooth_angle_deg: faces meeting at more than this angle are not smoothed together (the crease

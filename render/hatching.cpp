@@ -94,7 +94,7 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
       const float share =
           Smoothstep(style.threshold, style.threshold + style.softness, wash.pixels[i]);
       if (share <= 0.0f) continue;
-      const glm::vec3 p = g.position[i] - geo.origin;
+      const glm::vec3 p = g.Position(x, y) - geo.origin;
       const float depth = g.depth[i];
       // A neighbour counts for the screen gradient only on the same surface.
       const float jump = 3.0f * frame.PixelWorldSize(depth);
@@ -105,10 +105,10 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
       };
       const bool l = same(x - 1, y), r = same(x + 1, y), u = same(x, y - 1), d = same(x, y + 1);
       if (!(l || r) || !(u || d)) continue;  // a single pixel of surface: no direction to hatch
-      const glm::vec3 px0 = l ? g.position[g.Index(x - 1, y)] - geo.origin : p;
-      const glm::vec3 px1 = r ? g.position[g.Index(x + 1, y)] - geo.origin : p;
-      const glm::vec3 py0 = u ? g.position[g.Index(x, y - 1)] - geo.origin : p;
-      const glm::vec3 py1 = d ? g.position[g.Index(x, y + 1)] - geo.origin : p;
+      const glm::vec3 px0 = l ? g.Position(x - 1, y) - geo.origin : p;
+      const glm::vec3 px1 = r ? g.Position(x + 1, y) - geo.origin : p;
+      const glm::vec3 py0 = u ? g.Position(x, y - 1) - geo.origin : p;
+      const glm::vec3 py1 = d ? g.Position(x, y + 1) - geo.origin : p;
       const glm::vec3 dpdx = (px1 - px0) / float(int(l) + int(r));
       const glm::vec3 dpdy = (py1 - py0) / float(int(u) + int(d));
 

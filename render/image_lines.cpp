@@ -38,7 +38,7 @@ void NormalDepthLines(const GBuffer& g, const Camera& camera, float model_size,
     // tan θ of each surface to its view ray, from the shading normal.
     auto tan_view = [&](size_t i) {
       const glm::vec3 view =
-          frame.ortho ? frame.forward : glm::normalize(g.position[i] - frame.eye);
+          frame.ortho ? frame.forward : glm::normalize(g.Position(i) - frame.eye);
       const float c = std::clamp(std::abs(glm::dot(g.normal[i], view)), 1e-3f, 1.0f);
       return std::sqrt(1.0f - c * c) / c;
     };

@@ -129,7 +129,7 @@ bool SurfaceNear(const GBuffer& g, const Image& light, glm::vec2 p, float* n_dot
       if (g.prim[i] == kNoFace) continue;
       sum += light.pixels[i], ++count;
       const float d = float(dx * dx + dy * dy);
-      if (d < best) best = d, *position = g.position[i];
+      if (d < best) best = d, *position = g.Position(i);
     }
   if (!count) return false;
   *n_dot_l = sum / float(count);

@@ -51,7 +51,8 @@ void ShadeImage(const GBuffer& g, const Camera& camera, const glm::vec3& to_ligh
         continue;
       }
       const glm::vec3 n = g.normal[i];
-      const glm::vec3 v = frame.ortho ? -frame.forward : glm::normalize(frame.eye - g.position[i]);
+      const glm::vec3 v =
+          frame.ortho ? -frame.forward : glm::normalize(frame.eye - g.Position(x, y));
       const float n_dot_l = glm::dot(n, l);
       const float diffuse = std::max(n_dot_l, 0.0f);
       const float gouache = std::pow(diffuse, s.diffuse_exponent);

@@ -43,7 +43,7 @@ void FilteredShadow(const GBuffer& g, const ShadowMap& map, const ShadowStyle& s
     for (int x = 0; x < g.width; ++x) {
       const size_t i = g.Index(x, y);
       if (g.prim[i] == kNoFace) continue;
-      const glm::vec3 p = view.Project(g.position[i]);
+      const glm::vec3 p = view.Project(g.Position(x, y));
       // Slope-scaled bias: a surface at a grazing angle to the light spans many depth units per
       // texel, and the PCF taps reach further from the receiver point.
       const float cos_theta = std::clamp(glm::dot(g.normal[i], map.to_light), 0.05f, 1.0f);

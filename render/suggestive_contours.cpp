@@ -23,7 +23,7 @@ void SuggestiveContours(const GBuffer& g, const Camera& camera, const LineStyle&
         continue;
       }
       const glm::vec3 to_eye =
-          frame.ortho ? -frame.forward : glm::normalize(camera.eye - g.position[i]);
+          frame.ortho ? -frame.forward : glm::normalize(camera.eye - g.Position(x, y));
       nv.pixels[i] = glm::dot(g.normal[i], to_eye);
     }
   });

@@ -42,17 +42,15 @@ GBuffer PlaneGBuffer(const Camera& camera) {
   g.width = camera.width, g.height = camera.height;
   const size_t n = size_t(g.width) * g.height;
   g.depth.resize(n);
-  g.position.resize(n);
   g.normal.assign(n, glm::vec3(0, 0, 1));
   g.prim.assign(n, 0);
   const CameraFrame frame = camera.Frame();
+  g.frame = frame;
   for (int y = 0; y < g.height; ++y)
     for (int x = 0; x < g.width; ++x) {
       const Ray r = frame.PrimaryRay(x + 0.5f, y + 0.5f);
-      const float t = -r.origin.z / r.direction.z;
-      const size_t i = g.Index(x, y);
-      g.position[i] = r.origin + t * r.direction;
-      g.depth[i] = t;
+      const float t = -r.origin.z / r.direction.z;  // onto the plane z = 0
+      g.depth[g.Index(x, y)] = glm::dot(r.origin + t * r.direction - frame.eye, frame.forward);
     }
   return g;
 }

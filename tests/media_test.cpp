@@ -86,7 +86,6 @@ GBuffer DepthScene(int size, DepthFn depth) {
   const size_t n = size_t(size) * size;
   g.depth.resize(n);
   g.normal.assign(n, glm::vec3(0, 0, 1));
-  g.position.assign(n, glm::vec3(0));
   g.prim.assign(n, 0);
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) g.depth[g.Index(x, y)] = depth(x, y);
@@ -239,7 +238,7 @@ double KeptUnderMotion(const RenderPasses& pa, const Camera& camera_a, const Ren
       const size_t i = b.gbuffer.Index(x, y);
       if (b_strokes.pixels[i] < 0.3f || b.gbuffer.prim[i] == kNoFace) continue;
       ++total;
-      const glm::vec3 q = frame.Project(b.gbuffer.position[i]);
+      const glm::vec3 q = frame.Project(b.gbuffer.Position(x, y));
       const int qx = int(std::floor(q.x)), qy = int(std::floor(q.y));
       bool near = false;
       for (int dy = -1; dy <= 1 && !near; ++dy)

@@ -37,7 +37,7 @@ float ShadowEndX(const RenderPasses& passes, const Camera& camera) {
   float end = -1e9f;
   for (int x = 0; x < camera.width; ++x) {
     if (passes.gbuffer.Covered(x, y) && passes.shadow.At(x, y) > 0.5f) {
-      end = std::max(end, passes.gbuffer.position[passes.gbuffer.Index(x, y)].x);
+      end = std::max(end, passes.gbuffer.Position(x, y).x);
     }
   }
   return end;
