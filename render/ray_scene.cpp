@@ -4,6 +4,8 @@
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <glm/gtx/component_wise.hpp>
 #include <stdexcept>
@@ -172,13 +174,15 @@ void RayScene::TraceCamera(const Camera& camera, float* tuv, uint32_t* prim) con
                });
 }
 
-void RayScene::TraceDepth(const Camera& camera, std::vector<float>* depth) const {
+void RayScene::TraceDepth(const Camera& camera, float near, float step,
+                          std::vector<uint16_t>* depth) const {
   depth->resize(size_t(camera.width) * camera.height);
-  float* out = depth->data();
-  const float to_world = 1.0f / impl_->scale;
+  uint16_t* out = depth->data();
+  const float to_world = 1.0f / impl_->scale, inv_step = 1.0f / step;
   TracePackets(impl_->scene, impl_->centre, impl_->scale, camera,
-               [out, to_world](size_t i, bool hit, const RTCRayHit16& p, int k) {
-                 out[i] = hit ? p.ray.tfar[k] * to_world : std::numeric_limits<float>::infinity();
+               [=](size_t i, bool hit, const RTCRayHit16& p, int k) {
+                 const float q = (p.ray.tfar[k] * to_world - near) * inv_step;
+                 out[i] = hit ? uint16_t(std::lround(std::clamp(q, 0.0f, 65534.0f))) : 65535;
                });
 }
 

@@ -39,8 +39,9 @@ class RayScene {
   // and the triangle at prim[i] (the G-buffer traces into its own normal and prim arrays, which
   // then become the normals: no W×H hit buffer beside them).
   void TraceCamera(const Camera& camera, float* tuv, uint32_t* prim) const;
-  // Hit distances only (inf = miss), for the shadow map: width*height, row-major.
-  void TraceDepth(const Camera& camera, std::vector<float>* depth) const;
+  // Hit distances only, for the shadow map: width*height, row-major, each quantised to
+  // round((t - near) / step) clamped to 0..65534; 65535 = a miss.
+  void TraceDepth(const Camera& camera, float near, float step, std::vector<uint16_t>* depth) const;
   // Whether Embree reads the mesh's positions in place (no copy of the vertices).
   bool SharesPositions() const;
 

@@ -28,7 +28,11 @@ void BuildShadowMap(const RayScene& scene, const Bounds3& bounds, const glm::vec
   view.eye = center + map.to_light * (2.0f * radius);
   view.up = std::abs(map.to_light.y) < 0.99f ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1);
   map.texel_world = view.ortho_height / float(view.height);
-  scene.TraceDepth(view, &map.depth);  // orthographic: the hit distance is the depth
+  // The light's eye is 2 radii from the centre: the scene lies between 1 and 3 radii from it.
+  map.depth_near = radius;
+  map.depth_step = 2.0f * radius / 65534.0f;
+  // orthographic: the hit distance is the depth
+  scene.TraceDepth(view, map.depth_near, map.depth_step, &map.depth);
 }
 
 void FilteredShadow(const GBuffer& g, const ShadowMap& map, const ShadowStyle& style,
@@ -51,13 +55,16 @@ void FilteredShadow(const GBuffer& g, const ShadowMap& map, const ShadowStyle& s
       const float bias =
           map.texel_world * (style.bias_texels + style.slope_bias * tan_theta * (1.0f + r));
       const int cx = int(std::floor(p.x)), cy = int(std::floor(p.y));
-      const float receiver = p.z - bias;
+      // The receiver's depth in the map's steps: a texel q occludes it when q < receiver, that
+      // is q < ceil(receiver), so the taps compare integers (an empty texel's 65535 never does).
+      const float receiver = (p.z - bias - map.depth_near) / map.depth_step;
+      const int below = int(std::ceil(std::clamp(receiver, 0.0f, 65535.0f)));
       int failed = 0;
       if (cx >= r && cy >= r && cx + r < map_w && cy + r < map_h) {
         // Inside the map (nearly every pixel): the taps without bounds checks.
-        const float* row = &map.depth[size_t(cy - r) * map_w + (cx - r)];
+        const uint16_t* row = &map.depth[size_t(cy - r) * map_w + (cx - r)];
         for (int dy = 0; dy <= 2 * r; ++dy, row += map_w)
-          for (int dx = 0; dx <= 2 * r; ++dx) failed += receiver > row[dx];
+          for (int dx = 0; dx <= 2 * r; ++dx) failed += int(row[dx]) < below;
         shadow[i] = float(failed) / taps;
         continue;
       }
@@ -67,7 +74,7 @@ void FilteredShadow(const GBuffer& g, const ShadowMap& map, const ShadowStyle& s
         for (int dx = -r; dx <= r; ++dx) {
           const int sx = cx + dx;
           if (sx < 0 || sx >= map_w) continue;
-          failed += receiver > map.depth[size_t(sy) * map_w + sx];
+          failed += int(map.depth[size_t(sy) * map_w + sx]) < below;
         }
       }
       shadow[i] = float(failed) / taps;

@@ -14,8 +14,11 @@ namespace campelo {
 
 struct ShadowMap {
   Camera light_view;  // orthographic camera looking along -light direction
-  std::vector<float>
-      depth;  // light_view.height × light_view.width, depth along the light; inf = empty
+  // light_view.height × light_view.width, depth along the light as depth_near + q ×
+  // depth_step, q in 0..65534 (65535: empty). 16 bits, as a GPU's D16: the step is under a
+  // hundredth of the depth bias, and the map is half the size (a 2048² map 8 MB, not 16).
+  std::vector<uint16_t> depth;
+  float depth_near = 0.0f, depth_step = 1.0f;
   float texel_world = 0.0f;  // world size of one texel
   glm::vec3 to_light{0.0f};  // unit world direction toward the light
 };
