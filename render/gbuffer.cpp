@@ -26,20 +26,19 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
   g.depth.resize(n);
   g.normal.resize(n);
   g.prim.resize(n);
-  // The hits land in the normal array (t, u, v) and the prim array; each pixel below reads its
-  // own hit before overwriting it with the normal.
-  static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
-  scene.TraceCamera(camera, &g.normal[0].x, g.prim.data());
   const CreaseNormals& creases = mesh.Creases(smooth_angle_deg);
   const auto& face_normals = mesh.FaceNormals();
   const CameraFrame frame = camera.Frame();
   g.frame = frame;
   const glm::vec3 forward = frame.forward;
-  tbb::parallel_for(0, g.height, [&](int y) {
-    for (int x = 0; x < g.width; ++x) {
+  // Each packet's attributes are made as soon as it is traced, while its hits are fresh: one
+  // pass over the pixels instead of a hit buffer written and read back.
+  scene.TraceCamera(camera, [&](const PacketHits& hits) {
+    for (int k = 0; k < hits.count; ++k) {
+      const int x = hits.x[k], y = hits.y[k];
       const size_t i = g.Index(x, y);
-      const RayHit hit{g.normal[i].x, g.prim[i], g.normal[i].y, g.normal[i].z};
-      if (hit.prim == kNoFace) {
+      const uint32_t prim = hits.prim[k];
+      if (prim == kNoFace) {
         g.depth[i] = std::numeric_limits<float>::infinity();
         g.normal[i] = glm::vec3(0.0f);
         g.prim[i] = kNoFace;
@@ -48,15 +47,16 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
       const Ray ray = frame.PrimaryRay(float(x) + 0.5f, float(y) + 0.5f);
       // Auto-smooth: faces meeting at more than the crease angle (a box's edge, a CAD rim)
       // are not averaged together, so hard edges stay hard and their faces flat.
-      const glm::uvec3& t = mesh.triangles[hit.prim];
-      glm::vec3 n = (1.0f - hit.u - hit.v) * creases.Corner(t, hit.prim, 0) +
-                    hit.u * creases.Corner(t, hit.prim, 1) + hit.v * creases.Corner(t, hit.prim, 2);
-      n = glm::length(n) > 1e-12f ? glm::normalize(n) : face_normals[hit.prim];
+      const glm::uvec3& t = mesh.triangles[prim];
+      const float u = hits.u[k], v = hits.v[k];
+      glm::vec3 n = (1.0f - u - v) * creases.Corner(t, prim, 0) + u * creases.Corner(t, prim, 1) +
+                    v * creases.Corner(t, prim, 2);
+      n = glm::length(n) > 1e-12f ? glm::normalize(n) : face_normals[prim];
       // Seen from behind (open meshes): shade the side that faces the viewer.
-      if (glm::dot(face_normals[hit.prim], ray.direction) > 0.0f) n = -n;
-      g.depth[i] = glm::dot(ray.origin + hit.t * ray.direction - camera.eye, forward);
+      if (glm::dot(face_normals[prim], ray.direction) > 0.0f) n = -n;
+      g.depth[i] = glm::dot(ray.origin + hits.t[k] * ray.direction - camera.eye, forward);
       g.normal[i] = n;
-      g.prim[i] = hit.prim;
+      g.prim[i] = prim;
     }
   });
 }

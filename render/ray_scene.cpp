@@ -101,11 +101,11 @@ bool RayScene::SharesPositions() const { return impl_->shares_positions; }
 
 namespace {
 
-// Traces 4×4 packets over the camera's pixels in parallel tiles; store(x, y, hit, packet, k)
-// receives every pixel, hit or miss.
-template <typename Store>
-void TracePackets(RTCScene scene, glm::vec3 centre, float scale, const Camera& camera,
-                  const Store& store) {
+// Traces 4×4 packets over the camera's pixels in parallel tiles; store_packet(packet, valid,
+// tx, ty) receives each traced packet (valid[k]: pixel k of tile (tx, ty) lies in the image).
+template <typename StorePacket>
+void TracePacketsOf(RTCScene scene, glm::vec3 centre, float scale, const Camera& camera,
+                    const StorePacket& store_packet) {
   const int w = camera.width, h = camera.height;
   const int tiles_x = (w + kPacket - 1) / kPacket, tiles_y = (h + kPacket - 1) / kPacket;
   const CameraFrame frame = camera.Frame();
@@ -139,14 +139,26 @@ void TracePackets(RTCScene scene, glm::vec3 centre, float scale, const Camera& c
               packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
             }
             rtcIntersect16(valid, scene, &context, &packet);
-            for (int k = 0; k < 16; ++k) {
-              if (!valid[k]) continue;
-              const int x = tx * kPacket + k % kPacket, y = ty * kPacket + k / kPacket;
-              store(size_t(y) * w + x, packet.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID, packet, k);
-            }
+            store_packet(packet, valid, tx, ty);
           }
         }
       });
+}
+
+// As TracePacketsOf; store(i, hit, packet, k) receives every pixel i, hit or miss.
+template <typename Store>
+void TracePackets(RTCScene scene, glm::vec3 centre, float scale, const Camera& camera,
+                  const Store& store) {
+  const int w = camera.width;
+  TracePacketsOf(scene, centre, scale, camera,
+                 [&](const RTCRayHit16& packet, const int* valid, int tx, int ty) {
+                   for (int k = 0; k < 16; ++k) {
+                     if (!valid[k]) continue;
+                     const int x = tx * kPacket + k % kPacket, y = ty * kPacket + k / kPacket;
+                     store(size_t(y) * w + x, packet.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID,
+                           packet, k);
+                   }
+                 });
 }
 
 }  // namespace
@@ -163,15 +175,25 @@ void RayScene::TraceCamera(const Camera& camera, std::vector<RayHit>* hits) cons
                });
 }
 
-void RayScene::TraceCamera(const Camera& camera, float* tuv, uint32_t* prim) const {
+void RayScene::TraceCamera(const Camera& camera,
+                           const std::function<void(const PacketHits&)>& sink) const {
   const float to_world = 1.0f / impl_->scale;
-  TracePackets(impl_->scene, impl_->centre, impl_->scale, camera,
-               [tuv, prim, to_world](size_t i, bool hit, const RTCRayHit16& p, int k) {
-                 tuv[3 * i] = hit ? p.ray.tfar[k] * to_world : 0.0f;
-                 tuv[3 * i + 1] = hit ? p.hit.u[k] : 0.0f;
-                 tuv[3 * i + 2] = hit ? p.hit.v[k] : 0.0f;
-                 prim[i] = hit ? p.hit.primID[k] : kNoFace;
-               });
+  TracePacketsOf(impl_->scene, impl_->centre, impl_->scale, camera,
+                 [&](const RTCRayHit16& packet, const int* valid, int tx, int ty) {
+                   PacketHits hits;
+                   for (int k = 0; k < 16; ++k) {
+                     if (!valid[k]) continue;
+                     const int n = hits.count++;
+                     hits.x[n] = tx * kPacket + k % kPacket, hits.y[n] = ty * kPacket + k / kPacket;
+                     const bool hit = packet.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+                     hits.t[n] = hit ? packet.ray.tfar[k] * to_world
+                                     : std::numeric_limits<float>::infinity();
+                     hits.u[n] = hit ? packet.hit.u[k] : 0.0f;
+                     hits.v[n] = hit ? packet.hit.v[k] : 0.0f;
+                     hits.prim[n] = hit ? packet.hit.primID[k] : kNoFace;
+                   }
+                   sink(hits);
+                 });
 }
 
 void RayScene::TraceDepth(const Camera& camera, float near, float step,

@@ -2,6 +2,7 @@
 // Used for the G-buffer's primary rays (§3.3 visibility) and the light's shadow map (§3.5).
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -15,6 +16,14 @@ struct RayHit {
   float t = std::numeric_limits<float>::infinity();  // distance along the unit ray; inf = miss
   uint32_t prim = kNoFace;                           // triangle index
   float u = 0.0f, v = 0.0f;                          // barycentrics of corners 1 and 2
+};
+
+// The hits of one packet (a 4×4 tile of pixels), as TraceCamera hands them to a sink.
+struct PacketHits {
+  int count = 0;              // the packet's pixels inside the image, in the arrays' first slots
+  int x[16], y[16];           // their pixels
+  float t[16], u[16], v[16];  // t: distance along the unit ray; u, v: barycentrics (as RayHit)
+  uint32_t prim[16];          // kNoFace: a miss
 };
 
 // From this many triangles the BVH is built compact (smaller, a little slower to trace).
@@ -35,10 +44,9 @@ class RayScene {
   // One ray through the centre of every pixel of the camera; hits: width*height, row-major.
   // Traced as 4×4 coherent packets in parallel tiles.
   void TraceCamera(const Camera& camera, std::vector<RayHit>* hits) const;
-  // The same rays, each hit written where the caller keeps it: t, u, v at tuv[3 i .. 3 i + 2]
-  // and the triangle at prim[i] (the G-buffer traces into its own normal and prim arrays, which
-  // then become the normals: no W×H hit buffer beside them).
-  void TraceCamera(const Camera& camera, float* tuv, uint32_t* prim) const;
+  // The same rays, handed packet by packet to sink, on TBB's threads (each packet once; no two
+  // packets share a pixel): the G-buffer computes its attributes while the hits are fresh.
+  void TraceCamera(const Camera& camera, const std::function<void(const PacketHits&)>& sink) const;
   // Hit distances only, for the shadow map: width*height, row-major, each quantised to
   // round((t - near) / step) clamped to 0..65534; 65535 = a miss.
   void TraceDepth(const Camera& camera, float near, float step, std::vector<uint16_t>* depth) const;
