@@ -86,6 +86,7 @@ Action AddBenchCommand(CLI::App& app) {
     row("frame (shadow map reused)", r.frame);
     row("frame (shadow map rebuilt)", r.frame_full);
     row("visibility only", r.visibility_only);
+    std::printf("  stages (shading and lines run side by side: their times overlap)\n");
     for (const auto& [name, s] : r.stages) row(("  " + name).c_str(), s);
     std::printf("  frame / visibility only = %.2f\n", r.frame.median / r.visibility_only.median);
     return 0;

@@ -25,6 +25,9 @@
 
 namespace campelo {
 
+// Wall time per stage, ms. The shading stages (shadow map, PCF, shading, heightening, hatching)
+// and the line stages (object and image lines) run side by side, so each is timed while it
+// shares the machine with the other branch, and the stages add up to more than total_ms.
 struct StageTimings {
   double gbuffer_ms = 0, shadow_map_ms = 0, pcf_ms = 0, shading_ms = 0, heightening_ms = 0,
          hatching_ms = 0, object_lines_ms = 0, image_lines_ms = 0, composite_ms = 0, total_ms = 0;
@@ -96,8 +99,9 @@ class Renderer {
   RenderPasses passes_;
   FeatureEdgeFinder feature_finder_;
   std::vector<FeatureEdge> features_;
-  // Scratch shared by the stages (blurs, the heightening's smoothed light, the line density):
-  // each stage's use ends within it.
+  // Scratch shared by the shading's stages (blurs, the heightening's smoothed light) and, after
+  // the two branches join, the composite: each use ends within its stage. The lines' branch
+  // uses its own output passes as scratch instead.
   Image blurred_, scratch_;
   Image light_, soft_shadow_;
   HeighteningBuffers heightening_buffers_;
