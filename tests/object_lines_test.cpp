@@ -145,5 +145,44 @@ TEST(ObjectLines, CubeHiddenBehindAnotherAddsNoLinePixel) {
   EXPECT_EQ(a.lines.pixels, b.lines.pixels);
 }
 
+// The G-buffer keeps no hit points: it derives them from the depth and the camera. Known answer:
+// every covered pixel's point lies on the sphere it hit, in perspective and orthographic views
+// and in a window (a tile) of a larger sheet, and a window's points are the sheet's.
+TEST(GBuffer, HitPointsFromDepthLieOnTheSurface) {
+  const float radius = 0.8f;
+  const Mesh sphere = MakeSphere(glm::vec3(0.1f, -0.2f, 0.3f), radius, 96, 192);
+  RayScene scene(sphere);
+  for (const float ortho : {0.0f, 2.4f}) {
+    const Camera camera = LookAt({0.4f, 0.9f, 4.0f}, {0.1f, -0.2f, 0.3f}, 128, ortho);
+    const GBuffer g = RenderGBuffer(scene, sphere, camera, 40.0f);
+    int covered = 0;
+    float worst = 0.0f;
+    for (int y = 0; y < g.height; ++y)
+      for (int x = 0; x < g.width; ++x) {
+        if (!g.Covered(x, y)) continue;
+        ++covered;
+        // A faceted sphere: its flat faces lie inside the true one by under 1e-3 of the radius.
+        const float off = glm::length(g.Position(x, y) - glm::vec3(0.1f, -0.2f, 0.3f)) - radius;
+        worst = std::max(worst, std::abs(off));
+        // The point is on the pixel's own ray: it projects back into the pixel.
+        const glm::vec3 q = camera.Project(g.Position(x, y));
+        EXPECT_NEAR(q.x, x + 0.5f, 1e-2f);
+        EXPECT_NEAR(q.y, y + 0.5f, 1e-2f);
+      }
+    EXPECT_GT(covered, 2000) << "ortho " << ortho;
+    EXPECT_LT(worst, 1e-3f * radius) << "ortho " << ortho;
+    // A window of the sheet sees the sheet's points.
+    const Camera window = camera.Window(40, 24, 50, 60);
+    const GBuffer w = RenderGBuffer(scene, sphere, window, 40.0f);
+    for (int y = 0; y < w.height; ++y)
+      for (int x = 0; x < w.width; ++x) {
+        ASSERT_EQ(w.Covered(x, y), g.Covered(x + 40, y + 24));
+        if (!w.Covered(x, y)) continue;
+        const glm::vec3 a = w.Position(x, y), b = g.Position(x + 40, y + 24);
+        EXPECT_LT(glm::length(a - b), 1e-5f) << x << "," << y << " ortho " << ortho;
+      }
+  }
+}
+
 }  // namespace
 }  // namespace campelo
