@@ -98,6 +98,33 @@ Image ReadImage(const std::string& path) {
   return image;
 }
 
+namespace {
+
+// filter(from_band, to_band) over bands of rows in parallel: a band's filter reads the rows
+// around it from the whole image (an OpenCV ROI keeps its parent), so the bands join seamlessly.
+template <typename Filter>
+void FilterInRowBands(const cv::Mat& from, cv::Mat& to, const Filter& filter) {
+  constexpr int kBand = 64;
+  tbb::parallel_for(0, (from.rows + kBand - 1) / kBand, [&](int band) {
+    const cv::Range rows(band * kBand, std::min(from.rows, (band + 1) * kBand));
+    cv::Mat band_to = to.rowRange(rows);
+    filter(from.rowRange(rows), band_to);
+  });
+}
+
+}  // namespace
+
+void BoxMean(const Image& image, int size, Image* out) {
+  const int w = image.width, h = image.height;
+  out->Resize(w, h, 1);
+  const cv::Mat src(h, w, CV_32FC1, const_cast<float*>(image.pixels.data()));
+  cv::Mat dst(h, w, CV_32FC1, out->pixels.data());
+  FilterInRowBands(src, dst, [&](const cv::Mat& from, cv::Mat& to) {
+    cv::boxFilter(from, to, -1, cv::Size(size, size), cv::Point(-1, -1), true,
+                  cv::BORDER_REPLICATE);
+  });
+}
+
 void GaussianBlur(const Image& image, float sigma, Image* scratch, Image* out) {
   if (sigma <= 0.0f) {
     if (out != &image) *out = image;
@@ -117,14 +144,8 @@ void GaussianBlur(const Image& image, float sigma, Image* scratch, Image* out) {
   }
   const cv::Mat src(h, w, CV_32FC(c), const_cast<float*>(input->pixels.data()));
   cv::Mat dst(h, w, CV_32FC(c), out->pixels.data());
-  // Bands of rows in parallel: a band's filter reads the rows around it from the whole image
-  // (an OpenCV ROI keeps its parent), so the bands join seamlessly.
-  constexpr int kBand = 64;
-  tbb::parallel_for(0, (h + kBand - 1) / kBand, [&](int band) {
-    const cv::Range rows(band * kBand, std::min(h, (band + 1) * kBand));
-    cv::Mat band_dst = dst.rowRange(rows);
-    cv::sepFilter2D(src.rowRange(rows), band_dst, CV_32F, kernel, kernel, cv::Point(-1, -1), 0,
-                    cv::BORDER_REPLICATE);
+  FilterInRowBands(src, dst, [&](const cv::Mat& from, cv::Mat& to) {
+    cv::sepFilter2D(from, to, CV_32F, kernel, kernel, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
   });
 }
 

@@ -70,5 +70,8 @@ Image ReadImage(const std::string& path);
 // Separable Gaussian blur of every channel, edges clamped. scratch: reused between calls.
 void GaussianBlur(const Image& image, float sigma, Image* scratch, Image* out);
 Image GaussianBlur(const Image& image, float sigma);
+// The mean over a size × size window (size odd) of a one-channel image, edges clamped; out must
+// not be image.
+void BoxMean(const Image& image, int size, Image* out);
 
 }  // namespace campelo

@@ -206,17 +206,6 @@ float HighlightLineAt(const Image& smooth, const HeighteningStyle& style, float 
          Smoothstep(lit, lit + style.softness, c);
 }
 
-void HighlightLines(const Image& smooth, const HeighteningStyle& style, float sigma_px,
-                    Image* out) {
-  const int w = smooth.width, h = smooth.height;
-  out->Reset(w, h, 1, 0.0f);
-  if (style.highlight_lines <= 0) return;
-  tbb::parallel_for(1, h - 1, [&](int y) {
-    for (int x = 1; x < w - 1; ++x)
-      out->pixels[size_t(y) * w + x] = HighlightLineAt(smooth, style, sigma_px, x, y);
-  });
-}
-
 void LayHeightening(const Mesh& mesh, const GBuffer& g, const Camera& camera, const Image& share,
                     const Image& light, const Style& style, float scale, float reference_depth,
                     HeighteningBuffers* buf, Image* scratch_a, Image* scratch_b,

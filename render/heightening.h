@@ -60,11 +60,9 @@ void TraceHeighteningStrokes(const std::vector<StrokeSeed>& seeds, const GBuffer
 // White lines on thin bright ridges of the light term: where the largest downward curvature of
 // the smoothed N·L (BlurWithinFigure) is strong on a lit part of the figure. The line opacity
 // 0..1 at pixel (x, y), 1 ≤ x < W − 1 and 1 ≤ y < H − 1 (LayHeightening takes it per pixel,
-// without an image of its own); HighlightLines: all of it, H×W, zero on the border.
+// without an image of its own).
 float HighlightLineAt(const Image& smooth_light, const HeighteningStyle& style, float sigma_px,
                       int x, int y);
-void HighlightLines(const Image& smooth_light, const HeighteningStyle& style, float sigma_px,
-                    Image* out);
 
 // The whole stage: seeds → strokes → coverage, with the smooth body and the highlight lines.
 // reference_depth: the view depth of the model's centre (the seed spacing is measured there,

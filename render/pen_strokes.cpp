@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 
 #include "core/noise.h"
 
@@ -271,21 +270,7 @@ void ControlLineDensity(const PenStyle& pen, float scale, const GBuffer& g, PenS
   }
   tbb::parallel_for(size_t(0), b->pixels.size(),
                     [&](size_t i) { b->pixels[i] += normal_depth->pixels[i]; });
-  {
-    // In bands of rows in parallel: a band's filter reads the rows around it from the whole
-    // image (an OpenCV ROI keeps its parent), so the bands join seamlessly.
-    const int k = 2 * std::max(1, int(std::lround(6.0f * scale))) + 1;
-    a->Resize(w, h, 1);
-    const cv::Mat from(h, w, CV_32FC1, b->pixels.data());
-    cv::Mat to(h, w, CV_32FC1, a->pixels.data());
-    constexpr int kBand = 64;
-    tbb::parallel_for(0, (h + kBand - 1) / kBand, [&](int band) {
-      const cv::Range rows(band * kBand, std::min(h, (band + 1) * kBand));
-      cv::Mat band_to = to.rowRange(rows);
-      cv::boxFilter(from.rowRange(rows), band_to, -1, cv::Size(k, k), cv::Point(-1, -1), true,
-                    cv::BORDER_REPLICATE);
-    });
-  }
+  BoxMean(*b, 2 * std::max(1, int(std::lround(6.0f * scale))) + 1, a);
   // The contour's neighbourhood stamped as squares around its points: the same set as a
   // dilation of the points by a (2r + 1)² rectangle, at the cost of the contour alone.
   b->Reset(w, h, 1, 0.0f);

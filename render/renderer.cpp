@@ -101,7 +101,7 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
     SoftenShadow(g, window, style.wash.shadow_soften_px * scale, passes.shadow, &soft_shadow_,
                  &blurred_, &scratch_);
     const ToneTable table(style);
-    ToneImage(g, to_light, soft_shadow_, table, &passes.wash, &passes.heightening_share, nullptr);
+    ToneImage(g, to_light, soft_shadow_, table, &passes.wash, &passes.heightening_share);
     const WashTextureKey key(style, scale, w, h, window);
     if (!wash_texture_key_ || !(*wash_texture_key_ == key)) {
       MakeWashTexture(style, scale, w, h, window, &wash_texture_);

@@ -60,24 +60,21 @@ ToneEntry ToneTable::Lookup(float n_dot_l, float shadow) const {
 }
 
 void ToneImage(const GBuffer& g, const glm::vec3& to_light, const Image& shadow,
-               const ToneTable& table, Image* wash, Image* heightening, Image* light) {
+               const ToneTable& table, Image* wash, Image* heightening) {
   wash->Resize(g.width, g.height, 1);
   heightening->Resize(g.width, g.height, 1);
-  if (light) light->Resize(g.width, g.height, 1);
   const glm::vec3 l = glm::normalize(to_light);
   tbb::parallel_for(0, g.height, [&](int y) {
     for (int x = 0; x < g.width; ++x) {
       const size_t i = g.Index(x, y);
       if (g.prim[i] == kNoFace) {
         wash->pixels[i] = heightening->pixels[i] = 0.0f;
-        if (light) light->pixels[i] = 0.0f;
         continue;
       }
       const float n_dot_l = glm::dot(g.normal[i], l);
       const ToneEntry e = table.Lookup(n_dot_l, shadow.pixels[i]);
       wash->pixels[i] = e.wash;
       heightening->pixels[i] = e.heightening;
-      if (light) light->pixels[i] = n_dot_l;
     }
   });
 }

@@ -34,10 +34,9 @@ class ToneTable {
 
 // The media's shares per pixel. to_light: unit world direction toward the light; shadow: H×W
 // cast-shadow share (already softened). wash, heightening: H×W, zero on the background.
-// light: H×W N·L (for the highlight lines), zero on the background; null: not written (the
-// renderer makes it first with LightImage, for the lines and the media at once).
+// (N·L itself comes from LightImage, made once for the lines and the media.)
 void ToneImage(const GBuffer& gbuffer, const glm::vec3& to_light, const Image& shadow,
-               const ToneTable& table, Image* wash, Image* heightening, Image* light);
+               const ToneTable& table, Image* wash, Image* heightening);
 
 // N·L per pixel (H×W), zero on the background: the light of the pen strokes and of the media.
 void LightImage(const GBuffer& gbuffer, const glm::vec3& to_light, Image* light);
