@@ -47,13 +47,6 @@ FeatureEdgeFinder::FeatureEdgeFinder(const Mesh& mesh) : mesh_(mesh) {
     plane_offset_[f] = glm::dot(normals[f], centroid);
   });
   const EdgeTopology& topo = mesh.Edges();
-  // One cosine per edge, in the edges' order (a border's is never read): scans have nearly no
-  // border, so a list of the interior edges beside their cosines cost twice the memory.
-  edge_cos_.resize(topo.edges.size());
-  tbb::parallel_for(size_t(0), topo.edges.size(), [&](size_t e) {
-    const MeshEdge& edge = topo.edges[e];
-    edge_cos_[e] = edge.f1 == kNoFace ? 1.0f : glm::dot(normals[edge.f0()], normals[edge.f1]);
-  });
   border_edges_.reserve(topo.border_edges);
   for (uint32_t e = 0; e < topo.edges.size(); ++e)
     if (topo.edges[e].f1 == kNoFace) border_edges_.push_back(e);
@@ -75,19 +68,38 @@ void FeatureEdgeFinder::Find(const Camera& camera, const LineStyle& style,
                                            : plane_offset_[f] - glm::dot(normals[f], eye)) < 0.0f;
                       }
                     });
-  const float cos_crease = std::cos(glm::radians(style.crease_angle_deg));
-  ParallelCollect<FeatureEdge>(topo.edges.size(), out,
-                               [&](size_t begin, size_t end, std::vector<FeatureEdge>* part) {
-                                 for (size_t e = begin; e < end; ++e) {
-                                   const MeshEdge& edge = topo.edges[e];
-                                   if (edge.f1 == kNoFace) continue;
-                                   if (style.silhouettes && front_[edge.f0()] != front_[edge.f1]) {
-                                     part->push_back({uint32_t(e), LineKind::kSilhouette});
-                                   } else if (style.creases && edge_cos_[e] < cos_crease) {
-                                     part->push_back({uint32_t(e), LineKind::kCrease});
-                                   }
-                                 }
-                               });
+  if (style.creases && crease_angle_deg_ != style.crease_angle_deg) {
+    const float cos_crease = std::cos(glm::radians(style.crease_angle_deg));
+    ParallelCollect<uint32_t>(
+        topo.edges.size(), &crease_edges_,
+        [&](size_t begin, size_t end, std::vector<uint32_t>* part) {
+          for (size_t e = begin; e < end; ++e) {
+            const MeshEdge& edge = topo.edges[e];
+            if (edge.f1 != kNoFace && glm::dot(normals[edge.f0()], normals[edge.f1]) < cos_crease)
+              part->push_back(uint32_t(e));
+          }
+        });
+    crease_angle_deg_ = style.crease_angle_deg;
+  }
+  // In the edges' order, as one pass over every edge would give: the creases are walked beside
+  // the edges, a silhouette winning over a crease.
+  ParallelCollect<FeatureEdge>(
+      topo.edges.size(), out, [&](size_t begin, size_t end, std::vector<FeatureEdge>* part) {
+        auto crease = style.creases
+                          ? std::lower_bound(crease_edges_.begin(), crease_edges_.end(), begin)
+                          : crease_edges_.end();
+        for (size_t e = begin; e < end; ++e) {
+          const MeshEdge& edge = topo.edges[e];
+          const bool is_crease = crease != crease_edges_.end() && *crease == e;
+          if (is_crease) ++crease;
+          if (edge.f1 == kNoFace) continue;
+          if (style.silhouettes && front_[edge.f0()] != front_[edge.f1]) {
+            part->push_back({uint32_t(e), LineKind::kSilhouette});
+          } else if (is_crease) {
+            part->push_back({uint32_t(e), LineKind::kCrease});
+          }
+        }
+      });
   if (style.borders) {
     for (uint32_t e : border_edges_) out->push_back({e, LineKind::kBorder});
   }

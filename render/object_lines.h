@@ -4,6 +4,7 @@
 // as segments.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "core/image.h"
@@ -23,8 +24,9 @@ struct FeatureEdge {
 };
 
 // Per-mesh data that makes finding feature edges cheap each frame: each face's plane offset
-// (so eq. 1 is one dot product per face) and the view-independent border and dihedral data.
-// The mesh must outlive the finder.
+// (so eq. 1 is one dot product per face), the borders, and the creases for the last crease
+// angle asked (view-independent, so found again only when the angle changes). The mesh must
+// outlive the finder.
 class FeatureEdgeFinder {
  public:
   explicit FeatureEdgeFinder(const Mesh& mesh);
@@ -34,8 +36,11 @@ class FeatureEdgeFinder {
  private:
   const Mesh& mesh_;
   std::vector<float> plane_offset_;  // n_f · centroid_f
-  std::vector<float> edge_cos_;      // per edge: cos of the angle between its faces' normals
   std::vector<uint32_t> border_edges_;
+  // The interior edges whose faces meet at more than crease_angle_deg_, in ascending order: a
+  // scan has few, where a cosine per edge took 4 B per edge.
+  std::vector<uint32_t> crease_edges_;
+  std::optional<float> crease_angle_deg_;
   std::vector<uint8_t> front_;  // per-frame scratch
 };
 

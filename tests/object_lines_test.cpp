@@ -2,6 +2,7 @@
 // silhouette radius, an open square's border, a hidden cube that adds nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 
 #include "render/image_lines.h"
@@ -114,6 +115,33 @@ TEST(ObjectLines, SphereSilhouetteHasTheProjectedRadius) {
         outer_ring += r > expected_px - 1.5f;
       }
   EXPECT_GT(outer_ring, int(2.0 * 3.14159265 * expected_px));
+}
+
+// The finder keeps the creases of the last angle asked: asked for another, it finds them again.
+// Known answer on a box seen from a corner: its 12 edges meet at 90°, its face diagonals at 0°.
+TEST(ObjectLines, CreasesFollowTheCreaseAngleBetweenFrames) {
+  const Mesh box = MakeBox(glm::vec3(-1.0f), glm::vec3(1.0f));
+  const Camera camera = LookAt({4, 3, 5}, {0, 0, 0}, 128);
+  FeatureEdgeFinder finder(box);
+  auto count = [](const std::vector<FeatureEdge>& features, LineKind kind) {
+    return std::count_if(features.begin(), features.end(),
+                         [&](const FeatureEdge& e) { return e.kind == kind; });
+  };
+  for (float angle : {60.0f, 95.0f, 30.0f, 60.0f}) {
+    LineStyle style;
+    style.crease_angle_deg = angle;
+    std::vector<FeatureEdge> features;
+    finder.Find(camera, style, &features);
+    const std::vector<FeatureEdge> fresh = FindFeatureEdges(box, camera, style);
+    ASSERT_EQ(features.size(), fresh.size()) << angle;
+    for (size_t k = 0; k < fresh.size(); ++k) {
+      EXPECT_EQ(features[k].edge, fresh[k].edge) << angle;
+      EXPECT_EQ(features[k].kind, fresh[k].kind) << angle;
+    }
+    // The six silhouette edges of a corner view always; the other six only below 90°.
+    EXPECT_EQ(count(features, LineKind::kSilhouette), 6) << angle;
+    EXPECT_EQ(count(features, LineKind::kCrease), angle < 90.0f ? 6 : 0) << angle;
+  }
 }
 
 TEST(ObjectLines, OpenSquareBorderIsFound) {
