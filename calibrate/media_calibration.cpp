@@ -62,7 +62,7 @@ TextureResponse MeasureTextureResponse() {
     MakePaperTexture(p, 1.0f, kSize, kSize, {}, &factors);
     cv::Mat y(kSize, kSize, CV_32FC1);
     for (int i = 0; i < kSize * kSize; ++i)
-      y.at<float>(i / kSize, i % kSize) = factors.pixels[3 * i];
+      y.at<float>(i / kSize, i % kSize) = factors.pixels[size_t(i) * factors.channels];
     double tooth = 0, mottle = 0;
     TextureSds(y, cv::Mat(y.size(), CV_8UC1, cv::Scalar(255)), &tooth, &mottle);
     (grain ? r.grain : r.mottle) = (grain ? tooth : mottle) / 0.1;

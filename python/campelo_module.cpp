@@ -329,7 +329,8 @@ PYBIND11_MODULE(_campelo, m) {
       py::arg("height") = 512, py::arg("azimuth") = py::none(), py::arg("elevation") = py::none(),
       py::arg("model_up") = "+y", py::arg("view") = "auto",
       "Renders every pass, as `campelo render`: a dict of NumPy arrays (final H×W×3, lines, "
-      "shading, shadow, wash, heightening, paper, lines_geometry, lines_normal_depth, mask, "
+      "shading, shadow, wash, heightening, paper (the sheet's texture factor, H×W×3 when foxing "
+      "tints it), lines_geometry, lines_normal_depth, mask, "
       "depth, normal H×W×3), each a view of the render's own buffers (no copy). mesh None: the "
       "built-in scene. style: a Style, a preset name or a dict of keys over the campelo preset. "
       "Angles in degrees; view 'auto' turns a mesh to its most telling azimuth unless its front "

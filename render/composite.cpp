@@ -43,12 +43,15 @@ void DarkenByLines(const Image& shaded, const Image& lines, const Image& paper,
   tbb::parallel_for(0, shaded.height, [&](int y) {
     const float* src = &shaded.pixels[size_t(y) * shaded.width * 3];
     const float* line = &lines.pixels[size_t(y) * shaded.width];
-    const float* sheet = has_paper ? &paper.pixels[size_t(y) * shaded.width * 3] : nullptr;
+    const int paper_channels = has_paper ? paper.channels : 0;  // 1: untinted, 3: foxed
+    const float* sheet =
+        has_paper ? &paper.pixels[size_t(y) * shaded.width * paper_channels] : nullptr;
     float* dst = &out->pixels[size_t(y) * shaded.width * 3];
     for (int x = 0; x < shaded.width; ++x) {
       const float darkening = 1.0f - line[x];  // 0 = no line
       for (int c = 0; c < 3; ++c) {
-        const float tooth = has_paper ? sheet[3 * x + c] : 1.0f;
+        const float tooth =
+            has_paper ? sheet[paper_channels * x + (paper_channels == 3 ? c : 0)] : 1.0f;
         dst[3 * x + c] = std::clamp(
             src[3 * x + c] * (1.0f - darkening * style.ink_color[c]) * tooth, 0.0f, 1.0f);
       }

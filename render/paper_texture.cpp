@@ -26,7 +26,9 @@ void MakePaperTexture(const PaperStyle& p, float scale, int width, int height,
     *out = Image();
     return;
   }
-  out->Resize(width, height, 3);
+  // Foxing is the one term with a colour; without it the factor is the same in every channel.
+  const int channels = p.foxing > 0 ? 3 : 1;
+  out->Resize(width, height, channels);
   const uint32_t seed = uint32_t(p.seed);
   const float grain_inv = 1.0f / std::max(p.grain_scale_px * scale, 1e-3f);
   const float mottle_inv = 1.0f / std::max(p.mottle_scale_px * scale, 1e-3f);
@@ -71,8 +73,10 @@ void MakePaperTexture(const PaperStyle& p, float scale, int width, int height,
             fox = std::max(fox, 1.0f - Smoothstep(0.5f, 1.0f, d));
           }
       }
-      float* dst = &out->pixels[(size_t(row) * width + column) * 3];
-      for (int c = 0; c < 3; ++c) dst[c] = f * (1.0f + fox * (kFoxing[c] - 1.0f));
+      float* dst = &out->pixels[(size_t(row) * width + column) * channels];
+      if (channels == 1) dst[0] = f;
+      for (int c = 0; c < channels && channels == 3; ++c)
+        dst[c] = f * (1.0f + fox * (kFoxing[c] - 1.0f));
     }
   });
 }

@@ -32,8 +32,8 @@ struct SheetWindow {
 // False when every texture term is off (the texture would be all ones).
 bool HasPaperTexture(const PaperStyle& paper);
 
-// out: width × height × 3 factors, or empty when !HasPaperTexture. scale: image height over the
-// reference height.
+// out: width × height factors, one channel, or three where foxing tints the sheet; empty when
+// !HasPaperTexture. scale: image height over the reference height.
 // window: where the image lies on the sheet (the texture is the sheet's, cut to the window).
 void MakePaperTexture(const PaperStyle& paper, float scale, int width, int height,
                       const SheetWindow& window, Image* out);

@@ -56,7 +56,7 @@ struct RenderPasses {
   std::vector<Stroke> heightening_strokes;  // the strokes, image pixels
   Image hatching;                           // H×W pen hatching ink in the shade, 0 .. 1
   Image final_image;                        // H×W×3
-  Image paper;  // H×W×3 texture factors of the sheet; empty when it has none
+  Image paper;  // H×W texture factors of the sheet (H×W×3 when foxed); empty when it has none
   StageTimings timings;
 };
 

@@ -387,7 +387,8 @@ TEST(MediaCalibration, KnownWashToothAndStrokes) {
   Image factors;
   MakePaperTexture(fitted, 1.0f, 400, 400, {}, &factors);
   cv::Mat y(400, 400, CV_32FC1), low;
-  for (int i = 0; i < 400 * 400; ++i) y.at<float>(i / 400, i % 400) = factors.pixels[3 * i];
+  for (int i = 0; i < 400 * 400; ++i)
+    y.at<float>(i / 400, i % 400) = factors.At(i % 400, i / 400, 0);
   cv::GaussianBlur(y, low, cv::Size(0, 0), 8.0);
   cv::Scalar mean, sd;
   cv::meanStdDev(y - low, mean, sd);

@@ -77,9 +77,11 @@ std::vector<std::pair<std::string, Image>> PassImages(const RenderPasses& passes
     images.emplace_back("hatching.png", LineTone(passes.hatching));  // ink on white
   }
   if (!passes.paper.pixels.empty()) {
-    // The bare sheet: the paper colour under its texture.
-    Image sheet = passes.paper;
-    for (size_t i = 0; i < sheet.pixels.size(); ++i) sheet.pixels[i] *= paper_color[i % 3];
+    // The bare sheet: the paper colour under its texture (one factor per pixel unless foxed).
+    const Image& factors = passes.paper;
+    Image sheet(factors.width, factors.height, 3);
+    for (size_t i = 0; i < sheet.pixels.size(); ++i)
+      sheet.pixels[i] = factors.pixels[factors.channels == 3 ? i : i / 3] * paper_color[i % 3];
     images.emplace_back("paper.png", std::move(sheet));
   }
   return images;
