@@ -84,11 +84,10 @@ RayScene::RayScene(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
   // Robust mode keeps the triangle test watertight: without it a ray through a shared vertex can
   // slip between triangles and hit the back of the model (a speck of a line inside a surface).
   // Compact mode stores leaves as indices into the vertex buffer rather than copies of the
-  // triangles: on a 1M-triangle scan the BVH took 62 B per triangle without it and 37 B with it,
-  // and rays cost about 15% more. Large meshes take it, where memory is what runs out.
-  const bool compact = mesh.triangles.size() >= kCompactSceneTriangles;
-  rtcSetSceneFlags(impl_->scene, compact ? RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT
-                                         : RTC_SCENE_FLAG_ROBUST);
+  // triangles: on a 1M-triangle scan the BVH took 62 B per triangle without it and 37 B with
+  // it. Rays cost about 11% more, but a styled frame spends little of its time in them (+2% on
+  // that scan), so every mesh takes it: one BVH layout at every size.
+  rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT);
   rtcAttachGeometry(impl_->scene, geometry);
   rtcReleaseGeometry(geometry);
   rtcCommitScene(impl_->scene);

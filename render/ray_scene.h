@@ -26,9 +26,6 @@ struct PacketHits {
   uint32_t prim[16];          // kNoFace: a miss
 };
 
-// From this many triangles the BVH is built compact (smaller, a little slower to trace).
-inline constexpr size_t kCompactSceneTriangles = 2'000'000;
-
 class RayScene {
  public:
   // Builds the BVH over the mesh: its triangles read in place, its vertices too when the mesh's
