@@ -2,7 +2,7 @@
 # A print-size sheet rendered in tiles (render/tiled_render.h): `campelo render` at SIZE² under
 # /usr/bin/time, RUNS times; prints the medians of the wall time and the peak resident memory,
 # and keeps the last sheet. Usage: bench/sheet.sh MESH [SIZE] [RUNS] [OUT.png]
-# (the README's figure: the 1.07M-triangle Igea, `campelo mesh subdivide --rounds 2`, at 8192²).
+# (the README's figure: the 1.07M-triangle Igea, `campelo mesh subdivide --rounds 1`, at 8192²).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mesh=$1
