@@ -6,6 +6,7 @@ Renders each mesh with a preset at the given sizes, profiles the figure (the mas
 heads of ../shared/data/drawings/heads.json (figure polygon, blank-paper patch) with the same
 code. Prints a Markdown table; --json writes everything. Usage:
   bench/media_profile.py CAMPELO SHARED [--sizes 512,1024] [--preset campelo] [--json OUT]
+                         [--lines] [--only STAT,...] [--meshes igea,...] [--check]
 """
 import argparse
 import json
@@ -91,12 +92,19 @@ def main():
     ap.add_argument("--lines", action="store_true",
                     help="the pen strokes' line statistics at a 450 px head height instead")
     ap.add_argument("--meshes", default="igea,nefertiti,bunny")
+    ap.add_argument("--only", default="", help="comma-separated statistics: these alone")
     a = ap.parse_args()
     global HEIGHT, STATS, MESHES
     MESHES = [m for m in MESHES if m[0] in a.meshes.split(",")]
     if a.lines:
         HEIGHT = ["--height", "450"]
         STATS = LINE_STATS
+    if a.only:
+        wanted = a.only.split(",")
+        unknown = sorted(set(wanted) - {name for name, _, _ in STATS})
+        if unknown:
+            ap.error(f"--only: no statistic {', '.join(unknown)} here")
+        STATS = [row for row in STATS if row[0] in wanted]
     if not os.path.isdir(os.path.join(a.shared, "models")):
         print(f"{a.shared}: no shared data; skipped", file=sys.stderr)
         return 77

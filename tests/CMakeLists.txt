@@ -74,6 +74,13 @@ add_test(NAME media_statistics_in_drawings_range
   COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/media_profile.py $<TARGET_FILE:campelo>
     ${PROJECT_SOURCE_DIR}/../shared --check)
 set_tests_properties(media_statistics_in_drawings_range PROPERTIES SKIP_RETURN_CODE 77 LABELS "e2e;slow")
+# The pen strokes' line statistics that the default render meets (at a 450 px head height):
+# stroke length p90 <= 250 px and end/middle width <= 0.8. The stroke ends per 100 px and the
+# core tone are reported by `media_profile.py --lines` and not held here: README, Pen strokes.
+add_test(NAME pen_line_statistics_in_drawings_range
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/media_profile.py $<TARGET_FILE:campelo>
+    ${PROJECT_SOURCE_DIR}/../shared --lines --only dark_stroke_length_p90,dark_taper --check)
+set_tests_properties(pen_line_statistics_in_drawings_range PROPERTIES SKIP_RETURN_CODE 77 LABELS "e2e;slow")
 add_test(NAME readme_outputs_ignored COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_outputs_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(readme_outputs_ignored PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME input_schemas COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schemas_test.py $<TARGET_FILE:campelo> ${PROJECT_SOURCE_DIR})
