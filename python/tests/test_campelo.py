@@ -50,6 +50,11 @@ def test_render_returns_every_pass_as_float_views():
     assert not final.flags["OWNDATA"] and final.base is not None
     mask = passes["mask"]
     assert 0.05 < mask.mean() < 0.95  # the built-in scene fills part of the frame
+    # The sheet's texture: one factor per pixel, three channels only where foxing tints it.
+    assert passes["paper"].shape == (120, 160)
+    foxed = campelo.render(None, {"paper": {"foxing": 0.05}}, width=160, height=120)["paper"]
+    assert foxed.shape == (120, 160, 3)
+    assert (foxed[..., 2] < foxed[..., 0]).any()  # a spot: brown, blue absorbed
 
 
 def test_arrays_outlive_the_dict_and_the_render():
