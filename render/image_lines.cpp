@@ -21,11 +21,9 @@ void NormalDepthLines(const GBuffer& g, const Camera& camera, float model_size,
   const float inv_size = 1.0f / std::max(model_size, 1e-12f);
   const float diagonal = 1.41421356f * float(step);
   const CameraFrame frame = camera.Frame();
-  // Difference between two pixels: a covered/background pair is a full-strength depth jump.
-  auto difference = [&](int xa, int ya, int xb, int yb) {
-    xa = std::clamp(xa, 0, g.width - 1), xb = std::clamp(xb, 0, g.width - 1);
-    ya = std::clamp(ya, 0, g.height - 1), yb = std::clamp(yb, 0, g.height - 1);
-    const size_t a = g.Index(xa, ya), b = g.Index(xb, yb);
+  // Difference between two pixels (indices): a covered/background pair is a full-strength
+  // depth jump.
+  auto difference_at = [&](size_t a, size_t b) {
     const bool ca = g.prim[a] != kNoFace, cb = g.prim[b] != kNoFace;
     if (!ca && !cb) return 0.0f;
     if (ca != cb) return 1e6f;
@@ -48,13 +46,29 @@ void NormalDepthLines(const GBuffer& g, const Camera& camera, float model_size,
     const float depth = std::max(0.0f, std::abs(g.depth[a] - g.depth[b]) - explained) * inv_size;
     return style.depth_gain * depth + style.normal_gain * normal;
   };
+  // At the image's last rows and columns the far corners are clamped to it.
+  auto difference = [&](int xa, int ya, int xb, int yb) {
+    xa = std::clamp(xa, 0, g.width - 1), xb = std::clamp(xb, 0, g.width - 1);
+    ya = std::clamp(ya, 0, g.height - 1), yb = std::clamp(yb, 0, g.height - 1);
+    return difference_at(g.Index(xa, ya), g.Index(xb, yb));
+  };
   const float threshold = style.threshold;
+  const size_t down = size_t(step) * size_t(g.width);
   tbb::parallel_for(0, g.height, [&](int y) {
-    for (int x = 0; x < g.width; ++x) {
-      // The pixel's four corners: its 2×2 block, compared along both diagonals.
+    const bool inner_row = y + step < g.height;
+    const int inner_end = inner_row ? std::max(0, g.width - step) : 0;
+    float* row = &strength.pixels[size_t(y) * g.width];
+    // The pixel's four corners: its block of step × step, compared along both diagonals.
+    for (int x = 0; x < inner_end; ++x) {
+      const size_t i = g.Index(x, y);
+      const float raw =
+          std::max(difference_at(i, i + down + step), difference_at(i + step, i + down));
+      row[x] = std::clamp((raw - threshold) / (1.0f - threshold), 0.0f, 1.0f);
+    }
+    for (int x = inner_end; x < g.width; ++x) {
       const float raw =
           std::max(difference(x, y, x + step, y + step), difference(x + step, y, x, y + step));
-      strength.At(x, y) = std::clamp((raw - threshold) / (1.0f - threshold), 0.0f, 1.0f);
+      row[x] = std::clamp((raw - threshold) / (1.0f - threshold), 0.0f, 1.0f);
     }
   });
 }
