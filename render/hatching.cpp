@@ -72,6 +72,9 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
   const float inv_spacing = 1.0f / geo.spacing_world, inv_period = 1.0f / geo.period_world;
   const float full_width = std::max(style.width_px * scale, 0.3f);
   const float wobble_px = style.wobble_px * scale;
+  // A line lays no ink on a pixel farther (px) from it than this: half the widest stroke, its
+  // waver (the noise is within [-1, 1]; 1.01 covers its rounding) and half the pixel's box.
+  const float reach = 0.5f + 0.5f * full_width + 1.01f * wobble_px + 1e-3f;
   const Layer layers[2] = {
       {geo.layer.normal, geo.layer.along, 0u, style.density},
       {geo.cross.normal, geo.cross.along, kCross, style.density * style.cross}};
@@ -149,6 +152,7 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
         float line_ink = 0.0f;
         const int first = int(std::floor(phi));
         for (int line = first; line <= first + 1; ++line) {
+          if (std::abs(phi - float(line)) > reach * gradient) continue;  // out of its reach
           const uint32_t li = uint32_t(line) + layer.salt;
           // The hand lays strokes in patches of neighbouring lines that start and end nearly
           // together; each line is off its patch by a little.
