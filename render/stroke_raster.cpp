@@ -85,10 +85,13 @@ void RasterizeStrokes(const std::vector<Stroke>& strokes, Image* coverage) {
           for (int x = x0; x <= x1; ++x) {
             const glm::vec2 p(float(x) + 0.5f, float(y) + 0.5f);
             const float t = std::clamp(glm::dot(p - a, ab) / len2, 0.0f, 1.0f);
-            const float dist = glm::length(p - (a + t * ab));
+            const glm::vec2 off = p - (a + t * ab);
             const float r = ra + t * (rb - ra);
             // Thinner than a pixel: the full-pixel footprint, faded by the width.
-            const float edge = std::clamp(std::max(r, 0.5f) + 0.5f - dist, 0.0f, 1.0f);
+            const float reach = std::max(r, 0.5f) + 0.5f;
+            const float dist2 = glm::dot(off, off);
+            if (dist2 > reach * reach * 1.0001f) continue;  // beyond the edge: no ink
+            const float edge = std::clamp(reach - std::sqrt(dist2), 0.0f, 1.0f);
             const float value = edge * std::min(1.0f, 2.0f * r) * stroke.opacity;
             float& dst = coverage->pixels[size_t(y) * w + x];
             dst = std::max(dst, value);
