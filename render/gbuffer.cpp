@@ -63,14 +63,18 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
 
 void BlurWithinFigure(const GBuffer& g, const Image& values, float sigma_px, Image* out,
                       Image* scratch) {
-  out->Resize(g.width, g.height, 2);
+  // (value × coverage, coverage) is laid in the scratch and blurred into out, so the blur needs
+  // no copy of its input; values that live in the scratch itself are laid in out and blurred in
+  // place instead.
+  Image* weighted = &values == scratch ? out : scratch;
+  weighted->Resize(g.width, g.height, 2);
   const size_t n = values.pixels.size();
   tbb::parallel_for(size_t(0), n, [&](size_t i) {
     const float covered = g.prim[i] != kNoFace ? 1.0f : 0.0f;
-    out->pixels[2 * i] = values.pixels[i] * covered;
-    out->pixels[2 * i + 1] = covered;
+    weighted->pixels[2 * i] = values.pixels[i] * covered;
+    weighted->pixels[2 * i + 1] = covered;
   });
-  GaussianBlur(*out, sigma_px, scratch, out);
+  GaussianBlur(*weighted, sigma_px, scratch, out);
   tbb::parallel_for(size_t(0), n, [&](size_t i) {
     out->pixels[2 * i] /= std::max(out->pixels[2 * i + 1], 1e-3f);
   });
