@@ -64,6 +64,8 @@ seed pairs_json "$s/pairs.json"
 seed regions_json "$s/regions.json"
 seed votes_csv "$s/votes.csv" "$shared/data/survey/votes.csv"
 seed published_csv "$shared/data/survey/published_tables.csv"
+# A question number that does not fit an int (a fuzzer find, kept as a regression seed).
+seed published_csv fuzz/seeds/published_question_2e112.csv
 seed published_subjects_csv "$shared/data/survey/published_subject_means.csv" "$s/votes.csv"
 seed image_png docs/gallery/survey_question_means.png tests/golden/paper_256.png
 seed image_ppm "$s/a.ppm"

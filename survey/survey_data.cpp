@@ -23,6 +23,16 @@ double ParseNumber(const CsvTable& t, size_t row, int col) {
   return v;
 }
 
+// A question number: a whole number from 1 to 10^6 (a larger one is no question, and would not
+// fit an int).
+int ParseQuestionNumber(const CsvTable& t, size_t row, int col) {
+  const double number = ParseNumber(t, row, col);
+  if (number != std::floor(number) || number < 1 || number > 1e6)
+    throw FileError(t.path, t.Where(row, t.header[col]) + ": '" + t.rows[row][col] +
+                                "' is not a question number (1, 2, …)");
+  return int(number);
+}
+
 int Level(const std::string& obtained) { return obtained == "L" ? 0 : obtained == "M" ? 1 : 2; }
 
 }  // namespace
@@ -39,11 +49,7 @@ std::map<int, QuestionInfo> LoadQuestionTable(const std::string& path) {
   std::map<int, QuestionInfo> by_number;
   for (size_t r = 0; r < t.rows.size(); ++r) {
     QuestionInfo q;
-    const double number = ParseNumber(t, r, cq);
-    if (number != std::floor(number) || number < 1 || number > 1e6)
-      throw FileError(path, t.Where(r, "question") + ": '" + t.rows[r][cq] +
-                                "' is not a question number (1, 2, …)");
-    q.question = int(number);
+    q.question = ParseQuestionNumber(t, r, cq);
     if (ce >= 0) q.expected = t.rows[r][ce];
     if (!q.expected.empty() && !IsExpectedClass(q.expected)) {
       throw FileError(path, t.Where(r, "expected") + ": '" + q.expected +
@@ -96,7 +102,7 @@ std::vector<PublishedRow> LoadPublished(const std::string& path) {
   std::set<int> seen;
   for (size_t r = 0; r < t.rows.size(); ++r) {
     PublishedRow p;
-    p.question = int(ParseNumber(t, r, cq));
+    p.question = ParseQuestionNumber(t, r, cq);
     if (!seen.insert(p.question).second)
       throw FileError(path, t.Where(r, "question") + ": question " + std::to_string(p.question) +
                                 " appears twice");

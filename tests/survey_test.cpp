@@ -313,6 +313,26 @@ TEST(SurveyPublished, ADuplicatedRowIsAnError) {
   EXPECT_THROW(LoadPublishedSubjectMeans(dir.File("s.csv")), InputError);
 }
 
+// A question number too large for any survey (2e112 does not fit an int; the fuzzer's find),
+// fractional or below 1 is an error naming the file and the cell.
+TEST(SurveyPublished, AQuestionNumberOutOfRangeIsAnError) {
+  testing::TempDir dir;
+  const std::string header =
+      "question,average_table4,average_table6,classification_table6,expected_table6,"
+      "target_reached_table6,expected_tables1_2\n";
+  for (const char* q : {"2e112", "1.5", "0", "-3"}) {
+    testing::WriteFile(dir.File("p.csv"), header + q + ",6.85,6.85,H,H,x,H\n");
+    try {
+      LoadPublished(dir.File("p.csv"));
+      ADD_FAILURE() << q;
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("p.csv"), std::string::npos) << what;
+      EXPECT_NE(what.find("is not a question number"), std::string::npos) << what;
+    }
+  }
+}
+
 TEST(SurveyReliability, KnownSmallCase) {
   // Two raters in perfect agreement: every ICC is 1 and alpha is 1.
   const Matrix y = {{1, 1}, {2, 2}, {3, 3}, {5, 5}};
