@@ -53,6 +53,9 @@ void NormalDepthLines(const GBuffer& g, const Camera& camera, float model_size,
     return difference_at(g.Index(xa, ya), g.Index(xb, yb));
   };
   const float threshold = style.threshold;
+  auto strength_of = [&](float raw) {
+    return std::clamp((raw - threshold) / (1.0f - threshold), 0.0f, 1.0f);
+  };
   const size_t down = size_t(step) * size_t(g.width);
   tbb::parallel_for(0, g.height, [&](int y) {
     const bool inner_row = y + step < g.height;
@@ -61,14 +64,12 @@ void NormalDepthLines(const GBuffer& g, const Camera& camera, float model_size,
     // The pixel's four corners: its block of step × step, compared along both diagonals.
     for (int x = 0; x < inner_end; ++x) {
       const size_t i = g.Index(x, y);
-      const float raw =
-          std::max(difference_at(i, i + down + step), difference_at(i + step, i + down));
-      row[x] = std::clamp((raw - threshold) / (1.0f - threshold), 0.0f, 1.0f);
+      row[x] = strength_of(
+          std::max(difference_at(i, i + down + step), difference_at(i + step, i + down)));
     }
     for (int x = inner_end; x < g.width; ++x) {
-      const float raw =
-          std::max(difference(x, y, x + step, y + step), difference(x + step, y, x, y + step));
-      row[x] = std::clamp((raw - threshold) / (1.0f - threshold), 0.0f, 1.0f);
+      row[x] = strength_of(
+          std::max(difference(x, y, x + step, y + step), difference(x + step, y, x, y + step)));
     }
   });
 }

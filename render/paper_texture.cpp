@@ -74,9 +74,11 @@ void MakePaperTexture(const PaperStyle& p, float scale, int width, int height,
           }
       }
       float* dst = &out->pixels[(size_t(row) * width + column) * channels];
-      if (channels == 1) dst[0] = f;
-      for (int c = 0; c < channels && channels == 3; ++c)
-        dst[c] = f * (1.0f + fox * (kFoxing[c] - 1.0f));
+      if (channels == 1) {
+        dst[0] = f;
+      } else {
+        for (int c = 0; c < 3; ++c) dst[c] = f * (1.0f + fox * (kFoxing[c] - 1.0f));
+      }
     }
   });
 }
