@@ -22,6 +22,10 @@ class CreaseNormals {
   // triangle is passed rather than kept: this object lives in the mesh's derived data, which
   // moves with the mesh, and must not point back at the Mesh object itself.)
   glm::vec3 Corner(const glm::uvec3& triangle, uint32_t face, int k) const;
+  // Starts loading what Corner will read for the triangle's corners (a cache hint only).
+  void Prefetch(const glm::uvec3& triangle) const {
+    for (int k = 0; k < 3; ++k) __builtin_prefetch(&vertex_normals_[triangle[k]]);
+  }
   size_t crease_vertices() const { return crease_vertex_count_; }
 
  private:

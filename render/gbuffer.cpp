@@ -34,6 +34,17 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
   // Each packet's attributes are made as soon as it is traced, while its hits are fresh: one
   // pass over the pixels instead of a hit buffer written and read back.
   scene.TraceCamera(camera, [&](const PacketHits& hits) {
+    // The packet's faces and their corners' normals lie anywhere in the mesh's arrays: the loads
+    // are issued for all 16 hits before any is used, so their cache misses overlap.
+    for (int k = 0; k < hits.count; ++k)
+      if (hits.prim[k] != kNoFace) __builtin_prefetch(&mesh.triangles[hits.prim[k]]);
+    for (int k = 0; k < hits.count; ++k) {
+      const uint32_t prim = hits.prim[k];
+      if (prim == kNoFace) continue;
+      const glm::uvec3& t = mesh.triangles[prim];
+      creases.Prefetch(t);
+      __builtin_prefetch(&face_normals[prim]);
+    }
     for (int k = 0; k < hits.count; ++k) {
       const int x = hits.x[k], y = hits.y[k];
       const size_t i = g.Index(x, y);
