@@ -19,6 +19,11 @@ GBuffer RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& cam
 
 void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera,
                    float smooth_angle_deg, GBuffer* out) {
+  RenderGBuffer(scene, mesh, camera, smooth_angle_deg, out, glm::vec3(0.0f), nullptr);
+}
+
+void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera,
+                   float smooth_angle_deg, GBuffer* out, const glm::vec3& to_light, Image* light) {
   GBuffer& g = *out;
   g.width = camera.width;
   g.height = camera.height;
@@ -31,6 +36,8 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
   const CameraFrame frame = camera.Frame();
   g.frame = frame;
   const glm::vec3 forward = frame.forward;
+  if (light) light->Resize(g.width, g.height, 1);
+  const glm::vec3 l = light ? glm::normalize(to_light) : glm::vec3(0.0f);
   // Each packet's attributes are made as soon as it is traced, while its hits are fresh: one
   // pass over the pixels instead of a hit buffer written and read back.
   scene.TraceCamera(camera, [&](const PacketHits& hits) {
@@ -53,6 +60,7 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
         g.depth[i] = std::numeric_limits<float>::infinity();
         g.normal[i] = glm::vec3(0.0f);
         g.prim[i] = kNoFace;
+        if (light) light->pixels[i] = 0.0f;
         continue;
       }
       const Ray ray = frame.PrimaryRay(float(x) + 0.5f, float(y) + 0.5f);
@@ -68,6 +76,7 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
       g.depth[i] = glm::dot(ray.origin + hits.t[k] * ray.direction - camera.eye, forward);
       g.normal[i] = n;
       g.prim[i] = prim;
+      if (light) light->pixels[i] = glm::dot(n, l);
     }
   });
 }

@@ -38,6 +38,10 @@ struct GBuffer {
 // out: written in full (its buffers are reused between frames).
 void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera,
                    float smooth_angle_deg, GBuffer* out);
+// As above, and N·L per pixel into light (H×W, zero on the background) in the same pass, as
+// LightImage(*out, to_light, light) gives: the normals are not read back.
+void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera,
+                   float smooth_angle_deg, GBuffer* out, const glm::vec3& to_light, Image* light);
 GBuffer RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera,
                       float smooth_angle_deg);
 

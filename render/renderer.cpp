@@ -67,10 +67,13 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
   const float scale = float(sheet_h) / style.lines.reference_height_px;
   const bool media = style.shading.model == ShadingModel::kMedia;
 
-  RenderGBuffer(scene_, mesh_, camera, style.shading.smooth_angle_deg, &passes.gbuffer);
+  // N·L, read by the media and by the pen's light rule alike, is made with the G-buffer.
+  if (media || (style.lines.enabled && style.pen.enabled))
+    RenderGBuffer(scene_, mesh_, camera, style.shading.smooth_angle_deg, &passes.gbuffer, to_light,
+                  &light_);
+  else
+    RenderGBuffer(scene_, mesh_, camera, style.shading.smooth_angle_deg, &passes.gbuffer);
   const GBuffer& g = passes.gbuffer;
-  // N·L, read by the media and by the pen's light rule alike.
-  if (media || (style.lines.enabled && style.pen.enabled)) LightImage(g, to_light, &light_);
   t.gbuffer_ms = clock.LapMs();
 
   // The shading (shadow, wash, white, hatching) and the lines depend only on the G-buffer and
@@ -101,7 +104,7 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
     SoftenShadow(g, window, style.wash.shadow_soften_px * scale, passes.shadow, &soft_shadow_,
                  &blurred_, &scratch_);
     const ToneTable table(style);
-    ToneImage(g, to_light, soft_shadow_, table, &passes.wash, &passes.heightening_share);
+    ToneImage(g, light_, soft_shadow_, table, &passes.wash, &passes.heightening_share);
     const WashTextureKey key(style, scale, w, h, window);
     if (!wash_texture_key_ || !(*wash_texture_key_ == key)) {
       MakeWashTexture(style, scale, w, h, window, &wash_texture_);

@@ -59,11 +59,10 @@ ToneEntry ToneTable::Lookup(float n_dot_l, float shadow) const {
           mix(a.heightening, b.heightening, c.heightening, d.heightening)};
 }
 
-void ToneImage(const GBuffer& g, const glm::vec3& to_light, const Image& shadow,
-               const ToneTable& table, Image* wash, Image* heightening) {
+void ToneImage(const GBuffer& g, const Image& light, const Image& shadow, const ToneTable& table,
+               Image* wash, Image* heightening) {
   wash->Resize(g.width, g.height, 1);
   heightening->Resize(g.width, g.height, 1);
-  const glm::vec3 l = glm::normalize(to_light);
   tbb::parallel_for(0, g.height, [&](int y) {
     for (int x = 0; x < g.width; ++x) {
       const size_t i = g.Index(x, y);
@@ -71,8 +70,7 @@ void ToneImage(const GBuffer& g, const glm::vec3& to_light, const Image& shadow,
         wash->pixels[i] = heightening->pixels[i] = 0.0f;
         continue;
       }
-      const float n_dot_l = glm::dot(g.normal[i], l);
-      const ToneEntry e = table.Lookup(n_dot_l, shadow.pixels[i]);
+      const ToneEntry e = table.Lookup(light.pixels[i], shadow.pixels[i]);
       wash->pixels[i] = e.wash;
       heightening->pixels[i] = e.heightening;
     }

@@ -32,10 +32,9 @@ class ToneTable {
   std::vector<ToneEntry> table_;  // kShadowBins rows of kLightBins
 };
 
-// The media's shares per pixel. to_light: unit world direction toward the light; shadow: H×W
-// cast-shadow share (already softened). wash, heightening: H×W, zero on the background.
-// (N·L itself comes from LightImage, made once for the lines and the media.)
-void ToneImage(const GBuffer& gbuffer, const glm::vec3& to_light, const Image& shadow,
+// The media's shares per pixel. light: H×W N·L (LightImage); shadow: H×W cast-shadow share
+// (already softened). wash, heightening: H×W, zero on the background.
+void ToneImage(const GBuffer& gbuffer, const Image& light, const Image& shadow,
                const ToneTable& table, Image* wash, Image* heightening);
 
 // N·L per pixel (H×W), zero on the background: the light of the pen strokes and of the media.

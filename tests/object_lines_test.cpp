@@ -8,6 +8,7 @@
 #include "render/image_lines.h"
 #include "render/procedural.h"
 #include "render/renderer.h"
+#include "render/tone_table.h"
 
 namespace campelo {
 namespace {
@@ -171,6 +172,30 @@ TEST(ObjectLines, CubeHiddenBehindAnotherAddsNoLinePixel) {
   EXPECT_EQ(a.visible_lines.segments.size(), b.visible_lines.segments.size());
   EXPECT_EQ(a.geometry_coverage.pixels, b.geometry_coverage.pixels);
   EXPECT_EQ(a.lines.pixels, b.lines.pixels);
+}
+
+// N·L made in the G-buffer's own pass is LightImage's, bit for bit, and N·L of the sphere's
+// shading normal: the frame no longer reads the normals back for it.
+TEST(GBuffer, LightMadeWithTheGBufferIsLightImage) {
+  const glm::vec3 centre(0.1f, -0.2f, 0.3f);
+  const Mesh sphere = MakeSphere(centre, 0.8f, 96, 192);
+  RayScene scene(sphere);
+  const Camera camera = LookAt({0.4f, 0.9f, 4.0f}, centre, 128);
+  const glm::vec3 to_light(-1.0f, 2.0f, 1.5f);
+  GBuffer g;
+  Image light, expected;
+  RenderGBuffer(scene, sphere, camera, 40.0f, &g, to_light, &light);
+  LightImage(g, to_light, &expected);
+  ASSERT_EQ(light.pixels.size(), expected.pixels.size());
+  int covered = 0;
+  for (size_t i = 0; i < light.pixels.size(); ++i) {
+    ASSERT_EQ(light.pixels[i], expected.pixels[i]) << "pixel " << i;
+    if (g.prim[i] == kNoFace) continue;
+    ++covered;
+    const glm::vec3 radial = glm::normalize(g.Position(i) - centre);
+    EXPECT_NEAR(light.pixels[i], glm::dot(radial, glm::normalize(to_light)), 0.02f);
+  }
+  EXPECT_GT(covered, 2000);
 }
 
 // The G-buffer keeps no hit points: it derives them from the depth and the camera. Known answer:
