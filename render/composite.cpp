@@ -47,15 +47,22 @@ void DarkenByLines(const Image& shaded, const Image& lines, const Image& paper,
     const float* sheet =
         has_paper ? &paper.pixels[size_t(y) * shaded.width * paper_channels] : nullptr;
     float* dst = &out->pixels[size_t(y) * shaded.width * 3];
-    for (int x = 0; x < shaded.width; ++x) {
-      const float darkening = 1.0f - line[x];  // 0 = no line
-      for (int c = 0; c < 3; ++c) {
-        const float tooth =
-            has_paper ? sheet[paper_channels * x + (paper_channels == 3 ? c : 0)] : 1.0f;
-        dst[3 * x + c] = std::clamp(
-            src[3 * x + c] * (1.0f - darkening * style.ink_color[c]) * tooth, 0.0f, 1.0f);
+    // One loop per shape of the sheet's texture, so that none tests the shape per channel.
+    auto darken = [&](auto tooth_of) {
+      for (int x = 0; x < shaded.width; ++x) {
+        const float darkening = 1.0f - line[x];  // 0 = no line
+        for (int c = 0; c < 3; ++c)
+          dst[3 * x + c] =
+              std::clamp(src[3 * x + c] * (1.0f - darkening * style.ink_color[c]) * tooth_of(x, c),
+                         0.0f, 1.0f);
       }
-    }
+    };
+    if (paper_channels == 1)
+      darken([&](int x, int) { return sheet[x]; });
+    else if (paper_channels == 3)
+      darken([&](int x, int c) { return sheet[3 * x + c]; });
+    else
+      darken([](int, int) { return 1.0f; });
   });
 }
 
