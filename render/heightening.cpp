@@ -209,7 +209,7 @@ float HighlightLineAt(const Image& smooth, const HeighteningStyle& style, float 
 void LayHeightening(const Mesh& mesh, const GBuffer& g, const Camera& camera, const Image& share,
                     const Image& light, const Style& style, float scale, float reference_depth,
                     HeighteningBuffers* buf, Image* scratch_a, Image* scratch_b,
-                    std::vector<Stroke>* strokes, Image* coverage) {
+                    std::vector<Stroke>* strokes, Image* coverage, Image* shaded) {
   const HeighteningStyle& hs = style.heightening;
   const uint32_t seed = uint32_t(style.paper.seed);
   coverage->Reset(g.width, g.height, 1, 0.0f);
@@ -226,7 +226,14 @@ void LayHeightening(const Mesh& mesh, const GBuffer& g, const Camera& camera, co
   tbb::parallel_for(0, g.height, [&](int y) {
     for (int x = 0; x < g.width; ++x) {
       const size_t i = g.Index(x, y);
-      if (g.prim[i] == kNoFace) continue;
+      // The white over the shading (LayWhite), where a stroke reaches past the figure too.
+      auto lay_white = [&](float a) {
+        if (shaded && a > 0.0f) shaded->SetRgb(x, y, glm::mix(shaded->Rgb(x, y), hs.color, a));
+      };
+      if (g.prim[i] == kNoFace) {
+        lay_white(coverage->pixels[i]);
+        continue;
+      }
       const float s = share.pixels[i];
       // The body gathers on the very top of the light, where the white is laid thickest.
       const bool inner = x >= 1 && y >= 1 && x < g.width - 1 && y < g.height - 1;
@@ -239,6 +246,7 @@ void LayHeightening(const Mesh& mesh, const GBuffer& g, const Camera& camera, co
             -0.45f, 0.35f,
             PaperTooth(float(x + camera.window_x), float(y + camera.window_y), grain_inv, seed));
       coverage->pixels[i] = c;
+      lay_white(c);
     }
   });
 }

@@ -66,13 +66,16 @@ float HighlightLineAt(const Image& smooth_light, const HeighteningStyle& style, 
 
 // The whole stage: seeds → strokes → coverage, with the smooth body and the highlight lines.
 // reference_depth: the view depth of the model's centre (the seed spacing is measured there,
-// so it does not change as the camera orbits). coverage: H×W white opacity 0..1.
+// so it does not change as the camera orbits). coverage: H×W white opacity 0..1. shaded: when
+// given, the white laid over it as LayWhite(coverage, heightening.color, shaded) lays it, in the
+// same pass.
 struct HeighteningBuffers {
   std::vector<StrokeSeed> seeds;
 };
 void LayHeightening(const Mesh& mesh, const GBuffer& gbuffer, const Camera& camera,
                     const Image& share, const Image& light, const Style& style, float scale,
                     float reference_depth, HeighteningBuffers* buffers, Image* scratch_a,
-                    Image* scratch_b, std::vector<Stroke>* strokes, Image* coverage);
+                    Image* scratch_b, std::vector<Stroke>* strokes, Image* coverage,
+                    Image* shaded = nullptr);
 
 }  // namespace campelo

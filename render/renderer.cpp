@@ -111,14 +111,12 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
       wash_texture_key_ = key;
     }
     LayCavityWash(g, camera, style, scale, &passes.wash, &blurred_, &scratch_);
-    WorkWash(g, style, scale, wash_texture_, &passes.wash, &blurred_, &scratch_);
-    WashOverPaper(g, passes.wash, style, &passes.shading);
+    WorkWash(g, style, scale, wash_texture_, &passes.wash, &blurred_, &scratch_, &passes.shading);
     t.shading_ms = clock.LapMs();
     const float reference_depth = camera.Frame().Project(bounds_.Center()).z;
     LayHeightening(mesh_, g, camera, passes.heightening_share, light_, style, scale,
                    std::max(reference_depth, 1e-6f), &heightening_buffers_, &blurred_, &scratch_,
-                   &passes.heightening_strokes, &passes.heightening);
-    LayWhite(passes.heightening, style.heightening.color, &passes.shading);
+                   &passes.heightening_strokes, &passes.heightening, &passes.shading);
     t.heightening_ms = clock.LapMs();
     const HatchGeometry hatch =
         MakeHatchGeometry(style.hatching, reference ? *reference : camera, bounds_.Center(),

@@ -172,19 +172,36 @@ void LayCavityWash(const GBuffer& g, const Camera& camera, const Style& style, f
   });
 }
 
+namespace {
+
+// WashOverPaper at one pixel: the pigment multiplied over the paper.
+glm::vec3 WashedPaper(float density, const glm::vec3& paper, const glm::vec3& absorb) {
+  return paper * (glm::vec3(1.0f) - density * absorb);
+}
+
+}  // namespace
+
 void WorkWash(const GBuffer& g, const Style& style, float scale, const Image& texture,
-              Image* density, Image* a, Image* b) {
+              Image* density, Image* a, Image* b, Image* over_paper) {
   const WashStyle& w = style.wash;
   // The inner edge of each pass: where the density exceeds its neighbourhood's.
   const bool edges = w.edge_darkening > 0;
   if (edges) GaussianBlur(*density, std::max(2.0f * scale, 0.7f), b, a);
+  if (over_paper) over_paper->Resize(g.width, g.height, 3);
+  const glm::vec3 absorb = glm::vec3(1.0f) - w.color;
   tbb::parallel_for(0, g.height, [&](int y) {
     for (int x = 0; x < g.width; ++x) {
       const size_t i = g.Index(x, y);
       float d = density->pixels[i];
-      if (g.prim[i] == kNoFace || d <= 0.0f) continue;
-      if (edges) d += 2.0f * w.edge_darkening * std::max(d - a->pixels[i], 0.0f);
-      density->pixels[i] = std::clamp(d * texture.pixels[i], 0.0f, 1.0f);
+      if (g.prim[i] == kNoFace) {
+        if (over_paper) over_paper->SetRgb(x, y, style.paper.background);
+        continue;
+      }
+      if (d > 0.0f) {
+        if (edges) d += 2.0f * w.edge_darkening * std::max(d - a->pixels[i], 0.0f);
+        d = density->pixels[i] = std::clamp(d * texture.pixels[i], 0.0f, 1.0f);
+      }
+      if (over_paper) over_paper->SetRgb(x, y, WashedPaper(d, style.paper.color, absorb));
     }
   });
 }
@@ -195,11 +212,9 @@ void WashOverPaper(const GBuffer& g, const Image& density, const Style& style, I
   tbb::parallel_for(0, g.height, [&](int y) {
     for (int x = 0; x < g.width; ++x) {
       const size_t i = g.Index(x, y);
-      if (g.prim[i] == kNoFace) {
-        out->SetRgb(x, y, style.paper.background);
-        continue;
-      }
-      out->SetRgb(x, y, style.paper.color * (glm::vec3(1.0f) - density.pixels[i] * absorb));
+      out->SetRgb(x, y,
+                  g.prim[i] == kNoFace ? style.paper.background
+                                       : WashedPaper(density.pixels[i], style.paper.color, absorb));
     }
   });
 }

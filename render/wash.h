@@ -51,8 +51,9 @@ void LayCavityWash(const GBuffer& gbuffer, const Camera& camera, const Style& st
                    Image* density, Image* scratch_a, Image* scratch_b);
 
 // density: H×W from ToneImage, in place: edge darkening, then the pigment texture.
+// over_paper: when given, WashOverPaper of the worked density, made in the same pass.
 void WorkWash(const GBuffer& gbuffer, const Style& style, float scale, const Image& texture,
-              Image* density, Image* scratch_a, Image* scratch_b);
+              Image* density, Image* scratch_a, Image* scratch_b, Image* over_paper = nullptr);
 
 // out: H×W×3, paper.color × (1 − density × (1 − wash.color)) on the figure, paper.background
 // elsewhere.

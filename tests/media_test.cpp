@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/image.h"
+#include "render/composite.h"
 #include "render/mesh_io.h"
 #include "render/procedural.h"
 #include "render/renderer.h"
@@ -201,6 +202,31 @@ TEST(Heightening, OnTheLitSideOnly) {
   }
   EXPECT_GT(wash_dark / dark, 0.4);
   EXPECT_LT(wash_lit / lit, 0.02);
+}
+
+// The frame lays the wash over the paper and the white over the wash in the passes that make
+// them: the shading equals the separate stages over the frame's own wash and white, bit for bit.
+TEST(MediaStages, FusedPassesEqualTheSeparateStages) {
+  const Mesh sphere = MakeSphere(glm::vec3(0.0f), 1.0f, 96, 192);
+  Renderer renderer(sphere);
+  View view;
+  view.width = 200, view.height = 160;
+  Style style;
+  // Chalk: the tooth's factor on the white too.
+  for (const HeighteningMedium medium : {HeighteningMedium::kGouache, HeighteningMedium::kChalk}) {
+    style.heightening.medium = medium;
+    const RenderPasses& p = renderer.Render(view, style);
+    Image expected;
+    WashOverPaper(p.gbuffer, p.wash, style, &expected);
+    LayWhite(p.heightening, style.heightening.color, &expected);
+    ASSERT_EQ(expected.pixels.size(), p.shading.pixels.size());
+    size_t differing = 0, white = 0;
+    for (size_t i = 0; i < expected.pixels.size(); ++i)
+      differing += expected.pixels[i] != p.shading.pixels[i];
+    for (float a : p.heightening.pixels) white += a > 0.0f;
+    EXPECT_EQ(differing, 0u);
+    EXPECT_GT(white, 500u);  // the white was laid
+  }
 }
 
 TEST(Heightening, DeterministicForASeedAndAnotherForAnother) {
