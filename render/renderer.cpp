@@ -101,16 +101,18 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
       t.shading_ms = clock.LapMs();
       return;
     }
-    SoftenShadow(g, window, style.wash.shadow_soften_px * scale, passes.shadow, &soft_shadow_,
-                 &blurred_, &scratch_);
-    const ToneTable table(style);
-    ToneImage(g, light_, soft_shadow_, table, &passes.wash, &passes.heightening_share);
+    // The softened shadow and the recesses' neighbourhoods are read per pixel as the tone is
+    // laid: one pass over the figure for the three.
+    const SoftShadowField soft_shadow = MakeSoftShadow(
+        g, window, style.wash.shadow_soften_px * scale, passes.shadow, &blurred_, &scratch_);
+    const CavityField cavity(g, camera, style, scale, &cavity_means_, &scratch_);
+    ToneImage(g, light_, soft_shadow, ToneTable(style), &cavity, &passes.wash,
+              &passes.heightening_share);
     const WashTextureKey key(style, scale, w, h, window);
     if (!wash_texture_key_ || !(*wash_texture_key_ == key)) {
       MakeWashTexture(style, scale, w, h, window, &wash_texture_);
       wash_texture_key_ = key;
     }
-    LayCavityWash(g, camera, style, scale, &passes.wash, &blurred_, &scratch_);
     WorkWash(g, style, scale, wash_texture_, &passes.wash, &blurred_, &scratch_, &passes.shading);
     t.shading_ms = clock.LapMs();
     const float reference_depth = camera.Frame().Project(bounds_.Center()).z;

@@ -103,7 +103,7 @@ class Renderer {
   // the two branches join, the composite: each use ends within its stage. The lines' branch
   // uses its own output passes as scratch instead.
   Image blurred_, scratch_;
-  Image light_, soft_shadow_;
+  Image light_, cavity_means_;  // N·L; the cavity's blurred neighbourhood means
   HeighteningBuffers heightening_buffers_;
   // The wash's pigment texture and what it was made for.
   Image wash_texture_;

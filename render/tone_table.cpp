@@ -61,8 +61,16 @@ ToneEntry ToneTable::Lookup(float n_dot_l, float shadow) const {
 
 void ToneImage(const GBuffer& g, const Image& light, const Image& shadow, const ToneTable& table,
                Image* wash, Image* heightening) {
+  SoftShadowField sharp;
+  sharp.sharp = &shadow;
+  ToneImage(g, light, sharp, table, nullptr, wash, heightening);
+}
+
+void ToneImage(const GBuffer& g, const Image& light, const SoftShadowField& shadow,
+               const ToneTable& table, const CavityField* cavity, Image* wash, Image* heightening) {
   wash->Resize(g.width, g.height, 1);
   heightening->Resize(g.width, g.height, 1);
+  if (cavity && cavity->empty()) cavity = nullptr;
   tbb::parallel_for(0, g.height, [&](int y) {
     for (int x = 0; x < g.width; ++x) {
       const size_t i = g.Index(x, y);
@@ -70,8 +78,14 @@ void ToneImage(const GBuffer& g, const Image& light, const Image& shadow, const 
         wash->pixels[i] = heightening->pixels[i] = 0.0f;
         continue;
       }
-      const ToneEntry e = table.Lookup(light.pixels[i], shadow.pixels[i]);
-      wash->pixels[i] = e.wash;
+      const ToneEntry e = table.Lookup(light.pixels[i], shadow.At(g, x, y));
+      float d = e.wash;
+      // The recesses' wash over the tone's: it takes a share c of the paper left.
+      if (cavity) {
+        const float c = cavity->At(g, x, y);
+        if (c > 0.0f) d += (1.0f - d) * c;
+      }
+      wash->pixels[i] = d;
       heightening->pixels[i] = e.heightening;
     }
   });

@@ -11,6 +11,7 @@
 #include "core/image.h"
 #include "render/gbuffer.h"
 #include "render/style.h"
+#include "render/wash.h"
 
 namespace campelo {
 
@@ -36,6 +37,10 @@ class ToneTable {
 // (already softened). wash, heightening: H×W, zero on the background.
 void ToneImage(const GBuffer& gbuffer, const Image& light, const Image& shadow,
                const ToneTable& table, Image* wash, Image* heightening);
+// The same from the softened shadow as it is made, with the cavity's wash (when given) laid over
+// the tone's in the same pass: as SoftenShadow, ToneImage and LayCavityWash one after another.
+void ToneImage(const GBuffer& gbuffer, const Image& light, const SoftShadowField& shadow,
+               const ToneTable& table, const CavityField* cavity, Image* wash, Image* heightening);
 
 // N·L per pixel (H×W), zero on the background: the light of the pen strokes and of the media.
 void LightImage(const GBuffer& gbuffer, const glm::vec3& to_light, Image* light);

@@ -10,24 +10,21 @@
 
 namespace campelo {
 
-void SoftenShadow(const GBuffer& g, const SheetWindow& window, float sigma_px, const Image& shadow,
-                  Image* out, Image* a, Image* b) {
-  const size_t n = shadow.pixels.size();
+SoftShadowField MakeSoftShadow(const GBuffer& g, const SheetWindow& window, float sigma_px,
+                               const Image& shadow, Image* a, Image* b) {
+  SoftShadowField field;
   const bool any =
       std::any_of(shadow.pixels.begin(), shadow.pixels.end(), [](float v) { return v > 0.0f; });
   if (sigma_px < 0.3f || !any) {
-    *out = shadow;
-    return;
+    field.sharp = &shadow;
+    return field;
   }
-  out->Resize(g.width, g.height, 1);
   // The blocks' side: the low-resolution blur keeps at least 1.25 of its pixels in sigma.
   const int f = std::clamp(int(sigma_px / 1.25f), 1, 8);
   if (f == 1) {
     BlurWithinFigure(g, shadow, sigma_px, a, b);
-    tbb::parallel_for(size_t(0), n, [&](size_t i) {
-      out->pixels[i] = g.prim[i] == kNoFace ? 0.0f : std::clamp(a->pixels[2 * i], 0.0f, 1.0f);
-    });
-    return;
+    field.blurred = a;
+    return field;
   }
   // Block means of (shadow × coverage, coverage), blurred, read back bilinearly and divided:
   // the figure's own average, as BlurWithinFigure gives. The blocks' box and the bilinear
@@ -54,16 +51,22 @@ void SoftenShadow(const GBuffer& g, const SheetWindow& window, float sigma_px, c
   const float ff = float(f * f);
   const float rest = sigma_px * sigma_px - (ff - 1.0f) / 12.0f - ff / 6.0f;
   GaussianBlur(*a, std::sqrt(std::max(rest, 0.25f)) / float(f), b, a);
-  tbb::parallel_for(0, H, [&](int y) {
-    for (int x = 0; x < W; ++x) {
+  field.blocks = BlockField{a, f, sx, sy};
+  return field;
+}
+
+void SoftenShadow(const GBuffer& g, const SheetWindow& window, float sigma_px, const Image& shadow,
+                  Image* out, Image* a, Image* b) {
+  const SoftShadowField field = MakeSoftShadow(g, window, sigma_px, shadow, a, b);
+  if (field.sharp) {
+    *out = shadow;
+    return;
+  }
+  out->Resize(g.width, g.height, 1);
+  tbb::parallel_for(0, g.height, [&](int y) {
+    for (int x = 0; x < g.width; ++x) {
       const size_t i = g.Index(x, y);
-      if (g.prim[i] == kNoFace) {
-        out->pixels[i] = 0.0f;
-        continue;
-      }
-      const float u = (x + sx + 0.5f) / f - 0.5f, v = (y + sy + 0.5f) / f - 0.5f;
-      const float cover = std::max(a->Bilinear(u, v, 1), 1e-3f);
-      out->pixels[i] = std::clamp(a->Bilinear(u, v, 0) / cover, 0.0f, 1.0f);
+      out->pixels[i] = g.prim[i] == kNoFace ? 0.0f : field.At(g, x, y);
     }
   });
 }
@@ -101,12 +104,15 @@ void MakeWashTexture(const Style& style, float scale, int width, int height,
   });
 }
 
-void LayCavityWash(const GBuffer& g, const Camera& camera, const Style& style, float scale,
-                   Image* density, Image* a, Image* b) {
-  const WashStyle& w = style.wash;
-  if (w.cavity <= 0) return;
-  const float sigma = std::max(w.cavity_radius_px * scale, 0.5f);
-  const CameraFrame frame = camera.Frame();
+CavityField::CavityField(const GBuffer& g, const Camera& camera, const Style& style, float scale,
+                         Image* a, Image* b)
+    : cavity_(style.wash.cavity), frame_(camera.Frame()) {
+  if (cavity_ <= 0) return;
+  sigma_ = std::max(style.wash.cavity_radius_px * scale, 0.5f);
+  // The blurred line of far-side pixels peaks near 0.4 / sigma on the line itself.
+  occlusion_gain_ = 12.0f * sigma_;
+  const float sigma = sigma_;
+  const CameraFrame& frame = frame_;
   // The neighbourhood's width in world units at a pixel's depth.
   auto width_at = [&](float depth) {
     return std::max(2.0f * sigma * frame.PixelWorldSize(depth), 1e-12f);
@@ -147,25 +153,35 @@ void LayCavityWash(const GBuffer& g, const Camera& camera, const Style& style, f
     }
   });
   GaussianBlur(*a, sigma / float(f), b, a);
-  // The blurred line of far-side pixels peaks near 0.4 / sigma on the line itself.
-  const float occlusion_gain = 12.0f * sigma;
-  tbb::parallel_for(0, H, [&](int y) {
-    for (int x = 0; x < W; ++x) {
+  means_ = BlockField{a, f, sx, sy};
+}
+
+float CavityField::At(const GBuffer& g, int x, int y) const {
+  const size_t i = g.Index(x, y);
+  // The blurred means here: bilinear between the block centres.
+  const float blurred[3] = {means_.At(x, y, 0), means_.At(x, y, 1), means_.At(x, y, 2)};
+  const float cover = std::max(blurred[1], 1e-3f);
+  const float behind = g.depth[i] - blurred[0] / cover;
+  // Near the figure's edge the neighbourhood is one-sided, all of it inward, so a convex
+  // rim (closer inside) would read as a recess: the wash fades out where the neighbourhood
+  // is less than nine tenths figure (about 1.3 sigma from the edge).
+  const float inside = std::clamp((blurred[1] - 0.75f) / 0.15f, 0.0f, 1.0f);
+  const float open = std::max(0.0f, 1.0f - occlusion_gain_ * blurred[2]);
+  if (behind <= 0.0f || inside <= 0.0f || open <= 0.0f) return 0.0f;
+  const float width = std::max(2.0f * sigma_ * frame_.PixelWorldSize(g.depth[i]), 1e-12f);
+  return cavity_ * inside * inside * (3.0f - 2.0f * inside) * open * std::min(behind / width, 1.0f);
+}
+
+void LayCavityWash(const GBuffer& g, const Camera& camera, const Style& style, float scale,
+                   Image* density, Image* a, Image* b) {
+  const CavityField cavity(g, camera, style, scale, a, b);
+  if (cavity.empty()) return;
+  tbb::parallel_for(0, g.height, [&](int y) {
+    for (int x = 0; x < g.width; ++x) {
       const size_t i = g.Index(x, y);
       if (g.prim[i] == kNoFace) continue;
-      // The blurred means here: bilinear between the block centres.
-      const float u = (x + sx + 0.5f) / f - 0.5f, v = (y + sy + 0.5f) / f - 0.5f;
-      const float blurred[3] = {a->Bilinear(u, v, 0), a->Bilinear(u, v, 1), a->Bilinear(u, v, 2)};
-      const float cover = std::max(blurred[1], 1e-3f);
-      const float behind = g.depth[i] - blurred[0] / cover;
-      // Near the figure's edge the neighbourhood is one-sided, all of it inward, so a convex
-      // rim (closer inside) would read as a recess: the wash fades out where the neighbourhood
-      // is less than nine tenths figure (about 1.3 sigma from the edge).
-      const float inside = std::clamp((blurred[1] - 0.75f) / 0.15f, 0.0f, 1.0f);
-      const float open = std::max(0.0f, 1.0f - occlusion_gain * blurred[2]);
-      if (behind <= 0.0f || inside <= 0.0f || open <= 0.0f) continue;
-      const float c = w.cavity * inside * inside * (3.0f - 2.0f * inside) * open *
-                      std::min(behind / width_at(g.depth[i]), 1.0f);
+      const float c = cavity.At(g, x, y);
+      if (c <= 0.0f) continue;
       float& d = density->pixels[i];
       d += (1.0f - d) * c;
     }

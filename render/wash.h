@@ -7,6 +7,8 @@
 // (granulation); then the pigment is multiplied over the paper, a subtractive transparent layer.
 #pragma once
 
+#include <algorithm>
+
 #include "core/image.h"
 #include "render/gbuffer.h"
 #include "render/paper_texture.h"
@@ -14,11 +16,42 @@
 
 namespace campelo {
 
+// A smooth quantity of the figure kept at 1/f of the image's resolution: means over the
+// sheet's f × f blocks, blurred there, and read back bilinearly between the block centres.
+struct BlockField {
+  const Image* blocks = nullptr;  // ceil((W + sx) / f) × ceil((H + sy) / f), the channels' means
+  int f = 1, sx = 0, sy = 0;      // the blocks' side; the image's offset within its first block
+  // Channel c at pixel (x, y) of the image.
+  float At(int x, int y, int c) const {
+    const float u = (x + sx + 0.5f) / f - 0.5f, v = (y + sy + 0.5f) / f - 0.5f;
+    return blocks->Bilinear(u, v, c);
+  }
+};
+
+// The softened cast shadow as it is made, read per pixel by the tone pass (At), so that the
+// frame does not write it out and read it back. Its images live in the caller's buffers.
+struct SoftShadowField {
+  const Image* sharp = nullptr;    // not softened: the shadow itself
+  const Image* blurred = nullptr;  // softened at full resolution: BlurWithinFigure's H×W×2
+  BlockField blocks;               // else softened as blocks: (shadow × coverage, coverage)
+  // The softened shadow in [0, 1] at a pixel of the figure.
+  float At(const GBuffer& g, int x, int y) const {
+    const size_t i = g.Index(x, y);
+    if (sharp) return sharp->pixels[i];
+    if (blurred) return std::clamp(blurred->pixels[2 * i], 0.0f, 1.0f);
+    const float cover = std::max(blocks.At(x, y, 1), 1e-3f);
+    return std::clamp(blocks.At(x, y, 0) / cover, 0.0f, 1.0f);
+  }
+};
+
 // Softens the cast-shadow edges: a Gaussian blur of sigma_px restricted to the figure
 // (normalised by the blurred coverage, so the background does not lighten the rim). From
 // sigma_px 2.5 the blur is taken at 1/f of the resolution, on blocks of the sheet's f × f grid
-// (window: the image's place on the sheet, so tiles agree). shadow: H×W in [0, 1]; out: H×W.
-// scratch: reused buffers.
+// (window: the image's place on the sheet, so tiles agree). shadow: H×W in [0, 1], which the
+// field may read (it must outlive it); the blur lives in scratch_a (scratch_b: reused).
+SoftShadowField MakeSoftShadow(const GBuffer& gbuffer, const SheetWindow& window, float sigma_px,
+                               const Image& shadow, Image* scratch_a, Image* scratch_b);
+// The same, written out: out H×W, zero on the background.
 void SoftenShadow(const GBuffer& gbuffer, const SheetWindow& window, float sigma_px,
                   const Image& shadow, Image* out, Image* scratch_a, Image* scratch_b);
 
@@ -49,6 +82,23 @@ struct WashTextureKey {
 // (Luft et al.'s halo: a sphere standing on a floor is no recess in the floor).
 void LayCavityWash(const GBuffer& gbuffer, const Camera& camera, const Style& style, float scale,
                    Image* density, Image* scratch_a, Image* scratch_b);
+
+// LayCavityWash in two steps, so that the tone pass can lay the cavity as it lays the tone: the
+// neighbourhoods' means (in scratch_a, which the field reads; scratch_b: reused), then per pixel
+// the share c of the remaining paper the cavity takes (density += (1 − density) × c).
+class CavityField {
+ public:
+  CavityField(const GBuffer& gbuffer, const Camera& camera, const Style& style, float scale,
+              Image* scratch_a, Image* scratch_b);
+  bool empty() const { return cavity_ <= 0; }  // wash.cavity 0: none anywhere
+  // c in [0, 1] at a pixel of the figure; 0 where none is laid.
+  float At(const GBuffer& g, int x, int y) const;
+
+ private:
+  float cavity_ = 0, sigma_ = 0, occlusion_gain_ = 0;
+  CameraFrame frame_{};
+  BlockField means_;  // (depth × coverage, coverage, occluded)
+};
 
 // density: H×W from ToneImage, in place: edge darkening, then the pigment texture.
 // over_paper: when given, WashOverPaper of the worked density, made in the same pass.

@@ -229,6 +229,43 @@ TEST(MediaStages, FusedPassesEqualTheSeparateStages) {
   }
 }
 
+// The tone pass reads the softened shadow and lays the cavity's wash as it goes: bit for bit
+// what SoftenShadow, ToneImage and LayCavityWash give one after another, whether the shadow is
+// left sharp, softened at full resolution or softened as blocks, and in a window of a sheet.
+TEST(MediaStages, FusedToneEqualsSoftenToneAndCavity) {
+  const Mesh scene = MakeDefaultScene();
+  Renderer renderer(scene);
+  View view;
+  view.width = 180, view.height = 150;
+  Style style;
+  style.wash.cavity = 1.0f;
+  const RenderPasses& p = renderer.Render(view, style);
+  const GBuffer& g = p.gbuffer;
+  const Camera camera = view.CameraFor(renderer.bounds());
+  const glm::vec3 to_light = LightToWorld(style, view.LightReferenceFor(renderer.bounds()));
+  Image light;
+  LightImage(g, to_light, &light);
+  const ToneTable table(style);
+  size_t shadowed = 0;
+  for (float v : p.shadow.pixels) shadowed += v > 0.0f;
+  ASSERT_GT(shadowed, 200u);  // the scene casts shadows: the softening has work to do
+  for (const float sigma : {0.0f, 1.0f, 2.5f, 6.0f})
+    for (const SheetWindow window : {SheetWindow{0, 0, 180, 150}, SheetWindow{7, 5, 400, 300}}) {
+      Image soft, wash, share, a, b, c;
+      SoftenShadow(g, window, sigma, p.shadow, &soft, &a, &b);
+      ToneImage(g, light, soft, table, &wash, &share);
+      const std::vector<float> tone_only = wash.pixels;
+      LayCavityWash(g, camera, style, 1.0f, &wash, &a, &b);
+      EXPECT_NE(tone_only, wash.pixels);  // the recesses took wash
+      Image fused_wash, fused_share;
+      const SoftShadowField field = MakeSoftShadow(g, window, sigma, p.shadow, &a, &b);
+      const CavityField cavity(g, camera, style, 1.0f, &c, &b);
+      ToneImage(g, light, field, table, &cavity, &fused_wash, &fused_share);
+      EXPECT_EQ(fused_wash.pixels, wash.pixels) << "sigma " << sigma << " x " << window.x;
+      EXPECT_EQ(fused_share.pixels, share.pixels) << "sigma " << sigma << " x " << window.x;
+    }
+}
+
 TEST(Heightening, DeterministicForASeedAndAnotherForAnother) {
   const Mesh scene = MakeDefaultScene();
   View view;
