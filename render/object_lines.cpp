@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace campelo {
 
@@ -50,6 +51,90 @@ FeatureEdgeFinder::FeatureEdgeFinder(const Mesh& mesh) : mesh_(mesh) {
   border_edges_.reserve(topo.border_edges);
   for (uint32_t e = 0; e < topo.edges.size(); ++e)
     if (topo.edges[e].f1 == kNoFace) border_edges_.push_back(e);
+  // The blocks' cones and spheres: over their faces, and over the faces of the edge blocks'
+  // interior edges (the only ones that can be silhouettes). A block with a degenerate face (no
+  // normal: it faces neither way) or a cone of 90° or more keeps no cone.
+  auto bound = [&](auto each_face, ConeBounds* out) {
+    auto centroid = [&](uint32_t f) {
+      const glm::uvec3 t = mesh.triangles[f];
+      return (mesh.positions[t.x] + mesh.positions[t.y] + mesh.positions[t.z]) / 3.0f;
+    };
+    glm::vec3 sum(0.0f), lo(std::numeric_limits<float>::max()), hi(-lo);
+    bool degenerate = false, any = false;
+    each_face([&](uint32_t f) {
+      any = true;
+      degenerate |= !(glm::dot(normals[f], normals[f]) > 0.5f);
+      sum += normals[f];
+      const glm::vec3 c = centroid(f);
+      lo = glm::min(lo, c), hi = glm::max(hi, c);
+    });
+    ConeBounds& bounds = *out;
+    if (!any) {  // no faces: all of them face the eye, vacuously
+      bounds.cos_half = 1.0f, bounds.axis = glm::vec3(0, 0, 1);
+      return;
+    }
+    const float length = glm::length(sum);
+    if (degenerate || !(length > 1e-6f)) return;
+    bounds.axis = sum / length;
+    // The box's sphere: one pass over the centroids, the second over the normals only.
+    bounds.centre = 0.5f * (lo + hi);
+    const float radius = 0.5f * glm::length(hi - lo);
+    float cos_half = 1.0f;
+    each_face(
+        [&](uint32_t f) { cos_half = std::min(cos_half, glm::dot(bounds.axis, normals[f])); });
+    // Widened past the rounding of the dot products and lengths above.
+    bounds.cos_half = cos_half > 1e-3f ? cos_half - 1e-5f : -2.0f;
+    bounds.sin_half = std::sqrt(std::max(0.0f, 1.0f - bounds.cos_half * bounds.cos_half));
+    bounds.radius = radius * (1.0f + 1e-5f) + 1e-6f * glm::length(bounds.centre);
+    bounds.extent = glm::length(bounds.centre) + bounds.radius;
+  };
+  const size_t faces = mesh.triangles.size();
+  face_blocks_.resize((faces + kBlock - 1) / kBlock);
+  tbb::parallel_for(size_t(0), face_blocks_.size(), [&](size_t b) {
+    const uint32_t begin = uint32_t(b * kBlock), end = uint32_t(std::min(faces, (b + 1) * kBlock));
+    bound(
+        [&](auto&& visit) {
+          for (uint32_t f = begin; f < end; ++f) visit(f);
+        },
+        &face_blocks_[b]);
+  });
+  edge_blocks_.resize((topo.edges.size() + kBlock - 1) / kBlock);
+  tbb::parallel_for(size_t(0), edge_blocks_.size(), [&](size_t b) {
+    const size_t begin = b * kBlock, end = std::min(topo.edges.size(), begin + kBlock);
+    bound(
+        [&](auto&& visit) {
+          for (size_t e = begin; e < end; ++e) {
+            const MeshEdge& edge = topo.edges[e];
+            if (edge.f1 == kNoFace) continue;
+            visit(edge.f0()), visit(edge.f1);
+          }
+        },
+        &edge_blocks_[b]);
+  });
+}
+
+FeatureEdgeFinder::Facing FeatureEdgeFinder::BlockFacing(const ConeBounds& b,
+                                                         const Camera& camera) const {
+  // Every face of the block faces the eye, or every one faces away, when n · (eye − c) keeps
+  // one sign over the cone of normals and the sphere of centroids. With E = eye − centre, α the
+  // angle between the axis and E and θ the cone's half-angle, n · (eye − c) lies within
+  // |E| cos(α ± θ) ∓ radius (in an orthographic view n · (−forward) within cos(α ± θ)). The
+  // margin is far above the rounding of eq. 1 as Find computes it per face.
+  if (b.cos_half < 0.0f) return Facing::kMixed;
+  const bool ortho = camera.IsOrtho();
+  const glm::vec3 toward = ortho ? -camera.Forward() : camera.eye - b.centre;
+  const float distance = ortho ? 1.0f : glm::length(toward);
+  if (!(distance > 0.0f)) return Facing::kMixed;
+  const float cos_a = std::clamp(glm::dot(b.axis, toward) / distance, -1.0f, 1.0f);
+  const float sin_a = std::sqrt(1.0f - cos_a * cos_a);
+  const float reach = ortho ? 0.0f : b.radius;
+  const float margin = ortho ? 1e-5f : 1e-5f * (glm::length(camera.eye) + b.extent + distance);
+  const float lowest = distance * (cos_a * b.cos_half - sin_a * b.sin_half) - reach;
+  if (lowest > margin) return Facing::kFront;
+  const float highest =
+      (cos_a <= b.cos_half ? distance * (cos_a * b.cos_half + sin_a * b.sin_half) : distance) +
+      reach;
+  return highest < -margin ? Facing::kBack : Facing::kMixed;
 }
 
 void FeatureEdgeFinder::Find(const Camera& camera, const LineStyle& style,
@@ -57,17 +142,24 @@ void FeatureEdgeFinder::Find(const Camera& camera, const LineStyle& style,
   const auto& normals = mesh_.FaceNormals();
   const EdgeTopology& topo = mesh_.Edges();
   // Eq. 1: n · (c - eye) < 0 means the face looks at the camera (c: the face's centroid);
-  // with the plane offset d = n · c that is d - n · eye < 0.
-  front_.resize(mesh_.triangles.size());
+  // with the plane offset d = n · c that is d - n · eye < 0. A block of faces that all face
+  // one way is filled without reading them.
   const glm::vec3 eye = camera.eye, forward = camera.Forward();
   const bool ortho = camera.IsOrtho();
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, front_.size(), 16384),
-                    [&](const tbb::blocked_range<size_t>& r) {
-                      for (size_t f = r.begin(); f < r.end(); ++f) {
-                        front_[f] = (ortho ? glm::dot(normals[f], forward)
-                                           : plane_offset_[f] - glm::dot(normals[f], eye)) < 0.0f;
-                      }
-                    });
+  front_.resize(mesh_.triangles.size());
+  if (style.silhouettes) {
+    tbb::parallel_for(size_t(0), face_blocks_.size(), [&](size_t b) {
+      const size_t begin = b * kBlock, end = std::min(front_.size(), begin + kBlock);
+      const Facing facing = BlockFacing(face_blocks_[b], camera);
+      if (facing != Facing::kMixed) {
+        std::fill(front_.begin() + begin, front_.begin() + end, facing == Facing::kFront);
+        return;
+      }
+      for (size_t f = begin; f < end; ++f)
+        front_[f] = (ortho ? glm::dot(normals[f], forward)
+                           : plane_offset_[f] - glm::dot(normals[f], eye)) < 0.0f;
+    });
+  }
   if (style.creases && crease_angle_deg_ != style.crease_angle_deg) {
     const float cos_crease = std::cos(glm::radians(style.crease_angle_deg));
     ParallelCollect<uint32_t>(
@@ -82,21 +174,32 @@ void FeatureEdgeFinder::Find(const Camera& camera, const LineStyle& style,
     crease_angle_deg_ = style.crease_angle_deg;
   }
   // In the edges' order, as one pass over every edge would give: the creases are walked beside
-  // the edges, a silhouette winning over a crease.
+  // the edges, a silhouette winning over a crease. A block of edges whose faces all face one
+  // way has its creases and no silhouette.
+  static_assert(4096 % kBlock == 0, "a chunk of ParallelCollect holds whole blocks");
   ParallelCollect<FeatureEdge>(
       topo.edges.size(), out, [&](size_t begin, size_t end, std::vector<FeatureEdge>* part) {
         auto crease = style.creases
                           ? std::lower_bound(crease_edges_.begin(), crease_edges_.end(), begin)
                           : crease_edges_.end();
-        for (size_t e = begin; e < end; ++e) {
-          const MeshEdge& edge = topo.edges[e];
-          const bool is_crease = crease != crease_edges_.end() && *crease == e;
-          if (is_crease) ++crease;
-          if (edge.f1 == kNoFace) continue;
-          if (style.silhouettes && front_[edge.f0()] != front_[edge.f1]) {
-            part->push_back({uint32_t(e), LineKind::kSilhouette});
-          } else if (is_crease) {
-            part->push_back({uint32_t(e), LineKind::kCrease});
+        for (size_t block = begin; block < end; block += kBlock) {
+          const size_t block_end = std::min(end, block + kBlock);
+          if (!style.silhouettes ||
+              BlockFacing(edge_blocks_[block / kBlock], camera) != Facing::kMixed) {
+            for (; crease != crease_edges_.end() && *crease < block_end; ++crease)
+              part->push_back({*crease, LineKind::kCrease});
+            continue;
+          }
+          for (size_t e = block; e < block_end; ++e) {
+            const MeshEdge& edge = topo.edges[e];
+            const bool is_crease = crease != crease_edges_.end() && *crease == e;
+            if (is_crease) ++crease;
+            if (edge.f1 == kNoFace) continue;
+            if (front_[edge.f0()] != front_[edge.f1]) {
+              part->push_back({uint32_t(e), LineKind::kSilhouette});
+            } else if (is_crease) {
+              part->push_back({uint32_t(e), LineKind::kCrease});
+            }
           }
         }
       });

@@ -24,9 +24,12 @@ struct FeatureEdge {
 };
 
 // Per-mesh data that makes finding feature edges cheap each frame: each face's plane offset
-// (so eq. 1 is one dot product per face), the borders, and the creases for the last crease
-// angle asked (view-independent, so found again only when the angle changes). The mesh must
-// outlive the finder.
+// (so eq. 1 is one dot product per face), the borders, the creases for the last crease angle
+// asked (view-independent, so found again only when the angle changes), and for each block of
+// kEdgeBlock edges in the edges' order a cone holding its faces' normals and a sphere holding
+// their centroids: a block whose faces all face the eye, or all face away, holds no silhouette,
+// and its faces are not tested (Sander et al., "Silhouette clipping", SIGGRAPH 2000, in the
+// manner of their anchored cones). The mesh must outlive the finder.
 class FeatureEdgeFinder {
  public:
   explicit FeatureEdgeFinder(const Mesh& mesh);
@@ -41,7 +44,20 @@ class FeatureEdgeFinder {
   // scan has few, where a cosine per edge took 4 B per edge.
   std::vector<uint32_t> crease_edges_;
   std::optional<float> crease_angle_deg_;
-  std::vector<uint8_t> front_;  // per-frame scratch
+  // A block's faces: a cone holding their normals, a sphere holding their centroids.
+  struct ConeBounds {
+    glm::vec3 axis{0.0f};                     // unit mean normal
+    float cos_half = -2.0f, sin_half = 0.0f;  // the cone's half-angle; cos_half < 0: no cone
+    glm::vec3 centre{0.0f};
+    float radius = 0.0f;
+    float extent = 0.0f;  // |centre| + radius, for the rounding margin
+  };
+  enum class Facing : uint8_t { kMixed, kFront, kBack };
+  Facing BlockFacing(const ConeBounds& block, const Camera& camera) const;
+  static constexpr size_t kBlock = 64;
+  std::vector<ConeBounds> face_blocks_;  // faces [k × kBlock, (k + 1) × kBlock)
+  std::vector<ConeBounds> edge_blocks_;  // the faces of edges [k × kBlock, ...)'s interior edges
+  std::vector<uint8_t> front_;           // per-frame scratch: eq. 1 per face
 };
 
 // Every feature edge of the mesh for this camera, visible or not.

@@ -3,12 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <map>
+#include <random>
 
 #include "render/image_lines.h"
+#include "render/mesh_io.h"
 #include "render/procedural.h"
 #include "render/renderer.h"
 #include "render/tone_table.h"
+#include "tests/test_util.h"
 
 namespace campelo {
 namespace {
@@ -196,6 +201,72 @@ TEST(GBuffer, LightMadeWithTheGBufferIsLightImage) {
     EXPECT_NEAR(light.pixels[i], glm::dot(radial, glm::normalize(to_light)), 0.02f);
   }
   EXPECT_GT(covered, 2000);
+}
+
+// The finder skips blocks of faces and edges that all face one way (cones of normals): its
+// feature edges must be eq. 1's, edge by edge and in order, as a plain pass over every face and
+// edge gives them — over the shared scans, a box scene, and a sphere with a degenerate face,
+// from near (inside the blocks' spheres), middle and far eyes, in perspective and orthographic.
+TEST(ObjectLines, BlockCullingFindsWhatEveryEdgeWouldGive) {
+  std::vector<Mesh> meshes;
+  meshes.push_back(MakeDefaultScene());
+  Mesh sphere = MakeSphere(glm::vec3(0.2f, 0.0f, -0.1f), 1.0f, 48, 96);
+  sphere.triangles.push_back({sphere.triangles[5].x, sphere.triangles[5].x, sphere.triangles[5].y});
+  meshes.push_back(std::move(sphere));
+  if (testing::SharedAvailable())
+    for (const char* name : {"models/igea.ply", "models/stanford-bunny.obj"})
+      meshes.push_back(LoadMesh(testing::SharedPath(name)));
+  LineStyle style;
+  style.crease_angle_deg = 50.0f;
+  size_t checked_views = 0, silhouettes = 0;
+  for (const Mesh& mesh : meshes) {
+    FeatureEdgeFinder finder(mesh);
+    const Bounds3 bounds = mesh.Bounds();
+    const glm::vec3 centre = bounds.Center();
+    const float radius = bounds.Radius();
+    const auto& normals = mesh.FaceNormals();
+    const EdgeTopology& topo = mesh.Edges();
+    const float cos_crease = std::cos(glm::radians(style.crease_angle_deg));
+    std::mt19937 random(7);
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+    for (int view = 0; view < 12; ++view) {
+      glm::vec3 direction(unit(random), unit(random), unit(random));
+      direction = glm::normalize(direction + glm::vec3(0.0f, 0.0f, 1e-3f));
+      const float distance = radius * std::array<float, 3>{0.3f, 1.6f, 6.0f}[view % 3];
+      const float ortho = view % 4 == 3 ? 2.5f * radius : 0.0f;
+      const Camera camera =
+          LookAt(centre + distance * direction, centre, 64, ortho,
+                 std::abs(direction.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0));
+      // Eq. 1 face by face, as the finder computes it.
+      auto front = [&](uint32_t f) {
+        const glm::uvec3 t = mesh.triangles[f];
+        const glm::vec3 c =
+            (mesh.positions[t.x] + mesh.positions[t.y] + mesh.positions[t.z]) / 3.0f;
+        const float offset = glm::dot(normals[f], c);
+        return (camera.IsOrtho() ? glm::dot(normals[f], camera.Forward())
+                                 : offset - glm::dot(normals[f], camera.eye)) < 0.0f;
+      };
+      std::vector<std::pair<uint32_t, LineKind>> expected, found;
+      for (uint32_t e = 0; e < topo.edges.size(); ++e) {
+        const MeshEdge& edge = topo.edges[e];
+        if (edge.f1 == kNoFace) continue;
+        if (front(edge.f0()) != front(edge.f1))
+          expected.push_back({e, LineKind::kSilhouette});
+        else if (glm::dot(normals[edge.f0()], normals[edge.f1]) < cos_crease)
+          expected.push_back({e, LineKind::kCrease});
+      }
+      for (uint32_t e = 0; e < topo.edges.size(); ++e)
+        if (topo.edges[e].f1 == kNoFace) expected.push_back({e, LineKind::kBorder});
+      std::vector<FeatureEdge> features;
+      finder.Find(camera, style, &features);
+      for (const FeatureEdge& f : features) found.push_back({f.edge, f.kind});
+      ASSERT_EQ(found, expected) << "mesh " << &mesh - meshes.data() << " view " << view;
+      for (const auto& [edge, kind] : found) silhouettes += kind == LineKind::kSilhouette;
+      ++checked_views;
+    }
+  }
+  EXPECT_GE(checked_views, 24u);
+  EXPECT_GT(silhouettes, 1000u);
 }
 
 // The G-buffer keeps no hit points: it derives them from the depth and the camera. Known answer:
