@@ -34,67 +34,79 @@ float Unit(uint32_t face, uint32_t index, uint32_t salt, uint32_t seed) {
 
 void HeighteningSeeds(const Mesh& mesh, const GBuffer& g, const Camera& camera, const Image& share,
                       const HeighteningStyle& style, uint32_t seed, float spacing_world,
-                      std::vector<StrokeSeed>* out) {
+                      std::vector<StrokeSeed>* out, SeedCandidates* kept) {
   out->clear();
   if (style.density <= 0 || !(spacing_world > 0)) return;
   const CameraFrame frame = camera.Frame();
   const float per_area = 1.0f / (spacing_world * spacing_world);
-  const std::vector<float>& area_bounds = mesh.FaceAreaBounds();
+  SeedCandidates local_candidates;
+  SeedCandidates& candidates = kept ? *kept : local_candidates;
+  if (candidates.seed != seed || !(per_area <= candidates.per_area) ||
+      !(candidates.per_area <= 2.0f * per_area)) {
+    // Found for a density a half above this one, so that a closer view keeps them too.
+    const float found_for = 1.5f * per_area;
+    // Candidate k exists when k + 1 <= expected, or with the fractional remainder's
+    // probability: a prefix of one fixed list, so a zoom keeps the earlier points. Where even
+    // the largest face of its block would hold under one candidate, the first one's draw
+    // decides most faces before their area is needed: Unit(face, 0) < most, tested on the
+    // draw's 24 bits in one tight loop over the block (Unit is (bits >> 8) / 2^24, exact in a
+    // float, so the test is bits >> 8 < ceil(most · 2^24)).
+    const std::vector<float>& area_bounds = mesh.FaceAreaBounds();
+    const size_t faces = mesh.triangles.size();
+    constexpr size_t kBlocksPerChunk = 16;
+    std::vector<std::vector<uint32_t>> parts((area_bounds.size() + kBlocksPerChunk - 1) /
+                                             kBlocksPerChunk);
+    tbb::parallel_for(size_t(0), parts.size(), [&](size_t part) {
+      std::vector<uint32_t>& found = parts[part];
+      for (size_t block = part * kBlocksPerChunk;
+           block < std::min(area_bounds.size(), (part + 1) * kBlocksPerChunk); ++block) {
+        const uint32_t begin = uint32_t(block * Mesh::kAreaBlock);
+        const uint32_t end = uint32_t(std::min(faces, (block + 1) * Mesh::kAreaBlock));
+        const float most = area_bounds[block] * found_for;
+        if (most < 1.0f) {
+          const uint32_t below = uint32_t(std::ceil(most * 16777216.0f));
+          for (uint32_t face = begin; face < end; ++face)
+            if ((Mix(face, 0, kKeep, seed) >> 8) < below) found.push_back(face);
+        } else {
+          for (uint32_t face = begin; face < end; ++face) found.push_back(face);
+        }
+      }
+    });
+    candidates.faces.clear();
+    for (const auto& part : parts)
+      candidates.faces.insert(candidates.faces.end(), part.begin(), part.end());
+    candidates.seed = seed, candidates.per_area = found_for;
+  }
   tbb::enumerable_thread_specific<std::vector<StrokeSeed>> local;
-  const size_t faces = mesh.triangles.size();
   tbb::parallel_for(
-      tbb::blocked_range<size_t>(0, area_bounds.size(), 16),
-      [&](const tbb::blocked_range<size_t>& blocks) {
+      tbb::blocked_range<size_t>(0, candidates.faces.size(), 1024),
+      [&](const tbb::blocked_range<size_t>& range) {
         std::vector<StrokeSeed>& found = local.local();
-        uint32_t candidates[Mesh::kAreaBlock];
-        for (size_t block = blocks.begin(); block != blocks.end(); ++block) {
-          const uint32_t begin = uint32_t(block * Mesh::kAreaBlock);
-          const uint32_t end = uint32_t(std::min(faces, (block + 1) * Mesh::kAreaBlock));
-          // Candidate k exists when k + 1 <= expected, or with the fractional remainder's
-          // probability: a prefix of one fixed list, so a zoom keeps the earlier points. Where
-          // even the largest face of its block would hold under one candidate, the first one's
-          // draw decides most faces before their area is needed: Unit(face, 0) < most, tested
-          // on the draw's 24 bits in one tight loop over the block (Unit is (bits >> 8) / 2^24,
-          // exact in a float, so the test is bits >> 8 < ceil(most · 2^24)).
-          const float most = area_bounds[block] * per_area;
-          uint32_t count = 0;
-          if (most < 1.0f) {
-            const uint32_t below = uint32_t(std::ceil(most * 16777216.0f));
-            for (uint32_t face = begin; face < end; ++face) {
-              candidates[count] = face;
-              count += (Mix(face, 0, kKeep, seed) >> 8) < below;
-            }
-          } else {
-            for (uint32_t face = begin; face < end; ++face) candidates[count++] = face;
-          }
-          for (uint32_t c = 0; c < count; ++c) {
-            const uint32_t face = candidates[c];
-            const size_t f = face;
-            const float expected = mesh.FaceArea(f) * per_area;
-            for (uint32_t k = 0; float(k) < expected; ++k) {
-              if (float(k + 1) > expected && Unit(face, k, kKeep, seed) >= expected - float(k))
-                break;
-              float u = Unit(face, k, kBaryU, seed), v = Unit(face, k, kBaryV, seed);
-              if (u + v > 1.0f) u = 1.0f - u, v = 1.0f - v;
-              const glm::uvec3& t = mesh.triangles[f];
-              const glm::vec3 p = mesh.positions[t.x] +
-                                  u * (mesh.positions[t.y] - mesh.positions[t.x]) +
-                                  v * (mesh.positions[t.z] - mesh.positions[t.x]);
-              const glm::vec3 q = frame.Project(p);
-              if (!(q.z > 0) && !frame.ortho) continue;
-              const int x = int(std::floor(q.x)), y = int(std::floor(q.y));
-              if (x < 0 || y < 0 || x >= g.width || y >= g.height) continue;
-              const size_t i = g.Index(x, y);
-              if (g.prim[i] == kNoFace) continue;
-              // Visible: on the face the pixel sees, or within a couple of pixels of its depth.
-              if (g.prim[i] != face &&
-                  std::abs(g.depth[i] - q.z) > 2.0f * frame.PixelWorldSize(q.z))
-                continue;
-              const float s = share.pixels[i];
-              // Density grows faster than the light: white gathers on the most lit planes.
-              if (s <= 0.0f || Unit(face, k, kDensity, seed) >= style.density * s * s) continue;
-              found.push_back({face, k, glm::vec2(q.x, q.y), s});
-            }
+        for (size_t c = range.begin(); c < range.end(); ++c) {
+          const uint32_t face = candidates.faces[c];
+          const size_t f = face;
+          const float expected = mesh.FaceArea(f) * per_area;
+          for (uint32_t k = 0; float(k) < expected; ++k) {
+            if (float(k + 1) > expected && Unit(face, k, kKeep, seed) >= expected - float(k)) break;
+            float u = Unit(face, k, kBaryU, seed), v = Unit(face, k, kBaryV, seed);
+            if (u + v > 1.0f) u = 1.0f - u, v = 1.0f - v;
+            const glm::uvec3& t = mesh.triangles[f];
+            const glm::vec3 p = mesh.positions[t.x] +
+                                u * (mesh.positions[t.y] - mesh.positions[t.x]) +
+                                v * (mesh.positions[t.z] - mesh.positions[t.x]);
+            const glm::vec3 q = frame.Project(p);
+            if (!(q.z > 0) && !frame.ortho) continue;
+            const int x = int(std::floor(q.x)), y = int(std::floor(q.y));
+            if (x < 0 || y < 0 || x >= g.width || y >= g.height) continue;
+            const size_t i = g.Index(x, y);
+            if (g.prim[i] == kNoFace) continue;
+            // Visible: on the face the pixel sees, or within a couple of pixels of its depth.
+            if (g.prim[i] != face && std::abs(g.depth[i] - q.z) > 2.0f * frame.PixelWorldSize(q.z))
+              continue;
+            const float s = share.pixels[i];
+            // Density grows faster than the light: white gathers on the most lit planes.
+            if (s <= 0.0f || Unit(face, k, kDensity, seed) >= style.density * s * s) continue;
+            found.push_back({face, k, glm::vec2(q.x, q.y), s});
           }
         }
       });
@@ -218,7 +230,7 @@ void LayHeightening(const Mesh& mesh, const GBuffer& g, const Camera& camera, co
   // The smoothed light lives in the caller's scratch: it is not needed after this stage.
   Image& smooth_light = *scratch_a;
   BlurWithinFigure(g, light, sigma, &smooth_light, scratch_b);
-  HeighteningSeeds(mesh, g, camera, share, hs, seed, spacing_world, &buf->seeds);
+  HeighteningSeeds(mesh, g, camera, share, hs, seed, spacing_world, &buf->seeds, &buf->candidates);
   TraceHeighteningStrokes(buf->seeds, g, camera, share, smooth_light, hs, seed, scale, strokes);
   RasterizeStrokes(*strokes, coverage);
   const float grain_inv = 1.0f / std::max(style.paper.grain_scale_px * scale, 1e-3f);

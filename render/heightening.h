@@ -43,11 +43,24 @@ struct StrokeSeed {
   float share = 0;               // the heightening share there
 };
 
+// The faces that may hold a candidate point for a seed and a density of points — those past
+// their first draw; most faces of a scan hold under one point — in ascending order. They depend
+// on neither the view nor the light, and those for a density hold those for any lower one, so
+// frames keep them while the seed is unchanged and the density within [per_area / 2,
+// per_area] (an orbit that reframes the model changes the spacing on the surface a little).
+struct SeedCandidates {
+  uint32_t seed = 0;
+  float per_area = -1.0f;  // points per unit area they were found for: 1 / spacing_world²
+  std::vector<uint32_t> faces;
+};
+
 // The visible, lit seeds, sorted by (face, index). share: H×W heightening share (ToneImage).
 // spacing_world: the mean distance between candidate points on the surface, world units.
+// candidates: when given, kept between calls (the mesh must be the same).
 void HeighteningSeeds(const Mesh& mesh, const GBuffer& gbuffer, const Camera& camera,
                       const Image& share, const HeighteningStyle& style, uint32_t seed,
-                      float spacing_world, std::vector<StrokeSeed>* out);
+                      float spacing_world, std::vector<StrokeSeed>* out,
+                      SeedCandidates* candidates = nullptr);
 
 // One stroke per seed, traced along the direction field in both directions for half its length
 // each, stopping where the light fades, the figure ends or the surface folds away.
@@ -71,6 +84,7 @@ float HighlightLineAt(const Image& smooth_light, const HeighteningStyle& style, 
 // same pass.
 struct HeighteningBuffers {
   std::vector<StrokeSeed> seeds;
+  SeedCandidates candidates;
 };
 void LayHeightening(const Mesh& mesh, const GBuffer& gbuffer, const Camera& camera,
                     const Image& share, const Image& light, const Style& style, float scale,

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/image.h"
 #include "render/composite.h"
+#include "render/heightening.h"
 #include "render/mesh_io.h"
 #include "render/procedural.h"
 #include "render/renderer.h"
@@ -264,6 +265,43 @@ TEST(MediaStages, FusedToneEqualsSoftenToneAndCavity) {
       EXPECT_EQ(fused_wash.pixels, wash.pixels) << "sigma " << sigma << " x " << window.x;
       EXPECT_EQ(fused_share.pixels, share.pixels) << "sigma " << sigma << " x " << window.x;
     }
+}
+
+// The candidate faces kept between frames hold those of every density they are used for: the
+// seeds are those found afresh, seed for seed, as the spacing on the surface grows and shrinks
+// (an orbit that reframes the model, a zoom) and when the paper's seed changes.
+TEST(Heightening, KeptCandidatesGiveTheSeedsFoundAfresh) {
+  const Mesh sphere = MakeSphere(glm::vec3(0.0f), 1.0f, 160, 320);
+  Renderer renderer(sphere);
+  View view;
+  view.width = view.height = 256;
+  const Style style;
+  const RenderPasses& p = renderer.Render(view, style);
+  const Camera camera = view.CameraFor(renderer.bounds());
+  SeedCandidates kept;
+  size_t kept_calls = 0, calls = 0, seeds = 0;
+  for (const uint32_t seed : {1u, 2u})
+    for (const float spacing : {0.05f, 0.055f, 0.045f, 0.04f, 0.06f, 0.1f, 0.03f, 0.05f}) {
+      const SeedCandidates before = kept;
+      std::vector<StrokeSeed> with_kept, afresh;
+      HeighteningSeeds(sphere, p.gbuffer, camera, p.heightening_share, style.heightening, seed,
+                       spacing, &with_kept, &kept);
+      HeighteningSeeds(sphere, p.gbuffer, camera, p.heightening_share, style.heightening, seed,
+                       spacing, &afresh);
+      kept_calls += before.seed == kept.seed && before.per_area == kept.per_area;
+      ++calls;
+      ASSERT_EQ(with_kept.size(), afresh.size()) << "spacing " << spacing << " seed " << seed;
+      for (size_t k = 0; k < afresh.size(); ++k) {
+        EXPECT_EQ(with_kept[k].face, afresh[k].face);
+        EXPECT_EQ(with_kept[k].index, afresh[k].index);
+        EXPECT_EQ(with_kept[k].pixel, afresh[k].pixel);
+      }
+      seeds += afresh.size();
+    }
+  EXPECT_GT(seeds, 500u);
+  // Kept across some of the changes, found again for the others.
+  EXPECT_GT(kept_calls, 0u);
+  EXPECT_LT(kept_calls, calls);
 }
 
 TEST(Heightening, DeterministicForASeedAndAnotherForAnother) {
