@@ -171,14 +171,27 @@ TEST(StrokeRaster, WidthTaperAndOpacity) {
   EXPECT_EQ(column_ink(2), 0.0f);
 }
 
+// A unit sphere rendered at 256² in the default style.
+struct RenderedSphere {
+  explicit RenderedSphere(int rings)
+      : mesh(MakeSphere(glm::vec3(0.0f), 1.0f, rings, 2 * rings)), renderer(mesh) {
+    view.width = view.height = 256;
+    passes = &renderer.Render(view, style);
+  }
+  const Mesh mesh;
+  Renderer renderer;
+  View view;
+  const Style style;
+  const RenderPasses* passes = nullptr;
+};
+
 // A lit sphere: heightening strokes only where the surface faces the light.
 TEST(Heightening, OnTheLitSideOnly) {
-  const Mesh sphere = MakeSphere(glm::vec3(0.0f), 1.0f, 96, 192);
-  Renderer renderer(sphere);
-  View view;
-  view.width = view.height = 256;
-  const Style style;
-  const RenderPasses& p = renderer.Render(view, style);
+  RenderedSphere scene(96);
+  const Renderer& renderer = scene.renderer;
+  const View& view = scene.view;
+  const Style& style = scene.style;
+  const RenderPasses& p = *scene.passes;
   const glm::vec3 light = LightToWorld(style, view.LightReferenceFor(renderer.bounds()));
   ASSERT_GT(p.heightening_strokes.size(), 20u);
   size_t white = 0, white_lit = 0;
@@ -271,13 +284,11 @@ TEST(MediaStages, FusedToneEqualsSoftenToneAndCavity) {
 // seeds are those found afresh, seed for seed, as the spacing on the surface grows and shrinks
 // (an orbit that reframes the model, a zoom) and when the paper's seed changes.
 TEST(Heightening, KeptCandidatesGiveTheSeedsFoundAfresh) {
-  const Mesh sphere = MakeSphere(glm::vec3(0.0f), 1.0f, 160, 320);
-  Renderer renderer(sphere);
-  View view;
-  view.width = view.height = 256;
-  const Style style;
-  const RenderPasses& p = renderer.Render(view, style);
-  const Camera camera = view.CameraFor(renderer.bounds());
+  RenderedSphere lit(160);
+  const Mesh& sphere = lit.mesh;
+  const Style& style = lit.style;
+  const RenderPasses& p = *lit.passes;
+  const Camera camera = lit.view.CameraFor(lit.renderer.bounds());
   SeedCandidates kept;
   size_t kept_calls = 0, calls = 0, seeds = 0;
   for (const uint32_t seed : {1u, 2u})
