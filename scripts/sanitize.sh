@@ -25,7 +25,13 @@ if ! cmake --build "$build" --parallel "$(nproc)" "${targets[@]}" >"$build/build
   echo "sanitize: the build failed (whole log: $build/build.log)"
   exit 1
 fi
-export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=0
+# intercept_tls_get_addr=0: up to GCC 13, the runtime's __tls_get_addr interceptor takes a dynamic
+# TLS block whose address is 16 bytes past a page boundary for a glibc 2.19 block and reads a
+# bogus range from the two words before it. malloc puts a block there by chance, so the leak
+# check's tracer crashed at exit ("Tracer caught signal 11", DTLS in its log), after a test had
+# passed, in some memory layouts (google/sanitizers#1322). Without the interceptor the dynamic TLS
+# of dlopen'ed libraries is not scanned.
+export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=0:intercept_tls_get_addr=0
 export LSAN_OPTIONS=suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # Sanitized code runs 2-4 times slower: the tests get a longer limit.
