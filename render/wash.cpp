@@ -112,11 +112,6 @@ CavityField::CavityField(const GBuffer& g, const Camera& camera, const Style& st
   // The blurred line of far-side pixels peaks near 0.4 / sigma on the line itself.
   occlusion_gain_ = 12.0f * sigma_;
   const float sigma = sigma_;
-  const CameraFrame& frame = frame_;
-  // The neighbourhood's width in world units at a pixel's depth.
-  auto width_at = [&](float depth) {
-    return std::max(2.0f * sigma * frame.PixelWorldSize(depth), 1e-12f);
-  };
   // One blur of (depth × coverage, coverage, occluded): the figure's own mean depth, how much of
   // the neighbourhood is figure, and how near the far side of a large depth jump lies (a
   // surface passing behind another: it reads as behind its neighbourhood, but is no recess).
@@ -138,7 +133,7 @@ CavityField::CavityField(const GBuffer& g, const Camera& camera, const Style& st
         for (int x = std::max(0, bx * f - sx); x < std::min(W, bx * f + f - sx); ++x, ++count) {
           const size_t i = g.Index(x, y);
           if (g.prim[i] == kNoFace) continue;
-          const float d = g.depth[i], jump = 1.5f * width_at(d);
+          const float d = g.depth[i], jump = 1.5f * WidthAt(d);
           bool occluded = false;
           for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
             const int u = x + dx, v = y + dy;
@@ -168,8 +163,8 @@ float CavityField::At(const GBuffer& g, int x, int y) const {
   const float inside = std::clamp((blurred[1] - 0.75f) / 0.15f, 0.0f, 1.0f);
   const float open = std::max(0.0f, 1.0f - occlusion_gain_ * blurred[2]);
   if (behind <= 0.0f || inside <= 0.0f || open <= 0.0f) return 0.0f;
-  const float width = std::max(2.0f * sigma_ * frame_.PixelWorldSize(g.depth[i]), 1e-12f);
-  return cavity_ * inside * inside * (3.0f - 2.0f * inside) * open * std::min(behind / width, 1.0f);
+  return cavity_ * inside * inside * (3.0f - 2.0f * inside) * open *
+         std::min(behind / WidthAt(g.depth[i]), 1.0f);
 }
 
 void LayCavityWash(const GBuffer& g, const Camera& camera, const Style& style, float scale,

@@ -95,6 +95,10 @@ class CavityField {
   float At(const GBuffer& g, int x, int y) const;
 
  private:
+  // The neighbourhood's width in world units at a view depth.
+  float WidthAt(float depth) const {
+    return std::max(2.0f * sigma_ * frame_.PixelWorldSize(depth), 1e-12f);
+  }
   float cavity_ = 0, sigma_ = 0, occlusion_gain_ = 0;
   CameraFrame frame_{};
   BlockField means_;  // (depth × coverage, coverage, occluded)
