@@ -154,7 +154,8 @@ CavityField::CavityField(const GBuffer& g, const Camera& camera, const Style& st
 float CavityField::At(const GBuffer& g, int x, int y) const {
   const size_t i = g.Index(x, y);
   // The blurred means here: bilinear between the block centres.
-  const float blurred[3] = {means_.At(x, y, 0), means_.At(x, y, 1), means_.At(x, y, 2)};
+  float blurred[3];
+  means_.AtChannels(x, y, 3, blurred);
   const float cover = std::max(blurred[1], 1e-3f);
   const float behind = g.depth[i] - blurred[0] / cover;
   // Near the figure's edge the neighbourhood is one-sided, all of it inward, so a convex

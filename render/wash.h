@@ -26,6 +26,11 @@ struct BlockField {
     const float u = (x + sx + 0.5f) / f - 0.5f, v = (y + sy + 0.5f) / f - 0.5f;
     return blocks->Bilinear(u, v, c);
   }
+  // Channels 0 .. count - 1 at pixel (x, y) into out: At(x, y, c) for each, bit for bit.
+  void AtChannels(int x, int y, int count, float* out) const {
+    const float u = (x + sx + 0.5f) / f - 0.5f, v = (y + sy + 0.5f) / f - 0.5f;
+    blocks->BilinearChannels(u, v, count, out);
+  }
 };
 
 // The softened cast shadow as it is made, read per pixel by the tone pass (At), so that the
@@ -39,8 +44,9 @@ struct SoftShadowField {
     const size_t i = g.Index(x, y);
     if (sharp) return sharp->pixels[i];
     if (blurred) return std::clamp(blurred->pixels[2 * i], 0.0f, 1.0f);
-    const float cover = std::max(blocks.At(x, y, 1), 1e-3f);
-    return std::clamp(blocks.At(x, y, 0) / cover, 0.0f, 1.0f);
+    float means[2];
+    blocks.AtChannels(x, y, 2, means);
+    return std::clamp(means[0] / std::max(means[1], 1e-3f), 0.0f, 1.0f);
   }
 };
 

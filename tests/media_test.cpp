@@ -54,6 +54,21 @@ TEST(Blur, MatchesADirectConvolutionWithClampedEdges) {
   EXPECT_EQ(in_place.pixels, blurred.pixels);
 }
 
+TEST(Bilinear, AllChannelsAtOnceEqualEachChannelAlone) {
+  Image image(9, 7, 3);
+  std::mt19937 random(5);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  for (float& v : image.pixels) v = unit(random);
+  // Inside, on the pixel centres, and beyond every edge (clamped).
+  std::uniform_real_distribution<float> reach(-2.0f, 11.0f);
+  for (int k = 0; k < 500; ++k) {
+    const float x = k < 2 ? float(k * 8) : reach(random), y = k < 2 ? float(k * 6) : reach(random);
+    float all[3];
+    image.BilinearChannels(x, y, 3, all);
+    for (int c = 0; c < 3; ++c) ASSERT_EQ(all[c], image.Bilinear(x, y, c)) << x << "," << y;
+  }
+}
+
 TEST(ToneTable, ThreeMediaByTheLight) {
   Style style;
   style.wash.passes = 1;
