@@ -56,6 +56,26 @@ if(CAMPELO_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Link-time optimisation for the release build: the per-pixel stages call small functions of
+# other files (the cavity and shadow fields, the tone table, the crease normals) once per pixel,
+# which only the link can inline; measured at 3-4% of the interactive frame, with renders
+# byte-identical. The objects stay fat, so the installed static libraries also link without
+# -flto. Not with the sanitizers or the fuzzers, whose instrumented builds are their own.
+option(CAMPELO_LTO "Link-time optimisation in Release builds" ON)
+if(CAMPELO_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT CAMPELO_FUZZ
+   AND NOT CAMPELO_SANITIZE)
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT campelo_ipo_supported OUTPUT campelo_ipo_output LANGUAGES CXX)
+  if(campelo_ipo_supported)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      add_compile_options(-ffat-lto-objects)
+    endif()
+  else()
+    message(STATUS "campelo: no link-time optimisation (${campelo_ipo_output})")
+  endif()
+endif()
+
 # The floor plan (README "Architecture"): dependencies run downward only.
 #   core ← render ← calibrate ← evaluate;  core ← survey;  core ← notebooks_export;  app uses all.
 add_subdirectory(core)
