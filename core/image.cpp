@@ -125,6 +125,8 @@ void BoxMean(const Image& image, int size, Image* out) {
   });
 }
 
+int GaussianRadius(float sigma) { return std::max(1, int(std::ceil(3.0f * sigma))); }
+
 void GaussianBlur(const Image& image, float sigma, Image* scratch, Image* out) {
   if (sigma <= 0.0f) {
     if (out != &image) *out = image;
@@ -132,7 +134,7 @@ void GaussianBlur(const Image& image, float sigma, Image* scratch, Image* out) {
   }
   // The kernel is cut at 3 sigma; edges are clamped (replicated). OpenCV's separable filter
   // runs vectorised and in parallel.
-  const int radius = std::max(1, int(std::ceil(3.0f * sigma)));
+  const int radius = GaussianRadius(sigma);
   const cv::Mat kernel = cv::getGaussianKernel(2 * radius + 1, sigma, CV_32F);
   const int w = image.width, h = image.height, c = image.channels;
   const Image* input = &image;
@@ -145,6 +147,41 @@ void GaussianBlur(const Image& image, float sigma, Image* scratch, Image* out) {
   const cv::Mat src(h, w, CV_32FC(c), const_cast<float*>(input->pixels.data()));
   cv::Mat dst(h, w, CV_32FC(c), out->pixels.data());
   FilterInRowBands(src, dst, [&](const cv::Mat& from, cv::Mat& to) {
+    cv::sepFilter2D(from, to, CV_32F, kernel, kernel, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+  });
+}
+
+PixelRect GaussianBlurSpan(const PixelRect& window, float sigma, int width, int height) {
+  PixelRect r = window.Grown(0, width, height);
+  // OpenCV filters kernels of 3 and 5 taps in a path of their own whose vector body and scalar
+  // tail associate the sums differently, so a pixel's value would depend on where the window's
+  // rows end: for those the window spans whole rows.
+  if (!r.Empty() && sigma > 0.0f && GaussianRadius(sigma) <= 2) r.x0 = 0, r.x1 = width;
+  return r;
+}
+
+void GaussianBlurWindow(const Image& image, float sigma, const PixelRect& window, Image* out) {
+  const int w = image.width, h = image.height, c = image.channels;
+  out->Resize(w, h, c);
+  const PixelRect r = GaussianBlurSpan(window, sigma, w, h);
+  if (r.Empty()) return;
+  const int radius = GaussianRadius(sigma);
+  if (sigma <= 0.0f) {
+    for (int y = r.y0; y < r.y1; ++y)
+      std::copy_n(&image.pixels[(size_t(y) * w + r.x0) * c], size_t(r.x1 - r.x0) * c,
+                  &out->pixels[(size_t(y) * w + r.x0) * c]);
+    return;
+  }
+  const cv::Mat kernel = cv::getGaussianKernel(2 * radius + 1, sigma, CV_32F);
+  // An OpenCV ROI keeps its parent: the filter reads the image's own pixels around the window
+  // and clamps only at the image's edges, as it does for the whole image, and its per-pixel
+  // arithmetic does not depend on where the window lies (test
+  // Blur.AWindowIsTheWholeImageBlurThere).
+  const cv::Mat src(h, w, CV_32FC(c), const_cast<float*>(image.pixels.data()));
+  cv::Mat dst(h, w, CV_32FC(c), out->pixels.data());
+  const cv::Rect roi(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
+  cv::Mat dst_window = dst(roi);
+  FilterInRowBands(src(roi), dst_window, [&](const cv::Mat& from, cv::Mat& to) {
     cv::sepFilter2D(from, to, CV_32F, kernel, kernel, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
   });
 }

@@ -10,6 +10,20 @@
 
 namespace campelo {
 
+// A rectangle of pixels, [x0, x1) × [y0, y1); empty when either side is not positive.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+
+  bool Empty() const { return x1 <= x0 || y1 <= y0; }
+  // Grown by margin pixels on every side, then clipped to a width × height image.
+  PixelRect Grown(int margin, int width, int height) const {
+    if (Empty()) return {};
+    return {std::max(0, x0 - margin), std::max(0, y0 - margin), std::min(width, x1 + margin),
+            std::min(height, y1 + margin)};
+  }
+  bool operator==(const PixelRect&) const = default;
+};
+
 struct Image {
   int width = 0, height = 0, channels = 1;
   std::vector<float> pixels;
@@ -81,9 +95,17 @@ void WriteImageInBands(const std::string& path, int width, int height, int chann
                        const std::function<int(int y0, Image* band)>& next_band);
 Image ReadImage(const std::string& path);
 
-// Separable Gaussian blur of every channel, edges clamped. scratch: reused between calls.
+// Separable Gaussian blur of every channel, edges clamped, its kernel cut at GaussianRadius
+// pixels. scratch: reused between calls.
 void GaussianBlur(const Image& image, float sigma, Image* scratch, Image* out);
 Image GaussianBlur(const Image& image, float sigma);
+int GaussianRadius(float sigma);
+// GaussianBlur's pixels in GaussianBlurSpan(window) only, bit for bit: the window, or its whole
+// rows for kernels of 5 taps or fewer. They read the image up to GaussianRadius(sigma) around
+// the span (clamped at the image's edges), and nothing else. out (not image) is sized as image;
+// its pixels outside the span are left as they were.
+void GaussianBlurWindow(const Image& image, float sigma, const PixelRect& window, Image* out);
+PixelRect GaussianBlurSpan(const PixelRect& window, float sigma, int width, int height);
 // The mean over a size × size window (size odd) of a one-channel image, edges clamped; out must
 // not be image.
 void BoxMean(const Image& image, int size, Image* out);

@@ -1,6 +1,8 @@
 #include "render/gbuffer.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <cmath>
@@ -79,6 +81,36 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
       if (light) light->pixels[i] = glm::dot(n, l);
     }
   });
+  g.covered_box = FindCoveredBox(g);
+}
+
+PixelRect FindCoveredBox(const GBuffer& g) {
+  // Each row from both ends to its first covered pixel: most of the figure is never read.
+  struct Span {
+    int x0, x1, y0, y1;
+  };
+  const Span none{g.width, 0, g.height, 0};
+  const Span box = tbb::parallel_reduce(
+      tbb::blocked_range<int>(0, g.height), none,
+      [&](const tbb::blocked_range<int>& rows, Span s) {
+        for (int y = rows.begin(); y < rows.end(); ++y) {
+          const uint32_t* row = &g.prim[g.Index(0, y)];
+          int first = 0;
+          while (first < g.width && row[first] == kNoFace) ++first;
+          if (first == g.width) continue;
+          int last = g.width - 1;
+          while (row[last] == kNoFace) --last;
+          s = {std::min(s.x0, first), std::max(s.x1, last + 1), std::min(s.y0, y),
+               std::max(s.y1, y + 1)};
+        }
+        return s;
+      },
+      [](const Span& a, const Span& b) {
+        return Span{std::min(a.x0, b.x0), std::max(a.x1, b.x1), std::min(a.y0, b.y0),
+                    std::max(a.y1, b.y1)};
+      });
+  if (box.x1 <= box.x0) return {};
+  return {box.x0, box.y0, box.x1, box.y1};
 }
 
 void BlurWithinFigure(const GBuffer& g, const Image& values, float sigma_px, Image* out,
@@ -87,16 +119,47 @@ void BlurWithinFigure(const GBuffer& g, const Image& values, float sigma_px, Ima
   // no copy of its input; values that live in the scratch itself are laid in out and blurred in
   // place instead.
   Image* weighted = &values == scratch ? out : scratch;
-  weighted->Resize(g.width, g.height, 2);
-  const size_t n = values.pixels.size();
-  tbb::parallel_for(size_t(0), n, [&](size_t i) {
-    const float covered = g.prim[i] != kNoFace ? 1.0f : 0.0f;
-    weighted->pixels[2 * i] = values.pixels[i] * covered;
-    weighted->pixels[2 * i + 1] = covered;
+  const int w = g.width, h = g.height;
+  if (sigma_px <= 0.0f || &values == scratch) {
+    weighted->Resize(w, h, 2);
+    const size_t n = values.pixels.size();
+    tbb::parallel_for(size_t(0), n, [&](size_t i) {
+      const float covered = g.prim[i] != kNoFace ? 1.0f : 0.0f;
+      weighted->pixels[2 * i] = values.pixels[i] * covered;
+      weighted->pixels[2 * i + 1] = covered;
+    });
+    GaussianBlur(*weighted, sigma_px, scratch, out);
+    tbb::parallel_for(size_t(0), n, [&](size_t i) {
+      out->pixels[2 * i] /= std::max(out->pixels[2 * i + 1], 1e-3f);
+    });
+    return;
+  }
+  // Both channels are zero beyond the blur's reach of the figure (the background's values are
+  // finite, and its coverage 0): the pairs are laid where the blur reads, the blur is taken
+  // where it can be non-zero, and the rest of out is zero, as the whole-image blur gives.
+  const int radius = GaussianRadius(sigma_px);
+  const PixelRect box = g.CoveredBox();
+  const PixelRect reach = GaussianBlurSpan(box.Grown(radius, w, h), sigma_px, w, h);
+  const PixelRect read = reach.Grown(radius, w, h);
+  weighted->Resize(w, h, 2);
+  tbb::parallel_for(read.y0, read.y1, [&](int y) {
+    for (int x = read.x0; x < read.x1; ++x) {
+      const size_t i = g.Index(x, y);
+      const float covered = g.prim[i] != kNoFace ? 1.0f : 0.0f;
+      weighted->pixels[2 * i] = values.pixels[i] * covered;
+      weighted->pixels[2 * i + 1] = covered;
+    }
   });
-  GaussianBlur(*weighted, sigma_px, scratch, out);
-  tbb::parallel_for(size_t(0), n, [&](size_t i) {
-    out->pixels[2 * i] /= std::max(out->pixels[2 * i + 1], 1e-3f);
+  GaussianBlurWindow(*weighted, sigma_px, reach, out);
+  tbb::parallel_for(0, h, [&](int y) {
+    float* row = &out->pixels[2 * g.Index(0, y)];
+    if (y < reach.y0 || y >= reach.y1) {
+      std::fill_n(row, 2 * size_t(w), 0.0f);
+      return;
+    }
+    std::fill_n(row, 2 * size_t(reach.x0), 0.0f);
+    for (int x = reach.x0; x < reach.x1; ++x) row[2 * x] /= std::max(row[2 * x + 1], 1e-3f);
+    std::fill(row + 2 * size_t(reach.x1), row + 2 * size_t(w), 0.0f);
   });
 }
 

@@ -2,6 +2,7 @@
 // hits.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "core/image.h"
@@ -18,6 +19,9 @@ struct GBuffer {
   std::vector<uint32_t> prim;     // H×W, triangle index; kNoFace = background (the figure's
                                   // coverage: CoverageMask)
   CameraFrame frame{};            // the camera's: a hit point follows from its depth
+  // The box around the covered pixels, when known (RenderGBuffer finds it; a G-buffer made by
+  // hand has none): stages whose work lies on and around the figure skip the rest of the image.
+  std::optional<PixelRect> covered_box;
 
   size_t Index(int x, int y) const { return size_t(y) * width + x; }
   bool Covered(int x, int y) const { return prim[Index(x, y)] != kNoFace; }
@@ -31,6 +35,10 @@ struct GBuffer {
     return frame.eye + v * (z / glm::dot(v, frame.forward));
   }
   glm::vec3 Position(size_t i) const { return Position(int(i % width), int(i / width)); }
+  // covered_box, or the whole image when it is not known.
+  PixelRect CoveredBox() const {
+    return covered_box ? *covered_box : PixelRect{0, 0, width, height};
+  }
 };
 
 // smooth_angle_deg: faces meeting at more than this angle are not smoothed together (the crease
@@ -44,6 +52,9 @@ void RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera
                    float smooth_angle_deg, GBuffer* out, const glm::vec3& to_light, Image* light);
 GBuffer RenderGBuffer(const RayScene& scene, const Mesh& mesh, const Camera& camera,
                       float smooth_angle_deg);
+
+// The box around the covered pixels (empty when none is).
+PixelRect FindCoveredBox(const GBuffer& gbuffer);
 
 // values (H×W) blurred with sigma_px within the figure: one blur of (values × coverage,
 // coverage), whose ratio is the figure's own average, so the background neither darkens nor

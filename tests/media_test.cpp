@@ -54,6 +54,73 @@ TEST(Blur, MatchesADirectConvolutionWithClampedEdges) {
   EXPECT_EQ(in_place.pixels, blurred.pixels);
 }
 
+TEST(Blur, AWindowIsTheWholeImageBlurThere) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  for (int trial = 0; trial < 120; ++trial) {
+    const int w = 20 + int(random() % 140), h = 20 + int(random() % 90), c = 1 + trial % 2;
+    const float sigma = 0.3f + 3.3f * unit(random);  // 3-tap kernels to 23
+    const int x0 = int(random() % w), y0 = int(random() % h);
+    const PixelRect window{x0, y0, x0 + 1 + int(random() % (w - x0)),
+                           y0 + 1 + int(random() % (h - y0))};
+    Image image(w, h, c);
+    for (float& v : image.pixels) v = unit(random);
+    const Image whole = GaussianBlur(image, sigma);
+    // What lies beyond the blur's reach of the window is never read: NaN there changes nothing.
+    const PixelRect span = GaussianBlurSpan(window, sigma, w, h);
+    const PixelRect read = span.Grown(GaussianRadius(sigma), w, h);
+    if (GaussianRadius(sigma) > 2) {
+      ASSERT_EQ(span, window);
+    }
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        if (x < read.x0 || x >= read.x1 || y < read.y0 || y >= read.y1)
+          for (int k = 0; k < c; ++k) image.At(x, y, k) = std::nanf("");
+    Image out(w, h, c, -7.0f);
+    GaussianBlurWindow(image, sigma, window, &out);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        for (int k = 0; k < c; ++k) {
+          const bool inside = x >= span.x0 && x < span.x1 && y >= span.y0 && y < span.y1;
+          ASSERT_EQ(out.At(x, y, k), inside ? whole.At(x, y, k) : -7.0f)
+              << "trial " << trial << " at " << x << "," << y << ", sigma " << sigma;
+        }
+  }
+}
+
+// A sphere cut by the image's left and top edges, and the same view with the sphere whole.
+TEST(Blur, WithinTheFigureTheCoveredBoxChangesNoBit) {
+  const Mesh sphere = MakeSphere(glm::vec3(0.0f), 1.0f, 48, 96);
+  Renderer renderer(sphere);
+  const Style style = PresetStyle("campelo");
+  for (const glm::vec3 target : {glm::vec3(0.9f, -0.8f, 0.0f), glm::vec3(0.0f)}) {
+    View view;
+    view.width = 160, view.height = 120;
+    view.eye = glm::vec3(0.0f, 0.0f, 6.0f), view.target = target;
+    GBuffer g = renderer.Render(view, style).gbuffer;
+    ASSERT_TRUE(g.covered_box.has_value());
+    // The box is the covered pixels' own.
+    PixelRect tight{g.width, g.height, 0, 0};
+    for (int y = 0; y < g.height; ++y)
+      for (int x = 0; x < g.width; ++x)
+        if (g.Covered(x, y))
+          tight = {std::min(tight.x0, x), std::min(tight.y0, y), std::max(tight.x1, x + 1),
+                   std::max(tight.y1, y + 1)};
+    ASSERT_EQ(*g.covered_box, tight);
+    ASSERT_FALSE(tight.Empty());
+    Image light, with_box, without_box, scratch;
+    LightImage(g, glm::vec3(0.3f, 0.5f, 1.0f), &light);
+    for (const float sigma : {0.7f, 1.5f, 4.0f}) {
+      BlurWithinFigure(g, light, sigma, &with_box, &scratch);
+      GBuffer unknown = g;
+      unknown.covered_box.reset();
+      scratch = Image();
+      BlurWithinFigure(unknown, light, sigma, &without_box, &scratch);
+      ASSERT_EQ(with_box.pixels, without_box.pixels) << "sigma " << sigma;
+    }
+  }
+}
+
 TEST(Bilinear, AllChannelsAtOnceEqualEachChannelAlone) {
   Image image(9, 7, 3);
   std::mt19937 random(5);
