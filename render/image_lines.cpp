@@ -34,6 +34,12 @@ void NormalDepthLines(const GBuffer& g, const Camera& camera, float model_size,
     return std::clamp((raw - threshold) / (1.0f - threshold), 0.0f, 1.0f);
   };
   const size_t down = size_t(step) * size_t(g.width);
+  // A block whose four corners lie off the figure's box compares background with background:
+  // the pixels up to `step` before the box and within it are the only ones to compute.
+  const PixelRect box = g.CoveredBox();
+  const int reach_x0 = std::max(0, box.x0 - step), reach_y0 = std::max(0, box.y0 - step);
+  const PixelRect reach = box.Empty() ? PixelRect{} : PixelRect{reach_x0, reach_y0, box.x1, box.y1};
+  const float nothing = strength_of(0.0f);
   // Bands of rows in parallel. On a curved surface about half the pixel pairs exceed the
   // threshold on their raw depth and then need both pixels' tan θ: a branch on it mispredicts
   // as often as not, so tan θ is made up front for the band (rows y0 .. y1 + step, each pixel a
@@ -42,9 +48,12 @@ void NormalDepthLines(const GBuffer& g, const Camera& camera, float model_size,
       tbb::blocked_range<int>(0, g.height, 16), [&](const tbb::blocked_range<int>& rows) {
         const int y0 = rows.begin(), band_rows = std::min(g.height, rows.end() + step) - y0;
         const size_t base = g.Index(0, y0), band_size = size_t(band_rows) * g.width;
-        std::vector<float> tan_of(band_size);
-        for (size_t k = 0; k < band_size; ++k)
-          tan_of[k] = g.prim[base + k] != kNoFace ? tan_view(base + k) : 0.0f;
+        std::vector<float> tan_of(band_size, 0.0f);
+        for (int y = std::max(y0, box.y0); y < std::min(y0 + band_rows, box.y1); ++y)
+          for (int x = box.x0; x < box.x1; ++x) {
+            const size_t i = g.Index(x, y);
+            if (g.prim[i] != kNoFace) tan_of[i - base] = tan_view(i);
+          }
         // Difference between two pixels (indices): a covered/background pair is a
         // full-strength depth jump.
         auto difference_at = [&](size_t a, size_t b) {
@@ -70,19 +79,25 @@ void NormalDepthLines(const GBuffer& g, const Camera& camera, float model_size,
           return difference_at(g.Index(xa, ya), g.Index(xb, yb));
         };
         for (int y = rows.begin(); y < rows.end(); ++y) {
+          float* row = &strength.pixels[size_t(y) * g.width];
+          if (y < reach.y0 || y >= reach.y1) {
+            std::fill_n(row, g.width, nothing);
+            continue;
+          }
           const bool inner_row = y + step < g.height;
           const int inner_end = inner_row ? std::max(0, g.width - step) : 0;
-          float* row = &strength.pixels[size_t(y) * g.width];
+          std::fill_n(row, reach.x0, nothing);
           // The pixel's four corners: its block of step × step, compared along both diagonals.
-          for (int x = 0; x < inner_end; ++x) {
+          for (int x = reach.x0; x < std::min(inner_end, reach.x1); ++x) {
             const size_t i = g.Index(x, y);
             row[x] = strength_of(
                 std::max(difference_at(i, i + down + step), difference_at(i + step, i + down)));
           }
-          for (int x = inner_end; x < g.width; ++x) {
+          for (int x = std::max(inner_end, reach.x0); x < reach.x1; ++x) {
             row[x] = strength_of(std::max(difference(x, y, x + step, y + step),
                                           difference(x + step, y, x, y + step)));
           }
+          std::fill(row + reach.x1, row + g.width, nothing);
         }
       });
 }

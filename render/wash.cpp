@@ -198,7 +198,8 @@ void WorkWash(const GBuffer& g, const Style& style, float scale, const Image& te
   const WashStyle& w = style.wash;
   // The inner edge of each pass: where the density exceeds its neighbourhood's.
   const bool edges = w.edge_darkening > 0;
-  if (edges) GaussianBlur(*density, std::max(2.0f * scale, 0.7f), b, a);
+  // Read on the figure only: blurred within the covered pixels' box (bit for bit the whole blur).
+  if (edges) GaussianBlurWindow(*density, std::max(2.0f * scale, 0.7f), g.CoveredBox(), a);
   if (over_paper) over_paper->Resize(g.width, g.height, 3);
   const glm::vec3 absorb = glm::vec3(1.0f) - w.color;
   tbb::parallel_for(0, g.height, [&](int y) {

@@ -12,6 +12,7 @@
 #include "core/image.h"
 #include "render/composite.h"
 #include "render/heightening.h"
+#include "render/image_lines.h"
 #include "render/mesh_io.h"
 #include "render/procedural.h"
 #include "render/renderer.h"
@@ -88,17 +89,60 @@ TEST(Blur, AWindowIsTheWholeImageBlurThere) {
   }
 }
 
-// A sphere cut by the image's left and top edges, and the same view with the sphere whole.
-TEST(Blur, WithinTheFigureTheCoveredBoxChangesNoBit) {
+// G-buffers of a sphere cut by the image's left and top edges, of the same sphere whole, and of
+// the sphere out of view.
+std::vector<GBuffer> SphereGBuffers() {
   const Mesh sphere = MakeSphere(glm::vec3(0.0f), 1.0f, 48, 96);
   Renderer renderer(sphere);
-  const Style style = PresetStyle("campelo");
-  for (const glm::vec3 target : {glm::vec3(0.9f, -0.8f, 0.0f), glm::vec3(0.0f)}) {
+  std::vector<GBuffer> out;
+  for (const glm::vec3 target :
+       {glm::vec3(0.9f, -0.8f, 0.0f), glm::vec3(0.0f), glm::vec3(0.0f, 9.0f, 0.0f)}) {
     View view;
     view.width = 160, view.height = 120;
     view.eye = glm::vec3(0.0f, 0.0f, 6.0f), view.target = target;
-    GBuffer g = renderer.Render(view, style).gbuffer;
+    out.push_back(renderer.Render(view, PresetStyle("campelo")).gbuffer);
+  }
+  return out;
+}
+
+GBuffer WithoutBox(const GBuffer& g) {
+  GBuffer unknown = g;
+  unknown.covered_box.reset();
+  return unknown;
+}
+
+// The stages that skip what lies off the figure's box give, bit for bit, what they give over
+// the whole image.
+TEST(CoveredBox, TheStagesThatUseItChangeNoBit) {
+  const Style style = PresetStyle("campelo");
+  const std::vector<GBuffer> gbuffers = SphereGBuffers();
+  for (size_t n = 0; n < gbuffers.size(); ++n) {
+    const GBuffer& g = gbuffers[n];
     ASSERT_TRUE(g.covered_box.has_value());
+    ASSERT_EQ(g.covered_box->Empty(), n == 2);
+    const GBuffer unknown = WithoutBox(g);
+    Camera camera = FrameModel(Bounds3{glm::vec3(-1.0f), glm::vec3(1.0f)}, 0, 0, g.width, g.height);
+    for (const int step : {1, 2, 3}) {
+      const Image with_box = NormalDepthLines(g, camera, 3.5f, style.lines, step);
+      ASSERT_EQ(with_box.pixels, NormalDepthLines(unknown, camera, 3.5f, style.lines, step).pixels)
+          << "sphere " << n << ", step " << step;
+    }
+    Image light, texture, a, b;
+    LightImage(g, glm::vec3(0.3f, 0.5f, 1.0f), &light);
+    MakeWashTexture(style, 1.0f, g.width, g.height, SheetWindow{0, 0, g.width, g.height}, &texture);
+    Image density = light, density_whole = light, paper, paper_whole;
+    for (float& v : density.pixels) v = std::clamp(1.0f - v, 0.0f, 1.0f);
+    density_whole = density;
+    WorkWash(g, style, 1.0f, texture, &density, &a, &b, &paper);
+    WorkWash(unknown, style, 1.0f, texture, &density_whole, &a, &b, &paper_whole);
+    ASSERT_EQ(density.pixels, density_whole.pixels) << "sphere " << n;
+    ASSERT_EQ(paper.pixels, paper_whole.pixels) << "sphere " << n;
+  }
+}
+
+TEST(Blur, WithinTheFigureTheCoveredBoxChangesNoBit) {
+  for (const GBuffer& g : SphereGBuffers()) {
+    if (g.covered_box->Empty()) continue;
     // The box is the covered pixels' own.
     PixelRect tight{g.width, g.height, 0, 0};
     for (int y = 0; y < g.height; ++y)
@@ -112,10 +156,8 @@ TEST(Blur, WithinTheFigureTheCoveredBoxChangesNoBit) {
     LightImage(g, glm::vec3(0.3f, 0.5f, 1.0f), &light);
     for (const float sigma : {0.7f, 1.5f, 4.0f}) {
       BlurWithinFigure(g, light, sigma, &with_box, &scratch);
-      GBuffer unknown = g;
-      unknown.covered_box.reset();
       scratch = Image();
-      BlurWithinFigure(unknown, light, sigma, &without_box, &scratch);
+      BlurWithinFigure(WithoutBox(g), light, sigma, &without_box, &scratch);
       ASSERT_EQ(with_box.pixels, without_box.pixels) << "sigma " << sigma;
     }
   }
