@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/float_to_int.h"
+
 namespace campelo {
 
 // A 32-bit integer mix of three words (the finaliser of MurmurHash3 over a weighted sum).
@@ -31,7 +33,7 @@ inline float LatticeHash(int x, int y, uint32_t seed) {
 
 // Smooth value noise in [-1, 1]: lattice hashes blended by smoothstep, feature size 1.
 inline float ValueNoise(float x, float y, uint32_t seed) {
-  const int ix = int(std::floor(x)), iy = int(std::floor(y));
+  const int ix = FloorToInt(x), iy = FloorToInt(y);
   const float fx = x - float(ix), fy = y - float(iy);
   const float sx = fx * fx * (3 - 2 * fx), sy = fy * fy * (3 - 2 * fy);
   const float h00 = LatticeHash(ix, iy, seed), h10 = LatticeHash(ix + 1, iy, seed);

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/color.h"
+#include "core/float_to_int.h"
 #include "core/noise.h"
 
 namespace campelo {
@@ -150,7 +151,7 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
                     psi_y = glm::dot(dpdy, layer.along) * inv_period;
         const float psi_g2 = psi_x * psi_x + psi_y * psi_y;
         float line_ink = 0.0f;
-        const int first = int(std::floor(phi));
+        const int first = FloorToInt(phi);
         for (int line = first; line <= first + 1; ++line) {
           if (std::abs(phi - float(line)) > reach * gradient) continue;  // out of its reach
           const uint32_t li = uint32_t(line) + layer.salt;
@@ -159,7 +160,7 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
           const uint32_t patch = uint32_t(FloorDiv(line, kPatchLines)) + layer.salt;
           const float along = psi + HashUnit(patch, kOffset, seed) +
                               0.12f * (HashUnit(li, kOffset + 1, seed) - 0.5f);
-          const int stroke = int(std::floor(along));
+          const int stroke = FloorToInt(along);
           const uint32_t si = uint32_t(stroke);
           if (HashUnit(li, si + kKeep, seed) >= layer.keep) continue;
           const float gap =
@@ -184,8 +185,8 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
             float under = wash.pixels[i];
             if (psi_g2 > 1e-12f) {
               const float to_middle = (0.5f - t) * (1.0f - gap);  // in psi
-              const int mx = int(std::lround(float(x) + to_middle * psi_x / psi_g2));
-              const int my = int(std::lround(float(y) + to_middle * psi_y / psi_g2));
+              const int mx = RoundToInt(float(x) + to_middle * psi_x / psi_g2);
+              const int my = RoundToInt(float(y) + to_middle * psi_y / psi_g2);
               if (mx >= 0 && my >= 0 && mx < w && my < h && g.prim[g.Index(mx, my)] != kNoFace)
                 under = wash.pixels[g.Index(mx, my)];
             }

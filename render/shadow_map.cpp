@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/float_to_int.h"
+
 namespace campelo {
 
 void BuildShadowMap(const RayScene& scene, const Bounds3& bounds, const glm::vec3& to_light,
@@ -54,11 +56,11 @@ void FilteredShadow(const GBuffer& g, const ShadowMap& map, const ShadowStyle& s
       const float tan_theta = std::min(std::sqrt(1.0f - cos_theta * cos_theta) / cos_theta, 10.0f);
       const float bias =
           map.texel_world * (style.bias_texels + style.slope_bias * tan_theta * (1.0f + r));
-      const int cx = int(std::floor(p.x)), cy = int(std::floor(p.y));
+      const int cx = FloorToInt(p.x), cy = FloorToInt(p.y);
       // The receiver's depth in the map's steps: a texel q occludes it when q < receiver, that
       // is q < ceil(receiver), so the taps compare integers (an empty texel's 65535 never does).
       const float receiver = (p.z - bias - map.depth_near) / map.depth_step;
-      const int below = int(std::ceil(std::clamp(receiver, 0.0f, 65535.0f)));
+      const int below = CeilToInt(std::clamp(receiver, 0.0f, 65535.0f));
       int failed = 0;
       if (cx >= r && cy >= r && cx + r < map_w && cy + r < map_h) {
         // Inside the map (nearly every pixel): the taps without bounds checks.

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "core/error.h"
+#include "core/float_to_int.h"
 #include "core/image.h"
 #include "render/composite.h"
 #include "render/heightening.h"
@@ -160,6 +161,39 @@ TEST(Blur, WithinTheFigureTheCoveredBoxChangesNoBit) {
       BlurWithinFigure(WithoutBox(g), light, sigma, &without_box, &scratch);
       ASSERT_EQ(with_box.pixels, without_box.pixels) << "sigma " << sigma;
     }
+  }
+}
+
+TEST(FloatToInt, TheLibmRoundingsInline) {
+  std::vector<float> values = {0.0f,
+                               -0.0f,
+                               0.5f,
+                               -0.5f,
+                               1.5f,
+                               -1.5f,
+                               2.5f,
+                               -2.5f,
+                               0.49999997f,
+                               -0.49999997f,
+                               1.0f,
+                               -1.0f,
+                               8388607.5f,
+                               -8388607.5f,
+                               2.1e9f,
+                               -2.1e9f,
+                               std::nextafter(1.0f, 0.0f),
+                               std::nextafter(-1.0f, 0.0f)};
+  std::mt19937 random(17);
+  std::uniform_real_distribution<float> wide(-3e6f, 3e6f), narrow(-4.0f, 4.0f);
+  for (int k = 0; k < 200000; ++k) values.push_back(k % 2 ? wide(random) : narrow(random));
+  for (int k = -64; k <= 64; ++k) {  // the halves and their neighbours
+    const float half = 0.5f * float(k);
+    values.insert(values.end(), {half, std::nextafter(half, 1e9f), std::nextafter(half, -1e9f)});
+  }
+  for (const float v : values) {
+    ASSERT_EQ(FloorToInt(v), int(std::floor(v))) << v;
+    ASSERT_EQ(CeilToInt(v), int(std::ceil(v))) << v;
+    ASSERT_EQ(RoundToInt(v), int(std::lround(v))) << v;
   }
 }
 
