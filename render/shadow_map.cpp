@@ -45,8 +45,9 @@ void FilteredShadow(const GBuffer& g, const ShadowMap& map, const ShadowStyle& s
   const int map_w = map.light_view.width, map_h = map.light_view.height;
   const int r = style.pcf_radius;
   const float taps = float((2 * r + 1) * (2 * r + 1));
-  tbb::parallel_for(0, g.height, [&](int y) {
-    for (int x = 0; x < g.width; ++x) {
+  const PixelRect box = g.CoveredBox();  // the receivers; the rest stays unshadowed
+  tbb::parallel_for(box.y0, box.y1, [&](int y) {
+    for (int x = box.x0; x < box.x1; ++x) {
       const size_t i = g.Index(x, y);
       if (g.prim[i] == kNoFace) continue;
       const glm::vec3 p = view.Project(g.Position(x, y));

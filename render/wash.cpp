@@ -13,8 +13,13 @@ namespace campelo {
 SoftShadowField MakeSoftShadow(const GBuffer& g, const SheetWindow& window, float sigma_px,
                                const Image& shadow, Image* a, Image* b) {
   SoftShadowField field;
-  const bool any =
-      std::any_of(shadow.pixels.begin(), shadow.pixels.end(), [](float v) { return v > 0.0f; });
+  // Only covered pixels can be shadowed: the figure's box is searched.
+  const PixelRect box = g.CoveredBox();
+  bool any = false;
+  for (int y = box.y0; y < box.y1 && !any; ++y) {
+    const float* row = &shadow.pixels[g.Index(box.x0, y)];
+    any = std::any_of(row, row + (box.x1 - box.x0), [](float v) { return v > 0.0f; });
+  }
   if (sigma_px < 0.3f || !any) {
     field.sharp = &shadow;
     return field;

@@ -53,8 +53,9 @@ struct SoftShadowField {
 // Softens the cast-shadow edges: a Gaussian blur of sigma_px restricted to the figure
 // (normalised by the blurred coverage, so the background does not lighten the rim). From
 // sigma_px 2.5 the blur is taken at 1/f of the resolution, on blocks of the sheet's f × f grid
-// (window: the image's place on the sheet, so tiles agree). shadow: H×W in [0, 1], which the
-// field may read (it must outlive it); the blur lives in scratch_a (scratch_b: reused).
+// (window: the image's place on the sheet, so tiles agree). shadow: H×W in [0, 1], zero off the
+// figure (as FilteredShadow makes it), which the field may read (it must outlive it); the blur
+// lives in scratch_a (scratch_b: reused).
 SoftShadowField MakeSoftShadow(const GBuffer& gbuffer, const SheetWindow& window, float sigma_px,
                                const Image& shadow, Image* scratch_a, Image* scratch_b);
 // The same, written out: out H×W, zero on the background.

@@ -16,7 +16,9 @@
 #include "render/image_lines.h"
 #include "render/mesh_io.h"
 #include "render/procedural.h"
+#include "render/ray_scene.h"
 #include "render/renderer.h"
+#include "render/shadow_map.h"
 #include "render/stroke_raster.h"
 #include "render/style.h"
 #include "render/svg_writer.h"
@@ -117,6 +119,11 @@ GBuffer WithoutBox(const GBuffer& g) {
 TEST(CoveredBox, TheStagesThatUseItChangeNoBit) {
   const Style style = PresetStyle("campelo");
   const std::vector<GBuffer> gbuffers = SphereGBuffers();
+  const Mesh sphere = MakeSphere(glm::vec3(0.0f), 1.0f, 48, 96);
+  const RayScene scene(sphere);
+  ShadowMap map;
+  BuildShadowMap(scene, sphere.Bounds(), glm::vec3(-0.4f, 0.6f, 0.7f), 160, 120, style.shadows,
+                 &map);
   for (size_t n = 0; n < gbuffers.size(); ++n) {
     const GBuffer& g = gbuffers[n];
     ASSERT_TRUE(g.covered_box.has_value());
@@ -128,6 +135,12 @@ TEST(CoveredBox, TheStagesThatUseItChangeNoBit) {
       ASSERT_EQ(with_box.pixels, NormalDepthLines(unknown, camera, 3.5f, style.lines, step).pixels)
           << "sphere " << n << ", step " << step;
     }
+    std::vector<float> shadow, shadow_whole;
+    FilteredShadow(g, map, style.shadows, &shadow);
+    FilteredShadow(unknown, map, style.shadows, &shadow_whole);
+    ASSERT_EQ(shadow, shadow_whole) << "sphere " << n;
+    ASSERT_EQ(n != 2,
+              std::count_if(shadow.begin(), shadow.end(), [](float v) { return v > 0; }) > 0);
     Image light, texture, a, b;
     LightImage(g, glm::vec3(0.3f, 0.5f, 1.0f), &light);
     MakeWashTexture(style, 1.0f, g.width, g.height, SheetWindow{0, 0, g.width, g.height}, &texture);
