@@ -50,23 +50,21 @@ struct Image {
   // Channel c at (x, y) in pixel-index coordinates (pixel i's value at x = i), interpolated
   // bilinearly and clamped to the edge pixels.
   float Bilinear(float x, float y, int c = 0) const {
-    x = std::clamp(x, 0.0f, float(width - 1)), y = std::clamp(y, 0.0f, float(height - 1));
-    const int x0 = int(x), y0 = int(y), x1 = std::min(x0 + 1, width - 1),
-              y1 = std::min(y0 + 1, height - 1);
-    const float tx = x - x0, ty = y - y0;
-    return (1 - ty) * ((1 - tx) * At(x0, y0, c) + tx * At(x1, y0, c)) +
-           ty * ((1 - tx) * At(x0, y1, c) + tx * At(x1, y1, c));
+    float value;
+    BilinearChannels(x, y, c, 1, &value);
+    return value;
   }
-  // Bilinear(x, y, c) for channels 0 .. count - 1 into out[c], the weights found once.
-  void BilinearChannels(float x, float y, int count, float* out) const {
+  // Bilinear(x, y, c) for channels first .. first + count - 1 into out[c - first], the weights
+  // found once.
+  void BilinearChannels(float x, float y, int first, int count, float* out) const {
     x = std::clamp(x, 0.0f, float(width - 1)), y = std::clamp(y, 0.0f, float(height - 1));
     const int x0 = int(x), y0 = int(y), x1 = std::min(x0 + 1, width - 1),
               y1 = std::min(y0 + 1, height - 1);
     const float tx = x - x0, ty = y - y0;
-    const float* p00 = &pixels[(size_t(y0) * width + x0) * channels];
-    const float* p10 = &pixels[(size_t(y0) * width + x1) * channels];
-    const float* p01 = &pixels[(size_t(y1) * width + x0) * channels];
-    const float* p11 = &pixels[(size_t(y1) * width + x1) * channels];
+    const float* p00 = &pixels[(size_t(y0) * width + x0) * channels + first];
+    const float* p10 = &pixels[(size_t(y0) * width + x1) * channels + first];
+    const float* p01 = &pixels[(size_t(y1) * width + x0) * channels + first];
+    const float* p11 = &pixels[(size_t(y1) * width + x1) * channels + first];
     for (int c = 0; c < count; ++c)
       out[c] =
           (1 - ty) * ((1 - tx) * p00[c] + tx * p10[c]) + ty * ((1 - tx) * p01[c] + tx * p11[c]);

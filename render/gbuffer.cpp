@@ -116,24 +116,11 @@ PixelRect FindCoveredBox(const GBuffer& g) {
 void BlurWithinFigure(const GBuffer& g, const Image& values, float sigma_px, Image* out,
                       Image* scratch) {
   // (value × coverage, coverage) is laid in the scratch and blurred into out, so the blur needs
-  // no copy of its input; values that live in the scratch itself are laid in out and blurred in
-  // place instead.
+  // no copy of its input; values that live in the scratch itself are laid in out, blurred into
+  // the scratch, and the two images swapped.
   Image* weighted = &values == scratch ? out : scratch;
+  Image* blurred = weighted == out ? scratch : out;
   const int w = g.width, h = g.height;
-  if (sigma_px <= 0.0f || &values == scratch) {
-    weighted->Resize(w, h, 2);
-    const size_t n = values.pixels.size();
-    tbb::parallel_for(size_t(0), n, [&](size_t i) {
-      const float covered = g.prim[i] != kNoFace ? 1.0f : 0.0f;
-      weighted->pixels[2 * i] = values.pixels[i] * covered;
-      weighted->pixels[2 * i + 1] = covered;
-    });
-    GaussianBlur(*weighted, sigma_px, scratch, out);
-    tbb::parallel_for(size_t(0), n, [&](size_t i) {
-      out->pixels[2 * i] /= std::max(out->pixels[2 * i + 1], 1e-3f);
-    });
-    return;
-  }
   // Both channels are zero beyond the blur's reach of the figure (the background's values are
   // finite, and its coverage 0): the pairs are laid where the blur reads, the blur is taken
   // where it can be non-zero, and the rest of out is zero, as the whole-image blur gives.
@@ -150,7 +137,8 @@ void BlurWithinFigure(const GBuffer& g, const Image& values, float sigma_px, Ima
       weighted->pixels[2 * i + 1] = covered;
     }
   });
-  GaussianBlurWindow(*weighted, sigma_px, reach, out);
+  GaussianBlurWindow(*weighted, sigma_px, reach, blurred);
+  if (blurred != out) std::swap(*out, *scratch);  // the values were the scratch: now spent
   tbb::parallel_for(0, h, [&](int y) {
     float* row = &out->pixels[2 * g.Index(0, y)];
     if (y < reach.y0 || y >= reach.y1) {

@@ -113,7 +113,7 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
       MakeWashTexture(style, scale, w, h, window, &wash_texture_);
       wash_texture_key_ = key;
     }
-    WorkWash(g, style, scale, wash_texture_, &passes.wash, &blurred_, &scratch_, &passes.shading);
+    WorkWash(g, style, scale, wash_texture_, &passes.wash, &blurred_, &passes.shading);
     t.shading_ms = clock.LapMs();
     const float reference_depth = camera.Frame().Project(bounds_.Center()).z;
     LayHeightening(mesh_, g, camera, passes.heightening_share, light_, style, scale,

@@ -160,7 +160,7 @@ float CavityField::At(const GBuffer& g, int x, int y) const {
   const size_t i = g.Index(x, y);
   // The blurred means here: bilinear between the block centres.
   float blurred[3];
-  means_.AtChannels(x, y, 3, blurred);
+  means_.AtChannels(x, y, 0, 3, blurred);
   const float cover = std::max(blurred[1], 1e-3f);
   const float behind = g.depth[i] - blurred[0] / cover;
   // Near the figure's edge the neighbourhood is one-sided, all of it inward, so a convex
@@ -199,7 +199,7 @@ glm::vec3 WashedPaper(float density, const glm::vec3& paper, const glm::vec3& ab
 }  // namespace
 
 void WorkWash(const GBuffer& g, const Style& style, float scale, const Image& texture,
-              Image* density, Image* a, Image* b, Image* over_paper) {
+              Image* density, Image* a, Image* over_paper) {
   const WashStyle& w = style.wash;
   // The inner edge of each pass: where the density exceeds its neighbourhood's.
   const bool edges = w.edge_darkening > 0;

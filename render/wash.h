@@ -23,13 +23,14 @@ struct BlockField {
   int f = 1, sx = 0, sy = 0;      // the blocks' side; the image's offset within its first block
   // Channel c at pixel (x, y) of the image.
   float At(int x, int y, int c) const {
-    const float u = (x + sx + 0.5f) / f - 0.5f, v = (y + sy + 0.5f) / f - 0.5f;
-    return blocks->Bilinear(u, v, c);
+    float value;
+    AtChannels(x, y, c, 1, &value);
+    return value;
   }
-  // Channels 0 .. count - 1 at pixel (x, y) into out: At(x, y, c) for each, bit for bit.
-  void AtChannels(int x, int y, int count, float* out) const {
+  // Channels first .. first + count - 1 at pixel (x, y) into out, the weights found once.
+  void AtChannels(int x, int y, int first, int count, float* out) const {
     const float u = (x + sx + 0.5f) / f - 0.5f, v = (y + sy + 0.5f) / f - 0.5f;
-    blocks->BilinearChannels(u, v, count, out);
+    blocks->BilinearChannels(u, v, first, count, out);
   }
 };
 
@@ -45,7 +46,7 @@ struct SoftShadowField {
     if (sharp) return sharp->pixels[i];
     if (blurred) return std::clamp(blurred->pixels[2 * i], 0.0f, 1.0f);
     float means[2];
-    blocks.AtChannels(x, y, 2, means);
+    blocks.AtChannels(x, y, 0, 2, means);
     return std::clamp(means[0] / std::max(means[1], 1e-3f), 0.0f, 1.0f);
   }
 };
@@ -114,7 +115,7 @@ class CavityField {
 // density: H×W from ToneImage, in place: edge darkening, then the pigment texture.
 // over_paper: when given, WashOverPaper of the worked density, made in the same pass.
 void WorkWash(const GBuffer& gbuffer, const Style& style, float scale, const Image& texture,
-              Image* density, Image* scratch_a, Image* scratch_b, Image* over_paper = nullptr);
+              Image* density, Image* scratch, Image* over_paper = nullptr);
 
 // out: H×W×3, paper.color × (1 − density × (1 − wash.color)) on the figure, paper.background
 // elsewhere.

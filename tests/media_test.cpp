@@ -147,8 +147,8 @@ TEST(CoveredBox, TheStagesThatUseItChangeNoBit) {
     Image density = light, density_whole = light, paper, paper_whole;
     for (float& v : density.pixels) v = std::clamp(1.0f - v, 0.0f, 1.0f);
     density_whole = density;
-    WorkWash(g, style, 1.0f, texture, &density, &a, &b, &paper);
-    WorkWash(unknown, style, 1.0f, texture, &density_whole, &a, &b, &paper_whole);
+    WorkWash(g, style, 1.0f, texture, &density, &a, &paper);
+    WorkWash(unknown, style, 1.0f, texture, &density_whole, &a, &paper_whole);
     ASSERT_EQ(density.pixels, density_whole.pixels) << "sphere " << n;
     ASSERT_EQ(paper.pixels, paper_whole.pixels) << "sphere " << n;
   }
@@ -168,11 +168,15 @@ TEST(Blur, WithinTheFigureTheCoveredBoxChangesNoBit) {
     ASSERT_FALSE(tight.Empty());
     Image light, with_box, without_box, scratch;
     LightImage(g, glm::vec3(0.3f, 0.5f, 1.0f), &light);
-    for (const float sigma : {0.7f, 1.5f, 4.0f}) {
+    for (const float sigma : {0.0f, 0.5f, 0.7f, 1.5f, 4.0f}) {
       BlurWithinFigure(g, light, sigma, &with_box, &scratch);
       scratch = Image();
       BlurWithinFigure(WithoutBox(g), light, sigma, &without_box, &scratch);
       ASSERT_EQ(with_box.pixels, without_box.pixels) << "sigma " << sigma;
+      // The values may live in the scratch itself.
+      Image in_scratch = light, in_place_out;
+      BlurWithinFigure(g, in_scratch, sigma, &in_place_out, &in_scratch);
+      ASSERT_EQ(in_place_out.pixels, with_box.pixels) << "sigma " << sigma;
     }
   }
 }
@@ -220,7 +224,7 @@ TEST(Bilinear, AllChannelsAtOnceEqualEachChannelAlone) {
   for (int k = 0; k < 500; ++k) {
     const float x = k < 2 ? float(k * 8) : reach(random), y = k < 2 ? float(k * 6) : reach(random);
     float all[3];
-    image.BilinearChannels(x, y, 3, all);
+    image.BilinearChannels(x, y, 0, 3, all);
     for (int c = 0; c < 3; ++c) ASSERT_EQ(all[c], image.Bilinear(x, y, c)) << x << "," << y;
   }
 }
