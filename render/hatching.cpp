@@ -1,12 +1,15 @@
 #include "render/hatching.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/color.h"
 #include "core/float_to_int.h"
+#include "core/hypot.h"
 #include "core/noise.h"
 
 namespace campelo {
@@ -91,14 +94,19 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
     return restrained ? std::min(1.0f, restraint.MaxInk(d) * inv_opacity) : 1.0f;
   };
 
-  tbb::parallel_for(0, h, [&](int y) {
-    for (int x = 0; x < w; ++x) {
+  // One row of the box: `here`, `above` and `below` hold the hit points (less geo.origin) of
+  // rows y, y - 1 and y + 1 from box.x0 on, read only where those pixels are covered.
+  const PixelRect box = g.CoveredBox();
+  auto hatch_row = [&](int y, const glm::vec3* here, const glm::vec3* above,
+                       const glm::vec3* below) {
+    for (int x = box.x0; x < box.x1; ++x) {
       const size_t i = g.Index(x, y);
       if (g.prim[i] == kNoFace) continue;
       const float share =
           Smoothstep(style.threshold, style.threshold + style.softness, wash.pixels[i]);
       if (share <= 0.0f) continue;
-      const glm::vec3 p = g.Position(x, y) - geo.origin;
+      const int bx = x - box.x0;
+      const glm::vec3 p = here[bx];
       const float depth = g.depth[i];
       // A neighbour counts for the screen gradient only on the same surface.
       const float jump = 3.0f * frame.PixelWorldSize(depth);
@@ -109,10 +117,10 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
       };
       const bool l = same(x - 1, y), r = same(x + 1, y), u = same(x, y - 1), d = same(x, y + 1);
       if (!(l || r) || !(u || d)) continue;  // a single pixel of surface: no direction to hatch
-      const glm::vec3 px0 = l ? g.Position(x - 1, y) - geo.origin : p;
-      const glm::vec3 px1 = r ? g.Position(x + 1, y) - geo.origin : p;
-      const glm::vec3 py0 = u ? g.Position(x, y - 1) - geo.origin : p;
-      const glm::vec3 py1 = d ? g.Position(x, y + 1) - geo.origin : p;
+      const glm::vec3 px0 = l ? here[bx - 1] : p;
+      const glm::vec3 px1 = r ? here[bx + 1] : p;
+      const glm::vec3 py0 = u ? above[bx] : p;
+      const glm::vec3 py1 = d ? below[bx] : p;
       const glm::vec3 dpdx = (px1 - px0) / float(int(l) + int(r));
       const glm::vec3 dpdy = (py1 - py0) / float(int(u) + int(d));
 
@@ -124,9 +132,8 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
         const float layer_share = k == 0 ? share : Smoothstep(0.7f, 1.0f, share);
         if (layer_share <= 0.0f) continue;
         const float phi = glm::dot(p, layer.normal) * inv_spacing;
-        const float gradient =
-            std::hypot(glm::dot(dpdx, layer.normal), glm::dot(dpdy, layer.normal)) *
-            inv_spacing;  // lines per pixel across them
+        const float gradient = Hypot(glm::dot(dpdx, layer.normal), glm::dot(dpdy, layer.normal)) *
+                               inv_spacing;  // lines per pixel across them
         if (!(gradient > 1e-6f)) continue;
         // Where the surface turns away the lines crowd together; they fade before they merge.
         const float crowding = Smoothstep(1.5f * full_width, 3.0f * full_width, 1.0f / gradient);
@@ -201,6 +208,24 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
       }
       // Ink over ink darkens a crossing, but not past what the restraint allows one stroke.
       out->pixels[i] = style.opacity * std::min(ink, most);
+    }
+  };
+  // A pixel reads its own hit point and its four neighbours': each row's points
+  // are made once, in a ring of three rows, rather than up to five times per pixel.
+  const size_t box_w = size_t(box.x1 - box.x0);
+  const tbb::blocked_range<int> box_rows(box.y0, box.y1);
+  tbb::parallel_for(box_rows, [&](const tbb::blocked_range<int>& rows) {
+    std::vector<glm::vec3> ring(3 * box_w);
+    auto row_points = [&](int y) { return &ring[size_t((y + 3) % 3) * box_w]; };
+    auto make_points = [&](int y) {
+      glm::vec3* points = row_points(y);
+      for (int x = box.x0; x < box.x1; ++x) points[x - box.x0] = g.Position(x, y) - geo.origin;
+    };
+    if (rows.begin() > box.y0) make_points(rows.begin() - 1);
+    make_points(rows.begin());
+    for (int y = rows.begin(); y < rows.end(); ++y) {
+      if (y + 1 < box.y1) make_points(y + 1);
+      hatch_row(y, row_points(y), row_points(y - 1), row_points(y + 1));
     }
   });
 }
