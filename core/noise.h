@@ -43,7 +43,11 @@ inline float ValueNoise(float x, float y, uint32_t seed) {
 }
 
 inline float Smoothstep(float a, float b, float x) {
-  const float t = std::fmin(std::fmax((x - a) / (b - a), 0.0f), 1.0f);
+  // std::fmin(std::fmax(q, 0), 1), written as the comparisons x86-64's fmaxf and fminf make
+  // (maxss / minss: NaN and -0 give +0), so that it inlines: the calls were 1% of a frame.
+  const float q = (x - a) / (b - a);
+  const float low = q > 0.0f ? q : 0.0f;
+  const float t = low < 1.0f ? low : 1.0f;
   return t * t * (3 - 2 * t);
 }
 

@@ -7,7 +7,42 @@
 
 #include "core/float_to_int.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace campelo {
+namespace {
+
+// The PCF window's taps (side × side texels from `row`, rows `stride` apart) whose depth is
+// below `below`, eight texels of a row at a time: the 25 taps were a third of the stage. Reads
+// 8 texels of each row, so the caller keeps 8 within the map.
+int TapsBelowEightWide(const uint16_t* row, int stride, int side, int below) {
+#if defined(__SSE2__)
+  // SSE2 compares 16-bit lanes as signed: both sides moved by 0x8000 compare as unsigned.
+  const __m128i flip = _mm_set1_epi16(short(0x8000));
+  const __m128i limit = _mm_set1_epi16(short(below ^ 0x8000));
+  __m128i count = _mm_setzero_si128();  // per lane, the rows whose texel fails (as −1 each)
+  for (int dy = 0; dy < side; ++dy, row += stride) {
+    const __m128i q = _mm_xor_si128(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row)), flip);
+    count = _mm_sub_epi16(count, _mm_cmplt_epi16(q, limit));
+  }
+  // The window's lanes only, summed in pairs into four 32-bit lanes, then across.
+  const __m128i lane = _mm_set_epi16(7, 6, 5, 4, 3, 2, 1, 0);
+  const __m128i inside = _mm_cmplt_epi16(lane, _mm_set1_epi16(short(side)));
+  const __m128i sums = _mm_madd_epi16(_mm_and_si128(count, inside), _mm_set1_epi16(1));
+  const __m128i halves = _mm_add_epi32(sums, _mm_shuffle_epi32(sums, _MM_SHUFFLE(1, 0, 3, 2)));
+  return _mm_cvtsi128_si32(
+      _mm_add_epi32(halves, _mm_shuffle_epi32(halves, _MM_SHUFFLE(2, 3, 0, 1))));
+#else
+  int failed = 0;
+  for (int dy = 0; dy < side; ++dy, row += stride)
+    for (int dx = 0; dx < side; ++dx) failed += int(row[dx]) < below;
+  return failed;
+#endif
+}
+
+}  // namespace
 
 void BuildShadowMap(const RayScene& scene, const Bounds3& bounds, const glm::vec3& to_light,
                     int viewport_width, int viewport_height, const ShadowStyle& style,
@@ -46,6 +81,7 @@ void FilteredShadow(const GBuffer& g, const ShadowMap& map, const ShadowStyle& s
   const int r = style.pcf_radius;
   const float taps = float((2 * r + 1) * (2 * r + 1));
   const PixelRect box = g.CoveredBox();  // the receivers; the rest stays unshadowed
+  const bool eight_wide = 2 * r + 1 <= 8;
   tbb::parallel_for(box.y0, box.y1, [&](int y) {
     for (int x = box.x0; x < box.x1; ++x) {
       const size_t i = g.Index(x, y);
@@ -62,9 +98,14 @@ void FilteredShadow(const GBuffer& g, const ShadowMap& map, const ShadowStyle& s
       // is q < ceil(receiver), so the taps compare integers (an empty texel's 65535 never does).
       const float receiver = (p.z - bias - map.depth_near) / map.depth_step;
       const int below = CeilToInt(std::clamp(receiver, 0.0f, 65535.0f));
+      if (eight_wide && cx >= r && cy >= r && cx - r + 8 <= map_w && cy + r < map_h) {
+        const uint16_t* row = &map.depth[size_t(cy - r) * map_w + (cx - r)];
+        shadow[i] = float(TapsBelowEightWide(row, map_w, 2 * r + 1, below)) / taps;
+        continue;
+      }
       int failed = 0;
       if (cx >= r && cy >= r && cx + r < map_w && cy + r < map_h) {
-        // Inside the map (nearly every pixel): the taps without bounds checks.
+        // Inside the map, within 8 texels of its right edge: the taps without bounds checks.
         const uint16_t* row = &map.depth[size_t(cy - r) * map_w + (cx - r)];
         for (int dy = 0; dy <= 2 * r; ++dy, row += map_w)
           for (int dx = 0; dx <= 2 * r; ++dx) failed += int(row[dx]) < below;

@@ -5,12 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
 
 #include "core/error.h"
 #include "core/float_to_int.h"
+#include "core/hypot.h"
 #include "core/image.h"
+#include "core/noise.h"
 #include "render/composite.h"
 #include "render/heightening.h"
 #include "render/image_lines.h"
@@ -211,6 +215,42 @@ TEST(FloatToInt, TheLibmRoundingsInline) {
     ASSERT_EQ(FloorToInt(v), int(std::floor(v))) << v;
     ASSERT_EQ(CeilToInt(v), int(std::ceil(v))) << v;
     ASSERT_EQ(RoundToInt(v), int(std::lround(v))) << v;
+  }
+}
+
+// The inline forms give libm's results bit for bit: random bit patterns (every exponent, the
+// subnormals), and the edges — zeros of both signs, infinities, NaN, values at the clamps.
+TEST(InlineMath, HypotAndSmoothstepEqualTheirLibmForms) {
+  std::mt19937 random(23);
+  std::uniform_int_distribution<uint32_t> bits;
+  auto from_bits = [](uint32_t b) {
+    float v;
+    std::memcpy(&v, &b, sizeof v);
+    return v;
+  };
+  auto same = [](float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::nanf("");
+  const std::vector<float> edges = {0.0f, -0.0f, 1.0f, -1.0f, 0.5f, 1e-45f, 3e38f, inf, -inf, nan};
+  for (int k = 0; k < 400000; ++k) {
+    const float a = from_bits(bits(random)), b = from_bits(bits(random));
+    if (!std::isfinite(a) || !std::isfinite(b)) continue;
+    ASSERT_TRUE(same(Hypot(a, b), std::hypot(a, b))) << a << " " << b;
+  }
+  std::uniform_real_distribution<float> unit(-2.0f, 2.0f);
+  auto libm_smoothstep = [](float lo, float hi, float x) {
+    const float t = std::fmin(std::fmax((x - lo) / (hi - lo), 0.0f), 1.0f);
+    return t * t * (3 - 2 * t);
+  };
+  for (const float lo : edges)
+    for (const float hi : edges)
+      for (const float x : edges)
+        ASSERT_TRUE(same(Smoothstep(lo, hi, x), libm_smoothstep(lo, hi, x)))
+            << lo << " " << hi << " " << x;
+  for (int k = 0; k < 400000; ++k) {
+    const float lo = unit(random), hi = unit(random);
+    const float x = k % 2 ? from_bits(bits(random)) : unit(random);
+    ASSERT_TRUE(same(Smoothstep(lo, hi, x), libm_smoothstep(lo, hi, x)))
+        << lo << " " << hi << " " << x;
   }
 }
 

@@ -2,9 +2,14 @@
 // is high; percentage-closer filtering widens the penumbra monotonically with its kernel.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "core/color.h"
 #include "render/procedural.h"
+#include "render/ray_scene.h"
 #include "render/renderer.h"
+#include "render/shadow_map.h"
 
 namespace campelo {
 namespace {
@@ -93,6 +98,56 @@ TEST(Shadows, PcfWidensPenumbraMonotonically) {
   }
   EXPECT_LE(first, 1);  // a hard shadow without filtering
   EXPECT_GE(last, 4);
+}
+
+// Each receiver counts the window's texels nearer the light than itself, once each: checked
+// against a plain count at radii whose window fits one 8-texel load and one that does not, on a
+// small map (every receiver lies within 8 texels of an edge) and a larger one, with texels
+// across the whole 16-bit range (the upper half must compare as unsigned).
+TEST(Shadows, PcfCountsEachTapOnceAtEveryRadius) {
+  const BoxScene scene = MakeBoxScene(96);
+  Renderer renderer(scene.mesh);
+  Style style;
+  style.shadows.bias_texels = 0.0f;
+  style.shadows.slope_bias = 0.0f;  // the receiver's own depth: the count below is the spec
+  const GBuffer& g = renderer.Render(scene.camera, scene.to_light, style).gbuffer;
+  const RayScene rays(scene.mesh);
+  std::mt19937 random(11);
+  std::uniform_int_distribution<int> texel(0, 65535);
+  for (const int viewport : {6, 40}) {
+    ShadowMap map;
+    BuildShadowMap(rays, scene.mesh.Bounds(), scene.to_light, viewport, viewport, style.shadows,
+                   &map);
+    for (uint16_t& q : map.depth) q = uint16_t(texel(random));
+    const CameraFrame view = map.light_view.Frame();
+    const int map_w = map.light_view.width, map_h = map.light_view.height;
+    for (const int r : {0, 1, 2, 3, 4}) {
+      style.shadows.pcf_radius = r;
+      std::vector<float> shadow;
+      FilteredShadow(g, map, style.shadows, &shadow);
+      int compared = 0;
+      for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < g.width; ++x) {
+          if (!g.Covered(x, y)) {
+            ASSERT_EQ(shadow[g.Index(x, y)], 0.0f);
+            continue;
+          }
+          const glm::vec3 p = view.Project(g.Position(x, y));
+          const int cx = int(std::floor(p.x)), cy = int(std::floor(p.y));
+          const float receiver = (p.z - map.depth_near) / map.depth_step;
+          const int below = int(std::ceil(std::clamp(receiver, 0.0f, 65535.0f)));
+          int failed = 0;
+          for (int sy = cy - r; sy <= cy + r; ++sy)
+            for (int sx = cx - r; sx <= cx + r; ++sx)
+              if (sx >= 0 && sy >= 0 && sx < map_w && sy < map_h)
+                failed += map.depth[size_t(sy) * map_w + sx] < below;
+          ASSERT_EQ(shadow[g.Index(x, y)], float(failed) / float((2 * r + 1) * (2 * r + 1)))
+              << "map " << map_w << ", radius " << r << ", pixel " << x << " " << y;
+          ++compared;
+        }
+      EXPECT_GT(compared, g.width * g.height / 2);
+    }
+  }
 }
 
 }  // namespace
