@@ -10,6 +10,18 @@
 
 namespace campelo {
 
+BlockField::BlockField(const Image* blocks, int f, int sx, int sy, int width, int height)
+    : blocks_(blocks), columns_(size_t(std::max(width, 0))), rows_(size_t(std::max(height, 0))) {
+  // Image::BilinearChannels's clamp, taps and weight along one axis of `size` blocks.
+  auto taps = [f](int pixel, int offset, int size) {
+    const float at = std::clamp((pixel + offset + 0.5f) / f - 0.5f, 0.0f, float(size - 1));
+    const int lo = int(at);
+    return Taps{lo, std::min(lo + 1, size - 1), at - lo};
+  };
+  for (int x = 0; x < width; ++x) columns_[size_t(x)] = taps(x, sx, blocks->width);
+  for (int y = 0; y < height; ++y) rows_[size_t(y)] = taps(y, sy, blocks->height);
+}
+
 SoftShadowField MakeSoftShadow(const GBuffer& g, const SheetWindow& window, float sigma_px,
                                const Image& shadow, Image* a, Image* b) {
   SoftShadowField field;
@@ -56,7 +68,7 @@ SoftShadowField MakeSoftShadow(const GBuffer& g, const SheetWindow& window, floa
   const float ff = float(f * f);
   const float rest = sigma_px * sigma_px - (ff - 1.0f) / 12.0f - ff / 6.0f;
   GaussianBlur(*a, std::sqrt(std::max(rest, 0.25f)) / float(f), b, a);
-  field.blocks = BlockField{a, f, sx, sy};
+  field.blocks = BlockField(a, f, sx, sy, W, H);
   return field;
 }
 
@@ -153,7 +165,7 @@ CavityField::CavityField(const GBuffer& g, const Camera& camera, const Style& st
     }
   });
   GaussianBlur(*a, sigma / float(f), b, a);
-  means_ = BlockField{a, f, sx, sy};
+  means_ = BlockField(a, f, sx, sy, W, H);
 }
 
 float CavityField::At(const GBuffer& g, int x, int y) const {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <algorithm>
+#include <vector>
 
 #include "core/image.h"
 #include "render/gbuffer.h"
@@ -18,20 +19,41 @@ namespace campelo {
 
 // A smooth quantity of the figure kept at 1/f of the image's resolution: means over the
 // sheet's f × f blocks, blurred there, and read back bilinearly between the block centres.
-struct BlockField {
-  const Image* blocks = nullptr;  // ceil((W + sx) / f) × ceil((H + sy) / f), the channels' means
-  int f = 1, sx = 0, sy = 0;      // the blocks' side; the image's offset within its first block
+class BlockField {
+ public:
+  BlockField() = default;
+  // blocks: ceil((width + sx) / f) × ceil((height + sy) / f), the channels' means over the
+  // blocks of an image width × height whose offset within its first block is (sx, sy).
+  BlockField(const Image* blocks, int f, int sx, int sy, int width, int height);
   // Channel c at pixel (x, y) of the image.
   float At(int x, int y, int c) const {
     float value;
     AtChannels(x, y, c, 1, &value);
     return value;
   }
-  // Channels first .. first + count - 1 at pixel (x, y) into out, the weights found once.
+  // Channels first .. first + count - 1 at pixel (x, y) into out: bit for bit
+  // blocks.BilinearChannels at ((x + sx + 0.5) / f − 0.5, (y + sy + 0.5) / f − 0.5), with that
+  // read's clamped taps and weights found once per column and once per row, not per pixel.
   void AtChannels(int x, int y, int first, int count, float* out) const {
-    const float u = (x + sx + 0.5f) / f - 0.5f, v = (y + sy + 0.5f) / f - 0.5f;
-    blocks->BilinearChannels(u, v, first, count, out);
+    const Taps &u = columns_[size_t(x)], &v = rows_[size_t(y)];
+    const int w = blocks_->width, channels = blocks_->channels;
+    const float* row0 = &blocks_->pixels[(size_t(v.lo) * w) * channels + first];
+    const float* row1 = &blocks_->pixels[(size_t(v.hi) * w) * channels + first];
+    const float *p00 = row0 + size_t(u.lo) * channels, *p10 = row0 + size_t(u.hi) * channels;
+    const float *p01 = row1 + size_t(u.lo) * channels, *p11 = row1 + size_t(u.hi) * channels;
+    const float tx = u.t, ty = v.t;
+    for (int c = 0; c < count; ++c)
+      out[c] =
+          (1 - ty) * ((1 - tx) * p00[c] + tx * p10[c]) + ty * ((1 - tx) * p01[c] + tx * p11[c]);
   }
+
+ private:
+  struct Taps {
+    int lo, hi;  // the blocks either side along the axis
+    float t;     // the weight of hi
+  };
+  const Image* blocks_ = nullptr;
+  std::vector<Taps> columns_, rows_;  // per image column and row
 };
 
 // The softened cast shadow as it is made, read per pixel by the tone pass (At), so that the

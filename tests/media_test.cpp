@@ -269,6 +269,31 @@ TEST(Bilinear, AllChannelsAtOnceEqualEachChannelAlone) {
   }
 }
 
+// A block field reads what the bilinear read of its blocks gives at the pixel's place on them,
+// bit for bit, for every block side, offset and image size the renderer makes.
+TEST(Bilinear, ABlockFieldIsTheBilinearReadOfItsBlocks) {
+  std::mt19937 random(9);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  for (const int f : {1, 2, 3, 5, 8})
+    for (const int offset : {0, 1, f - 1})
+      for (const auto& [w, h] : {std::pair{1, 1}, {7, 5}, {40, 33}}) {
+        const int sx = offset % f, sy = (offset + 1) % f;
+        Image blocks((w + sx + f - 1) / f, (h + sy + f - 1) / f, 3);
+        for (float& v : blocks.pixels) v = unit(random);
+        const BlockField field(&blocks, f, sx, sy, w, h);
+        for (int y = 0; y < h; ++y)
+          for (int x = 0; x < w; ++x) {
+            float read[3], expected[3];
+            field.AtChannels(x, y, 0, 3, read);
+            blocks.BilinearChannels((x + sx + 0.5f) / f - 0.5f, (y + sy + 0.5f) / f - 0.5f, 0, 3,
+                                    expected);
+            for (int c = 0; c < 3; ++c)
+              ASSERT_EQ(read[c], expected[c]) << "f " << f << " pixel " << x << "," << y;
+            ASSERT_EQ(field.At(x, y, 1), expected[1]);
+          }
+      }
+}
+
 TEST(ToneTable, ThreeMediaByTheLight) {
   Style style;
   style.wash.passes = 1;
