@@ -10,6 +10,18 @@
 
 namespace campelo {
 
+namespace {
+
+// The blocks (of side f, the image offset (sx, sy) within the first) that hold a pixel of `box`:
+// the others hold background only, whose means are zero.
+PixelRect BlocksOver(const PixelRect& box, int f, int sx, int sy) {
+  if (box.Empty()) return {};
+  return {(box.x0 + sx) / f, (box.y0 + sy) / f, (box.x1 - 1 + sx) / f + 1,
+          (box.y1 - 1 + sy) / f + 1};
+}
+
+}  // namespace
+
 BlockField::BlockField(const Image* blocks, int f, int sx, int sy, int width, int height)
     : blocks_(blocks), columns_(size_t(std::max(width, 0))), rows_(size_t(std::max(height, 0))) {
   // Image::BilinearChannels's clamp, taps and weight along one axis of `size` blocks.
@@ -51,8 +63,16 @@ SoftShadowField MakeSoftShadow(const GBuffer& g, const SheetWindow& window, floa
   const int sx = window.x % f, sy = window.y % f;
   const int w_low = (W + sx + f - 1) / f, h_low = (H + sy + f - 1) / f;
   a->Resize(w_low, h_low, 2);
+  const PixelRect figure = BlocksOver(box, f, sx, sy);
   tbb::parallel_for(0, h_low, [&](int by) {
-    for (int bx = 0; bx < w_low; ++bx) {
+    float* row = &a->pixels[2 * size_t(by) * w_low];
+    if (by < figure.y0 || by >= figure.y1) {
+      std::fill_n(row, 2 * size_t(w_low), 0.0f);
+      return;
+    }
+    std::fill_n(row, 2 * size_t(figure.x0), 0.0f);
+    std::fill(row + 2 * size_t(figure.x1), row + 2 * size_t(w_low), 0.0f);
+    for (int bx = figure.x0; bx < figure.x1; ++bx) {
       float value = 0.0f, cover = 0.0f;
       int count = 0;
       for (int y = std::max(0, by * f - sy); y < std::min(H, by * f + f - sy); ++y)
@@ -142,8 +162,16 @@ CavityField::CavityField(const GBuffer& g, const Camera& camera, const Style& st
   const int sx = camera.window_x % f, sy = camera.window_y % f;
   const int w_low = (W + sx + f - 1) / f, h_low = (H + sy + f - 1) / f;
   a->Resize(w_low, h_low, 3);
+  const PixelRect figure = BlocksOver(g.CoveredBox(), f, sx, sy);
   tbb::parallel_for(0, h_low, [&](int by) {
-    for (int bx = 0; bx < w_low; ++bx) {
+    float* row = &a->pixels[3 * size_t(by) * w_low];
+    if (by < figure.y0 || by >= figure.y1) {
+      std::fill_n(row, 3 * size_t(w_low), 0.0f);
+      return;
+    }
+    std::fill_n(row, 3 * size_t(figure.x0), 0.0f);
+    std::fill(row + 3 * size_t(figure.x1), row + 3 * size_t(w_low), 0.0f);
+    for (int bx = figure.x0; bx < figure.x1; ++bx) {
       float sum[3] = {0, 0, 0};
       int count = 0;
       for (int y = std::max(0, by * f - sy); y < std::min(H, by * f + f - sy); ++y)

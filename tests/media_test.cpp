@@ -145,6 +145,31 @@ TEST(CoveredBox, TheStagesThatUseItChangeNoBit) {
     ASSERT_EQ(shadow, shadow_whole) << "sphere " << n;
     ASSERT_EQ(n != 2,
               std::count_if(shadow.begin(), shadow.end(), [](float v) { return v > 0; }) > 0);
+    // The soft shadow's and the recesses' block means, at several block sides and offsets.
+    Image shadow_image(g.width, g.height, 1), soft, soft_whole, low_a, low_b;
+    shadow_image.pixels = shadow;
+    for (const float sigma : {2.5f, 5.0f, 9.0f})
+      for (const int offset : {0, 3}) {
+        const SheetWindow window{offset, offset + 1, g.width + 8, g.height + 8};
+        SoftenShadow(g, window, sigma, shadow_image, &soft, &low_a, &low_b);
+        SoftenShadow(unknown, window, sigma, shadow_image, &soft_whole, &low_a, &low_b);
+        ASSERT_EQ(soft.pixels, soft_whole.pixels) << "sphere " << n << ", sigma " << sigma;
+      }
+    for (const float scale : {1.0f, 2.5f})
+      for (const int offset : {0, 5}) {
+        Camera windowed = camera;
+        windowed.window_x = offset, windowed.window_y = offset / 2;
+        Image wash(g.width, g.height, 1), wash_whole;
+        for (size_t i = 0; i < wash.pixels.size(); ++i) wash.pixels[i] = 0.1f * float(i % 7);
+        wash_whole = wash;
+        const Image before = wash;
+        LayCavityWash(g, windowed, style, scale, &wash, &low_a, &low_b);
+        LayCavityWash(unknown, windowed, style, scale, &wash_whole, &low_a, &low_b);
+        ASSERT_EQ(wash.pixels, wash_whole.pixels) << "sphere " << n << ", scale " << scale;
+        if (scale == 1.0f && offset == 0) {
+          ASSERT_EQ(n != 2, wash.pixels != before.pixels) << "sphere " << n;
+        }
+      }
     Image light, texture, a, b;
     LightImage(g, glm::vec3(0.3f, 0.5f, 1.0f), &light);
     MakeWashTexture(style, 1.0f, g.width, g.height, SheetWindow{0, 0, g.width, g.height}, &texture);
