@@ -24,8 +24,9 @@ void NormalDepthLines(const GBuffer& g, const Camera& camera, float model_size,
   const float diagonal = 1.41421356f * float(step);
   const CameraFrame frame = camera.Frame();
   // tan θ of a pixel's surface to its view ray, from the shading normal.
-  auto tan_view = [&](size_t i) {
-    const glm::vec3 view = frame.ortho ? frame.forward : glm::normalize(g.Position(i) - frame.eye);
+  auto tan_view = [&](int x, int y, size_t i) {
+    const glm::vec3 view =
+        frame.ortho ? frame.forward : glm::normalize(g.Position(x, y) - frame.eye);
     const float c = std::clamp(std::abs(glm::dot(g.normal[i], view)), 1e-3f, 1.0f);
     return std::sqrt(1.0f - c * c) / c;
   };
@@ -52,7 +53,7 @@ void NormalDepthLines(const GBuffer& g, const Camera& camera, float model_size,
         for (int y = std::max(y0, box.y0); y < std::min(y0 + band_rows, box.y1); ++y)
           for (int x = box.x0; x < box.x1; ++x) {
             const size_t i = g.Index(x, y);
-            if (g.prim[i] != kNoFace) tan_of[i - base] = tan_view(i);
+            if (g.prim[i] != kNoFace) tan_of[i - base] = tan_view(x, y, i);
           }
         // Difference between two pixels (indices): a covered/background pair is a
         // full-strength depth jump.
