@@ -102,10 +102,14 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
       return;
     }
     // The softened shadow and the recesses' neighbourhoods are read per pixel as the tone is
-    // laid: one pass over the figure for the three.
-    const SoftShadowField soft_shadow = MakeSoftShadow(
-        g, window, style.wash.shadow_soften_px * scale, passes.shadow, &blurred_, &scratch_);
-    const CavityField cavity(g, camera, style, scale, &cavity_means_, &scratch_);
+    // laid: one pass over the figure for the three. Their low-resolution blocks and blurs live
+    // in the hatching and heightening passes, which are filled afresh after the tone: the
+    // full-resolution scratches then keep one size from frame to frame (a vector grown back
+    // within its capacity is zero-filled: 13 MB a frame at 1024²).
+    const SoftShadowField soft_shadow =
+        MakeSoftShadow(g, window, style.wash.shadow_soften_px * scale, passes.shadow,
+                       &passes.hatching, &passes.heightening);
+    const CavityField cavity(g, camera, style, scale, &cavity_means_, &passes.heightening);
     ToneImage(g, light_, soft_shadow, ToneTable(style), &cavity, &passes.wash,
               &passes.heightening_share);
     const WashTextureKey key(style, scale, w, h, window);
