@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 namespace campelo {
@@ -49,7 +50,9 @@ void NormalDepthLines(const GBuffer& g, const Camera& camera, float model_size,
       tbb::blocked_range<int>(0, g.height, 16), [&](const tbb::blocked_range<int>& rows) {
         const int y0 = rows.begin(), band_rows = std::min(g.height, rows.end() + step) - y0;
         const size_t base = g.Index(0, y0), band_size = size_t(band_rows) * g.width;
-        std::vector<float> tan_of(band_size, 0.0f);
+        // Read only at covered pixels, which all lie in the box and are all written: the rest
+        // is left unset rather than zero-filled.
+        const std::unique_ptr<float[]> tan_of(new float[band_size]);
         for (int y = std::max(y0, box.y0); y < std::min(y0 + band_rows, box.y1); ++y)
           for (int x = box.x0; x < box.x1; ++x) {
             const size_t i = g.Index(x, y);
