@@ -9,23 +9,40 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <string>
+#include <system_error>
 
 #include "core/error.h"
 #include "core/limits.h"
 
 namespace campelo::fuzz {
 
-// The bytes as a file with this extension, in a folder private to the process.
-inline std::string WriteInput(const uint8_t* data, size_t size, const std::string& extension) {
-  static const std::string dir = [] {
+// A folder private to the process, removed with everything in it when the process ends
+// (libFuzzer ends a run with exit(), which runs static destructors; a crash leaves the input).
+class InputFolder {
+ public:
+  InputFolder() {
     char pattern[] = "/tmp/campelo_fuzz_XXXXXX";
     const char* made = mkdtemp(pattern);
     if (!made) std::abort();
-    return std::string(made);
-  }();
-  const std::string path = dir + "/input" + extension;
+    path_ = made;
+  }
+  ~InputFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// The bytes as a file with this extension, in the process's folder.
+inline std::string WriteInput(const uint8_t* data, size_t size, const std::string& extension) {
+  static const InputFolder folder;
+  const std::string path = folder.path() + "/input" + extension;
   std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(data), long(size));
   return path;
 }
