@@ -6,25 +6,37 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/hatching.h"
+
 namespace campelo {
 
 void CompositeLines(const Image& geometry, const Image& normal_depth, const LineStyle& style,
-                    Image* blurred, Image* scratch, Image* out) {
+                    Image* blurred, Image* scratch, Image* out, const Image* hatching) {
   GaussianBlur(geometry, style.geometry_blur_px, scratch, blurred);
   out->Resize(normal_depth.width, normal_depth.height, 1);
   const float* g = blurred->pixels.data();
   const float* nd = normal_depth.pixels.data();
   float* lines = out->pixels.data();
   const float range = 1.0f - style.brightness_dark;
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, out->pixels.size(), 16384),
-                    [&](const tbb::blocked_range<size_t>& r) {
-                      for (size_t i = r.begin(); i < r.end(); ++i) {
-                        const float strength = std::clamp(
-                            style.geometry_weight * g[i] + style.normal_depth_weight * nd[i], 0.0f,
-                            1.0f);
-                        lines[i] = 1.0f - range * strength;
-                      }
-                    });
+  auto compose = [&](auto under_hatching) {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, out->pixels.size(), 16384),
+                      [&](const tbb::blocked_range<size_t>& r) {
+                        for (size_t i = r.begin(); i < r.end(); ++i) {
+                          const float strength = std::clamp(
+                              style.geometry_weight * g[i] + style.normal_depth_weight * nd[i],
+                              0.0f, 1.0f);
+                          lines[i] = under_hatching(1.0f - range * strength, i);
+                        }
+                      });
+  };
+  if (hatching) {
+    const float* hatch = hatching->pixels.data();
+    compose([&](float line, size_t i) {
+      return LineUnderHatching(line, hatch[i], style.brightness_dark);
+    });
+  } else {
+    compose([](float line, size_t) { return line; });
+  }
 }
 
 void LayWhite(const Image& coverage, const glm::vec3& color, Image* shaded) {

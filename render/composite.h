@@ -10,8 +10,10 @@ namespace campelo {
 
 // geometry_coverage, normal_depth_strength: H×W in [0, 1]. out: the line image L, H×W,
 // 1 = no line, brightness_dark = the strongest line. blurred, scratch: reused buffers.
+// hatching: when given (H×W), L is darkened by it as DarkenLinesByHatching does, in the same pass.
 void CompositeLines(const Image& geometry_coverage, const Image& normal_depth_strength,
-                    const LineStyle& style, Image* blurred, Image* scratch, Image* out);
+                    const LineStyle& style, Image* blurred, Image* scratch, Image* out,
+                    const Image* hatching = nullptr);
 
 // White laid over the shaded image: shaded ← mix(shaded, color, coverage). coverage: H×W.
 void LayWhite(const Image& coverage, const glm::vec3& color, Image* shaded);

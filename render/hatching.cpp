@@ -253,10 +253,7 @@ HatchRestraint HatchRestraintFor(const Style& style) {
 void DarkenLinesByHatching(const Image& hatching, float floor, Image* lines) {
   if (hatching.pixels.size() != lines->pixels.size()) return;
   tbb::parallel_for(size_t(0), lines->pixels.size(), [&](size_t i) {
-    const float hatch = hatching.pixels[i];
-    if (hatch <= 0.0f) return;
-    float& v = lines->pixels[i];
-    v = std::max(std::min(v, floor), v * (1.0f - hatch));
+    lines->pixels[i] = LineUnderHatching(lines->pixels[i], hatching.pixels[i], floor);
   });
 }
 

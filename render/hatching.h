@@ -21,6 +21,8 @@
 // of the plane coordinate) is a few lines and needs no stroke tracing.
 #pragma once
 
+#include <algorithm>
+
 #include "core/image.h"
 #include "render/camera.h"
 #include "render/gbuffer.h"
@@ -77,5 +79,9 @@ void LayHatching(const GBuffer& gbuffer, const Camera& camera, const Image& wash
 // The lines' tone darkened by the hatching: lines × (1 − hatching), kept at or above `floor`
 // (lines.brightness_dark, the darkest tone the composite may take).
 void DarkenLinesByHatching(const Image& hatching, float floor, Image* lines);
+// The same at one pixel: a line tone under a hatching ink.
+inline float LineUnderHatching(float line, float hatch, float floor) {
+  return hatch > 0.0f ? std::max(std::min(line, floor), line * (1.0f - hatch)) : line;
+}
 
 }  // namespace campelo

@@ -119,7 +119,7 @@ bool SurfaceNear(const GBuffer& g, const Image& light, glm::vec2 p, float* n_dot
                  glm::vec3* position) {
   const int cx = int(std::floor(p.x)), cy = int(std::floor(p.y));
   float sum = 0.0f, best = 1e30f;
-  int count = 0;
+  int count = 0, best_x = 0, best_y = 0;
   for (int dy = -2; dy <= 2; ++dy)
     for (int dx = -2; dx <= 2; ++dx) {
       const int x = cx + dx, y = cy + dy;
@@ -128,10 +128,11 @@ bool SurfaceNear(const GBuffer& g, const Image& light, glm::vec2 p, float* n_dot
       if (g.prim[i] == kNoFace) continue;
       sum += light.pixels[i], ++count;
       const float d = float(dx * dx + dy * dy);
-      if (d < best) best = d, *position = g.Position(i);
+      if (d < best) best = d, best_x = x, best_y = y;
     }
   if (!count) return false;
   *n_dot_l = sum / float(count);
+  *position = g.Position(best_x, best_y);  // the first nearest, once
   return true;
 }
 

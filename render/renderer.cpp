@@ -199,9 +199,10 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
 
   LineStyle composite = style.lines;
   if (style.pen.enabled) composite.geometry_weight = style.pen.ink;
+  // Darkened by the hatching in the same pass, where there is one (the media model's).
+  const bool hatched = passes.hatching.pixels.size() == passes.geometry_coverage.pixels.size();
   CompositeLines(passes.geometry_coverage, passes.normal_depth_strength, composite, &blurred_,
-                 &scratch_, &passes.lines);
-  DarkenLinesByHatching(passes.hatching, style.lines.brightness_dark, &passes.lines);
+                 &scratch_, &passes.lines, hatched ? &passes.hatching : nullptr);
   // The sheet's texture depends only on the paper keys and the size (the scale follows from
   // the height and lines.reference_height_px): kept between frames.
   if (!paper_style_ || !(*paper_style_ == style.paper) || paper_width_ != w || paper_height_ != h ||

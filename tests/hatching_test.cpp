@@ -262,6 +262,28 @@ Image HatchedWashLuma(const Style& style, float d, float* ink) {
   return luma;
 }
 
+// The composite darkens its lines by the hatching in its own pass exactly as
+// DarkenLinesByHatching does after it, hatched or not, line or none, ink or none.
+TEST(Hatching, TheCompositesHatchedLinesAreTheLinesDarkenedAfterwards) {
+  const Style style = PresetStyle("campelo");
+  Image geometry(kSize, kSize, 1), normal_depth(kSize, kSize, 1), hatching(kSize, kSize, 1);
+  uint32_t state = 5;
+  auto next = [&] {
+    state = state * 1664525u + 1013904223u;
+    return float(state >> 8) / 16777216.0f;
+  };
+  for (Image* image : {&geometry, &normal_depth, &hatching})
+    for (float& v : image->pixels) v = next() < 0.4f ? 0.0f : next();
+  Image blurred, scratch, separate, fused;
+  CompositeLines(geometry, normal_depth, style.lines, &blurred, &scratch, &separate);
+  DarkenLinesByHatching(hatching, style.lines.brightness_dark, &separate);
+  CompositeLines(geometry, normal_depth, style.lines, &blurred, &scratch, &fused, &hatching);
+  EXPECT_EQ(fused.pixels, separate.pixels);
+  Image plain;
+  CompositeLines(geometry, normal_depth, style.lines, &blurred, &scratch, &plain);
+  EXPECT_NE(plain.pixels, fused.pixels);  // the hatching darkened some
+}
+
 TEST(Hatching, RestraintKeepsTheShadeNoDarkerThanTheFullWash) {
   Style style = PresetStyle("campelo");
   ASSERT_EQ(style.hatching.restraint, 1.0f);
