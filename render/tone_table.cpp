@@ -71,8 +71,17 @@ void ToneImage(const GBuffer& g, const Image& light, const SoftShadowField& shad
   wash->Resize(g.width, g.height, 1);
   heightening->Resize(g.width, g.height, 1);
   if (cavity && cavity->empty()) cavity = nullptr;
+  // Beyond the figure's box every pixel is background: zero, written without reading it.
+  const PixelRect box = g.CoveredBox();
   tbb::parallel_for(0, g.height, [&](int y) {
-    for (int x = 0; x < g.width; ++x) {
+    const bool rows = y >= box.y0 && y < box.y1;
+    const int x0 = rows ? box.x0 : g.width, x1 = rows ? box.x1 : g.width;
+    for (Image* out : {wash, heightening}) {
+      float* row = &out->pixels[g.Index(0, y)];
+      std::fill(row, row + x0, 0.0f);
+      std::fill(row + x1, row + g.width, 0.0f);
+    }
+    for (int x = x0; x < x1; ++x) {
       const size_t i = g.Index(x, y);
       if (g.prim[i] == kNoFace) {
         wash->pixels[i] = heightening->pixels[i] = 0.0f;

@@ -172,6 +172,11 @@ TEST(CoveredBox, TheStagesThatUseItChangeNoBit) {
       }
     Image light, texture, a, b;
     LightImage(g, glm::vec3(0.3f, 0.5f, 1.0f), &light);
+    Image tone, share, tone_whole, share_whole;
+    ToneImage(g, light, shadow_image, ToneTable(style), &tone, &share);
+    ToneImage(unknown, light, shadow_image, ToneTable(style), &tone_whole, &share_whole);
+    ASSERT_EQ(tone.pixels, tone_whole.pixels) << "sphere " << n;
+    ASSERT_EQ(share.pixels, share_whole.pixels) << "sphere " << n;
     MakeWashTexture(style, 1.0f, g.width, g.height, SheetWindow{0, 0, g.width, g.height}, &texture);
     Image density = light, density_whole = light, paper, paper_whole;
     for (float& v : density.pixels) v = std::clamp(1.0f - v, 0.0f, 1.0f);
