@@ -20,6 +20,18 @@ PixelRect BlocksOver(const PixelRect& box, int f, int sx, int sy) {
           (box.y1 - 1 + sy) / f + 1};
 }
 
+// Zeroes row `by` of blocks (`channels` each, `width` of them) beyond the figure's blocks; false
+// when the whole row lies beyond them.
+bool ZeroBeyond(const PixelRect& figure, int by, int channels, int width, float* row) {
+  if (by < figure.y0 || by >= figure.y1) {
+    std::fill_n(row, size_t(channels) * width, 0.0f);
+    return false;
+  }
+  std::fill_n(row, size_t(channels) * figure.x0, 0.0f);
+  std::fill(row + size_t(channels) * figure.x1, row + size_t(channels) * width, 0.0f);
+  return true;
+}
+
 }  // namespace
 
 BlockField::BlockField(const Image* blocks, int f, int sx, int sy, int width, int height)
@@ -65,13 +77,7 @@ SoftShadowField MakeSoftShadow(const GBuffer& g, const SheetWindow& window, floa
   a->Resize(w_low, h_low, 2);
   const PixelRect figure = BlocksOver(box, f, sx, sy);
   tbb::parallel_for(0, h_low, [&](int by) {
-    float* row = &a->pixels[2 * size_t(by) * w_low];
-    if (by < figure.y0 || by >= figure.y1) {
-      std::fill_n(row, 2 * size_t(w_low), 0.0f);
-      return;
-    }
-    std::fill_n(row, 2 * size_t(figure.x0), 0.0f);
-    std::fill(row + 2 * size_t(figure.x1), row + 2 * size_t(w_low), 0.0f);
+    if (!ZeroBeyond(figure, by, 2, w_low, &a->pixels[2 * size_t(by) * w_low])) return;
     for (int bx = figure.x0; bx < figure.x1; ++bx) {
       float value = 0.0f, cover = 0.0f;
       int count = 0;
@@ -164,13 +170,7 @@ CavityField::CavityField(const GBuffer& g, const Camera& camera, const Style& st
   a->Resize(w_low, h_low, 3);
   const PixelRect figure = BlocksOver(g.CoveredBox(), f, sx, sy);
   tbb::parallel_for(0, h_low, [&](int by) {
-    float* row = &a->pixels[3 * size_t(by) * w_low];
-    if (by < figure.y0 || by >= figure.y1) {
-      std::fill_n(row, 3 * size_t(w_low), 0.0f);
-      return;
-    }
-    std::fill_n(row, 3 * size_t(figure.x0), 0.0f);
-    std::fill(row + 3 * size_t(figure.x1), row + 3 * size_t(w_low), 0.0f);
+    if (!ZeroBeyond(figure, by, 3, w_low, &a->pixels[3 * size_t(by) * w_low])) return;
     for (int bx = figure.x0; bx < figure.x1; ++bx) {
       float sum[3] = {0, 0, 0};
       int count = 0;
