@@ -105,7 +105,7 @@ void FilteredShadow(const GBuffer& g, const ShadowMap& map, const ShadowStyle& s
       }
       int failed = 0;
       if (cx >= r && cy >= r && cx + r < map_w && cy + r < map_h) {
-        // Inside the map, within 8 texels of its right edge: the taps without bounds checks.
+        // Inside the map (near its right edge, or a window wider than 8): no bounds checks.
         const uint16_t* row = &map.depth[size_t(cy - r) * map_w + (cx - r)];
         for (int dy = 0; dy <= 2 * r; ++dy, row += map_w)
           for (int dx = 0; dx <= 2 * r; ++dx) failed += int(row[dx]) < below;
