@@ -21,8 +21,22 @@ struct PixelRect {
     return {std::max(0, x0 - margin), std::max(0, y0 - margin), std::min(width, x1 + margin),
             std::min(height, y1 + margin)};
   }
+  // Row y's columns within the rect, [*begin, *end); both `width` (an empty span at the row's
+  // end) for a row outside it, so that [0, *begin) and [*end, width) are the row's rest.
+  void RowSpan(int y, int width, int* begin, int* end) const {
+    const bool inside = y >= y0 && y < y1;
+    *begin = inside ? x0 : width, *end = inside ? x1 : width;
+  }
   bool operator==(const PixelRect&) const = default;
 };
+
+// The bilinear blend of `count` channels from the four corners' values (p00 at the low corner,
+// p10 one step in x, p01 one in y), tx and ty the weights of the far corners, into out.
+inline void BilinearBlend(const float* p00, const float* p10, const float* p01, const float* p11,
+                          float tx, float ty, int count, float* out) {
+  for (int c = 0; c < count; ++c)
+    out[c] = (1 - ty) * ((1 - tx) * p00[c] + tx * p10[c]) + ty * ((1 - tx) * p01[c] + tx * p11[c]);
+}
 
 struct Image {
   int width = 0, height = 0, channels = 1;
@@ -65,9 +79,7 @@ struct Image {
     const float* p10 = &pixels[(size_t(y0) * width + x1) * channels + first];
     const float* p01 = &pixels[(size_t(y1) * width + x0) * channels + first];
     const float* p11 = &pixels[(size_t(y1) * width + x1) * channels + first];
-    for (int c = 0; c < count; ++c)
-      out[c] =
-          (1 - ty) * ((1 - tx) * p00[c] + tx * p10[c]) + ty * ((1 - tx) * p01[c] + tx * p11[c]);
+    BilinearBlend(p00, p10, p01, p11, tx, ty, count, out);
   }
   glm::vec3 Rgb(int x, int y) const {
     const float* p = &pixels[(size_t(y) * width + x) * channels];

@@ -74,8 +74,8 @@ void ToneImage(const GBuffer& g, const Image& light, const SoftShadowField& shad
   // Beyond the figure's box every pixel is background: zero, written without reading it.
   const PixelRect box = g.CoveredBox();
   tbb::parallel_for(0, g.height, [&](int y) {
-    const bool rows = y >= box.y0 && y < box.y1;
-    const int x0 = rows ? box.x0 : g.width, x1 = rows ? box.x1 : g.width;
+    int x0, x1;
+    box.RowSpan(y, g.width, &x0, &x1);
     for (Image* out : {wash, heightening}) {
       float* row = &out->pixels[g.Index(0, y)];
       std::fill(row, row + x0, 0.0f);

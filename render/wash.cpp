@@ -244,14 +244,14 @@ void WorkWash(const GBuffer& g, const Style& style, float scale, const Image& te
   // The inner edge of each pass: where the density exceeds its neighbourhood's.
   const bool edges = w.edge_darkening > 0;
   // Read on the figure only: blurred within the covered pixels' box (bit for bit the whole blur).
-  if (edges) GaussianBlurWindow(*density, std::max(2.0f * scale, 0.7f), g.CoveredBox(), a);
+  // Beyond the box every pixel is background: the paper, written without reading it.
+  const PixelRect box = g.CoveredBox();
+  if (edges) GaussianBlurWindow(*density, std::max(2.0f * scale, 0.7f), box, a);
   if (over_paper) over_paper->Resize(g.width, g.height, 3);
   const glm::vec3 absorb = glm::vec3(1.0f) - w.color;
-  // Beyond the figure's box every pixel is background: the paper, written without reading it.
-  const PixelRect box = g.CoveredBox();
   tbb::parallel_for(0, g.height, [&](int y) {
-    const bool rows = y >= box.y0 && y < box.y1;
-    const int x0 = rows ? box.x0 : g.width, x1 = rows ? box.x1 : g.width;
+    int x0, x1;
+    box.RowSpan(y, g.width, &x0, &x1);
     if (over_paper) {
       for (int x = 0; x < x0; ++x) over_paper->SetRgb(x, y, style.paper.background);
       for (int x = x1; x < g.width; ++x) over_paper->SetRgb(x, y, style.paper.background);

@@ -41,10 +41,7 @@ class BlockField {
     const float* row1 = &blocks_->pixels[(size_t(v.hi) * w) * channels + first];
     const float *p00 = row0 + size_t(u.lo) * channels, *p10 = row0 + size_t(u.hi) * channels;
     const float *p01 = row1 + size_t(u.lo) * channels, *p11 = row1 + size_t(u.hi) * channels;
-    const float tx = u.t, ty = v.t;
-    for (int c = 0; c < count; ++c)
-      out[c] =
-          (1 - ty) * ((1 - tx) * p00[c] + tx * p10[c]) + ty * ((1 - tx) * p01[c] + tx * p11[c]);
+    BilinearBlend(p00, p10, p01, p11, u.t, v.t, count, out);
   }
 
  private:
