@@ -131,7 +131,7 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
     if (!f->report.empty() && which != "light-accuracy") CheckOutputDir(f->report);
     if (which == "fit") CheckOutputFile(f->output);
     // The report folder is written whole or not at all (core/file_util.h).
-    FolderTransaction report(which != "light-accuracy" ? f->report : "");
+    FolderTransaction report(which != "light-accuracy" ? f->report : "", "calibrate " + which);
     const std::string& report_dir = report.path();
     nlohmann::json result;
     if (which == "lines") {
@@ -224,7 +224,7 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
         inputs.push_back(f->mesh);
         if (!f->start.empty()) inputs.push_back(f->start);
         if (!f->guides.empty()) inputs.push_back(f->guides);
-        WriteProvenance(report_dir, *command_line, inputs);
+        WriteProvenance(report_dir, "calibrate " + which, *command_line, inputs);
       }
       report.Commit();
       if (f->json) {
@@ -263,7 +263,8 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
                 {"point_model_chosen_rate", a.point_model_chosen_rate}};
     }
     if (!report_dir.empty() && which != "light-accuracy") {
-      WriteProvenance(report_dir, *command_line, {f->scan, f->mask, f->guides, f->regions});
+      WriteProvenance(report_dir, "calibrate " + which, *command_line,
+                      {f->scan, f->mask, f->guides, f->regions});
     }
     report.Commit();
     if (f->json) {

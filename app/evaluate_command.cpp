@@ -73,19 +73,19 @@ Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
       return 0;
     }
     if (f->pairs.empty()) throw InputError("evaluate needs PAIRS.json (or: evaluate profile)");
-    if (!f->out.empty()) CheckOutputDir(f->out);
+    if (!f->out.empty()) CheckOutputDir(f->out), CheckReplaceableReportDir(f->out, "evaluate");
     if (!f->output.empty()) CheckMainOutputFile(f->output);
     const std::vector<EvaluationPair> pairs = LoadPairs(f->pairs);
     const std::vector<PairResult> results = EvaluatePairs(pairs, f->pairs);
     if (!f->out.empty()) {
-      FolderTransaction report(f->out);
+      FolderTransaction report(f->out, "evaluate");
       WriteEvaluationDir(results, report.path());
       std::vector<std::string> inputs = {f->pairs};
       for (const EvaluationPair& p : pairs)
         inputs.push_back(p.render.image), inputs.push_back(p.drawing.image);
       std::sort(inputs.begin(), inputs.end());
       inputs.erase(std::unique(inputs.begin(), inputs.end()), inputs.end());
-      WriteProvenance(report.path(), *command_line, inputs);
+      WriteProvenance(report.path(), "evaluate", *command_line, inputs);
       report.Commit();
     }
     const bool json = f->output.empty() ? f->json : LowerExtension(f->output) == ".json";

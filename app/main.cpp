@@ -2,6 +2,9 @@
 // Subcommands parse flags and call one library function each; errors in the user's input are
 // reported in one line with exit code 2.
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <map>
 
@@ -9,6 +12,7 @@
 #include "app/commands.h"
 #include "core/error.h"
 #include "core/limits.h"
+#include "core/temp_cleanup.h"
 #include "core/version.h"
 
 int main(int argc, char** argv) {
@@ -52,11 +56,25 @@ int main(int argc, char** argv) {
     return 2;
   }
   campelo::SetLimits(limits);
+  // An interrupted command removes its temporary files and folders (core/temp_cleanup.h).
+  campelo::InstallTempCleanupHandlers();
+  int code = 0;
   try {
-    for (CLI::App* sub : app.get_subcommands()) return actions.at(sub->get_name())();
+    for (CLI::App* sub : app.get_subcommands()) code = actions.at(sub->get_name())();
   } catch (...) {
     // Library messages name fields; the user typed flags.
-    return campelo::ExitCodeForCurrentException(std::cerr, campelo::cli::NameFlags);
+    code = campelo::ExitCodeForCurrentException(std::cerr, campelo::cli::NameFlags);
   }
-  return 0;
+  // What went to standard output must have arrived (a full disk, a closed pipe's reader):
+  // a command whose output was lost has not succeeded.
+  errno = 0;
+  std::cout.flush();
+  const bool flushed = std::fflush(stdout) == 0;
+  const int reason = errno;
+  if (!flushed || std::ferror(stdout) || !std::cout) {
+    std::cerr << "campelo: error: could not write to standard output ("
+              << std::strerror(reason ? reason : EIO) << ")\n";
+    return code ? code : 1;
+  }
+  return code;
 }

@@ -8,6 +8,7 @@
 #include "app/commands.h"
 #include "app/jobs/render_job.h"
 #include "core/error.h"
+#include "core/file_util.h"
 #include "core/parse.h"
 #include "render/style_schema.h"
 
@@ -145,17 +146,22 @@ Action AddStyleCommand(CLI::App& app) {
       sub->add_subcommand("keys", "Every style key: default, range and meaning (Markdown)");
   CLI::App* schema = sub->add_subcommand(
       "schema", "The JSON Schema of a style file (docs/schemas/style.schema.json)");
-  for (CLI::App* s : {defaults, keys, schema}) AddPresetOption(s, preset.get(), "the preset");
+  auto output = std::make_shared<std::string>();
+  for (CLI::App* s : {defaults, keys, schema}) {
+    AddPresetOption(s, preset.get(), "the preset");
+    s->add_option("-o,--output", *output, "write to this file instead of standard output");
+  }
   sub->require_subcommand(1);
-  return [preset, keys, schema]() {
-    if (schema->parsed()) {
-      std::cout << StyleJsonSchema(PresetStyle(*preset)).dump(2) << "\n";
-      return 0;
-    }
-    if (keys->parsed())
-      std::cout << StyleKeysTable(PresetStyle(*preset));
+  return [preset, keys, schema, output]() {
+    if (!output->empty()) CheckMainOutputFile(*output);
+    const Style style = PresetStyle(*preset);
+    const std::string text = schema->parsed() ? StyleJsonSchema(style).dump(2) + "\n"
+                             : keys->parsed() ? StyleKeysTable(style)
+                                              : StyleToJson(style).dump(2) + "\n";
+    if (output->empty())
+      std::cout << text;
     else
-      std::cout << StyleToJson(PresetStyle(*preset)).dump(2) << "\n";
+      WriteTextAtomically(*output, text);
     return 0;
   };
 }

@@ -91,7 +91,8 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
           throw InputError("--control: '" + f->control + "' is not two question numbers A,B");
       o.control_pair = std::pair{int(control[0]), int(control[1])};
     }
-    if (!f->out_dir.empty()) CheckOutputDir(f->out_dir);
+    if (!f->out_dir.empty())
+      CheckOutputDir(f->out_dir), CheckReplaceableReportDir(f->out_dir, "survey report");
     std::string fmt = f->format;
     if (!f->output.empty()) {
       CheckMainOutputFile(f->output);
@@ -101,9 +102,9 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
     }
     const SurveyReport report = AnalyzeSurvey(o);
     if (!f->out_dir.empty()) {
-      WriteFolderAtomically(f->out_dir, [&](const std::string& dir) {
+      WriteFolderAtomically(f->out_dir, "survey report", [&](const std::string& dir) {
         WriteSurveyReportDir(report, dir);
-        WriteProvenance(dir, *command_line,
+        WriteProvenance(dir, "survey report", *command_line,
                         {o.votes_path, o.questions_path, o.published_path,
                          o.published_subjects_path, o.rules_path});
       });

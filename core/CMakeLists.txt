@@ -3,7 +3,7 @@
 # campelo library.
 configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/core/version.h @ONLY)
 add_library(campelo_core
-  csv.cpp error.cpp file_util.cpp format.cpp image.cpp image_codec.cpp json_reader.cpp light_angles.cpp
+  csv.cpp error.cpp file_util.cpp temp_cleanup.cpp format.cpp image.cpp image_codec.cpp json_reader.cpp light_angles.cpp
   mapped_file.cpp module_loader.cpp
   limits.cpp mat_image.cpp memory_stats.cpp parse.cpp plot_canvas.cpp provenance.cpp sha256.cpp stats.cpp thinning.cpp utf8.cpp)
 # Installed, the layers' headers keep their layout under include/campelo/ ("core/error.h").

@@ -1,17 +1,22 @@
 #include "core/file_util.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
-#include <csignal>
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
 #include <sstream>
+#include <vector>
 
 #include "core/error.h"
+#include "core/provenance.h"
+#include "core/temp_cleanup.h"
 
 namespace campelo {
 
@@ -78,129 +83,258 @@ std::string LowerExtension(const std::string& path) {
 
 namespace {
 
-// The temporary files being written, so that SIGINT, SIGTERM or SIGHUP can remove them before
-// the process dies: a fixed table of slots (the handler may only touch what needs no allocation),
-// each holding a path written once before it is published.
-constexpr int kTempSlots = 64;
-struct TempSlot {
-  std::atomic<bool> used{false};
-  char path[4096] = {};
-};
-TempSlot g_temp_slots[kTempSlots];
+namespace fs = std::filesystem;
 
-extern "C" void RemoveTempFilesAndDie(int signal_number) {
-  for (TempSlot& slot : g_temp_slots)
-    if (slot.used.load()) ::unlink(slot.path);
-  std::signal(signal_number, SIG_DFL);
-  std::raise(signal_number);
-}
+std::atomic<unsigned> g_temp_counter{0};
 
-// The slot that now owns `temp` (-1 when the table is full or the path too long: the file is
-// then only removed on ordinary failure).
-int RegisterTemp(const std::string& temp) {
-  static std::once_flag handlers;
-  std::call_once(handlers, [] {
-    for (int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, RemoveTempFilesAndDie);
-  });
-  if (temp.size() >= sizeof(TempSlot::path)) return -1;
-  for (int i = 0; i < kTempSlots; ++i) {
-    bool expected = false;
-    if (g_temp_slots[i].used.load() ||
-        !g_temp_slots[i].used.compare_exchange_strong(expected, true))
-      continue;
-    // Filled after the claim; a signal in between may unlink a stale name, which is harmless.
-    std::memcpy(g_temp_slots[i].path, temp.c_str(), temp.size() + 1);
-    return i;
+// Creates a new, empty temporary file beside `target` whose name keeps the extension: unique
+// per call (pid and a counter; O_EXCL), so threads writing one path never share it.
+fs::path CreateTempBeside(const fs::path& target) {
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const fs::path temp =
+        dir / ("." + target.stem().string() + ".tmp" + std::to_string(::getpid()) + "-" +
+               std::to_string(g_temp_counter.fetch_add(1)) + target.extension().string());
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0) {
+      ::close(fd);
+      return temp;
+    }
+    if (errno != EEXIST) throw WriteError(target.string(), errno);
   }
-  return -1;
+  throw EnvironmentError(target.string() + ": cannot create a temporary file beside it");
 }
 
-void ReleaseTemp(int slot) {
-  if (slot >= 0) g_temp_slots[slot].used.store(false);
+// fsync: the data is on the disk (or the disk said why not) before the file is published.
+void SyncFile(const fs::path& file, const std::string& shown) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw WriteError(shown, errno);
+  if (::fsync(fd) != 0 && errno != EINVAL && errno != EROFS) {  // EINVAL: a target with no sync
+    const int e = errno;
+    ::close(fd);
+    throw WriteError(shown, e);
+  }
+  if (::close(fd) != 0) throw WriteError(shown, errno);
+}
+
+// Copies `file` into the open descriptor `fd`, checking each write.
+void CopyFileInto(const fs::path& file, int fd, const std::string& shown) {
+  const int in = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (in < 0) throw WriteError(shown, errno);
+  std::vector<char> buffer(1 << 16);
+  for (;;) {
+    const ssize_t n = ::read(in, buffer.data(), buffer.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int e = errno;
+      ::close(in);
+      throw WriteError(shown, e);
+    }
+    if (n == 0) break;
+    try {
+      WriteAllOrThrow(fd, buffer.data(), size_t(n), shown);
+    } catch (...) {
+      ::close(in);
+      throw;
+    }
+  }
+  ::close(in);
+}
+
+// Written through a temporary file elsewhere and copied into `path` (a device, a FIFO, standard
+// output), which is never replaced.
+void WriteThroughCopy(const std::string& path, const std::string& extension, bool to_stdout,
+                      const std::function<void(const std::string&)>& write) {
+  std::error_code ec;
+  const fs::path temp = CreateTempBeside(fs::temp_directory_path() / ("campelo" + extension));
+  const RegisteredTemp registered(temp.string(), false);
+  try {
+    write(temp.string());
+    const std::string shown = to_stdout ? "standard output" : path;
+    if (to_stdout) {
+      std::fflush(stdout);
+      CopyFileInto(temp, STDOUT_FILENO, shown);
+    } else {
+      const int fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+      if (fd < 0) throw WriteError(path, errno);
+      try {
+        CopyFileInto(temp, fd, shown);
+      } catch (...) {
+        ::close(fd);
+        throw;
+      }
+      if (::close(fd) != 0) throw WriteError(path, errno);
+    }
+  } catch (...) {
+    fs::remove(temp, ec);
+    throw;
+  }
+  fs::remove(temp, ec);
 }
 
 }  // namespace
 
-void WriteAtomically(const std::string& path,
-                     const std::function<void(const std::string&)>& write) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw FileError(path, "the output folder does not exist");
-  const fs::path temp = dir / ("." + target.stem().string() + ".tmp" + std::to_string(::getpid()) +
-                               target.extension().string());
-  const int slot = RegisterTemp(temp.string());
-  try {
-    write(temp.string());
-    fs::rename(temp, target);
-  } catch (...) {
-    fs::remove(temp, ec);
-    ReleaseTemp(slot);
-    throw;
-  }
-  ReleaseTemp(slot);
+EnvironmentError WriteError(const std::string& path, int error_number) {
+  return EnvironmentError(path + ": could not write the file (" + std::strerror(error_number) +
+                          ")");
 }
 
-FolderTransaction::FolderTransaction(const std::string& dir) : dir_(dir) {
-  namespace fs = std::filesystem;
+void WriteAllOrThrow(int fd, const void* data, size_t size, const std::string& what) {
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::write(fd, p, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw WriteError(what, errno);
+    if (n == 0) throw WriteError(what, ENOSPC);
+    p += n;
+    size -= size_t(n);
+  }
+}
+
+void WriteAtomically(const std::string& path,
+                     const std::function<void(const std::string&)>& write) {
+  std::error_code ec;
+  if (path == "-") return WriteThroughCopy(path, "", true, write);
+  fs::path target(path);
+  struct stat followed {};
+  if (::stat(path.c_str(), &followed) == 0) {
+    if (S_ISDIR(followed.st_mode))
+      throw FileError(path, "is a folder; an output file was expected");
+    // Not a regular file: written in place, never renamed over (a device, a FIFO, a terminal).
+    if (!S_ISREG(followed.st_mode))
+      return WriteThroughCopy(path, target.extension().string(), false, write);
+    if (fs::is_symlink(target, ec)) target = fs::canonical(target, ec);  // keep the link
+    if (ec) throw FileError(path, "cannot follow the link (" + ec.message() + ")");
+  } else if (fs::is_symlink(target, ec)) {
+    target = fs::weakly_canonical(target, ec);  // a link to a file not yet there: create it
+    if (ec) throw FileError(path, "cannot follow the link (" + ec.message() + ")");
+  }
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  if (!fs::is_directory(dir, ec)) throw FileError(path, "the output folder does not exist");
+  const fs::path temp = CreateTempBeside(target);
+  const RegisteredTemp registered(fs::absolute(temp, ec).string(), false);
+  try {
+    write(temp.string());
+    SyncFile(temp, path);
+    fs::rename(temp, target, ec);
+    if (ec) throw WriteError(path, ec.value());
+  } catch (...) {
+    fs::remove(temp, ec);
+    throw;
+  }
+}
+
+namespace {
+
+// The folder as the user meant it ("report/" names "report"), absolute and normal.
+fs::path NormalFolder(const std::string& dir) {
+  std::error_code ec;
+  fs::path p = fs::absolute(fs::path(dir), ec).lexically_normal();
+  if (p.filename().empty() && p.has_parent_path() && p != p.root_path()) p = p.parent_path();
+  return p;
+}
+
+bool IsEmptyFolder(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_empty(dir, ec) && !ec;
+}
+
+}  // namespace
+
+void CheckReplaceableReportDir(const std::string& dir, const std::string& kind) {
+  std::error_code ec;
   if (dir.empty()) return;
-  fs::path target(dir);
-  if (target.filename().empty()) target = target.parent_path();  // "report/" names "report"
+  const fs::path target = NormalFolder(dir);
+  const fs::path cwd = fs::current_path(ec).lexically_normal();
+  const auto [end, _] = std::mismatch(target.begin(), target.end(), cwd.begin(), cwd.end());
+  if (target == target.root_path() || end == target.end())
+    throw FileError(dir, "is the current folder or one above it; name a new folder for the report");
+  if (fs::is_symlink(target, ec))
+    throw FileError(dir, "is a symbolic link; name a new folder for the report");
+  if (!fs::exists(target, ec)) return;
+  if (!fs::is_directory(target, ec))
+    throw FileError(dir, "is a file; an output folder was expected");
+  if (IsEmptyFolder(target)) return;
+  const std::string found = ReportKindOf(target.string());
+  if (found == kind) return;
+  throw FileError(dir, found.empty()
+                           ? "already exists and is not a campelo report (no provenance.json); "
+                             "it is left as it is: name a new folder, or remove it yourself"
+                           : "already holds a campelo '" + found + "' report, not '" + kind +
+                                 "'; it is left as it is: name another folder");
+}
+
+FolderTransaction::FolderTransaction(const std::string& dir, const std::string& kind) : dir_(dir) {
+  if (dir.empty()) return;
+  CheckReplaceableReportDir(dir, kind);
+  const fs::path target = NormalFolder(dir);
   dir_ = target.string();
-  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const fs::path parent = target.parent_path();
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (!fs::is_directory(parent, ec)) throw FileError(dir, "the output folder cannot be created");
-  if (fs::exists(target, ec) && !fs::is_directory(target, ec))
-    throw FileError(dir, "is a file; an output folder was expected");
-  const fs::path temp =
-      parent / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
-  fs::remove_all(temp, ec);
-  if (!fs::create_directory(temp, ec))
-    throw FileError(dir, "cannot create a folder beside it (" + ec.message() + ")");
-  temp_ = temp.string();
+  for (int attempt = 0;; ++attempt) {
+    const fs::path temp =
+        parent / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()) + "-" +
+                  std::to_string(g_temp_counter.fetch_add(1)));
+    if (fs::create_directory(temp, ec)) {
+      temp_ = temp.string();
+      break;
+    }
+    if (ec && ec != std::errc::file_exists) throw WriteError(dir, ec.value());
+    if (attempt > 100) throw EnvironmentError(dir + ": cannot create a folder beside it");
+  }
+  registered_ = std::make_unique<RegisteredTemp>(temp_, true);
 }
 
 FolderTransaction::~FolderTransaction() {
   if (temp_.empty() || committed_) return;
   std::error_code ec;
-  std::filesystem::remove_all(temp_, ec);
+  fs::remove_all(temp_, ec);
 }
 
 void FolderTransaction::Commit() {
-  namespace fs = std::filesystem;
   if (temp_.empty() || committed_) return;
   const fs::path target(dir_);
-  const fs::path old = target.parent_path() /
-                       ("." + target.filename().string() + ".old" + std::to_string(::getpid()));
   std::error_code ec;
-  fs::remove_all(old, ec);
   const bool had_target = fs::exists(target, ec);
-  if (had_target) fs::rename(target, old);
-  try {
-    fs::rename(temp_, target);
-  } catch (...) {
+  fs::path old;
+  if (had_target) {
+    old = target.parent_path() /
+          ("." + target.filename().string() + ".old" + std::to_string(::getpid()) + "-" +
+           std::to_string(g_temp_counter.fetch_add(1)));
+    fs::rename(target, old, ec);
+    if (ec) throw WriteError(dir_, ec.value());
+  }
+  fs::rename(temp_, target, ec);
+  if (ec) {
+    const int e = ec.value();
     if (had_target) fs::rename(old, target, ec);
-    throw;
+    throw WriteError(dir_, e);
   }
   committed_ = true;
-  fs::remove_all(old, ec);
+  registered_.reset();
+  if (had_target) fs::remove_all(old, ec);  // an earlier report of this kind, checked above
 }
 
-void WriteFolderAtomically(const std::string& dir,
+void WriteFolderAtomically(const std::string& dir, const std::string& kind,
                            const std::function<void(const std::string&)>& write) {
-  FolderTransaction folder(dir);
+  FolderTransaction folder(dir, kind);
   write(folder.path());
   folder.Commit();
 }
 
 void WriteTextAtomically(const std::string& path, const std::string& text) {
   WriteAtomically(path, [&](const std::string& temp) {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) throw FileError(path, "could not write the file");
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+    if (fd < 0) throw WriteError(path, errno);
+    try {
+      WriteAllOrThrow(fd, text.data(), text.size(), path);
+    } catch (...) {
+      ::close(fd);
+      throw;
+    }
+    if (::close(fd) != 0) throw WriteError(path, errno);
   });
 }
 

@@ -37,12 +37,18 @@ void WriteRows(const std::string& path, int width, int height, int channels,
   if (!IsImageExtension(ext)) {
     throw FileError(path, "unsupported image format '" + ext + "' (use .png, .jpg, .tif or .exr)");
   }
+  // libjpeg ends the process on a larger side (JPEG_MAX_DIMENSION) instead of failing.
+  constexpr int kJpegMaxSide = 65500;
+  if ((ext == ".jpg" || ext == ".jpeg") && std::max(width, height) > kJpegMaxSide)
+    throw FileError(path, "a JPEG holds at most 65,500 pixels a side; this image is " +
+                              std::to_string(width) + "x" + std::to_string(height) +
+                              " (write .png, .tif or .exr)");
   const ImageCodec& codec = LoadedImageCodec();
   WriteAtomically(path, [&](const std::string& temp) {
     const bool is_float = ext == ".exr";
     std::string error;
     auto out = codec.OpenForWriting(temp, {width, height, channels}, is_float, &error);
-    if (!out) throw FileError(path, error);
+    if (!out) throw EnvironmentError(path + ": " + error);
     std::vector<unsigned char> bytes;
     for (int y0 = 0; y0 < height;) {
       int rows = 0;
@@ -54,10 +60,14 @@ void WriteRows(const std::string& path, int width, int height, int channels,
         Quantise(pixels, size_t(rows) * width * channels, &bytes);
         ok = out->WriteRows(y0, y0 + rows, bytes.data(), &error);
       }
-      if (!ok) throw FileError(path, "write failed: " + error);
+      if (!ok && out->SystemError()) throw WriteError(path, out->SystemError());
+      if (!ok) throw EnvironmentError(path + ": write failed: " + error);
       y0 += rows;
     }
-    if (!out->Close(&error)) throw FileError(path, "write failed: " + error);
+    if (!out->Close(&error)) {
+      if (out->SystemError()) throw WriteError(path, out->SystemError());
+      throw EnvironmentError(path + ": write failed: " + error);
+    }
   });
 }
 

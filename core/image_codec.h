@@ -30,6 +30,9 @@ class ImageCodec {
     // Rows [y0, y1): floats when the writer was opened for floats, bytes otherwise.
     virtual bool WriteRows(int y0, int y1, const void* pixels, std::string* error) = 0;
     virtual bool Close(std::string* error) = 0;
+    // The errno of the first failed write to the file (a full disk, a read-only mount), 0 when
+    // none failed: such a failure is the environment's, not the user's image.
+    virtual int SystemError() const { return 0; }
   };
 
   virtual ~ImageCodec() = default;

@@ -32,6 +32,11 @@ target_link_libraries(api_example PRIVATE campelo::campelo campelo_warnings)
 add_test(NAME api_example COMMAND api_example)
 set_tests_properties(api_example PROPERTIES LABELS unit)
 
+# Output safety: report folders, device nodes, full disks, standard output, signals.
+add_test(NAME output_safety
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_safety_test.sh $<TARGET_FILE:campelo> ${PROJECT_SOURCE_DIR}/../shared)
+set_tests_properties(output_safety PROPERTIES LABELS e2e)
+
 # The floor plan: includes and links run downward only (and the checker notices when not).
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME layers_run_downward

@@ -11,6 +11,7 @@
 #include "core/file_util.h"
 #include "core/json_reader.h"
 #include "core/mat_image.h"
+#include "core/provenance.h"
 #include "render/camera.h"
 #include "render/renderer.h"
 #include "render/style.h"
@@ -129,6 +130,7 @@ cv::Mat SheetRow(const StudyQuestion& q, const Image& render, const Image& drawi
 
 StudyBuildSummary BuildStudy(const std::string& path, const std::string& out_dir) {
   CheckOutputDir(out_dir);
+  CheckReplaceableReportDir(out_dir, "study build");
   const std::string dir = fs::path(path).parent_path().string();
   const nlohmann::json doc = ReadJsonFile(path);
   if (!doc.is_object()) throw FileError(path, "a study file is a JSON object");
@@ -208,7 +210,7 @@ StudyBuildSummary BuildStudy(const std::string& path, const std::string& out_dir
   std::sort(questions.begin(), questions.end(),
             [](const StudyQuestion& a, const StudyQuestion& b) { return a.number < b.number; });
 
-  WriteFolderAtomically(out_dir, [&](const std::string& out) {
+  WriteFolderAtomically(out_dir, "study build", [&](const std::string& out) {
     fs::create_directories(fs::path(out) / "pairs");
     std::string csv = "question,characteristic,scope,render,drawing,expected,text\n";
     std::vector<cv::Mat> rows;
@@ -236,6 +238,7 @@ StudyBuildSummary BuildStudy(const std::string& path, const std::string& out_dir
     cv::vconcat(rows, sheet);
     WriteMat(sheet, (fs::path(out) / "contact_sheet.png").string());
     WriteTextAtomically((fs::path(out) / "questions.csv").string(), csv);
+    WriteProvenance(out, "study build", "campelo study build " + path + " -o " + out_dir, {path});
   });
   summary.questions = int(questions.size());
   return summary;
