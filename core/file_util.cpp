@@ -1,6 +1,7 @@
 #include "core/file_util.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -222,6 +223,33 @@ void WriteAtomically(const std::string& path,
     fs::remove(temp, ec);
     throw;
   }
+}
+
+int RemoveStaleTemporaries(const std::string& path) {
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const std::string prefix = "." + target.stem().string() + ".tmp";
+  const std::string extension = target.extension().string();
+  std::error_code ec;
+  int removed = 0;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (!name.starts_with(prefix) || !name.ends_with(extension) ||
+        name.size() <= prefix.size() + extension.size())
+      continue;
+    const std::string middle =
+        name.substr(prefix.size(), name.size() - prefix.size() - extension.size());
+    const size_t digits = std::min(middle.find_first_not_of("0123456789"), middle.size());
+    if (digits == 0 || digits > 9) continue;
+    if (digits != middle.size() &&
+        (middle[digits] != '-' ||
+         middle.find_first_not_of("0123456789", digits + 1) != std::string::npos))
+      continue;
+    const pid_t pid = pid_t(std::stol(middle.substr(0, digits)));
+    if (pid == ::getpid() || ::kill(pid, 0) == 0 || errno != ESRCH) continue;  // still running
+    if (fs::remove(it->path(), ec)) ++removed;
+  }
+  return removed;
 }
 
 namespace {

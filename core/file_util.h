@@ -74,6 +74,11 @@ void CheckReplaceableReportDir(const std::string& dir, const std::string& kind);
 // Writes text atomically.
 void WriteTextAtomically(const std::string& path, const std::string& text);
 
+// Removes the temporary files that WriteAtomically left beside `path` in processes that died
+// without cleaning up (SIGKILL, a power cut): ".STEM.tmpPID[-N]EXT" whose PID is not running.
+// Returns how many were removed.
+int RemoveStaleTemporaries(const std::string& path);
+
 // Checks before a command writes anything, so that a bad output path fails before the work and
 // leaves nothing behind. A file: not an existing folder, in a folder that exists. A folder: not
 // an existing file, and the nearest existing ancestor a folder. Throw InputError naming the path.

@@ -222,6 +222,25 @@ TEST(FileUtil, OnlyRegularFilesAreReplaced) {
   EXPECT_EQ(Entries(dir.path()), 3u);
 }
 
+TEST(FileUtil, TemporariesOfDeadProcessesAreRemoved) {
+  TempDir dir;
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) _exit(0);
+  ASSERT_EQ(waitpid(child, nullptr, 0), child);  // a process that is no more
+  const std::string dead = std::to_string(child), alive = std::to_string(::getppid());
+  for (const std::string& name : std::vector<std::string>{
+           ".out.tmp" + dead + "-3.png", ".out.tmp" + dead + ".png", ".out.tmp" + alive + "-1.png",
+           ".out.tmpnotes.png", ".other.tmp" + dead + "-1.png", "out.png"})
+    testing::WriteFile(dir.File(name), "x");
+  EXPECT_EQ(RemoveStaleTemporaries(dir.File("out.png")), 2);
+  EXPECT_FALSE(fs::exists(dir.File(".out.tmp" + dead + "-3.png")));
+  EXPECT_TRUE(fs::exists(dir.File(".out.tmp" + alive + "-1.png")));  // still being written
+  EXPECT_TRUE(fs::exists(dir.File(".out.tmpnotes.png")));
+  EXPECT_TRUE(fs::exists(dir.File(".other.tmp" + dead + "-1.png")));
+  EXPECT_EQ(Entries(dir.path()), 4u);
+}
+
 TEST(FileUtil, ThreadsWritingOnePathNeverMixTheirFiles) {
   TempDir dir;
   const std::string out = dir.File("same.txt");

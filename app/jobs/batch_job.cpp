@@ -503,6 +503,7 @@ BatchSummary RunBatch(const BatchManifest& m, const BatchOptions& options) {
     fs::create_directories(
         fs::path(j->output).parent_path().empty() ? "." : fs::path(j->output).parent_path());
     CheckOutputFile(j->output);
+    RemoveStaleTemporaries(j->output);  // a worker killed with SIGKILL leaves its temporary
   }
 
   std::map<int, json> entries;
