@@ -11,6 +11,7 @@
 #include "core/parse.h"
 #include "core/provenance.h"
 #include "evaluate/evaluate_job.h"
+#include "evaluate/forced_choice.h"
 
 namespace campelo::cli {
 
@@ -53,7 +54,65 @@ Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
                       "also write what the stroke statistics saw, at the profile scale, to this "
                       "image (dark strokes brown, white strokes blue)");
   profile->add_flag("--json", f->json, "print JSON");
-  return [f, command_line, profile]() {
+
+  struct BenchFlags {
+    std::string drawings, renders, output, format = "md";
+    int height = 256;
+    unsigned seed = 1;
+  };
+  auto b = std::make_shared<BenchFlags>();
+  CLI::App* bench = sub->add_subcommand(
+      "benchmark",
+      "The scorer's forced-choice benchmark, leave-one-sheet-out: drawings against renders "
+      "and controls, beside a naive baseline");
+  bench
+      ->add_option("--drawings", b->drawings,
+                   "the drawing crops (../shared/data/drawings/heads.json's format)")
+      ->required();
+  bench->add_option("--renders", b->renders,
+                    "renders as candidates: {\"renders\": [{\"name\", \"image\", \"mask\", "
+                    "\"manner\"}]} (manner campelo, phong, toon, lines, paper)");
+  bench->add_option("--height", b->height, "profile scale: crop height in pixels")
+      ->capture_default_str();
+  bench->add_option("--seed", b->seed, "the noise controls' seed")->capture_default_str();
+  bench->add_option("--format", b->format, "md (the table) or json (every score, every reason)")
+      ->check(CLI::IsMember({"md", "json"}))
+      ->capture_default_str();
+  bench->add_option("-o,--output", b->output, "write to this file instead of printing");
+  CLI::App* train = sub->add_subcommand(
+      "train-judge",
+      "Train the drawing judge on every crop and its controls (what the library ships: "
+      "evaluate/drawing_judge_model.json)");
+  train->add_option("--drawings", b->drawings, "the drawing crops")->required();
+  train->add_option("--height", b->height, "profile scale")->capture_default_str();
+  train->add_option("--seed", b->seed, "the noise controls' seed")->capture_default_str();
+  train->add_option("-o,--output", b->output, "the model .json")->required();
+  return [f, b, command_line, profile, bench, train]() {
+    if (bench->parsed()) {
+      if (!b->output.empty()) CheckMainOutputFile(b->output);
+      ForcedChoiceOptions o;
+      o.crops_path = b->drawings;
+      if (!b->renders.empty()) o.renders = LoadRenderCandidates(b->renders);
+      o.profile_height = b->height;
+      o.seed = b->seed;
+      const ForcedChoiceSummary s = RunForcedChoice(o);
+      const std::string text =
+          b->format == "json" ? ForcedChoiceToJson(s).dump(2) + "\n" : ForcedChoiceMarkdown(s);
+      if (b->output.empty())
+        std::cout << text;
+      else
+        WriteTextAtomically(b->output, text);
+      return 0;
+    }
+    if (train->parsed()) {
+      CheckMainOutputFile(b->output);
+      const DrawingJudge j = TrainJudgeOnCrops(b->drawings, b->height, b->seed);
+      WriteTextAtomically(b->output, j.ToJson().dump(1) + "\n");
+      std::cout << "wrote " << b->output << ": " << j.training_drawings << " drawings, "
+                << j.training_controls << " controls from " << j.training_groups
+                << " sheets; training accuracy " << j.training_accuracy << "\n";
+      return 0;
+    }
     if (profile->parsed()) {
       ProfileRegion region = ParseProfileRegion(f->rect, f->polygon, f->polygon_frac,
                                                 f->paper == "outside" ? "" : f->paper);

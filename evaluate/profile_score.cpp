@@ -27,6 +27,11 @@ bool IsCharacteristic(const std::string& name) {
 }
 
 ProfileComparison CompareProfiles(const StyleProfile& a, const StyleProfile& b) {
+  return CompareProfiles(a, b, DefaultDrawingJudge());
+}
+
+ProfileComparison CompareProfiles(const StyleProfile& a, const StyleProfile& b,
+                                  const DrawingJudge& judge) {
   ProfileComparison c;
   std::map<std::string, std::pair<double, int>> sums;  // characteristic → (Σ similarity, n)
   auto add = [&](const std::string& characteristic, const std::string& name, double distance,
@@ -58,30 +63,13 @@ ProfileComparison CompareProfiles(const StyleProfile& a, const StyleProfile& b) 
     const double sim = similarity(s, &d) * (s.gated_by ? plain.at(s.gated_by) : 1.0);
     add(s.characteristic, s.name, d, sim);
   }
-  // Media polarity (paper §1.1: pen and wash below the paper's middle tone, white heightening
-  // above it, laid as shorter touches): statistics whose sign is the same in every drawing head
-  // of the shared scans. Agreement of two values: 1 when they share a sign, exp(x·y / τ²) when
-  // not — near 1 when either is near zero (no evidence), 0 when they are clearly opposite (a
-  // negative image). The polarity is the geometric mean of the agreements (each statistic a
-  // witness; one clear contradiction weighs), and every characteristic is multiplied by it:
-  // strokes are pen and heightening, and tones wash and white, only with the media the right
-  // way round.
-  double log_agreement = 0;
-  int polarity_terms = 0;
-  for (const auto& [name, scale] : kPolarityStatistics) {
-    const ProfileStatistic* s = nullptr;
-    for (const ProfileStatistic& st : ProfileStatistics())
-      if (std::string(st.name) == name) s = &st;
-    const double x = Stat(a, name), y = Stat(b, name);
-    if (!s || (!std::isfinite(x) && !std::isfinite(y))) continue;
-    // One region has the witness and the other lacks it (no strokes of a family): the media
-    // cannot be confirmed, which costs as much as a one-τ contradiction.
-    const double product = std::isfinite(x) && std::isfinite(y) ? x * y : -s->tau * s->tau;
-    const double tau = scale * s->tau;
-    log_agreement += product >= 0 ? 0.0 : product / (tau * tau);
-    ++polarity_terms;
-  }
-  c.polarity = polarity_terms ? std::exp(log_agreement / polarity_terms) : 1.0;
+  c.drawing_likeness = judge.Probability(a.stats) * judge.Typicality(a.stats);
+  c.target_likeness = judge.Probability(b.stats) * judge.Typicality(b.stats);
+  // For distances (calibrate match): a render is asked to look as much like a drawing as its
+  // drawing does, so that an image is at distance 0 from itself.
+  c.relative_likeness = std::min(1.0, c.drawing_likeness / std::max(c.target_likeness, 1e-9));
+  c.judge_similarity = judge.Similarity(a.stats, b.stats);
+  c.reasons = judge.Explain(a.stats);
 
   // The strokes' direction: half the L1 distance of the orientation histograms (τ 0.3: a third
   // of the strokes must turn before the similarity falls to 1/e).
@@ -92,13 +80,17 @@ ProfileComparison CompareProfiles(const StyleProfile& a, const StyleProfile& b) 
   } else {
     add("lines", "orientation_l1", has_a == has_b ? 0.0 : kNan, has_a == has_b ? 1.0 : 0.0);
   }
-  double total = 0;
+  // Half of a score is being a drawing at all, half being like this drawing.
+  const auto score = [&](double similarity) {
+    return 10.0 * c.drawing_likeness * (0.5 + 0.5 * similarity);
+  };
+  double total = c.judge_similarity;
   for (const auto& [name, sum] : sums) {
-    c.scores[name] = 10.0 * sum.first / sum.second;
-    c.scores[name] *= c.polarity;
-    total += c.scores[name];
+    const double similarity = sum.first / sum.second;
+    c.scores[name] = score(similarity);
+    total += similarity;
   }
-  c.scores["both"] = total / double(sums.size());
+  c.scores["both"] = score(total / double(sums.size() + 1));
   return c;
 }
 

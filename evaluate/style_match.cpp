@@ -176,7 +176,12 @@ double ProfileDistance(const ProfileComparison& c) {
       sum += std::min(d / s.tau, kMatchTermCap), ++n;
     }
   }
-  return (n ? sum / n : 0.0) + kMatchTermCap * (1.0 - c.polarity);
+  // The judge's view: its features' distance (the oriented texture, the marks' placement, the
+  // sheet's absolute colour) as one more term, and a render not taken for a drawing pays up to
+  // the cap.
+  const double judge_term = std::min(-std::log(std::max(c.judge_similarity, 1e-12)), kMatchTermCap);
+  sum += judge_term, ++n;
+  return sum / n + kMatchTermCap * (1.0 - c.relative_likeness);
 }
 
 double ShareInsideTolerance(const ProfileComparison& c) {

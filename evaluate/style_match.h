@@ -62,7 +62,8 @@ struct StyleMatchOptions {
 
 // The distance of a render's profile from the drawing's: the mean over the statistics of d/τ
 // (each capped at kMatchTermCap; a statistic one side lacks counts the cap, one both lack 0),
-// plus the cap × (1 − polarity). 0 = the same profile.
+// plus the cap × (1 − the judge's drawing likeness), with the judge's feature distance as one more
+// term. 0 = the same profile.
 inline constexpr double kMatchTermCap = 4.0;
 double ProfileDistance(const ProfileComparison& comparison);
 // statistic → d/τ (capped as above; NaN when one side lacks it).

@@ -11,6 +11,7 @@
 #include "core/mat_image.h"
 #include "core/stats.h"
 #include "core/thinning.h"
+#include "evaluate/drawing_features.h"
 
 namespace campelo {
 namespace {
@@ -574,6 +575,7 @@ StyleProfile ComputeProfile(const cv::Mat& rgb, const ProfileRegion& region,
                               std::max(8, int(std::lround(patch->height * p.scale))));
     const cv::Mat patch_luma = LumaOf(Resized(rgb(*patch), patch_size, false));
     AddPaperTexture(patch_luma, cv::Mat(patch_size, CV_8UC1, cv::Scalar(255)), &p);
+    AddDrawingFeatures(p.rgb, p.figure, p.paper_rgb, patch_luma, &p.stats);
   } else {
     const cv::Rect around =
         cv::Rect(box.x - box.width / 2, box.y - box.height / 2, 2 * box.width, 2 * box.height) &
@@ -584,6 +586,8 @@ StyleProfile ComputeProfile(const cv::Mat& rgb, const ProfileRegion& region,
     const cv::Mat outside = Resized(figure_full(around), around_size, true) == 0;
     const cv::Mat paper_like = outside & (cv::abs(Blur(around_luma, 2.0) - p.paper) < 0.04);
     AddPaperTexture(around_luma, paper_like, &p);
+    AddDrawingFeatures(p.rgb, p.figure, p.paper_rgb, cv::Mat(), &p.stats);
+    p.stats["sheet_tooth"] = p.stats["paper_grain_sd"];  // the same measure, on the paper around
   }
   for (std::string& w : p.warnings) w = source + ": " + w;
   for (const std::string& w : p.warnings) Warn(w);
@@ -597,6 +601,11 @@ nlohmann::json ProfileToJson(const StyleProfile& p) {
     const double v = p.stats.count(st.name) ? p.stats.at(st.name) : kNan;
     stats[st.name] = std::isfinite(v) ? json(v) : json(nullptr);
     about[st.name] = st.about;
+  }
+  for (const DrawingFeature& f : DrawingFeatures()) {
+    const double v = p.stats.count(f.name) ? p.stats.at(f.name) : kNan;
+    stats[f.name] = std::isfinite(v) ? json(v) : json(nullptr);
+    about[f.name] = f.about;
   }
   about["orientation_hist"] = kOrientationAbout;
   about["paper"] =

@@ -18,8 +18,9 @@ void BuildEvaluationNotebook(Builder* nb, const std::string& setup, const std::s
       "## Scores\n\nEach pair's render and drawing regions are profiled (tone, wash, strokes, "
       "heightening, paper; all relative to the paper) and compared statistic by statistic: a "
       "similarity exp(-d/tau) per statistic, `lines_score`, `illumination_score` and "
-      "`texture_score` 10 x the mean similarity of their statistics, times the media polarity "
-      "agreement; `overall_score` is what the pair asked for (`both`: the mean of the three). "
+      "`texture_score` 10 x the mean similarity of their statistics, times the drawing judge's "
+      "probability that the render is a drawing at all; `overall_score` is what the pair asked "
+      "for (`both`: the three and the judge's own similarity). "
       "The other columns are the distances.");
   nb->Table("scores = pd.read_csv(REPORT + 'scores.csv')\nscores", "scores.csv");
   nb->Figure(Snippet("evaluation_scores"), "contact_sheet.png");

@@ -1,0 +1,612 @@
+#include "evaluate/forced_choice.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "calibrate/scan_image.h"
+#include "core/error.h"
+#include "core/file_util.h"
+#include "core/format.h"
+#include "core/json_reader.h"
+#include "core/mat_image.h"
+#include "core/stats.h"
+#include "evaluate/evaluate_job.h"
+#include "evaluate/profile_score.h"
+#include "render/procedural.h"
+#include "render/renderer.h"
+#include "render/style.h"
+
+namespace campelo {
+
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+// The sheet around a crop: the bounding box of the crop and its paper patch, so that controls
+// are made by changing a small image, and the region in its coordinates.
+struct Window {
+  cv::Mat rgb;
+  ProfileRegion region;
+};
+
+Window CutWindow(const cv::Mat& sheet, const ProfileRegion& region, const std::string& name) {
+  cv::Rect2d box = region.rect;
+  if (region.paper_rect) box |= *region.paper_rect;
+  const cv::Rect whole(0, 0, sheet.cols, sheet.rows);
+  const cv::Rect cut = cv::Rect(int(std::floor(box.x)), int(std::floor(box.y)),
+                                int(std::ceil(box.width)) + 2, int(std::ceil(box.height)) + 2) &
+                       whole;
+  if (cut.area() <= 0) throw InputError(name + ": the crop lies outside its sheet");
+  Window w;
+  w.rgb = sheet(cut).clone();
+  w.region = region;
+  const cv::Point2d shift(cut.x, cut.y);
+  w.region.rect.x -= shift.x, w.region.rect.y -= shift.y;
+  if (w.region.paper_rect) w.region.paper_rect->x -= shift.x, w.region.paper_rect->y -= shift.y;
+  for (glm::dvec2& p : w.region.polygon) p -= glm::dvec2(shift.x, shift.y);
+  return w;
+}
+
+cv::Mat FigureMask(const Window& w) {
+  cv::Mat mask(w.rgb.size(), CV_8UC1, cv::Scalar(0));
+  if (w.region.polygon.size() >= 3) {
+    std::vector<cv::Point> points;
+    for (const glm::dvec2& q : w.region.polygon)
+      points.emplace_back(int(std::lround(q.x)), int(std::lround(q.y)));
+    cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{points}, cv::Scalar(255));
+  } else {
+    mask(cv::Rect(w.region.rect) & cv::Rect(0, 0, mask.cols, mask.rows)).setTo(255);
+  }
+  return mask;
+}
+
+// The controls: what a scorer must never take for a drawing.
+Window BlankPaper(const Window& w, const cv::Mat& blank) {
+  Window c = w;
+  c.rgb = w.rgb.clone();
+  const cv::Rect crop = cv::Rect(w.region.rect) & cv::Rect(0, 0, w.rgb.cols, w.rgb.rows);
+  cv::Mat patch;
+  cv::resize(blank, patch, crop.size(), 0, 0, cv::INTER_AREA);
+  patch.copyTo(c.rgb(crop));
+  return c;
+}
+
+// The sheet's blankest patch of a crop's size: the place, away from the sheet's edges and from
+// every crop of the sheet, whose luma is near the paper's and has the least fine structure.
+// A crops file's paper patch is meant to be blank, but one of the shared ones holds a hand and
+// a pen line; the control must be paper and nothing else.
+cv::Mat BlankestPatch(const cv::Mat& sheet, const cv::Size& size, double paper_luma,
+                      const std::vector<cv::Rect2d>& figures) {
+  const double factor = std::max(1.0, std::min(size.width, size.height) / 24.0);
+  cv::Mat small, luma;
+  cv::resize(sheet, small, cv::Size(), 1.0 / factor, 1.0 / factor, cv::INTER_AREA);
+  luma = LumaOf(small);
+  cv::Mat blurred, detail, local_detail, local_luma;
+  cv::GaussianBlur(luma, blurred, cv::Size(), 1.5);
+  detail = cv::abs(luma - blurred);
+  const cv::Size box(std::max(2, int(size.width / factor)), std::max(2, int(size.height / factor)));
+  cv::boxFilter(detail, local_detail, CV_32F, box, cv::Point(0, 0));
+  cv::boxFilter(luma, local_luma, CV_32F, box, cv::Point(0, 0));
+  const int margin_x = small.cols / 20, margin_y = small.rows / 20;
+  double best = std::numeric_limits<double>::infinity();
+  cv::Point at(-1, -1);
+  for (int y = margin_y; y + box.height <= small.rows - margin_y; ++y)
+    for (int x = margin_x; x + box.width <= small.cols - margin_x; ++x) {
+      if (std::abs(local_luma.at<float>(y, x) - paper_luma) > 0.06) continue;
+      const cv::Rect2d here(x * factor, y * factor, size.width, size.height);
+      bool overlaps = false;
+      for (const cv::Rect2d& f : figures) overlaps = overlaps || (here & f).area() > 0;
+      if (overlaps || local_detail.at<float>(y, x) >= best) continue;
+      best = local_detail.at<float>(y, x), at = cv::Point(x, y);
+    }
+  if (at.x < 0) return cv::Mat();
+  const cv::Rect r = cv::Rect(int(at.x * factor), int(at.y * factor), size.width, size.height) &
+                     cv::Rect(0, 0, sheet.cols, sheet.rows);
+  return sheet(r).clone();
+}
+
+Window Noise(const Window& w, std::mt19937& rng) {
+  Window c = w;
+  c.rgb = w.rgb.clone();
+  const cv::Mat mask = FigureMask(w);
+  cv::Scalar mean, sd;
+  cv::meanStdDev(w.rgb, mean, sd, mask);
+  std::normal_distribution<float> unit(0.0f, 1.0f);
+  for (int y = 0; y < c.rgb.rows; ++y)
+    for (int x = 0; x < c.rgb.cols; ++x)
+      if (mask.at<uchar>(y, x)) {
+        cv::Vec3f& v = c.rgb.at<cv::Vec3f>(y, x);
+        for (int k = 0; k < 3; ++k)
+          v[k] = std::clamp(float(mean[k] + sd[k] * unit(rng)), 0.0f, 1.0f);
+      }
+  return c;
+}
+
+// Each control writes a new image: a Window's copy shares its pixels (cv::Mat is a handle).
+Window Blurred(const Window& w, double share_of_height) {
+  Window c = w;
+  c.rgb = cv::Mat();
+  cv::GaussianBlur(w.rgb, c.rgb, cv::Size(), std::max(0.5, share_of_height * w.region.rect.height));
+  return c;
+}
+
+Window Inverted(const Window& w) {
+  Window c = w;
+  c.rgb = cv::Mat();
+  c.rgb = cv::Scalar(1.0, 1.0, 1.0) - w.rgb;
+  return c;
+}
+
+Window Mirrored(const Window& w) {
+  Window c = w;
+  c.rgb = cv::Mat();
+  cv::flip(w.rgb, c.rgb, 1);
+  const double width = w.rgb.cols;
+  c.region.rect.x = width - w.region.rect.x - w.region.rect.width;
+  if (c.region.paper_rect)
+    c.region.paper_rect->x = width - w.region.paper_rect->x - w.region.paper_rect->width;
+  for (glm::dvec2& p : c.region.polygon) p.x = width - p.x;
+  return c;
+}
+
+// The naive baseline's histograms (each normalised): tone relative to the paper, gradient
+// magnitude, and 8-neighbour LBP codes, over the figure at the profile scale.
+std::vector<double> NaiveHistogram(const StyleProfile& p) {
+  const cv::Mat luma = LumaOf(p.rgb);
+  cv::Mat gx, gy, magnitude;
+  cv::Sobel(luma, gx, CV_32F, 1, 0, 3);
+  cv::Sobel(luma, gy, CV_32F, 0, 1, 3);
+  cv::magnitude(gx, gy, magnitude);
+  std::vector<double> tone(32, 0), gradient(32, 0), lbp(256, 0);
+  double n = 0;
+  for (int y = 1; y + 1 < luma.rows; ++y)
+    for (int x = 1; x + 1 < luma.cols; ++x) {
+      if (!p.figure.at<uchar>(y, x)) continue;
+      const float c = luma.at<float>(y, x);
+      tone[std::clamp(int((c - p.paper + 0.6) / 1.2 * 32), 0, 31)] += 1;
+      gradient[std::clamp(int(magnitude.at<float>(y, x) / 2.0 * 32), 0, 31)] += 1;
+      static constexpr int kDx[8] = {-1, 0, 1, 1, 1, 0, -1, -1},
+                           kDy[8] = {-1, -1, -1, 0, 1, 1, 1, 0};
+      int code = 0;
+      for (int k = 0; k < 8; ++k) code |= (luma.at<float>(y + kDy[k], x + kDx[k]) >= c) << k;
+      lbp[code] += 1;
+      n += 1;
+    }
+  std::vector<double> h;
+  for (auto* part : {&tone, &gradient, &lbp})
+    for (double v : *part) h.push_back(n > 0 ? v / n : 0.0);
+  return h;
+}
+
+double ChiSquare(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i] + b[i] > 0) d += (a[i] - b[i]) * (a[i] - b[i]) / (a[i] + b[i]);
+  return 0.5 * d;
+}
+
+struct Profiled {
+  std::string name, category, group;
+  CandidateLevel level;
+  StyleProfile profile;
+  std::vector<double> naive;
+};
+
+StyleProfile Quietly(const std::function<StyleProfile()>& make) {
+  const WarningSink previous = SetWarningSink([](const std::string&) {});
+  try {
+    StyleProfile p = make();
+    SetWarningSink(previous);
+    return p;
+  } catch (...) {
+    SetWarningSink(previous);
+    throw;
+  }
+}
+
+Profiled ProfileWindow(const Window& w, const std::string& name, const std::string& category,
+                       const std::string& group, CandidateLevel level, int height) {
+  Profiled p{name, category, group, level, {}, {}};
+  ProfileOptions options;
+  options.height_px = height;
+  p.profile = Quietly([&] { return ComputeProfile(w.rgb, w.region, name, options); });
+  p.naive = NaiveHistogram(p.profile);
+  return p;
+}
+
+// One crop's drawing, its mirror (training only) and its controls, profiled.
+struct CropProfiles {
+  Profiled drawing, mirrored;
+  std::vector<Profiled> controls;        // scored as candidates against this crop
+  std::vector<Profiled> extra_controls;  // training only: other blur widths
+};
+
+CropProfiles ProfileCrop(const DrawingCrop& crop, const cv::Mat& sheet, int height, unsigned seed,
+                         const std::vector<cv::Rect2d>& sheet_figures) {
+  const Window w = CutWindow(sheet, crop.region, crop.name);
+  std::mt19937 rng(seed ^ std::hash<std::string>()(crop.name));
+  CropProfiles c;
+  const CandidateLevel control = CandidateLevel::kControl;
+  c.drawing = ProfileWindow(w, crop.name, "drawing", crop.scan, CandidateLevel::kDrawing, height);
+  c.mirrored = ProfileWindow(Mirrored(w), crop.name + " (mirrored)", "drawing", crop.scan,
+                             CandidateLevel::kDrawing, height);
+  const StyleProfile& d = c.drawing.profile;
+  const cv::Mat blank =
+      BlankestPatch(sheet, cv::Size(int(crop.region.rect.width), int(crop.region.rect.height)),
+                    d.paper, sheet_figures);
+  if (!blank.empty())
+    c.controls.push_back(ProfileWindow(BlankPaper(w, blank), crop.name + ": its blank paper",
+                                       "blank", crop.scan, control, height));
+  c.controls.push_back(
+      ProfileWindow(Noise(w, rng), crop.name + ": noise", "noise", crop.scan, control, height));
+  c.controls.push_back(ProfileWindow(Blurred(w, 0.025), crop.name + ": blurred", "blur", crop.scan,
+                                     control, height));
+  c.controls.push_back(
+      ProfileWindow(Inverted(w), crop.name + ": inverted", "inverted", crop.scan, control, height));
+  for (double share : {0.01, 0.05})
+    c.extra_controls.push_back(ProfileWindow(Blurred(w, share), crop.name + ": blurred", "blur",
+                                             crop.scan, control, height));
+  return c;
+}
+
+std::vector<CropProfiles> ProfileCrops(const std::vector<DrawingCrop>& crops,
+                                       const std::map<std::string, cv::Mat>& sheets, int height,
+                                       unsigned seed) {
+  std::map<std::string, std::vector<cv::Rect2d>> figures;
+  for (const DrawingCrop& c : crops) figures[c.scan].push_back(c.region.rect);
+  std::vector<CropProfiles> profiled;
+  for (const DrawingCrop& c : crops)
+    profiled.push_back(ProfileCrop(c, sheets.at(c.scan), height, seed, figures.at(c.scan)));
+  return profiled;
+}
+
+// Pictures in other manners that are not drawings, rendered here from analytic scenes (a
+// sphere, a box, both) that no benchmark candidate shows: the phong, toon, lines and paper
+// presets from three sides. The judge learns that shading without marks is not drawing; the
+// benchmark's renders of other manners are of the shared scans of statues, never seen here.
+std::vector<JudgeExample> MannerExamples(int height) {
+  std::vector<Mesh> meshes;
+  meshes.push_back(MakeSphere(glm::vec3(0.0f), 1.0f, 48, 96));
+  meshes.push_back(MakeBox(glm::vec3(-1.0f), glm::vec3(1.0f)));
+  Mesh both = MakeSphere(glm::vec3(-0.6f, 0.0f, 0.0f), 0.8f, 32, 64);
+  AppendMesh(both, MakeBox(glm::vec3(0.3f, -0.7f, -0.5f), glm::vec3(1.3f, 0.7f, 0.5f)));
+  meshes.push_back(std::move(both));
+  std::vector<JudgeExample> examples;
+  for (size_t m = 0; m < meshes.size(); ++m) {
+    Renderer renderer(meshes[m]);
+    for (const char* preset : {"phong", "toon", "lines", "paper"})
+      for (float azimuth : {-35.0f, 20.0f, 70.0f}) {
+        View view;
+        view.width = view.height = height;
+        view.azimuth_deg = azimuth;
+        view.elevation_deg = 15.0f;
+        const RenderPasses& passes = renderer.Render(view, PresetStyle(preset));
+        const cv::Mat rgb = ToMat(passes.final_image);
+        cv::Mat mask;
+        ToMat(CoverageMask(passes.gbuffer)).convertTo(mask, CV_8U, 255.0);
+        ProfileRegion region;
+        region.paper_outside_figure = true;
+        if (SetFigureMask(mask, 1, &region) < 64) continue;
+        ProfileOptions options;
+        options.height_px = height;
+        const std::string name = std::string(preset) + " render " + std::to_string(m);
+        const StyleProfile p = Quietly([&] { return ComputeProfile(rgb, region, name, options); });
+        examples.push_back({p.stats, false, "analytic renders", name});
+      }
+  }
+  return examples;
+}
+
+std::vector<JudgeExample> Examples(const std::vector<CropProfiles>& crops,
+                                   const std::string& without_sheet) {
+  std::vector<JudgeExample> examples;
+  auto add = [&](const Profiled& p, bool drawing) {
+    if (p.group == without_sheet) return;
+    examples.push_back({p.profile.stats, drawing, p.group, p.name});
+  };
+  for (const CropProfiles& c : crops) {
+    add(c.drawing, true);
+    add(c.mirrored, true);
+    for (const Profiled& p : c.controls) add(p, false);
+    for (const Profiled& p : c.extra_controls) add(p, false);
+  }
+  return examples;
+}
+
+std::map<std::string, cv::Mat> LoadSheets(const std::vector<DrawingCrop>& crops) {
+  std::map<std::string, cv::Mat> sheets;
+  for (const DrawingCrop& c : crops)
+    if (!sheets.count(c.scan)) sheets[c.scan] = LoadScan(c.scan).rgb;
+  return sheets;
+}
+
+// Kendall's τ-b of two sequences.
+double KendallTauB(const std::vector<double>& x, const std::vector<double>& y) {
+  double concordant = 0, discordant = 0, ties_x = 0, ties_y = 0;
+  for (size_t i = 0; i < x.size(); ++i)
+    for (size_t j = i + 1; j < x.size(); ++j) {
+      const double dx = x[i] - x[j], dy = y[i] - y[j];
+      if (dx == 0 && dy == 0) continue;
+      if (dx == 0) {
+        ties_x += 1;
+      } else if (dy == 0) {
+        ties_y += 1;
+      } else {
+        (dx * dy > 0 ? concordant : discordant) += 1;
+      }
+    }
+  const double n =
+      std::sqrt((concordant + discordant + ties_x) * (concordant + discordant + ties_y));
+  return n > 0 ? (concordant - discordant) / n : kNan;
+}
+
+bool IsManner(CandidateLevel l) { return l == CandidateLevel::kOtherManner; }
+
+ForcedChoiceMetrics Metrics(const std::vector<ForcedChoiceTarget>& targets, bool naive) {
+  ForcedChoiceMetrics m;
+  double pairs = 0, right = 0, dc = 0, dc_right = 0, dm = 0, dm_right = 0, cc = 0, cc_right = 0;
+  std::vector<double> taus;
+  for (const ForcedChoiceTarget& t : targets) {
+    const auto score = [&](const ScoredCandidate& c) { return naive ? c.naive : c.score; };
+    const ScoredCandidate* top = nullptr;
+    for (const ScoredCandidate& c : t.candidates)
+      if (!top || score(c) > score(*top)) top = &c;
+    m.top1_drawing += top && top->level == CandidateLevel::kDrawing;
+    ++m.targets;
+    taus.push_back(naive ? t.naive_tau : t.tau);
+    for (const ScoredCandidate& a : t.candidates)
+      for (const ScoredCandidate& b : t.candidates) {
+        if (a.level <= b.level) continue;  // a is expected above b
+        const double credit = score(a) > score(b) ? 1.0 : score(a) == score(b) ? 0.5 : 0.0;
+        pairs += 1, right += credit;
+        if (a.level == CandidateLevel::kDrawing && b.level == CandidateLevel::kControl)
+          dc += 1, dc_right += credit;
+        if (a.level == CandidateLevel::kDrawing && IsManner(b.level)) dm += 1, dm_right += credit;
+        if (a.level == CandidateLevel::kCampelo && b.level == CandidateLevel::kControl)
+          cc += 1, cc_right += credit;
+      }
+  }
+  m.pairwise = pairs ? right / pairs : kNan;
+  m.drawing_over_control = dc ? dc_right / dc : kNan;
+  m.drawing_over_manner = dm ? dm_right / dm : kNan;
+  m.campelo_over_control = cc ? cc_right / cc : kNan;
+  std::vector<double> finite;
+  for (double t : taus)
+    if (std::isfinite(t)) finite.push_back(t);
+  if (!finite.empty()) {
+    m.tau_median = stats::Quantile(finite, 0.5);
+    m.tau_min = *std::min_element(finite.begin(), finite.end());
+    m.tau_max = *std::max_element(finite.begin(), finite.end());
+  }
+  return m;
+}
+
+std::string ResolveScan(const fs::path& json_dir, const std::string& scan) {
+  if (fs::path(scan).is_absolute()) return scan;
+  std::error_code ec;
+  for (fs::path d = json_dir; !d.empty(); d = d.parent_path()) {
+    if (fs::exists(d / scan, ec)) return (d / scan).string();
+    if (d == d.parent_path()) break;
+  }
+  return (json_dir / scan).string();  // reported missing when loaded
+}
+
+}  // namespace
+
+std::vector<DrawingCrop> LoadDrawingCrops(const std::string& path) {
+  const nlohmann::json j = ReadJsonFile(path);
+  if (!j.is_object()) throw FileError(path, "a crops file must be a JSON object with \"heads\"");
+  JsonReader r(j, path);
+  r.Skip("about");
+  const fs::path dir = fs::absolute(fs::path(path)).parent_path();
+  std::vector<DrawingCrop> crops;
+  std::set<std::string> names;
+  for (JsonReader& h : r.Objects("heads", true)) {
+    DrawingCrop c;
+    c.name = h.String("name");
+    if (!names.insert(c.name).second) h.Fail("name", "'" + c.name + "' names two crops");
+    c.scan = ResolveScan(dir, h.String("scan"));
+    h.Read("kind", &c.kind);
+    h.Read("technique", &c.technique);
+    const std::array<double, 4> rect = h.Rect("rect");
+    c.region.rect = cv::Rect2d(rect[0], rect[1], rect[2], rect[3]);
+    if (h.Has("polygon"))
+      for (const glm::dvec2& q : h.Points("polygon", 3)) {
+        if (q.x < -0.01 || q.x > 1.01 || q.y < -0.01 || q.y > 1.01)
+          h.Fail("polygon", "points are fractions of the crop, 0..1");
+        c.region.polygon.emplace_back(rect[0] + q.x * rect[2], rect[1] + q.y * rect[3]);
+      }
+    if (h.Has("paper")) {
+      const std::array<double, 4> q = h.Rect("paper");
+      c.region.paper_rect = cv::Rect2d(q[0], q[1], q[2], q[3]);
+    }
+    // Further keys (notes, sources) are the crop list's own business.
+    crops.push_back(c);
+  }
+  if (crops.empty()) r.Fail("heads", "lists no crop");
+  return crops;
+}
+
+std::vector<RenderCandidate> LoadRenderCandidates(const std::string& path) {
+  const nlohmann::json j = ReadJsonFile(path);
+  if (!j.is_object())
+    throw FileError(path, "a renders file must be a JSON object with \"renders\"");
+  JsonReader r(j, path);
+  const std::string dir = fs::path(path).parent_path().string();
+  std::vector<RenderCandidate> renders;
+  for (JsonReader& e : r.Objects("renders", true)) {
+    RenderCandidate c;
+    c.name = e.String("name");
+    c.image = ResolveBeside(dir, e.String("image"));
+    c.mask = ResolveBeside(dir, e.String("mask"));
+    c.manner = e.String("manner");
+    e.Finish();
+    renders.push_back(c);
+  }
+  r.Finish();
+  return renders;
+}
+
+bool ForcedChoiceOptions::IsValid(std::string* why) const {
+  if (crops_path.empty()) return *why = "the benchmark needs a crops file (--drawings)", false;
+  if (profile_height < 64 || profile_height > 1024)
+    return *why = "the profile height must be 64..1024 pixels", false;
+  return judge.IsValid(why);
+}
+
+ForcedChoiceSummary RunForcedChoice(const ForcedChoiceOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError(why);
+  const std::vector<DrawingCrop> crops = LoadDrawingCrops(options.crops_path);
+  const std::map<std::string, cv::Mat> sheets = LoadSheets(crops);
+  const std::vector<CropProfiles> profiled =
+      ProfileCrops(crops, sheets, options.profile_height, options.seed);
+  std::vector<Profiled> renders;
+  for (const RenderCandidate& r : options.renders) {
+    ProfileRegion region;
+    region.paper_outside_figure = true;
+    ProfileOptions po;
+    po.height_px = options.profile_height;
+    Profiled p{r.name,
+               r.manner,
+               "",
+               r.manner == "campelo" ? CandidateLevel::kCampelo : CandidateLevel::kOtherManner,
+               Quietly([&] { return ProfileImage(r.image, region, po, r.mask, 1); }),
+               {}};
+    p.naive = NaiveHistogram(p.profile);
+    renders.push_back(std::move(p));
+  }
+
+  ForcedChoiceSummary summary;
+  summary.crops = int(crops.size());
+  summary.sheets = int(sheets.size());
+  std::map<std::string, DrawingJudge> judges;  // one per held-out sheet
+  const std::vector<JudgeExample> manners = MannerExamples(options.profile_height);
+  for (const auto& [sheet, image] : sheets) {
+    std::vector<JudgeExample> examples = Examples(profiled, sheet);
+    examples.insert(examples.end(), manners.begin(), manners.end());
+    judges[sheet] = TrainDrawingJudge(examples, options.judge);
+  }
+  for (size_t t = 0; t < crops.size(); ++t) {
+    const CropProfiles& target = profiled[t];
+    const DrawingJudge& judge = judges.at(crops[t].scan);
+    ForcedChoiceTarget result;
+    result.name = crops[t].name, result.sheet = crops[t].scan;
+    std::vector<const Profiled*> candidates;
+    for (const CropProfiles& other : profiled)
+      if (other.drawing.group != target.drawing.group) candidates.push_back(&other.drawing);
+    for (const Profiled& r : renders) candidates.push_back(&r);
+    for (const Profiled& c : target.controls) candidates.push_back(&c);
+    std::vector<double> scores, naive, levels;
+    for (const Profiled* c : candidates) {
+      const ProfileComparison comparison =
+          CompareProfiles(c->profile, target.drawing.profile, judge);
+      ScoredCandidate s{c->name,
+                        c->category,
+                        c->level,
+                        comparison.Score("both"),
+                        -ChiSquare(c->naive, target.drawing.naive),
+                        comparison.drawing_likeness,
+                        {}};
+      if (c->level != CandidateLevel::kDrawing) s.reasons = judge.Explain(c->profile.stats);
+      scores.push_back(s.score), naive.push_back(s.naive), levels.push_back(double(c->level));
+      result.candidates.push_back(std::move(s));
+    }
+    result.tau = KendallTauB(scores, levels);
+    result.naive_tau = KendallTauB(naive, levels);
+    summary.targets.push_back(std::move(result));
+  }
+  summary.judge = Metrics(summary.targets, false);
+  summary.naive = Metrics(summary.targets, true);
+  std::ostringstream protocol;
+  protocol << summary.crops << " drawing crops from " << summary.sheets
+           << " sheets; for each, the other sheets' drawings, " << renders.size()
+           << " renders and the crop's own controls (its sheet's blank paper, noise at its "
+              "figure's mean and sd, blurred by 2.5% of its height, tone-inverted) are scored "
+              "against it by a judge trained without any crop of its sheet (leave-one-sheet-out); "
+              "expected order: drawing > campelo > other manners > control.";
+  summary.protocol = protocol.str();
+  return summary;
+}
+
+namespace {
+
+std::string Cell(double v, int digits = 2) {
+  return std::isfinite(v) ? FormatFixed(v, digits) : "—";
+}
+
+}  // namespace
+
+std::string ForcedChoiceMarkdown(const ForcedChoiceSummary& s) {
+  std::ostringstream md;
+  md << s.protocol << "\n\n";
+  md << "| measure | campelo's judge | naive baseline (χ² of tone, gradient, LBP histograms) |\n";
+  md << "|---|---|---|\n";
+  auto row = [&](const char* what, double a, double b) {
+    md << "| " << what << " | " << Cell(a) << " | " << Cell(b) << " |\n";
+  };
+  row("cross-category pairs in the expected order", s.judge.pairwise, s.naive.pairwise);
+  row("drawing > control", s.judge.drawing_over_control, s.naive.drawing_over_control);
+  row("drawing > phong/toon/lines", s.judge.drawing_over_manner, s.naive.drawing_over_manner);
+  row("campelo render > control", s.judge.campelo_over_control, s.naive.campelo_over_control);
+  md << "| top-scored candidate is a drawing | " << s.judge.top1_drawing << " of "
+     << s.judge.targets << " | " << s.naive.top1_drawing << " of " << s.naive.targets << " |\n";
+  md << "| Kendall τ per target (median; min … max) | " << Cell(s.judge.tau_median) << "; "
+     << Cell(s.judge.tau_min) << " … " << Cell(s.judge.tau_max) << " | " << Cell(s.naive.tau_median)
+     << "; " << Cell(s.naive.tau_min) << " … " << Cell(s.naive.tau_max) << " |\n";
+  return md.str();
+}
+
+nlohmann::json ForcedChoiceToJson(const ForcedChoiceSummary& s) {
+  using nlohmann::json;
+  auto finite = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  auto metrics = [&](const ForcedChoiceMetrics& m) {
+    return json{{"pairwise", finite(m.pairwise)},
+                {"drawing_over_control", finite(m.drawing_over_control)},
+                {"drawing_over_manner", finite(m.drawing_over_manner)},
+                {"campelo_over_control", finite(m.campelo_over_control)},
+                {"top1_drawing", m.top1_drawing},
+                {"targets", m.targets},
+                {"tau_median", finite(m.tau_median)},
+                {"tau_min", finite(m.tau_min)},
+                {"tau_max", finite(m.tau_max)}};
+  };
+  json targets = json::array();
+  for (const ForcedChoiceTarget& t : s.targets) {
+    json candidates = json::array();
+    for (const ScoredCandidate& c : t.candidates)
+      candidates.push_back({{"name", c.name},
+                            {"category", c.category},
+                            {"score", c.score},
+                            {"naive", c.naive},
+                            {"drawing_likeness", c.drawing_likeness},
+                            {"reasons", c.reasons}});
+    targets.push_back({{"name", t.name},
+                       {"sheet", t.sheet},
+                       {"tau", finite(t.tau)},
+                       {"naive_tau", finite(t.naive_tau)},
+                       {"candidates", candidates}});
+  }
+  return json{{"protocol", s.protocol},    {"crops", s.crops},          {"sheets", s.sheets},
+              {"judge", metrics(s.judge)}, {"naive", metrics(s.naive)}, {"targets", targets}};
+}
+
+DrawingJudge TrainJudgeOnCrops(const std::string& crops_path, int profile_height, unsigned seed,
+                               const JudgeOptions& judge) {
+  const std::vector<DrawingCrop> crops = LoadDrawingCrops(crops_path);
+  const std::map<std::string, cv::Mat> sheets = LoadSheets(crops);
+  const std::vector<CropProfiles> profiled = ProfileCrops(crops, sheets, profile_height, seed);
+  std::vector<JudgeExample> examples = Examples(profiled, "");
+  for (JudgeExample& e : MannerExamples(profile_height)) examples.push_back(std::move(e));
+  return TrainDrawingJudge(examples, judge);
+}
+
+}  // namespace campelo
