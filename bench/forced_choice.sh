@@ -6,6 +6,8 @@
 # (the table and the machine) and, with --readme, replaces the README's table between the
 # markers <!-- forced-choice:begin --> and <!-- forced-choice:end -->.
 # Usage: bench/forced_choice.sh [CAMPELO] [SHARED] [--readme]
+# FORCED_CHOICE_JSON=F also writes every score and reason to F; FORCED_CHOICE_NO_RESULT=1 only
+# prints the table (the acceptance test, tests/forced_choice_acceptance.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 campelo=${1:-build/campelo}
@@ -31,6 +33,7 @@ done
 "$campelo" evaluate benchmark --drawings "$shared/data/drawings/heads.json" \
   --renders "$work/renders.json" -o "$work/table.md"
 [[ -n "${FORCED_CHOICE_JSON:-}" ]] && "$campelo" evaluate benchmark --drawings "$shared/data/drawings/heads.json" --renders "$work/renders.json" --format json -o "$FORCED_CHOICE_JSON"
+if [[ -n "${FORCED_CHOICE_NO_RESULT:-}" ]]; then cat "$work/table.md"; exit 0; fi
 mkdir -p bench/results
 result=bench/results/forced_choice_$(date +%Y-%m-%d).md
 {

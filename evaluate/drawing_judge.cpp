@@ -48,6 +48,8 @@ struct Phrase {
 };
 // What a losing value says, by feature (the first prefix that matches).
 constexpr Phrase kPhrases[] = {
+    {"ps_energy_floor", "no grain and no fine marks: blurred or smoothly shaded",
+     "grain coarser than any paper's, like noise"},
     {"ps_energy", "no strokes found: the figure is as flat as blank paper",
      "texture denser and finer than any drawing's, like noise"},
     {"ps_fine_coarse", "no fine marks: blurred or smoothly shaded",
@@ -58,18 +60,38 @@ constexpr Phrase kPhrases[] = {
      "a few isolated marks, not a drawing's strokes"},
     {"ps_anisotropy", "no parallel strokes", "strokes more uniformly parallel than any drawing's"},
     {"luma", "the values are unlike a drawing's", "the values are unlike a drawing's"},
+    {"dark_accent", "darker accents than any drawing's", "no dark accents"},
     {"light_marks_coverage", "no light marks", "light marks cover the figure"},
     {"dark_marks_coverage", "no dark marks", "dark marks cover the figure"},
-    {"light_marks", "the light marks are placed unlike a draughtsman's",
+    {"dark_marks_b",
+     "the darks are blue where ink and chalk are brown or black: tone field inverted",
+     "the darks are yellower than any ink's"},
+    {"light_marks_b", "the lights are blue where white media are neutral: tone field inverted",
+     "the lights are yellower than any white's"},
+    {"dark_marks_d", "the darks' colour against the sheet is unlike any ink's",
+     "the darks' colour against the sheet is unlike any ink's"},
+    {"light_marks_d", "the lights' colour against the sheet is unlike any white's",
+     "the lights' colour against the sheet is unlike any white's"},
+    {"light_marks_chroma", "the lights are greyer than any white's",
+     "the lights are more coloured than any white's"},
+    {"light_marks_directions", "the light marks run at one angle",
+     "the light marks run every way, like noise"},
+    {"dark_marks_directions", "the dark marks run at one angle",
+     "the dark marks run every way, like noise"},
+    {"light_marks_coherence", "the light marks form no strokes (strewn)",
+     "the light marks are more regular than any hand's"},
+    {"dark_marks_coherence", "the dark marks form no strokes",
+     "the dark marks are more regular than any hand's"},
+    {"light_marks", "the light marks are strewn, not massed on the lit planes",
      "the light marks are placed unlike a draughtsman's"},
-    {"dark_marks_d", "the media's colours are reversed: tone field inverted",
-     "the media's colours are reversed: tone field inverted"},
-    {"dark_marks", "the dark marks are placed unlike a draughtsman's",
+    {"dark_marks", "the darks are strewn, not massed in the shade",
      "the dark marks are placed unlike a draughtsman's"},
     {"contour", "the contour is unlike a drawn one", "the contour is unlike a drawn one"},
     {"sheet_luma", "the sheet is darker than any paper: tone field inverted",
      "the sheet is lighter than the drawings' papers"},
     {"sheet_tooth", "the paper has no tooth", "the paper's grain is coarser than any sheet's"},
+    {"sheet_chroma", "the sheet is greyer than any paper",
+     "the sheet is more saturated than any paper"},
     {"sheet", "the sheet's colour is unlike any paper's",
      "the sheet's colour is unlike any paper's"},
 };
@@ -135,11 +157,21 @@ double DrawingJudge::Similarity(const std::map<std::string, double>& a,
 }
 
 std::vector<std::string> DrawingJudge::Explain(const std::map<std::string, double>& stats) const {
-  if (Probability(stats) >= 0.5) return {};
+  const double p = Probability(stats), t = Typicality(stats);
+  if (p * t >= 0.5) return {};
   const std::vector<double> z = Row(*this, stats);
+  // The features that weigh against it, those furthest outside every drawing's range first
+  // (in the drawings' own scales: what a person would name), then by their weight.
   std::vector<std::pair<double, size_t>> against;
-  for (size_t i = 0; i < z.size(); ++i)
-    if (weights[i] * z[i] < 0) against.emplace_back(weights[i] * z[i], i);
+  for (size_t i = 0; i < z.size(); ++i) {
+    const double x = Value(stats, features[i]);
+    const bool outside = std::isfinite(x) && (x < drawing_low[i] || x > drawing_high[i]);
+    const bool weighs = weights[i] * z[i] < 0;
+    if (!(outside && (weighs || p >= 0.5)) && !(weighs && p < 0.5)) continue;
+    const double rank =
+        outside ? -100.0 - std::abs(x - drawing_center[i]) / drawing_scale[i] : weights[i] * z[i];
+    against.emplace_back(rank, i);
+  }
   std::sort(against.begin(), against.end());
   std::vector<std::string> why;
   std::set<std::string> said;

@@ -56,7 +56,7 @@ struct DrawingJudge {
                     const std::map<std::string, double>& b) const;
   // Why the statistics do not look like a drawing: one phrase for each of the (at most two)
   // features that weigh most against it, e.g. "no strokes found (ps_energy_0 below every
-  // drawing)". Empty when P(drawing) ≥ 0.5.
+  // drawing)". Empty when P(drawing) × Typicality ≥ 0.5.
   std::vector<std::string> Explain(const std::map<std::string, double>& stats) const;
 
   nlohmann::json ToJson() const;

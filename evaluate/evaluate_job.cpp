@@ -198,6 +198,9 @@ json EvaluationToJson(const std::vector<PairResult>& results) {
          {"illumination_score", r.comparison.Score("illumination")},
          {"texture_score", r.comparison.Score("texture")},
          {"overall_score", r.overall_score},
+         {"drawing_likeness", r.comparison.drawing_likeness},
+         {"judge_similarity", r.comparison.judge_similarity},
+         {"why_not_a_drawing", r.comparison.reasons},
          {"line_distances", Distances(Group(r, "lines"))},
          {"illumination_distances", Distances(Group(r, "illumination"))},
          {"texture_distances", Distances(Group(r, "texture"))},
@@ -237,13 +240,17 @@ std::string EvaluationToCsv(const std::vector<PairResult>& results) {
 
 std::string EvaluationToMarkdown(const std::vector<PairResult>& results) {
   std::ostringstream md;
-  md << "| pair | characteristic | lines | illumination | texture | overall |\n"
-        "|---|---|---|---|---|---|\n";
+  md << "| pair | characteristic | lines | illumination | texture | overall | drawing likeness |\n"
+        "|---|---|---|---|---|---|---|\n";
   for (const PairResult& r : results) {
     md << "| " << r.pair.name << " | " << r.pair.characteristic << " | "
        << F(r.comparison.Score("lines")) << " | " << F(r.comparison.Score("illumination")) << " | "
-       << F(r.comparison.Score("texture")) << " | " << F(r.overall_score) << " |\n";
+       << F(r.comparison.Score("texture")) << " | " << F(r.overall_score) << " | "
+       << F(r.comparison.drawing_likeness) << " |\n";
   }
+  for (const PairResult& r : results)
+    for (const std::string& why : r.comparison.reasons)
+      md << "\n" << r.pair.name << ": not taken for a drawing: " << why << "\n";
   for (const PairResult& r : results)
     for (const StyleProfile* p : {&r.render, &r.drawing})
       for (const std::string& w : p->warnings) md << "\nwarning: " << w << "\n";

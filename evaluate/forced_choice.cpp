@@ -131,6 +131,23 @@ Window Noise(const Window& w, std::mt19937& rng) {
 }
 
 // Each control writes a new image: a Window's copy shares its pixels (cv::Mat is a handle).
+// The whole window uniform noise of the figure's mean and sd: a picture with no sheet at all.
+Window PureNoise(const Window& w, std::mt19937& rng) {
+  Window c = w;
+  c.rgb = cv::Mat(w.rgb.size(), CV_32FC3);
+  cv::Scalar mean, sd;
+  cv::meanStdDev(w.rgb, mean, sd, FigureMask(w));
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  for (int y = 0; y < c.rgb.rows; ++y)
+    for (int x = 0; x < c.rgb.cols; ++x) {
+      cv::Vec3f& v = c.rgb.at<cv::Vec3f>(y, x);
+      const float u = unit(rng);
+      for (int k = 0; k < 3; ++k)
+        v[k] = std::clamp(float(mean[k] + std::sqrt(3.0) * sd[k] * u), 0.0f, 1.0f);
+    }
+  return c;
+}
+
 Window Blurred(const Window& w, double share_of_height) {
   Window c = w;
   c.rgb = cv::Mat();
@@ -251,6 +268,8 @@ CropProfiles ProfileCrop(const DrawingCrop& crop, const cv::Mat& sheet, int heig
                                      control, height));
   c.controls.push_back(
       ProfileWindow(Inverted(w), crop.name + ": inverted", "inverted", crop.scan, control, height));
+  c.extra_controls.push_back(ProfileWindow(PureNoise(w, rng), crop.name + ": pure noise", "noise",
+                                           crop.scan, control, height));
   for (double share : {0.01, 0.05})
     c.extra_controls.push_back(ProfileWindow(Blurred(w, share), crop.name + ": blurred", "blur",
                                              crop.scan, control, height));

@@ -44,7 +44,7 @@ const std::vector<ProfileStatistic> kStatistics = {
      "share of the figure more than 0.1 below paper"},
     {"light_fraction", "illumination", ProfileCompare::kDifference, 0, 0.09,
      "share of the figure more than 0.1 above paper"},
-    {"white_tail", "illumination", ProfileCompare::kDifference, 0, 0.08,
+    {"white_tail", "illumination", ProfileCompare::kDifference, 0, 0.04,
      "p99 - p95 of the relative tone: how far the whites reach beyond the lit tone"},
     {"shadow_hf_share", "illumination", ProfileCompare::kDifference, 0, 0.1,
      "over pixels more than 0.06 below paper: energy of (Y - Gaussian blur sigma 3) over the "
@@ -84,7 +84,7 @@ const std::vector<ProfileStatistic> kStatistics = {
     // Texture: white heightening laid as strokes, the grain of the sheet.
     {"white_stroke_density", "texture", ProfileCompare::kLogRatio, 0.005, 0.45,
      "share of the figure in white strokes (white top-hat 7x7 > 0.07)"},
-    {"white_endpoints_per_100px", "texture", ProfileCompare::kLogRatio, 0.5, 0.12,
+    {"white_endpoints_per_100px", "texture", ProfileCompare::kLogRatio, 0.5, 0.3,
      "stroke ends per 100 skeleton pixels of the white strokes (heightening laid as short "
      "touches is high)",
      "white_stroke_density"},
@@ -102,10 +102,10 @@ const std::vector<ProfileStatistic> kStatistics = {
     {"bright_in_strokes", "texture", ProfileCompare::kDifference, 0, 0.2,
      "share of the brightest 3% of figure pixels that lie in white strokes",
      "white_stroke_density"},
-    {"highlight_hf_share", "texture", ProfileCompare::kDifference, 0, 0.09,
+    {"highlight_hf_share", "texture", ProfileCompare::kDifference, 0, 0.25,
      "over pixels more than 0.06 above paper: energy of (Y - Gaussian blur sigma 3) over the "
      "energy of (Y - paper); hatched whites are high, a smooth highlight low"},
-    {"figure_hf_sd", "texture", ProfileCompare::kLogRatio, 0.002, 0.13,
+    {"figure_hf_sd", "texture", ProfileCompare::kLogRatio, 0.002, 0.35,
      "standard deviation of (Y - Gaussian blur sigma 1) inside the figure"},
     {"paper_grain_sd", "texture", ProfileCompare::kLogRatio, 0.002, 0.5,
      "standard deviation of (Y - Gaussian blur sigma 1.5) on blank paper"},
@@ -170,7 +170,11 @@ struct PaperEstimate {
   glm::dvec3 rgb{0.0};
   size_t flat_pixels = 0;
   std::optional<double> rival;  // a second flat tone nearly as common: the estimate is doubtful
+  // The flat paper's tone in the sheet's lightest and darkest thirds-by-thirds cell, when they
+  // differ by more than kUnevenPaper: a sheet toned unevenly, where no one tone is its paper.
+  std::optional<std::pair<double, double>> uneven;
 };
+constexpr double kUnevenPaper = 0.05;
 
 // The mode of the sheet's flat (low-gradient) pixels outside the figure. The whole sheet, not
 // the crop's border: a tight crop's border is figure.
@@ -214,6 +218,20 @@ PaperEstimate EstimatePaper(const cv::Mat& rgb, const cv::Mat& exclude) {
   const double p10 = stats::Quantile(tones, 0.1), p50 = stats::Quantile(tones, 0.5),
                p90 = stats::Quantile(tones, 0.9);
   if (!e.rival && p90 - e.luma > 0.05 && p90 - p50 > 2.0 * (p50 - p10)) e.rival = p90;
+  {
+    std::vector<double> cells;
+    for (int cy = 0; cy < 3; ++cy)
+      for (int cx = 0; cx < 3; ++cx) {
+        const cv::Rect cell(cx * size.width / 3, cy * size.height / 3, size.width / 3,
+                            size.height / 3);
+        const std::vector<float> v = Values(luma(cell), flat(cell));
+        if (v.size() >= 50) cells.push_back(stats::Quantile(v, 0.5));
+      }
+    if (cells.size() >= 2) {
+      const auto [lo, hi] = std::minmax_element(cells.begin(), cells.end());
+      if (*hi - *lo > kUnevenPaper) e.uneven = std::make_pair(*lo, *hi);
+    }
+  }
   size_t near = 0;
   for (float t : tones) near += std::abs(t - e.luma) <= 0.03;
   e.confidence = tones.empty() ? 0.0 : double(near) / tones.size();
@@ -448,6 +466,13 @@ StyleProfile ComputeProfile(const cv::Mat& rgb, const ProfileRegion& region,
       p.warnings.push_back("the paper tone " + FormatFixed(e.luma, 3) +
                            " is a doubtful estimate (only " + FormatFixed(100 * e.confidence, 0) +
                            "% of the sheet's flat pixels lie near it); give a blank-paper patch");
+    } else if (e.uneven) {
+      p.paper_confidence = std::min(p.paper_confidence, 0.5);
+      p.warnings.push_back("the paper tone " + FormatFixed(e.luma, 3) +
+                           " is doubtful: the sheet's flat paper ranges from " +
+                           FormatFixed(e.uneven->first, 3) + " to " +
+                           FormatFixed(e.uneven->second, 3) +
+                           " across it; give a blank-paper patch near the figure");
     } else if (e.rival) {
       p.paper_confidence = std::min(p.paper_confidence, 0.5);
       p.warnings.push_back(

@@ -6,7 +6,7 @@ add_executable(campelo_tests
   profile_test.cpp evaluate_acceptance_test.cpp paper_texture_test.cpp media_test.cpp
   pen_strokes_test.cpp style_match_test.cpp file_util_test.cpp weld_crease_test.cpp view_choice_test.cpp gltf_test.cpp
   suggestive_contours_test.cpp hatching_test.cpp tiled_render_test.cpp thinning_test.cpp
-  module_loader_test.cpp
+  module_loader_test.cpp drawing_judge_test.cpp
   ${PROJECT_SOURCE_DIR}/core/large_pages.cpp)
 target_link_libraries(campelo_tests PRIVATE campelo_warnings campelo_jobs campelo_render campelo_survey
   campelo_calibrate campelo_evaluate GTest::gtest GTest::gtest_main
@@ -36,6 +36,11 @@ set_tests_properties(api_example PROPERTIES LABELS unit)
 add_test(NAME output_safety
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_safety_test.sh $<TARGET_FILE:campelo> ${PROJECT_SOURCE_DIR}/../shared)
 set_tests_properties(output_safety PROPERTIES LABELS e2e)
+
+# The scorer's forced choice with renders among the candidates (bench/forced_choice.sh).
+add_test(NAME forced_choice_acceptance
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/forced_choice_acceptance.sh $<TARGET_FILE:campelo> ${PROJECT_SOURCE_DIR}/../shared)
+set_tests_properties(forced_choice_acceptance PROPERTIES SKIP_RETURN_CODE 77 LABELS "e2e;slow")
 
 # The floor plan: includes and links run downward only (and the checker notices when not).
 find_package(Python3 COMPONENTS Interpreter REQUIRED)

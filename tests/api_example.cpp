@@ -2,6 +2,7 @@
 // include/campelo/campelo.h on data made in memory.
 #include <campelo/campelo.h>
 
+#include <cmath>
 #include <cstdio>
 
 int main() {
@@ -20,5 +21,8 @@ int main() {
   const SurveyReport report = AnalyzeSurvey(study, SurveyOptions{});
   std::printf("lines %.2f px, score %.1f, Q1 mean %.1f (%s)\n", fit.style.lines.width_px,
               score.overall_score, report.questions[0].mean, report.questions[0].cls.c_str());
-  return score.overall_score > 9.9 && report.questions[0].mean == 7.0 ? 0 : 1;
+  // An image against itself keeps the whole score its drawing likeness allows (a render, which
+  // stands in for the drawing here, keeps little: the judge does not take it for a drawing).
+  const double whole = 10.0 * score.comparison.drawing_likeness;
+  return std::abs(score.overall_score - whole) < 1e-9 && report.questions[0].mean == 7.0 ? 0 : 1;
 }

@@ -93,11 +93,13 @@ class ProfileShared : public ::testing::Test {
   }
   // Blank paper of each sheet, checked by eye (heads.json's Parmigianino patch holds a hand and
   // a pen line, so the control takes another).
-  static cv::Rect2d BlankPaper(const std::string& sheet) {
+  static cv::Rect2d BlankPaper(const Head& head) {
+    const std::string& sheet = head.sheet;
     if (sheet.find("02_veronese") != std::string::npos) return {40, 40, 100, 125};
     if (sheet.find("03_parmigianino") != std::string::npos) return {740, 30, 100, 100};
     if (sheet.find("01_durer") != std::string::npos) return {900, 300, 300, 300};
-    return {20, 950, 80, 80};  // Bramante
+    if (sheet.find("12_bramante") != std::string::npos) return {20, 950, 80, 80};
+    return *head.region.paper_rect;  // heads.json's patch
   }
   static inline std::vector<Head> heads_;
   static inline std::map<std::string, cv::Mat> sheets_;
@@ -178,12 +180,15 @@ TEST(Profile, BadRegionsFailClearly) {
   EXPECT_THROW(ComputeProfile(nan_pixels, ProfileRegion{}, "x"), InputError);
 }
 
-TEST(Profile, IdenticalIsTenAndScoresAreBounded) {
+TEST(Profile, IdenticalIsTenTimesTheLikenessAndScoresAreBounded) {
   cv::Mat rgb(128, 128, CV_32FC3);
   cv::randu(rgb, cv::Scalar(0.3, 0.3, 0.3), cv::Scalar(0.7, 0.7, 0.7));
   const StyleProfile p = ComputeProfile(rgb, ProfileRegion{}, "noise");
   const ProfileComparison c = CompareProfiles(p, p);
-  for (const char* k : kCharacteristics) EXPECT_NEAR(c.Score(k), 10.0, 1e-9) << k;
+  for (const char* k : kCharacteristics)
+    EXPECT_NEAR(c.Score(k), 10.0 * c.drawing_likeness, 1e-9) << k;
+  EXPECT_LT(c.drawing_likeness, 0.5) << "uniform noise is not taken for a drawing";
+  EXPECT_FALSE(c.reasons.empty()) << "and the comparison says why";
   const cv::Mat flat(128, 128, CV_32FC3, cv::Scalar(0.5, 0.5, 0.5));
   const ProfileComparison d = CompareProfiles(p, ComputeProfile(flat, ProfileRegion{}, "flat"));
   for (const char* k : kCharacteristics) {
@@ -206,7 +211,8 @@ TEST_F(ProfileShared, RankingHoldsOnTheSharedHeads) {
   const double same_median = stats::Quantile(same_sheet, 0.5);
   std::vector<double> shifted;
   for (size_t i = 0; i < heads_.size(); ++i) {
-    EXPECT_NEAR(Score(profiles_[i], profiles_[i]), 10.0, 1e-9);
+    const ProfileComparison self = CompareProfiles(profiles_[i], profiles_[i]);
+    EXPECT_NEAR(self.Score("both"), 10.0 * self.drawing_likeness, 1e-9);
     ProfileRegion moved = heads_[i].region;
     const cv::Mat& sheet = sheets_[heads_[i].sheet];
     const double dx = moved.rect.x + moved.rect.width + 20 <= sheet.cols ? 20 : -20;
@@ -241,7 +247,7 @@ TEST_F(ProfileShared, ControlsScoreBelowTheDifferentDrawingMedian) {
     const cv::Mat& sheet = sheets_[h.sheet];
     std::vector<std::pair<std::string, StyleProfile>> controls;
     // Blank paper of the head's own sheet, cropped like the head.
-    const cv::Rect2d blank = BlankPaper(h.sheet);
+    const cv::Rect2d blank = BlankPaper(h);
     ProfileRegion paper_region;
     paper_region.rect = blank;
     paper_region.paper_rect = blank;
