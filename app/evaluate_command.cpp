@@ -10,6 +10,7 @@
 #include "core/file_util.h"
 #include "core/parse.h"
 #include "core/provenance.h"
+#include "evaluate/deception.h"
 #include "evaluate/evaluate_job.h"
 #include "evaluate/forced_choice.h"
 
@@ -87,7 +88,25 @@ Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
   train->add_option("--height", b->height, "profile scale")->capture_default_str();
   train->add_option("--seed", b->seed, "the noise controls' seed")->capture_default_str();
   train->add_option("-o,--output", b->output, "the model .json")->required();
-  return [f, b, command_line, profile, bench, train]() {
+  auto d = std::make_shared<DeceptionOptions>();
+  auto d_json = std::make_shared<bool>(false);
+  CLI::App* deception = sub->add_subcommand(
+      "deception",
+      "The deception rate (after Sanakoyeu et al., ECCV 2018): the share of a render's patches "
+      "a classifier of drawing patches takes for a drawing, with its held-out accuracy");
+  deception->add_option("--drawings", d->crops_path, "the drawing crops")->required();
+  deception->add_option("--render", d->renders, "render images (repeat)");
+  deception->add_option("--mask", d->masks, "their figure masks, one per --render (mask.png)");
+  deception->add_option("--patch", d->patch_px, "patch side at the profile scale, pixels")
+      ->capture_default_str();
+  deception->add_option("--seed", d->seed, "the noise controls' seed")->capture_default_str();
+  deception->add_flag("--json", *d_json, "print JSON");
+  return [f, b, d, d_json, command_line, profile, bench, train, deception]() {
+    if (deception->parsed()) {
+      const DeceptionSummary s = MeasureDeception(*d);
+      std::cout << (*d_json ? DeceptionToJson(s).dump(2) + "\n" : DeceptionMarkdown(s));
+      return 0;
+    }
     if (bench->parsed()) {
       if (!b->output.empty()) CheckMainOutputFile(b->output);
       ForcedChoiceOptions o;

@@ -17,11 +17,9 @@
 #include "core/json_reader.h"
 #include "core/mat_image.h"
 #include "core/stats.h"
+#include "evaluate/drawing_controls.h"
 #include "evaluate/evaluate_job.h"
 #include "evaluate/profile_score.h"
-#include "render/procedural.h"
-#include "render/renderer.h"
-#include "render/style.h"
 
 namespace campelo {
 
@@ -29,150 +27,6 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
-
-// The sheet around a crop: the bounding box of the crop and its paper patch, so that controls
-// are made by changing a small image, and the region in its coordinates.
-struct Window {
-  cv::Mat rgb;
-  ProfileRegion region;
-};
-
-Window CutWindow(const cv::Mat& sheet, const ProfileRegion& region, const std::string& name) {
-  cv::Rect2d box = region.rect;
-  if (region.paper_rect) box |= *region.paper_rect;
-  const cv::Rect whole(0, 0, sheet.cols, sheet.rows);
-  const cv::Rect cut = cv::Rect(int(std::floor(box.x)), int(std::floor(box.y)),
-                                int(std::ceil(box.width)) + 2, int(std::ceil(box.height)) + 2) &
-                       whole;
-  if (cut.area() <= 0) throw InputError(name + ": the crop lies outside its sheet");
-  Window w;
-  w.rgb = sheet(cut).clone();
-  w.region = region;
-  const cv::Point2d shift(cut.x, cut.y);
-  w.region.rect.x -= shift.x, w.region.rect.y -= shift.y;
-  if (w.region.paper_rect) w.region.paper_rect->x -= shift.x, w.region.paper_rect->y -= shift.y;
-  for (glm::dvec2& p : w.region.polygon) p -= glm::dvec2(shift.x, shift.y);
-  return w;
-}
-
-cv::Mat FigureMask(const Window& w) {
-  cv::Mat mask(w.rgb.size(), CV_8UC1, cv::Scalar(0));
-  if (w.region.polygon.size() >= 3) {
-    std::vector<cv::Point> points;
-    for (const glm::dvec2& q : w.region.polygon)
-      points.emplace_back(int(std::lround(q.x)), int(std::lround(q.y)));
-    cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{points}, cv::Scalar(255));
-  } else {
-    mask(cv::Rect(w.region.rect) & cv::Rect(0, 0, mask.cols, mask.rows)).setTo(255);
-  }
-  return mask;
-}
-
-// The controls: what a scorer must never take for a drawing.
-Window BlankPaper(const Window& w, const cv::Mat& blank) {
-  Window c = w;
-  c.rgb = w.rgb.clone();
-  const cv::Rect crop = cv::Rect(w.region.rect) & cv::Rect(0, 0, w.rgb.cols, w.rgb.rows);
-  cv::Mat patch;
-  cv::resize(blank, patch, crop.size(), 0, 0, cv::INTER_AREA);
-  patch.copyTo(c.rgb(crop));
-  return c;
-}
-
-// The sheet's blankest patch of a crop's size: the place, away from the sheet's edges and from
-// every crop of the sheet, whose luma is near the paper's and has the least fine structure.
-// A crops file's paper patch is meant to be blank, but one of the shared ones holds a hand and
-// a pen line; the control must be paper and nothing else.
-cv::Mat BlankestPatch(const cv::Mat& sheet, const cv::Size& size, double paper_luma,
-                      const std::vector<cv::Rect2d>& figures) {
-  const double factor = std::max(1.0, std::min(size.width, size.height) / 24.0);
-  cv::Mat small, luma;
-  cv::resize(sheet, small, cv::Size(), 1.0 / factor, 1.0 / factor, cv::INTER_AREA);
-  luma = LumaOf(small);
-  cv::Mat blurred, detail, local_detail, local_luma;
-  cv::GaussianBlur(luma, blurred, cv::Size(), 1.5);
-  detail = cv::abs(luma - blurred);
-  const cv::Size box(std::max(2, int(size.width / factor)), std::max(2, int(size.height / factor)));
-  cv::boxFilter(detail, local_detail, CV_32F, box, cv::Point(0, 0));
-  cv::boxFilter(luma, local_luma, CV_32F, box, cv::Point(0, 0));
-  const int margin_x = small.cols / 20, margin_y = small.rows / 20;
-  double best = std::numeric_limits<double>::infinity();
-  cv::Point at(-1, -1);
-  for (int y = margin_y; y + box.height <= small.rows - margin_y; ++y)
-    for (int x = margin_x; x + box.width <= small.cols - margin_x; ++x) {
-      if (std::abs(local_luma.at<float>(y, x) - paper_luma) > 0.06) continue;
-      const cv::Rect2d here(x * factor, y * factor, size.width, size.height);
-      bool overlaps = false;
-      for (const cv::Rect2d& f : figures) overlaps = overlaps || (here & f).area() > 0;
-      if (overlaps || local_detail.at<float>(y, x) >= best) continue;
-      best = local_detail.at<float>(y, x), at = cv::Point(x, y);
-    }
-  if (at.x < 0) return cv::Mat();
-  const cv::Rect r = cv::Rect(int(at.x * factor), int(at.y * factor), size.width, size.height) &
-                     cv::Rect(0, 0, sheet.cols, sheet.rows);
-  return sheet(r).clone();
-}
-
-Window Noise(const Window& w, std::mt19937& rng) {
-  Window c = w;
-  c.rgb = w.rgb.clone();
-  const cv::Mat mask = FigureMask(w);
-  cv::Scalar mean, sd;
-  cv::meanStdDev(w.rgb, mean, sd, mask);
-  std::normal_distribution<float> unit(0.0f, 1.0f);
-  for (int y = 0; y < c.rgb.rows; ++y)
-    for (int x = 0; x < c.rgb.cols; ++x)
-      if (mask.at<uchar>(y, x)) {
-        cv::Vec3f& v = c.rgb.at<cv::Vec3f>(y, x);
-        for (int k = 0; k < 3; ++k)
-          v[k] = std::clamp(float(mean[k] + sd[k] * unit(rng)), 0.0f, 1.0f);
-      }
-  return c;
-}
-
-// Each control writes a new image: a Window's copy shares its pixels (cv::Mat is a handle).
-// The whole window uniform noise of the figure's mean and sd: a picture with no sheet at all.
-Window PureNoise(const Window& w, std::mt19937& rng) {
-  Window c = w;
-  c.rgb = cv::Mat(w.rgb.size(), CV_32FC3);
-  cv::Scalar mean, sd;
-  cv::meanStdDev(w.rgb, mean, sd, FigureMask(w));
-  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
-  for (int y = 0; y < c.rgb.rows; ++y)
-    for (int x = 0; x < c.rgb.cols; ++x) {
-      cv::Vec3f& v = c.rgb.at<cv::Vec3f>(y, x);
-      const float u = unit(rng);
-      for (int k = 0; k < 3; ++k)
-        v[k] = std::clamp(float(mean[k] + std::sqrt(3.0) * sd[k] * u), 0.0f, 1.0f);
-    }
-  return c;
-}
-
-Window Blurred(const Window& w, double share_of_height) {
-  Window c = w;
-  c.rgb = cv::Mat();
-  cv::GaussianBlur(w.rgb, c.rgb, cv::Size(), std::max(0.5, share_of_height * w.region.rect.height));
-  return c;
-}
-
-Window Inverted(const Window& w) {
-  Window c = w;
-  c.rgb = cv::Mat();
-  c.rgb = cv::Scalar(1.0, 1.0, 1.0) - w.rgb;
-  return c;
-}
-
-Window Mirrored(const Window& w) {
-  Window c = w;
-  c.rgb = cv::Mat();
-  cv::flip(w.rgb, c.rgb, 1);
-  const double width = w.rgb.cols;
-  c.region.rect.x = width - w.region.rect.x - w.region.rect.width;
-  if (c.region.paper_rect)
-    c.region.paper_rect->x = width - w.region.paper_rect->x - w.region.paper_rect->width;
-  for (glm::dvec2& p : c.region.polygon) p.x = width - p.x;
-  return c;
-}
 
 // The naive baseline's histograms (each normalised): tone relative to the paper, gradient
 // magnitude, and 8-neighbour LBP codes, over the figure at the profile scale.
@@ -229,8 +83,9 @@ StyleProfile Quietly(const std::function<StyleProfile()>& make) {
   }
 }
 
-Profiled ProfileWindow(const Window& w, const std::string& name, const std::string& category,
-                       const std::string& group, CandidateLevel level, int height) {
+Profiled ProfileCropWindow(const CropWindow& w, const std::string& name,
+                           const std::string& category, const std::string& group,
+                           CandidateLevel level, int height) {
   Profiled p{name, category, group, level, {}, {}};
   ProfileOptions options;
   options.height_px = height;
@@ -248,31 +103,32 @@ struct CropProfiles {
 
 CropProfiles ProfileCrop(const DrawingCrop& crop, const cv::Mat& sheet, int height, unsigned seed,
                          const std::vector<cv::Rect2d>& sheet_figures) {
-  const Window w = CutWindow(sheet, crop.region, crop.name);
+  const CropWindow w = CutWindow(sheet, crop.region, crop.name);
   std::mt19937 rng(seed ^ std::hash<std::string>()(crop.name));
   CropProfiles c;
   const CandidateLevel control = CandidateLevel::kControl;
-  c.drawing = ProfileWindow(w, crop.name, "drawing", crop.scan, CandidateLevel::kDrawing, height);
-  c.mirrored = ProfileWindow(Mirrored(w), crop.name + " (mirrored)", "drawing", crop.scan,
-                             CandidateLevel::kDrawing, height);
+  c.drawing =
+      ProfileCropWindow(w, crop.name, "drawing", crop.scan, CandidateLevel::kDrawing, height);
+  c.mirrored = ProfileCropWindow(Mirrored(w), crop.name + " (mirrored)", "drawing", crop.scan,
+                                 CandidateLevel::kDrawing, height);
   const StyleProfile& d = c.drawing.profile;
   const cv::Mat blank =
       BlankestPatch(sheet, cv::Size(int(crop.region.rect.width), int(crop.region.rect.height)),
                     d.paper, sheet_figures);
   if (!blank.empty())
-    c.controls.push_back(ProfileWindow(BlankPaper(w, blank), crop.name + ": its blank paper",
-                                       "blank", crop.scan, control, height));
+    c.controls.push_back(ProfileCropWindow(BlankPaper(w, blank), crop.name + ": its blank paper",
+                                           "blank", crop.scan, control, height));
   c.controls.push_back(
-      ProfileWindow(Noise(w, rng), crop.name + ": noise", "noise", crop.scan, control, height));
-  c.controls.push_back(ProfileWindow(Blurred(w, 0.025), crop.name + ": blurred", "blur", crop.scan,
-                                     control, height));
-  c.controls.push_back(
-      ProfileWindow(Inverted(w), crop.name + ": inverted", "inverted", crop.scan, control, height));
-  c.extra_controls.push_back(ProfileWindow(PureNoise(w, rng), crop.name + ": pure noise", "noise",
-                                           crop.scan, control, height));
+      ProfileCropWindow(Noise(w, rng), crop.name + ": noise", "noise", crop.scan, control, height));
+  c.controls.push_back(ProfileCropWindow(Blurred(w, 0.025), crop.name + ": blurred", "blur",
+                                         crop.scan, control, height));
+  c.controls.push_back(ProfileCropWindow(Inverted(w), crop.name + ": inverted", "inverted",
+                                         crop.scan, control, height));
+  c.extra_controls.push_back(ProfileCropWindow(PureNoise(w, rng), crop.name + ": pure noise",
+                                               "noise", crop.scan, control, height));
   for (double share : {0.01, 0.05})
-    c.extra_controls.push_back(ProfileWindow(Blurred(w, share), crop.name + ": blurred", "blur",
-                                             crop.scan, control, height));
+    c.extra_controls.push_back(ProfileCropWindow(Blurred(w, share), crop.name + ": blurred", "blur",
+                                                 crop.scan, control, height));
   return c;
 }
 
@@ -287,39 +143,16 @@ std::vector<CropProfiles> ProfileCrops(const std::vector<DrawingCrop>& crops,
   return profiled;
 }
 
-// Pictures in other manners that are not drawings, rendered here from analytic scenes (a
-// sphere, a box, both) that no benchmark candidate shows: the phong, toon, lines and paper
-// presets from three sides. The judge learns that shading without marks is not drawing; the
-// benchmark's renders of other manners are of the shared scans of statues, never seen here.
 std::vector<JudgeExample> MannerExamples(int height) {
-  std::vector<Mesh> meshes;
-  meshes.push_back(MakeSphere(glm::vec3(0.0f), 1.0f, 48, 96));
-  meshes.push_back(MakeBox(glm::vec3(-1.0f), glm::vec3(1.0f)));
-  Mesh both = MakeSphere(glm::vec3(-0.6f, 0.0f, 0.0f), 0.8f, 32, 64);
-  AppendMesh(both, MakeBox(glm::vec3(0.3f, -0.7f, -0.5f), glm::vec3(1.3f, 0.7f, 0.5f)));
-  meshes.push_back(std::move(both));
   std::vector<JudgeExample> examples;
-  for (size_t m = 0; m < meshes.size(); ++m) {
-    Renderer renderer(meshes[m]);
-    for (const char* preset : {"phong", "toon", "lines", "paper"})
-      for (float azimuth : {-35.0f, 20.0f, 70.0f}) {
-        View view;
-        view.width = view.height = height;
-        view.azimuth_deg = azimuth;
-        view.elevation_deg = 15.0f;
-        const RenderPasses& passes = renderer.Render(view, PresetStyle(preset));
-        const cv::Mat rgb = ToMat(passes.final_image);
-        cv::Mat mask;
-        ToMat(CoverageMask(passes.gbuffer)).convertTo(mask, CV_8U, 255.0);
-        ProfileRegion region;
-        region.paper_outside_figure = true;
-        if (SetFigureMask(mask, 1, &region) < 64) continue;
-        ProfileOptions options;
-        options.height_px = height;
-        const std::string name = std::string(preset) + " render " + std::to_string(m);
-        const StyleProfile p = Quietly([&] { return ComputeProfile(rgb, region, name, options); });
-        examples.push_back({p.stats, false, "analytic renders", name});
-      }
+  for (const MannerRender& r : AnalyticMannerRenders(height)) {
+    ProfileRegion region;
+    region.paper_outside_figure = true;
+    if (SetFigureMask(r.mask, 1, &region) < 64) continue;
+    ProfileOptions options;
+    options.height_px = height;
+    const StyleProfile p = Quietly([&] { return ComputeProfile(r.rgb, region, r.name, options); });
+    examples.push_back({p.stats, false, r.group, r.name});
   }
   return examples;
 }

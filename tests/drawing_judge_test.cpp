@@ -12,6 +12,7 @@
 #include <random>
 
 #include "core/error.h"
+#include "evaluate/deception.h"
 #include "evaluate/drawing_features.h"
 #include "evaluate/forced_choice.h"
 #include "evaluate/profile_score.h"
@@ -168,6 +169,42 @@ TEST(ForcedChoiceShared, LeaveOneSheetOutDrawingsBeatTheirControls) {
       }
   EXPECT_GT(lost, 0);
   EXPECT_EQ(said, lost);
+}
+
+}  // namespace
+}  // namespace campelo
+
+namespace campelo {
+namespace {
+
+TEST(Deception, OptionsNameWhatIsWrong) {
+  DeceptionOptions o;
+  std::string why;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("--drawings"), std::string::npos);
+  o.crops_path = "heads.json";
+  o.renders = {"a.png", "b.png"};
+  o.masks = {"a_mask.png"};
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("--mask"), std::string::npos);
+  o.masks.clear();
+  o.patch_px = 4;
+  EXPECT_FALSE(o.IsValid(&why));
+  o.patch_px = 64;
+  EXPECT_TRUE(o.IsValid(&why));
+}
+
+// Sheet-wise cross-validation of the patch classifier on the shared crops: drawings against the
+// presets' renders of analytic scenes, noise and blur.
+TEST(DeceptionShared, HeldOutAccuracyOnSheetsItDidNotLearnFrom) {
+  if (!testing::SharedAvailable()) GTEST_SKIP() << "../shared not present";
+  DeceptionOptions o;
+  o.crops_path = testing::SharedPath("data/drawings/heads.json");
+  const DeceptionSummary s = MeasureDeception(o);
+  std::printf("%s", DeceptionMarkdown(s).c_str());
+  EXPECT_GE(s.sheets, 10);
+  EXPECT_GT(s.drawing_patches, 200);
+  EXPECT_GE(s.heldout_accuracy, 0.9);
 }
 
 }  // namespace
