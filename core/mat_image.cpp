@@ -26,6 +26,14 @@ cv::Mat LumaOf(const cv::Mat& rgb) {
   return luma;
 }
 
+std::vector<float> MaskedValues(const cv::Mat& image, const cv::Mat& mask) {
+  std::vector<float> v;
+  for (int y = 0; y < image.rows; ++y)
+    for (int x = 0; x < image.cols; ++x)
+      if (mask.at<uchar>(y, x)) v.push_back(image.at<float>(y, x));
+  return v;
+}
+
 cv::Mat ToMat(const Image& image) {
   cv::Mat m(image.height, image.width, CV_32FC(image.channels));
   std::copy(image.pixels.begin(), image.pixels.end(), m.ptr<float>(0));

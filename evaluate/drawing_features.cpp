@@ -104,11 +104,7 @@ const std::vector<DrawingFeature> kFeatures = {
 };
 
 std::vector<float> Values(const cv::Mat& image, const cv::Mat& mask) {
-  std::vector<float> v;
-  for (int y = 0; y < image.rows; ++y)
-    for (int x = 0; x < image.cols; ++x)
-      if (mask.at<uchar>(y, x)) v.push_back(image.at<float>(y, x));
-  return v;
+  return MaskedValues(image, mask);
 }
 
 double Moment(const std::vector<float>& v, int k, double mean) {

@@ -114,11 +114,7 @@ const std::vector<ProfileStatistic> kStatistics = {
 };
 
 std::vector<float> Values(const cv::Mat& image, const cv::Mat& mask) {
-  std::vector<float> v;
-  for (int y = 0; y < image.rows; ++y)
-    for (int x = 0; x < image.cols; ++x)
-      if (mask.at<uchar>(y, x)) v.push_back(image.at<float>(y, x));
-  return v;
+  return MaskedValues(image, mask);
 }
 
 double Sd(const cv::Mat& image, const cv::Mat& mask) {
