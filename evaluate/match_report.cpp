@@ -11,6 +11,8 @@
 #include "core/format.h"
 #include "core/mat_image.h"
 #include "core/plot_canvas.h"
+#include "evaluate/drawing_features.h"
+#include "evaluate/drawing_judge.h"
 #include "render/style_schema.h"
 
 namespace campelo {
@@ -180,6 +182,24 @@ void WriteMatchReport(const StyleMatchSummary& s, const std::string& dir) {
     table << "| " << st.name << " | " << F(d, 3) << " | " << F(p, 3) << " | " << F(m, 3) << " | "
           << F(preset.at(st.name), 2) << " | " << F(after.at(st.name), 2) << " |\n";
   }
+  // The judge's features (evaluate/drawing_features.h): what it sees of each, and how much it
+  // takes each for a drawing. d/τ is the profile statistics' alone.
+  for (const DrawingFeature& f : DrawingFeatures()) {
+    const auto value = [&](const StyleProfile& p) {
+      const auto it = p.stats.find(f.name);
+      return it == p.stats.end() ? std::nan("") : it->second;
+    };
+    profile << f.name << ",judge " << f.group << "," << F(value(s.target)) << ","
+            << F(value(s.preset_profile)) << "," << F(value(s.start_profile)) << ","
+            << F(value(s.matched_profile)) << ",,,\n";
+  }
+  const DrawingJudge& judge = DefaultDrawingJudge();
+  const auto likeness = [&](const StyleProfile& p) {
+    return judge.Probability(p.stats) * judge.Typicality(p.stats);
+  };
+  table << "| drawing likeness (the judge) | " << F(likeness(s.target), 3) << " | "
+        << F(likeness(s.preset_profile), 3) << " | " << F(likeness(s.matched_profile), 3)
+        << " | | |\n";
   WriteTextAtomically(path("profile.csv"), profile.str());
   std::ostringstream diff;
   diff << "key,start,matched\n";
