@@ -3,6 +3,7 @@
 // reported in one line with exit code 2.
 #include <CLI/CLI.hpp>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -55,6 +56,14 @@ int main(int argc, char** argv) {
     std::cerr << "campelo: error: " << e.what() << "\n(run with --help for the usage)\n";
     return 2;
   }
+  // CLI11's Range lets NaN through (every comparison with it is false): a NaN limit would
+  // switch the limit off.
+  for (const auto& [flag, value] : {std::pair{"--max-image-mpx", limits.max_image_mpx},
+                                    std::pair{"--max-render-mpx", limits.max_render_mpx}})
+    if (!std::isfinite(value)) {
+      std::cerr << "campelo: error: " << flag << ": must be a finite number of megapixels\n";
+      return 2;
+    }
   campelo::SetLimits(limits);
   // An interrupted command removes its temporary files and folders (core/temp_cleanup.h).
   campelo::InstallTempCleanupHandlers();

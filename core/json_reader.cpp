@@ -31,9 +31,40 @@ std::string LineColumn(const std::string& text, size_t byte) {
   return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
+// How deep arrays and objects nest, found without recursion (strings skipped), and where the
+// nesting first passes `limit`.
+size_t NestingPastLimit(const std::string& text, int limit) {
+  int depth = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    if (c == '[' || c == '{') {
+      if (++depth > limit) return i;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return std::string::npos;
+}
+
 }  // namespace
 
 json ParseJson(const std::string& text, const std::string& source) {
+  // No campelo file nests deeper than a few levels; 100,000 levels crashed nlohmann's
+  // recursive dump (called for messages) and cost memory for nothing.
+  constexpr int kMaxJsonDepth = 256;
+  const size_t deep = NestingPastLimit(text, kMaxJsonDepth);
+  if (deep != std::string::npos)
+    throw FileError(source, "JSON nested deeper than " + std::to_string(kMaxJsonDepth) +
+                                " levels at " + LineColumn(text, deep));
   try {
     return json::parse(text);
   } catch (const json::parse_error& e) {

@@ -5,7 +5,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/error.h"
 #include "core/file_util.h"
+#include "core/json_reader.h"
 #include "core/sha256.h"
 
 namespace campelo {
@@ -35,7 +37,12 @@ std::string ReportKindOf(const std::string& dir) {
   std::string text(1 << 20, '\0');
   in.read(text.data(), std::streamsize(text.size()));
   text.resize(size_t(in.gcount()));
-  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  nlohmann::json j;
+  try {
+    j = ParseJson(text, path.string());
+  } catch (const InputError&) {
+    return "";  // not a provenance file of ours
+  }
   if (!j.is_object() || !j.contains("campelo_version")) return "";
   if (j.contains("report") && j["report"].is_string()) return j["report"].get<std::string>();
   if (!j.contains("command_line") || !j["command_line"].is_string()) return "";

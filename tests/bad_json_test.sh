@@ -25,6 +25,18 @@ expect() {  # expect NAME NEEDLE OUTPUT_THAT_MUST_NOT_EXIST -- ARGS...
 "$campelo" render --size 64x64 -o "$tmp/scan.png" >/dev/null || { echo "render failed"; exit 1; }
 
 echo '{"lines": {"width_px": "wide"}}' >"$tmp/style.json"
+# A NaN limit is no limit: refused.
+expect "--max-render-mpx nan" "--max-render-mpx: must be a finite number" "$tmp/never.png" -- \
+  --max-render-mpx nan render --size 32x32 -o "$tmp/never.png"
+expect "--max-image-mpx nan" "--max-image-mpx: must be a finite number" "$tmp/never.png" -- \
+  --max-image-mpx nan render --size 32x32 -o "$tmp/never.png"
+# JSON nested 100,000 deep (it segfaulted every reader): refused before it is built.
+python3 -c "print('[' * 100000 + ']' * 100000)" >"$tmp/deep.json"
+expect "style: nested 100,000 deep" "deep.json: JSON nested deeper than 256 levels at line 1, column 257" \
+  "$tmp/never.png" -- render --style "$tmp/deep.json" -o "$tmp/never.png"
+python3 -c "print('{\"pairs\": ' + '{\"a\": ' * 50000 + '1' + '}' * 50000 + '}')" >"$tmp/deep_pairs.json"
+expect "pairs: nested 50,000 deep" "deep_pairs.json: JSON nested deeper than 256 levels" \
+  "$tmp/never_dir" -- evaluate "$tmp/deep_pairs.json" --report "$tmp/never_dir"
 expect "style: string for a number" "style.json: style key 'lines.width_px' must be a number" \
   "$tmp/out.png" -- render --size 32x32 --style "$tmp/style.json" -o "$tmp/out.png"
 echo '{"shadows": {"enabled": 1}}' >"$tmp/style.json"
