@@ -23,8 +23,13 @@ target_compile_definitions(campelo_tests PRIVATE
 include(GoogleTest)
 gtest_discover_tests(campelo_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-*Shared*"
   PROPERTIES LABELS unit)
-gtest_discover_tests(campelo_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "*Shared*"
-  PROPERTIES LABELS "unit;slow")
+gtest_discover_tests(campelo_tests DISCOVERY_TIMEOUT 60
+  TEST_FILTER "*Shared*:-ForcedChoiceShared.*:DeceptionShared.*" PROPERTIES LABELS "unit;slow")
+# The benchmarks of the judge (a few hundred profiles and thousands of patches each): not
+# `unit`, so the sanitizer run (-L unit) leaves them to the plain build; the code they run is
+# the unit-tested DrawingFeatures and DrawingJudge.
+gtest_discover_tests(campelo_tests DISCOVERY_TIMEOUT 60
+  TEST_FILTER "ForcedChoiceShared.*:DeceptionShared.*" PROPERTIES LABELS "slow")
 
 # The README's library example, built against the public face only.
 add_executable(api_example api_example.cpp)
