@@ -54,17 +54,9 @@ std::vector<std::map<std::string, double>> Patches(const StyleProfile& p, int pa
 
 StyleProfile QuietProfile(const cv::Mat& rgb, const ProfileRegion& region, const std::string& name,
                           int height) {
-  const WarningSink previous = SetWarningSink([](const std::string&) {});
-  try {
-    ProfileOptions o;
-    o.height_px = height;
-    StyleProfile p = ComputeProfile(rgb, region, name, o);
-    SetWarningSink(previous);
-    return p;
-  } catch (...) {
-    SetWarningSink(previous);
-    throw;
-  }
+  ProfileOptions o;
+  o.height_px = height;
+  return Quietly([&] { return ComputeProfile(rgb, region, name, o); });
 }
 
 }  // namespace

@@ -153,6 +153,18 @@ CropWindow Mirrored(const CropWindow& w) {
   return c;
 }
 
+StyleProfile Quietly(const std::function<StyleProfile()>& make) {
+  const WarningSink previous = SetWarningSink([](const std::string&) {});
+  try {
+    StyleProfile p = make();
+    SetWarningSink(previous);
+    return p;
+  } catch (...) {
+    SetWarningSink(previous);
+    throw;
+  }
+}
+
 std::vector<MannerRender> AnalyticMannerRenders(int height) {
   std::vector<Mesh> meshes;
   meshes.push_back(MakeSphere(glm::vec3(0.0f), 1.0f, 48, 96));

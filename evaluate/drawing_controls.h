@@ -6,6 +6,7 @@
 // of analytic scenes (a sphere, a box, both) that no benchmark candidate shows.
 #pragma once
 
+#include <functional>
 #include <opencv2/core.hpp>
 #include <random>
 #include <string>
@@ -33,6 +34,9 @@ CropWindow PureNoise(const CropWindow& w, std::mt19937& rng);
 CropWindow Blurred(const CropWindow& w, double share_of_height);
 CropWindow Inverted(const CropWindow& w);
 CropWindow Mirrored(const CropWindow& w);
+
+// make() with the profile's warnings silenced (a control's doubtful paper is expected).
+StyleProfile Quietly(const std::function<StyleProfile()>& make);
 
 struct MannerRender {
   std::string name, group;  // group: the analytic scene (held out together)

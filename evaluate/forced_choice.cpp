@@ -71,18 +71,6 @@ struct Profiled {
   std::vector<double> naive;
 };
 
-StyleProfile Quietly(const std::function<StyleProfile()>& make) {
-  const WarningSink previous = SetWarningSink([](const std::string&) {});
-  try {
-    StyleProfile p = make();
-    SetWarningSink(previous);
-    return p;
-  } catch (...) {
-    SetWarningSink(previous);
-    throw;
-  }
-}
-
 Profiled ProfileCropWindow(const CropWindow& w, const std::string& name,
                            const std::string& category, const std::string& group,
                            CandidateLevel level, int height) {

@@ -25,6 +25,25 @@ expect() {  # expect NAME NEEDLE OUTPUT_THAT_MUST_NOT_EXIST -- ARGS...
 "$campelo" render --size 64x64 -o "$tmp/scan.png" >/dev/null || { echo "render failed"; exit 1; }
 
 echo '{"lines": {"width_px": "wide"}}' >"$tmp/style.json"
+# The benchmark's crops and renders files: wrong types, missing keys, points outside the crop.
+echo '{"heads": [{"name": "a", "scan": "s.png", "rect": "wide"}]}' >"$tmp/crops.json"
+expect "crops: string for a rect" "crops.json: key 'heads[0].rect'" "$tmp/never.md" -- \
+  evaluate benchmark --drawings "$tmp/crops.json" -o "$tmp/never.md"
+echo '{"heads": [{"name": "a", "scan": "s.png", "rect": [0, 0, 10, 10], "polygon": [[0, 0], [5, 0], [0, 1e30]]}]}' >"$tmp/crops.json"
+expect "crops: polygon outside the crop" "crops.json: key 'heads[0].polygon' points are fractions" "$tmp/never.md" -- \
+  evaluate benchmark --drawings "$tmp/crops.json" -o "$tmp/never.md"
+echo '{"heads": []}' >"$tmp/crops.json"
+expect "crops: none" "lists no crop" "$tmp/never.md" -- evaluate benchmark --drawings "$tmp/crops.json" -o "$tmp/never.md"
+echo '{"heads": [{"name": "a", "scan": "missing.png", "rect": [0, 0, 10, 10]}]}' >"$tmp/crops.json"
+expect "crops: missing scan" "missing.png" "$tmp/never.md" -- evaluate benchmark --drawings "$tmp/crops.json" -o "$tmp/never.md"
+expect "crops: a folder" "is a directory" "$tmp/never.md" -- evaluate benchmark --drawings "$tmp" -o "$tmp/never.md"
+echo '{"renders": [{"name": "r", "image": "r.png", "manner": "phong"}]}' >"$tmp/renders.json"
+echo '{"heads": [{"name": "a", "scan": "s.png", "rect": [0, 0, 10, 10]}]}' >"$tmp/crops.json"
+expect "renders: no mask" "renders.json: key 'renders[0].mask' is missing" "$tmp/never.md" -- \
+  evaluate benchmark --drawings "$tmp/crops.json" --renders "$tmp/renders.json" -o "$tmp/never.md"
+: >"$tmp/empty.json"
+expect "deception: empty crops file" "empty.json" "$tmp/never.md" -- evaluate deception --drawings "$tmp/empty.json"
+
 # A NaN limit is no limit: refused.
 expect "--max-render-mpx nan" "--max-render-mpx: must be a finite number" "$tmp/never.png" -- \
   --max-render-mpx nan render --size 32x32 -o "$tmp/never.png"
