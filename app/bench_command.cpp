@@ -9,8 +9,8 @@
 #include "app/jobs/bench.h"
 #include "core/file_util.h"
 #include "core/parse.h"
-#include "render/mesh_io.h"
-#include "render/subdivide.h"
+#include "render/scene/mesh_io.h"
+#include "render/scene/subdivide.h"
 
 namespace campelo::cli {
 
@@ -31,6 +31,8 @@ Action AddBenchCommand(CLI::App& app) {
   sub->add_option("--model-up", f->model_up, "the model's up axis")->capture_default_str();
   AddPresetOption(sub, &f->options.preset, "the style timed")->capture_default_str();
   sub->add_option("--style", f->options.style_path, "style JSON (wins over --preset)");
+  sub->add_flag("--reference", f->options.reference,
+                "time the plain form of every stage (render/reference/), not the fast path");
   sub->add_flag("--json", f->json, "print JSON");
   return [f]() {
     BenchOptions o = f->options;

@@ -6,8 +6,8 @@
 #include "core/error.h"
 #include "core/file_util.h"
 #include "core/parse.h"
-#include "render/camera.h"
-#include "render/style.h"
+#include "render/style/style.h"
+#include "render/view/camera.h"
 
 namespace campelo::cli {
 
@@ -15,6 +15,11 @@ CLI::Option* AddPresetOption(CLI::App* sub, std::string* preset, const std::stri
   std::vector<std::string> names(std::begin(kPresetNames), std::end(kPresetNames));
   std::string list;
   for (const std::string& n : names) list += (list.empty() ? "" : " | ") + n;
+  // Old names stay accepted (and say which preset they are now).
+  for (const PresetAlias& alias : kPresetAliases) {
+    names.push_back(alias.old_name);
+    list += std::string(" (") + alias.old_name + ": " + alias.name + ")";
+  }
   return sub->add_option("--preset", *preset, what + ": " + list)->check(CLI::IsMember(names));
 }
 

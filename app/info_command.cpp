@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
-#include "render/mesh_io.h"
+#include "render/scene/mesh_io.h"
 
 namespace campelo::cli {
 

@@ -10,7 +10,7 @@
 #include "core/error.h"
 #include "core/file_util.h"
 #include "core/parse.h"
-#include "render/style_schema.h"
+#include "render/style/style_schema.h"
 
 namespace campelo::cli {
 
@@ -63,6 +63,9 @@ Action AddRenderCommand(CLI::App& app) {
                   "weld vertices closer than this fraction of the mesh's size, so that patch "
                   "seams are not drawn as borders (0: exact duplicates only, -1: none)")
       ->capture_default_str();
+  sub->add_flag("--reference", f->job.reference,
+                "draw every stage in its plain form (render/reference/): the same image bit for "
+                "bit, slower; to tell a stage's definition from its fast form");
   auto* quiet = sub->add_flag("-q,--quiet", f->quiet, "print nothing but warnings and errors");
   sub->add_flag("--json", f->json, "print the summary (times, counts, files written) as JSON")
       ->excludes(quiet);

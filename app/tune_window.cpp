@@ -12,7 +12,7 @@
 #include "core/light_angles.h"
 #include "core/module_loader.h"
 #include "evaluate/evaluate_job.h"
-#include "render/style_schema.h"
+#include "render/style/style_schema.h"
 
 namespace campelo::cli {
 namespace {

@@ -1,7 +1,7 @@
 // The tuning window of `campelo tune` (the paper's Fig. 17 tool) over OpenCV highgui: the live
 // render, one control window per style stage with a trackbar per key that has a slider range in
-// render/style_schema.h, plus the light's azimuth and elevation; drag to orbit, wheel to zoom;
-// the scan beside the render with the live crop score. Every control drives a TuneSession
+// render/style/style_schema.h, plus the light's azimuth and elevation; drag to orbit, wheel to
+// zoom; the scan beside the render with the live crop score. Every control drives a TuneSession
 // command, the same ones a --script runs.
 #pragma once
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A print-size sheet rendered in tiles (render/tiled_render.h): `campelo render` at SIZE² under
+# A print-size sheet rendered in tiles (render/frame/tiled_render.h): `campelo render` at SIZE² under
 # /usr/bin/time, RUNS times; prints the medians of the wall time and the peak resident memory,
 # and keeps the last sheet. Usage: bench/sheet.sh MESH [SIZE] [RUNS] [OUT.png]
 # (the README's figure: the 1.07M-triangle Igea, `campelo mesh subdivide --rounds 1`, at 8192²).

@@ -7,8 +7,8 @@
 #include "core/color.h"
 #include "core/image.h"
 #include "core/stats.h"
-#include "render/paper_texture.h"
-#include "render/style_schema.h"
+#include "render/sheet/paper_texture.h"
+#include "render/style/style_schema.h"
 
 namespace campelo {
 namespace {

@@ -1,7 +1,7 @@
-// The drawing media measured on a scan (paper §1.1.2; the model of render/wash.h,
-// render/heightening.h and render/paper_texture.h): the wash's colour from the scan's washed
-// (dark) pixels relative to the paper, the sheet's tooth and mottle from its blank paper, and
-// the density of white heightening from the share of the lit regions its strokes cover.
+// The drawing media measured on a scan (paper §1.1.2; the model of render/media/wash.h,
+// render/media/heightening.h and render/sheet/paper_texture.h): the wash's colour from the scan's
+// washed (dark) pixels relative to the paper, the sheet's tooth and mottle from its blank paper,
+// and the density of white heightening from the share of the lit regions its strokes cover.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -10,7 +10,7 @@
 
 #include "calibrate/scan_image.h"
 #include "calibrate/tone_calibration.h"
-#include "render/style.h"
+#include "render/style/style.h"
 
 namespace campelo {
 

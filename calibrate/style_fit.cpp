@@ -5,8 +5,8 @@
 
 #include "calibrate/calibrate_report.h"
 #include "core/error.h"
-#include "render/renderer.h"
-#include "render/style_schema.h"
+#include "render/frame/renderer.h"
+#include "render/style/style_schema.h"
 
 namespace campelo {
 

@@ -11,7 +11,7 @@
 #include "calibrate/line_calibration.h"
 #include "calibrate/media_calibration.h"
 #include "calibrate/tone_calibration.h"
-#include "render/style.h"
+#include "render/style/style.h"
 
 namespace campelo {
 

@@ -30,7 +30,7 @@ struct ToneCalibration {
   double light_low = 0, light_high = 0;  // p10 and p90 of the lit regions
   double specular_brightness = 0;        // median of the specular regions
   double specular_fraction = 0;          // specular area / (light + specular) area
-  // Mapped to the style (render/style.h).
+  // Mapped to the style (render/style/style.h).
   double diffuse = 0, specular = 0, shininess = 0;
   size_t pixels_paper = 0, pixels_darkest = 0, pixels_light = 0, pixels_specular = 0;
 };

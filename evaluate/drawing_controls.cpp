@@ -7,9 +7,9 @@
 
 #include "core/error.h"
 #include "core/mat_image.h"
-#include "render/procedural.h"
-#include "render/renderer.h"
-#include "render/style.h"
+#include "render/frame/renderer.h"
+#include "render/scene/procedural.h"
+#include "render/style/style.h"
 
 namespace campelo {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "evaluate/style_match.h"
-#include "render/view.h"
+#include "render/view/view.h"
 
 namespace campelo {
 

@@ -13,7 +13,7 @@
 #include "core/plot_canvas.h"
 #include "evaluate/drawing_features.h"
 #include "evaluate/drawing_judge.h"
-#include "render/style_schema.h"
+#include "render/style/style_schema.h"
 
 namespace campelo {
 namespace {

@@ -10,8 +10,8 @@
 #include "core/error.h"
 #include "core/mat_image.h"
 #include "core/stats.h"
-#include "render/renderer.h"
-#include "render/style_schema.h"
+#include "render/frame/renderer.h"
+#include "render/style/style_schema.h"
 
 namespace campelo {
 namespace {

@@ -18,9 +18,9 @@
 
 #include "evaluate/profile_score.h"
 #include "evaluate/style_profile.h"
-#include "render/mesh.h"
-#include "render/style.h"
-#include "render/view.h"
+#include "render/scene/mesh.h"
+#include "render/style/style.h"
+#include "render/view/view.h"
 
 namespace campelo {
 

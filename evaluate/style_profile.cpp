@@ -24,7 +24,8 @@ constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 const std::vector<ProfileStatistic> kStatistics = {
     // τ of every statistic: about the median difference between two heads of different sheets
-    // in the shared scans (tests/profile_test.cpp, PrintSpread), so that a typical different
+    // in the shared scans (tests/evaluate/profile_test.cpp, PrintSpread), so that a typical
+    // different
     // drawing of the tradition scores e^-1 on each term.
     //
     // Illumination: the tonal structure relative to the paper (§1.1.2: the paper is the middle

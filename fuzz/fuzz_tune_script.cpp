@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static campelo::TuneSession* session = [] {
     campelo::View view;
     view.width = view.height = 32;
-    return new campelo::TuneSession("", campelo::PresetStyle("paper"), view);
+    return new campelo::TuneSession("", campelo::PresetStyle("section3"), view);
   }();
   return campelo::fuzz::Run(data, size, ".txt", [](const std::string& path) {
     std::istringstream in(campelo::ReadWholeFile(path));

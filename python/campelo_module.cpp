@@ -14,8 +14,8 @@
 
 #include "core/json_reader.h"
 #include "core/mat_image.h"
-#include "render/camera.h"
-#include "render/view_choice.h"
+#include "render/frame/view_choice.h"
+#include "render/view/camera.h"
 
 namespace py = pybind11;
 

@@ -40,7 +40,7 @@ oiiotool "$shared/scans/02_veronese_allegory_victory_pen_bistre_white_on_grey_bl
 oiiotool "$tmp/igea_face.png" "$tmp/veronese_face.png" --mosaic 2x1 -o "$out/closeup.jpg"
 
 tiles=()
-for preset in campelo paper phong toon lines; do
+for preset in campelo section3 phong toon lines; do
   "$campelo" render "$shared/models/igea.ply" --preset $preset -o "$tmp/p_$preset.png" \
     --size 512x512 >/dev/null
   oiiotool "$tmp/p_$preset.png" --ch R,G,B -o "$tmp/pt_$preset.png"

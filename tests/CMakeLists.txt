@@ -1,16 +1,28 @@
 find_package(GTest REQUIRED)
 
+# The tests mirror the code: tests/core/, tests/render/<room>/, tests/calibrate/, tests/evaluate/,
+# tests/survey/ (the end-to-end scripts of the executable stay here, beside their helpers).
 add_executable(campelo_tests
-  test_util.cpp mesh_io_test.cpp object_lines_test.cpp shadow_test.cpp passes_test.cpp
-  style_test.cpp golden_test.cpp survey_test.cpp subdivide_test.cpp calibrate_test.cpp evaluate_test.cpp
-  profile_test.cpp evaluate_acceptance_test.cpp paper_texture_test.cpp media_test.cpp
-  pen_strokes_test.cpp style_match_test.cpp file_util_test.cpp weld_crease_test.cpp view_choice_test.cpp gltf_test.cpp
-  suggestive_contours_test.cpp hatching_test.cpp tiled_render_test.cpp thinning_test.cpp
-  module_loader_test.cpp drawing_judge_test.cpp
+  test_util.cpp
+  core/file_util_test.cpp core/module_loader_test.cpp core/thinning_test.cpp
+  render/scene/mesh_io_test.cpp render/scene/weld_crease_test.cpp render/scene/subdivide_test.cpp
+  render/scene/gltf_test.cpp
+  render/style/style_test.cpp
+  render/sheet/paper_texture_test.cpp
+  render/lines/object_lines_test.cpp render/lines/pen_strokes_test.cpp
+  render/lines/suggestive_contours_test.cpp
+  render/media/shadow_test.cpp render/media/hatching_test.cpp render/media/media_test.cpp
+  render/reference/reference_frame_test.cpp
+  render/frame/passes_test.cpp render/frame/golden_test.cpp render/frame/tiled_render_test.cpp
+  render/frame/view_choice_test.cpp render/frame/frame_buffers_test.cpp
+  calibrate/calibrate_test.cpp
+  evaluate/evaluate_test.cpp evaluate/profile_test.cpp evaluate/style_match_test.cpp
+  evaluate/drawing_judge_test.cpp evaluate/evaluate_acceptance_test.cpp
+  survey/survey_test.cpp
   ${PROJECT_SOURCE_DIR}/core/large_pages.cpp)
 target_link_libraries(campelo_tests PRIVATE campelo_warnings campelo_jobs campelo_render campelo_survey
   campelo_calibrate campelo_evaluate GTest::gtest GTest::gtest_main
-  opencv_ximgproc)  # only thinning_test.cpp's reference
+  opencv_ximgproc)  # only core/thinning_test.cpp's reference
 # The loadable modules the tests open (core/module_loader.h), also when only this target is built
 # (scripts/sanitize.sh --unit): the window module otherwise comes with the executable.
 add_dependencies(campelo_tests campelo_window)
@@ -132,3 +144,9 @@ add_test(NAME study_in_a_browser
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_browser_test.py $<TARGET_FILE:campelo>
     ${PROJECT_SOURCE_DIR}/../shared)
 set_tests_properties(study_in_a_browser PROPERTIES SKIP_RETURN_CODE 77 LABELS "e2e;slow" TIMEOUT 300)
+
+# Every number the README quotes: the evaluate example and the gallery's counts as the commands
+# print them today, the benchmark tables from bench/results/; and the README stays ≤ 400 lines.
+add_test(NAME readme_numbers
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_numbers_test.sh $<TARGET_FILE:campelo> ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/../shared)
+set_tests_properties(readme_numbers PROPERTIES LABELS e2e)

@@ -6,6 +6,11 @@ point at the folder itself or at one below it (README "Architecture"):
     include/campelo (the public face), app/ and python/ (the bindings) may use every library;
     tests/ may use anything.
 
+Inside render/, the rooms hold the order a frame is made in (docs/design/render_rooms.md):
+a room may include itself and the rooms before it, never one after it, and lines/ and media/
+(the two branches that run side by side) never include each other. No source file lies in
+render/ outside a room.
+
 Usage: check_layers.py SOURCE_DIR. Prints each violation and exits 1 when there is one."""
 import pathlib
 import re
@@ -23,6 +28,11 @@ LIBRARIES = set(ALLOWED)
 ALLOWED["include/campelo"] = LIBRARIES | {"include/campelo"}
 ALLOWED["app"] = LIBRARIES | {"app", "include/campelo"}
 ALLOWED["python"] = LIBRARIES | {"python", "include/campelo"}
+
+# render/'s rooms in the order a frame is made; rooms of one rank are side by side.
+RENDER_ROOMS = [["scene"], ["style"], ["view"], ["sheet"], ["gbuffer"], ["lines", "media"],
+                ["composite"], ["output"], ["reference"], ["frame"]]
+ROOM_RANK = {room: rank for rank, rooms in enumerate(RENDER_ROOMS) for room in rooms}
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 LINK = re.compile(r"\bcampelo_(core|render|calibrate|evaluate|survey|notebooks_export)\b")
@@ -56,10 +66,46 @@ def main(root):
                 if target not in allowed:
                     problems.append(f"{cmake.relative_to(root)}: links campelo_{target} "
                                     f"({module} may not use {target})")
+    problems += room_problems(root)
     for p in problems:
         print("layer violation:", p)
     print(f"checked the floor plan of {len(ALLOWED)} folders: {len(problems)} violations")
     return 1 if problems else 0
+
+
+def room_of(path):
+    """render/ROOM/... → ROOM (None for anything else)."""
+    parts = pathlib.PurePosixPath(path).parts
+    return parts[1] if len(parts) > 2 and parts[0] == "render" else None
+
+
+def room_problems(root):
+    render = root / "render"
+    if not render.is_dir():
+        return []
+    problems = []
+    for source in sorted(render.rglob("*")):
+        if source.suffix not in {".h", ".cpp", ".in"}:
+            continue
+        relative = source.relative_to(root).as_posix()
+        room = room_of(relative)
+        if room not in ROOM_RANK:
+            problems.append(f"{relative}: lies in render/ outside a room "
+                            f"({', '.join(ROOM_RANK)})")
+            continue
+        for included in INCLUDE.findall(source.read_text(errors="replace")):
+            target = room_of(included)
+            if target is None:
+                continue
+            if target not in ROOM_RANK:
+                problems.append(f"{relative}: includes {included}, which is in no room")
+            elif ROOM_RANK[target] > ROOM_RANK[room]:
+                problems.append(f"{relative}: includes {included} "
+                                f"(render/{room} comes before render/{target})")
+            elif ROOM_RANK[target] == ROOM_RANK[room] and target != room:
+                problems.append(f"{relative}: includes {included} "
+                                f"(render/{room} and render/{target} run side by side)")
+    return problems
 
 
 def self_test():
@@ -69,12 +115,35 @@ def self_test():
         t = pathlib.Path(tmp)
         (t / "core").mkdir()
         (t / "survey").mkdir()
-        (t / "core" / "a.h").write_text('#include "render/renderer.h"\n')
+        (t / "core" / "a.h").write_text('#include "render/frame/renderer.h"\n')
         (t / "survey" / "CMakeLists.txt").write_text("target_link_libraries(x campelo_render)\n")
         if main(t) != 1:
             print("self-test failed: violations went unnoticed")
             return 1
-    print("self-test: an upward include and an upward link are both caught")
+    # Each room rule alone must fail a tree that is otherwise clean.
+    cases = {
+        "an upward include between rooms": ("render/view/camera.h", '#include "render/frame/renderer.h"\n'),
+        "lines/ including media/": ("render/lines/a.h", '#include "render/media/wash.h"\n'),
+        "a file outside a room": ("render/loose.cpp", "int x;\n"),
+    }
+    for what, (path, text) in cases.items():
+        with tempfile.TemporaryDirectory() as tmp:
+            t = pathlib.Path(tmp)
+            (t / "render" / "scene").mkdir(parents=True)
+            (t / "render" / "scene" / "mesh.h").write_text("#pragma once\n")
+            (t / "render" / "media").mkdir()
+            (t / "render" / "media" / "wash.h").write_text('#include "render/scene/mesh.h"\n')
+            if main(t) != 0:
+                print("self-test failed: a clean tree of rooms was refused")
+                return 1
+            (t / path).parent.mkdir(parents=True, exist_ok=True)
+            (t / path).write_text(text)
+            if main(t) != 1:
+                print(f"self-test failed: {what} went unnoticed")
+                return 1
+    print("self-test: an upward include and an upward link are both caught, and so are an "
+          "upward include between render/'s rooms, lines/ and media/ including each other, "
+          "and a file outside a room")
     return 0
 
 

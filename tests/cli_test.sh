@@ -39,7 +39,7 @@ check "svg pen strokes carry widths" grep -q 'class="silhouette".*data-widths=' 
 check "svg has the heightening group" grep -q '<g id="heightening"' "$tmp/lines.svg"
 check "svg heightening strokes carry their widths" grep -q 'class="heightening".*data-widths=' "$tmp/lines.svg"
 check "render reports the heightening strokes" grep -q 'heightening strokes' "$tmp/log"
-"$campelo" render --size 96x96 --preset paper -o "$tmp/paper.png" --passes "$tmp/paper_passes" --svg "$tmp/paper.svg" >/dev/null
+"$campelo" render --size 96x96 --preset section3 -o "$tmp/paper.png" --passes "$tmp/paper_passes" --svg "$tmp/paper.svg" >/dev/null
 check "the paper preset lays no media" test ! -e "$tmp/paper_passes/wash.png"
 check "the paper preset's svg has no heightening" bash -c "! grep -q heightening '$tmp/paper.svg'"
 check "the paper preset's svg keeps the uniform polylines" grep -q '<polyline class="silhouette"' "$tmp/paper.svg"
@@ -305,6 +305,17 @@ check "--view auto turns a flat-on slab" grep -q "view: azimuth 45" "$tmp/slab_l
 check "--view front keeps the front" test -z "$(grep 'view: azimuth' "$tmp/slab_log2")"
 "$campelo" render --size 40 -o "$tmp/square.png" >/dev/null
 check "render --size N is N×N" grep -q ' 40 x   40,' <(oiiotool --info "$tmp/square.png")
+# --reference draws every stage in its plain form: the same file, byte for byte, in a tile too.
+"$campelo" render --size 512 -q -o "$tmp/fast.png"
+"$campelo" render --size 512 -q --reference -o "$tmp/reference.png"
+check "render --reference equals the default render" cmp -s "$tmp/fast.png" "$tmp/reference.png"
+"$campelo" render --size 600x400 --tile 256 -q -o "$tmp/fast_tiled.png"
+"$campelo" render --size 600x400 --tile 256 -q --reference -o "$tmp/reference_tiled.png"
+check "render --reference equals it in tiles" cmp -s "$tmp/fast_tiled.png" "$tmp/reference_tiled.png"
+# The presets' old names still work.
+"$campelo" render --size 48 -q --preset paper -o "$tmp/old_name.png"
+"$campelo" render --size 48 -q --preset section3 -o "$tmp/new_name.png"
+check "--preset paper is section3" cmp -s "$tmp/old_name.png" "$tmp/new_name.png"
 
 echo "$passed passed, $failed failed"
 [ $failed -eq 0 ]

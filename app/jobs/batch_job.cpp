@@ -17,9 +17,9 @@
 #include "core/json_reader.h"
 #include "core/sha256.h"
 #include "core/timer.h"
-#include "render/camera.h"
-#include "render/renderer.h"
-#include "render/view_choice.h"
+#include "render/frame/renderer.h"
+#include "render/frame/view_choice.h"
+#include "render/view/camera.h"
 
 extern char** environ;
 

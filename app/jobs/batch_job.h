@@ -23,9 +23,9 @@
 #include <string>
 #include <vector>
 
-#include "render/mesh_io.h"
-#include "render/style.h"
-#include "render/view.h"
+#include "render/scene/mesh_io.h"
+#include "render/style/style.h"
+#include "render/view/view.h"
 
 namespace campelo {
 

@@ -9,11 +9,11 @@
 #include "core/error.h"
 #include "core/memory_stats.h"
 #include "core/timer.h"
-#include "render/camera.h"
-#include "render/mesh_io.h"
-#include "render/procedural.h"
-#include "render/renderer.h"
-#include "render/subdivide.h"
+#include "render/frame/renderer.h"
+#include "render/scene/mesh_io.h"
+#include "render/scene/procedural.h"
+#include "render/scene/subdivide.h"
+#include "render/view/camera.h"
 
 namespace campelo {
 namespace {
@@ -64,6 +64,7 @@ BenchResult RunBench(const BenchOptions& o) {
   }
 
   Renderer renderer(mesh);
+  renderer.UseReferenceStages(o.reference);
   mesh.Edges();
   mesh.VertexNormals();
   r.bvh_ms = clock.LapMs();

@@ -6,8 +6,8 @@
 #include <map>
 #include <string>
 
-#include "render/style.h"
-#include "render/view.h"
+#include "render/style/style.h"
+#include "render/view/view.h"
 
 namespace campelo {
 
@@ -19,6 +19,7 @@ struct BenchOptions {
   float orbit_deg = 40.0f;         // azimuth swept over the K frames
   std::string preset = "campelo";  // the style timed (a style file's path wins)
   std::string style_path;
+  bool reference = false;  // time the plain form of every stage (render/reference/)
   bool IsValid(std::string* why) const;
 };
 

@@ -5,9 +5,9 @@
 #include "core/error.h"
 #include "core/file_util.h"
 #include "core/timer.h"
-#include "render/svg_writer.h"
-#include "render/tiled_render.h"
-#include "render/view_choice.h"
+#include "render/frame/tiled_render.h"
+#include "render/frame/view_choice.h"
+#include "render/output/svg_writer.h"
 
 namespace campelo {
 bool RenderJobOptions::IsValid(std::string* why) const {
@@ -106,6 +106,7 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
   summary.load_ms = clock.LapMs();
 
   Renderer renderer(mesh);
+  renderer.UseReferenceStages(options.reference);
   mesh.Edges();  // adjacency is part of the scene set-up, like the BVH
   summary.bvh_ms = clock.LapMs();
 

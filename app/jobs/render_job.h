@@ -1,5 +1,5 @@
 // The path-based render job behind `campelo render`: load the mesh and the style, render the
-// view in memory (render/renderer.h), write the image, the passes and the SVG. Tests call the
+// view in memory (render/frame/renderer.h), write the image, the passes and the SVG. Tests call the
 // same function the executable does.
 #pragma once
 
@@ -7,15 +7,15 @@
 #include <string>
 #include <vector>
 
-#include "render/renderer.h"
-#include "render/view.h"
+#include "render/frame/renderer.h"
+#include "render/view/view.h"
 
 namespace campelo {
 
 struct RenderJobOptions {
   std::string mesh_path;  // empty: the built-in default scene
   MeshLoadOptions load;   // welding
-  // "auto": the front view unless another azimuth shows clearly more (render/view_choice.h);
+  // "auto": the front view unless another azimuth shows clearly more (render/frame/view_choice.h);
   // "front": azimuth 0. Either only when no azimuth or explicit camera is given.
   std::string view_choice = "auto";
   std::string output_path = "campelo.png";   // .png .jpg .tif .exr
@@ -25,10 +25,12 @@ struct RenderJobOptions {
   std::string preset;                        // optional preset (the style file's own preset wins)
   std::optional<glm::vec3> light_direction;  // optional override, reference camera frame
   std::optional<int> seed;                   // optional override of paper.seed (0..1000000)
-  // Tiles a side (render/tiled_render.h); 0: the whole sheet at once; unset: tiles of
+  // Tiles a side (render/frame/tiled_render.h); 0: the whole sheet at once; unset: tiles of
   // kAutoTilePx when the sheet is over kUntiledMaxPixels. A tiled sheet is streamed to the
   // output, so --passes and --svg (which need the whole sheet's buffers) need an untiled one.
   std::optional<int> tile_px;
+  // Every stage in its plain form (render/reference/): the same image, bit for bit, slower.
+  bool reference = false;
   View view;
   bool IsValid(std::string* why) const;
   int TilePx() const;  // the tile size this job renders with; 0: untiled

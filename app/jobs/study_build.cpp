@@ -12,10 +12,10 @@
 #include "core/json_reader.h"
 #include "core/mat_image.h"
 #include "core/provenance.h"
-#include "render/camera.h"
-#include "render/renderer.h"
-#include "render/style.h"
-#include "render/view.h"
+#include "render/frame/renderer.h"
+#include "render/style/style.h"
+#include "render/view/camera.h"
+#include "render/view/view.h"
 
 namespace campelo {
 namespace fs = std::filesystem;

@@ -8,7 +8,7 @@
 #include "core/file_util.h"
 #include "core/light_angles.h"
 #include "core/parse.h"
-#include "render/style_schema.h"
+#include "render/style/style_schema.h"
 
 namespace campelo {
 

@@ -1,17 +1,17 @@
 // The state behind `campelo tune` (the paper's Fig. 17 tool): a mesh, its BVH, the style and the
 // view, changed by commands that both the window's keys, mouse and trackbars and a headless
 // --script drive, so the two are one code path. The BVH and shadow map are reused while the mesh
-// and light allow (render/renderer.h).
+// and light allow (render/frame/renderer.h).
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "render/mesh.h"
-#include "render/renderer.h"
-#include "render/style.h"
-#include "render/view.h"
+#include "render/frame/renderer.h"
+#include "render/scene/mesh.h"
+#include "render/style/style.h"
+#include "render/view/view.h"
 
 namespace campelo {
 
@@ -41,7 +41,7 @@ class TuneSession {
   // else empty. `start_style_file` (the --style the session began from) counts while the style
   // is still the initial one.
   std::string SavedStyleFile(const std::string& start_style_file) const;
-  // A scalar style key (render/style_schema.h); InputError naming the key when out of range.
+  // A scalar style key (render/style/style_schema.h); InputError naming the key when out of range.
   void SetKey(const std::string& dotted_key, double value);
 
  private:

@@ -15,16 +15,16 @@
 // y down for images; brightness is Rec.601 luma of encoded values in [0, 1].
 #pragma once
 
-#include "calibrate/scan_image.h"   // Scan, LoadScan
-#include "calibrate/style_fit.h"    // FitStyle, StyleFitInputs, StyleFitResult
-#include "core/error.h"             // InputError, Warn
-#include "core/image.h"             // Image, ReadImage, WriteImage
-#include "core/version.h"           // kCampeloVersion
-#include "evaluate/evaluate_job.h"  // Evaluate, PairResult
-#include "render/mesh_io.h"         // Mesh, LoadMesh
-#include "render/procedural.h"      // MakeDefaultScene, MakeSphere, MakeBox
-#include "render/renderer.h"        // Render, Renderer, RenderPasses
-#include "render/style.h"           // Style, PresetStyle, LoadStyle, StyleToJson
-#include "render/style_schema.h"    // StyleKeys
-#include "render/view.h"            // View
-#include "survey/survey_report.h"   // AnalyzeSurvey, SurveyInputs, SurveyReport
+#include "calibrate/scan_image.h"       // Scan, LoadScan
+#include "calibrate/style_fit.h"        // FitStyle, StyleFitInputs, StyleFitResult
+#include "core/error.h"                 // InputError, Warn
+#include "core/image.h"                 // Image, ReadImage, WriteImage
+#include "core/version.h"               // kCampeloVersion
+#include "evaluate/evaluate_job.h"      // Evaluate, PairResult
+#include "render/frame/renderer.h"      // Render, Renderer, RenderPasses
+#include "render/scene/mesh_io.h"       // Mesh, LoadMesh
+#include "render/scene/procedural.h"    // MakeDefaultScene, MakeSphere, MakeBox
+#include "render/style/style.h"         // Style, PresetStyle, LoadStyle, StyleToJson
+#include "render/style/style_schema.h"  // StyleKeys
+#include "render/view/view.h"           // View
+#include "survey/survey_report.h"       // AnalyzeSurvey, SurveyInputs, SurveyReport

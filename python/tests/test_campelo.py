@@ -58,7 +58,7 @@ def test_render_returns_every_pass_as_float_views():
 
 
 def test_arrays_outlive_the_dict_and_the_render():
-    final = campelo.render(None, "paper", width=64, height=64)["final"]
+    final = campelo.render(None, "section3", width=64, height=64)["final"]
     expected = final.copy()
     for _ in range(3):  # other renders reuse no buffer the view holds
         campelo.render(None, "toon", width=64, height=64)
@@ -67,10 +67,10 @@ def test_arrays_outlive_the_dict_and_the_render():
 
 def test_render_matches_the_command_line(tmp_path):
     out = tmp_path / "cli.png"
-    subprocess.run([CLI, "render", "--size", "96x80", "--preset", "paper", "-o", str(out),
+    subprocess.run([CLI, "render", "--size", "96x80", "--preset", "section3", "-o", str(out),
                     "--quiet"], check=True)
     cli = campelo.read_image(str(out))
-    py = campelo.render(None, "paper", width=96, height=80)["final"]
+    py = campelo.render(None, "section3", width=96, height=80)["final"]
     assert cli.shape == py.shape
     # The PNG is quantised to 8 bits.
     assert np.abs(cli - py).max() <= 1.0 / 255 + 1e-6
@@ -94,7 +94,7 @@ def test_styles_round_trip_and_name_bad_keys():
 
 def test_presets_and_style_dicts_change_the_picture():
     a = campelo.render(None, "campelo", width=96, height=96)["final"]
-    b = campelo.render(None, "paper", width=96, height=96)["final"]
+    b = campelo.render(None, "section3", width=96, height=96)["final"]
     c = campelo.render(None, {"paper": {"color": [0.9, 0.8, 0.6],
                                         "background": [0.9, 0.8, 0.6]}}, width=96, height=96)["final"]
     assert np.abs(a - b).mean() > 0.01
@@ -107,7 +107,7 @@ def test_load_mesh_counts_views_and_errors(tmp_path):
     assert mesh.positions.shape == (4, 3) and mesh.positions.dtype == np.float32
     assert mesh.triangles.shape == (2, 3) and mesh.triangles.max() == 3
     assert mesh.bounds == ((0.0, 0.0, 0.0), (1.0, 1.0, 0.0))
-    passes = campelo.render(mesh, "paper", width=64, height=64)
+    passes = campelo.render(mesh, "section3", width=64, height=64)
     assert passes["mask"].max() == 1.0
     bad = tmp_path / "bad.obj"
     bad.write_text("v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n")
@@ -119,9 +119,9 @@ def test_load_mesh_counts_views_and_errors(tmp_path):
 
 def test_bad_views_are_input_errors():
     with pytest.raises(campelo.InputError):
-        campelo.render(None, "paper", width=2, height=64)
+        campelo.render(None, "section3", width=2, height=64)
     with pytest.raises(campelo.InputError, match="model_up"):
-        campelo.render(None, "paper", width=64, height=64, model_up="sideways")
+        campelo.render(None, "section3", width=64, height=64, model_up="sideways")
 
 
 def test_the_gil_is_released_while_rendering():
@@ -199,11 +199,11 @@ def test_survey_frames_with_pandas():
 def test_a_renderer_serves_many_views_with_arrays_of_their_own():
     scene = campelo.default_scene()
     renderer = campelo.Renderer(scene)
-    front = renderer.render("paper", width=72, height=72, azimuth=0, elevation=25)["final"]
-    side = renderer.render("paper", width=72, height=72, azimuth=90, elevation=25)["final"]
+    front = renderer.render("section3", width=72, height=72, azimuth=0, elevation=25)["final"]
+    side = renderer.render("section3", width=72, height=72, azimuth=90, elevation=25)["final"]
     assert front.flags["OWNDATA"] or front.base is not None
     assert np.abs(front - side).mean() > 0.005  # the second render did not overwrite the first
-    once = campelo.render(scene, "paper", width=72, height=72, azimuth=0, elevation=25)["final"]
+    once = campelo.render(scene, "section3", width=72, height=72, azimuth=0, elevation=25)["final"]
     np.testing.assert_array_equal(front, once)
     with pytest.raises(campelo.InputError, match="view"):
-        renderer.render("paper", width=72, height=72, view="sideways")
+        renderer.render("section3", width=72, height=72, view="sideways")

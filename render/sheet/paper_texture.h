@@ -1,0 +1,41 @@
+// The prepared sheet (paper §1.1.2: the toned paper is the drawing's middle value) as
+// multiplicative RGB factors over the whole image, background included: the tooth (fine value
+// noise, fibres along x), the mottle of a hand-prepared ground (low-frequency value noise), and
+// optional ageing — the tone darkening toward the edges, and foxing (sparse soft brown spots).
+// The manner of Bousseau et al. (NPAR 2006) and Montesdeoca et al. (2017): paper texture as a
+// modulation of the whole sheet. Fixed to the sheet, not to the model (an orbit leaves the paper
+// still), sized in pixels at the reference height so it scales with the resolution, and
+// deterministic for paper.seed.
+#pragma once
+
+#include "core/image.h"
+#include "core/noise.h"
+#include "render/style/style.h"
+
+namespace campelo {
+
+// The tooth at pixel (x, y) in [-1, 1]: two octaves, fibres along x and a finer grain.
+// grain_inv: 1 / (grain_scale_px × scale). The wash's granulation reads the same field, so its
+// pigment settles in the sheet's own valleys.
+inline float PaperTooth(float x, float y, float grain_inv, uint32_t seed) {
+  return 0.65f * ValueNoise(x * grain_inv * 0.5f, y * grain_inv * 1.5f, seed) +
+         0.35f * ValueNoise(x * grain_inv * 2.0f + 17.0f, y * grain_inv * 2.0f, seed);
+}
+
+// Where an image lies on the sheet: its top-left pixel's sheet coordinates and the sheet's size
+// (a tile of a large render). The default, 0 × 0, is an image that is the whole sheet.
+struct SheetWindow {
+  int x = 0, y = 0, sheet_width = 0, sheet_height = 0;
+  bool operator==(const SheetWindow&) const = default;
+};
+
+// False when every texture term is off (the texture would be all ones).
+bool HasPaperTexture(const PaperStyle& paper);
+
+// out: width × height factors, one channel, or three where foxing tints the sheet; empty when
+// !HasPaperTexture. scale: image height over the reference height.
+// window: where the image lies on the sheet (the texture is the sheet's, cut to the window).
+void MakePaperTexture(const PaperStyle& paper, float scale, int width, int height,
+                      const SheetWindow& window, Image* out);
+
+}  // namespace campelo
