@@ -34,6 +34,7 @@ StyleFitResult FitStyle(const Scan& scan, const StyleFitInputs& in) {
       fit("lines.width_px", r.lines.width_fraction_of_height * s.lines.reference_height_px);
   if (r.light) s.light.direction = glm::vec3(r.light->direction);
   s.paper.color = s.paper.background = glm::clamp(r.tones.paper_color, 0.0f, 1.0f);
+  s.paper.age = 0.0f;  // the scan's sheet is measured as it is now, age and all
   s.shading.ambient_brightness = fit("shading.ambient_brightness", r.tones.ambient_brightness);
   s.shading.diffuse = fit("shading.diffuse", r.tones.diffuse);
   s.shading.specular = fit("shading.specular", r.tones.specular);

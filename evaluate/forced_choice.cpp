@@ -192,7 +192,8 @@ bool IsManner(CandidateLevel l) { return l == CandidateLevel::kOtherManner; }
 
 ForcedChoiceMetrics Metrics(const std::vector<ForcedChoiceTarget>& targets, bool naive) {
   ForcedChoiceMetrics m;
-  double pairs = 0, right = 0, dc = 0, dc_right = 0, dm = 0, dm_right = 0, cc = 0, cc_right = 0;
+  double pairs = 0, right = 0, dc = 0, dc_right = 0, dm = 0, dm_right = 0, cc = 0, cc_right = 0,
+         cm = 0, cm_right = 0;
   std::vector<double> taus;
   for (const ForcedChoiceTarget& t : targets) {
     const auto score = [&](const ScoredCandidate& c) { return naive ? c.naive : c.score; };
@@ -201,6 +202,12 @@ ForcedChoiceMetrics Metrics(const std::vector<ForcedChoiceTarget>& targets, bool
       if (!top || score(c) > score(*top)) top = &c;
     m.top1_drawing += top && top->level == CandidateLevel::kDrawing;
     ++m.targets;
+    double best_campelo = -1, best_manner = -1;
+    for (const ScoredCandidate& c : t.candidates) {
+      if (c.level == CandidateLevel::kCampelo) best_campelo = std::max(best_campelo, score(c));
+      if (IsManner(c.level)) best_manner = std::max(best_manner, score(c));
+    }
+    m.campelo_above_manners += best_campelo >= 0 && best_manner >= 0 && best_campelo > best_manner;
     taus.push_back(naive ? t.naive_tau : t.tau);
     for (const ScoredCandidate& a : t.candidates)
       for (const ScoredCandidate& b : t.candidates) {
@@ -212,12 +219,14 @@ ForcedChoiceMetrics Metrics(const std::vector<ForcedChoiceTarget>& targets, bool
         if (a.level == CandidateLevel::kDrawing && IsManner(b.level)) dm += 1, dm_right += credit;
         if (a.level == CandidateLevel::kCampelo && b.level == CandidateLevel::kControl)
           cc += 1, cc_right += credit;
+        if (a.level == CandidateLevel::kCampelo && IsManner(b.level)) cm += 1, cm_right += credit;
       }
   }
   m.pairwise = pairs ? right / pairs : kNan;
   m.drawing_over_control = dc ? dc_right / dc : kNan;
   m.drawing_over_manner = dm ? dm_right / dm : kNan;
   m.campelo_over_control = cc ? cc_right / cc : kNan;
+  m.campelo_over_manner = cm ? cm_right / cm : kNan;
   std::vector<double> finite;
   for (double t : taus)
     if (std::isfinite(t)) finite.push_back(t);
@@ -397,6 +406,8 @@ std::string ForcedChoiceMarkdown(const ForcedChoiceSummary& s) {
   row("drawing > control", s.judge.drawing_over_control, s.naive.drawing_over_control);
   row("drawing > phong/toon/lines", s.judge.drawing_over_manner, s.naive.drawing_over_manner);
   row("campelo render > control", s.judge.campelo_over_control, s.naive.campelo_over_control);
+  row("campelo render > phong/toon/lines", s.judge.campelo_over_manner,
+      s.naive.campelo_over_manner);
   md << "| top-scored candidate is a drawing | " << s.judge.top1_drawing << " of "
      << s.judge.targets << " | " << s.naive.top1_drawing << " of " << s.naive.targets << " |\n";
   md << "| Kendall τ per target (median; min … max) | " << Cell(s.judge.tau_median) << "; "
@@ -413,6 +424,8 @@ nlohmann::json ForcedChoiceToJson(const ForcedChoiceSummary& s) {
                 {"drawing_over_control", finite(m.drawing_over_control)},
                 {"drawing_over_manner", finite(m.drawing_over_manner)},
                 {"campelo_over_control", finite(m.campelo_over_control)},
+                {"campelo_over_manner", finite(m.campelo_over_manner)},
+                {"campelo_above_manners", m.campelo_above_manners},
                 {"top1_drawing", m.top1_drawing},
                 {"targets", m.targets},
                 {"tau_median", finite(m.tau_median)},

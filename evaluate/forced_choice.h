@@ -60,7 +60,10 @@ struct ForcedChoiceMetrics {
   double drawing_over_control = 0;
   double drawing_over_manner = 0;   // NaN without renders of other manners
   double campelo_over_control = 0;  // NaN without campelo renders
+  double campelo_over_manner = 0;   // NaN without campelo and other manners' renders
   int top1_drawing = 0, targets = 0;
+  // Targets whose best campelo render scores above every phong, toon and lines render.
+  int campelo_above_manners = 0;
   double tau_median = 0, tau_min = 0, tau_max = 0;  // Kendall τ-b of score against level
 };
 

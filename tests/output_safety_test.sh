@@ -91,7 +91,7 @@ done
 mkdir -p "$tmp/full"
 if [ "$(id -u)" = 0 ] && mount -t tmpfs -o size=64k campelo-full "$tmp/full" 2>/dev/null; then
   for ext in png jpg tif; do
-    run render --size 400x300 -o "$tmp/full/r.$ext"
+    run render --size 800x600 -o "$tmp/full/r.$ext"  # every format over 64 kB
     check "render to a full disk (.$ext): exit 1, got $rc" test $rc -eq 1
     check "render to a full disk (.$ext): the reason" grep -q "No space left on device" "$tmp/err"
     check "render to a full disk (.$ext): nothing written" test -z "$(ls -A "$tmp/full")"

@@ -28,6 +28,7 @@ struct FrameBuffers {
   // after the join, the composite's.
   Image blurred, blur_spare;
   std::vector<StrokeSeed> heightening_seeds;
+  Image white_hatching;  // the white hatch sets, joined with the heightening's strokes
   // The line branch: the visible-or-not feature edges, and two images the suggestive contours
   // and the pen's density control use in turn.
   std::vector<FeatureEdge> features;
@@ -37,7 +38,7 @@ struct FrameBuffers {
   size_t Bytes() const {
     size_t n = 0;
     for (const Image* i : {&light, &soft_shadow_blocks, &cavity_means, &block_spare, &blurred,
-                           &blur_spare, &line_scratch_a, &line_scratch_b})
+                           &blur_spare, &white_hatching, &line_scratch_a, &line_scratch_b})
       n += i->pixels.capacity() * sizeof(float);
     return n + heightening_seeds.capacity() * sizeof(StrokeSeed) +
            features.capacity() * sizeof(FeatureEdge);

@@ -59,10 +59,11 @@ const RenderPasses& Renderer::Render(const Camera& camera, const glm::vec3& to_l
   return passes_;
 }
 
-void Renderer::Render(const Camera& camera, const glm::vec3& to_light, const Style& style,
+void Renderer::Render(const Camera& camera, const glm::vec3& to_light, const Style& given,
                       const Camera* reference, RenderPasses* passes) {
   if (reference_)
-    return reference::RenderFrame(mesh_, scene_, camera, to_light, style, reference, passes);
+    return reference::RenderFrame(mesh_, scene_, camera, to_light, given, reference, passes);
+  const Style style = WithAgedSheet(given);
   StageTimings& t = passes->timings;
   t = StageTimings{};
   StageClock total, clock;
@@ -146,14 +147,17 @@ void Renderer::ShadeWithMedia(const FrameSetup& f, RenderPasses* passes) {
       [&](Image* out) { MakeWashTexture(style, f.scale, f.width, f.height, f.window, out); });
   WorkWash(g, style, f.scale, texture, &passes->wash, &b.blurred, &passes->shading);
   t.shading_ms = clock.LapMs();
-  LayHeightening(
-      {mesh_, g, f.camera, passes->heightening_share, b.light, style, f.scale, f.reference_depth},
-      &cache_.heightening_candidates, {&b.heightening_seeds, &b.blurred, &b.blur_spare},
-      {&passes->heightening_strokes, &passes->heightening, &passes->shading});
+  const float pixel_world = f.scale * f.camera.PixelWorldSize(f.reference_depth);
+  const Camera& hatch_reference = f.reference ? *f.reference : f.camera;
+  LayWhiteHatching(g, f.camera, passes->heightening_share, hatch_reference, bounds_.Center(),
+                   pixel_world, style, f.scale, &b.white_hatching);
+  LayHeightening({mesh_, g, f.camera, passes->heightening_share, b.light, style, f.scale,
+                  f.reference_depth, style.heightening.hatch > 0 ? &b.white_hatching : nullptr},
+                 &cache_.heightening_candidates, {&b.heightening_seeds, &b.blurred, &b.blur_spare},
+                 {&passes->heightening_strokes, &passes->heightening, &passes->shading});
   t.heightening_ms = clock.LapMs();
   const HatchGeometry hatch =
-      MakeHatchGeometry(style.hatching, f.reference ? *f.reference : f.camera, bounds_.Center(),
-                        f.scale * f.camera.PixelWorldSize(f.reference_depth));
+      MakeHatchGeometry(style.hatching, hatch_reference, bounds_.Center(), pixel_world);
   LayHatching(g, f.camera, passes->wash, hatch, style.hatching, HatchRestraintFor(style), f.scale,
               uint32_t(style.paper.seed), &passes->hatching);
   t.hatching_ms = clock.LapMs();

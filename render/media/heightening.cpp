@@ -218,6 +218,39 @@ float HighlightLineAt(const Image& smooth, const HeighteningStyle& style, float 
          Smoothstep(lit, lit + style.softness, c);
 }
 
+HatchingStyle WhiteHatchingStyle(const HeighteningStyle& hs) {
+  HatchingStyle w;
+  w.density = hs.hatch;
+  w.threshold = hs.hatch_threshold;
+  w.softness = hs.hatch_softness;
+  w.spacing_px = hs.hatch_spacing_px;
+  w.length_px = hs.hatch_length_px;
+  w.gap = 0.2f;
+  w.width_px = hs.hatch_width_px;
+  w.taper = 0.3f;
+  w.opacity = hs.hatch_opacity;
+  w.angle_deg = hs.hatch_angle_deg;
+  w.cross = hs.hatch_cross;
+  w.cross_angle_deg = hs.hatch_cross_angle_deg;
+  w.wobble_px = 0.35f;
+  w.restraint = 0.0f;
+  return w;
+}
+
+void LayWhiteHatching(const GBuffer& g, const Camera& camera, const Image& share,
+                      const Camera& hatch_reference, const glm::vec3& origin, float pixel_world,
+                      const Style& style, float scale, Image* out) {
+  if (style.heightening.hatch <= 0.0f) {
+    *out = Image();
+    return;
+  }
+  const HatchingStyle white = WhiteHatchingStyle(style.heightening);
+  const HatchGeometry geometry = MakeHatchGeometry(white, hatch_reference, origin, pixel_world);
+  // Its own strokes: another seed than the pen's hatching, so the sets do not line up.
+  LayHatching(g, camera, share, geometry, white, HatchRestraint{}, scale,
+              uint32_t(style.paper.seed) ^ 0x5bd1e995u, out);
+}
+
 void LayHeightening(const HeighteningInputs& in, SeedCandidates* candidates,
                     const HeighteningScratch& scratch, const HeighteningOutputs& out) {
   const GBuffer& g = in.gbuffer;
@@ -256,7 +289,13 @@ void LayHeightening(const HeighteningInputs& in, SeedCandidates* candidates,
       const bool inner = x >= 1 && y >= 1 && x < g.width - 1 && y < g.height - 1;
       const float ridge =
           hs.highlight_lines > 0 && inner ? HighlightLineAt(smooth_light, hs, sigma, x, y) : 0.0f;
-      float c = std::max({coverage->pixels[i], ridge, hs.body * s * s * s});
+      float hatch = in.white_hatching ? in.white_hatching->pixels[i] : 0.0f;
+      // The brush's white hatch drags over the tooth and breaks on its valleys.
+      if (hatch > 0.0f && !chalk)
+        hatch *= Smoothstep(
+            -0.75f, 0.25f,
+            PaperTooth(float(x + camera.window_x), float(y + camera.window_y), grain_inv, seed));
+      float c = std::max({coverage->pixels[i], ridge, hs.body * s * s * s, hatch});
       // Chalk catches on the tooth's ridges and skips its valleys.
       if (chalk)
         c *= Smoothstep(

@@ -30,6 +30,7 @@
 
 #include "core/image.h"
 #include "render/gbuffer/gbuffer.h"
+#include "render/media/hatching.h"
 #include "render/scene/mesh.h"
 #include "render/sheet/stroke_raster.h"
 #include "render/style/style.h"
@@ -89,6 +90,8 @@ struct HeighteningInputs {
   // The view depth of the model's centre: the seed spacing is measured there, so it does not
   // change as the camera orbits.
   float reference_depth = 1;
+  // H×W white hatching coverage (LayWhiteHatching), joined with the strokes; null: none.
+  const Image* white_hatching = nullptr;
 };
 // The stage's scratch: the seeds of this frame, and two images for the smoothed light and its
 // blur (any size; overwritten).
@@ -105,6 +108,17 @@ struct HeighteningOutputs {
   Image* coverage;
   Image* shaded = nullptr;
 };
+// The white hatching's strokes as a pen hatching of one or two sets (HatchingStyle), from the
+// heightening keys; no restraint (white over white does not darken).
+HatchingStyle WhiteHatchingStyle(const HeighteningStyle& style);
+// out: H×W white coverage 0..1 of the hatch sets, laid where the heightening share is
+// (share: ToneImage's). hatch_reference: the camera the hatch directions are given in; origin:
+// the model's centre; pixel_world: the world size of a reference pixel at the reference depth.
+// Empty (0×0) when heightening.hatch is 0.
+void LayWhiteHatching(const GBuffer& gbuffer, const Camera& camera, const Image& share,
+                      const Camera& hatch_reference, const glm::vec3& origin, float pixel_world,
+                      const Style& style, float scale, Image* out);
+
 void LayHeightening(const HeighteningInputs& in, SeedCandidates* candidates,
                     const HeighteningScratch& scratch, const HeighteningOutputs& out);
 

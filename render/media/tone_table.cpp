@@ -41,6 +41,12 @@ ToneTable::ToneTable(const Style& style) : table_(size_t(kLightBins) * kShadowBi
       e.wash = w.depth * GradedPasses(std::max(own, cast), w.passes);
       // Facing the light and not shadowed: heightening over `softness` above `threshold`.
       e.heightening = Smoothstep(h.threshold, h.threshold + h.softness, l) * (1.0f - shadow);
+      // The envelope: a ground wash everywhere the white is not laid, graded as a brush lays
+      // it, from 0.7 of its depth where the white begins to all of it on the turned planes.
+      if (w.envelope > 0.0f) {
+        const float graded = 0.7f + 0.3f * Smoothstep(h.threshold, -0.5f, l);
+        e.wash = std::max(e.wash, w.envelope * w.depth * graded * (1.0f - e.heightening));
+      }
     }
   }
 }

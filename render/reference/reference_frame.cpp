@@ -61,13 +61,16 @@ void Shade(const Frame& f, const GBuffer& g, const Image& light, RenderPasses* p
   WashOverPaper(g, p->wash, style, &p->shading);
   SeedCandidates candidates;
   std::vector<StrokeSeed> seeds;
-  LayHeightening(
-      {f.mesh, g, f.camera, p->heightening_share, light, style, f.scale, f.reference_depth},
-      &candidates, {&seeds, &a, &b}, {&p->heightening_strokes, &p->heightening});
+  const float pixel_world = f.scale * f.camera.PixelWorldSize(f.reference_depth);
+  Image white_hatching;
+  LayWhiteHatching(g, f.camera, p->heightening_share, f.hatch_reference, f.bounds.Center(),
+                   pixel_world, style, f.scale, &white_hatching);
+  LayHeightening({f.mesh, g, f.camera, p->heightening_share, light, style, f.scale,
+                  f.reference_depth, style.heightening.hatch > 0 ? &white_hatching : nullptr},
+                 &candidates, {&seeds, &a, &b}, {&p->heightening_strokes, &p->heightening});
   LayWhite(p->heightening, style.heightening.color, &p->shading);
   const HatchGeometry hatch =
-      MakeHatchGeometry(style.hatching, f.hatch_reference, f.bounds.Center(),
-                        f.scale * f.camera.PixelWorldSize(f.reference_depth));
+      MakeHatchGeometry(style.hatching, f.hatch_reference, f.bounds.Center(), pixel_world);
   LayHatching(g, f.camera, p->wash, hatch, style.hatching, HatchRestraintFor(style), f.scale,
               uint32_t(style.paper.seed), &p->hatching);
 }
@@ -105,8 +108,9 @@ void DrawLines(const Frame& f, const GBuffer& g, const Image& light, RenderPasse
 }  // namespace
 
 void RenderFrame(const Mesh& mesh, const RayScene& scene, const Camera& camera,
-                 const glm::vec3& to_light, const Style& style, const Camera* hatch_reference,
+                 const glm::vec3& to_light, const Style& given, const Camera* hatch_reference,
                  RenderPasses* p) {
+  const Style style = WithAgedSheet(given);
   Stopwatch total;
   p->timings = StageTimings{};
   const Bounds3 bounds = mesh.Bounds();

@@ -16,6 +16,19 @@ constexpr float kFoxing[3] = {0.80f, 0.66f, 0.50f};
 
 }  // namespace
 
+glm::vec3 AgedSheetColor(const PaperStyle& p) {
+  return glm::mix(p.color, kAgedSheet, std::clamp(p.age, 0.0f, 1.0f));
+}
+
+Style WithAgedSheet(const Style& style) {
+  Style aged = style;
+  const float age = std::clamp(style.paper.age, 0.0f, 1.0f);
+  aged.paper.color = glm::mix(style.paper.color, kAgedSheet, age);
+  aged.paper.background = glm::mix(style.paper.background, kAgedSheet, age);
+  aged.paper.age = 0.0f;
+  return aged;
+}
+
 bool HasPaperTexture(const PaperStyle& p) {
   return p.grain > 0 || p.mottle > 0 || p.edge_darkening > 0 || p.foxing > 0;
 }

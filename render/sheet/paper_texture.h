@@ -29,6 +29,15 @@ struct SheetWindow {
   bool operator==(const SheetWindow&) const = default;
 };
 
+// The tone an old sheet of this colour has faded to: paper.color moved by paper.age toward
+// kAgedSheet, the warm grey every old blue sheet in ../shared/scans reads as (their blank paper's
+// B − R is −0.13 to −0.08; a fresh blue sheet's +0.17).
+inline constexpr glm::vec3 kAgedSheet{0.585f, 0.56f, 0.52f};
+glm::vec3 AgedSheetColor(const PaperStyle& paper);
+// The style a frame draws with: paper.color and paper.background aged (paper.age), age 0. The
+// sheet fades; the media laid on it keep their own colours.
+Style WithAgedSheet(const Style& style);
+
 // False when every texture term is off (the texture would be all ones).
 bool HasPaperTexture(const PaperStyle& paper);
 

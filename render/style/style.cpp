@@ -106,7 +106,30 @@ Style PresetStyle(const std::string& requested) {
   const std::string name = CanonicalPresetName(requested);
   Style style;
   style.name = name;
-  if (name == "campelo") return style;
+  if (name == "campelo") {
+    // A drawing's conventions (../shared/scans): an aged sheet, the head brought down into a
+    // mid-dark envelope, and the light from the upper front-left, so the face's planes are lit.
+    style.paper.age = 0.7f;
+    style.wash.envelope = 0.9f;
+    // Its ground laid unevenly, as a brush lays it, on a sheet with a little more tooth.
+    style.wash.pigment_variation = 0.4f;
+    style.wash.granulation = 0.6f;
+    style.paper.grain = 0.085f;
+    // The pen's shade hatching begins below the envelope's ground tone, in the true shade.
+    style.hatching.threshold = 0.62f;
+    style.hatching.softness = 0.3f;
+    // The white laid as hatching on the broad lit planes, few isophote strokes among it.
+    style.heightening.threshold = 0.68f;
+    style.heightening.softness = 0.3f;
+    style.heightening.density = 0.3f;
+    style.heightening.width_px = 2.5f;
+    style.heightening.hatch_opacity = 0.9f;
+    // The contour lost where the light is strong, found in the shade.
+    style.pen.lost_light = 0.75f;
+    style.pen.light_weight = 0.0f;
+    style.light.direction = glm::normalize(glm::vec3(-0.45f, 0.55f, 0.70f));
+    return style;
+  }
   if (name == "section3") {
     style.shading.model = ShadingModel::kSection3;
     style.pen.enabled = false;

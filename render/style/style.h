@@ -125,7 +125,11 @@ struct PaperStyle {
   // at the corners), and foxing (brown spots, their share of the sheet).
   float edge_darkening = 0.0f;
   float foxing = 0.0f;
-  int seed = 1;  // the sheet: another seed, another piece of paper
+  // How far the sheet has faded with age, 0 = the fresh `color` and `background` .. 1 = the warm
+  // grey of old sheets (render/sheet/paper_texture.h, kAgedSheet); the media keep their colours.
+  // A style fitted to a scan measures the sheet as it is now and sets 0.
+  float age = 0.0f;  // the campelo preset: 0.7
+  int seed = 1;      // the sheet: another seed, another piece of paper
 
   bool operator==(const PaperStyle&) const = default;
 };
@@ -152,6 +156,10 @@ struct WashStyle {
   // neighbourhood (depth unsharp masking). 0 = none.
   float cavity = 1.0f;
   float cavity_radius_px = 6.0f;  // sigma in pixels of the neighbourhood a recess is measured in
+  // The chiaroscuro envelope: a ground wash over the whole figure but its lit planes (where the
+  // heightening share is 0), as the drawings first bring the head down into a mid-dark before
+  // the lights are laid; a share of `depth`. 0 = none; the campelo preset: 0.3.
+  float envelope = 0.0f;
 
   bool operator==(const WashStyle&) const = default;
 };
@@ -183,6 +191,21 @@ struct HeighteningStyle {
   float angle_jitter_deg = 6.0f;  // random turn of each stroke
   float highlight_lines = 0.7f;   // opacity of the white ridge lines; 0 = none
   float body = 0.15f;             // thin smooth white under the strokes at full light
+  // White hatching: fine parallel strokes along the surface's sections by a family of planes
+  // fixed to the model (as the pen's hatching, render/media/hatching.h), massed on the lit
+  // planes, the tone given by how many of a nested set are drawn (Praun et al., SIGGRAPH 2001),
+  // a second crossing set where the light is fullest; as the white of the drawings' heads, laid
+  // in sets that curve with the form rather than as isolated strokes. 0 = none.
+  float hatch = 0.9f;             // share of the hatch strokes drawn at full light
+  float hatch_threshold = 0.12f;  // heightening share above which they begin
+  float hatch_softness = 0.55f;   // share range over which they grow to full
+  float hatch_spacing_px = 7.0f;  // distance between neighbouring lines on a plane
+  float hatch_length_px = 36.0f;  // length of a stroke along its line
+  float hatch_width_px = 1.7f;    // width of a stroke at its widest
+  float hatch_opacity = 0.8f;     // of a stroke
+  float hatch_angle_deg = 20.0f;  // direction on a plane facing the reference camera
+  float hatch_cross = 0.35f;      // share of the crossing set's strokes at full light
+  float hatch_cross_angle_deg = -35.0f;
 
   bool operator==(const HeighteningStyle&) const = default;
 };

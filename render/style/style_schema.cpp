@@ -121,7 +121,8 @@ const std::vector<StyleKey> kKeys = {
     // §3.4 shading.
     {"shading.model", K::kShadingModel, 0, 0, 0, 0,
      "media (the drawing media: bistre wash below the paper, white heightening as strokes "
-     "above it; the wash.* and heightening.* keys), campelo (§3.4 as written: paper at the "
+     "above it; the wash.* and heightening.* keys), section3 (§3.4 as written, once named campelo: "
+     "paper at the "
      "darkest tone, white diffuse and specular added), phong, toon (bi-tonal paper or wash), flat "
      "(paper only)",
      CAMPELO_FIELD(shading.model)},
@@ -182,6 +183,10 @@ const std::vector<StyleKey> kKeys = {
     {"paper.foxing", K::kNumber, 0, 0.05, 0, 0.02,
      "ageing: share of the sheet covered by brown foxing spots; 0 = none",
      CAMPELO_FIELD(paper.foxing)},
+    {"paper.age", K::kNumber, 0, 1, 0, 1,
+     "ageing: how far the sheet has faded toward the warm grey of old paper (a tint of the whole "
+     "image); 0 = the fresh paper.color",
+     CAMPELO_FIELD(paper.age)},
     {"paper.seed", K::kInteger, 0, 1000000, 0, 0,
      "the drawing's random seed: the sheet, the wash's pigment and where the heightening strokes "
      "lie; another seed, another piece of paper and another hand",
@@ -222,6 +227,10 @@ const std::vector<StyleKey> kKeys = {
      "sigma in pixels (at lines.reference_height_px) of the neighbourhood a recess is measured "
      "against: small finds the gaps between curls, large the eye sockets",
      CAMPELO_FIELD(wash.cavity_radius_px)},
+    {"wash.envelope", K::kNumber, 0, 1, 0, 1,
+     "the chiaroscuro envelope: ground wash over the figure but its lit planes, share of "
+     "wash.depth; 0 = none",
+     CAMPELO_FIELD(wash.envelope)},
     // The media model's white heightening (render/media/heightening.h).
     {"heightening.medium", K::kHeighteningMedium, 0, 0, 0, 0,
      "gouache (opaque white laid with the brush) or chalk (strokes broken by the paper's tooth)",
@@ -263,6 +272,35 @@ const std::vector<StyleKey> kKeys = {
     {"heightening.body", K::kNumber, 0, 1, 0, 1,
      "thin smooth white laid under the strokes on the very top of the light (share of the white)",
      CAMPELO_FIELD(heightening.body)},
+    {"heightening.hatch", K::kNumber, 0, 1, 0, 1,
+     "white hatching: share of its strokes drawn at full light; 0 = none",
+     CAMPELO_FIELD(heightening.hatch)},
+    {"heightening.hatch_threshold", K::kNumber, 0, 1, 0, 0.8,
+     "heightening share above which the white hatching begins",
+     CAMPELO_FIELD(heightening.hatch_threshold)},
+    {"heightening.hatch_softness", K::kNumber, 0.01, 1, 0.01, 1,
+     "heightening share range over which the white hatching grows to full",
+     CAMPELO_FIELD(heightening.hatch_softness)},
+    {"heightening.hatch_spacing_px", K::kNumber, 1, 256, 2, 24,
+     "distance between neighbouring white hatch lines, pixels",
+     CAMPELO_FIELD(heightening.hatch_spacing_px)},
+    {"heightening.hatch_length_px", K::kNumber, 1, 1024, 4, 120,
+     "length of a white hatch stroke, pixels", CAMPELO_FIELD(heightening.hatch_length_px)},
+    {"heightening.hatch_width_px", K::kNumber, 0.25, 16, 0.25, 4,
+     "width of a white hatch stroke at its widest, pixels",
+     CAMPELO_FIELD(heightening.hatch_width_px)},
+    {"heightening.hatch_opacity", K::kNumber, 0, 1, 0, 1, "opacity of a white hatch stroke",
+     CAMPELO_FIELD(heightening.hatch_opacity)},
+    {"heightening.hatch_angle_deg", K::kNumber, -180, 180, -90, 90,
+     "white hatch direction on a plane facing the reference camera, degrees counter-clockwise "
+     "from its x axis",
+     CAMPELO_FIELD(heightening.hatch_angle_deg)},
+    {"heightening.hatch_cross", K::kNumber, 0, 1, 0, 1,
+     "share of the crossing white set's strokes where the light is fullest",
+     CAMPELO_FIELD(heightening.hatch_cross)},
+    {"heightening.hatch_cross_angle_deg", K::kNumber, -180, 180, -90, 90,
+     "the crossing white set's direction, as hatch_angle_deg",
+     CAMPELO_FIELD(heightening.hatch_cross_angle_deg)},
     // The media model's pen hatching in the shade (render/media/hatching.h).
     {"hatching.density", K::kNumber, 0, 1, 0, 1,
      "share of the hatch strokes drawn in full shade; 0 = no hatching",

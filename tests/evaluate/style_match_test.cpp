@@ -55,6 +55,12 @@ TEST(StyleMatch, RecoversTheKeysOfASyntheticDrawing) {
   // tone, which a profile cannot tell from wash depth and pen ink (tried: hatching.opacity 0.3
   // came back as 0.83, pen.ink 0.5 as 0.72). This is a test of the loop: no hatching.
   known.hatching.density = 0.0f;
+  // Likewise the white hatching, which would carry most of the white that heightening.density's
+  // strokes are to be recovered from.
+  known.heightening.hatch = 0.0f;
+  // And a contour kept in the light as well as in the shade, so that pen.ink has lines to show
+  // in (the preset loses a third of them to the light, tried: 0.5 came back as 0.75).
+  known.pen.lost_light = 0.9f, known.pen.light_weight = 0.3f;
   const StyleProfile target = ProfileOf(mesh, view, known);
 
   StyleMatchOptions options =
@@ -62,6 +68,8 @@ TEST(StyleMatch, RecoversTheKeysOfASyntheticDrawing) {
   options.seed = uint32_t(known.paper.seed);
   Style start = PresetStyle("campelo");
   start.hatching.density = 0.0f;
+  start.heightening.hatch = 0.0f;
+  start.pen.lost_light = 0.9f, start.pen.light_weight = 0.3f;
   const StyleMatchSummary s = MatchStyle(mesh, view, start, target, options);
   std::printf(
       "recovered wash.depth %.3f heightening.density %.3f pen.ink %.3f, distance %.3f -> "

@@ -287,6 +287,7 @@ TEST(Hatching, TheCompositesHatchedLinesAreTheLinesDarkenedAfterwards) {
 TEST(Hatching, RestraintKeepsTheShadeNoDarkerThanTheFullWash) {
   Style style = PresetStyle("campelo");
   ASSERT_EQ(style.hatching.restraint, 1.0f);
+  style.hatching.threshold = 0.2f;  // strokes over every wash tried, down to d = 0.3
   const float full_wash = Luma(style.paper.color * style.wash.color);  // the wash alone at most
   for (const float d : {0.3f, 0.5f, 0.7f, 0.9f, 1.0f}) {
     float ink = 0;
@@ -324,6 +325,11 @@ TEST(Hatching, OnASpheresShadeSideAndNotInThePaperPreset) {
   Style style = PresetStyle("campelo");
   style.shadows.enabled = false;
   style.wash.cavity = 0.0f;
+  // A side light (§3.4.1's), so that the sphere has a broad shade side, and the shade alone:
+  // no envelope, the hatching from the light wash's threshold.
+  style.light.direction = PresetStyle("section3").light.direction;
+  style.wash.envelope = 0.0f;
+  style.hatching.threshold = 0.2f;
   const RenderPasses& p = renderer.Render(view, style);
   const glm::vec3 light = LightToWorld(style, view.LightReferenceFor(renderer.bounds()));
   double lit_ink = 0, shade_ink = 0;

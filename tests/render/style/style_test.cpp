@@ -74,10 +74,16 @@ TEST(Style, PaperDefaultsFollowThePaper) {
   EXPECT_FLOAT_EQ(s.lines.brightness_light, 0.8f);
   EXPECT_FLOAT_EQ(s.shading.ambient_brightness, 0.55f);
   EXPECT_FLOAT_EQ(s.shadows.map_scale, 2.0f);
-  // Light 45° above the horizontal (the camera's x–z plane), from the upper left.
-  const glm::vec3 d = glm::normalize(s.light.direction);
+  // §3.4.1's light, 45° above the horizontal (the camera's x–z plane) from the upper left, in
+  // the preset that renders §3 as written; the campelo preset takes the drawings' light, from
+  // the upper front-left, so that a face's planes are lit.
+  const glm::vec3 d = glm::normalize(PresetStyle("section3").light.direction);
   EXPECT_NEAR(glm::degrees(std::asin(d.y)), 45.0f, 0.01f);
   EXPECT_LT(d.x, 0.0f);
+  const glm::vec3 drawing = glm::normalize(s.light.direction);
+  EXPECT_LT(drawing.x, 0.0f);
+  EXPECT_GT(drawing.y, 0.0f);
+  EXPECT_GT(drawing.z, std::abs(drawing.x));  // more from the front than from the side
 }
 
 TEST(Style, UnknownKeysAreErrorsNamingTheKey) {
