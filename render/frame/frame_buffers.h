@@ -33,16 +33,6 @@ struct FrameBuffers {
   // and the pen's density control use in turn.
   std::vector<FeatureEdge> features;
   Image line_scratch_a, line_scratch_b;
-
-  // The bytes held, for the memory report of `campelo bench`.
-  size_t Bytes() const {
-    size_t n = 0;
-    for (const Image* i : {&light, &soft_shadow_blocks, &cavity_means, &block_spare, &blurred,
-                           &blur_spare, &white_hatching, &line_scratch_a, &line_scratch_b})
-      n += i->pixels.capacity() * sizeof(float);
-    return n + heightening_seeds.capacity() * sizeof(StrokeSeed) +
-           features.capacity() * sizeof(FeatureEdge);
-  }
 };
 
 }  // namespace campelo

@@ -40,7 +40,6 @@ class Cached {
     return product_;
   }
   void Invalidate() { key_.reset(); }
-  bool valid() const { return key_.has_value(); }
 
  private:
   std::optional<Key> key_;

@@ -152,7 +152,7 @@ void Renderer::ShadeWithMedia(const FrameSetup& f, RenderPasses* passes) {
   LayWhiteHatching(g, f.camera, passes->heightening_share, hatch_reference, bounds_.Center(),
                    pixel_world, style, f.scale, &b.white_hatching);
   LayHeightening({mesh_, g, f.camera, passes->heightening_share, b.light, style, f.scale,
-                  f.reference_depth, style.heightening.hatch > 0 ? &b.white_hatching : nullptr},
+                  f.reference_depth, &b.white_hatching},
                  &cache_.heightening_candidates, {&b.heightening_seeds, &b.blurred, &b.blur_spare},
                  {&passes->heightening_strokes, &passes->heightening, &passes->shading});
   t.heightening_ms = clock.LapMs();

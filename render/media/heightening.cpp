@@ -272,6 +272,9 @@ void LayHeightening(const HeighteningInputs& in, SeedCandidates* candidates,
                           out.strokes);
   RasterizeStrokes(*out.strokes, coverage);
   const float grain_inv = 1.0f / std::max(style.paper.grain_scale_px * scale, 1e-3f);
+  const float* white_hatching = in.white_hatching && !in.white_hatching->pixels.empty()
+                                    ? in.white_hatching->pixels.data()
+                                    : nullptr;
   const bool chalk = hs.medium == HeighteningMedium::kChalk;
   tbb::parallel_for(0, g.height, [&](int y) {
     for (int x = 0; x < g.width; ++x) {
@@ -289,7 +292,7 @@ void LayHeightening(const HeighteningInputs& in, SeedCandidates* candidates,
       const bool inner = x >= 1 && y >= 1 && x < g.width - 1 && y < g.height - 1;
       const float ridge =
           hs.highlight_lines > 0 && inner ? HighlightLineAt(smooth_light, hs, sigma, x, y) : 0.0f;
-      float hatch = in.white_hatching ? in.white_hatching->pixels[i] : 0.0f;
+      float hatch = white_hatching ? white_hatching[i] : 0.0f;
       // The brush's white hatch drags over the tooth and breaks on its valleys.
       if (hatch > 0.0f && !chalk)
         hatch *= Smoothstep(

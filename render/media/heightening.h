@@ -90,7 +90,8 @@ struct HeighteningInputs {
   // The view depth of the model's centre: the seed spacing is measured there, so it does not
   // change as the camera orbits.
   float reference_depth = 1;
-  // H×W white hatching coverage (LayWhiteHatching), joined with the strokes; null: none.
+  // H×W white hatching coverage (LayWhiteHatching), joined with the strokes; null or empty:
+  // none.
   const Image* white_hatching = nullptr;
 };
 // The stage's scratch: the seeds of this frame, and two images for the smoothed light and its

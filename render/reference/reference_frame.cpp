@@ -66,7 +66,7 @@ void Shade(const Frame& f, const GBuffer& g, const Image& light, RenderPasses* p
   LayWhiteHatching(g, f.camera, p->heightening_share, f.hatch_reference, f.bounds.Center(),
                    pixel_world, style, f.scale, &white_hatching);
   LayHeightening({f.mesh, g, f.camera, p->heightening_share, light, style, f.scale,
-                  f.reference_depth, style.heightening.hatch > 0 ? &white_hatching : nullptr},
+                  f.reference_depth, &white_hatching},
                  &candidates, {&seeds, &a, &b}, {&p->heightening_strokes, &p->heightening});
   LayWhite(p->heightening, style.heightening.color, &p->shading);
   const HatchGeometry hatch =
