@@ -1,13 +1,15 @@
 #include "app/cli_parse.h"
 
+#include <campelo/style.h>
+
 #include <filesystem>
 #include <utility>
 
 #include "core/error.h"
 #include "core/file_util.h"
 #include "core/parse.h"
-#include "render/style/style.h"
 #include "render/view/camera.h"
+#include "render/view/view.h"
 
 namespace campelo::cli {
 

@@ -1,6 +1,8 @@
 // campelo: 3D sculpture scans drawn in the manner of António Campelo's "Alegoria à Prudência".
 // Subcommands parse flags and call one library function each; errors in the user's input are
 // reported in one line with exit code 2.
+#include <campelo/version.h>
+
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cmath>
@@ -14,7 +16,6 @@
 #include "core/error.h"
 #include "core/limits.h"
 #include "core/temp_cleanup.h"
-#include "core/version.h"
 
 int main(int argc, char** argv) {
   CLI::App app{

@@ -4,13 +4,14 @@
 // and the density of white heightening from the share of the lit regions its strokes cover.
 #pragma once
 
+#include <campelo/style.h>
+
 #include <glm/glm.hpp>
 #include <opencv2/core.hpp>
 #include <vector>
 
 #include "calibrate/scan_image.h"
 #include "calibrate/tone_calibration.h"
-#include "render/style/style.h"
 
 namespace campelo {
 

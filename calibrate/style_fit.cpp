@@ -1,5 +1,7 @@
 #include "calibrate/style_fit.h"
 
+#include <campelo/render.h>
+
 #include <algorithm>
 #include <filesystem>
 

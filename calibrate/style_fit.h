@@ -3,6 +3,8 @@
 // with regions (else estimated from the scan's tone distribution).
 #pragma once
 
+#include <campelo/style.h>
+
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -11,7 +13,6 @@
 #include "calibrate/line_calibration.h"
 #include "calibrate/media_calibration.h"
 #include "calibrate/tone_calibration.h"
-#include "render/style/style.h"
 
 namespace campelo {
 

@@ -86,6 +86,25 @@ std::vector<ToneRegion> LoadRegions(const std::string& path, int width, int heig
   return regions;
 }
 
+void ValidateRegions(const std::vector<ToneRegion>& regions, int width, int height,
+                     const std::string& source) {
+  bool paper = false;
+  for (size_t i = 0; i < regions.size(); ++i) {
+    const ToneRegion& r = regions[i];
+    const std::string where = source + ": region " + std::to_string(i);
+    if (r.label != "paper" && r.label != "darkest" && r.label != "light" && r.label != "specular")
+      throw InputError(where + ": label '" + r.label +
+                       "' is not paper, darkest, light or specular");
+    if (r.polygon.size() < 3) throw InputError(where + ": needs a polygon of 3 points or more");
+    for (const glm::dvec2& p : r.polygon)
+      if (!(p.x >= 0 && p.y >= 0 && p.x <= width && p.y <= height))
+        throw InputError(where + ": lies outside the " + std::to_string(width) + "x" +
+                         std::to_string(height) + " image");
+    paper = paper || r.label == "paper";
+  }
+  if (!regions.empty() && !paper) throw InputError(source + ": needs at least one 'paper' region");
+}
+
 ToneCalibration CalibrateTones(const Scan& scan, const std::vector<ToneRegion>& regions,
                                const cv::Mat& line_mask) {
   ToneCalibration t;

@@ -4,6 +4,8 @@
 // tone distribution when none are.
 #pragma once
 
+#include <campelo/fit.h>  // ToneRegion
+
 #include <glm/glm.hpp>
 #include <opencv2/core.hpp>
 #include <string>
@@ -13,14 +15,12 @@
 
 namespace campelo {
 
-struct ToneRegion {
-  std::string label;                // paper, darkest, light or specular
-  std::vector<glm::dvec2> polygon;  // pixels, y down (a rect becomes 4 corners)
-};
-
 // {"regions": [{"label": "paper", "rect": [x, y, w, h]} | {"label": …, "polygon": [[x, y], …]}]}
 // Throws InputError naming the file: unknown labels or keys, rects outside the image, no paper.
 std::vector<ToneRegion> LoadRegions(const std::string& path, int width, int height);
+// The checks LoadRegions applies, for regions built in code; messages begin with `source`.
+void ValidateRegions(const std::vector<ToneRegion>& regions, int width, int height,
+                     const std::string& source);
 
 struct ToneCalibration {
   bool from_regions = false;

@@ -1,7 +1,7 @@
-# `cmake --install build --prefix P`: the executable, the static libraries, the headers (the
-# public face include/campelo/campelo.h, and the layers' headers under include/campelo/ in their
-# source layout, which the public header includes by path), and a CMake package so that
-# `find_package(campelo CONFIG)` gives `campelo::campelo`.
+# `cmake --install build --prefix P`: the executable, the static libraries, the public tier's
+# headers (include/campelo/*.h, which include no internal header; the layers' own headers are
+# not installed), and a CMake package so that `find_package(campelo CONFIG)` gives
+# `campelo::campelo`.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -16,13 +16,10 @@ install(TARGETS ${CAMPELO_LIBRARIES} campelo_api campelo_warnings EXPORT campelo
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES include/campelo/campelo.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/campelo)
-foreach(layer core render calibrate evaluate survey notebooks_export)
-  install(DIRECTORY ${layer}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/campelo/${layer}
-    FILES_MATCHING PATTERN "*.h")
-endforeach()
-install(FILES ${PROJECT_BINARY_DIR}/generated/core/version.h
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/campelo/core)
+install(DIRECTORY include/campelo/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/campelo
+  FILES_MATCHING PATTERN "*.h")
+install(FILES ${PROJECT_BINARY_DIR}/generated/campelo/version.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/campelo)
 
 set(CAMPELO_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/campelo)
 install(EXPORT campelo-targets NAMESPACE campelo:: DESTINATION ${CAMPELO_CMAKE_DIR})

@@ -1,15 +1,17 @@
 # core/: the ground floor every library may use (errors, files, images, CSV, strict JSON,
 # plots, provenance, statistics, colour, light angles, parsing, timing). Depends on no other
 # campelo library.
-configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/core/version.h @ONLY)
+configure_file(${PROJECT_SOURCE_DIR}/include/campelo/version.h.in
+  ${PROJECT_BINARY_DIR}/generated/campelo/version.h @ONLY)
 add_library(campelo_core
   csv.cpp error.cpp file_util.cpp temp_cleanup.cpp format.cpp image.cpp image_codec.cpp json_reader.cpp light_angles.cpp
   mapped_file.cpp module_loader.cpp
   limits.cpp mat_image.cpp memory_stats.cpp parse.cpp plot_canvas.cpp provenance.cpp sha256.cpp stats.cpp thinning.cpp utf8.cpp)
-# Installed, the layers' headers keep their layout under include/campelo/ ("core/error.h").
+# In the tree every library sees the internal headers ("core/error.h") and the public tier
+# (<campelo/image.h>); installed, only the public tier is there (include/campelo/).
 target_include_directories(campelo_core PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
-  $<INSTALL_INTERFACE:include/campelo>)
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated> $<INSTALL_INTERFACE:include>)
 target_link_libraries(campelo_core
   PUBLIC glm::glm nlohmann_json::nlohmann_json opencv_core
   PRIVATE campelo_warnings opencv_imgproc TBB::tbb OpenSSL::Crypto ${CMAKE_DL_LIBS})

@@ -7,6 +7,8 @@
 // ExitCodeForCurrentException is the one place that maps the kinds to exit codes.
 #pragma once
 
+#include <campelo/error.h>
+
 #include <functional>
 #include <iosfwd>
 #include <stdexcept>
@@ -14,26 +16,10 @@
 
 namespace campelo {
 
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-class EnvironmentError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 // Prefixes a message with the file it concerns: "FILE: problem".
 inline InputError FileError(const std::string& path, const std::string& problem) {
   return InputError(path + ": " + problem);
 }
-
-// A warning: the computation goes on. The default sink prints "campelo: warning: …" to stderr;
-// SetWarningSink replaces it (tests collect warnings, bindings forward them).
-void Warn(const std::string& message);
-using WarningSink = std::function<void(const std::string&)>;
-WarningSink SetWarningSink(WarningSink sink);  // returns the previous sink
 
 // Call inside a catch block: prints "campelo: error: …" (or "internal error") to `err` and
 // returns 2 for InputError, 1 for EnvironmentError, 3 for everything else. `rewrite`, when

@@ -3,10 +3,10 @@
 // (core/sha256.h).
 #pragma once
 
+#include <campelo/version.h>
+
 #include <string>
 #include <vector>
-
-#include "core/version.h"
 
 namespace campelo {
 

@@ -1,5 +1,7 @@
 #include "evaluate/drawing_controls.h"
 
+#include <campelo/style.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,7 +11,6 @@
 #include "core/mat_image.h"
 #include "render/frame/renderer.h"
 #include "render/scene/procedural.h"
-#include "render/style/style.h"
 
 namespace campelo {
 

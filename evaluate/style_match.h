@@ -10,6 +10,8 @@
 // layers run render ← calibrate ← evaluate; `campelo calibrate match` is its command.
 #pragma once
 
+#include <campelo/style.h>
+
 #include <functional>
 #include <map>
 #include <optional>
@@ -19,7 +21,6 @@
 #include "evaluate/profile_score.h"
 #include "evaluate/style_profile.h"
 #include "render/scene/mesh.h"
-#include "render/style/style.h"
 #include "render/view/view.h"
 
 namespace campelo {

@@ -1,21 +1,17 @@
-// The Python face of include/campelo/campelo.h (pybind11): a thin layer, each function one call
-// of the C++ API. Passes come back as NumPy arrays that share the C++ buffers (each array keeps
-// the pass it views alive, no pixel is copied); images handed in are read in place when they
-// are C-contiguous float32. The GIL is released while C++ renders, profiles or analyses.
-// campelo::InputError becomes campelo.InputError (a ValueError) with the same message.
+// The Python face of include/campelo/campelo.h (pybind11): a thin layer over the public tier
+// alone (tests/check_layers.py holds it so), each function one call of the C++ API. Passes come
+// back as NumPy arrays that share the C++ buffers (each array keeps the pass it views alive, no
+// pixel is copied); images handed in are read in place when they are C-contiguous float32. The GIL
+// is released while C++ renders, profiles or analyses. campelo::InputError becomes
+// campelo.InputError (a ValueError) with the same message.
 #include <campelo/campelo.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <memory>
-#include <opencv2/core.hpp>
 #include <string>
-
-#include "core/json_reader.h"
-#include "core/mat_image.h"
-#include "render/frame/view_choice.h"
-#include "render/view/camera.h"
 
 namespace py = pybind11;
 
@@ -42,9 +38,9 @@ py::array_t<T> ViewOf(std::shared_ptr<Owner> owner, const T* data, std::vector<p
   return py::array_t<T>(shape, strides, data, base);
 }
 
-// A NumPy image (H×W×3 RGB or H×W grey, float in [0, 1] or uint8) as the CV_32FC3 RGB matrix
-// the scorer reads. Copies only when the array is not already float32 RGB.
-cv::Mat MatFromArray(const py::array& array, const std::string& what) {
+// A NumPy image (H×W×3 RGB, H×W×4 RGBA or H×W grey, float in [0, 1] or uint8) as an Image.
+// Copies: the array's buffer belongs to Python.
+Image ImageFromArray(const py::array& array, const std::string& what) {
   if (array.ndim() != 2 && !(array.ndim() == 3 && (array.shape(2) == 3 || array.shape(2) == 4)))
     throw InputError(what + ": an image is an H×W or H×W×3 array, not shape " +
                      py::str(py::tuple(py::cast(std::vector<py::ssize_t>(
@@ -53,31 +49,21 @@ cv::Mat MatFromArray(const py::array& array, const std::string& what) {
   const bool bytes = array.dtype().is(py::dtype::of<uint8_t>());
   auto floats = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(array);
   if (!floats) throw InputError(what + ": the array is not numeric");
-  const int h = int(floats.shape(0)), w = int(floats.shape(1));
-  const int c = floats.ndim() == 3 ? int(floats.shape(2)) : 1;
-  if (h < 8 || w < 8) throw InputError(what + ": the image is smaller than 8×8 pixels");
-  cv::Mat src(h, w, CV_32FC(c), const_cast<float*>(floats.data()));
-  cv::Mat rgb;
-  if (c == 1) {
-    cv::merge(std::vector<cv::Mat>{src, src, src}, rgb);
-  } else {
-    std::vector<cv::Mat> channels;
-    cv::split(src, channels);  // copies: the array's buffer belongs to Python
-    channels.resize(3);        // RGBA: the alpha left out
-    cv::merge(channels, rgb);
-  }
-  if (bytes) rgb /= 255.0f;
-  cv::patchNaNs(rgb, 0.0);
-  return rgb;
+  Image image(int(floats.shape(1)), int(floats.shape(0)),
+              floats.ndim() == 3 ? int(floats.shape(2)) : 1);
+  const float scale = bytes ? 1.0f / 255.0f : 1.0f;
+  std::transform(floats.data(), floats.data() + floats.size(), image.pixels.begin(),
+                 [scale](float v) { return v * scale; });
+  return image;
 }
 
-ProfileRegion RegionFrom(const py::object& rect, const py::object& polygon, const py::object& paper,
-                         const py::object& mask) {
-  ProfileRegion region;
+Region RegionFrom(const py::object& rect, const py::object& polygon, const py::object& paper,
+                  const py::object& mask) {
+  Region region;
   if (!rect.is_none()) {
     const auto r = rect.cast<std::vector<double>>();
     if (r.size() != 4) throw InputError("rect: (x, y, w, h)");
-    region.rect = cv::Rect2d(r[0], r[1], r[2], r[3]);
+    region.rect = std::array<double, 4>{r[0], r[1], r[2], r[3]};
   }
   if (!polygon.is_none())
     for (const auto& p : polygon.cast<std::vector<std::vector<double>>>()) {
@@ -87,36 +73,20 @@ ProfileRegion RegionFrom(const py::object& rect, const py::object& polygon, cons
   if (py::isinstance<py::str>(paper)) {
     if (paper.cast<std::string>() != "outside")
       throw InputError("paper: (x, y, w, h), a luma, or \"outside\" (the sheet outside the mask)");
-    region.paper_outside_figure = true;
+    region.paper_outside_mask = true;
   } else if (py::isinstance<py::float_>(paper) || py::isinstance<py::int_>(paper)) {
     region.paper_tone = paper.cast<double>();
   } else if (!paper.is_none()) {
     const auto r = paper.cast<std::vector<double>>();
     if (r.size() != 4) throw InputError("paper: (x, y, w, h)");
-    region.paper_rect = cv::Rect2d(r[0], r[1], r[2], r[3]);
+    region.paper_rect = std::array<double, 4>{r[0], r[1], r[2], r[3]};
   }
   if (!mask.is_none()) {
-    auto m = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(mask);
+    const py::array m = py::array::ensure(mask);
     if (!m || m.ndim() != 2) throw InputError("mask: an H×W array");
-    cv::Mat f(int(m.shape(0)), int(m.shape(1)), CV_32F, const_cast<float*>(m.data()));
-    cv::Mat bytes;
-    f.convertTo(bytes, CV_8U, m.dtype().is(py::dtype::of<uint8_t>()) ? 1.0 : 255.0);
-    SetFigureMask(bytes > 127, 0, &region);
+    region.mask = ImageFromArray(m, "mask");
   }
   return region;
-}
-
-py::dict ProfileDict(const StyleProfile& p) {
-  py::dict stats;
-  for (const auto& [name, value] : p.stats) stats[py::str(name)] = value;
-  py::dict out;
-  out["stats"] = stats;
-  out["paper"] = p.paper;
-  out["paper_rgb"] = py::make_tuple(p.paper_rgb.r, p.paper_rgb.g, p.paper_rgb.b);
-  out["paper_source"] = p.paper_source;
-  out["orientation_hist"] = p.orientation_hist;
-  out["warnings"] = p.warnings;
-  return out;
 }
 
 View MakeView(int width, int height, py::object azimuth, py::object elevation,
@@ -139,60 +109,40 @@ Style StyleFrom(const py::object& style) {
   return StyleFromJson(FromPython(style), "style", "campelo");
 }
 
-// One render's mesh, renderer and passes, kept alive by the arrays that view the passes.
-struct RenderHold {
-  std::shared_ptr<Mesh> mesh;
-  std::unique_ptr<Renderer> renderer;
-  const RenderPasses* passes = nullptr;
-};
-
-// The view choice of `campelo render --view`, then the render.
-const RenderPasses& RenderView(Renderer& renderer, const Style& style, View* view,
-                               const std::string& choice) {
-  if (choice != "auto" && choice != "front")
-    throw InputError("view: 'auto' or 'front', not '" + choice + "'");
-  if (choice == "auto" && !view->azimuth_deg) {
-    const AutoView chosen = ChooseAutoView(renderer, *view);
-    if (!chosen.front_kept) view->azimuth_deg = chosen.azimuth_deg;
-  }
-  std::string why;
-  if (!style.IsValid(&why)) throw InputError("style: " + why);
-  return renderer.Render(*view, style);
-}
-
-// The passes `p` as arrays viewing their buffers, which `owner` keeps alive.
-template <typename Owner>
-py::dict PassesDict(std::shared_ptr<Owner> owner, const RenderPasses& p) {
+// The passes of `frame` as arrays viewing its images, which the arrays keep alive.
+py::dict PassesDict(std::shared_ptr<const Frame> frame) {
   auto image = [&](const Image& im) -> py::object {
     if (im.pixels.empty()) return py::none();
     std::vector<py::ssize_t> shape = {im.height, im.width};
     if (im.channels > 1) shape.push_back(im.channels);
-    return ViewOf(owner, im.pixels.data(), shape);
+    return ViewOf(frame, im.pixels.data(), shape);
   };
-  const GBuffer& g = p.gbuffer;
+  const Frame& f = *frame;
   py::dict out;
-  out["final"] = image(p.final_image);
-  out["lines"] = image(p.lines);
-  out["shading"] = image(p.shading);
-  out["shadow"] = image(p.shadow);
-  out["wash"] = image(p.wash);
-  out["heightening"] = image(p.heightening);
-  out["paper"] = image(p.paper);
-  out["lines_geometry"] = image(p.geometry_coverage);
-  out["lines_normal_depth"] = image(p.normal_depth_strength);
-  {
-    // The figure's coverage, made from the triangle indices (the G-buffer keeps no copy).
-    py::array_t<float> mask({py::ssize_t(g.height), py::ssize_t(g.width)});
-    float* m = mask.mutable_data();
-    for (size_t i = 0; i < g.prim.size(); ++i) m[i] = g.prim[i] != kNoFace ? 1.0f : 0.0f;
-    out["mask"] = mask;
-  }
-  out["depth"] = ViewOf(owner, g.depth.data(), {g.height, g.width});
-  out["normal"] = ViewOf(owner, &g.normal[0].x, {g.height, g.width, 3});
+  out["final"] = image(f.final_image);
+  out["lines"] = image(f.lines);
+  out["shading"] = image(f.shading);
+  out["shadow"] = image(f.shadow);
+  out["wash"] = image(f.wash);
+  out["heightening"] = image(f.heightening);
+  out["paper"] = image(f.paper);
+  out["lines_geometry"] = image(f.lines_geometry);
+  out["lines_normal_depth"] = image(f.lines_normal_depth);
+  out["mask"] = image(f.mask);
+  out["depth"] = image(f.depth);
+  out["normal"] = image(f.normal);
   py::dict ms;
-  ms["total"] = p.timings.total_ms;
+  ms["total"] = f.total_ms;
   out["timings_ms"] = ms;
   return out;
+}
+
+RenderOptions OptionsFor(const std::string& view_choice) {
+  RenderOptions options;
+  options.view_choice = view_choice;
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError(why);
+  return options;
 }
 }  // namespace
 }  // namespace campelo
@@ -268,7 +218,7 @@ PYBIND11_MODULE(_campelo, m) {
       .def_static(
           "from_json",
           [](const std::string& text, const std::string& preset) {
-            return StyleFromJson(ParseJson(text, "style"), "style", preset);
+            return StyleFromJsonText(text, "style", preset);
           },
           py::arg("text"), py::arg("preset") = "campelo")
       .def_static("load", &LoadStyle, py::arg("path"), py::arg("preset") = "campelo")
@@ -276,37 +226,33 @@ PYBIND11_MODULE(_campelo, m) {
       .def("to_json", [](const Style& s) { return StyleToJson(s).dump(2); })
       .def("__repr__", [](const Style& s) { return "<campelo.Style '" + s.name + "'>"; });
 
-  py::class_<Renderer, std::shared_ptr<Renderer>>(
+  py::class_<RenderSession, std::shared_ptr<RenderSession>>(
       m, "Renderer",
       "A mesh made ready to render (its BVH built once): for many views or styles of one mesh.")
       .def(py::init([](std::shared_ptr<Mesh> mesh) {
              py::gil_scoped_release release;
-             return std::shared_ptr<Renderer>(new Renderer(*mesh), [mesh](Renderer* r) {
-               delete r;  // before the mesh it references
-             });
+             return std::make_shared<RenderSession>(std::move(mesh));
            }),
            py::arg("mesh"))
       .def(
           "render",
-          [](std::shared_ptr<Renderer> renderer, const py::object& style, int width, int height,
+          [](RenderSession& session, const py::object& style, int width, int height,
              py::object azimuth, py::object elevation, const std::string& model_up,
              const std::string& view_choice) {
-            View view = MakeView(width, height, azimuth, elevation, model_up);
+            const View view = MakeView(width, height, azimuth, elevation, model_up);
             const Style s = StyleFrom(style);
-            const RenderPasses* passes = nullptr;
+            const RenderOptions options = OptionsFor(view_choice);
+            std::shared_ptr<const Frame> frame;
             {
               py::gil_scoped_release release;
-              passes = &RenderView(*renderer, s, &view, view_choice);
+              frame = std::make_shared<const Frame>(session.Render(view, s, options));
             }
-            // The next render overwrites these buffers: hand out copies.
-            auto copy = std::make_shared<RenderPasses>(*passes);
-            return PassesDict(copy, *copy);
+            return PassesDict(frame);
           },
           py::arg("style") = py::none(), py::arg("width") = 512, py::arg("height") = 512,
           py::arg("azimuth") = py::none(), py::arg("elevation") = py::none(),
           py::arg("model_up") = "+y", py::arg("view") = "auto",
-          "As campelo.render, on this renderer's mesh; the arrays are copies (the renderer's "
-          "buffers are reused by its next render).");
+          "As campelo.render, on this renderer's mesh; each render's arrays are its own.");
 
   m.def(
       "render",
@@ -315,15 +261,16 @@ PYBIND11_MODULE(_campelo, m) {
          const std::string& view_choice) {
         View view = MakeView(width, height, azimuth, elevation, model_up);
         const Style s = StyleFrom(style);
-        auto hold = std::make_shared<RenderHold>();
+        // The built-in scene, looked at from its own elevation, as the command line does.
+        if (!mesh) view.default_elevation_deg = kDefaultSceneElevationDeg;
+        const RenderOptions options = OptionsFor(mesh ? view_choice : "front");
+        std::shared_ptr<const Frame> frame;
         {
           py::gil_scoped_release release;
-          // The built-in scene, looked at from its own elevation, as the command line does.
-          hold->mesh = mesh ? mesh : std::make_shared<Mesh>(LoadMeshForView("", &view));
-          hold->renderer = std::make_unique<Renderer>(*hold->mesh);
-          hold->passes = &RenderView(*hold->renderer, s, &view, mesh ? view_choice : "front");
+          frame = std::make_shared<const Frame>(
+              Render(mesh ? *mesh : MakeDefaultScene(), s, view, options));
         }
-        return PassesDict(hold, *hold->passes);
+        return PassesDict(frame);
       },
       py::arg("mesh") = nullptr, py::arg("style") = py::none(), py::arg("width") = 512,
       py::arg("height") = 512, py::arg("azimuth") = py::none(), py::arg("elevation") = py::none(),
@@ -368,42 +315,38 @@ PYBIND11_MODULE(_campelo, m) {
       "profile",
       [](const py::array& image, py::object rect, py::object polygon, py::object paper,
          py::object mask, int height) {
-        const cv::Mat rgb = MatFromArray(image, "image");
-        const ProfileRegion region = RegionFrom(rect, polygon, paper, mask);
-        ProfileOptions options;
-        options.height_px = height;
-        std::string why;
-        if (!options.IsValid(&why)) throw InputError(why);
-        StyleProfile p;
+        const Image rgb = ImageFromArray(image, "image");
+        const Region region = RegionFrom(rect, polygon, paper, mask);
+        nlohmann::json p;
         {
           py::gil_scoped_release release;
-          p = ComputeProfile(rgb, region, "image", options);
+          p = Profile(rgb, region, height);
         }
-        return ProfileDict(p);
+        return ToPython(p);
       },
       py::arg("image"), py::arg("rect") = py::none(), py::arg("polygon") = py::none(),
       py::arg("paper") = py::none(), py::arg("mask") = py::none(), py::arg("height") = 256,
       "The style profile of an image region (as `campelo evaluate profile`): rect (x, y, w, h) "
-      "pixels, polygon [(x, y)…], paper (x, y, w, h) | luma | 'outside' (with mask H×W).");
+      "pixels, polygon [(x, y)…], paper (x, y, w, h) | luma | 'outside' (with mask H×W). A "
+      "statistic the region has nothing for is None.");
 
   m.def(
       "evaluate",
       [](const py::array& render, const py::array& drawing, py::object render_rect,
          py::object render_mask, py::object drawing_rect, py::object drawing_polygon,
          py::object drawing_paper, const std::string& characteristic) {
-        const cv::Mat r = MatFromArray(render, "render"), d = MatFromArray(drawing, "drawing");
-        ProfileRegion rr = RegionFrom(
+        const Image r = ImageFromArray(render, "render"), d = ImageFromArray(drawing, "drawing");
+        const Region rr = RegionFrom(
             render_rect, py::none(),
             render_mask.is_none() ? py::object(py::none()) : py::object(py::str("outside")),
             render_mask);
-        const ProfileRegion dr =
-            RegionFrom(drawing_rect, drawing_polygon, drawing_paper, py::none());
-        PairResult result;
+        const Region dr = RegionFrom(drawing_rect, drawing_polygon, drawing_paper, py::none());
+        EvaluateResult result;
         {
           py::gil_scoped_release release;
           result = Evaluate(r, rr, d, dr, characteristic, "pair");
         }
-        return ToPython(EvaluationToJson({result}).at("pairs").at(0));
+        return ToPython(result.report);
       },
       py::arg("render"), py::arg("drawing"), py::arg("render_rect") = py::none(),
       py::arg("render_mask") = py::none(), py::arg("drawing_rect") = py::none(),
@@ -414,15 +357,12 @@ PYBIND11_MODULE(_campelo, m) {
   m.def(
       "survey_report",
       [](const std::string& votes, const std::string& questions, int bootstrap, uint64_t seed) {
-        SurveyOptions options;
-        options.votes_path = votes, options.questions_path = questions;
-        options.bootstrap_resamples = bootstrap, options.seed = seed;
-        std::string why;
-        if (!options.IsValid(&why)) throw InputError(why);
         nlohmann::json report;
         {
           py::gil_scoped_release release;
-          report = ReportToJson(AnalyzeSurvey(options));
+          SurveyRequest request = ReadSurvey(votes, questions);
+          request.bootstrap_resamples = bootstrap, request.seed = seed;
+          report = AnalyzeSurvey(request);
         }
         return ToPython(report);
       },

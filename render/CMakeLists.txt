@@ -26,7 +26,7 @@ add_library(campelo_render
   # reference/
   reference/plain_stages.cpp reference/reference_frame.cpp
   # frame/
-  frame/renderer.cpp frame/tiled_render.cpp frame/view_choice.cpp)
+  frame/render_api.cpp frame/renderer.cpp frame/tiled_render.cpp frame/view_choice.cpp)
 target_link_libraries(campelo_render
   PUBLIC campelo_core
   PRIVATE campelo_warnings embree TBB::tbb TinyGLTF::TinyGLTF opencv_core opencv_imgproc)

@@ -2,29 +2,14 @@
 // the published Tables 4–6, and the rule table that turns (expected, class) into Table 6's code.
 #pragma once
 
+#include <campelo/survey.h>  // VoteScale, VoteTable, QuestionInfo
+
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace campelo {
-
-// The vote scale: integers lo..hi (the paper's 0..10).
-struct VoteScale {
-  int lo = 0, hi = 10;
-  std::string Text() const { return std::to_string(lo) + ".." + std::to_string(hi); }
-  bool operator==(const VoteScale&) const = default;
-};
-
-struct VoteTable {
-  std::string path;
-  std::vector<std::string> subjects;  // one per row, unique
-  std::vector<int> questions;         // question numbers, ascending for long files
-  std::vector<std::vector<std::optional<int>>>
-      votes;  // [subject][question], in scale; nullopt = blank
-  VoteScale scale;
-  std::vector<std::string> ignored_columns;  // wide files: columns neither subject nor question
-};
 
 // How a votes file is laid out:
 //  - wide: one row per subject, one column per question (q1, Q1, 1, "Q1. text…", a question's
@@ -51,13 +36,6 @@ std::pair<std::string, std::string> ParseColumnMapping(const std::string& text);
 // Errors name the file, the row (line) and the column: a vote outside the scale or not an
 // integer, a duplicate subject (or a duplicate vote in a long file), no question column.
 VoteTable LoadVotes(const std::string& path, const VoteReadOptions& options = {});
-
-struct QuestionInfo {
-  int question = 0;
-  std::string characteristic, scope, render, drawing;
-  std::string expected;   // H, MH, M, ML or L (Tables 1–2); empty: no expected level
-  std::string text = "";  // the question as asked (matches a form export's header)
-};
 
 // The questions file by question number. Columns: question (required), expected, characteristic,
 // scope, render, drawing, text (each optional; a blank expected means none).

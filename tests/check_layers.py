@@ -3,8 +3,12 @@
 point at the folder itself or at one below it (README "Architecture"):
 
     core <- render <- calibrate <- evaluate;  core <- survey;  core <- notebooks_export;
-    include/campelo (the public face), app/ and python/ (the bindings) may use every library;
-    tests/ may use anything.
+    app/ may use every library; tests/ may use anything.
+
+The public tier include/campelo/ includes no internal header ("X/..."), only its own headers
+(<campelo/...>); python/ (the bindings) includes only the public tier. Each public header is
+implemented by one library (PUBLIC_OWNER), and a library, or another public header, may include
+it only where it may use that library.
 
 Inside render/, the rooms hold the order a frame is made in (docs/design/render_rooms.md):
 a room may include itself and the rooms before it, never one after it, and lines/ and media/
@@ -25,9 +29,15 @@ ALLOWED = {
     "notebooks_export": {"core", "notebooks_export"},
 }
 LIBRARIES = set(ALLOWED)
-ALLOWED["include/campelo"] = LIBRARIES | {"include/campelo"}
+ALLOWED["include/campelo"] = {"include/campelo"}
 ALLOWED["app"] = LIBRARIES | {"app", "include/campelo"}
-ALLOWED["python"] = LIBRARIES | {"python", "include/campelo"}
+ALLOWED["python"] = {"python"}
+
+# The public tier's headers and the library that implements each (None: the umbrella header).
+PUBLIC_OWNER = {"error": "core", "image": "core", "version": "core", "mesh": "render",
+                "style": "render", "view": "render", "render": "render", "fit": "calibrate",
+                "evaluate": "evaluate", "survey": "survey", "campelo": None}
+PUBLIC_INCLUDE = re.compile(r'^\s*#\s*include\s+<campelo/(\w+)\.h>', re.M)
 
 # render/'s rooms in the order a frame is made; rooms of one rank are side by side.
 RENDER_ROOMS = [["scene"], ["style"], ["view"], ["sheet"], ["gbuffer"], ["lines", "media"],
@@ -66,11 +76,43 @@ def main(root):
                 if target not in allowed:
                     problems.append(f"{cmake.relative_to(root)}: links campelo_{target} "
                                     f"({module} may not use {target})")
+    problems += public_problems(root)
     problems += room_problems(root)
     for p in problems:
         print("layer violation:", p)
     print(f"checked the floor plan of {len(ALLOWED)} folders: {len(problems)} violations")
     return 1 if problems else 0
+
+
+def public_problems(root):
+    """<campelo/X.h> only where X's library may be used; the umbrella only outside libraries."""
+    problems = []
+    public = root / "include" / "campelo"
+    for module in ALLOWED:
+        folder = root / module
+        for source in sorted(folder.rglob("*")):
+            if source.suffix not in {".h", ".cpp", ".in"}:
+                continue
+            if module == "include/campelo":
+                owner = PUBLIC_OWNER.get(source.name.split(".")[0], "?")
+                allowed = ALLOWED.get(owner, set(ALLOWED)) if owner else set(ALLOWED)
+            else:
+                allowed = ALLOWED[module] if module in LIBRARIES else set(ALLOWED)
+            for header in PUBLIC_INCLUDE.findall(source.read_text(errors="replace")):
+                if header not in PUBLIC_OWNER:
+                    problems.append(f"{source.relative_to(root)}: includes <campelo/{header}.h>, "
+                                    "which is not in the public tier")
+                    continue
+                owner = PUBLIC_OWNER[header]
+                if (owner is None and module in LIBRARIES) or (owner and owner not in allowed):
+                    problems.append(f"{source.relative_to(root)}: includes <campelo/{header}.h> "
+                                    f"({module} may not use {owner or 'the umbrella header'})")
+    if public.is_dir():
+        for header in sorted(public.glob("*.h*")):
+            if header.name.split(".")[0] not in PUBLIC_OWNER:
+                problems.append(f"{header.relative_to(root)}: a public header no library owns "
+                                "(PUBLIC_OWNER)")
+    return problems
 
 
 def room_of(path):
@@ -141,9 +183,33 @@ def self_test():
             if main(t) != 1:
                 print(f"self-test failed: {what} went unnoticed")
                 return 1
+    # The public tier: an internal include in it, python/ reaching an internal header, and a
+    # library including a public header of a library above it.
+    cases = {
+        "an internal include in the public tier": ("include/campelo/mesh.h", '#include "core/image.h"\n'),
+        "python/ including an internal header": ("python/m.cpp", '#include "core/image.h"\n'),
+        "core including the public render header": ("core/a.cpp", "#include <campelo/render.h>\n"),
+        "a public header including one above it": ("include/campelo/survey.h", "#include <campelo/render.h>\n"),
+    }
+    for what, (path, text) in cases.items():
+        with tempfile.TemporaryDirectory() as tmp:
+            t = pathlib.Path(tmp)
+            for folder in ("include/campelo", "python", "core"):
+                (t / folder).mkdir(parents=True)
+            (t / "include/campelo/image.h").write_text("#pragma once\n")
+            (t / "python/ok.cpp").write_text("#include <campelo/campelo.h>\n")
+            (t / "core/ok.cpp").write_text("#include <campelo/image.h>\n")
+            if main(t) != 0:
+                print("self-test failed: a clean public tier was refused")
+                return 1
+            (t / path).write_text(text)
+            if main(t) != 1:
+                print(f"self-test failed: {what} went unnoticed")
+                return 1
     print("self-test: an upward include and an upward link are both caught, and so are an "
           "upward include between render/'s rooms, lines/ and media/ including each other, "
-          "and a file outside a room")
+          "a file outside a room, an internal include in the public tier or in python/, and a "
+          "public header used below its library")
     return 0
 
 

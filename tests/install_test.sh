@@ -8,11 +8,18 @@ build=$1 source=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
-for f in bin/campelo include/campelo/campelo.h include/campelo/core/version.h \
+for f in bin/campelo include/campelo/campelo.h include/campelo/version.h \
   lib/cmake/campelo/campelo-config.cmake lib/cmake/campelo/campelo-config-version.cmake \
   lib/campelo/campelo_image_io.so lib/campelo/campelo_window.so; do
   [[ -f "$work/prefix/$f" ]] || { echo "FAIL: $f not installed"; exit 1; }
 done
+# Only the public tier is installed, and it includes nothing that is not installed.
+if find "$work/prefix/include/campelo" -mindepth 2 -name '*.h' | grep -q .; then
+  echo "FAIL: internal headers installed:"; find "$work/prefix/include/campelo" -mindepth 2; exit 1
+fi
+if grep -n '#include "' "$work/prefix/include/campelo/"*.h; then
+  echo "FAIL: a public header includes an internal one"; exit 1
+fi
 generator=()
 command -v ninja > /dev/null && generator=(-G Ninja)
 cmake -S "$source/tests/install_consumer" -B "$work/consumer" "${generator[@]}" \

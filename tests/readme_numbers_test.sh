@@ -2,7 +2,8 @@
 # Every number the README quotes comes from a command or a dated result: the evaluate example's
 # table is what the command prints today, the gallery's triangle counts are what `campelo info`
 # counts, the forced-choice table is the newest bench/results/forced_choice_*.md, and every
-# figure of the performance table lies in the bench/results files the README names for it.
+# figure of the performance table lies in the bench/results files the README names for it, and
+# the C++ example is the one ctest compiles.
 # Usage: readme_numbers_test.sh CAMPELO SOURCE_DIR SHARED_DIR
 set -u
 campelo=$1 source=$2 shared=$3
@@ -23,6 +24,11 @@ trap 'rm -rf "$tmp"' EXIT
 between evaluate-example README.md >"$tmp/quoted"
 check "the README's evaluate table is what the command prints" diff "$tmp/quoted" "$tmp/printed"
 test -s "$tmp/quoted" || { failed=$((failed + 1)); echo "FAIL: no evaluate table in the README"; }
+
+# The library example is tests/api_example.cpp (less its two-line header), which ctest builds.
+between api-example README.md | sed '1d;$d' >"$tmp/api_readme"
+tail -n +3 tests/api_example.cpp >"$tmp/api_test"
+check "the README's C++ example is tests/api_example.cpp" diff "$tmp/api_readme" "$tmp/api_test"
 
 # The forced-choice table, from its newest dated run.
 newest=$(ls bench/results/forced_choice_*.md | sort | tail -1)

@@ -19,12 +19,13 @@
 //               "fps"}]                                                   default one "auto"
 #pragma once
 
+#include <campelo/style.h>
+
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "render/scene/mesh_io.h"
-#include "render/style/style.h"
 #include "render/view/view.h"
 
 namespace campelo {

@@ -3,10 +3,11 @@
 // ratio is measured, not assumed.
 #pragma once
 
+#include <campelo/style.h>
+
 #include <map>
 #include <string>
 
-#include "render/style/style.h"
 #include "render/view/view.h"
 
 namespace campelo {

@@ -1,5 +1,7 @@
 #include "app/jobs/study_build.h"
 
+#include <campelo/style.h>
+
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -13,7 +15,6 @@
 #include "core/mat_image.h"
 #include "core/provenance.h"
 #include "render/frame/renderer.h"
-#include "render/style/style.h"
 #include "render/view/camera.h"
 #include "render/view/view.h"
 

@@ -4,13 +4,14 @@
 // and light allow (render/frame/renderer.h).
 #pragma once
 
+#include <campelo/style.h>
+
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "render/frame/renderer.h"
 #include "render/scene/mesh.h"
-#include "render/style/style.h"
 #include "render/view/view.h"
 
 namespace campelo {

@@ -3,8 +3,9 @@
 // and the shaded-and-shadowed image darkened by them (multiplied); the paper's texture last.
 #pragma once
 
+#include <campelo/style.h>
+
 #include "core/image.h"
-#include "render/style/style.h"
 
 namespace campelo {
 

@@ -14,6 +14,8 @@
 // edges live in the finder, bound to the mesh, which keeps them by their one key.
 #pragma once
 
+#include <campelo/style.h>
+
 #include <glm/glm.hpp>
 #include <optional>
 
@@ -22,7 +24,6 @@
 #include "render/media/shadow_map.h"
 #include "render/media/wash.h"
 #include "render/sheet/paper_texture.h"
-#include "render/style/style.h"
 
 namespace campelo {
 

@@ -242,12 +242,4 @@ const RenderPasses& Renderer::Render(const View& view, const Style& style) {
   return Render(camera, LightToWorld(style, reference), style, &reference);
 }
 
-RenderPasses Render(const Mesh& mesh, const Style& style, const View& view) {
-  std::string why;
-  if (!view.IsValid(&why)) throw InputError(why);
-  if (!style.IsValid(&why)) throw InputError("style: " + why);
-  Renderer renderer(mesh);
-  return renderer.Render(view, style);
-}
-
 }  // namespace campelo

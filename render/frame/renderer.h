@@ -6,6 +6,8 @@
 // (RenderPasses) are only written.
 #pragma once
 
+#include <campelo/style.h>
+
 #include "core/image.h"
 #include "render/frame/frame_buffers.h"
 #include "render/frame/frame_cache.h"
@@ -15,7 +17,6 @@
 #include "render/output/render_passes.h"
 #include "render/scene/mesh.h"
 #include "render/sheet/paper_texture.h"
-#include "render/style/style.h"
 #include "render/view/camera.h"
 #include "render/view/view.h"
 
@@ -86,11 +87,6 @@ class Renderer {
   FrameCache cache_;
   bool reference_ = false;
 };
-
-// One frame from nothing (the library's entry point): builds the BVH, renders, returns the
-// passes. For many frames of one mesh keep a Renderer. Throws InputError for an invalid view or
-// style.
-RenderPasses Render(const Mesh& mesh, const Style& style, const View& view);
 
 // Pass images for --passes: a line strength as a white-to-black tone (1 - strength), and the
 // object coverage.

@@ -9,11 +9,12 @@
 // the next one, so near a tile's edge a stroke may be split elsewhere than in one whole render.
 #pragma once
 
+#include <campelo/style.h>
+
 #include <string>
 
 #include "core/image.h"
 #include "render/frame/renderer.h"
-#include "render/style/style.h"
 #include "render/view/camera.h"
 
 namespace campelo {

@@ -3,9 +3,10 @@
 // cross), mapped to a line strength.
 #pragma once
 
+#include <campelo/style.h>
+
 #include "core/image.h"
 #include "render/gbuffer/gbuffer.h"
-#include "render/style/style.h"
 #include "render/view/camera.h"
 
 namespace campelo {

@@ -4,13 +4,14 @@
 // visible runs kept as segments.
 #pragma once
 
+#include <campelo/style.h>
+
 #include <optional>
 #include <vector>
 
 #include "core/image.h"
 #include "render/gbuffer/gbuffer.h"
 #include "render/scene/mesh.h"
-#include "render/style/style.h"
 #include "render/view/camera.h"
 
 namespace campelo {

@@ -11,13 +11,14 @@
 // are never dropped.
 #pragma once
 
+#include <campelo/style.h>
+
 #include <vector>
 
 #include "core/image.h"
 #include "render/gbuffer/gbuffer.h"
 #include "render/lines/object_lines.h"
 #include "render/sheet/stroke_raster.h"
-#include "render/style/style.h"
 #include "render/view/camera.h"
 
 namespace campelo {

@@ -5,9 +5,10 @@
 // side of a nose, the fold under a lip). They continue the contours the object-space lines draw.
 #pragma once
 
+#include <campelo/style.h>
+
 #include "core/image.h"
 #include "render/gbuffer/gbuffer.h"
-#include "render/style/style.h"
 #include "render/view/camera.h"
 
 namespace campelo {

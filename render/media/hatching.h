@@ -21,11 +21,12 @@
 // of the plane coordinate) is a few lines and needs no stroke tracing.
 #pragma once
 
+#include <campelo/style.h>
+
 #include <algorithm>
 
 #include "core/image.h"
 #include "render/gbuffer/gbuffer.h"
-#include "render/style/style.h"
 #include "render/view/camera.h"
 
 namespace campelo {

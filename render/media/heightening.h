@@ -25,6 +25,8 @@
 // rounded form like spines.
 #pragma once
 
+#include <campelo/style.h>
+
 #include <cstdint>
 #include <vector>
 
@@ -33,7 +35,6 @@
 #include "render/media/hatching.h"
 #include "render/scene/mesh.h"
 #include "render/sheet/stroke_raster.h"
-#include "render/style/style.h"
 #include "render/view/camera.h"
 
 namespace campelo {

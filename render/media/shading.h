@@ -4,11 +4,12 @@
 // the ambient colour.
 #pragma once
 
+#include <campelo/style.h>
+
 #include <vector>
 
 #include "core/image.h"
 #include "render/gbuffer/gbuffer.h"
-#include "render/style/style.h"
 #include "render/view/camera.h"
 
 namespace campelo {

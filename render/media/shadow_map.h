@@ -3,11 +3,12 @@
 // test and percentage-closer filtering.
 #pragma once
 
+#include <campelo/style.h>
+
 #include <vector>
 
 #include "render/gbuffer/gbuffer.h"
 #include "render/gbuffer/ray_scene.h"
-#include "render/style/style.h"
 #include "render/view/camera.h"
 
 namespace campelo {

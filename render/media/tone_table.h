@@ -6,12 +6,13 @@
 // is laid in `wash.passes` layers, each with a soft edge of its own.
 #pragma once
 
+#include <campelo/style.h>
+
 #include <vector>
 
 #include "core/image.h"
 #include "render/gbuffer/gbuffer.h"
 #include "render/media/wash.h"
-#include "render/style/style.h"
 
 namespace campelo {
 

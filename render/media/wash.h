@@ -7,13 +7,14 @@
 // pigment is multiplied over the paper, a subtractive transparent layer.
 #pragma once
 
+#include <campelo/style.h>
+
 #include <algorithm>
 #include <vector>
 
 #include "core/image.h"
 #include "render/gbuffer/gbuffer.h"
 #include "render/sheet/paper_texture.h"
-#include "render/style/style.h"
 
 namespace campelo {
 

@@ -21,6 +21,8 @@
 // every plain form.
 #pragma once
 
+#include <campelo/style.h>
+
 #include <vector>
 
 #include "render/composite/composite.h"
@@ -31,7 +33,6 @@
 #include "render/media/tone_table.h"
 #include "render/media/wash.h"
 #include "render/scene/mesh.h"
-#include "render/style/style.h"
 #include "render/view/camera.h"
 
 namespace campelo::reference {

@@ -5,12 +5,13 @@
 // definition of a stage or in its fast form.
 #pragma once
 
+#include <campelo/style.h>
+
 #include <glm/glm.hpp>
 
 #include "render/gbuffer/ray_scene.h"
 #include "render/output/render_passes.h"
 #include "render/scene/mesh.h"
-#include "render/style/style.h"
 #include "render/view/camera.h"
 
 namespace campelo::reference {

@@ -4,11 +4,44 @@
 
 #include <algorithm>
 #include <limits>
+#include <mutex>
 
 #include "core/error.h"
 #include "render/scene/crease_normals.h"
 
 namespace campelo {
+
+struct Mesh::Derived {
+  std::once_flag face_normals_once, area_bounds_once, vertex_normals_once, edges_once, bounds_once;
+  Bounds3 bounds;
+  std::vector<glm::vec3> face_normals, vertex_normals;
+  std::vector<float> area_bounds;  // FaceAreaBounds
+  EdgeTopology edges;
+  std::mutex creases_mutex;
+  std::shared_ptr<const CreaseNormals> creases;
+};
+
+Mesh::Mesh() : derived_(std::make_unique<Derived>()) {}
+Mesh::Mesh(const Mesh& other)
+    : positions(other.positions),
+      triangles(other.triangles),
+      degenerate_dropped(other.degenerate_dropped),
+      welded_vertices(other.welded_vertices),
+      derived_(std::make_unique<Derived>()) {}
+Mesh::Mesh(Mesh&& other) noexcept
+    : positions(std::move(other.positions)),
+      triangles(std::move(other.triangles)),
+      degenerate_dropped(other.degenerate_dropped),
+      welded_vertices(other.welded_vertices),
+      derived_(std::move(other.derived_)) {}
+Mesh& Mesh::operator=(Mesh&& other) noexcept {
+  positions = std::move(other.positions), triangles = std::move(other.triangles);
+  degenerate_dropped = other.degenerate_dropped, welded_vertices = other.welded_vertices;
+  derived_ = std::move(other.derived_);
+  return *this;
+}
+Mesh::~Mesh() = default;
+void Mesh::InvalidateDerived() { derived_ = std::make_unique<Derived>(); }
 
 Mesh& Mesh::operator=(const Mesh& other) {
   positions = other.positions;

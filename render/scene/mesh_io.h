@@ -8,16 +8,6 @@
 
 namespace campelo {
 
-struct MeshLoadOptions {
-  // Vertices closer than this fraction of the mesh's largest bounding-box side are welded
-  // (render/scene/mesh_weld.h): patch seams are not borders. 0: exact duplicates only; < 0: no
-  // welding.
-  float weld_tolerance = 1e-6f;
-};
-
-// Throws InputError naming the file and the problem.
-Mesh LoadMesh(const std::string& path, const MeshLoadOptions& options = {});
-
 struct MeshStats {
   size_t vertices = 0;
   size_t triangles = 0;

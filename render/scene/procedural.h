@@ -12,9 +12,4 @@ Mesh MakeSphere(const glm::vec3& center, float radius, int rings, int segments);
 // Open square in the plane y = height, facing +y, split into n×n cells (it has border edges).
 Mesh MakeGroundSquare(float height, float half_size, int cells);
 
-// The default scene: a box and a sphere standing on an open ground square — silhouettes,
-// borders, creases and cast shadows in one picture.
-Mesh MakeDefaultScene();
-inline constexpr float kDefaultSceneElevationDeg = 25.0f;
-
 }  // namespace campelo

@@ -8,9 +8,10 @@
 // deterministic for paper.seed.
 #pragma once
 
+#include <campelo/style.h>
+
 #include "core/image.h"
 #include "core/noise.h"
-#include "render/style/style.h"
 
 namespace campelo {
 

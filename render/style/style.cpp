@@ -1,4 +1,4 @@
-#include "render/style/style.h"
+#include <campelo/style.h>
 
 #include <cmath>
 #include <map>
@@ -242,6 +242,11 @@ Style StyleFromJson(const json& root, const std::string& source,
   std::string why;
   if (!style.IsValid(&why)) throw FileError(source, why);
   return style;
+}
+
+Style StyleFromJsonText(const std::string& text, const std::string& source,
+                        const std::string& default_preset) {
+  return StyleFromJson(ParseJson(text, source), source, default_preset);
 }
 
 Style LoadStyle(const std::string& path, const std::string& default_preset) {

@@ -5,12 +5,12 @@
 // render/style/style.h (the `campelo` preset); the table reads them from a default `Style`.
 #pragma once
 
+#include <campelo/style.h>
+
 #include <nlohmann/json.hpp>
 #include <string>
 #include <variant>
 #include <vector>
-
-#include "render/style/style.h"
 
 namespace campelo {
 

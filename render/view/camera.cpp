@@ -1,5 +1,7 @@
 #include "render/view/camera.h"
 
+#include <campelo/view.h>
+
 #include <algorithm>
 #include <cmath>
 

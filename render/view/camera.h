@@ -90,7 +90,4 @@ struct Camera {
 Camera FrameModel(const Bounds3& bounds, float azimuth_deg, float elevation_deg, int width,
                   int height, float fov_deg = 30.0f, const glm::vec3& model_up = {0, 1, 0});
 
-// Parses "+y", "-z", "x", ... into a unit axis; false when the text is not an axis.
-bool ParseAxis(const std::string& text, glm::vec3* axis);
-
 }  // namespace campelo

@@ -1,10 +1,10 @@
-// The view of a render (paper §3.4.1, "Camera and light"): the camera — auto-framed and
-// orbited, or explicit — and the reference camera in which the style's light direction is
-// given, so that orbiting moves the camera while the light stays put. One View is shared by
-// render, tune and bench. Messages name the fields ("view.fov_deg …"); app/ maps them to flags.
+// The view (include/campelo/view.h) read from files and given a mesh: the model-up key of a
+// JSON file, the mesh or the built-in scene a view looks at. One View is shared by render, tune
+// and bench; app/ maps the fields named in messages to flags.
 #pragma once
 
-#include <optional>
+#include <campelo/view.h>
+
 #include <string>
 
 #include "core/json_reader.h"
@@ -13,27 +13,6 @@
 #include "render/view/camera.h"
 
 namespace campelo {
-
-struct View {
-  int width = 1024, height = 1024;                  // pixels, each 8..16384
-  std::optional<float> azimuth_deg, elevation_deg;  // orbit of the auto-framed view, degrees
-  std::optional<glm::vec3> eye, target, up;         // explicit camera, world units
-  float fov_deg = 30.0f;                            // vertical field of view, (0.5, 170)
-  float ortho_height = 0.0f;                        // > 0: orthographic, world units
-  glm::vec3 model_up{0.0f, 1.0f, 0.0f};             // the model's up axis for framing
-  float default_elevation_deg = 0.0f;               // when elevation_deg is not given
-
-  // held_pixels: the pixels rendered at once, checked against the render limit
-  // (CurrentLimits().max_render_mpx); 0: the whole view (a tiled render holds one window).
-  bool IsValid(std::string* why, long long held_pixels = 0) const;
-  // The camera, framed on `bounds`. Throws InputError when up is parallel to the view.
-  Camera CameraFor(const Bounds3& bounds) const;
-  // The frame of the style's light: the auto-framed view at azimuth 0 and elevation 0 (looking
-  // along -Z, +Y up), or the explicit camera when one is given.
-  Camera LightReferenceFor(const Bounds3& bounds) const;
-  // The same view at `scale` times the size (at least 16 px a side): previews while dragging.
-  View Scaled(float scale) const;
-};
 
 // A model-up axis ("+y", "-z", …) read from a JSON file's key; false when absent.
 bool ReadModelUp(JsonReader& reader, const char* key, glm::vec3* up);

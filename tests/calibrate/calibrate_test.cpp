@@ -1,5 +1,6 @@
 // calibrate/ (paper §3.3.1, §3.4.1, §3.5.1): known answers on synthetic scans and guide sets made
 // here, every input format, bad input, and a smoke run over the shared scans.
+#include <campelo/style.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,7 +17,6 @@
 #include "core/error.h"
 #include "core/mat_image.h"
 #include "render/sheet/paper_texture.h"
-#include "render/style/style.h"
 #include "tests/test_util.h"
 
 namespace campelo {

@@ -2,6 +2,7 @@
 // controls only: the campelo preset against the other presets on head crops; drawing media
 // added synthetically to a render's passes move its scores toward the drawings; the paper tone
 // of a render crop that runs into the figure's shadow.
+#include <campelo/style.h>
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -17,7 +18,6 @@
 #include "evaluate/evaluate_job.h"
 #include "render/frame/renderer.h"
 #include "render/scene/mesh_io.h"
-#include "render/style/style.h"
 #include "tests/test_util.h"
 
 namespace campelo {

@@ -3,6 +3,7 @@
 // the next frame unchanged bit for bit; and what frames keep (render/frame/frame_cache.h) is
 // rebuilt exactly when its key changes, so a renderer that has drawn other sizes and styles
 // draws what a fresh one draws.
+#include <campelo/style.h>
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -11,7 +12,6 @@
 #include "render/frame/renderer.h"
 #include "render/scene/mesh_io.h"
 #include "render/scene/procedural.h"
-#include "render/style/style.h"
 #include "tests/test_util.h"
 
 namespace campelo {

@@ -1,5 +1,6 @@
 // Property tests: every pass stays inside the paper's bounds (§3.3.1 line tones 0.4–0.8, §3.4.1
 // darkest tone 0.55 and lit regions mostly 0.6–0.8), on the shared scans and the default scene.
+#include <campelo/render.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>

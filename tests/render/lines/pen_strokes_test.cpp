@@ -22,7 +22,7 @@ RenderPasses RenderSphere(int size, const glm::vec3& light, Style style = {}) {
   View view;
   view.width = view.height = size;
   style.light.direction = light;
-  return Render(sphere, style, view);
+  return Renderer(sphere).Render(view, style);
 }
 
 TEST(PenStrokes, EndsThinnerThanTheMiddleAndLongChainsSplit) {
@@ -77,7 +77,7 @@ TEST(PenStrokes, PaperPresetKeepsTheUniformLines) {
   const Mesh scene = MakeDefaultScene();
   View view;
   view.width = view.height = 200;
-  const RenderPasses p = Render(scene, PresetStyle("section3"), view);
+  const RenderPasses p = Renderer(scene).Render(view, PresetStyle("section3"));
   EXPECT_TRUE(p.pen_strokes.strokes.empty());
   EXPECT_FALSE(p.visible_lines.segments.empty());
 }

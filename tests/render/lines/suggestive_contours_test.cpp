@@ -3,6 +3,7 @@
 // contour, has none; off by default and in every preset.
 #include "render/lines/suggestive_contours.h"
 
+#include <campelo/style.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +12,6 @@
 #include "render/gbuffer/gbuffer.h"
 #include "render/gbuffer/ray_scene.h"
 #include "render/scene/procedural.h"
-#include "render/style/style.h"
 
 namespace campelo {
 namespace {

@@ -7,6 +7,7 @@
 // side, and none in the paper preset.
 #include "render/media/hatching.h"
 
+#include <campelo/style.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,7 +20,6 @@
 #include "render/composite/composite.h"
 #include "render/frame/renderer.h"
 #include "render/scene/procedural.h"
-#include "render/style/style.h"
 
 namespace campelo {
 namespace {

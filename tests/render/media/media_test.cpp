@@ -2,6 +2,8 @@
 // render/sheet/stroke_raster.h): known answers of the tone table and the stroke rasteriser; strokes
 // on the lit side only, deterministic for a seed and different for another; heightening attached to
 // the surface, so a 1° orbit keeps the strokes where they were; bad media keys named.
+#include <campelo/render.h>
+#include <campelo/style.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,7 +29,6 @@
 #include "render/scene/mesh_io.h"
 #include "render/scene/procedural.h"
 #include "render/sheet/stroke_raster.h"
-#include "render/style/style.h"
 #include "tests/test_util.h"
 
 namespace campelo {
@@ -590,11 +591,11 @@ TEST(Heightening, DeterministicForASeedAndAnotherForAnother) {
   View view;
   view.width = view.height = 200;
   Style style;
-  const RenderPasses a = Render(scene, style, view);
-  const RenderPasses b = Render(scene, style, view);
+  const Frame a = Render(scene, style, view);
+  const Frame b = Render(scene, style, view);
   EXPECT_EQ(a.final_image.pixels, b.final_image.pixels);
   style.paper.seed = 2;
-  const RenderPasses c = Render(scene, style, view);
+  const Frame c = Render(scene, style, view);
   EXPECT_NE(a.heightening.pixels, c.heightening.pixels);
 }
 

@@ -1,7 +1,6 @@
 // The style file (the calibrate/ → render/ contract): defaults round-trip, presets, and every
 // unknown key or out-of-range value is an error naming the key.
-#include "render/style/style.h"
-
+#include <campelo/style.h>
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>

@@ -1,6 +1,7 @@
-// The style: every constant of the paper's pipeline (§3.3 lines, §3.4 shading, §3.5 shadows,
-// §3.6 composition) in one plain struct. Its JSON form is the contract between calibrate/ and
-// render/. Brightness everywhere is Rec.601 luma of the encoded value, 0 black .. 1 white.
+// campelo's public tier: the style: every constant of the paper's pipeline (§3.3 lines, §3.4
+// shading, §3.5 shadows, §3.6 composition) in one plain struct. Its JSON form is the contract
+// between calibrate/ and render/. Brightness everywhere is Rec.601 luma of the encoded value, 0
+// black .. 1 white.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -270,11 +271,15 @@ inline constexpr PresetAlias kPresetAliases[] = {{"paper", "section3"}};
 // The preset `name` means: its new name when it is an alias, else itself.
 std::string CanonicalPresetName(const std::string& name);
 
-// The one style parser (keys, ranges and help: render/style/style_schema.h). An optional "preset"
-// key picks the base, else `default_preset`; every other key overrides it. Unknown keys, wrong
-// types and out-of-range values are InputErrors naming `source` and the dotted key.
+// The one style parser (keys, ranges and help: the schema table, `campelo style schema`). An
+// optional "preset" key picks the base, else `default_preset`; every other key overrides it.
+// Unknown keys, wrong types and out-of-range values are InputErrors naming `source` and the dotted
+// key.
 Style StyleFromJson(const nlohmann::json& json, const std::string& source,
                     const std::string& default_preset = "campelo");
+// JSON text through StyleFromJson; a syntax error names `source`, the line and the column.
+Style StyleFromJsonText(const std::string& text, const std::string& source,
+                        const std::string& default_preset = "campelo");
 // A style file through StyleFromJson; a JSON syntax error names the line and column.
 Style LoadStyle(const std::string& path, const std::string& default_preset = "campelo");
 // What a command's --style/--preset pair asks for: the file (its own preset wins over
