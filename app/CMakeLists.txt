@@ -1,9 +1,9 @@
 # app/: the one `campelo` executable, and the path-based jobs it drives (app/jobs/: load files,
 # call the libraries' in-memory entry points, write files). Subcommands parse flags into
 # options structs and call one job or library function each. Built at build/campelo.
-add_library(campelo_jobs jobs/batch_job.cpp jobs/bench.cpp jobs/render_job.cpp jobs/study_build.cpp
-  jobs/tune_session.cpp)
-target_link_libraries(campelo_jobs PUBLIC campelo_render campelo_core
+add_library(campelo_jobs jobs/batch_job.cpp jobs/bench.cpp jobs/match_job.cpp jobs/render_job.cpp
+  jobs/study_build.cpp jobs/tune_session.cpp)
+target_link_libraries(campelo_jobs PUBLIC campelo_evaluate campelo_render campelo_core
   PRIVATE campelo_warnings TBB::tbb opencv_core opencv_imgproc)
 if(CAMPELO_FUZZ)
   return()  # the harnesses need the jobs, not the executable (nor Qt)

@@ -17,7 +17,7 @@
 #include "core/format.h"
 #include "core/parse.h"
 #include "core/provenance.h"
-#include "evaluate/match_job.h"
+#include "app/jobs/match_job.h"
 #include "evaluate/match_report.h"
 
 namespace campelo::cli {

@@ -1,6 +1,6 @@
 # evaluate/: style profiles of drawings and renders, and scores between them (paper §3.2, §3.6,
 # §4).
-add_library(campelo_evaluate deception.cpp drawing_controls.cpp drawing_features.cpp drawing_judge.cpp evaluate_api.cpp evaluate_job.cpp forced_choice.cpp match_job.cpp match_report.cpp profile_score.cpp style_match.cpp
+add_library(campelo_evaluate deception.cpp drawing_controls.cpp drawing_features.cpp drawing_judge.cpp evaluate_api.cpp evaluate_job.cpp forced_choice.cpp match_report.cpp profile_score.cpp style_match.cpp
   style_profile.cpp)
 target_link_libraries(campelo_evaluate PUBLIC campelo_calibrate campelo_core opencv_core opencv_imgproc
   PRIVATE NLopt::nlopt

@@ -11,7 +11,7 @@
 
 #include "core/error.h"
 #include "core/mat_image.h"
-#include "evaluate/match_job.h"
+#include "app/jobs/match_job.h"
 #include "evaluate/match_report.h"
 #include "render/frame/renderer.h"
 #include "render/style/style_schema.h"

@@ -1,4 +1,4 @@
-#include "evaluate/match_job.h"
+#include "app/jobs/match_job.h"
 
 #include "calibrate/guides.h"
 #include "calibrate/light_fit.h"
