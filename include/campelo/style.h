@@ -161,6 +161,14 @@ struct WashStyle {
   // heightening share is 0), as the drawings first bring the head down into a mid-dark before
   // the lights are laid; a share of `depth`. 0 = none; the campelo preset: 0.3.
   float envelope = 0.0f;
+  // The darkest darks: small accents of a deeper bistre laid by the brush in the deepest
+  // recesses (render/media/wash.h, LayDarkAccents), below the wash and the line. accent: their
+  // strength, 0 = none (the campelo preset: 0.85); accent_threshold: how deep a recess must be
+  // (depth over width, 0..1) for one to begin; accent_color: what the fullest accent multiplies
+  // the washed paper by.
+  float accent = 0.0f;
+  float accent_threshold = 0.05f;
+  glm::vec3 accent_color{0.42f, 0.33f, 0.25f};
 
   bool operator==(const WashStyle&) const = default;
 };

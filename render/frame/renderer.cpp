@@ -146,6 +146,7 @@ void Renderer::ShadeWithMedia(const FrameSetup& f, RenderPasses* passes) {
       WashTextureKey(style, f.scale, f.width, f.height, f.window),
       [&](Image* out) { MakeWashTexture(style, f.scale, f.width, f.height, f.window, out); });
   WorkWash(g, style, f.scale, texture, &passes->wash, &b.blurred, &passes->shading);
+  LayDarkAccents(g, cavity, passes->heightening_share, style, &passes->shading);
   t.shading_ms = clock.LapMs();
   const float pixel_world = f.scale * f.camera.PixelWorldSize(f.reference_depth);
   const Camera& hatch_reference = f.reference ? *f.reference : f.camera;

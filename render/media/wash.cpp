@@ -150,7 +150,8 @@ void MakeWashTexture(const Style& style, float scale, int width, int height,
 CavityField::CavityField(const GBuffer& g, const Camera& camera, const Style& style, float scale,
                          Image* a, Image* b)
     : cavity_(style.wash.cavity), frame_(camera.Frame()) {
-  if (cavity_ <= 0) return;
+  if (cavity_ <= 0 && style.wash.accent <= 0) return;
+  made_ = true;
   sigma_ = std::max(style.wash.cavity_radius_px * scale, 0.5f);
   // The blurred line of far-side pixels peaks near 0.4 / sigma on the line itself.
   occlusion_gain_ = 12.0f * sigma_;
@@ -196,7 +197,8 @@ CavityField::CavityField(const GBuffer& g, const Camera& camera, const Style& st
   means_ = BlockField(a, f, sx, sy, W, H);
 }
 
-float CavityField::At(const GBuffer& g, int x, int y) const {
+CavityField::Parts CavityField::PartsAt(const GBuffer& g, int x, int y) const {
+  if (!made_) return {};
   const size_t i = g.Index(x, y);
   // The blurred means here: bilinear between the block centres.
   float blurred[3];
@@ -208,9 +210,38 @@ float CavityField::At(const GBuffer& g, int x, int y) const {
   // is less than nine tenths figure (about 1.3 sigma from the edge).
   const float inside = std::clamp((blurred[1] - 0.75f) / 0.15f, 0.0f, 1.0f);
   const float open = std::max(0.0f, 1.0f - occlusion_gain_ * blurred[2]);
-  if (behind <= 0.0f || inside <= 0.0f || open <= 0.0f) return 0.0f;
-  return cavity_ * inside * inside * (3.0f - 2.0f * inside) * open *
-         std::min(behind / WidthAt(g.depth[i]), 1.0f);
+  if (behind <= 0.0f || inside <= 0.0f || open <= 0.0f) return {};
+  return {inside, open, std::min(behind / WidthAt(g.depth[i]), 1.0f)};
+}
+
+float CavityField::At(const GBuffer& g, int x, int y) const {
+  if (cavity_ <= 0) return 0.0f;
+  const Parts p = PartsAt(g, x, y);
+  if (p.ratio <= 0.0f) return 0.0f;
+  return cavity_ * p.inside * p.inside * (3.0f - 2.0f * p.inside) * p.open * p.ratio;
+}
+
+float CavityField::Recess(const GBuffer& g, int x, int y) const {
+  const Parts p = PartsAt(g, x, y);
+  return p.inside * p.inside * (3.0f - 2.0f * p.inside) * p.open * p.ratio;
+}
+
+void LayDarkAccents(const GBuffer& g, const CavityField& cavity, const Image& share,
+                    const Style& style, Image* shading) {
+  const WashStyle& w = style.wash;
+  if (w.accent <= 0.0f) return;
+  const glm::vec3 dark = w.accent_color;
+  const float lo = w.accent_threshold, span = 0.3f;
+  tbb::parallel_for(0, g.height, [&](int y) {
+    for (int x = 0; x < g.width; ++x) {
+      const size_t i = g.Index(x, y);
+      if (g.prim[i] == kNoFace) continue;
+      const float t = std::clamp((cavity.Recess(g, x, y) - lo) / span, 0.0f, 1.0f);
+      if (t <= 0.0f) continue;
+      const float a = w.accent * t * t * (3.0f - 2.0f * t) * (1.0f - share.pixels[i]);
+      shading->SetRgb(x, y, shading->Rgb(x, y) * glm::mix(glm::vec3(1.0f), dark, a));
+    }
+  });
 }
 
 void LayCavityWash(const GBuffer& g, const Camera& camera, const Style& style, float scale,

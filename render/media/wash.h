@@ -121,13 +121,23 @@ class CavityField {
   bool empty() const { return cavity_ <= 0; }  // wash.cavity 0: none anywhere
   // c in [0, 1] at a pixel of the figure; 0 where none is laid.
   float At(const GBuffer& g, int x, int y) const;
+  // How deep the recess at a pixel of the figure is, whatever wash.cavity: its depth behind the
+  // neighbourhood over the neighbourhood's width (at most 1), faded out at the figure's edge and
+  // in front of an occluder as At is; 0 on no recess. Made when wash.cavity or wash.accent is
+  // set, else 0 everywhere.
+  float Recess(const GBuffer& g, int x, int y) const;
 
  private:
+  struct Parts {
+    float inside = 0, open = 0, ratio = 0;  // ratio 0: no recess here
+  };
+  Parts PartsAt(const GBuffer& g, int x, int y) const;
   // The neighbourhood's width in world units at a view depth.
   float WidthAt(float depth) const {
     return std::max(2.0f * sigma_ * frame_.PixelWorldSize(depth), 1e-12f);
   }
   float cavity_ = 0, sigma_ = 0, occlusion_gain_ = 0;
+  bool made_ = false;  // the means exist (wash.cavity or wash.accent)
   CameraFrame frame_{};
   BlockField means_;  // (depth × coverage, coverage, occluded)
 };
@@ -136,6 +146,15 @@ class CavityField {
 // over_paper: when given, WashOverPaper of the worked density, made in the same pass.
 void WorkWash(const GBuffer& gbuffer, const Style& style, float scale, const Image& texture,
               Image* density, Image* scratch, Image* over_paper = nullptr);
+
+// The darkest darks: small brush accents of a deeper bistre in the deepest recesses (the eye's
+// inner corner, the nostril, the line of the mouth, under the chin, the hair's gaps), as the
+// drawings lay them below the wash and the line. shading: H×W×3 from WorkWash, in place, each
+// pixel of the figure multiplied by mix(1, wash.accent_color, wash.accent × a), a the smoothstep
+// of the recess (CavityField::Recess) from wash.accent_threshold over the next 0.3, less where
+// the white is laid (heightening_share).
+void LayDarkAccents(const GBuffer& gbuffer, const CavityField& cavity,
+                    const Image& heightening_share, const Style& style, Image* shading);
 
 // out: H×W×3, paper.color × (1 − density × (1 − wash.color)) on the figure, paper.background
 // elsewhere.

@@ -59,6 +59,8 @@ void Shade(const Frame& f, const GBuffer& g, const Image& light, RenderPasses* p
   MakeWashTexture(style, f.scale, f.w, f.h, f.window, &texture);
   WorkWash(g, style, f.scale, texture, &p->wash, &a);
   WashOverPaper(g, p->wash, style, &p->shading);
+  LayDarkAccents(g, CavityField(g, f.camera, style, f.scale, &a, &b), p->heightening_share, style,
+                 &p->shading);
   SeedCandidates candidates;
   std::vector<StrokeSeed> seeds;
   const float pixel_world = f.scale * f.camera.PixelWorldSize(f.reference_depth);

@@ -111,6 +111,8 @@ Style PresetStyle(const std::string& requested) {
     // mid-dark envelope, and the light from the upper front-left, so the face's planes are lit.
     style.paper.age = 0.7f;
     style.wash.envelope = 0.9f;
+    // The darkest darks as small accents in the features, below the wash and the line.
+    style.wash.accent = 0.85f;
     // Its ground laid unevenly, as a brush lays it, on a sheet with a little more tooth.
     style.wash.pigment_variation = 0.4f;
     style.wash.granulation = 0.6f;

@@ -231,6 +231,17 @@ const std::vector<StyleKey> kKeys = {
      "the chiaroscuro envelope: ground wash over the figure but its lit planes, share of "
      "wash.depth; 0 = none",
      CAMPELO_FIELD(wash.envelope)},
+    {"wash.accent", K::kNumber, 0, 1, 0, 1,
+     "the darkest darks: strength of the deeper bistre accents laid in the deepest recesses "
+     "(eye corners, nostrils, the mouth's line, under the chin); 0 = none",
+     CAMPELO_FIELD(wash.accent)},
+    {"wash.accent_threshold", K::kNumber, 0, 1, 0, 1,
+     "how deep a recess must be (its depth over its width) for an accent to begin; higher = "
+     "fewer, smaller accents",
+     CAMPELO_FIELD(wash.accent_threshold)},
+    {"wash.accent_color", K::kColor, 0, 1, 0, 0,
+     "transmittance of the fullest accent per channel (what it multiplies the washed paper by)",
+     CAMPELO_FIELD(wash.accent_color)},
     // The media model's white heightening (render/media/heightening.h).
     {"heightening.medium", K::kHeighteningMedium, 0, 0, 0, 0,
      "gouache (opaque white laid with the brush) or chalk (strokes broken by the paper's tooth)",
