@@ -9,6 +9,7 @@
 
 #include "app/cli_parse.h"
 #include "app/commands.h"
+#include "app/jobs/match_job.h"
 #include "calibrate/calibrate_report.h"
 #include "calibrate/light_accuracy.h"
 #include "calibrate/style_fit.h"
@@ -17,7 +18,6 @@
 #include "core/format.h"
 #include "core/parse.h"
 #include "core/provenance.h"
-#include "app/jobs/match_job.h"
 #include "evaluate/match_report.h"
 
 namespace campelo::cli {

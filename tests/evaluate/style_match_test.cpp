@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "app/jobs/match_job.h"
 #include "core/error.h"
 #include "core/mat_image.h"
-#include "app/jobs/match_job.h"
 #include "evaluate/match_report.h"
 #include "render/frame/renderer.h"
 #include "render/style/style_schema.h"
