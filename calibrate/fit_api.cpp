@@ -9,6 +9,7 @@
 #include "calibrate/style_fit.h"
 #include "calibrate/tone_calibration.h"
 #include "core/error.h"
+#include "core/mat_image.h"
 
 namespace campelo {
 
@@ -21,10 +22,7 @@ FitResult FitStyle(const Image& scan_image, const FitRequest& request) {
     const Image& m = request.line_mask;
     if (m.width != scan_image.width || m.height != scan_image.height || m.channels != 1)
       throw InputError(request.name + ": the line mask must be one channel of the scan's size");
-    inputs.line_mask.create(m.height, m.width, CV_8UC1);
-    for (int y = 0; y < m.height; ++y)
-      for (int x = 0; x < m.width; ++x)
-        inputs.line_mask.at<uint8_t>(y, x) = m.At(x, y) > 0.5f ? 255 : 0;
+    inputs.line_mask = ToMat(m) > 0.5f;
   }
   if (request.guides) {
     GuideSet guides = *request.guides;

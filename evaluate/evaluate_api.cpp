@@ -8,6 +8,7 @@
 
 #include "calibrate/scan_image.h"
 #include "core/error.h"
+#include "core/mat_image.h"
 #include "evaluate/evaluate_job.h"
 #include "evaluate/style_profile.h"
 
@@ -37,10 +38,7 @@ ProfileRegion RegionOf(const Region& in, const Image& image, const std::string& 
     const Image& m = in.mask;
     if (m.width != image.width || m.height != image.height || m.channels != 1)
       throw InputError(what + ": the mask must be one channel of the image's size");
-    cv::Mat bytes(m.height, m.width, CV_8UC1);
-    for (int y = 0; y < m.height; ++y)
-      for (int x = 0; x < m.width; ++x) bytes.at<uint8_t>(y, x) = m.At(x, y) > 0.5f ? 255 : 0;
-    SetFigureMask(bytes, 0, &r);
+    SetFigureMask(ToMat(m) > 0.5f, 0, &r);
   } else if (in.paper_outside_mask) {
     throw InputError(what + ": the paper outside the mask needs a mask");
   }

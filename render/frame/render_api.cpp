@@ -4,7 +4,7 @@
 // which the Frame gives as images).
 #include <campelo/render.h>
 
-#include <limits>
+#include <algorithm>
 #include <utility>
 
 #include "core/error.h"
