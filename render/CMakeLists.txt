@@ -17,7 +17,7 @@ add_library(campelo_render
   # lines/
   lines/image_lines.cpp lines/object_lines.cpp lines/pen_strokes.cpp lines/suggestive_contours.cpp
   # media/
-  media/hatching.cpp media/heightening.cpp media/shading.cpp media/shadow_map.cpp
+  media/hatch_patches.cpp media/hatching.cpp media/heightening.cpp media/shading.cpp media/shadow_map.cpp
   media/tone_table.cpp media/wash.cpp
   # composite/
   composite/composite.cpp

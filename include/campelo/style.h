@@ -215,6 +215,9 @@ struct HeighteningStyle {
   float hatch_angle_deg = 20.0f;  // direction on a plane facing the reference camera
   float hatch_cross = 0.35f;      // share of the crossing set's strokes at full light
   float hatch_cross_angle_deg = -35.0f;
+  float hatch_patch_px = 0.0f;          // the white sets' patches, as hatching.patch_px
+  float hatch_form = 0.0f;              // as hatching.form
+  float hatch_patch_jitter_deg = 8.0f;  // as hatching.patch_jitter_deg
 
   bool operator==(const HeighteningStyle&) const = default;
 };
@@ -238,6 +241,11 @@ struct HatchingStyle {
   float wobble_px = 0.4f;         // sideways waver of the pen
   float restraint = 1.0f;  // 1: the ink takes no pixel below the tone of the full wash (§1.1:
                            // "the areas that were darkest do not become darker"); 0: unbounded
+  // Sets that follow the form (render/media/hatch_patches.h): the strokes laid in patches about
+  // patch_px across, each turned from angle_deg toward running around its form by `form`.
+  float patch_px = 0.0f;          // a patch's size; 0 = one set of parallel planes everywhere
+  float form = 0.0f;              // 0 = every patch at angle_deg, 1 = across the form's curvature
+  float patch_jitter_deg = 8.0f;  // each patch turned by up to this either way
 
   bool operator==(const HatchingStyle&) const = default;
 };

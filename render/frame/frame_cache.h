@@ -9,6 +9,8 @@
 //   sheet texture           MakePaperTexture   the paper keys, scale, size, window
 //   heightening candidates  HeighteningSeeds   their seed and density window (SeedCandidates)
 //   crease edges            FeatureEdgeFinder  lines.crease_angle_deg (the mesh is fixed)
+//   hatch patches (pen,     BuildHatchPatches  their cell side and seed (the mesh is fixed)
+//     white)
 //
 // The candidates' key is their stage's own rule (a density window, not equality); the crease
 // edges live in the finder, bound to the mesh, which keeps them by their one key.
@@ -20,6 +22,7 @@
 #include <optional>
 
 #include "core/image.h"
+#include "render/media/hatch_patches.h"
 #include "render/media/heightening.h"
 #include "render/media/shadow_map.h"
 #include "render/media/wash.h"
@@ -62,17 +65,26 @@ struct PaperTextureKey {
   bool operator==(const PaperTextureKey&) const = default;
 };
 
+struct HatchPatchKey {
+  float cell_world = 0;
+  uint32_t seed = 0;
+  bool operator==(const HatchPatchKey&) const = default;
+};
+
 struct FrameCache {
   Cached<ShadowMap, ShadowMapKey> shadow_map;
   Cached<Image, WashTextureKey> wash_texture;
   Cached<Image, PaperTextureKey> paper_texture;
   SeedCandidates heightening_candidates;
+  Cached<HatchPatches, HatchPatchKey> pen_hatch_patches, white_hatch_patches;
   // Forgets every product: the next frame makes each afresh.
   void Invalidate() {
     shadow_map.Invalidate();
     wash_texture.Invalidate();
     paper_texture.Invalidate();
     heightening_candidates = SeedCandidates{};
+    pen_hatch_patches.Invalidate();
+    white_hatch_patches.Invalidate();
   }
 };
 

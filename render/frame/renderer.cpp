@@ -150,17 +150,29 @@ void Renderer::ShadeWithMedia(const FrameSetup& f, RenderPasses* passes) {
   t.shading_ms = clock.LapMs();
   const float pixel_world = f.scale * f.camera.PixelWorldSize(f.reference_depth);
   const Camera& hatch_reference = f.reference ? *f.reference : f.camera;
+  const uint32_t seed = uint32_t(style.paper.seed);
+  auto patches_for = [&](float cell, Cached<HatchPatches, HatchPatchKey>* slot) {
+    return &slot->For({cell, seed}, [&](HatchPatches* out) {
+      BuildHatchPatches(mesh_, cell, bounds_.Center(), seed, out);
+    });
+  };
+  const float white_cell = HatchPatchCell(WhiteHatchingStyle(style.heightening), pixel_world);
+  const float pen_cell = HatchPatchCell(style.hatching, pixel_world);
+  const HatchPatches* white_patches = patches_for(white_cell, &cache_.white_hatch_patches);
+  // The pen and the white share one partition when their patches are of a size.
+  const HatchPatches* pen_patches =
+      pen_cell == white_cell ? white_patches : patches_for(pen_cell, &cache_.pen_hatch_patches);
   LayWhiteHatching(g, f.camera, passes->heightening_share, hatch_reference, bounds_.Center(),
-                   pixel_world, style, f.scale, &b.white_hatching);
+                   pixel_world, style, f.scale, white_patches, &b.white_hatching);
   LayHeightening({mesh_, g, f.camera, passes->heightening_share, b.light, style, f.scale,
                   f.reference_depth, &b.white_hatching},
                  &cache_.heightening_candidates, {&b.heightening_seeds, &b.blurred, &b.blur_spare},
                  {&passes->heightening_strokes, &passes->heightening, &passes->shading});
   t.heightening_ms = clock.LapMs();
-  const HatchGeometry hatch =
-      MakeHatchGeometry(style.hatching, hatch_reference, bounds_.Center(), pixel_world);
+  const HatchGeometry hatch = MakeHatchGeometry(style.hatching, hatch_reference, bounds_.Center(),
+                                                pixel_world, pen_patches);
   LayHatching(g, f.camera, passes->wash, hatch, style.hatching, HatchRestraintFor(style), f.scale,
-              uint32_t(style.paper.seed), &passes->hatching);
+              seed, &passes->hatching);
   t.hatching_ms = clock.LapMs();
 }
 

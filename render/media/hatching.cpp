@@ -37,6 +37,18 @@ constexpr int kPatchLines = 5;
 
 int FloorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
+// A line's place 0..1 in the base-2 radical inverse of its index (van der Corput): the lines
+// of rank below r are every 1/r-th line, evenly spaced, for any r = 2^-k and any offset.
+float LineRank(uint32_t line) {
+  uint32_t v = line;
+  v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
+  v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
+  v = ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
+  v = ((v >> 8) & 0x00ff00ffu) | ((v & 0x00ff00ffu) << 8);
+  v = (v >> 16) | (v << 16);
+  return float(v >> 8) * (1.0f / 16777216.0f);
+}
+
 struct Layer {
   glm::vec3 normal, along;
   uint32_t salt;
@@ -54,13 +66,23 @@ HatchFrame HatchFrameFor(float angle_deg, const Camera& reference) {
 }
 
 HatchGeometry MakeHatchGeometry(const HatchingStyle& style, const Camera& reference,
-                                const glm::vec3& origin, float pixel_world) {
+                                const glm::vec3& origin, float pixel_world,
+                                const HatchPatches* patches) {
   HatchGeometry geo;
   geo.layer = HatchFrameFor(style.angle_deg, reference);
   geo.cross = HatchFrameFor(style.cross_angle_deg, reference);
   geo.origin = origin;
   geo.spacing_world = style.spacing_px * pixel_world;
   geo.period_world = style.length_px * pixel_world / std::max(1.0f - style.gap, 0.1f);
+  if (patches && !patches->Empty() && style.patch_px > 0) {
+    geo.patches = patches;
+    PatchFrames(*patches, geo.layer.normal, style.form, style.patch_jitter_deg, 0.0f,
+                &geo.patch_layer);
+    PatchFrames(*patches, geo.layer.normal, style.form, style.patch_jitter_deg,
+                style.cross_angle_deg - style.angle_deg, &geo.patch_cross);
+    // Two sets overlap by a couple of their lines where they meet, as a hand's sets do.
+    geo.seam_world = std::min(0.25f * patches->cell_world, 2.0f * geo.spacing_world);
+  }
   return geo;
 }
 
@@ -83,6 +105,7 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
       {geo.layer.normal, geo.layer.along, 0u, style.density},
       {geo.cross.normal, geo.cross.along, kCross, style.density * style.cross}};
   const int layer_count = style.cross > 0 ? 2 : 1;
+  const HatchPatches* patches = geo.UsesPatches() ? geo.patches : nullptr;
   // Lines less than about three pixels apart cannot be drawn as lines (a thumbnail, a zoomed-out
   // orbit): they give way to their mean tone, which is what the eye sees of them.
   const float as_lines = Smoothstep(1.5f, 3.0f, style.spacing_px * scale);
@@ -92,6 +115,87 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
   const bool restrained = restraint.restraint > 0.0f;
   auto allowed = [&](float d) {
     return restrained ? std::min(1.0f, restraint.MaxInk(d) * inv_opacity) : 1.0f;
+  };
+
+  // The ink of one family of lines (the planes of `normal` through `site`, split into strokes
+  // along `along`) at pixel (x, y), hit point p (less geo.origin), screen derivatives dpdx and
+  // dpdy; reach_share (0..1] thins the strokes where a patch's family runs past its edge.
+  // *most: the largest restrained weight of the strokes laid here.
+  auto family_ink = [&](int x, int y, size_t i, const glm::vec3& p, const glm::vec3& dpdx,
+                        const glm::vec3& dpdy, const glm::vec3& normal, const glm::vec3& along,
+                        uint32_t salt, float keep, float layer_share, float reach_share,
+                        float* most) {
+    const float phi = glm::dot(p, normal) * inv_spacing;
+    const float gradient =
+        Hypot(glm::dot(dpdx, normal), glm::dot(dpdy, normal)) * inv_spacing;  // lines per pixel
+    if (!(gradient > 1e-6f)) return 0.0f;
+    // Where the surface turns away the lines crowd together; they fade before they merge.
+    const float crowding = Smoothstep(1.5f * full_width, 3.0f * full_width, 1.0f / gradient);
+    if (crowding <= 0.0f) return 0.0f;
+    float tone = 0.0f;
+    if (as_lines < 1.0f) {
+      // The mean over the strokes: their share of the line times the share of them that
+      // appear at this shade (the thresholds are uniform on 0..0.8, each fading over 0.2).
+      const float appear = std::clamp((layer_share - 0.1f) / 0.8f, 0.0f, 1.0f);
+      const float weight = allowed(wash.pixels[i]);
+      *most = std::max(*most, weight);
+      tone = std::min(1.0f, full_width * gradient) * stroke_share * keep * appear * crowding *
+             weight * reach_share;
+    }
+    if (as_lines <= 0.0f) return tone;
+    const float psi = glm::dot(p, along) * inv_period;
+    // psi's screen gradient: how far (pixels) the stroke's middle lies from this pixel.
+    const float psi_x = glm::dot(dpdx, along) * inv_period,
+                psi_y = glm::dot(dpdy, along) * inv_period;
+    const float psi_g2 = psi_x * psi_x + psi_y * psi_y;
+    float line_ink = 0.0f;
+    const int first = FloorToInt(phi);
+    for (int line = first; line <= first + 1; ++line) {
+      if (std::abs(phi - float(line)) > reach * gradient) continue;  // out of its reach
+      const uint32_t li = uint32_t(line) + salt;
+      // The hand lays strokes in patches of neighbouring lines that start and end nearly
+      // together; each line is off its patch by a little.
+      const uint32_t group = uint32_t(FloorDiv(line, kPatchLines)) + salt;
+      const float along_line =
+          psi + HashUnit(group, kOffset, seed) + 0.12f * (HashUnit(li, kOffset + 1, seed) - 0.5f);
+      const int stroke = FloorToInt(along_line);
+      const uint32_t si = uint32_t(stroke);
+      if (HashUnit(li, si + kKeep, seed) >= keep) continue;
+      const float gap = std::min(0.9f, style.gap * (0.4f + 1.2f * HashUnit(li, si + kGap, seed)));
+      const float t = (along_line - float(stroke)) / (1.0f - gap);  // 0..1 over the stroke
+      if (t >= 1.0f) continue;
+      // The stroke appears where the shade passes its line's threshold, and the lines' thresholds
+      // are nested (the line's rank in the base-2 radical inverse, Praun et al.'s tonal art map):
+      // a lighter tone keeps every other line, then every fourth, so tone goes by spacing; a
+      // quarter of each threshold is the stroke's own, so the sets' ends are not ruled.
+      const float need = 0.8f * (0.75f * LineRank(li) + 0.25f * HashUnit(li, si + kShade, seed));
+      const float presence = Smoothstep(need, need + 0.2f, layer_share) * reach_share;
+      if (presence <= 0.0f) continue;
+      const float taper =
+          style.taper > 0 ? std::min({1.0f, t / style.taper, (1.0f - t) / style.taper}) : 1.0f;
+      const float waver =
+          wobble_px * gradient *
+          ValueNoise(2.0f * along_line, float(line & 0xffff), seed ^ (kWobble + li));
+      const float distance_px = (phi - float(line) - waver) / gradient;
+      const float c = BoxCoverage(distance_px, full_width * taper * presence);
+      if (c <= 0.0f) continue;
+      float weight = 1.0f;
+      if (restrained) {
+        // The wash under the stroke's middle (this pixel's where the surface ends first).
+        float under = wash.pixels[i];
+        if (psi_g2 > 1e-12f) {
+          const float to_middle = (0.5f - t) * (1.0f - gap);  // in psi
+          const int mx = RoundToInt(float(x) + to_middle * psi_x / psi_g2);
+          const int my = RoundToInt(float(y) + to_middle * psi_y / psi_g2);
+          if (mx >= 0 && my >= 0 && mx < w && my < h && g.prim[g.Index(mx, my)] != kNoFace)
+            under = wash.pixels[g.Index(mx, my)];
+        }
+        weight = allowed(under);
+      }
+      *most = std::max(*most, weight);
+      line_ink = std::max(line_ink, c * crowding * weight);
+    }
+    return as_lines * line_ink + (1.0f - as_lines) * tone;
   };
 
   // One row of the box: `here`, `above` and `below` hold the hit points (less geo.origin) of
@@ -124,6 +228,26 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
       const glm::vec3 dpdx = (px1 - px0) / float(int(l) + int(r));
       const glm::vec3 dpdy = (py1 - py0) / float(int(u) + int(d));
 
+      // The patches this pixel's strokes come from: its own (the nearest site) and, within
+      // geo.seam_world of the edge, its neighbour's, whose strokes run on past the edge and thin
+      // out, so two sets cross where they meet.
+      uint32_t patch_of[2] = {0, 0};
+      float patch_reach[2] = {1.0f, 0.0f};
+      int patch_count = 1;
+      if (patches) {
+        const glm::uvec2 two = patches->face_patches[g.prim[i]];
+        const glm::vec3 a = patches->patches[two.x].site - geo.origin,
+                        b = patches->patches[two.y].site - geo.origin;
+        const float da = glm::dot(p - a, p - a), db = glm::dot(p - b, p - b);
+        const bool a_nearer = da <= db;
+        patch_of[0] = a_nearer ? two.x : two.y;
+        patch_of[1] = a_nearer ? two.y : two.x;
+        const float apart = glm::length(a - b);
+        const float to_edge = apart > 0.0f ? std::abs(db - da) / (2.0f * apart) : 0.0f;
+        patch_reach[1] = 1.0f - Smoothstep(0.0f, geo.seam_world, to_edge);
+        patch_count = patch_reach[1] > 0.0f && two.x != two.y ? 2 : 1;
+      }
+
       float ink = 0.0f;
       float most = 0.0f;  // the largest restrained weight of the strokes laid here
       for (int k = 0; k < layer_count; ++k) {
@@ -131,80 +255,21 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
         // The crossing layer only in the deepest shade.
         const float layer_share = k == 0 ? share : Smoothstep(0.7f, 1.0f, share);
         if (layer_share <= 0.0f) continue;
-        const float phi = glm::dot(p, layer.normal) * inv_spacing;
-        const float gradient = Hypot(glm::dot(dpdx, layer.normal), glm::dot(dpdy, layer.normal)) *
-                               inv_spacing;  // lines per pixel across them
-        if (!(gradient > 1e-6f)) continue;
-        // Where the surface turns away the lines crowd together; they fade before they merge.
-        const float crowding = Smoothstep(1.5f * full_width, 3.0f * full_width, 1.0f / gradient);
-        if (crowding <= 0.0f) continue;
-        float tone = 0.0f;
-        if (as_lines < 1.0f) {
-          // The mean over the strokes: their share of the line times the share of them that
-          // appear at this shade (the thresholds are uniform on 0..0.8, each fading over 0.2).
-          const float appear = std::clamp((layer_share - 0.1f) / 0.8f, 0.0f, 1.0f);
-          const float weight = allowed(wash.pixels[i]);
-          most = std::max(most, weight);
-          tone = std::min(1.0f, full_width * gradient) * stroke_share * layer.keep * appear *
-                 crowding * weight;
-        }
-        if (as_lines <= 0.0f) {
-          ink = 1.0f - (1.0f - ink) * (1.0f - tone);
-          continue;
-        }
-        const float psi = glm::dot(p, layer.along) * inv_period;
-        // psi's screen gradient: how far (pixels) the stroke's middle lies from this pixel.
-        const float psi_x = glm::dot(dpdx, layer.along) * inv_period,
-                    psi_y = glm::dot(dpdy, layer.along) * inv_period;
-        const float psi_g2 = psi_x * psi_x + psi_y * psi_y;
-        float line_ink = 0.0f;
-        const int first = FloorToInt(phi);
-        for (int line = first; line <= first + 1; ++line) {
-          if (std::abs(phi - float(line)) > reach * gradient) continue;  // out of its reach
-          const uint32_t li = uint32_t(line) + layer.salt;
-          // The hand lays strokes in patches of neighbouring lines that start and end nearly
-          // together; each line is off its patch by a little.
-          const uint32_t patch = uint32_t(FloorDiv(line, kPatchLines)) + layer.salt;
-          const float along = psi + HashUnit(patch, kOffset, seed) +
-                              0.12f * (HashUnit(li, kOffset + 1, seed) - 0.5f);
-          const int stroke = FloorToInt(along);
-          const uint32_t si = uint32_t(stroke);
-          if (HashUnit(li, si + kKeep, seed) >= layer.keep) continue;
-          const float gap =
-              std::min(0.9f, style.gap * (0.4f + 1.2f * HashUnit(li, si + kGap, seed)));
-          const float t = (along - float(stroke)) / (1.0f - gap);  // 0..1 over the stroke
-          if (t >= 1.0f) continue;
-          // The stroke appears where the shade passes its own threshold and thins out as the
-          // shade fades: fewer, finer strokes toward the light.
-          const float need = 0.8f * HashUnit(li, si + kShade, seed);
-          const float presence = Smoothstep(need, need + 0.2f, layer_share);
-          if (presence <= 0.0f) continue;
-          const float taper =
-              style.taper > 0 ? std::min({1.0f, t / style.taper, (1.0f - t) / style.taper}) : 1.0f;
-          const float waver = wobble_px * gradient *
-                              ValueNoise(2.0f * along, float(line & 0xffff), seed ^ (kWobble + li));
-          const float distance_px = (phi - float(line) - waver) / gradient;
-          const float c = BoxCoverage(distance_px, full_width * taper * presence);
-          if (c <= 0.0f) continue;
-          float weight = 1.0f;
-          if (restrained) {
-            // The wash under the stroke's middle (this pixel's where the surface ends first).
-            float under = wash.pixels[i];
-            if (psi_g2 > 1e-12f) {
-              const float to_middle = (0.5f - t) * (1.0f - gap);  // in psi
-              const int mx = RoundToInt(float(x) + to_middle * psi_x / psi_g2);
-              const int my = RoundToInt(float(y) + to_middle * psi_y / psi_g2);
-              if (mx >= 0 && my >= 0 && mx < w && my < h && g.prim[g.Index(mx, my)] != kNoFace)
-                under = wash.pixels[g.Index(mx, my)];
-            }
-            weight = allowed(under);
+        for (int q = 0; q < patch_count; ++q) {
+          float family;
+          if (patches) {
+            const HatchPatches::Patch& patch = patches->patches[patch_of[q]];
+            const PatchFrame& pf = (k == 0 ? geo.patch_layer : geo.patch_cross)[patch_of[q]];
+            family = family_ink(x, y, i, p - (patch.site - geo.origin), dpdx, dpdy, pf.normal,
+                                pf.along, layer.salt + patch.salt * 0x9e3779b1u, layer.keep,
+                                layer_share, patch_reach[q], &most);
+          } else {
+            family = family_ink(x, y, i, p, dpdx, dpdy, layer.normal, layer.along, layer.salt,
+                                layer.keep, layer_share, 1.0f, &most);
           }
-          most = std::max(most, weight);
-          line_ink = std::max(line_ink, c * crowding * weight);
+          // Ink over ink: a crossing stroke darkens what it crosses.
+          ink = 1.0f - (1.0f - ink) * (1.0f - family);
         }
-        // Ink over ink: a crossing stroke darkens what it crosses.
-        const float layer_ink = as_lines * line_ink + (1.0f - as_lines) * tone;
-        ink = 1.0f - (1.0f - ink) * (1.0f - layer_ink);
       }
       // Ink over ink darkens a crossing, but not past what the restraint allows one stroke.
       out->pixels[i] = style.opacity * std::min(ink, most);
@@ -228,6 +293,12 @@ void LayHatching(const GBuffer& g, const Camera& camera, const Image& wash,
       hatch_row(y, row_points(y), row_points(y - 1), row_points(y + 1));
     }
   });
+}
+
+float HatchPatchCell(const HatchingStyle& style, float pixel_world) {
+  const float cell = style.patch_px * pixel_world;
+  if (!(style.patch_px > 0) || !(cell > 0) || !std::isfinite(cell)) return 0.0f;
+  return std::exp2(std::round(8.0f * std::log2(cell)) / 8.0f);
 }
 
 float HatchRestraint::MaxInk(float d) const {

@@ -24,9 +24,11 @@
 #include <campelo/style.h>
 
 #include <algorithm>
+#include <vector>
 
 #include "core/image.h"
 #include "render/gbuffer/gbuffer.h"
+#include "render/media/hatch_patches.h"
 #include "render/view/camera.h"
 
 namespace campelo {
@@ -45,12 +47,28 @@ struct HatchGeometry {
   glm::vec3 origin{0.0f};   // the model's centre (keeps the plane coordinates small)
   float spacing_world = 0;  // hatch line spacing on a plane at the reference depth, world units
   float period_world = 0;   // stroke + gap along a line, world units
+  // Sets that follow the form (hatch_patches.h): each patch's frame for the two layers; null:
+  // one family of planes over the whole model.
+  const HatchPatches* patches = nullptr;
+  std::vector<PatchFrame> patch_layer, patch_cross;
+  float seam_world = 0;  // how far a patch's strokes run past its edge, thinning out
+  bool UsesPatches() const {
+    return patches && !patches->Empty() && patch_layer.size() == patches->patches.size() &&
+           patch_cross.size() == patches->patches.size();
+  }
 };
 // The geometry of `style` in the frame of `reference`, about `origin`. pixel_world: the world size
 // of one pixel at lines.reference_height_px, at the depth where spacing is measured (the model's
-// centre, so the lines keep their place on the surface as the camera moves).
+// centre, so the lines keep their place on the surface as the camera moves). patches: the
+// model's patches for style.patch_px (HatchPatchCell), or null for one family of planes.
 HatchGeometry MakeHatchGeometry(const HatchingStyle& style, const Camera& reference,
-                                const glm::vec3& origin, float pixel_world);
+                                const glm::vec3& origin, float pixel_world,
+                                const HatchPatches* patches = nullptr);
+// The patches' cell side (world units) for `style`, 0 when it lays one family of planes:
+// style.patch_px reference pixels, on a ladder of eighth-octave steps of world units, so that an
+// orbit (whose pixel size at the model's centre wavers in its last bits) keeps its patches, and
+// a zoom changes them only past a step (9%).
+float HatchPatchCell(const HatchingStyle& style, float pixel_world);
 
 // The restraint of paper §1.1 ("the areas that were darkest do not become darker … dark regions
 // but not too dark"): with hatching.restraint r = 1 the ink takes no pixel below the tone of the

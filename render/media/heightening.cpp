@@ -234,18 +234,22 @@ HatchingStyle WhiteHatchingStyle(const HeighteningStyle& hs) {
   w.cross_angle_deg = hs.hatch_cross_angle_deg;
   w.wobble_px = 0.35f;
   w.restraint = 0.0f;
+  w.patch_px = hs.hatch_patch_px;
+  w.form = hs.hatch_form;
+  w.patch_jitter_deg = hs.hatch_patch_jitter_deg;
   return w;
 }
 
 void LayWhiteHatching(const GBuffer& g, const Camera& camera, const Image& share,
                       const Camera& hatch_reference, const glm::vec3& origin, float pixel_world,
-                      const Style& style, float scale, Image* out) {
+                      const Style& style, float scale, const HatchPatches* patches, Image* out) {
   if (style.heightening.hatch <= 0.0f) {
     *out = Image();
     return;
   }
   const HatchingStyle white = WhiteHatchingStyle(style.heightening);
-  const HatchGeometry geometry = MakeHatchGeometry(white, hatch_reference, origin, pixel_world);
+  const HatchGeometry geometry =
+      MakeHatchGeometry(white, hatch_reference, origin, pixel_world, patches);
   // Its own strokes: another seed than the pen's hatching, so the sets do not line up.
   LayHatching(g, camera, share, geometry, white, HatchRestraint{}, scale,
               uint32_t(style.paper.seed) ^ 0x5bd1e995u, out);

@@ -115,11 +115,12 @@ struct HeighteningOutputs {
 HatchingStyle WhiteHatchingStyle(const HeighteningStyle& style);
 // out: H×W white coverage 0..1 of the hatch sets, laid where the heightening share is
 // (share: ToneImage's). hatch_reference: the camera the hatch directions are given in; origin:
-// the model's centre; pixel_world: the world size of a reference pixel at the reference depth.
+// the model's centre; pixel_world: the world size of a reference pixel at the reference depth;
+// patches: the model's patches for heightening.hatch_patch_px (null: one set of planes).
 // Empty (0×0) when heightening.hatch is 0.
 void LayWhiteHatching(const GBuffer& gbuffer, const Camera& camera, const Image& share,
                       const Camera& hatch_reference, const glm::vec3& origin, float pixel_world,
-                      const Style& style, float scale, Image* out);
+                      const Style& style, float scale, const HatchPatches* patches, Image* out);
 
 void LayHeightening(const HeighteningInputs& in, SeedCandidates* candidates,
                     const HeighteningScratch& scratch, const HeighteningOutputs& out);

@@ -64,17 +64,23 @@ void Shade(const Frame& f, const GBuffer& g, const Image& light, RenderPasses* p
   SeedCandidates candidates;
   std::vector<StrokeSeed> seeds;
   const float pixel_world = f.scale * f.camera.PixelWorldSize(f.reference_depth);
+  const uint32_t seed = uint32_t(style.paper.seed);
+  HatchPatches white_patches, pen_patches;
+  BuildHatchPatches(f.mesh, HatchPatchCell(WhiteHatchingStyle(style.heightening), pixel_world),
+                    f.bounds.Center(), seed, &white_patches);
+  BuildHatchPatches(f.mesh, HatchPatchCell(style.hatching, pixel_world), f.bounds.Center(), seed,
+                    &pen_patches);
   Image white_hatching;
   LayWhiteHatching(g, f.camera, p->heightening_share, f.hatch_reference, f.bounds.Center(),
-                   pixel_world, style, f.scale, &white_hatching);
+                   pixel_world, style, f.scale, &white_patches, &white_hatching);
   LayHeightening({f.mesh, g, f.camera, p->heightening_share, light, style, f.scale,
                   f.reference_depth, &white_hatching},
                  &candidates, {&seeds, &a, &b}, {&p->heightening_strokes, &p->heightening});
   LayWhite(p->heightening, style.heightening.color, &p->shading);
-  const HatchGeometry hatch =
-      MakeHatchGeometry(style.hatching, f.hatch_reference, f.bounds.Center(), pixel_world);
-  LayHatching(g, f.camera, p->wash, hatch, style.hatching, HatchRestraintFor(style), f.scale,
-              uint32_t(style.paper.seed), &p->hatching);
+  const HatchGeometry hatch = MakeHatchGeometry(style.hatching, f.hatch_reference,
+                                                f.bounds.Center(), pixel_world, &pen_patches);
+  LayHatching(g, f.camera, p->wash, hatch, style.hatching, HatchRestraintFor(style), f.scale, seed,
+              &p->hatching);
 }
 
 void DrawLines(const Frame& f, const GBuffer& g, const Image& light, RenderPasses* p) {

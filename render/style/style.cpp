@@ -120,12 +120,24 @@ Style PresetStyle(const std::string& requested) {
     // The pen's shade hatching begins below the envelope's ground tone, in the true shade.
     style.hatching.threshold = 0.62f;
     style.hatching.softness = 0.3f;
-    // The white laid as hatching on the broad lit planes, few isophote strokes among it.
+    // The white laid as hatching on the broad lit planes, few isophote strokes among it: fine
+    // long strokes 5 px apart (the drawings' 1-2 px strokes at a 560 px head), in sets about a
+    // fifth of a head across that run around the form, seldom crossed.
     style.heightening.threshold = 0.68f;
     style.heightening.softness = 0.3f;
-    style.heightening.density = 0.3f;
+    style.heightening.density = 0.12f;
     style.heightening.width_px = 2.5f;
     style.heightening.hatch_opacity = 0.9f;
+    style.heightening.hatch_spacing_px = 5.0f;
+    style.heightening.hatch_width_px = 1.3f;
+    style.heightening.hatch_length_px = 60.0f;
+    style.heightening.hatch_cross = 0.1f;
+    style.heightening.hatch_patch_px = 110.0f;
+    style.heightening.hatch_form = 1.0f;
+    style.heightening.hatch_patch_jitter_deg = 6.0f;
+    // The pen's shade hatching in sets that follow the form, as the white.
+    style.hatching.patch_px = 110.0f;
+    style.hatching.form = 1.0f;
     // The contour lost where the light is strong, found in the shade.
     style.pen.lost_light = 0.75f;
     style.pen.light_weight = 0.0f;

@@ -312,6 +312,18 @@ const std::vector<StyleKey> kKeys = {
     {"heightening.hatch_cross_angle_deg", K::kNumber, -180, 180, -90, 90,
      "the crossing white set's direction, as hatch_angle_deg",
      CAMPELO_FIELD(heightening.hatch_cross_angle_deg)},
+    {"heightening.hatch_patch_px", K::kNumber, 0, 512, 0, 160,
+     "the white hatching laid in sets about this size across (pixels at "
+     "lines.reference_height_px), each at its own angle; 0 = one set of parallel planes",
+     CAMPELO_FIELD(heightening.hatch_patch_px)},
+    {"heightening.hatch_form", K::kNumber, 0, 1, 0, 1,
+     "how far each white set turns from hatch_angle_deg to run around its form (across its "
+     "greatest curvature): 0 = all at the hand's angle, 1 = cross-contour where the form is "
+     "curved one way",
+     CAMPELO_FIELD(heightening.hatch_form)},
+    {"heightening.hatch_patch_jitter_deg", K::kNumber, 0, 90, 0, 30,
+     "each white set turned by up to this many degrees either way, as a hand's sets differ",
+     CAMPELO_FIELD(heightening.hatch_patch_jitter_deg)},
     // The media model's pen hatching in the shade (render/media/hatching.h).
     {"hatching.density", K::kNumber, 0, 1, 0, 1,
      "share of the hatch strokes drawn in full shade; 0 = no hatching",
@@ -350,6 +362,18 @@ const std::vector<StyleKey> kKeys = {
      "1: the hatching takes no pixel below the tone of the full wash, so the darkest shade does "
      "not become darker (paper §1.1) and strokes fade into the deepest wash; 0: unbounded",
      CAMPELO_FIELD(hatching.restraint)},
+    {"hatching.patch_px", K::kNumber, 0, 512, 0, 160,
+     "the shade hatching laid in sets about this size across (pixels at "
+     "lines.reference_height_px), each at its own angle; 0 = one set of parallel planes",
+     CAMPELO_FIELD(hatching.patch_px)},
+    {"hatching.form", K::kNumber, 0, 1, 0, 1,
+     "how far each set turns from angle_deg to run around its form (across its greatest "
+     "curvature, Hertzmann & Zorin 2000): 0 = all at the hand's angle, 1 = cross-contour where "
+     "the form is curved one way",
+     CAMPELO_FIELD(hatching.form)},
+    {"hatching.patch_jitter_deg", K::kNumber, 0, 90, 0, 30,
+     "each set turned by up to this many degrees either way, as a hand's sets differ",
+     CAMPELO_FIELD(hatching.patch_jitter_deg)},
     // §3.4.1 light.
     {"light.direction", K::kDirection, -1e3, 1e3, 0, 0,
      "toward the light in the reference camera frame (x right, y up, z toward the viewer); "
