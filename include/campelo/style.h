@@ -118,9 +118,10 @@ struct PaperStyle {
   // Defaults: inside what the style profile (evaluate/style_profile.h) measures on the blank
   // paper of the four shared sheets at head scale — grain sd 0.008–0.017, mottle 0.008–0.039 —
   // at its low end, near the Veronese sheet (about 0.010 and 0.009 at any resolution).
-  float grain = 0.075f;           // the tooth: fine value noise; 0 = none
-  float grain_scale_px = 5.0f;    // feature size of the tooth
-  float mottle = 0.10f;           // low-frequency unevenness of the sheet's tone; 0 = none
+  float grain = 0.075f;         // the tooth: fine value noise; 0 = none
+  float grain_scale_px = 5.0f;  // feature size of the tooth
+  float fibre = 1.0f;    // the tooth's stretch along x: 1 fibres (3:1), 0 an even speckle (campelo)
+  float mottle = 0.10f;  // low-frequency unevenness of the sheet's tone; 0 = none
   float mottle_scale_px = 30.0f;  // feature size of the mottle
   // Ageing, off by default: the tone darkening toward the sheet's edges (share of the tone lost
   // at the corners), and foxing (brown spots, their share of the sheet).
@@ -169,6 +170,11 @@ struct WashStyle {
   float accent = 0.0f;
   float accent_threshold = 0.05f;
   glm::vec3 accent_color{0.42f, 0.33f, 0.25f};
+  // The wash pooling along the figure's contour in the shade, where a brush-laid wash dries
+  // darker at its rim (render/media/wash.h, PoolWashAtContour): extra density, a share of the
+  // wash's own, fading over contour_pool_px inward. 0 = none (the campelo preset: 0.5).
+  float contour_pool = 0.0f;
+  float contour_pool_px = 7.0f;
 
   bool operator==(const WashStyle&) const = default;
 };

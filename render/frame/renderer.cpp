@@ -145,6 +145,8 @@ void Renderer::ShadeWithMedia(const FrameSetup& f, RenderPasses* passes) {
   const Image& texture = cache_.wash_texture.For(
       WashTextureKey(style, f.scale, f.width, f.height, f.window),
       [&](Image* out) { MakeWashTexture(style, f.scale, f.width, f.height, f.window, out); });
+  // The heightening's blur buffers are free until it runs.
+  PoolWashAtContour(g, style, f.scale, &passes->wash, &b.blurred, &b.blur_spare);
   WorkWash(g, style, f.scale, texture, &passes->wash, &b.blurred, &passes->shading);
   LayDarkAccents(g, cavity, passes->heightening_share, style, &passes->shading);
   t.shading_ms = clock.LapMs();

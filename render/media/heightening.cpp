@@ -299,15 +299,15 @@ void LayHeightening(const HeighteningInputs& in, SeedCandidates* candidates,
       float hatch = white_hatching ? white_hatching[i] : 0.0f;
       // The brush's white hatch drags over the tooth and breaks on its valleys.
       if (hatch > 0.0f && !chalk)
-        hatch *= Smoothstep(
-            -0.75f, 0.25f,
-            PaperTooth(float(x + camera.window_x), float(y + camera.window_y), grain_inv, seed));
+        hatch *= Smoothstep(-0.75f, 0.25f,
+                            PaperTooth(float(x + camera.window_x), float(y + camera.window_y),
+                                       grain_inv, seed, style.paper.fibre));
       float c = std::max({coverage->pixels[i], ridge, hs.body * s * s * s, hatch});
       // Chalk catches on the tooth's ridges and skips its valleys.
       if (chalk)
-        c *= Smoothstep(
-            -0.45f, 0.35f,
-            PaperTooth(float(x + camera.window_x), float(y + camera.window_y), grain_inv, seed));
+        c *= Smoothstep(-0.45f, 0.35f,
+                        PaperTooth(float(x + camera.window_x), float(y + camera.window_y),
+                                   grain_inv, seed, style.paper.fibre));
       coverage->pixels[i] = c;
       lay_white(c);
     }

@@ -118,6 +118,7 @@ WashTextureKey::WashTextureKey(const Style& style, float s, int w, int h, const 
     : pigment_variation(style.wash.pigment_variation),
       granulation(style.wash.granulation),
       grain_scale_px(style.paper.grain_scale_px),
+      fibre(style.paper.fibre),
       scale(s),
       seed(style.paper.seed),
       width(w),
@@ -129,6 +130,7 @@ void MakeWashTexture(const Style& style, float scale, int width, int height,
   const WashStyle& w = style.wash;
   const float variation_inv = 1.0f / std::max(60.0f * scale, 1e-3f);
   const float grain_inv = 1.0f / std::max(style.paper.grain_scale_px * scale, 1e-3f);
+  const float fibre = style.paper.fibre;
   const uint32_t seed = uint32_t(style.paper.seed);
   out->Resize(width, height, 1);
   tbb::parallel_for(0, height, [&](int row) {
@@ -141,7 +143,7 @@ void MakeWashTexture(const Style& style, float scale, int width, int height,
         f *= 1.0f + w.pigment_variation * n;
       }
       // More pigment in the tooth's valleys (where the sheet's texture is darker).
-      if (w.granulation > 0) f *= 1.0f - w.granulation * PaperTooth(x, y, grain_inv, seed);
+      if (w.granulation > 0) f *= 1.0f - w.granulation * PaperTooth(x, y, grain_inv, seed, fibre);
       out->pixels[size_t(row) * width + column] = f;
     }
   });
@@ -268,6 +270,30 @@ glm::vec3 WashedPaper(float density, const glm::vec3& paper, const glm::vec3& ab
 }
 
 }  // namespace
+
+void PoolWashAtContour(const GBuffer& g, const Style& style, float scale, Image* density,
+                       Image* mask, Image* blurred) {
+  const WashStyle& w = style.wash;
+  if (w.contour_pool <= 0.0f || density->pixels.empty()) return;
+  const float sigma = std::max(w.contour_pool_px * scale, 0.7f);
+  mask->Resize(g.width, g.height, 1);
+  tbb::parallel_for(size_t(0), mask->pixels.size(),
+                    [&](size_t i) { mask->pixels[i] = g.prim[i] == kNoFace ? 0.0f : 1.0f; });
+  // Read on the figure only: the mask's blur within the covered pixels' box.
+  const PixelRect box = g.CoveredBox();
+  GaussianBlurWindow(*mask, sigma, box, blurred);
+  tbb::parallel_for(box.y0, box.y1, [&](int y) {
+    for (int x = box.x0; x < box.x1; ++x) {
+      const size_t i = g.Index(x, y);
+      const float d = density->pixels[i];
+      if (g.prim[i] == kNoFace || d <= 0.0f) continue;
+      // The blurred mask is 1/2 at a straight contour and 1 deep inside.
+      const float rim = std::clamp(2.0f * (1.0f - blurred->pixels[i]), 0.0f, 1.0f);
+      const float shade = Smoothstep(0.45f, 0.75f, d);
+      density->pixels[i] = std::min(1.0f, d + w.contour_pool * rim * rim * shade * d);
+    }
+  });
+}
 
 void WorkWash(const GBuffer& g, const Style& style, float scale, const Image& texture,
               Image* density, Image* a, Image* over_paper) {

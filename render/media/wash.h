@@ -93,7 +93,7 @@ void MakeWashTexture(const Style& style, float scale, int width, int height,
 // What MakeWashTexture reads: frames keep the texture while it is equal (the wash's depth or
 // colour, tuned live, do not rebuild it).
 struct WashTextureKey {
-  float pigment_variation = 0, granulation = 0, grain_scale_px = 0, scale = 0;
+  float pigment_variation = 0, granulation = 0, grain_scale_px = 0, fibre = 0, scale = 0;
   int seed = 0, width = 0, height = 0;
   SheetWindow window;
   WashTextureKey(const Style& style, float scale, int width, int height, const SheetWindow& window);
@@ -141,6 +141,17 @@ class CavityField {
   CameraFrame frame_{};
   BlockField means_;  // (depth × coverage, coverage, occluded)
 };
+
+// The wash pooling along the figure's contour in the shade (Bousseau, Kaplan, Thollot &
+// Sillion, "Interactive watercolor rendering with temporal coherence and abstraction", NPAR
+// 2006: pigment carried to the rim of the wet area dries darker there; applied at the figure's
+// own edge, where the drawings' brush wash pools, rather than at each pass of the wash, which
+// left a bright halo beside every pass edge). density: H×W from ToneImage, in place: d grows by
+// wash.contour_pool × rim² × shade × d, rim 1 at the contour fading to 0 about 2σ inward (σ =
+// wash.contour_pool_px × scale), shade the smoothstep of d from 0.45 to 0.75 (the lit side's
+// envelope stays as it is, so the contour stays lost in the light). mask, blurred: scratch.
+void PoolWashAtContour(const GBuffer& gbuffer, const Style& style, float scale, Image* density,
+                       Image* mask, Image* blurred);
 
 // density: H×W from ToneImage, in place: edge darkening, then the pigment texture.
 // over_paper: when given, WashOverPaper of the worked density, made in the same pass.

@@ -57,6 +57,7 @@ void Shade(const Frame& f, const GBuffer& g, const Image& light, RenderPasses* p
   LayCavityWash(g, f.camera, style, f.scale, &p->wash, &a, &b);
   Image texture;
   MakeWashTexture(style, f.scale, f.w, f.h, f.window, &texture);
+  PoolWashAtContour(g, style, f.scale, &p->wash, &a, &b);
   WorkWash(g, style, f.scale, texture, &p->wash, &a);
   WashOverPaper(g, p->wash, style, &p->shading);
   LayDarkAccents(g, CavityField(g, f.camera, style, f.scale, &a, &b), p->heightening_share, style,

@@ -58,8 +58,7 @@ void MakePaperTexture(const PaperStyle& p, float scale, int width, int height,
       const int x = column + window.x, y = row + window.y;  // on the sheet
       float f = 1.0f;
       if (p.grain > 0) {
-        // Two octaves: fibres along x, and a finer tooth.
-        f *= 1.0f + p.grain * PaperTooth(float(x), float(y), grain_inv, seed);
+        f *= 1.0f + p.grain * PaperTooth(float(x), float(y), grain_inv, seed, p.fibre);
       }
       if (p.mottle > 0) {
         const float u = x * mottle_inv, v = y * mottle_inv;

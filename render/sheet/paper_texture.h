@@ -15,11 +15,16 @@
 
 namespace campelo {
 
-// The tooth at pixel (x, y) in [-1, 1]: two octaves, fibres along x and a finer grain.
-// grain_inv: 1 / (grain_scale_px × scale). The wash's granulation reads the same field, so its
-// pigment settles in the sheet's own valleys.
-inline float PaperTooth(float x, float y, float grain_inv, uint32_t seed) {
-  return 0.65f * ValueNoise(x * grain_inv * 0.5f, y * grain_inv * 1.5f, seed) +
+// The tooth at pixel (x, y) in [-1, 1]: two octaves, a coarser one and a finer grain.
+// grain_inv: 1 / (grain_scale_px × scale). fibre (paper.fibre): 1 stretches the coarse octave
+// three to one along x (fibres, the first release's sheet, exactly), 0 leaves it round, as the
+// tooth of the old sheets in ../shared/scans is an even speckle. The wash's granulation and the
+// white's dry brush read the same field, so they settle in the sheet's own valleys.
+inline float PaperTooth(float x, float y, float grain_inv, uint32_t seed, float fibre = 1.0f) {
+  // At fibre 1 the factors are 0.5 and 1.5 exactly; at 0 both are their geometric mean.
+  const float round = 1.0f - fibre;
+  const float fx = 0.5f + 0.366f * round, fy = 1.5f - 0.634f * round;
+  return 0.65f * ValueNoise(x * grain_inv * fx, y * grain_inv * fy, seed) +
          0.35f * ValueNoise(x * grain_inv * 2.0f + 17.0f, y * grain_inv * 2.0f, seed);
 }
 

@@ -113,10 +113,14 @@ Style PresetStyle(const std::string& requested) {
     style.wash.envelope = 0.9f;
     // The darkest darks as small accents in the features, below the wash and the line.
     style.wash.accent = 0.85f;
+    // The wash pools along the contour in the shade, not at the edge of each of its passes.
+    style.wash.contour_pool = 0.6f;
+    style.wash.edge_darkening = 0.0f;
     // Its ground laid unevenly, as a brush lays it, on a sheet with a little more tooth.
     style.wash.pigment_variation = 0.4f;
-    style.wash.granulation = 0.6f;
+    style.wash.granulation = 0.45f;
     style.paper.grain = 0.085f;
+    style.paper.fibre = 0.0f;
     // The pen's shade hatching begins below the envelope's ground tone, in the true shade.
     style.hatching.threshold = 0.62f;
     style.hatching.softness = 0.3f;

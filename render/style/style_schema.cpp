@@ -171,6 +171,10 @@ const std::vector<StyleKey> kKeys = {
     {"paper.grain_scale_px", K::kNumber, 0.25, 100, 0, 0,
      "feature size of the grain, pixels at the reference height",
      CAMPELO_FIELD(paper.grain_scale_px)},
+    {"paper.fibre", K::kNumber, 0, 1, 0, 1,
+     "the tooth's stretch along the sheet's x: 1 = fibres three times longer than wide (the "
+     "first release's sheet), 0 = an even speckle, as the old sheets' tooth reads",
+     CAMPELO_FIELD(paper.fibre)},
     {"paper.mottle", K::kNumber, 0, 0.5, 0, 0.2,
      "amplitude of the low-frequency mottle of the sheet's tone (multiplicative); 0 = none",
      CAMPELO_FIELD(paper.mottle)},
@@ -242,6 +246,15 @@ const std::vector<StyleKey> kKeys = {
     {"wash.accent_color", K::kColor, 0, 1, 0, 0,
      "transmittance of the fullest accent per channel (what it multiplies the washed paper by)",
      CAMPELO_FIELD(wash.accent_color)},
+    {"wash.contour_pool", K::kNumber, 0, 2, 0, 1,
+     "the wash pooling darker along the figure's contour where it is in shade, as a brush wash "
+     "dries at its rim (Bousseau et al. 2006's edge darkening at the figure's edge, not at each "
+     "pass): a share of the wash's own density; 0 = none",
+     CAMPELO_FIELD(wash.contour_pool)},
+    {"wash.contour_pool_px", K::kNumber, 0.5, 128, 1, 32,
+     "how far inward from the contour the pooling fades (Gaussian sigma, pixels at "
+     "lines.reference_height_px)",
+     CAMPELO_FIELD(wash.contour_pool_px)},
     // The media model's white heightening (render/media/heightening.h).
     {"heightening.medium", K::kHeighteningMedium, 0, 0, 0, 0,
      "gouache (opaque white laid with the brush) or chalk (strokes broken by the paper's tooth)",

@@ -62,6 +62,39 @@ TEST(DrawingHand, TheDefaultSheetIsAgedAndTheSection3SheetFresh) {
   EXPECT_GT(fresh.b - fresh.r, 0.12f);  // §3's blue sheet, as before
 }
 
+TEST(DrawingHand, TheWashPoolsAlongTheContourInTheShadeOnly) {
+  const Mesh sphere = MakeSphere(glm::vec3(0), 1.0f, 96, 192);
+  View view;
+  view.width = view.height = 256;
+  Renderer renderer(sphere);
+  Style style = PresetStyle("campelo");
+  style.wash.pigment_variation = style.wash.granulation = 0.0f;  // the density alone
+  style.wash.contour_pool = 0.0f;
+  const Image dry = renderer.Render(view, style).wash;
+  style.wash.contour_pool = 0.6f;
+  const RenderPasses& p = renderer.Render(view, style);
+  const GBuffer& g = p.gbuffer;
+  const float reach = 3.0f * style.wash.contour_pool_px * 256.0f / style.lines.reference_height_px;
+  double shade_rim = 0, shade_rim_count = 0;
+  for (int y = 1; y < g.height - 1; ++y)
+    for (int x = 1; x < g.width - 1; ++x) {
+      const size_t i = g.Index(x, y);
+      if (!g.Covered(x, y)) continue;
+      const float before = dry.pixels[i], after = p.wash.pixels[i];
+      EXPECT_GE(after, before);
+      // Distance to the sphere's outline in the image (it is centred and round).
+      const glm::vec2 c(127.5f, 127.5f);
+      float radius = 0;
+      for (int r = 0; r < 128 && g.Covered(int(c.x) + r, int(c.y)); ++r) radius = float(r);
+      const float to_edge = radius - glm::length(glm::vec2(x, y) - c);
+      // Nothing deep inside, nothing on the lit side's lighter wash.
+      if (to_edge > reach + 2.0f || before < 0.45f) EXPECT_EQ(after, before) << x << "," << y;
+      if (to_edge < 3.0f && before > 0.6f) shade_rim += after - before, shade_rim_count += 1;
+    }
+  ASSERT_GT(shade_rim_count, 20);
+  EXPECT_GT(shade_rim / shade_rim_count, 0.08);  // a clear band along the shade side's contour
+}
+
 TEST(DrawingHand, WhiteHatchingOnlyWhereTheHeighteningIs) {
   const Mesh sphere = MakeSphere(glm::vec3(0), 1.0f, 96, 192);
   View view;

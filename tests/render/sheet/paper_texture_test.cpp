@@ -21,6 +21,37 @@ double Sd(const Image& image) {
   return std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n)));
 }
 
+// Mean |difference| between neighbours across x over that across y: how much longer the tooth's
+// features are along x than along y (1 for an even speckle).
+double GrainStretch(const Image& t) {
+  double dx = 0, dy = 0;
+  for (int y = 0; y + 1 < t.height; ++y)
+    for (int x = 0; x + 1 < t.width; ++x) {
+      dx += std::abs(t.At(x + 1, y) - t.At(x, y));
+      dy += std::abs(t.At(x, y + 1) - t.At(x, y));
+    }
+  return dy / dx;
+}
+
+TEST(PaperTexture, TheToothIsAnEvenSpeckleWithoutFibres) {
+  PaperStyle p;
+  p.mottle = 0.0f;
+  p.grain = 0.1f;
+  Image even, fibres;
+  p.fibre = 0.0f;
+  MakePaperTexture(p, 1.0f, 256, 256, {}, &even);
+  p.fibre = 1.0f;
+  MakePaperTexture(p, 1.0f, 256, 256, {}, &fibres);
+  EXPECT_NEAR(GrainStretch(even), 1.0, 0.12);
+  EXPECT_GT(GrainStretch(fibres), 1.4);  // the first release's sheet: streaks along x
+  // The default sheet is the even one.
+  PaperStyle campelo = PresetStyle("campelo").paper;
+  campelo.mottle = 0.0f;
+  Image preset;
+  MakePaperTexture(campelo, 1.0f, 256, 256, {}, &preset);
+  EXPECT_NEAR(GrainStretch(preset), 1.0, 0.12);
+}
+
 TEST(PaperTexture, OffMeansNone) {
   PaperStyle p;
   p.grain = p.mottle = p.edge_darkening = p.foxing = 0;
