@@ -113,6 +113,7 @@ const std::vector<std::string>& DefaultMatchKeys() {
                                                 "wash.softness",
                                                 "wash.envelope",
                                                 "wash.accent",
+                                                "wash.contour_pool",
                                                 "heightening.threshold",
                                                 "heightening.softness",
                                                 "heightening.density",
@@ -124,6 +125,8 @@ const std::vector<std::string>& DefaultMatchKeys() {
                                                 "heightening.body",
                                                 "heightening.hatch_spacing_px",
                                                 "heightening.hatch_opacity",
+                                                "heightening.hatch_form",
+                                                "heightening.hatch_patch_px",
                                                 "pen.ink",
                                                 "pen.width_scale",
                                                 "pen.taper",
@@ -132,6 +135,7 @@ const std::vector<std::string>& DefaultMatchKeys() {
                                                 "pen.density_target",
                                                 "paper.grain",
                                                 "paper.mottle",
+                                                "paper.fibre",
                                                 "hatching.restraint"};
   return keys;
 }
