@@ -33,6 +33,7 @@ Action AddInfoCommand(CLI::App& app) {
                        {"triangles", s.triangles},
                        {"degenerate_dropped", s.degenerate_dropped},
                        {"welded_vertices", s.welded_vertices},
+                       {"unreferenced_dropped", s.unreferenced_dropped},
                        {"edges", s.edges},
                        {"border_edges", s.border_edges},
                        {"non_manifold_edges", s.non_manifold_edges},
@@ -46,6 +47,7 @@ Action AddInfoCommand(CLI::App& app) {
                 << "  triangles           " << s.triangles << "\n"
                 << "  degenerate dropped  " << s.degenerate_dropped << "\n"
                 << "  welded vertices     " << s.welded_vertices << "\n"
+                << "  unreferenced dropped " << s.unreferenced_dropped << "\n"
                 << "  edges               " << s.edges << "\n"
                 << "  border edges        " << s.border_edges << "\n"
                 << "  non-manifold edges  " << s.non_manifold_edges << "\n"

@@ -28,6 +28,8 @@ mkdir -p "$build/seeds"
 s=$build/seeds
 printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$s/a.ply"
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\nf -3 -2 -1\n' >"$s/a.obj"
+# A stray far vertex no face uses (it aborted the ray tracer at 1e38).
+printf 'v 1e38 0 0\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 2 3 4\n' >"$s/stray.obj"
 printf 'solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n' >"$s/a.stl"
 printf '{"preset": "paper", "wash": {"depth": 0.5}, "light": {"direction": [-1, 1, 1]}}' >"$s/style.json"
 printf '{"guides": [{"shadow": [10, 10], "object": [40, 50]}, {"shadow": [100, 20], "object": [130, 60]}], "sizes": []}' >"$s/guides.json"
@@ -37,7 +39,7 @@ printf '{"regions": [{"label": "paper", "rect": [0, 0, 10, 10]}, {"label": "dark
 printf 'subject,q1,q2\na,5,7\nb,,10\n' >"$s/votes.csv"
 printf 'P6\n4 4\n255\n%s' "$(head -c 48 /dev/zero | tr '\0' 'a')" >"$s/a.ppm"
 seed mesh_ply "$s/a.ply" "$shared/models/igea.ply"
-seed mesh_obj "$s/a.obj" "$shared/models/nefertiti.obj"
+seed mesh_obj "$s/a.obj" "$s/stray.obj" "$shared/models/nefertiti.obj"
 seed mesh_stl "$s/a.stl"
 python3 - "$s/a.glb" <<'PY'  # one triangle, 16-bit indices, a node with a translation
 import json, struct, sys

@@ -57,6 +57,9 @@ class Mesh {
   std::vector<glm::uvec3> triangles;  // counter-clockwise = front (right-handed)
   size_t degenerate_dropped = 0;      // triangles with a repeated vertex, dropped on load
   size_t welded_vertices = 0;  // coincident vertices merged on load (render/scene/mesh_weld.h)
+  // Vertices no triangle uses, dropped on load: a stray one far away would otherwise frame the
+  // view on nothing (and reach past the ray tracer's range).
+  size_t unreferenced_dropped = 0;
 
   Mesh();
   Mesh(const Mesh& other);  // copies the geometry; the copy builds its own derived data

@@ -27,16 +27,19 @@ Mesh::Mesh(const Mesh& other)
       triangles(other.triangles),
       degenerate_dropped(other.degenerate_dropped),
       welded_vertices(other.welded_vertices),
+      unreferenced_dropped(other.unreferenced_dropped),
       derived_(std::make_unique<Derived>()) {}
 Mesh::Mesh(Mesh&& other) noexcept
     : positions(std::move(other.positions)),
       triangles(std::move(other.triangles)),
       degenerate_dropped(other.degenerate_dropped),
       welded_vertices(other.welded_vertices),
+      unreferenced_dropped(other.unreferenced_dropped),
       derived_(std::move(other.derived_)) {}
 Mesh& Mesh::operator=(Mesh&& other) noexcept {
   positions = std::move(other.positions), triangles = std::move(other.triangles);
   degenerate_dropped = other.degenerate_dropped, welded_vertices = other.welded_vertices;
+  unreferenced_dropped = other.unreferenced_dropped;
   derived_ = std::move(other.derived_);
   return *this;
 }
@@ -48,6 +51,7 @@ Mesh& Mesh::operator=(const Mesh& other) {
   triangles = other.triangles;
   degenerate_dropped = other.degenerate_dropped;
   welded_vertices = other.welded_vertices;
+  unreferenced_dropped = other.unreferenced_dropped;
   InvalidateDerived();
   return *this;
 }

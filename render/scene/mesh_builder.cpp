@@ -22,6 +22,21 @@ void MeshBuilder::AddPolygon(const uint32_t* indices, size_t count) {
   for (size_t i = 1; i + 1 < count; ++i) AddTriangle(indices[0], indices[i], indices[i + 1]);
 }
 
+void MeshBuilder::DropUnreferencedVertices() {
+  constexpr uint32_t kUnused = std::numeric_limits<uint32_t>::max();
+  std::vector<uint32_t> remap(mesh_.positions.size(), kUnused);
+  for (const glm::uvec3& t : mesh_.triangles) remap[t.x] = remap[t.y] = remap[t.z] = 0;
+  uint32_t kept = 0;
+  for (uint32_t& r : remap)
+    if (r != kUnused) r = kept++;
+  if (kept == mesh_.positions.size()) return;
+  for (size_t i = 0; i < remap.size(); ++i)
+    if (remap[i] != kUnused) mesh_.positions[remap[i]] = mesh_.positions[i];
+  mesh_.unreferenced_dropped += mesh_.positions.size() - kept;
+  mesh_.positions.resize(kept);
+  for (glm::uvec3& t : mesh_.triangles) t = glm::uvec3(remap[t.x], remap[t.y], remap[t.z]);
+}
+
 Mesh MeshBuilder::Finish() {
   const size_t n = mesh_.positions.size();
   for (size_t i = 0; i < n; ++i) {
@@ -61,6 +76,7 @@ Mesh MeshBuilder::Finish() {
                                ShortestDecimal(reach) +
                                " from the origin: too small to draw in float precision "
                                "(move it near the origin)");
+  DropUnreferencedVertices();
   return std::move(mesh_);
 }
 

@@ -28,10 +28,12 @@ class MeshBuilder {
   void AddTriangle(uint32_t a, uint32_t b, uint32_t c);
   size_t VertexCount() const { return mesh_.positions.size(); }
 
-  // Validates and hands over the mesh; throws InputError naming the file.
+  // Validates and hands over the mesh, without the vertices no triangle uses (counted in
+  // Mesh::unreferenced_dropped); throws InputError naming the file.
   Mesh Finish();
 
  private:
+  void DropUnreferencedVertices();
   std::string path_;
   Mesh mesh_;
 };

@@ -45,6 +45,7 @@ MeshStats ComputeMeshStats(const Mesh& mesh) {
   stats.triangles = mesh.triangles.size();
   stats.degenerate_dropped = mesh.degenerate_dropped;
   stats.welded_vertices = mesh.welded_vertices;
+  stats.unreferenced_dropped = mesh.unreferenced_dropped;
   const EdgeTopology& topo = mesh.Edges();
   stats.edges = topo.edges.size();
   stats.border_edges = topo.border_edges;

@@ -11,8 +11,9 @@ namespace campelo {
 struct MeshStats {
   size_t vertices = 0;
   size_t triangles = 0;
-  size_t degenerate_dropped = 0;  // triangles with a repeated vertex index
-  size_t welded_vertices = 0;     // coincident vertices merged on load
+  size_t degenerate_dropped = 0;    // triangles with a repeated vertex index
+  size_t welded_vertices = 0;       // coincident vertices merged on load
+  size_t unreferenced_dropped = 0;  // vertices no triangle uses, dropped on load
   size_t edges = 0;
   size_t border_edges = 0;        // edges with one adjacent triangle
   size_t non_manifold_edges = 0;  // edges with three or more adjacent triangles

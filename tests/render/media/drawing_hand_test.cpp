@@ -88,7 +88,9 @@ TEST(DrawingHand, TheWashPoolsAlongTheContourInTheShadeOnly) {
       for (int r = 0; r < 128 && g.Covered(int(c.x) + r, int(c.y)); ++r) radius = float(r);
       const float to_edge = radius - glm::length(glm::vec2(x, y) - c);
       // Nothing deep inside, nothing on the lit side's lighter wash.
-      if (to_edge > reach + 2.0f || before < 0.45f) EXPECT_EQ(after, before) << x << "," << y;
+      if (to_edge > reach + 2.0f || before < 0.45f) {
+        EXPECT_EQ(after, before) << x << "," << y;
+      }
       if (to_edge < 3.0f && before > 0.6f) shade_rim += after - before, shade_rim_count += 1;
     }
   ASSERT_GT(shade_rim_count, 20);

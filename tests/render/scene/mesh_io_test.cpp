@@ -181,6 +181,26 @@ TEST(MeshIo, ObjFormsNegativeIndicesAndPolygons) {
   EXPECT_EQ(mesh.triangles[1], glm::uvec3(0, 2, 3));
 }
 
+// A vertex no face uses, however far, is dropped and counted: it used to frame the view on
+// nothing, or abort the ray tracer at 1e38.
+TEST(MeshIo, UnreferencedVerticesAreDroppedWhateverTheirReach) {
+  TempDir dir;
+  const std::string path = dir.File("stray.obj");
+  WriteFile(path, "v 1e38 0 0\nv 0 0 0\nv 1 0 0\nv -1e12 5 5\nv 0 1 0\nf 2 3 5\n");
+  const Mesh mesh = LoadMesh(path);
+  ASSERT_EQ(mesh.positions.size(), 3u);
+  EXPECT_EQ(mesh.unreferenced_dropped, 2u);
+  ASSERT_EQ(mesh.triangles.size(), 1u);
+  EXPECT_EQ(mesh.positions[mesh.triangles[0].x], glm::vec3(0, 0, 0));
+  EXPECT_EQ(mesh.positions[mesh.triangles[0].y], glm::vec3(1, 0, 0));
+  EXPECT_EQ(mesh.positions[mesh.triangles[0].z], glm::vec3(0, 1, 0));
+  EXPECT_EQ(ComputeMeshStats(mesh).bbox.hi, glm::vec3(1, 1, 0));
+  EXPECT_EQ(ComputeMeshStats(mesh).unreferenced_dropped, 2u);
+  // A copy keeps the count.
+  const Mesh copy = mesh;
+  EXPECT_EQ(copy.unreferenced_dropped, 2u);
+}
+
 TEST(MeshIo, StlAsciiAndBinaryWeldCorners) {
   TempDir dir;
   const std::string ascii = dir.File("a.stl");
@@ -294,7 +314,9 @@ TEST(MeshIo, SharedModelsLoadWithDeclaredCounts) {
   EXPECT_EQ(nefertiti.positions.size(), 49971u);
   EXPECT_EQ(nefertiti.triangles.size(), 99938u);
   const Mesh bunny = LoadMesh(testing::SharedPath("models/stanford-bunny.obj"));
-  EXPECT_EQ(bunny.positions.size(), 35947u);
+  // The bunny's file holds 1,113 vertices no face uses (the scan's stray points).
+  EXPECT_EQ(bunny.positions.size() + bunny.unreferenced_dropped, 35947u);
+  EXPECT_EQ(bunny.unreferenced_dropped, 1113u);
   EXPECT_EQ(bunny.triangles.size(), 69451u);
   // Property: every loaded edge has one or two faces, and a closed scan has no border.
   for (const Mesh* m : {&igea, &nefertiti, &bunny}) {
