@@ -40,6 +40,7 @@ TEST(ViewChoice, ARodSeenEndOnTurnsToAThreeQuarterView) {
 
 TEST(ViewChoice, ASphereAndTheSharedScansKeepTheirFront) {
   EXPECT_TRUE(Choose(MakeSphere({0, 0, 0}, 1.0f, 24, 48)).front_kept);
+  if (!testing::SharedAvailable()) GTEST_SKIP() << "../shared not present";
   EXPECT_TRUE(Choose(LoadMesh(testing::SharedPath("models/igea.ply"))).front_kept);
   EXPECT_TRUE(Choose(LoadMesh(testing::SharedPath("models/stanford-bunny.obj"))).front_kept);
   EXPECT_TRUE(Choose(LoadMesh(testing::SharedPath("models/nefertiti.obj")), {0, 0, 1}).front_kept);

@@ -170,6 +170,7 @@ TEST(Weld, APatchMeshLoadsWeldedAndKeepsItsFrontView) {
 }
 
 TEST(Weld, TheSharedScansHaveNothingToWeld) {
+  if (!testing::SharedAvailable()) GTEST_SKIP() << "../shared not present";
   for (const char* name :
        {"models/igea.ply", "models/nefertiti.obj", "models/stanford-bunny.obj"}) {
     SCOPED_TRACE(name);
@@ -219,6 +220,7 @@ TEST(CreaseNormals, AWeldedCubeShadesFlatAndASphereSmooth) {
 }
 
 TEST(CreaseNormals, TheSharedScansAreNearlyCreaseFree) {
+  if (!testing::SharedAvailable()) GTEST_SKIP() << "../shared not present";
   // Property: a scan is mostly smooth at the default crease angle, so the corner normals stay
   // a small cost: under 10% crease vertices (Igea 0.2%, the bunny 0.8%, the coarser Nefertiti
   // with its crown's rims 4.9%).
