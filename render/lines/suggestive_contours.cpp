@@ -33,23 +33,32 @@ void SuggestiveContours(const GBuffer& g, const Camera& camera, const LineStyle&
   const float reach = std::max(float(step), style.suggestive_radius_px * scale);
   const float depth_min = style.suggestive_threshold;
   auto smooth = [&](float x, float y) { return a->Bilinear(x, y, 0); };
+  // The smoothed n·v at an integer pixel, clamped to the image as Bilinear clamps: bit for bit
+  // Bilinear there (its far corners weigh 0), without its weights.
+  const float* sm = a->pixels.data();
+  auto at = [&](int x, int y) {
+    x = std::clamp(x, 0, W - 1), y = std::clamp(y, 0, H - 1);
+    return sm[2 * g.Index(x, y)];
+  };
   auto inside = [&](float fx, float fy) {
     const int x = int(std::lround(fx)), y = int(std::lround(fy));
     return x >= 0 && y >= 0 && x < W && y < H && g.prim[g.Index(x, y)] != kNoFace &&
            a->pixels[2 * g.Index(x, y) + 1] > 0.99f;
   };
-  tbb::parallel_for(0, H, [&](int y) {
-    for (int x = 0; x < W; ++x) {
+  // Only the figure's pixels can hold a line: its box is walked, not the image.
+  const PixelRect box = g.CoveredBox();
+  tbb::parallel_for(box.y0, box.y1, [&](int y) {
+    for (int x = box.x0; x < box.x1; ++x) {
       const size_t i = g.Index(x, y);
-      const float fx = float(x), fy = float(y), s = float(step);
-      if (!inside(fx, fy)) continue;
-      const float c = smooth(fx, fy);
+      if (g.prim[i] == kNoFace || !(sm[2 * i + 1] > 0.99f)) continue;  // inside(x, y)
+      const float c = sm[2 * i];
       if (c < 0.05f) continue;  // a contour, or turned away: the other families' lines
+      const float fx = float(x), fy = float(y), s = float(step);
       // The direction across the valley: the Hessian's larger eigenvector.
-      const float dxx = smooth(fx + s, fy) - 2 * c + smooth(fx - s, fy),
-                  dyy = smooth(fx, fy + s) - 2 * c + smooth(fx, fy - s),
-                  dxy = 0.25f * (smooth(fx + s, fy + s) - smooth(fx + s, fy - s) -
-                                 smooth(fx - s, fy + s) + smooth(fx - s, fy - s));
+      const float dxx = at(x + step, y) - 2 * c + at(x - step, y),
+                  dyy = at(x, y + step) - 2 * c + at(x, y - step),
+                  dxy = 0.25f * (at(x + step, y + step) - at(x + step, y - step) -
+                                 at(x - step, y + step) + at(x - step, y - step));
       const float across =
           0.5f * (dxx + dyy) + std::sqrt(0.25f * (dxx - dyy) * (dxx - dyy) + dxy * dxy);
       if (across <= 0.0f) continue;

@@ -142,6 +142,9 @@ Style PresetStyle(const std::string& requested) {
     // The pen's shade hatching in sets that follow the form, as the white.
     style.hatching.patch_px = 110.0f;
     style.hatching.form = 1.0f;
+    // Interior features drawn: suggestive contours (eyelids, the wings of the nose), weighted by
+    // the light as the pen's other lines are.
+    style.lines.suggestive = true;
     // The contour lost where the light is strong, found in the shade.
     style.pen.lost_light = 0.75f;
     style.pen.light_weight = 0.0f;

@@ -94,9 +94,10 @@ TEST(SuggestiveContours, ASphereHasNone) {
   EXPECT_LT(lit, 10u);
 }
 
-TEST(SuggestiveContours, OffInEveryPreset) {
+// The default draws interior features; the other presets keep the lines they had.
+TEST(SuggestiveContours, OnInTheDefaultStyleOnlyOffInTheOtherPresets) {
   for (const char* preset : kPresetNames)
-    EXPECT_FALSE(PresetStyle(preset).lines.suggestive) << preset;
+    EXPECT_EQ(PresetStyle(preset).lines.suggestive, std::string(preset) == "campelo") << preset;
 }
 
 }  // namespace
