@@ -91,6 +91,7 @@ DeceptionSummary MeasureDeception(const DeceptionOptions& options) {
     add(w, true, "");
     add(Noise(w, rng), false, ": noise");
     add(Blurred(w, 0.025), false, ": blurred");
+    add(Inverted(w), false, ": inverted");
   }
   for (const MannerRender& r : AnalyticMannerRenders(options.profile_height)) {
     ProfileRegion region;
@@ -154,8 +155,8 @@ std::string DeceptionMarkdown(const DeceptionSummary& s) {
   std::ostringstream md;
   md << "Classifier: " << s.drawing_patches << " drawing patches from " << s.sheets
      << " sheets against " << s.other_patches
-     << " others (phong, toon, lines and paper renders of analytic scenes; noise and blurred "
-        "copies of the crops). Held-out accuracy (sheet-wise cross-validation, balanced): "
+     << " others (phong, toon, lines and paper renders of analytic scenes; noise, blurred and "
+        "inverted copies of the crops). Held-out accuracy (sheet-wise cross-validation, balanced): "
      << FormatFixed(s.heldout_accuracy, 3) << " (drawings "
      << FormatFixed(s.heldout_drawing_accuracy, 3) << ", others "
      << FormatFixed(s.heldout_other_accuracy, 3) << ").\n\n";

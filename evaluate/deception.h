@@ -2,8 +2,10 @@
 // Transfer", ECCV 2018), whose metric is the share of stylised images that a classifier trained
 // on an artist's work takes for the artist's: a classifier (evaluate/drawing_judge.h, on the
 // features of evaluate/drawing_features.h) learns drawing patches of the crops file against
-// patches that are not drawings — phong, toon, lines and paper renders of analytic scenes, noise
-// and blurred copies of the crops (evaluate/drawing_controls.h) — and a render's rate is the
+// patches that are not drawings — phong, toon, lines and paper renders of analytic scenes, noise,
+// blurred and inverted copies of the crops (evaluate/drawing_controls.h; without the inverted
+// copies a phong render of a scan was taken for a drawing as often as a drawn one, because a
+// detailed figure lighter than its ground had no counterexample) — and a render's rate is the
 // share of its figure's patches it takes for a drawing, with a Wilson 95% interval. Its held-out
 // accuracy comes from sheet-wise cross-validation: each sheet's patches (and each analytic
 // scene's) are classified by a classifier trained without them.

@@ -195,7 +195,7 @@ TEST(Deception, OptionsNameWhatIsWrong) {
 }
 
 // Sheet-wise cross-validation of the patch classifier on the shared crops: drawings against the
-// presets' renders of analytic scenes, noise and blur.
+// presets' renders of analytic scenes, noise, blurred and inverted copies.
 TEST(DeceptionShared, HeldOutAccuracyOnSheetsItDidNotLearnFrom) {
   if (!testing::SharedAvailable()) GTEST_SKIP() << "../shared not present";
   DeceptionOptions o;
