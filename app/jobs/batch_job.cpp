@@ -584,6 +584,7 @@ BatchSummary RunBatch(const BatchManifest& m, const BatchOptions& options) {
               chosen.front_kept ? std::nullopt : std::optional<float>(chosen.azimuth_deg);
         }
         view.azimuth_deg = auto_azimuth[j->view];
+        if (view.azimuth_deg) view.light_azimuth_deg = *view.azimuth_deg;  // chosen together
       }
       if (!view.IsValid(&why)) throw InputError(m.path + ": view '" + v.name + "': " + why);
       clock.LapMs();

@@ -115,6 +115,7 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
     const AutoView chosen = ChooseAutoView(renderer, view);
     if (!chosen.front_kept) {
       view.azimuth_deg = chosen.azimuth_deg;
+      view.light_azimuth_deg = chosen.azimuth_deg;  // light and view chosen together
       summary.auto_azimuth_deg = chosen.azimuth_deg;
     }
   }

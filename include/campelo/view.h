@@ -22,6 +22,11 @@ struct View {
   float ortho_height = 0.0f;                        // > 0: orthographic, world units
   glm::vec3 model_up{0.0f, 1.0f, 0.0f};             // the model's up axis for framing
   float default_elevation_deg = 0.0f;               // when elevation_deg is not given
+  // The azimuth the style's light and hatch directions are given from (LightReferenceFor): 0,
+  // the model's front, keeps the light fixed to the world as an orbit turns, as a draughtsman's
+  // light stays where he put it; `--view auto` sets it to the azimuth it chooses, so the light
+  // comes from the upper front-left of the view it shows.
+  float light_azimuth_deg = 0.0f;
 
   // held_pixels: the pixels rendered at once, checked against the render limit
   // (CurrentLimits().max_render_mpx); 0: the whole view (a tiled render holds one window).
@@ -29,8 +34,8 @@ struct View {
   // The camera, framed on `bounds` (render/view/camera.h). Throws InputError when up is parallel to
   // the view.
   Camera CameraFor(const Bounds3& bounds) const;
-  // The frame of the style's light: the auto-framed view at azimuth 0 and elevation 0 (looking
-  // along -Z, +Y up), or the explicit camera when one is given.
+  // The frame of the style's light: the auto-framed view at azimuth light_azimuth_deg and
+  // elevation 0 (at 0: looking along -Z, +Y up), or the explicit camera when one is given.
   Camera LightReferenceFor(const Bounds3& bounds) const;
   // The same view at `scale` times the size (at least 16 px a side): previews while dragging.
   View Scaled(float scale) const;

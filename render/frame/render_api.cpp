@@ -51,7 +51,8 @@ Frame RenderWith(Renderer& renderer, View view, const Style& style, const Render
   CheckInputs(view, style, options);
   if (options.view_choice == "auto" && !view.azimuth_deg) {
     const AutoView chosen = ChooseAutoView(renderer, view);
-    if (!chosen.front_kept) view.azimuth_deg = chosen.azimuth_deg;
+    if (!chosen.front_kept)  // light and view chosen together
+      view.azimuth_deg = view.light_azimuth_deg = chosen.azimuth_deg;
   }
   renderer.UseReferenceStages(options.reference);
   const Camera camera = view.CameraFor(renderer.bounds());

@@ -41,6 +41,8 @@ bool View::IsValid(std::string* why, long long held_pixels) const {
     if (angle && !(std::isfinite(*angle) && std::abs(*angle) <= 1e6f))
       return fail(std::string(name) + " must be a finite angle");
   }
+  if (!(std::isfinite(light_azimuth_deg) && std::abs(light_azimuth_deg) <= 1e6f))
+    return fail("view.light_azimuth_deg must be a finite angle");
   if (elevation_deg && std::abs(*elevation_deg) >= 90.0f)
     return fail("view.elevation_deg must be between -90 and 90 degrees (exclusive)");
   for (const auto& [name, v] :
@@ -77,7 +79,7 @@ Camera View::LightReferenceFor(const Bounds3& bounds) const {
     explicit_view.default_elevation_deg = 0.0f;
     return explicit_view.CameraFor(bounds);
   }
-  return FrameModel(bounds, 0.0f, 0.0f, width, height, fov_deg, model_up);
+  return FrameModel(bounds, light_azimuth_deg, 0.0f, width, height, fov_deg, model_up);
 }
 
 View View::Scaled(float scale) const {
