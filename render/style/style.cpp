@@ -120,6 +120,7 @@ Style PresetStyle(const std::string& requested) {
     style.wash.pigment_variation = 0.4f;
     style.wash.granulation = 0.45f;
     style.paper.grain = 0.085f;
+    style.paper.foxing = 0.0015f;  // a few light foxing spots, as old sheets have
     style.paper.fibre = 0.0f;
     // The pen's shade hatching begins below the envelope's ground tone, in the true shade.
     style.hatching.threshold = 0.62f;
