@@ -110,17 +110,16 @@ Style PresetStyle(const std::string& requested) {
     // A drawing's conventions (../shared/scans): an aged sheet, the head brought down into a
     // mid-dark envelope, and the light from the upper front-left, so the face's planes are lit.
     style.paper.age = 0.7f;
-    style.wash.envelope = 0.9f;
+    style.wash.envelope = 0.8f;
     // The darkest darks as small accents in the features, below the wash and the line.
     style.wash.accent = 0.85f;
     // The wash pools along the contour in the shade, not at the edge of each of its passes.
-    style.wash.contour_pool = 0.6f;
+    style.wash.contour_pool = 0.4f;
     style.wash.edge_darkening = 0.0f;
     // Its ground laid unevenly, as a brush lays it, on a sheet with a little more tooth.
     style.wash.pigment_variation = 0.4f;
     style.wash.granulation = 0.45f;
     style.paper.grain = 0.085f;
-    style.paper.foxing = 0.0015f;  // a few light foxing spots, as old sheets have
     style.paper.fibre = 0.0f;
     // The pen's shade hatching begins below the envelope's ground tone, in the true shade.
     style.hatching.threshold = 0.62f;
@@ -130,11 +129,11 @@ Style PresetStyle(const std::string& requested) {
     // fifth of a head across that run around the form, seldom crossed.
     style.heightening.threshold = 0.68f;
     style.heightening.softness = 0.3f;
-    style.heightening.density = 0.12f;
+    style.heightening.density = 0.35f;
     style.heightening.width_px = 2.5f;
-    style.heightening.hatch_opacity = 0.9f;
+    style.heightening.hatch_opacity = 1.0f;
     style.heightening.hatch_spacing_px = 5.0f;
-    style.heightening.hatch_width_px = 1.3f;
+    style.heightening.hatch_width_px = 2.0f;
     style.heightening.hatch_length_px = 60.0f;
     style.heightening.hatch_cross = 0.1f;
     style.heightening.hatch_patch_px = 110.0f;
