@@ -125,8 +125,9 @@ Style PresetStyle(const std::string& requested) {
     style.hatching.threshold = 0.62f;
     style.hatching.softness = 0.3f;
     // The white laid as hatching on the broad lit planes, few isophote strokes among it: fine
-    // long strokes 5 px apart (the drawings' 1-2 px strokes at a 560 px head), in sets about a
-    // fifth of a head across that run around the form, seldom crossed.
+    // long strokes 5 px apart, 2 px wide (the drawings' are 1-2 px at a 560 px head; finer ones
+    // thin to nothing at 512² and take the white tail below the drawings' range), in sets about
+    // a fifth of a head across that run around the form, seldom crossed.
     style.heightening.threshold = 0.68f;
     style.heightening.softness = 0.3f;
     style.heightening.density = 0.35f;
