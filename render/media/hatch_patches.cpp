@@ -6,7 +6,6 @@
 #include <cmath>
 #include <limits>
 
-#include "core/color.h"
 #include "core/noise.h"
 
 namespace campelo {
