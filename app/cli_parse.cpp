@@ -87,6 +87,26 @@ ProfileRegion ParseProfileRegion(const std::string& rect, const std::string& pol
   return region;
 }
 
+ExemplarCrop ParseExemplarCrop(const std::string& scan, const std::string& rect,
+                               const std::string& polygon, const std::string& polygon_frac,
+                               const std::string& paper) {
+  const ProfileRegion region = ParseProfileRegion(rect, polygon, polygon_frac, paper);
+  if (region.paper_tone)
+    throw InputError(
+        "--paper: drawing by example needs a patch of blank paper x,y,w,h, not a "
+        "luma");
+  auto pixels = [](const cv::Rect2d& r) {
+    return PixelRect{int(std::lround(r.x)), int(std::lround(r.y)), int(std::lround(r.x + r.width)),
+                     int(std::lround(r.y + r.height))};
+  };
+  ExemplarCrop crop;
+  crop.path = scan;
+  if (!rect.empty()) crop.rect = pixels(region.rect);
+  crop.polygon = region.polygon;
+  if (region.paper_rect) crop.paper_rect = pixels(*region.paper_rect);
+  return crop;
+}
+
 std::string NameFlags(const std::string& message) {
   static const std::pair<const char*, const char*> kFlags[] = {
       {"view.size", "--size"},

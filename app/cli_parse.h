@@ -9,6 +9,7 @@
 #include <string>
 
 #include "evaluate/style_profile.h"
+#include "render/exemplar/by_example.h"
 
 namespace campelo::cli {
 
@@ -20,6 +21,10 @@ glm::vec3 ParseModelUp(const std::string& text);
 // the crop) and --paper (x,y,w,h or a luma); empty texts are absent. InputError names the flag.
 ProfileRegion ParseProfileRegion(const std::string& rect, const std::string& polygon,
                                  const std::string& polygon_frac, const std::string& paper);
+// The exemplar of `render --exemplar SCAN` from the same crop flags (--paper only as x,y,w,h).
+ExemplarCrop ParseExemplarCrop(const std::string& scan, const std::string& rect,
+                               const std::string& polygon, const std::string& polygon_frac,
+                               const std::string& paper);
 // The flag conventions every subcommand shares (README "Command line"):
 //   --preset NAME   one of the presets, listed in the help and checked;
 //   --report DIR    a report folder (--out is kept as an alias);

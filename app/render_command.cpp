@@ -13,11 +13,28 @@
 #include "render/style/style_schema.h"
 
 namespace campelo::cli {
+namespace {
+
+nlohmann::json ByExampleJson(const ByExampleResult& e) {
+  return {{"synthesis_width", e.synthesis_width},
+          {"synthesis_height", e.synthesis_height},
+          {"synthesis_scale", e.synthesis_scale},
+          {"levels", e.levels},
+          {"synthesis_ms", e.synthesis_ms},
+          {"total_ms", e.total_ms},
+          {"largest_copy_share", e.largest_copy_share},
+          {"max_usage_ratio", e.max_usage_ratio},
+          {"mean_patch_distance", e.mean_distance},
+          {"notes", e.notes}};
+}
+
+}  // namespace
 
 Action AddRenderCommand(CLI::App& app) {
   struct Flags {
     RenderJobOptions job;
     std::string size = "1024x1024", eye, target, up, light, model_up = "+y", seed, tile;
+    std::string exemplar, rect, polygon, polygon_frac, paper;
     float azimuth = 0, elevation = 0;
     bool quiet = false, json = false;
   };
@@ -66,6 +83,14 @@ Action AddRenderCommand(CLI::App& app) {
   sub->add_flag("--reference", f->job.reference,
                 "draw every stage in its plain form (render/reference/): the same image bit for "
                 "bit, slower; to tell a stage's definition from its fast form");
+  sub->add_option("--exemplar", f->exemplar,
+                  "draw by example: the render's marks made of this drawing scan's (its crop: "
+                  "--rect, --polygon or --polygon-frac, --paper; keys exemplar.*)");
+  sub->add_option("--rect", f->rect, "the exemplar's crop x,y,w,h in scan pixels (default: all)");
+  sub->add_option("--polygon", f->polygon, "the exemplar's figure x1,y1,x2,y2,... in scan pixels");
+  sub->add_option("--polygon-frac", f->polygon_frac,
+                  "the exemplar's figure as fractions of the crop x1,y1,x2,y2,...");
+  sub->add_option("--paper", f->paper, "blank paper on the exemplar's scan x,y,w,h");
   auto* quiet = sub->add_flag("-q,--quiet", f->quiet, "print nothing but warnings and errors");
   sub->add_flag("--json", f->json, "print the summary (times, counts, files written) as JSON")
       ->excludes(quiet);
@@ -82,6 +107,11 @@ Action AddRenderCommand(CLI::App& app) {
     if (!f->seed.empty()) job.seed = int(ParseInteger("--seed", f->seed, 0, 1000000));
     if (!f->tile.empty()) job.tile_px = int(ParseInteger("--tile", f->tile, 0, 16384));
     job.view.model_up = ParseModelUp(f->model_up);
+    if (!f->exemplar.empty())
+      job.exemplar = ParseExemplarCrop(f->exemplar, f->rect, f->polygon, f->polygon_frac, f->paper);
+    else if (!f->rect.empty() || !f->polygon.empty() || !f->polygon_frac.empty() ||
+             !f->paper.empty())
+      throw InputError("--rect, --polygon and --paper describe an exemplar: give --exemplar SCAN");
     const RenderJobSummary s = RunRenderJob(job);
     const StageTimings& t = s.timings;
     if (f->quiet) return 0;
@@ -113,6 +143,7 @@ Action AddRenderCommand(CLI::App& app) {
                               : nlohmann::json(nullptr)},
           {"auto_azimuth_deg",
            s.auto_azimuth_deg ? nlohmann::json(*s.auto_azimuth_deg) : nlohmann::json(nullptr)},
+          {"by_example", s.by_example ? ByExampleJson(*s.by_example) : nlohmann::json(nullptr)},
           {"written", s.written}};
       std::cout << j.dump(2) << "\n";
       return 0;
@@ -136,6 +167,15 @@ Action AddRenderCommand(CLI::App& app) {
           "  view: azimuth %.0f° (--view auto: the front shows less of the object; "
           "--view front or --azimuth to choose)\n",
           *s.auto_azimuth_deg);
+    if (s.by_example) {
+      const ByExampleResult& e = *s.by_example;
+      std::printf(
+          "  by example: synthesis %dx%d (1 px = %.2f render px), %d levels, %.0f ms of %.0f ms; "
+          "largest copied chunk %.1f%% of the figure, busiest patch %.1fx its share\n",
+          e.synthesis_width, e.synthesis_height, e.synthesis_scale, e.levels, e.synthesis_ms,
+          e.total_ms, 100 * e.largest_copy_share, e.max_usage_ratio);
+      for (const std::string& note : e.notes) std::printf("  note: %s\n", note.c_str());
+    }
     for (const std::string& path : s.written) std::printf("  wrote %s\n", path.c_str());
     return 0;
   };

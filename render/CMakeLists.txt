@@ -23,6 +23,8 @@ add_library(campelo_render
   composite/composite.cpp
   # output/
   output/svg_writer.cpp
+  # exemplar/
+  exemplar/by_example.cpp exemplar/exemplar_guides.cpp exemplar/patch_synthesis.cpp
   # reference/
   reference/plain_stages.cpp reference/reference_frame.cpp
   # frame/

@@ -14,6 +14,7 @@ add_executable(campelo_tests
   render/media/shadow_test.cpp render/media/hatching_test.cpp render/media/media_test.cpp
   render/media/drawing_hand_test.cpp render/media/dark_accents_test.cpp
   render/media/hatch_patches_test.cpp
+  render/exemplar/by_example_test.cpp
   render/reference/reference_frame_test.cpp
   render/frame/passes_test.cpp render/frame/golden_test.cpp render/frame/tiled_render_test.cpp
   render/frame/view_choice_test.cpp render/frame/frame_buffers_test.cpp

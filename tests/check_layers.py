@@ -41,7 +41,7 @@ PUBLIC_INCLUDE = re.compile(r'^\s*#\s*include\s+<campelo/(\w+)\.h>', re.M)
 
 # render/'s rooms in the order a frame is made; rooms of one rank are side by side.
 RENDER_ROOMS = [["scene"], ["style"], ["view"], ["sheet"], ["gbuffer"], ["lines", "media"],
-                ["composite"], ["output"], ["reference"], ["frame"]]
+                ["composite"], ["output"], ["exemplar"], ["reference"], ["frame"]]
 ROOM_RANK = {room: rank for rank, rooms in enumerate(RENDER_ROOMS) for room in rooms}
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)

@@ -134,6 +134,25 @@ expect_error "bad format" "unsupported image format" "$tmp/o8.bmp" -- render -o 
 expect_error "missing folder" "output folder does not exist" "$tmp/no/dir/o9.png" -- render -o "$tmp/no/dir/o9.png"
 expect_error "info missing" "$tmp/none.stl: no such file" "$tmp/none.stl" -- info "$tmp/none.stl"
 
+# Drawing by example: the default render stands in for a drawing's scan. A good crop draws the
+# sheet and writes both sides' guides and the field; a bad one names its flag and writes nothing.
+ex_poly=0.2,0.1,0.8,0.1,0.8,0.9,0.2,0.9
+"$campelo" render --size 160x128 -o "$tmp/by_example.png" --exemplar "$tmp/default.png" --rect 0,0,200,150 --polygon-frac $ex_poly --passes "$tmp/ex_passes" --json >"$tmp/ex.json"
+check "by example exits 0" test $? -eq 0
+check "by example writes the drawing" test -s "$tmp/by_example.png"
+check "by example reports its copies" grep -q '"largest_copy_share"' "$tmp/ex.json"
+for pass in exemplar_wash exemplar_white exemplar_line target_wash target_white target_tone field procedural; do
+  check "by example pass $pass" test -s "$tmp/ex_passes/exemplar/$pass.png"
+done
+expect_error "exemplar: a crop under 64 px" "at least 64" "$tmp/never.png" -- render --size 64 -o "$tmp/never.png" --exemplar "$tmp/default.png" --rect 0,0,40,40 --paper 100,0,40,40
+expect_error "exemplar: a crop leaving the scan" "leaves the 200x150 scan" "$tmp/never.png" -- render --size 64 -o "$tmp/never.png" --exemplar "$tmp/default.png" --rect 0,0,300,64
+expect_error "exemplar: a polygon outside the crop" "--polygon" "$tmp/never.png" -- render --size 64 -o "$tmp/never.png" --exemplar "$tmp/default.png" --rect 0,0,200,150 --polygon 10,10,300,10,100,100
+expect_error "exemplar: blank paper" "blank paper" "$tmp/never.png" -- render --size 64 -o "$tmp/never.png" --exemplar "$tmp/default.png" --rect 0,0,64,64 --paper 130,0,64,64
+expect_error "exemplar: no blank paper" "--paper" "$tmp/never.png" -- render --size 64 -o "$tmp/never.png" --exemplar "$tmp/default.png" --rect 0,0,200,150
+expect_error "exemplar: a missing scan" "$tmp/none.png" "$tmp/never.png" -- render --size 64 -o "$tmp/never.png" --exemplar "$tmp/none.png"
+expect_error "exemplar: crop flags alone" "give --exemplar" "$tmp/never.png" -- render --size 64 -o "$tmp/never.png" --rect 0,0,64,64
+expect_error "exemplar: a tiled sheet" "--exemplar needs the whole sheet" "$tmp/never.png" -- render --size 64 --tile 32 -o "$tmp/never.png" --exemplar "$tmp/default.png"
+
 if [ -f "$shared/models/igea.ply" ]; then
   "$campelo" info "$shared/models/igea.ply" --json >"$tmp/igea.json"
   check "igea vertices" grep -q '"vertices": 134345' "$tmp/igea.json"

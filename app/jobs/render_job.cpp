@@ -44,6 +44,12 @@ bool RenderJobOptions::IsValid(std::string* why) const {
            " needs the whole sheet in memory: render at most 2048x2048 pixels, or give --tile 0";
     return false;
   }
+  if (tile > 0 && exemplar) {
+    *why =
+        "--exemplar needs the whole sheet in memory: render at most 2048x2048 pixels, or give "
+        "--tile 0";
+    return false;
+  }
   return true;
 }
 
@@ -94,6 +100,9 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
   if (!options.svg_path.empty()) CheckOutputFile(options.svg_path);
   if (!options.passes_dir.empty()) CheckOutputDir(options.passes_dir);
   Style style = ResolveStyle(options.style_path, options.preset);
+  // The exemplar is read before the render so that a bad crop costs no frame.
+  std::optional<Exemplar> exemplar;
+  if (options.exemplar) exemplar = LoadExemplar(*options.exemplar);
   if (options.light_direction) style.light.direction = glm::normalize(*options.light_direction);
   if (options.seed) style.paper.seed = *options.seed;
 
@@ -144,6 +153,9 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
   }
   const RenderPasses& passes = renderer.Render(view, style);
   summary.timings = passes.timings;
+  if (exemplar)
+    summary.by_example = RenderByExample(passes.final_image, passes.gbuffer, *exemplar,
+                                         style.exemplar, style.paper.color, style.paper.seed);
   summary.visible_segments = passes.visible_lines.segments.size();
   summary.heightening_strokes = passes.heightening_strokes.size();
 
@@ -154,6 +166,16 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
       WriteImage(image, path);
       summary.written.push_back(path);
     }
+    if (summary.by_example) {  // both sides' guides and the field, at the synthesis scale
+      const std::filesystem::path dir = std::filesystem::path(options.passes_dir) / "exemplar";
+      std::filesystem::create_directories(dir);
+      summary.by_example->pictures.emplace_back("procedural.png", passes.final_image);
+      for (const auto& [name, image] : summary.by_example->pictures) {
+        const std::string path = (dir / name).string();
+        WriteImage(image, path);
+        summary.written.push_back(path);
+      }
+    }
   }
   if (!options.svg_path.empty()) {
     WriteSvg(passes.visible_lines, view.width, view.height,
@@ -162,7 +184,8 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
              style.pen.enabled && style.lines.enabled ? &passes.pen_strokes : nullptr);
     summary.written.push_back(options.svg_path);
   }
-  WriteImage(passes.final_image, options.output_path);
+  WriteImage(summary.by_example ? summary.by_example->image : passes.final_image,
+             options.output_path);
   summary.written.push_back(options.output_path);
   return summary;
 }

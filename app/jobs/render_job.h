@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "render/exemplar/by_example.h"
 #include "render/frame/renderer.h"
 #include "render/view/view.h"
 
@@ -31,6 +32,8 @@ struct RenderJobOptions {
   std::optional<int> tile_px;
   // Every stage in its plain form (render/reference/): the same image, bit for bit, slower.
   bool reference = false;
+  // Drawing by example (render/exemplar/by_example.h): the render's marks made of this crop's.
+  std::optional<ExemplarCrop> exemplar;
   View view;
   bool IsValid(std::string* why) const;
   int TilePx() const;  // the tile size this job renders with; 0: untiled
@@ -48,6 +51,7 @@ struct RenderJobSummary {
   size_t heightening_strokes = 0;         // the media model's white strokes
   std::optional<float> auto_azimuth_deg;  // set when --view auto turned away from the front
   int tile_px = 0, tiles_x = 0, tiles_y = 0, margin_px = 0;  // a tiled render (tile_px > 0)
+  std::optional<ByExampleResult> by_example;                 // set when an exemplar was given
   std::vector<std::string> written;
 };
 

@@ -256,6 +256,28 @@ struct HatchingStyle {
   bool operator==(const HatchingStyle&) const = default;
 };
 
+// Drawing by example (render/exemplar/): the procedural render's marks replaced by a drawing's,
+// patch by patch, where the two pictures' guides agree. Used only when a render is given an
+// exemplar (`campelo render --exemplar`); weights are relative, 0 leaves a guide out.
+struct ExemplarStyle {
+  int patch_px = 5;            // patch side in exemplar pixels, odd
+  int levels = 0;              // pyramid levels; 0: automatic (coarsest about 32 px)
+  int iterations = 6;          // PatchMatch and vote rounds at each level
+  float uniformity = 1.5f;     // cost of reusing a patch beyond its share: spreads the marks
+  float style_weight = 1.0f;   // the marks' agreement with their neighbours (coherence)
+  float wash_weight = 3.0f;    // agreement in wash (darkness below the paper)
+  float white_weight = 3.0f;   // agreement in white (brightness above the paper)
+  float line_weight = 1.0f;    // agreement in thin dark marks (the pen)
+  float figure_weight = 8.0f;  // figure against blank sheet: the paper comes from the paper
+  float tone_weight = 1.0f;    // agreement in the wide-blurred value (where in the whole)
+  float mark_scale = 1.0f;     // marks' size relative to the figure, 1 = as in the exemplar
+  // The exemplar's pixels are magnified at most this much: a low-resolution crop gives finer
+  // marks than mark_scale asks rather than a blurred picture.
+  float max_magnification = 2.0f;
+
+  bool operator==(const ExemplarStyle&) const = default;
+};
+
 struct LightStyle {
   // Direction toward the light in the reference camera frame (x right, y up, z toward the
   // viewer). Default §3.4.1: 45° above the horizontal, from the upper left and in front.
@@ -273,6 +295,7 @@ struct Style {
   HeighteningStyle heightening;
   HatchingStyle hatching;
   LightStyle light;
+  ExemplarStyle exemplar;
 
   // False and an explanation naming the key when a value is out of range.
   bool IsValid(std::string* why) const;

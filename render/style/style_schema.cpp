@@ -392,6 +392,45 @@ const std::vector<StyleKey> kKeys = {
      "toward the light in the reference camera frame (x right, y up, z toward the viewer); "
      "normalised",
      CAMPELO_FIELD(light.direction)},
+    // Drawing by example (render/exemplar/): read only when a render is given an exemplar.
+    {"exemplar.patch_px", K::kInteger, 3, 15, 3, 11,
+     "patch side in exemplar pixels (odd): larger keeps longer strokes whole, smaller follows "
+     "the guides closer",
+     CAMPELO_FIELD(exemplar.patch_px)},
+    {"exemplar.levels", K::kInteger, 0, 8, 0, 0,
+     "pyramid levels of the synthesis; 0: automatic, the coarsest about 32 px",
+     CAMPELO_FIELD(exemplar.levels)},
+    {"exemplar.iterations", K::kInteger, 1, 50, 1, 12, "PatchMatch and vote rounds at each level",
+     CAMPELO_FIELD(exemplar.iterations)},
+    {"exemplar.uniformity", K::kNumber, 0, 100, 0, 10,
+     "cost of using an exemplar patch beyond its uniform share, in mean patch distances: higher "
+     "spreads the drawing's marks over the figure, 0 lets the best few repeat",
+     CAMPELO_FIELD(exemplar.uniformity)},
+    {"exemplar.style_weight", K::kNumber, 0, 100, 0, 10,
+     "weight of the marks agreeing with their neighbours' (coherent strokes)",
+     CAMPELO_FIELD(exemplar.style_weight)},
+    {"exemplar.wash_weight", K::kNumber, 0, 100, 0, 20,
+     "weight of the guides' agreement in wash (darkness below the paper)",
+     CAMPELO_FIELD(exemplar.wash_weight)},
+    {"exemplar.white_weight", K::kNumber, 0, 100, 0, 20,
+     "weight of the guides' agreement in white (brightness above the paper)",
+     CAMPELO_FIELD(exemplar.white_weight)},
+    {"exemplar.line_weight", K::kNumber, 0, 100, 0, 20,
+     "weight of the guides' agreement in thin dark marks (the pen's lines)",
+     CAMPELO_FIELD(exemplar.line_weight)},
+    {"exemplar.figure_weight", K::kNumber, 0, 100, 0, 40,
+     "weight of figure against blank sheet: the render's sheet is made of the exemplar's paper",
+     CAMPELO_FIELD(exemplar.figure_weight)},
+    {"exemplar.tone_weight", K::kNumber, 0, 100, 0, 20,
+     "weight of the guides' agreement in the wide-blurred value (where a patch sits in the whole)",
+     CAMPELO_FIELD(exemplar.tone_weight)},
+    {"exemplar.mark_scale", K::kNumber, 0.25, 4, 0.25, 4,
+     "size of the marks relative to the figure: 1 as in the exemplar, 2 twice as coarse",
+     CAMPELO_FIELD(exemplar.mark_scale)},
+    {"exemplar.max_magnification", K::kNumber, 1, 16, 1, 8,
+     "the exemplar's pixels are enlarged at most this much onto the render: a small crop then "
+     "gives finer marks than mark_scale asks instead of a blurred picture",
+     CAMPELO_FIELD(exemplar.max_magnification)},
 };
 
 #undef CAMPELO_FIELD

@@ -1,0 +1,254 @@
+// Drawing by example (render/exemplar/by_example.h), known answers: texture by numbers from a
+// hatched sphere drawn here (light parallel strokes of known spacing in the light, dark cross-
+// hatching in the shade, on a mid-toned sheet) onto a torus seen from above whose "render" is
+// only its two tones. The torus must come out hatched at the exemplar's spacing in its light,
+// cross-hatched in its shade, on the exemplar's paper, without any exemplar patch used far more
+// than its share; the same seed gives the same drawing. And the crop checks' messages.
+#include "render/exemplar/by_example.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "core/color.h"
+#include "core/error.h"
+#include "render/gbuffer/ray_scene.h"
+#include "tests/test_util.h"
+
+namespace campelo {
+namespace {
+
+constexpr float kPaper = 0.5f;
+constexpr float kSpacing = 6.0f;  // the exemplar's hatch interval, pixels
+const glm::vec2 kLight = glm::normalize(glm::vec2(-1.0f, -1.0f));  // toward the upper left
+
+// Coverage-weighted lines at angle `deg` (image coordinates), `spacing` apart, `width` wide.
+float Lines(float x, float y, float deg, float spacing, float width) {
+  const float a = deg * 3.14159265f / 180.0f;
+  const float t = x * -std::sin(a) + y * std::cos(a);
+  const float d = std::abs(t / spacing - std::round(t / spacing)) * spacing;
+  return std::clamp(width / 2 + 0.5f - d, 0.0f, 1.0f);
+}
+
+void SetGrey(Image* image, int x, int y, float v) {
+  for (int c = 0; c < 3; ++c) image->At(x, y, c) = v;
+}
+
+// A sphere of radius `radius` at the centre of a size² sheet: lit side (n·l > 0) light strokes
+// at 45°, shade side dark strokes at 45° and −45°.
+Exemplar HatchedSphere(int size, float radius) {
+  Exemplar e;
+  e.source = "hatched sphere";
+  e.rgb = Image(size, size, 3);
+  const float c = size / 2.0f;
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const glm::vec2 p((x + 0.5f - c) / radius, (y + 0.5f - c) / radius);
+      float v = kPaper + 0.01f * std::sin(0.7f * x + 1.3f * y);  // a faint tooth
+      if (glm::dot(p, p) < 1) {
+        if (glm::dot(p, kLight) > 0)
+          v += 0.4f * Lines(x, y, 45, kSpacing, 2.0f);
+        else
+          v -= 0.35f * std::max(Lines(x, y, 45, kSpacing, 1.5f), Lines(x, y, -45, kSpacing, 1.5f));
+      }
+      SetGrey(&e.rgb, x, y, v);
+    }
+  for (int k = 0; k < 32; ++k) {
+    const float a = k * 2 * 3.14159265f / 32;
+    e.figure.emplace_back(c + radius * std::cos(a), c + radius * std::sin(a));
+  }
+  CheckExemplar(&e);
+  return e;
+}
+
+// A torus seen from above: an annulus of outer radius `outer`, tube radius `tube`; lit where the
+// tube's normal faces the light. Its "render" is the two tones only, no marks.
+struct Torus {
+  Image picture;
+  GBuffer gbuffer;
+  std::vector<int> lit;  // 1 lit, 0 shade, -1 background
+};
+
+Torus MakeTorus(int size, float outer, float tube) {
+  Torus t;
+  t.picture = Image(size, size, 3);
+  t.gbuffer.width = t.gbuffer.height = size;
+  t.gbuffer.prim.assign(size_t(size) * size, kNoFace);
+  t.lit.assign(size_t(size) * size, -1);
+  const float c = size / 2.0f, ring = outer - tube;
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const glm::vec2 p(x + 0.5f - c, y + 0.5f - c);
+      const float rho = glm::length(p), off = rho - ring;
+      float v = kPaper;
+      if (std::abs(off) < tube) {
+        // The tube's normal: radial by off / tube, up by the rest; the light is from above-left.
+        const glm::vec2 radial = p / std::max(rho, 1e-3f);
+        const glm::vec3 n(radial * (off / tube), std::sqrt(1 - (off / tube) * (off / tube)));
+        const bool lit = glm::dot(glm::vec3(kLight, 0.55f), n) > 0.3f;
+        t.lit[size_t(y) * size + x] = lit;
+        t.gbuffer.prim[size_t(y) * size + x] = 0;
+        v = lit ? kPaper + 0.15f : kPaper - 0.12f;
+      }
+      SetGrey(&t.picture, x, y, v);
+    }
+  return t;
+}
+
+float LumaAt(const Image& image, int x, int y) {
+  return Luma(image.At(x, y, 0), image.At(x, y, 1), image.At(x, y, 2));
+}
+
+// The hatch period of a square window by the strongest non-zero frequency of its spectrum.
+float DominantPeriod(const Image& image, int x0, int y0, int n) {
+  cv::Mat window(n, n, CV_32FC1);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) window.at<float>(y, x) = LumaAt(image, x0 + x, y0 + y);
+  window -= cv::mean(window)[0];
+  cv::Mat spectrum;
+  cv::dft(window, spectrum, cv::DFT_COMPLEX_OUTPUT);
+  float best = 0, period = 0;
+  for (int v = 0; v < n; ++v)
+    for (int u = 0; u < n; ++u) {
+      const int fu = u <= n / 2 ? u : u - n, fv = v <= n / 2 ? v : v - n;
+      const float k = std::hypot(float(fu), float(fv));
+      if (k < 2) continue;  // the window's own slope
+      const cv::Vec2f z = spectrum.at<cv::Vec2f>(v, u);
+      const float power = z[0] * z[0] + z[1] * z[1];
+      if (power > best) best = power, period = n / k;
+    }
+  return period;
+}
+
+TEST(ByExample, TextureByNumbersHatchesATorusAsTheSphereWasHatched) {
+  const Exemplar sphere = HatchedSphere(320, 140);
+  const Torus torus = MakeTorus(320, 140, 50);
+  ExemplarStyle style;
+  const ByExampleResult r =
+      RenderByExample(torus.picture, torus.gbuffer, sphere, style, glm::vec3(kPaper), 7);
+  ASSERT_EQ(r.image.width, 320);
+  EXPECT_DOUBLE_EQ(r.synthesis_scale, 1.0);  // figures of one size: no scaling
+
+  // Lit or shade, read from the drawing: lighter than the paper over a hatch interval or two.
+  Image blurred = GaussianBlur(r.image, 4.0f);
+  size_t right = 0, counted = 0;
+  for (int y = 0; y < 320; ++y)
+    for (int x = 0; x < 320; ++x) {
+      const int lit = torus.lit[size_t(y) * 320 + x];
+      if (lit < 0) continue;
+      // Away from the torus's rim and its light's terminator, where the 4 px blur mixes both.
+      bool interior = true;
+      for (int d = -8; d <= 8 && interior; d += 2)
+        for (int e = -8; e <= 8 && interior; e += 2) {
+          const int xx = std::clamp(x + d, 0, 319), yy = std::clamp(y + e, 0, 319);
+          interior = torus.lit[size_t(yy) * 320 + xx] == lit;
+        }
+      if (!interior) continue;
+      ++counted;
+      right += (LumaAt(blurred, x, y) > kPaper) == (lit == 1);
+    }
+  ASSERT_GT(counted, 5000u);
+  EXPECT_GE(double(right) / counted, 0.95) << right << " of " << counted;
+
+  // The background is the exemplar's paper.
+  EXPECT_NEAR(LumaAt(blurred, 8, 8), kPaper, 0.03);
+  EXPECT_NEAR(LumaAt(blurred, 160, 160), kPaper, 0.03);  // the hole
+
+  // The stroke interval in a window wholly in the light, and in one wholly in the shade.
+  for (int lit : {1, 0}) {
+    bool found = false;
+    for (int y0 = 0; y0 + 32 <= 320 && !found; y0 += 8)
+      for (int x0 = 0; x0 + 32 <= 320 && !found; x0 += 8) {
+        bool all = true;
+        for (int y = y0; y < y0 + 32 && all; ++y)
+          for (int x = x0; x < x0 + 32 && all; ++x) all = torus.lit[size_t(y) * 320 + x] == lit;
+        if (!all) continue;
+        found = true;
+        EXPECT_NEAR(DominantPeriod(r.image, x0, y0, 32), kSpacing, kSpacing * 0.1f)
+            << (lit ? "light" : "shade") << " window at " << x0 << "," << y0;
+      }
+    EXPECT_TRUE(found);
+  }
+
+  // Uniformity: no exemplar patch used more than four times its share.
+  EXPECT_LE(r.max_usage_ratio, 4.0);
+  EXPECT_LT(r.largest_copy_share, 0.04);
+
+  // Deterministic for the seed; another seed, another drawing.
+  const ByExampleResult again =
+      RenderByExample(torus.picture, torus.gbuffer, sphere, style, glm::vec3(kPaper), 7);
+  EXPECT_EQ(again.image.pixels, r.image.pixels);
+  const ByExampleResult other =
+      RenderByExample(torus.picture, torus.gbuffer, sphere, style, glm::vec3(kPaper), 8);
+  EXPECT_NE(other.image.pixels, r.image.pixels);
+}
+
+void ExpectBadExemplar(Exemplar e, const std::string& says) {
+  try {
+    CheckExemplar(&e);
+    ADD_FAILURE() << "accepted; expected: " << says;
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find(says), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find(e.source), std::string::npos) << error.what();
+  }
+}
+
+TEST(ByExample, ABadCropIsRefusedNamingTheFlag) {
+  const Exemplar good = HatchedSphere(160, 60);
+  Exemplar small = good;
+  small.rgb = Image(40, 200, 3, 0.5f);
+  ExpectBadExemplar(small, "--rect");
+  Exemplar blank = good;
+  for (float& v : blank.rgb.pixels) v = 0.5f;
+  ExpectBadExemplar(blank, "blank");
+  Exemplar outside = good;
+  outside.figure[3] = glm::vec2(500, 20);
+  ExpectBadExemplar(outside, "--polygon");
+  Exemplar no_paper = good;
+  no_paper.figure.clear();
+  ExpectBadExemplar(no_paper, "--paper");
+}
+
+TEST(ByExample, AHugeCropIsScaledDownAndSaysSo) {
+  Exemplar e = HatchedSphere(160, 60);
+  Image big(2400, 1200, 3);
+  for (int y = 0; y < 1200; ++y)
+    for (int x = 0; x < 2400; ++x)
+      for (int c = 0; c < 3; ++c) big.At(x, y, c) = e.rgb.At(x % 160, y % 160, c);
+  e.rgb = big;
+  CheckExemplar(&e);
+  EXPECT_EQ(e.rgb.width, kMaxExemplarSidePx);
+  EXPECT_EQ(e.rgb.height, kMaxExemplarSidePx / 2);
+  ASSERT_EQ(e.notes.size(), 1u);
+  EXPECT_NE(e.notes[0].find("2400x1200"), std::string::npos) << e.notes[0];
+}
+
+TEST(ByExample, LoadingACropChecksItAgainstTheScan) {
+  testing::TempDir dir;
+  const std::string scan = dir.File("scan.png");
+  WriteImage(HatchedSphere(200, 80).rgb, scan);
+  ExemplarCrop crop;
+  crop.path = scan;
+  crop.rect = PixelRect{10, 10, 190, 190};
+  crop.polygon = {{30, 30}, {170, 30}, {170, 170}, {30, 170}};
+  const Exemplar e = LoadExemplar(crop);
+  EXPECT_EQ(e.rgb.width, 180);
+  EXPECT_FLOAT_EQ(e.figure[0].x, 20);
+  ExemplarCrop leaving = crop;
+  leaving.rect = PixelRect{100, 100, 260, 260};
+  EXPECT_THROW(LoadExemplar(leaving), InputError);
+  ExemplarCrop polygon_out = crop;
+  polygon_out.polygon[1] = {195, 30};
+  EXPECT_THROW(LoadExemplar(polygon_out), InputError);
+  ExemplarCrop paper_out = crop;
+  paper_out.paper_rect = PixelRect{150, 150, 230, 230};
+  EXPECT_THROW(LoadExemplar(paper_out), InputError);
+  ExemplarCrop missing = crop;
+  missing.path = dir.File("none.png");
+  EXPECT_THROW(LoadExemplar(missing), InputError);
+}
+
+}  // namespace
+}  // namespace campelo
