@@ -120,6 +120,7 @@ py::dict PassesDict(std::shared_ptr<const Frame> frame) {
   const Frame& f = *frame;
   py::dict out;
   out["final"] = image(f.final_image);
+  out["procedural"] = image(f.procedural);
   out["lines"] = image(f.lines);
   out["shading"] = image(f.shading);
   out["shadow"] = image(f.shadow);
@@ -137,9 +138,11 @@ py::dict PassesDict(std::shared_ptr<const Frame> frame) {
   return out;
 }
 
-RenderOptions OptionsFor(const std::string& view_choice) {
+RenderOptions OptionsFor(const std::string& view_choice,
+                         std::shared_ptr<const DrawingExemplar> exemplar = nullptr) {
   RenderOptions options;
   options.view_choice = view_choice;
+  options.exemplar = std::move(exemplar);
   std::string why;
   if (!options.IsValid(&why)) throw InputError(why);
   return options;
@@ -226,6 +229,33 @@ PYBIND11_MODULE(_campelo, m) {
       .def("to_json", [](const Style& s) { return StyleToJson(s).dump(2); })
       .def("__repr__", [](const Style& s) { return "<campelo.Style '" + s.name + "'>"; });
 
+  py::class_<DrawingExemplar, std::shared_ptr<DrawingExemplar>>(
+      m, "Exemplar", "A crop of a drawing's scan for drawing by example (campelo.load_exemplar).")
+      .def_property_readonly(
+          "size",
+          [](const DrawingExemplar& e) { return py::make_tuple(e.rgb.width, e.rgb.height); })
+      .def_readonly("source", &DrawingExemplar::source)
+      .def_readonly("notes", &DrawingExemplar::notes)
+      .def("__repr__", [](const DrawingExemplar& e) {
+        return "<campelo.Exemplar " + e.source + " " + std::to_string(e.rgb.width) + "x" +
+               std::to_string(e.rgb.height) + ">";
+      });
+  m.def(
+      "load_exemplar",
+      [](const std::string& path, std::optional<std::array<int, 4>> rect,
+         std::optional<std::vector<std::array<float, 2>>> polygon,
+         std::optional<std::array<int, 4>> paper) {
+        std::vector<glm::vec2> points;
+        if (polygon)
+          for (const auto& p : *polygon) points.emplace_back(p[0], p[1]);
+        py::gil_scoped_release release;
+        return std::make_shared<DrawingExemplar>(LoadDrawingExemplar(path, rect, points, paper));
+      },
+      py::arg("path"), py::arg("rect") = py::none(), py::arg("polygon") = py::none(),
+      py::arg("paper") = py::none(),
+      "A drawing's crop for render(..., exemplar=): rect and paper (x, y, w, h) and the figure "
+      "polygon [(x, y), ...] in scan pixels, as `campelo render --exemplar` takes them.");
+
   py::class_<RenderSession, std::shared_ptr<RenderSession>>(
       m, "Renderer",
       "A mesh made ready to render (its BVH built once): for many views or styles of one mesh.")
@@ -238,10 +268,10 @@ PYBIND11_MODULE(_campelo, m) {
           "render",
           [](RenderSession& session, const py::object& style, int width, int height,
              py::object azimuth, py::object elevation, const std::string& model_up,
-             const std::string& view_choice) {
+             const std::string& view_choice, std::shared_ptr<const DrawingExemplar> exemplar) {
             const View view = MakeView(width, height, azimuth, elevation, model_up);
             const Style s = StyleFrom(style);
-            const RenderOptions options = OptionsFor(view_choice);
+            const RenderOptions options = OptionsFor(view_choice, std::move(exemplar));
             std::shared_ptr<const Frame> frame;
             {
               py::gil_scoped_release release;
@@ -251,19 +281,19 @@ PYBIND11_MODULE(_campelo, m) {
           },
           py::arg("style") = py::none(), py::arg("width") = 512, py::arg("height") = 512,
           py::arg("azimuth") = py::none(), py::arg("elevation") = py::none(),
-          py::arg("model_up") = "+y", py::arg("view") = "auto",
+          py::arg("model_up") = "+y", py::arg("view") = "auto", py::arg("exemplar") = nullptr,
           "As campelo.render, on this renderer's mesh; each render's arrays are its own.");
 
   m.def(
       "render",
       [](std::shared_ptr<Mesh> mesh, const py::object& style, int width, int height,
          py::object azimuth, py::object elevation, const std::string& model_up,
-         const std::string& view_choice) {
+         const std::string& view_choice, std::shared_ptr<const DrawingExemplar> exemplar) {
         View view = MakeView(width, height, azimuth, elevation, model_up);
         const Style s = StyleFrom(style);
         // The built-in scene, looked at from its own elevation, as the command line does.
         if (!mesh) view.default_elevation_deg = kDefaultSceneElevationDeg;
-        const RenderOptions options = OptionsFor(mesh ? view_choice : "front");
+        const RenderOptions options = OptionsFor(mesh ? view_choice : "front", std::move(exemplar));
         std::shared_ptr<const Frame> frame;
         {
           py::gil_scoped_release release;
@@ -274,14 +304,15 @@ PYBIND11_MODULE(_campelo, m) {
       },
       py::arg("mesh") = nullptr, py::arg("style") = py::none(), py::arg("width") = 512,
       py::arg("height") = 512, py::arg("azimuth") = py::none(), py::arg("elevation") = py::none(),
-      py::arg("model_up") = "+y", py::arg("view") = "auto",
+      py::arg("model_up") = "+y", py::arg("view") = "auto", py::arg("exemplar") = nullptr,
       "Renders every pass, as `campelo render`: a dict of NumPy arrays (final H×W×3, lines, "
       "shading, shadow, wash, heightening, paper (the sheet's texture factor, H×W×3 when foxing "
       "tints it), lines_geometry, lines_normal_depth, mask, "
       "depth, normal H×W×3), each a view of the render's own buffers (no copy). mesh None: the "
       "built-in scene. style: a Style, a preset name or a dict of keys over the campelo preset. "
       "Angles in degrees; view 'auto' turns a mesh to its most telling azimuth unless its front "
-      "is as good, 'front' keeps azimuth 0.");
+      "is as good, 'front' keeps azimuth 0. exemplar: a campelo.load_exemplar crop; the final "
+      "image is then drawn in its marks and 'procedural' holds the render before.");
 
   m.def(
       "read_image",

@@ -155,7 +155,8 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
   summary.timings = passes.timings;
   if (exemplar)
     summary.by_example = RenderByExample(passes.final_image, passes.gbuffer, *exemplar,
-                                         style.exemplar, style.paper.color, style.paper.seed);
+                                         style.exemplar, style.paper.color, style.paper.seed,
+                                         &passes.lines, style.lines.brightness_dark);
   summary.visible_segments = passes.visible_lines.segments.size();
   summary.heightening_strokes = passes.heightening_strokes.size();
 

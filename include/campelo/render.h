@@ -8,10 +8,33 @@
 #include <campelo/style.h>
 #include <campelo/view.h>
 
+#include <array>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace campelo {
+
+// Drawing by example (`campelo render --exemplar`): a crop of a drawing's scan whose marks the
+// frame is drawn in, where the procedural render puts wash, white and line
+// (render/exemplar/by_example.h; keys exemplar.* of the style).
+struct DrawingExemplar {
+  std::string source = "exemplar";  // the scan's name, for messages
+  Image rgb;                        // the crop, RGB, encoded [0, 1]
+  std::vector<glm::vec2> figure;    // the figure polygon in crop pixels; empty: the whole crop
+  Image paper;                      // blank paper (RGB) of the same sheet; optional when the crop
+                                    // has bare sheet around its figure
+  std::vector<std::string> notes;   // what the checks changed (a huge crop scaled down)
+};
+
+// A crop of a scan file: rect and paper x, y, w, h in scan pixels (no rect: the whole scan), the
+// polygon in scan pixels. Throws InputError naming the file and the flag for a crop under 64 px,
+// one leaving the scan, a polygon outside it, a figure of blank paper, or no blank paper at all.
+DrawingExemplar LoadDrawingExemplar(const std::string& scan,
+                                    const std::optional<std::array<int, 4>>& rect,
+                                    const std::vector<glm::vec2>& polygon,
+                                    const std::optional<std::array<int, 4>>& paper);
 
 struct RenderOptions {
   // "front": the view as given. "auto": a view without an azimuth is turned to the mesh's most
@@ -20,6 +43,8 @@ struct RenderOptions {
   // Every stage in its plain form (render/reference/): the same frame bit for bit, about 3.5
   // times slower; for bisecting an artefact.
   bool reference = false;
+  // When set, the frame's final image is drawn by example (Frame::procedural keeps the render).
+  std::shared_ptr<const DrawingExemplar> exemplar;
   bool IsValid(std::string* why) const;
 };
 
@@ -27,6 +52,7 @@ struct RenderOptions {
 // pass the style does not make (wash, heightening and hatching belong to the media model).
 struct Frame {
   Image final_image;         // H×W×3, the drawing
+  Image procedural;          // H×W×3, the render before drawing by example; empty without one
   Image lines;               // the composite line tone, brightness_dark .. 1
   Image lines_geometry;      // anti-aliased coverage of the visible object-space lines
   Image lines_normal_depth;  // the normal-depth line strength, 0 none .. 1 strongest

@@ -262,9 +262,9 @@ struct HatchingStyle {
 struct ExemplarStyle {
   int patch_px = 5;            // patch side in exemplar pixels, odd
   int levels = 0;              // pyramid levels; 0: automatic (coarsest about 32 px)
-  int iterations = 6;          // PatchMatch and vote rounds at each level
-  float uniformity = 1.5f;     // cost of reusing a patch beyond its share: spreads the marks
-  float style_weight = 1.0f;   // the marks' agreement with their neighbours (coherence)
+  int iterations = 8;          // PatchMatch and vote rounds at each level
+  float uniformity = 1.0f;     // cost of reusing a patch beyond its share: spreads the marks
+  float style_weight = 3.0f;   // the marks' agreement with their neighbours (coherence)
   float wash_weight = 3.0f;    // agreement in wash (darkness below the paper)
   float white_weight = 3.0f;   // agreement in white (brightness above the paper)
   float line_weight = 1.0f;    // agreement in thin dark marks (the pen)
@@ -274,6 +274,9 @@ struct ExemplarStyle {
   // The exemplar's pixels are magnified at most this much: a low-resolution crop gives finer
   // marks than mark_scale asks rather than a blurred picture.
   float max_magnification = 2.0f;
+  // The render's pen lines (contours, creases, suggestive contours) drawn over the result in the
+  // exemplar's darkest ink: patches alone break a contour into the exemplar's fragments.
+  float keep_lines = 0.8f;
 
   bool operator==(const ExemplarStyle&) const = default;
 };

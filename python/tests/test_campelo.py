@@ -76,6 +76,26 @@ def test_render_matches_the_command_line(tmp_path):
     assert np.abs(cli - py).max() <= 1.0 / 255 + 1e-6
 
 
+def test_drawing_by_example_matches_the_command_line(tmp_path):
+    # A render stands in for a drawing's scan: the crop, its figure and the blank sheet beside it.
+    scan = tmp_path / "scan.png"
+    subprocess.run([CLI, "render", "--size", "200x150", "-o", str(scan), "--quiet"], check=True)
+    polygon = [(40, 15), (160, 15), (160, 135), (40, 135)]
+    exemplar = campelo.load_exemplar(str(scan), rect=(0, 0, 200, 150), polygon=polygon)
+    assert exemplar.size == (200, 150)
+    py = campelo.render(None, width=96, height=80, exemplar=exemplar)
+    assert py["procedural"].shape == py["final"].shape == (80, 96, 3)
+    assert np.abs(py["final"] - py["procedural"]).mean() > 0.01  # redrawn, not passed through
+    out = tmp_path / "cli.png"
+    subprocess.run([CLI, "render", "--size", "96x80", "-o", str(out), "--quiet", "--exemplar",
+                    str(scan), "--rect", "0,0,200,150",
+                    "--polygon", ",".join(f"{x},{y}" for x, y in polygon)], check=True)
+    assert np.abs(campelo.read_image(str(out)) - py["final"]).max() <= 1.0 / 255 + 1e-6
+    with pytest.raises(campelo.InputError, match="at least 64"):
+        campelo.load_exemplar(str(scan), rect=(0, 0, 40, 40))
+    assert campelo.render(None, width=32, height=32)["procedural"] is None
+
+
 def test_styles_round_trip_and_name_bad_keys():
     style = campelo.Style.defaults("campelo")
     d = style.to_dict()

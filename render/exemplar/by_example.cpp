@@ -233,7 +233,8 @@ Exemplar LoadExemplar(const ExemplarCrop& crop) {
 
 ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
                                 const Exemplar& exemplar, const ExemplarStyle& style,
-                                const glm::vec3& paper_colour, uint32_t seed) {
+                                const glm::vec3& paper_colour, uint32_t seed, const Image* lines,
+                                float lines_dark) {
   Stopwatch clock, total_clock;
   ByExampleResult result;
   PatchSynthesisOptions synth;
@@ -312,7 +313,7 @@ ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
   MarkGuides tg = EstimateMarkGuides(work_rgb, tf, figure_px, target_paper);
   // The render's values take the drawing's distribution inside the figure.
   for (auto [from, to] : {std::pair{&eg.wash, &tg.wash}, std::pair{&eg.white, &tg.white},
-                          std::pair{&eg.line, &tg.line}, std::pair{&eg.tone, &tg.tone}})
+                          std::pair{&eg.tone, &tg.tone}})
     MatchDistribution(*from, exemplar_figure, to, work_figure);
 
   // The source canvas: the crop, and the blank paper patch beside it past a gap no patch spans.
@@ -384,6 +385,32 @@ ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
     }
   });
 
+  // The render's pen lines in the exemplar's ink: the mean colour of the darkest 2% of its figure.
+  if (lines && style.keep_lines > 0 && lines->width == w && lines->height == h) {
+    std::vector<std::pair<float, cv::Vec3f>> figure_pixels;
+    for (int y = 0; y < exemplar_rgb.rows; ++y)
+      for (int x = 0; x < exemplar_rgb.cols; ++x)
+        if (exemplar_figure.at<uint8_t>(y, x)) {
+          const cv::Vec3f c = exemplar_rgb.at<cv::Vec3f>(y, x);
+          figure_pixels.emplace_back(Luma(c[0], c[1], c[2]), c);
+        }
+    const size_t n = std::max<size_t>(1, figure_pixels.size() / 50);
+    std::partial_sort(figure_pixels.begin(), figure_pixels.begin() + n, figure_pixels.end(),
+                      [](const auto& a, const auto& b) { return a.first < b.first; });
+    cv::Vec3f ink(0, 0, 0);
+    for (size_t i = 0; i < n; ++i) ink += figure_pixels[i].second / float(n);
+    const float span = std::max(1e-3f, 1 - lines_dark);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const float strength =
+            style.keep_lines * std::clamp((1 - lines->At(x, y)) / span, 0.0f, 1.0f);
+        for (int k = 0; k < 3; ++k) {
+          float& v = result.image.At(x, y, k);
+          v += strength * (ink[k] - v);
+        }
+      }
+  }
+
   // What it used: the largest rigid copy inside the figure, the busiest patch.
   std::vector<uint8_t> inside(size_t(field.width) * field.height, 0);
   size_t figure_pixels = 0;
@@ -422,6 +449,21 @@ ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
   result.notes.insert(result.notes.begin(), exemplar.notes.begin(), exemplar.notes.end());
   result.total_ms = total_clock.ElapsedMs();
   return result;
+}
+
+DrawingExemplar LoadDrawingExemplar(const std::string& scan,
+                                    const std::optional<std::array<int, 4>>& rect,
+                                    const std::vector<glm::vec2>& polygon,
+                                    const std::optional<std::array<int, 4>>& paper) {
+  auto pixels = [](const std::array<int, 4>& q) {
+    return PixelRect{q[0], q[1], q[0] + q[2], q[1] + q[3]};
+  };
+  ExemplarCrop crop;
+  crop.path = scan;
+  if (rect) crop.rect = pixels(*rect);
+  for (const glm::vec2& p : polygon) crop.polygon.emplace_back(p.x, p.y);
+  if (paper) crop.paper_rect = pixels(*paper);
+  return LoadExemplar(crop);
 }
 
 }  // namespace campelo

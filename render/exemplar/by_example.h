@@ -13,6 +13,7 @@
 // resampled twice.
 #pragma once
 
+#include <campelo/render.h>
 #include <campelo/style.h>
 
 #include <cstdint>
@@ -34,14 +35,8 @@ struct ExemplarCrop {
   std::optional<PixelRect> paper_rect;  // blank paper on the same scan
 };
 
-// The exemplar in memory: the crop, its figure, and blank paper.
-struct Exemplar {
-  std::string source;              // for messages
-  Image rgb;                       // the crop, RGB, encoded [0, 1]
-  std::vector<glm::vec2> figure;   // the figure polygon in crop pixels; empty: the whole crop
-  Image paper;                     // blank paper (RGB), optional when the crop has some
-  std::vector<std::string> notes;  // what loading changed (a huge crop scaled down)
-};
+// The exemplar in memory: the crop, its figure, and blank paper (the public tier's struct).
+using Exemplar = DrawingExemplar;
 
 inline constexpr int kMinExemplarPx = 64;        // a crop's shorter side at least
 inline constexpr int kMaxExemplarSidePx = 1024;  // a longer crop is scaled down to this
@@ -70,8 +65,11 @@ struct ByExampleResult {
 // `drawn` is the procedural render (RGB) and `gbuffer` its G-buffer (the figure's coverage);
 // `paper_colour` the style's sheet, used when the render shows no blank sheet. Deterministic for
 // `seed`. Throws InputError for bad style values or an exemplar no patch fits in.
+// `lines` (optional) is the render's line tone (RenderPasses::lines, 1 = none, `lines_dark` the
+// strongest), drawn over the result by exemplar.keep_lines.
 ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
                                 const Exemplar& exemplar, const ExemplarStyle& style,
-                                const glm::vec3& paper_colour, uint32_t seed);
+                                const glm::vec3& paper_colour, uint32_t seed,
+                                const Image* lines = nullptr, float lines_dark = 0.4f);
 
 }  // namespace campelo

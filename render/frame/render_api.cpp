@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/error.h"
+#include "render/exemplar/by_example.h"
 #include "render/frame/renderer.h"
 #include "render/frame/view_choice.h"
 #include "render/view/camera.h"
@@ -59,7 +60,21 @@ Frame RenderWith(Renderer& renderer, View view, const Style& style, const Render
   const Camera reference = view.LightReferenceFor(renderer.bounds());
   RenderPasses passes;
   renderer.Render(camera, LightToWorld(style, reference), style, &reference, &passes);
-  return FrameFrom(std::move(passes), view);
+  std::optional<ByExampleResult> by_example;
+  if (options.exemplar) {
+    Exemplar exemplar = *options.exemplar;
+    CheckExemplar(&exemplar);
+    by_example = RenderByExample(passes.final_image, passes.gbuffer, exemplar, style.exemplar,
+                                 style.paper.color, style.paper.seed, &passes.lines,
+                                 style.lines.brightness_dark);
+  }
+  Frame frame = FrameFrom(std::move(passes), view);
+  if (by_example) {
+    frame.procedural = std::move(frame.final_image);
+    frame.final_image = std::move(by_example->image);
+    frame.total_ms += by_example->total_ms;
+  }
+  return frame;
 }
 
 }  // namespace

@@ -431,6 +431,10 @@ const std::vector<StyleKey> kKeys = {
      "the exemplar's pixels are enlarged at most this much onto the render: a small crop then "
      "gives finer marks than mark_scale asks instead of a blurred picture",
      CAMPELO_FIELD(exemplar.max_magnification)},
+    {"exemplar.keep_lines", K::kNumber, 0, 1, 0, 1,
+     "the render's pen lines drawn over the result in the exemplar's darkest ink (0: the "
+     "patches' own lines only)",
+     CAMPELO_FIELD(exemplar.keep_lines)},
 };
 
 #undef CAMPELO_FIELD
