@@ -18,6 +18,7 @@ Action AddBenchCommand(CLI::App& app) {
   struct Flags {
     BenchOptions options;
     std::string size = "1024x1024", model_up = "+y";
+    std::string exemplar, rect, polygon, polygon_frac, paper;
     bool json = false;
   };
   auto f = std::make_shared<Flags>();
@@ -33,9 +34,18 @@ Action AddBenchCommand(CLI::App& app) {
   sub->add_option("--style", f->options.style_path, "style JSON (wins over --preset)");
   sub->add_flag("--reference", f->options.reference,
                 "time the plain form of every stage (render/reference/), not the fast path");
+  sub->add_option("--exemplar", f->exemplar,
+                  "also time drawing by example from this scan's crop (--rect, --polygon, "
+                  "--polygon-frac, --paper as for render)");
+  sub->add_option("--rect", f->rect, "the exemplar's crop x,y,w,h in scan pixels");
+  sub->add_option("--polygon", f->polygon, "the exemplar's figure x1,y1,x2,y2,... in scan pixels");
+  sub->add_option("--polygon-frac", f->polygon_frac, "the figure as fractions of the crop");
+  sub->add_option("--paper", f->paper, "blank paper on the exemplar's scan x,y,w,h");
   sub->add_flag("--json", f->json, "print JSON");
   return [f]() {
     BenchOptions o = f->options;
+    if (!f->exemplar.empty())
+      o.exemplar = ParseExemplarCrop(f->exemplar, f->rect, f->polygon, f->polygon_frac, f->paper);
     const ImageSize size = ParseSize("--size", f->size, 8, 16384);
     o.view.width = size.width, o.view.height = size.height;
     o.view.model_up = ParseModelUp(f->model_up);
@@ -69,6 +79,19 @@ Action AddBenchCommand(CLI::App& app) {
                        {"peak_render_mb", r.peak_render_mb},
                        {"frame_buffers_mb", r.frame_buffers_mb},
                        {"bytes_per_triangle", r.bytes_per_triangle}};
+      if (o.exemplar) {
+        const double mp = double(r.width) * r.height / 1e6;
+        j["by_example"] = {
+            {"frame_ms", stat(r.by_example_frame)},
+            {"synthesis_ms", stat(r.synthesis)},
+            {"coherent_frame_ms", stat(r.coherent_frame)},
+            {"coherent_over_cold", r.coherent_frame.median / r.by_example_frame.median},
+            {"frame_to_frame_change", {{"cold", r.cold_change}, {"coherent", r.coherent_change}}},
+            {"ms_per_megapixel", r.by_example_frame.median / mp},
+            {"synthesis_size", {r.synthesis_width, r.synthesis_height}},
+            {"exemplar_size", {r.exemplar_width, r.exemplar_height}},
+            {"peak_rss_mb", r.by_example_peak_mb}};
+      }
       std::cout << j.dump(2) << "\n";
       return 0;
     }
@@ -91,6 +114,19 @@ Action AddBenchCommand(CLI::App& app) {
     std::printf("  stages (shading and lines run side by side: their times overlap)\n");
     for (const auto& [name, s] : r.stages) row(("  " + name).c_str(), s);
     std::printf("  frame / visibility only = %.2f\n", r.frame.median / r.visibility_only.median);
+    if (o.exemplar) {
+      std::printf("  by example (exemplar %dx%d, synthesis %dx%d):\n", r.exemplar_width,
+                  r.exemplar_height, r.synthesis_width, r.synthesis_height);
+      row("  frame and drawing by example", r.by_example_frame);
+      row("  synthesis", r.synthesis);
+      row("  turntable frame (coherent)", r.coherent_frame);
+      std::printf(
+          "    coherent / cold = %.2f; mean change between frames %.4f cold, %.4f coherent\n",
+          r.coherent_frame.median / r.by_example_frame.median, r.cold_change, r.coherent_change);
+      std::printf("    %.0f ms per megapixel of the frame; peak RSS over these frames %.0f MB\n",
+                  r.by_example_frame.median / (double(r.width) * r.height / 1e6),
+                  r.by_example_peak_mb);
+    }
     return 0;
   };
 }

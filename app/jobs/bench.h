@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 
+#include "render/exemplar/by_example.h"
 #include "render/view/view.h"
 
 namespace campelo {
@@ -21,6 +22,8 @@ struct BenchOptions {
   std::string preset = "campelo";  // the style timed (a style file's path wins)
   std::string style_path;
   bool reference = false;  // time the plain form of every stage (render/reference/)
+  // Also time drawing by example from this crop (render/exemplar/by_example.h) on each frame.
+  std::optional<ExemplarCrop> exemplar;
   bool IsValid(std::string* why) const;
 };
 
@@ -45,6 +48,14 @@ struct BenchResult {
   double rss_start_mb = 0, peak_load_mb = 0, peak_render_mb = 0;
   double bytes_per_triangle = 0;  // resident before the first frame, less rss_start, per triangle
   double frame_buffers_mb = 0;    // the frames' peak above what was resident before them
+  // With an exemplar: the procedural frame and its drawing by example, the synthesis alone, and
+  // the resident peak over those frames.
+  BenchStat by_example_frame, synthesis;
+  BenchStat coherent_frame;  // the orbit's frames seeded by the previous one's field
+  double coherent_change = 0, cold_change = 0;  // mean |Δ| between consecutive frames' figures
+  double by_example_peak_mb = 0;
+  int synthesis_width = 0, synthesis_height = 0;
+  int exemplar_width = 0, exemplar_height = 0;
 };
 
 BenchResult RunBench(const BenchOptions& options);

@@ -277,6 +277,9 @@ struct ExemplarStyle {
   // The render's pen lines (contours, creases, suggestive contours) drawn over the result in the
   // exemplar's darkest ink: patches alone break a contour into the exemplar's fragments.
   float keep_lines = 0.8f;
+  // A turntable's frames after the first start from the previous frame's field and run this
+  // many rounds at the finest level only.
+  int coherent_iterations = 2;
 
   bool operator==(const ExemplarStyle&) const = default;
 };

@@ -234,7 +234,7 @@ Exemplar LoadExemplar(const ExemplarCrop& crop) {
 ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
                                 const Exemplar& exemplar, const ExemplarStyle& style,
                                 const glm::vec3& paper_colour, uint32_t seed, const Image* lines,
-                                float lines_dark) {
+                                float lines_dark, const ExemplarCoherence* previous) {
   Stopwatch clock, total_clock;
   ByExampleResult result;
   PatchSynthesisOptions synth;
@@ -341,6 +341,31 @@ ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
   FeatureImage target(work_rgb.cols, work_rgb.rows);
   PackFeatures(work_rgb, tg, weights, 0, 0, &target);
 
+  // A turntable's next frame: each synthesis pixel starts from the patch the previous frame
+  // had where this pixel's surface point was; the sheet keeps its own.
+  NearestField seed_field;
+  const double scale_now = std::max(1.0, ratio);
+  if (previous && previous->field.width == work_rgb.cols &&
+      previous->field.height == work_rgb.rows &&
+      std::abs(previous->synthesis_scale - scale_now) < 1e-6) {
+    const NearestField& before = previous->field;
+    seed_field = before;
+    const float sc = float(scale_now);
+    for (int y = 0; y < seed_field.height; ++y)
+      for (int x = 0; x < seed_field.width; ++x) {
+        const int fx = std::clamp(int((x + 0.5f) * sc), 0, w - 1);
+        const int fy = std::clamp(int((y + 0.5f) * sc), 0, h - 1);
+        if (!gbuffer.Covered(fx, fy)) continue;
+        const glm::vec3 p = previous->camera.Project(gbuffer.Position(fx, fy));
+        const int px = int(std::floor(p.x / sc)), py = int(std::floor(p.y / sc));
+        if (p.z <= 0 || px < 0 || py < 0 || px >= before.width || py >= before.height) continue;
+        const size_t i = size_t(y) * seed_field.width + x, j = size_t(py) * before.width + px;
+        seed_field.x[i] = before.x[j], seed_field.y[i] = before.y[j];
+      }
+    synth.initial = &seed_field;
+    synth.finest_iterations = style.coherent_iterations;
+    result.seeded = true;
+  }
   clock.LapMs();
   const PatchSynthesisResult synthesis = SynthesizePatches(source, labels, target, synth);
   result.synthesis_ms = clock.LapMs();
@@ -386,7 +411,8 @@ ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
   });
 
   // The render's pen lines in the exemplar's ink: the mean colour of the darkest 2% of its figure.
-  if (lines && style.keep_lines > 0 && lines->width == w && lines->height == h) {
+  if (lines && style.keep_lines > 0 && lines->width == w && lines->height == h &&
+      cv::countNonZero(exemplar_figure) > 0) {
     std::vector<std::pair<float, cv::Vec3f>> figure_pixels;
     for (int y = 0; y < exemplar_rgb.rows; ++y)
       for (int x = 0; x < exemplar_rgb.cols; ++x)
@@ -447,6 +473,9 @@ ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
   }
   result.pictures.emplace_back("field.png", std::move(nnf));
   result.notes.insert(result.notes.begin(), exemplar.notes.begin(), exemplar.notes.end());
+  result.coherence.field = field;
+  result.coherence.camera = gbuffer.frame;
+  result.coherence.synthesis_scale = scale_now;
   result.total_ms = total_clock.ElapsedMs();
   return result;
 }

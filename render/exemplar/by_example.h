@@ -48,6 +48,14 @@ Exemplar LoadExemplar(const ExemplarCrop& crop);
 // The same checks for an exemplar made in memory (the library API, Python).
 void CheckExemplar(Exemplar* exemplar);
 
+// What a frame leaves for the next of a turntable: its field at the synthesis scale and its
+// camera, so that the next frame's field starts where the surface's patches were.
+struct ExemplarCoherence {
+  NearestField field;
+  CameraFrame camera;
+  double synthesis_scale = 1;
+};
+
 struct ByExampleResult {
   Image image;  // the drawing by example, the render's size, RGB
   // At the synthesis scale, for --passes: both sides' guides (wash, white, line, figure, tone as
@@ -59,17 +67,23 @@ struct ByExampleResult {
   double max_usage_ratio = 0;     // the most-used exemplar patch / its uniform share
   double mean_distance = 0;       // the final field's mean patch distance per pixel and channel
   double synthesis_ms = 0, total_ms = 0;
+  bool seeded = false;  // started from the previous frame's field
+  ExemplarCoherence coherence;
   std::vector<std::string> notes;
 };
 
 // `drawn` is the procedural render (RGB) and `gbuffer` its G-buffer (the figure's coverage);
 // `paper_colour` the style's sheet, used when the render shows no blank sheet. Deterministic for
 // `seed`. Throws InputError for bad style values or an exemplar no patch fits in.
+// `previous` (optional): the last frame of a turntable; its field, reprojected through this
+// frame's G-buffer, seeds the synthesis, which then runs exemplar.coherent_iterations rounds at
+// the finest level only.
 // `lines` (optional) is the render's line tone (RenderPasses::lines, 1 = none, `lines_dark` the
 // strongest), drawn over the result by exemplar.keep_lines.
 ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
                                 const Exemplar& exemplar, const ExemplarStyle& style,
                                 const glm::vec3& paper_colour, uint32_t seed,
-                                const Image* lines = nullptr, float lines_dark = 0.4f);
+                                const Image* lines = nullptr, float lines_dark = 0.4f,
+                                const ExemplarCoherence* previous = nullptr);
 
 }  // namespace campelo

@@ -292,7 +292,7 @@ PatchSynthesisResult SynthesizePatches(const FeatureImage& source,
   std::string why;
   if (!options.IsValid(&why)) throw InputError(why);
   const int r = options.patch_px / 2;
-  int levels = options.levels;
+  int levels = options.initial ? 1 : options.levels;
   if (levels == 0) {
     const int short_side = std::min({source.width, source.height, target.width, target.height});
     levels = 1;
@@ -327,7 +327,10 @@ PatchSynthesisResult SynthesizePatches(const FeatureImage& source,
       for (int x = 0; x < t.width; ++x) {
         const size_t i = size_t(y) * t.width + x;
         int32_t sx = -1, sy = -1;
-        if (l < levels - 1) {  // the coarser field, doubled
+        if (options.initial && options.initial->width == t.width &&
+            options.initial->height == t.height) {
+          sx = options.initial->x[i], sy = options.initial->y[i];
+        } else if (l < levels - 1) {  // the coarser field, doubled
           const int px = std::min(x / 2, field.width - 1), py = std::min(y / 2, field.height - 1);
           const size_t j = size_t(py) * field.width + px;
           sx = 2 * field.x[j] + (x - 2 * px), sy = 2 * field.y[j] + (y - 2 * py);

@@ -54,6 +54,10 @@ struct PatchSynthesisOptions {
   // patch distance per channel of a good match; 0 lets the best patches repeat.
   float uniformity = 1;
   uint32_t seed = 1;
+  // A field to start from (the target's size, every entry a usable source centre or −1 for
+  // none): then only the finest level runs, `finest_iterations` rounds (a turntable's next frame
+  // seeded by the previous one's field; Jamriška et al., "Stylizing video by example", 2019).
+  const NearestField* initial = nullptr;
   bool IsValid(std::string* why) const;
 };
 

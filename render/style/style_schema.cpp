@@ -435,6 +435,10 @@ const std::vector<StyleKey> kKeys = {
      "the render's pen lines drawn over the result in the exemplar's darkest ink (0: the "
      "patches' own lines only)",
      CAMPELO_FIELD(exemplar.keep_lines)},
+    {"exemplar.coherent_iterations", K::kInteger, 1, 50, 1, 8,
+     "a turntable's frames after the first: rounds at the finest level, started from the "
+     "previous frame's field reprojected through the surface",
+     CAMPELO_FIELD(exemplar.coherent_iterations)},
 };
 
 #undef CAMPELO_FIELD

@@ -14,7 +14,9 @@
 
 #include "core/color.h"
 #include "core/error.h"
+#include "render/frame/renderer.h"
 #include "render/gbuffer/ray_scene.h"
+#include "render/scene/procedural.h"
 #include "tests/test_util.h"
 
 namespace campelo {
@@ -183,6 +185,37 @@ TEST(ByExample, TextureByNumbersHatchesATorusAsTheSphereWasHatched) {
   const ByExampleResult other =
       RenderByExample(torus.picture, torus.gbuffer, sphere, style, glm::vec3(kPaper), 8);
   EXPECT_NE(other.image.pixels, r.image.pixels);
+}
+
+// A turntable's next frame starts from the last one's field, reprojected through the surface:
+// seeded by a frame of the same view, the drawing keeps half its patches or more through the
+// seeded rounds (a cold frame with another seed keeps almost none).
+TEST(ByExample, ATurntableFrameStartsFromTheLastFramesPatches) {
+  const Exemplar sphere = HatchedSphere(200, 80);
+  const Mesh mesh = MakeSphere(glm::vec3(0.0f), 1.0f, 48, 96);
+  Renderer renderer(mesh);  // holds the mesh by reference
+  View view;
+  view.width = view.height = 200;
+  const Style style = PresetStyle("campelo");
+  const RenderPasses& passes = renderer.Render(view, style);
+  const ByExampleResult first =
+      RenderByExample(passes.final_image, passes.gbuffer, sphere, style.exemplar, style.paper.color,
+                      3, &passes.lines, style.lines.brightness_dark);
+  EXPECT_FALSE(first.seeded);
+  const ByExampleResult next =
+      RenderByExample(passes.final_image, passes.gbuffer, sphere, style.exemplar, style.paper.color,
+                      3, &passes.lines, style.lines.brightness_dark, &first.coherence);
+  EXPECT_TRUE(next.seeded);
+  const ByExampleResult other =
+      RenderByExample(passes.final_image, passes.gbuffer, sphere, style.exemplar, style.paper.color,
+                      4, &passes.lines, style.lines.brightness_dark);
+  auto kept = [&](const NearestField& a, const NearestField& b) {
+    size_t same = 0;
+    for (size_t i = 0; i < a.x.size(); ++i) same += a.x[i] == b.x[i] && a.y[i] == b.y[i];
+    return double(same) / a.x.size();
+  };
+  EXPECT_GT(kept(first.coherence.field, next.coherence.field), 0.4);   // measured 0.55
+  EXPECT_LT(kept(first.coherence.field, other.coherence.field), 0.2);  // measured 0.11
 }
 
 void ExpectBadExemplar(Exemplar e, const std::string& says) {
