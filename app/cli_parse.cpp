@@ -107,6 +107,13 @@ ExemplarCrop ParseExemplarCrop(const std::string& scan, const std::string& rect,
   return crop;
 }
 
+void OneValuePerUse(CLI::App* app) {
+  for (CLI::Option* option : app->get_options())
+    if (!option->get_positional() && option->get_items_expected_max() > 1)
+      option->allow_extra_args(false);
+  for (CLI::App* sub : app->get_subcommands([](CLI::App*) { return true; })) OneValuePerUse(sub);
+}
+
 std::string NameFlags(const std::string& message) {
   static const std::pair<const char*, const char*> kFlags[] = {
       {"view.size", "--size"},

@@ -35,6 +35,11 @@ CLI::Option* AddReportOption(CLI::App* sub, std::string* dir, const std::string&
 // -o's path checked before any work: a file, not a folder (that is --report).
 void CheckMainOutputFile(const std::string& path);
 
+// Every repeatable option of `app` and its subcommands takes one value per use, so that
+// `--rect 1,2,3,4 mesh.ply` leaves the mesh to its positional (CLI11's vector options otherwise
+// swallow every argument up to the next flag). Positionals keep taking many.
+void OneValuePerUse(CLI::App* app);
+
 // A library message that starts with a field name, rewritten to start with its flag.
 std::string NameFlags(const std::string& message);
 

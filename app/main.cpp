@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   actions["export"] = campelo::cli::AddExportCommand(app);
   actions["batch"] = campelo::cli::AddBatchCommand(app);
   actions["study"] = campelo::cli::AddStudyBuildCommand(app);
+  campelo::cli::OneValuePerUse(&app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

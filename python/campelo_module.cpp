@@ -38,6 +38,14 @@ py::array_t<T> ViewOf(std::shared_ptr<Owner> owner, const T* data, std::vector<p
   return py::array_t<T>(shape, strides, data, base);
 }
 
+// The mesh's buffers are checked once, when it is read (indices in range, finite positions):
+// a view written through would hand the renderer an index past the end, so they are read-only.
+template <typename T>
+py::array_t<T> ReadOnly(py::array_t<T> array) {
+  array.attr("setflags")(py::arg("write") = false);
+  return array;
+}
+
 // A NumPy image (H×W×3 RGB, H×W×4 RGBA or H×W grey, float in [0, 1] or uint8) as an Image.
 // Copies: the array's buffer belongs to Python.
 Image ImageFromArray(const py::array& array, const std::string& what) {
@@ -172,15 +180,17 @@ PYBIND11_MODULE(_campelo, m) {
       .def_property_readonly(
           "positions",
           [](std::shared_ptr<Mesh> mesh) {
-            return ViewOf(mesh, &mesh->positions[0].x, {py::ssize_t(mesh->positions.size()), 3});
+            return ReadOnly(
+                ViewOf(mesh, &mesh->positions[0].x, {py::ssize_t(mesh->positions.size()), 3}));
           },
-          "V×3 float32, a view of the mesh's own buffer")
+          "V×3 float32, a read-only view of the mesh's own buffer (the renderer trusts it)")
       .def_property_readonly(
           "triangles",
           [](std::shared_ptr<Mesh> mesh) {
-            return ViewOf(mesh, &mesh->triangles[0].x, {py::ssize_t(mesh->triangles.size()), 3});
+            return ReadOnly(
+                ViewOf(mesh, &mesh->triangles[0].x, {py::ssize_t(mesh->triangles.size()), 3}));
           },
-          "T×3 uint32 vertex indices, a view")
+          "T×3 uint32 vertex indices, a read-only view")
       .def_property_readonly("bounds",
                              [](const Mesh& mesh) {
                                const Bounds3 b = mesh.Bounds();

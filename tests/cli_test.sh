@@ -236,6 +236,13 @@ done
 check "calibrate match of two sheets" grep -q '"termination"' "$tmp/match2.json"
 "$campelo" render --size 64x64 --style "$tmp/matched.json" -o "$tmp/matched.png" >/dev/null
 check "render with the matched style" test -s "$tmp/matched.png"
+# Repeatable options take one value per use: options before, between or after the positionals.
+"$campelo" calibrate match "$tmp/match_drawing.png" --rect 8,8,80,80 "$match_mesh" --budget 3 --height 64 -o "$tmp/matched3.json" >"$tmp/match3_log" 2>&1
+check "calibrate match: --rect before the mesh" test -s "$tmp/matched3.json"
+"$campelo" evaluate profile --rect 0,0,64,64 --paper 0,0,8,8 "$tmp/seed7.png" --json >"$tmp/profile_before.json"
+check "evaluate profile: --rect before the image" grep -q '"figure_pixels"' "$tmp/profile_before.json"
+"$campelo" calibrate match --rect 8,8,80,80 --budget 3 --height 64 "$tmp/match_drawing.png" "$match_mesh" -o "$tmp/matched4.json" >/dev/null 2>&1
+check "calibrate match: options before both positionals" test -s "$tmp/matched4.json"
 expect_error "match rect outside" "leaves the 96x96 image" "$tmp/never_match.json" -- calibrate match "$tmp/match_drawing.png" "$match_mesh" --rect 50,50,90,90 -o "$tmp/never_match.json"
 expect_error "match empty polygon" "no area" "$tmp/never_match.json" -- calibrate match "$tmp/match_drawing.png" "$match_mesh" --polygon 1,1,2,2,3,3 -o "$tmp/never_match.json"
 expect_error "match unknown key" "'wash.nonsense' is not a style key" "$tmp/never_match.json" -- calibrate match "$tmp/match_drawing.png" "$match_mesh" --keys wash.depth,wash.nonsense -o "$tmp/never_match.json"

@@ -82,7 +82,8 @@ class RenderSession {
   ~RenderSession();
 
   // As Render, on this session's mesh. Frames of one session share the shadow map and the
-  // sheet's textures while their keys hold; a session renders one frame at a time.
+  // sheet's textures while their keys hold; a session renders one frame at a time (a call from
+  // another thread waits for the frame in progress).
   Frame Render(const View& view, const Style& style, const RenderOptions& options = {});
   const Mesh& mesh() const;
 

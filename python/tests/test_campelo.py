@@ -96,6 +96,37 @@ def test_drawing_by_example_matches_the_command_line(tmp_path):
     assert campelo.render(None, width=32, height=32)["procedural"] is None
 
 
+def test_one_renderer_serves_four_threads_one_frame_at_a_time():
+    renderer = campelo.Renderer(campelo.default_scene())
+    expected = renderer.render("section3", width=96, height=80)["final"].copy()
+    results, errors = [], []
+
+    def draw():
+        try:
+            for _ in range(3):
+                results.append(renderer.render("section3", width=96, height=80)["final"].copy())
+        except Exception as error:  # noqa: BLE001 - reported below
+            errors.append(error)
+
+    threads = [threading.Thread(target=draw) for _ in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors
+    assert len(results) == 12
+    for r in results:
+        np.testing.assert_array_equal(r, expected)
+
+
+def test_mesh_views_are_read_only():
+    mesh = campelo.default_scene()
+    for view in (mesh.positions, mesh.triangles):
+        assert not view.flags["WRITEABLE"]
+        with pytest.raises(ValueError):
+            view[0, 0] = 10**6
+
+
 def test_styles_round_trip_and_name_bad_keys():
     style = campelo.Style.defaults("campelo")
     d = style.to_dict()

@@ -5,6 +5,7 @@
 #include <campelo/render.h>
 
 #include <algorithm>
+#include <mutex>
 #include <utility>
 
 #include "core/error.h"
@@ -93,6 +94,10 @@ Frame Render(const Mesh& mesh, const Style& style, const View& view, const Rende
 
 struct RenderSession::Impl {
   std::shared_ptr<const Mesh> mesh;
+  // One frame at a time: the renderer's buffers and caches are the frame's scratch, so a second
+  // thread waits rather than writing into them (two Python threads on one Renderer freed its
+  // buffers twice).
+  std::mutex frame_mutex;
   Renderer renderer;
   explicit Impl(std::shared_ptr<const Mesh> m) : mesh(std::move(m)), renderer(*mesh) {}
 };
@@ -106,6 +111,7 @@ RenderSession& RenderSession::operator=(RenderSession&&) noexcept = default;
 RenderSession::~RenderSession() = default;
 
 Frame RenderSession::Render(const View& view, const Style& style, const RenderOptions& options) {
+  const std::lock_guard<std::mutex> one_frame_at_a_time(impl_->frame_mutex);
   return RenderWith(impl_->renderer, view, style, options);
 }
 
