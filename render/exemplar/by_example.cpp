@@ -36,8 +36,9 @@ cv::Mat ToRgbMat(const Image& image) {
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
       const glm::vec3 c = image.Rgb(x, y);
-      m.at<cv::Vec3f>(y, x) = cv::Vec3f(std::clamp(c.r, 0.0f, 1.0f), std::clamp(c.g, 0.0f, 1.0f),
-                                        std::clamp(c.b, 0.0f, 1.0f));
+      // A crop made in memory may hold anything; NaN would poison the medians' ordering.
+      auto unit = [](float v) { return std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0.0f; };
+      m.at<cv::Vec3f>(y, x) = cv::Vec3f(unit(c.r), unit(c.g), unit(c.b));
     }
   return m;
 }

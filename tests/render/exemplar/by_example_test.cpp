@@ -244,6 +244,25 @@ TEST(ByExample, ABadCropIsRefusedNamingTheFlag) {
   ExpectBadExemplar(no_paper, "--paper");
 }
 
+// A crop made in memory with NaN and 1e30 pixels and a NaN polygon point: refused or drawn,
+// never a crash or a NaN in the drawing.
+TEST(ByExample, HostileCropsInMemoryAreRefusedOrDrawnFinite) {
+  Exemplar nan_point = HatchedSphere(160, 60);
+  nan_point.figure[2].x = std::nanf("");
+  ExpectBadExemplar(nan_point, "--polygon");
+  Exemplar poisoned = HatchedSphere(160, 60);
+  for (size_t i = 0; i < poisoned.rgb.pixels.size(); i += 7)
+    poisoned.rgb.pixels[i] = (i / 7) % 2 ? std::nanf("") : 1e30f;
+  const Torus torus = MakeTorus(160, 70, 25);
+  try {
+    CheckExemplar(&poisoned);
+    const ByExampleResult r = RenderByExample(torus.picture, torus.gbuffer, poisoned,
+                                              ExemplarStyle{}, glm::vec3(kPaper), 1);
+    for (float v : r.image.pixels) ASSERT_TRUE(std::isfinite(v));
+  } catch (const InputError&) {
+  }
+}
+
 TEST(ByExample, AHugeCropIsScaledDownAndSaysSo) {
   Exemplar e = HatchedSphere(160, 60);
   Image big(2400, 1200, 3);
