@@ -115,4 +115,18 @@ expect_error "is missing" '{"output": "o.png"}'
 expect_error "index is missing" "{$ok}" --shard 1/3 --merge
 expect_error "--jobs must be" "{$ok}" --jobs 0
 expect_error "render limit" "{$ok, \"size\": 16384}"
+# A style drawn by example (a render stands in for the drawing's scan): a 3-frame turntable, each
+# frame an image, the exemplar's crop in the style's hash; a crop leaving the scan fails first.
+"$campelo" render --size 200x150 -o scan.png --quiet
+cat >ex.json <<'JSON'
+{"output": "ex/{view}_{frame}.png", "size": 96, "meshes": [{"name": "scene"}],
+ "styles": [{"name": "by_example", "preset": "campelo",
+             "exemplar": {"scan": "scan.png", "rect": [0, 0, 200, 150],
+                          "polygon": [[40, 15], [160, 15], [160, 135], [40, 135]]}}],
+ "views": [{"name": "turn", "turntable": {"frames": 3, "elevation": 10}}]}
+JSON
+"$campelo" batch ex.json -q || fail "the by-example batch failed"
+for k in 000 001 002; do [[ -s ex/turn_$k.png ]] || fail "no by-example frame $k"; done
+cmp -s ex/turn_000.png ex/turn_001.png && fail "the turntable by example did not turn"
+expect_error "leaves the 200x150 scan" '{"output": "o.png", "meshes": ["tetra.glb"], "styles": [{"preset": "campelo", "exemplar": {"scan": "../scan.png", "rect": [0, 0, 400, 150]}}]}'
 echo "batch test: passed"

@@ -74,7 +74,7 @@ BatchMesh ReadMesh(const json& value, size_t i, const BatchManifest& m) {
 BatchStyle ReadStyle(const json& value, size_t i, const BatchManifest& m) {
   const std::string where = "styles[" + std::to_string(i) + "]";
   BatchStyle s;
-  std::string preset, file;
+  std::string preset, file, exemplar_key;
   if (value.is_string()) {
     const std::string text = value.get<std::string>();
     (LowerExtension(text) == ".json" ? file : preset) = text;
@@ -88,6 +88,25 @@ BatchStyle ReadStyle(const json& value, size_t i, const BatchManifest& m) {
     if (preset.empty() == file.empty()) r.FailHere("needs exactly one of 'preset' and 'file'");
     s.name = file.empty() ? preset : fs::path(file).stem().string();
     r.Read("name", &s.name);
+    if (r.Has("exemplar")) {
+      JsonReader e = r.Object("exemplar");
+      ExemplarCrop crop;
+      crop.path = ResolveBeside(m.dir, e.String("scan"));
+      auto pixels = [](const std::array<double, 4>& q) {
+        return PixelRect{int(std::lround(q[0])), int(std::lround(q[1])),
+                         int(std::lround(q[0] + q[2])), int(std::lround(q[1] + q[3]))};
+      };
+      if (e.Has("rect")) crop.rect = pixels(e.Rect("rect"));
+      if (e.Has("polygon")) crop.polygon = e.Points("polygon", 3);
+      if (e.Has("paper")) crop.paper_rect = pixels(e.Rect("paper"));
+      e.Finish();
+      try {
+        s.exemplar = std::make_shared<const Exemplar>(LoadExemplar(crop));
+      } catch (const InputError& error) {
+        throw FileError(m.path, "key '" + where + ".exemplar': " + error.what());
+      }
+      exemplar_key = FileSha256Hex(crop.path) + value.at("exemplar").dump();
+    }
     r.Finish();
   }
   try {
@@ -95,7 +114,7 @@ BatchStyle ReadStyle(const json& value, size_t i, const BatchManifest& m) {
   } catch (const InputError& e) {
     throw FileError(m.path, "key '" + where + "': " + e.what());
   }
-  s.sha256 = Sha256Hex(StyleToJson(s.style).dump());
+  s.sha256 = Sha256Hex(StyleToJson(s.style).dump() + exemplar_key);
   return s;
 }
 
@@ -569,6 +588,8 @@ BatchSummary RunBatch(const BatchManifest& m, const BatchOptions& options) {
     ++summary.meshes_loaded;
     summary.load_ms += clock.LapMs();
     std::map<int, std::optional<float>> auto_azimuth;  // per view, chosen once
+    // Per style and view, the last turntable frame drawn by example (it seeds the next).
+    std::map<std::pair<int, int>, ExemplarCoherence> coherence;
     for (const BatchJob* j : todo) {
       const BatchView& v = m.views[j->view];
       View view = base;
@@ -588,9 +609,21 @@ BatchSummary RunBatch(const BatchManifest& m, const BatchOptions& options) {
       }
       if (!view.IsValid(&why)) throw InputError(m.path + ": view '" + v.name + "': " + why);
       clock.LapMs();
-      const RenderPasses& passes = renderer.Render(view, m.styles[j->style].style);
+      const BatchStyle& bs = m.styles[j->style];
+      const RenderPasses& passes = renderer.Render(view, bs.style);
+      std::optional<ByExampleResult> drawn;
+      if (bs.exemplar) {
+        // A turntable's frames seed each other: the last frame of this view and style.
+        const auto key = std::make_pair(j->style, j->view);
+        const auto last = coherence.find(key);
+        drawn = RenderByExample(passes.final_image, passes.gbuffer, *bs.exemplar, bs.style.exemplar,
+                                bs.style.paper.color, bs.style.paper.seed, &passes.lines,
+                                bs.style.lines.brightness_dark,
+                                j->frame > 0 && last != coherence.end() ? &last->second : nullptr);
+        if (j->frame >= 0) coherence[key] = drawn->coherence;
+      }
       const double render_ms = clock.LapMs();
-      WriteImage(passes.final_image, j->output);
+      WriteImage(drawn ? drawn->image : passes.final_image, j->output);
       const double write_ms = clock.LapMs();
       summary.render_ms += render_ms, summary.write_ms += write_ms;
       ++summary.rendered;

@@ -13,7 +13,11 @@
 //   size      N or [W, H] pixels                                                 default 512
 //   meshes    [{"name", "path" (.ply .obj .stl .gltf .glb; absent: the built-in scene),
 //               "model_up" ("+y" …), "weld" (fraction of its size)}] or ["path", …]  required
-//   styles    [{"name", "preset" | "file"}] or ["campelo", "style.json", …]  default campelo
+//   styles    [{"name", "preset" | "file", "exemplar": {"scan", "rect" [x, y, w, h],
+//               "polygon" [[x, y], …] (scan pixels), "paper" [x, y, w, h]}}]
+//             or ["campelo", "style.json", …]                               default campelo
+//             (an exemplar draws that style's jobs by example, render/exemplar/; a
+//             turntable's frames seed each other)
 //   views     [{"name", "azimuth", "elevation" (degrees), "view" ("auto" | "front"),
 //               "turntable": {"frames", "elevation", "start"}, "video" ("mp4" | "gif"),
 //               "fps"}]                                                   default one "auto"
@@ -21,10 +25,12 @@
 
 #include <campelo/style.h>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "render/exemplar/by_example.h"
 #include "render/scene/mesh_io.h"
 #include "render/view/view.h"
 
@@ -38,7 +44,8 @@ struct BatchMesh {
 struct BatchStyle {
   std::string name;
   Style style;
-  std::string sha256;  // of the resolved style's JSON: a changed key changes it
+  std::string sha256;  // of the resolved style's JSON and its exemplar: a changed key changes it
+  std::shared_ptr<const Exemplar> exemplar;  // draw this style's jobs by example
 };
 struct BatchView {
   std::string name;
