@@ -258,8 +258,9 @@ TEST(ByExample, HostileCropsInMemoryAreRefusedOrDrawnFinite) {
     CheckExemplar(&poisoned);
     const ByExampleResult r = RenderByExample(torus.picture, torus.gbuffer, poisoned,
                                               ExemplarStyle{}, glm::vec3(kPaper), 1);
-    for (float v : r.image.pixels) ASSERT_TRUE(std::isfinite(v));
-  } catch (const InputError&) {
+    for (size_t i = 0; i < r.image.pixels.size(); ++i)
+      ASSERT_TRUE(std::isfinite(r.image.pixels[i])) << "pixel " << i / 3;
+  } catch (const InputError&) {  // refusing it is as good as drawing it finite
   }
 }
 
