@@ -128,5 +128,14 @@ JSON
 "$campelo" batch ex.json -q || fail "the by-example batch failed"
 for k in 000 001 002; do [[ -s ex/turn_$k.png ]] || fail "no by-example frame $k"; done
 cmp -s ex/turn_000.png ex/turn_001.png && fail "the turntable by example did not turn"
+# "light": "view" turns the light with a turntable's camera: the front frame is the world-lit
+# one, byte for byte; the back frame is lit (it differs), and the index says so.
+for light in world view; do
+  printf '{"output": "l_%s/{frame}.png", "index": "l_%s.json", "size": 64, "meshes": ["tetra.glb"], "views": [{"name": "t", "turntable": {"frames": 2}, "light": "%s"}]}' $light $light $light >l_$light.manifest.json
+  "$campelo" batch l_$light.manifest.json -q >/dev/null || fail "the $light-lit turntable failed"
+done
+cmp -s l_world/000.png l_view/000.png || fail "the front frame changed with the light following the view"
+cmp -s l_world/001.png l_view/001.png && fail "the back frame is lit the same whether the light follows the view or not"
+grep -q '"light": "view"' l_view.json || fail "the index does not say the light followed the view"
 expect_error "leaves the 200x150 scan" '{"output": "o.png", "meshes": ["tetra.glb"], "styles": [{"preset": "campelo", "exemplar": {"scan": "../scan.png", "rect": [0, 0, 400, 150]}}]}'
 echo "batch test: passed"

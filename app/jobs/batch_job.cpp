@@ -140,6 +140,9 @@ BatchView ReadView(const json& value, size_t i, const BatchManifest& m) {
   if (r.ReadChoice("video", &v.video, {"mp4", "gif"}) && v.frames == 0)
     r.Fail("video", "is a turntable's (add \"turntable\": {\"frames\": N})");
   r.Read("fps", &v.fps, 1, 120);
+  std::string light = "world";
+  r.ReadChoice("light", &light, {"world", "view"});
+  v.light_follows_view = light == "view";
   r.Finish();
   return v;
 }
@@ -181,6 +184,7 @@ json ViewJson(const BatchManifest& m, const BatchJob& job) {
   if (v.azimuth_deg) j["azimuth"] = *v.azimuth_deg;
   if (v.elevation_deg) j["elevation"] = *v.elevation_deg;
   if (job.frame >= 0) j["frame"] = job.frame, j["frames"] = v.frames, j["start"] = v.start_deg;
+  if (v.light_follows_view) j["light"] = "view";
   const BatchMesh& mesh = m.meshes[job.mesh];
   j["model_up"] = {mesh.model_up.x, mesh.model_up.y, mesh.model_up.z};
   j["weld"] = mesh.weld;
@@ -607,6 +611,8 @@ BatchSummary RunBatch(const BatchManifest& m, const BatchOptions& options) {
         view.azimuth_deg = auto_azimuth[j->view];
         if (view.azimuth_deg) view.light_azimuth_deg = *view.azimuth_deg;  // chosen together
       }
+      // The light turns with the camera when asked (a turntable's back lit as its front).
+      if (v.light_follows_view && view.azimuth_deg) view.light_azimuth_deg = *view.azimuth_deg;
       if (!view.IsValid(&why)) throw InputError(m.path + ": view '" + v.name + "': " + why);
       clock.LapMs();
       const BatchStyle& bs = m.styles[j->style];

@@ -20,7 +20,9 @@
 //             turntable's frames seed each other)
 //   views     [{"name", "azimuth", "elevation" (degrees), "view" ("auto" | "front"),
 //               "turntable": {"frames", "elevation", "start"}, "video" ("mp4" | "gif"),
-//               "fps"}]                                                   default one "auto"
+//               "fps", "light" ("world": fixed to the reference view, the default; "view":
+//               turns with the camera, so a turntable's back is lit as its front)}]
+//                                                                         default one "auto"
 #pragma once
 
 #include <campelo/style.h>
@@ -55,6 +57,7 @@ struct BatchView {
   float start_deg = 0;
   std::string video;  // "", "mp4" or "gif" (turntables)
   int fps = 12;
+  bool light_follows_view = false;  // "light": "view"
 };
 
 struct BatchJob {
