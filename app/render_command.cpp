@@ -36,7 +36,7 @@ Action AddRenderCommand(CLI::App& app) {
     std::string size = "1024x1024", eye, target, up, light, model_up = "+y", seed, tile;
     std::string exemplar, rect, polygon, polygon_frac, paper;
     float azimuth = 0, elevation = 0;
-    bool quiet = false, json = false;
+    bool quiet = false, json = false, light_follows_view = false;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* sub =
@@ -65,6 +65,9 @@ Action AddRenderCommand(CLI::App& app) {
   sub->add_option(
       "--light", f->light,
       "direction toward the light x,y,z in the camera frame (x right, y up, z to the viewer)");
+  sub->add_flag("--light-follows-view", f->light_follows_view,
+                "turn the light with --azimuth (a turntable's back lit as its front); by default "
+                "the light stays fixed to the reference view");
   sub->add_option("--seed", f->seed,
                   "the sheet's random seed (paper.seed): another piece of paper");
   sub->add_option("--tile", f->tile,
@@ -99,6 +102,7 @@ Action AddRenderCommand(CLI::App& app) {
     const ImageSize size = ParseSize("--size", f->size, 8, 16384);
     job.view.width = size.width, job.view.height = size.height;
     if (az->count()) job.view.azimuth_deg = f->azimuth;
+    if (az->count() && f->light_follows_view) job.view.light_azimuth_deg = f->azimuth;
     if (el->count()) job.view.elevation_deg = f->elevation;
     job.view.eye = ParseOptionalVec3("--eye", f->eye);
     job.view.target = ParseOptionalVec3("--target", f->target);

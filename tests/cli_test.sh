@@ -134,6 +134,14 @@ expect_error "bad format" "unsupported image format" "$tmp/o8.bmp" -- render -o 
 expect_error "missing folder" "output folder does not exist" "$tmp/no/dir/o9.png" -- render -o "$tmp/no/dir/o9.png"
 expect_error "info missing" "$tmp/none.stl: no such file" "$tmp/none.stl" -- info "$tmp/none.stl"
 
+# --light-follows-view turns the light with --azimuth: at 0 the same picture, at 180 another.
+"$campelo" render --size 64 --azimuth 0 --light-follows-view -o "$tmp/follow0.png" >/dev/null
+"$campelo" render --size 64 --azimuth 0 -o "$tmp/fixed0.png" >/dev/null
+check "light follows the view: the front is unchanged" cmp -s "$tmp/follow0.png" "$tmp/fixed0.png"
+"$campelo" render --size 64 --azimuth 180 --light-follows-view -o "$tmp/follow180.png" >/dev/null
+"$campelo" render --size 64 --azimuth 180 -o "$tmp/fixed180.png" >/dev/null
+check "light follows the view: the back is lit otherwise" bash -c "! cmp -s '$tmp/follow180.png' '$tmp/fixed180.png'"
+
 # Drawing by example: the default render stands in for a drawing's scan. A good crop draws the
 # sheet and writes both sides' guides and the field; a bad one names its flag and writes nothing.
 ex_poly=0.2,0.1,0.8,0.1,0.8,0.9,0.2,0.9
