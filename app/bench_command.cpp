@@ -18,7 +18,7 @@ Action AddBenchCommand(CLI::App& app) {
   struct Flags {
     BenchOptions options;
     std::string size = "1024x1024", model_up = "+y";
-    std::string exemplar, rect, polygon, polygon_frac, paper;
+    ExemplarFlags exemplar;
     bool json = false;
   };
   auto f = std::make_shared<Flags>();
@@ -34,18 +34,11 @@ Action AddBenchCommand(CLI::App& app) {
   sub->add_option("--style", f->options.style_path, "style JSON (wins over --preset)");
   sub->add_flag("--reference", f->options.reference,
                 "time the plain form of every stage (render/reference/), not the fast path");
-  sub->add_option("--exemplar", f->exemplar,
-                  "also time drawing by example from this scan's crop (--rect, --polygon, "
-                  "--polygon-frac, --paper as for render)");
-  sub->add_option("--rect", f->rect, "the exemplar's crop x,y,w,h in scan pixels");
-  sub->add_option("--polygon", f->polygon, "the exemplar's figure x1,y1,x2,y2,... in scan pixels");
-  sub->add_option("--polygon-frac", f->polygon_frac, "the figure as fractions of the crop");
-  sub->add_option("--paper", f->paper, "blank paper on the exemplar's scan x,y,w,h");
+  AddExemplarOptions(sub, &f->exemplar);
   sub->add_flag("--json", f->json, "print JSON");
   return [f]() {
     BenchOptions o = f->options;
-    if (!f->exemplar.empty())
-      o.exemplar = ParseExemplarCrop(f->exemplar, f->rect, f->polygon, f->polygon_frac, f->paper);
+    o.exemplar = f->exemplar.Parse();
     const ImageSize size = ParseSize("--size", f->size, 8, 16384);
     o.view.width = size.width, o.view.height = size.height;
     o.view.model_up = ParseModelUp(f->model_up);

@@ -87,9 +87,23 @@ ProfileRegion ParseProfileRegion(const std::string& rect, const std::string& pol
   return region;
 }
 
-ExemplarCrop ParseExemplarCrop(const std::string& scan, const std::string& rect,
-                               const std::string& polygon, const std::string& polygon_frac,
-                               const std::string& paper) {
+void AddExemplarOptions(CLI::App* sub, ExemplarFlags* f) {
+  sub->add_option("--exemplar", f->scan,
+                  "draw by example: the render's marks made of this drawing scan's (its crop: "
+                  "--rect, --polygon or --polygon-frac, --paper; keys exemplar.*)");
+  sub->add_option("--rect", f->rect, "the exemplar's crop x,y,w,h in scan pixels (default: all)");
+  sub->add_option("--polygon", f->polygon, "the exemplar's figure x1,y1,x2,y2,... in scan pixels");
+  sub->add_option("--polygon-frac", f->polygon_frac,
+                  "the exemplar's figure as fractions of the crop x1,y1,x2,y2,...");
+  sub->add_option("--paper", f->paper, "blank paper on the exemplar's scan x,y,w,h");
+}
+
+std::optional<ExemplarCrop> ExemplarFlags::Parse() const {
+  if (scan.empty()) {
+    if (!rect.empty() || !polygon.empty() || !polygon_frac.empty() || !paper.empty())
+      throw InputError("--rect, --polygon and --paper describe an exemplar: give --exemplar SCAN");
+    return std::nullopt;
+  }
   const ProfileRegion region = ParseProfileRegion(rect, polygon, polygon_frac, paper);
   if (region.paper_tone)
     throw InputError(

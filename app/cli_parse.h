@@ -21,10 +21,14 @@ glm::vec3 ParseModelUp(const std::string& text);
 // the crop) and --paper (x,y,w,h or a luma); empty texts are absent. InputError names the flag.
 ProfileRegion ParseProfileRegion(const std::string& rect, const std::string& polygon,
                                  const std::string& polygon_frac, const std::string& paper);
-// The exemplar of `render --exemplar SCAN` from the same crop flags (--paper only as x,y,w,h).
-ExemplarCrop ParseExemplarCrop(const std::string& scan, const std::string& rect,
-                               const std::string& polygon, const std::string& polygon_frac,
-                               const std::string& paper);
+// `--exemplar SCAN` and its crop flags (--rect, --polygon, --polygon-frac, --paper as x,y,w,h),
+// shared by render and bench. Parse() gives no crop without --exemplar, and refuses crop flags
+// given without it.
+struct ExemplarFlags {
+  std::string scan, rect, polygon, polygon_frac, paper;
+  std::optional<ExemplarCrop> Parse() const;
+};
+void AddExemplarOptions(CLI::App* sub, ExemplarFlags* flags);
 // The flag conventions every subcommand shares (README "Command line"):
 //   --preset NAME   one of the presets, listed in the help and checked;
 //   --report DIR    a report folder (--out is kept as an alias);

@@ -34,7 +34,7 @@ Action AddRenderCommand(CLI::App& app) {
   struct Flags {
     RenderJobOptions job;
     std::string size = "1024x1024", eye, target, up, light, model_up = "+y", seed, tile;
-    std::string exemplar, rect, polygon, polygon_frac, paper;
+    ExemplarFlags exemplar;
     float azimuth = 0, elevation = 0;
     bool quiet = false, json = false, light_follows_view = false;
   };
@@ -86,14 +86,7 @@ Action AddRenderCommand(CLI::App& app) {
   sub->add_flag("--reference", f->job.reference,
                 "draw every stage in its plain form (render/reference/): the same image bit for "
                 "bit, slower; to tell a stage's definition from its fast form");
-  sub->add_option("--exemplar", f->exemplar,
-                  "draw by example: the render's marks made of this drawing scan's (its crop: "
-                  "--rect, --polygon or --polygon-frac, --paper; keys exemplar.*)");
-  sub->add_option("--rect", f->rect, "the exemplar's crop x,y,w,h in scan pixels (default: all)");
-  sub->add_option("--polygon", f->polygon, "the exemplar's figure x1,y1,x2,y2,... in scan pixels");
-  sub->add_option("--polygon-frac", f->polygon_frac,
-                  "the exemplar's figure as fractions of the crop x1,y1,x2,y2,...");
-  sub->add_option("--paper", f->paper, "blank paper on the exemplar's scan x,y,w,h");
+  AddExemplarOptions(sub, &f->exemplar);
   auto* quiet = sub->add_flag("-q,--quiet", f->quiet, "print nothing but warnings and errors");
   sub->add_flag("--json", f->json, "print the summary (times, counts, files written) as JSON")
       ->excludes(quiet);
@@ -111,11 +104,7 @@ Action AddRenderCommand(CLI::App& app) {
     if (!f->seed.empty()) job.seed = int(ParseInteger("--seed", f->seed, 0, 1000000));
     if (!f->tile.empty()) job.tile_px = int(ParseInteger("--tile", f->tile, 0, 16384));
     job.view.model_up = ParseModelUp(f->model_up);
-    if (!f->exemplar.empty())
-      job.exemplar = ParseExemplarCrop(f->exemplar, f->rect, f->polygon, f->polygon_frac, f->paper);
-    else if (!f->rect.empty() || !f->polygon.empty() || !f->polygon_frac.empty() ||
-             !f->paper.empty())
-      throw InputError("--rect, --polygon and --paper describe an exemplar: give --exemplar SCAN");
+    job.exemplar = f->exemplar.Parse();
     const RenderJobSummary s = RunRenderJob(job);
     const StageTimings& t = s.timings;
     if (f->quiet) return 0;

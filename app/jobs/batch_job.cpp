@@ -622,9 +622,7 @@ BatchSummary RunBatch(const BatchManifest& m, const BatchOptions& options) {
         // A turntable's frames seed each other: the last frame of this view and style.
         const auto key = std::make_pair(j->style, j->view);
         const auto last = coherence.find(key);
-        drawn = RenderByExample(passes.final_image, passes.gbuffer, *bs.exemplar, bs.style.exemplar,
-                                bs.style.paper.color, bs.style.paper.seed, &passes.lines,
-                                bs.style.lines.brightness_dark,
+        drawn = RenderByExample(passes, bs.style, *bs.exemplar,
                                 j->frame > 0 && last != coherence.end() ? &last->second : nullptr);
         if (j->frame >= 0) coherence[key] = drawn->coherence;
       }

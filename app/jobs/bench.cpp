@@ -120,46 +120,39 @@ BenchResult RunBench(const BenchOptions& o) {
   if (o.exemplar) {
     const Exemplar exemplar = LoadExemplar(*o.exemplar);
     r.exemplar_width = exemplar.rgb.width, r.exemplar_height = exemplar.rgb.height;
-    std::vector<double> by_example, synthesis;
-    ResetPeakRss();
-    for (int k = 0; k < o.frames; ++k) {
-      Stopwatch by_example_clock;
-      const RenderPasses& passes = renderer.Render(camera_of_frame(k), to_light, style, &reference);
-      const ByExampleResult drawn = RenderByExample(
-          passes.final_image, passes.gbuffer, exemplar, style.exemplar, style.paper.color,
-          style.paper.seed, &passes.lines, style.lines.brightness_dark);
-      by_example.push_back(by_example_clock.ElapsedMs());
-      synthesis.push_back(drawn.synthesis_ms);
-      r.synthesis_width = drawn.synthesis_width, r.synthesis_height = drawn.synthesis_height;
-    }
-    // The same orbit again, each frame seeded by the previous one's field (the turntable mode);
-    // and how much the drawing changes from frame to frame in either mode.
-    std::vector<double> coherent;
-    std::optional<ExemplarCoherence> previous;
-    Image last_cold, last_coherent;
-    double cold_change = 0, coherent_change = 0;
+    // How much the drawing changes from one frame of the orbit to the next, cold and coherent.
     auto change = [](const Image& a, const Image& b) {
       double sum = 0;
       for (size_t i = 0; i < a.pixels.size(); ++i) sum += std::abs(a.pixels[i] - b.pixels[i]);
       return sum / std::max<size_t>(1, a.pixels.size());
     };
+    std::vector<double> by_example, synthesis;
+    double cold_change = 0, coherent_change = 0;
+    Image last;
+    ResetPeakRss();
+    for (int k = 0; k < o.frames; ++k) {
+      Stopwatch by_example_clock;
+      const RenderPasses& passes = renderer.Render(camera_of_frame(k), to_light, style, &reference);
+      ByExampleResult drawn = RenderByExample(passes, style, exemplar);
+      by_example.push_back(by_example_clock.ElapsedMs());
+      synthesis.push_back(drawn.synthesis_ms);
+      r.synthesis_width = drawn.synthesis_width, r.synthesis_height = drawn.synthesis_height;
+      if (k > 0) cold_change += change(drawn.image, last) / (o.frames - 1);
+      last = std::move(drawn.image);
+    }
+    // The same orbit again, each frame seeded by the previous one's field (the turntable mode).
+    std::vector<double> coherent;
+    std::optional<ExemplarCoherence> previous;
     for (int k = 0; k < o.frames; ++k) {
       const RenderPasses& passes = renderer.Render(camera_of_frame(k), to_light, style, &reference);
       Stopwatch coherent_clock;
       ByExampleResult drawn =
-          RenderByExample(passes.final_image, passes.gbuffer, exemplar, style.exemplar,
-                          style.paper.color, style.paper.seed, &passes.lines,
-                          style.lines.brightness_dark, previous ? &*previous : nullptr);
-      const double ms = coherent_clock.ElapsedMs() + passes.timings.total_ms;
-      if (k > 0) coherent.push_back(ms);  // the first frame is a cold one
-      const ByExampleResult cold = RenderByExample(
-          passes.final_image, passes.gbuffer, exemplar, style.exemplar, style.paper.color,
-          style.paper.seed, &passes.lines, style.lines.brightness_dark);
-      if (k > 0) {
-        coherent_change += change(drawn.image, last_coherent) / (o.frames - 1);
-        cold_change += change(cold.image, last_cold) / (o.frames - 1);
+          RenderByExample(passes, style, exemplar, previous ? &*previous : nullptr);
+      if (k > 0) {  // the first frame is a cold one
+        coherent.push_back(coherent_clock.ElapsedMs() + passes.timings.total_ms);
+        coherent_change += change(drawn.image, last) / (o.frames - 1);
       }
-      last_cold = cold.image, last_coherent = drawn.image;
+      last = std::move(drawn.image);
       previous = std::move(drawn.coherence);
     }
     if (!coherent.empty()) r.coherent_frame = Summarise(coherent);

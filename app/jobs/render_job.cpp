@@ -153,10 +153,7 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
   }
   const RenderPasses& passes = renderer.Render(view, style);
   summary.timings = passes.timings;
-  if (exemplar)
-    summary.by_example = RenderByExample(passes.final_image, passes.gbuffer, *exemplar,
-                                         style.exemplar, style.paper.color, style.paper.seed,
-                                         &passes.lines, style.lines.brightness_dark);
+  if (exemplar) summary.by_example = RenderByExample(passes, style, *exemplar);
   summary.visible_segments = passes.visible_lines.segments.size();
   summary.heightening_strokes = passes.heightening_strokes.size();
 

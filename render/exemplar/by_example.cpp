@@ -130,6 +130,16 @@ void PackFeatures(const cv::Mat& rgb, const MarkGuides& g, const Weights& w, int
     }
 }
 
+// The exemplar's blank sheet: the median of its paper patch, else of the crop more than 2 px
+// outside its figure; x < 0 when neither has enough pixels.
+glm::vec3 ExemplarPaper(const cv::Mat& rgb, const cv::Mat& figure, const cv::Mat& paper_rgb) {
+  if (!paper_rgb.empty())
+    return MedianColour(paper_rgb, cv::Mat(paper_rgb.size(), CV_8UC1, cv::Scalar(255)));
+  cv::Mat outside;
+  cv::erode(~figure, outside, cv::Mat(), cv::Point(-1, -1), 2);
+  return MedianColour(rgb, outside);
+}
+
 cv::Mat Above(const cv::Mat& figure, float t) {
   cv::Mat out;
   cv::compare(figure, t, out, cv::CMP_GT);
@@ -175,13 +185,8 @@ void CheckExemplar(Exemplar* e) {
                     "(a patch of bare sheet) or a --polygon inside the crop");
   // A figure of blank paper carries no marks to copy: under 2% of it lies 0.08 or more from
   // the paper's value (the tooth of a sheet stays within a few hundredths).
-  cv::Mat outside;
-  cv::erode(~figure, outside, cv::Mat(), cv::Point(-1, -1), 2);
   const glm::vec3 paper =
-      e->paper.pixels.empty()
-          ? MedianColour(rgb, outside)
-          : MedianColour(ToRgbMat(e->paper),
-                         cv::Mat(e->paper.height, e->paper.width, CV_8UC1, cv::Scalar(255)));
+      ExemplarPaper(rgb, figure, e->paper.pixels.empty() ? cv::Mat() : ToRgbMat(e->paper));
   if (paper.x < 0)
     throw FileError(src, "no blank paper found around the figure: give --paper x,y,w,h");
   const float paper_luma = Luma(paper);
@@ -292,11 +297,7 @@ ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
   const float figure_px = float(std::max(MaskHeight(work_figure), 1));
 
   // The papers: the exemplar's patch or the crop around its figure; the render's blank sheet.
-  cv::Mat exemplar_outside;
-  cv::erode(~exemplar_figure, exemplar_outside, cv::Mat(), cv::Point(-1, -1), 2);
-  const glm::vec3 exemplar_paper =
-      !paper_rgb.empty() ? MedianColour(paper_rgb, cv::Mat(paper_rgb.size(), CV_8UC1, 255))
-                         : MedianColour(exemplar_rgb, exemplar_outside);
+  const glm::vec3 exemplar_paper = ExemplarPaper(exemplar_rgb, exemplar_figure, paper_rgb);
   if (exemplar_paper.x < 0)
     throw FileError(exemplar.source,
                     "no blank paper found around the figure: give --paper x,y,w,h");
@@ -345,13 +346,12 @@ ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
   // A turntable's next frame: each synthesis pixel starts from the patch the previous frame
   // had where this pixel's surface point was; the sheet keeps its own.
   NearestField seed_field;
-  const double scale_now = std::max(1.0, ratio);
   if (previous && previous->field.width == work_rgb.cols &&
       previous->field.height == work_rgb.rows &&
-      std::abs(previous->synthesis_scale - scale_now) < 1e-6) {
+      std::abs(previous->synthesis_scale - synthesis_scale) < 1e-6) {
     const NearestField& before = previous->field;
     seed_field = before;
-    const float sc = float(scale_now);
+    const float sc = float(synthesis_scale);
     for (int y = 0; y < seed_field.height; ++y)
       for (int x = 0; x < seed_field.width; ++x) {
         const int fx = std::clamp(int((x + 0.5f) * sc), 0, w - 1);
@@ -476,9 +476,16 @@ ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
   result.notes.insert(result.notes.begin(), exemplar.notes.begin(), exemplar.notes.end());
   result.coherence.field = field;
   result.coherence.camera = gbuffer.frame;
-  result.coherence.synthesis_scale = scale_now;
+  result.coherence.synthesis_scale = synthesis_scale;
   result.total_ms = total_clock.ElapsedMs();
   return result;
+}
+
+ByExampleResult RenderByExample(const RenderPasses& passes, const Style& style,
+                                const Exemplar& exemplar, const ExemplarCoherence* previous) {
+  return RenderByExample(passes.final_image, passes.gbuffer, exemplar, style.exemplar,
+                         style.paper.color, style.paper.seed, &passes.lines,
+                         style.lines.brightness_dark, previous);
 }
 
 DrawingExemplar LoadDrawingExemplar(const std::string& scan,

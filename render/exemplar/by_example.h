@@ -24,6 +24,7 @@
 #include "core/image.h"
 #include "render/exemplar/patch_synthesis.h"
 #include "render/gbuffer/gbuffer.h"
+#include "render/output/render_passes.h"
 
 namespace campelo {
 
@@ -84,6 +85,12 @@ ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
                                 const Exemplar& exemplar, const ExemplarStyle& style,
                                 const glm::vec3& paper_colour, uint32_t seed,
                                 const Image* lines = nullptr, float lines_dark = 0.4f,
+                                const ExemplarCoherence* previous = nullptr);
+
+// RenderByExample over a frame's passes in `style`: its picture, G-buffer and line tone, the
+// style's exemplar keys, sheet colour and seed.
+ByExampleResult RenderByExample(const RenderPasses& passes, const Style& style,
+                                const Exemplar& exemplar,
                                 const ExemplarCoherence* previous = nullptr);
 
 }  // namespace campelo

@@ -65,9 +65,7 @@ Frame RenderWith(Renderer& renderer, View view, const Style& style, const Render
   if (options.exemplar) {
     Exemplar exemplar = *options.exemplar;
     CheckExemplar(&exemplar);
-    by_example = RenderByExample(passes.final_image, passes.gbuffer, exemplar, style.exemplar,
-                                 style.paper.color, style.paper.seed, &passes.lines,
-                                 style.lines.brightness_dark);
+    by_example = RenderByExample(passes, style, exemplar);
   }
   Frame frame = FrameFrom(std::move(passes), view);
   if (by_example) {
