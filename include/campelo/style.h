@@ -270,7 +270,13 @@ struct ExemplarStyle {
   float line_weight = 1.0f;    // agreement in thin dark marks (the pen)
   float figure_weight = 8.0f;  // figure against blank sheet: the paper comes from the paper
   float tone_weight = 1.0f;    // agreement in the wide-blurred value (where in the whole)
-  float mark_scale = 1.0f;     // marks' size relative to the figure, 1 = as in the exemplar
+  // Agreement in the marks' direction (the structure tensor of both pictures): hatching runs
+  // where the render's strokes run, around the statue's form, not where the drawing's ran.
+  float orientation_weight = 0.5f;
+  // Copies of the exemplar turned in equal steps over 180°, so that a direction the drawing
+  // hatched in only one way can be found at any angle; 1 = the drawing as it lies.
+  int rotations = 1;
+  float mark_scale = 1.0f;  // marks' size relative to the figure, 1 = as in the exemplar
   // The exemplar's pixels are magnified at most this much: a low-resolution crop gives finer
   // marks than mark_scale asks rather than a blurred picture.
   float max_magnification = 2.0f;

@@ -108,26 +108,82 @@ void AddGuidePictures(const std::string& side, const MarkGuides& g,
 constexpr float kVoteFalloff = 0.5f;  // exp(−d²·k): σ = 1 synthesis pixel
 
 struct Weights {
-  float style, wash, white, line, figure, tone;
+  float style, wash, white, line, figure, tone, orientation;
 };
 
-// One side's features: the style (RGB) and the five guides, each times √weight, into a window of
-// `out` at (x0, y0).
+// One side's features: the style (RGB), the five guides and the orientation, each times √weight,
+// into a window of `out` at (x0, y0). The source side adds the orientation's lift inside its
+// figure (patch_synthesis.h); the target's stays 0.
 void PackFeatures(const cv::Mat& rgb, const MarkGuides& g, const Weights& w, int x0, int y0,
-                  FeatureImage* out) {
+                  bool source_side, FeatureImage* out) {
   const float ws = std::sqrt(w.style), ww = std::sqrt(w.wash), wh = std::sqrt(w.white),
-              wl = std::sqrt(w.line), wf = std::sqrt(w.figure), wt = std::sqrt(w.tone);
+              wl = std::sqrt(w.line), wf = std::sqrt(w.figure), wt = std::sqrt(w.tone),
+              wo = std::sqrt(w.orientation);
   for (int y = 0; y < rgb.rows; ++y)
     for (int x = 0; x < rgb.cols; ++x) {
       float* f = out->At(x0 + x, y0 + y);
       const cv::Vec3f c = rgb.at<cv::Vec3f>(y, x);
+      const cv::Vec2f o = g.orientation.at<cv::Vec2f>(y, x);
       f[0] = ws * c[0], f[1] = ws * c[1], f[2] = ws * c[2];
       f[3] = ww * g.wash.at<float>(y, x);
       f[4] = wh * g.white.at<float>(y, x);
       f[5] = wl * g.line.at<float>(y, x);
       f[6] = wf * g.figure.at<float>(y, x);
       f[7] = wt * g.tone.at<float>(y, x);
+      f[8] = wo * o[0], f[9] = wo * o[1];
+      const float inside = g.figure.at<float>(y, x);
+      f[10] = source_side
+                  ? wo * std::sqrt(std::max(0.0f, inside * inside - o[0] * o[0] - o[1] * o[1]))
+                  : 0;
     }
+}
+
+// A piece of the source canvas: a picture, its guides, where a patch may lie, and for each pixel
+// the exemplar pixel it shows (an index into the first piece, the exemplar as it lies; −1 none).
+struct SourcePiece {
+  cv::Mat rgb;  // CV_32FC3
+  MarkGuides guides;
+  cv::Mat usable;  // CV_8UC1
+  cv::Mat origin;  // CV_32SC1, y × exemplar width + x of the exemplar pixel shown, or −1
+  cv::Mat shows;   // CV_32FC2, the exemplar position shown (sub-pixel when turned), or (−1, −1)
+};
+
+// The exemplar turned by `degrees` about its centre onto a canvas that holds it whole. Its guides
+// are read from the turned picture by the same estimator, so its orientation is the turned
+// marks' own; pixels less than a pixel from the crop's edge are not usable (bilinear reads there
+// mix in the reflected border).
+SourcePiece TurnedExemplar(const cv::Mat& rgb, const cv::Mat& figure, double degrees,
+                           float figure_height_px, const glm::vec3& paper) {
+  const cv::Point2f centre(rgb.cols / 2.0f, rgb.rows / 2.0f);
+  cv::Mat turn = cv::getRotationMatrix2D(centre, degrees, 1.0);
+  const cv::Rect2f box =
+      cv::RotatedRect(cv::Point2f(), cv::Size2f(float(rgb.cols), float(rgb.rows)), float(degrees))
+          .boundingRect2f();
+  const cv::Size size(int(std::ceil(box.width)), int(std::ceil(box.height)));
+  turn.at<double>(0, 2) += size.width / 2.0 - centre.x;
+  turn.at<double>(1, 2) += size.height / 2.0 - centre.y;
+  SourcePiece piece;
+  cv::warpAffine(rgb, piece.rgb, turn, size, cv::INTER_LINEAR, cv::BORDER_REFLECT101);
+  cv::Mat turned_figure;
+  cv::warpAffine(figure, turned_figure, turn, size, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+  piece.guides = EstimateMarkGuides(piece.rgb, turned_figure, figure_height_px, paper);
+  cv::Mat back;
+  cv::invertAffineTransform(turn, back);
+  piece.usable = cv::Mat(size, CV_8UC1, cv::Scalar(0));
+  piece.origin = cv::Mat(size, CV_32SC1, cv::Scalar(-1));
+  piece.shows = cv::Mat(size, CV_32FC2, cv::Scalar(-1, -1));
+  for (int y = 0; y < size.height; ++y)
+    for (int x = 0; x < size.width; ++x) {
+      const double u =
+          back.at<double>(0, 0) * x + back.at<double>(0, 1) * y + back.at<double>(0, 2);
+      const double v =
+          back.at<double>(1, 0) * x + back.at<double>(1, 1) * y + back.at<double>(1, 2);
+      if (u < 0.5 || v < 0.5 || u > rgb.cols - 1.5 || v > rgb.rows - 1.5) continue;
+      piece.usable.at<uint8_t>(y, x) = 1;
+      piece.shows.at<cv::Vec2f>(y, x) = cv::Vec2f(float(u), float(v));
+      piece.origin.at<int32_t>(y, x) = int32_t(std::lround(v)) * rgb.cols + int32_t(std::lround(u));
+    }
+  return piece;
 }
 
 // The exemplar's blank sheet: the median of its paper patch, else of the crop more than 2 px
@@ -318,30 +374,74 @@ ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
                           std::pair{&eg.tone, &tg.tone}})
     MatchDistribution(*from, exemplar_figure, to, work_figure);
 
-  // The source canvas: the crop, and the blank paper patch beside it past a gap no patch spans.
-  const int gap = paper_rgb.empty() ? 0 : style.patch_px + 1;
-  const int canvas_w = exemplar_rgb.cols + (paper_rgb.empty() ? 0 : gap + paper_rgb.cols);
-  const int canvas_h = std::max(exemplar_rgb.rows, paper_rgb.empty() ? 0 : paper_rgb.rows);
-  const Weights weights{style.style_weight, style.wash_weight,   style.white_weight,
-                        style.line_weight,  style.figure_weight, style.tone_weight};
+  // The source canvas: the crop as it lies, its turned copies (exemplar.rotations), and the
+  // blank paper patch, side by side past gaps no patch spans, each piece its own label.
+  std::vector<SourcePiece> pieces(1);
+  pieces[0].rgb = exemplar_rgb, pieces[0].guides = eg;
+  pieces[0].usable = cv::Mat(exemplar_rgb.size(), CV_8UC1, cv::Scalar(1));
+  pieces[0].origin = cv::Mat(exemplar_rgb.size(), CV_32SC1);
+  pieces[0].shows = cv::Mat(exemplar_rgb.size(), CV_32FC2);
+  for (int y = 0; y < exemplar_rgb.rows; ++y)
+    for (int x = 0; x < exemplar_rgb.cols; ++x) {
+      pieces[0].origin.at<int32_t>(y, x) = y * exemplar_rgb.cols + x;
+      pieces[0].shows.at<cv::Vec2f>(y, x) = cv::Vec2f(float(x), float(y));
+    }
+  const int rotations = std::clamp(style.rotations, 1, 12);  // a style built in memory
+  for (int k = 1; k < rotations; ++k)
+    pieces.push_back(TurnedExemplar(exemplar_rgb, ef, 180.0 * k / rotations,
+                                    float(MaskHeight(exemplar_figure)), exemplar_paper));
+  const int exemplar_pixels = exemplar_rgb.cols * exemplar_rgb.rows;
+  if (!paper_rgb.empty()) {
+    SourcePiece paper;
+    paper.rgb = paper_rgb;
+    paper.guides = EstimateMarkGuides(paper_rgb, cv::Mat(paper_rgb.size(), CV_32FC1, cv::Scalar(0)),
+                                      figure_px, exemplar_paper);
+    paper.usable = cv::Mat(paper_rgb.size(), CV_8UC1, cv::Scalar(1));
+    paper.origin = cv::Mat(paper_rgb.size(), CV_32SC1);
+    paper.shows = cv::Mat(paper_rgb.size(), CV_32FC2, cv::Scalar(-1, -1));
+    for (int y = 0; y < paper_rgb.rows; ++y)
+      for (int x = 0; x < paper_rgb.cols; ++x)
+        paper.origin.at<int32_t>(y, x) = exemplar_pixels + y * paper_rgb.cols + x;
+    pieces.push_back(std::move(paper));
+  }
+  const int gap = style.patch_px + 1;
+  int canvas_w = 0, canvas_h = 0;
+  std::vector<int> piece_x;
+  for (const SourcePiece& p : pieces) {
+    piece_x.push_back(canvas_w ? canvas_w + gap : 0);
+    canvas_w = piece_x.back() + p.rgb.cols, canvas_h = std::max(canvas_h, p.rgb.rows);
+  }
+  const Weights weights{style.style_weight,      style.wash_weight,   style.white_weight,
+                        style.line_weight,       style.figure_weight, style.tone_weight,
+                        style.orientation_weight};
   FeatureImage source(canvas_w, canvas_h);
   std::vector<uint8_t> labels(size_t(canvas_w) * canvas_h, 0);
+  std::vector<int32_t> origin(labels.size(), -1);
+  std::vector<cv::Vec2f> shows(labels.size(), cv::Vec2f(-1, -1));
   cv::Mat canvas_rgb(canvas_h, canvas_w, CV_32FC3, cv::Scalar(0, 0, 0));
-  PackFeatures(exemplar_rgb, eg, weights, 0, 0, &source);
-  exemplar_rgb.copyTo(canvas_rgb(cv::Rect(0, 0, exemplar_rgb.cols, exemplar_rgb.rows)));
-  for (int y = 0; y < exemplar_rgb.rows; ++y)
-    for (int x = 0; x < exemplar_rgb.cols; ++x) labels[size_t(y) * canvas_w + x] = 1;
-  if (!paper_rgb.empty()) {
-    const MarkGuides pg = EstimateMarkGuides(
-        paper_rgb, cv::Mat(paper_rgb.size(), CV_32FC1, cv::Scalar(0)), figure_px, exemplar_paper);
-    const int x0 = exemplar_rgb.cols + gap;
-    PackFeatures(paper_rgb, pg, weights, x0, 0, &source);
-    paper_rgb.copyTo(canvas_rgb(cv::Rect(x0, 0, paper_rgb.cols, paper_rgb.rows)));
-    for (int y = 0; y < paper_rgb.rows; ++y)
-      for (int x = 0; x < paper_rgb.cols; ++x) labels[size_t(y) * canvas_w + x0 + x] = 2;
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    const SourcePiece& p = pieces[k];
+    const int x0 = piece_x[k];
+    PackFeatures(p.rgb, p.guides, weights, x0, 0, true, &source);
+    p.rgb.copyTo(canvas_rgb(cv::Rect(x0, 0, p.rgb.cols, p.rgb.rows)));
+    for (int y = 0; y < p.rgb.rows; ++y)
+      for (int x = 0; x < p.rgb.cols; ++x) {
+        if (!p.usable.at<uint8_t>(y, x)) continue;
+        const size_t j = size_t(y) * canvas_w + x0 + x;
+        labels[j] = uint8_t(k + 1), origin[j] = p.origin.at<int32_t>(y, x);
+        shows[j] = p.shows.at<cv::Vec2f>(y, x);
+      }
   }
+  const int exemplar_and_paper = exemplar_pixels + paper_rgb.cols * paper_rgb.rows;
+  // The turned copies share their exemplar pixels' occupancy; the paper counts for itself.
+  std::vector<int32_t> shown(2 * labels.size(), -1);
+  for (size_t j = 0; j < labels.size(); ++j)
+    if (origin[j] >= 0 && origin[j] < exemplar_pixels)
+      shown[2 * j] = origin[j] % exemplar_rgb.cols,
+                shown[2 * j + 1] = origin[j] / exemplar_rgb.cols;
+  synth.shown = &shown;
   FeatureImage target(work_rgb.cols, work_rgb.rows);
-  PackFeatures(work_rgb, tg, weights, 0, 0, &target);
+  PackFeatures(work_rgb, tg, weights, 0, 0, false, &target);
 
   // A turntable's next frame: each synthesis pixel starts from the patch the previous frame
   // had where this pixel's surface point was; the sheet keeps its own.
@@ -448,17 +548,31 @@ ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
       figure_pixels ? double(LargestCopiedChunk(field, inside)) / figure_pixels : 0;
   // Use as the occupancy of StyLit and Ebsynth counts it: how many target patches cover each
   // exemplar pixel, against the mean over the exemplar's usable pixels (the uniform share).
-  std::vector<uint32_t> coverage(labels.size(), 0);
+  // A turned copy's pixel counts for the exemplar pixels it shows, bilinearly (it is their blend;
+  // rounding would count some twice and others never).
+  std::vector<double> coverage(size_t(exemplar_and_paper), 0.0);
   for (size_t i = 0; i < field.x.size(); ++i)
     for (int dy = -r; dy <= r; ++dy)
-      for (int dx = -r; dx <= r; ++dx)
-        ++coverage[size_t(field.y[i] + dy) * canvas_w + field.x[i] + dx];
-  size_t usable = 0;
-  uint64_t covered = 0;
-  uint32_t busiest = 0;
-  for (size_t j = 0; j < labels.size(); ++j)
-    if (labels[j]) ++usable, covered += coverage[j], busiest = std::max(busiest, coverage[j]);
-  result.max_usage_ratio = busiest / std::max(1e-9, double(covered) / std::max<size_t>(usable, 1));
+      for (int dx = -r; dx <= r; ++dx) {
+        const size_t j = size_t(field.y[i] + dy) * canvas_w + field.x[i] + dx;
+        const cv::Vec2f at = shows[j];
+        if (at[0] < 0) {
+          if (origin[j] >= 0) coverage[size_t(origin[j])] += 1;
+          continue;
+        }
+        const int x0 = std::min(int(at[0]), exemplar_rgb.cols - 1);
+        const int y0 = std::min(int(at[1]), exemplar_rgb.rows - 1);
+        const int x1 = std::min(x0 + 1, exemplar_rgb.cols - 1);
+        const int y1 = std::min(y0 + 1, exemplar_rgb.rows - 1);
+        const float tx = at[0] - x0, ty = at[1] - y0;
+        coverage[size_t(y0) * exemplar_rgb.cols + x0] += (1 - tx) * (1 - ty);
+        coverage[size_t(y0) * exemplar_rgb.cols + x1] += tx * (1 - ty);
+        coverage[size_t(y1) * exemplar_rgb.cols + x0] += (1 - tx) * ty;
+        coverage[size_t(y1) * exemplar_rgb.cols + x1] += tx * ty;
+      }
+  double covered = 0, busiest = 0;
+  for (double c : coverage) covered += c, busiest = std::max(busiest, c);
+  result.max_usage_ratio = busiest / std::max(1e-9, covered / std::max<size_t>(coverage.size(), 1));
   result.mean_distance = synthesis.mean_distance;
   result.levels = synthesis.levels;
   result.synthesis_scale = synthesis_scale;

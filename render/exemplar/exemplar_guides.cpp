@@ -7,6 +7,35 @@
 #include "core/color.h"
 
 namespace campelo {
+namespace {
+
+// The structure tensor J = G_σ * (∇L ∇Lᵀ) over a few hatching intervals. Its anisotropy
+// (λ1 − λ2) = |(Jxx − Jyy, 2Jxy)| points along the gradient's doubled angle; the strokes run
+// across the gradient, hence the sign. Dividing by the trace plus a floor of the contrast a
+// stroke has (4% of the paper's value per pixel) gives the coherence where strokes are and
+// fades it to zero on the tooth of bare paper.
+cv::Mat MarkOrientation(const cv::Mat& luma, float figure_height_px, float paper) {
+  cv::Mat gx, gy;
+  cv::Scharr(luma, gx, CV_32F, 1, 0, 1 / 32.0, 0, cv::BORDER_REPLICATE);
+  cv::Scharr(luma, gy, CV_32F, 0, 1, 1 / 32.0, 0, cv::BORDER_REPLICATE);
+  cv::Mat jxx = gx.mul(gx), jyy = gy.mul(gy), jxy = gx.mul(gy);
+  const double sigma = std::clamp(figure_height_px / 60.0, 1.5, 10.0);
+  for (cv::Mat* j : {&jxx, &jyy, &jxy})
+    cv::GaussianBlur(*j, *j, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
+  const float floor = (0.04f * paper) * (0.04f * paper);
+  cv::Mat out(luma.size(), CV_32FC2);
+  for (int y = 0; y < luma.rows; ++y) {
+    const float *a = jxx.ptr<float>(y), *b = jyy.ptr<float>(y), *c = jxy.ptr<float>(y);
+    cv::Vec2f* o = out.ptr<cv::Vec2f>(y);
+    for (int x = 0; x < luma.cols; ++x) {
+      const float norm = a[x] + b[x] + floor;
+      o[x] = cv::Vec2f(-(a[x] - b[x]) / norm, -2 * c[x] / norm);
+    }
+  }
+  return out;
+}
+
+}  // namespace
 
 MarkGuides EstimateMarkGuides(const cv::Mat& rgb, const cv::Mat& figure, float figure_height_px,
                               const glm::vec3& paper_rgb) {
@@ -46,6 +75,14 @@ MarkGuides EstimateMarkGuides(const cv::Mat& rgb, const cv::Mat& figure, float f
   cv::min(line, 1.0, line);
   cv::GaussianBlur(line, g.line, cv::Size(), 1.0, 1.0, cv::BORDER_REPLICATE);
   cv::GaussianBlur(figure, g.figure, cv::Size(), 1.5, 1.5, cv::BORDER_REPLICATE);
+  // Inside the figure only: a render's outline is the most coherent mark it has, and would ask
+  // for the drawing's strokes along it on the bare sheet outside.
+  g.orientation = MarkOrientation(luma, figure_height_px, paper);
+  for (int y = 0; y < rgb.rows; ++y) {
+    cv::Vec2f* o = g.orientation.ptr<cv::Vec2f>(y);
+    const float* f = g.figure.ptr<float>(y);
+    for (int x = 0; x < rgb.cols; ++x) o[x] *= f[x];
+  }
   return g;
 }
 

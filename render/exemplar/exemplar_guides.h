@@ -7,7 +7,11 @@
 //   white  how far it lies above, as a share of the way from the paper to white (blurred);
 //   line   thin dark marks: the black top-hat of the luma, as a share of the paper's;
 //   figure the figure (1) against the blank sheet (0);
-//   tone   the luma relative to the paper, blurred wide: where a patch sits in the whole.
+//   tone   the luma relative to the paper, blurred wide: where a patch sits in the whole;
+//   orientation  the marks' direction θ as (c·cos 2θ, c·sin 2θ), c their coherence: the
+//          structure tensor of the luma (Bigün & Granlund 1987; Kass & Witkin 1987), its
+//          anisotropy damped where the picture has too little contrast to carry strokes, so
+//          that blank paper and flat wash say "no direction" (0, 0); inside the figure only.
 // The blurs scale with the figure's height, so a head drawn 450 px tall and a render's 900 px
 // figure give alike guides.
 #pragma once
@@ -19,6 +23,7 @@ namespace campelo {
 
 struct MarkGuides {
   cv::Mat wash, white, line, figure, tone;  // CV_32FC1, each the picture's size
+  cv::Mat orientation;                      // CV_32FC2 (c·cos 2θ, c·sin 2θ), |·| ≤ 1
   glm::vec3 paper_rgb{0.0f};                // the paper's colour the shares are taken against
   float paper_luma = 0;
 };

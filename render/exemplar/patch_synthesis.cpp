@@ -117,6 +117,49 @@ inline float PatchDistance(const FeatureImage& s, int sx, int sy, const FeatureI
   return sum;
 }
 
+// A stripe's own changes to the occupancy in one sweep: a few per target pixel of the stripe,
+// against a source of millions of pixels, so an open-addressing table (linear probing, sized
+// for the stripe) instead of a dense array per stripe, which cost 16 source-sized arrays to
+// clear and merge every sweep.
+class SparseDelta {
+ public:
+  explicit SparseDelta(size_t max_entries) {
+    size_t n = 16;
+    while (n < 2 * max_entries) n *= 2;
+    keys_.assign(n, kEmpty), values_.assign(n, 0), mask_ = n - 1;
+  }
+  int32_t Get(uint32_t key) const {
+    for (size_t i = Hash(key);; i = (i + 1) & mask_) {
+      if (keys_[i] == key) return values_[i];
+      if (keys_[i] == kEmpty) return 0;
+    }
+  }
+  void Add(uint32_t key, int32_t v) {
+    for (size_t i = Hash(key);; i = (i + 1) & mask_) {
+      if (keys_[i] == key) {
+        values_[i] += v;
+        return;
+      }
+      if (keys_[i] == kEmpty) {
+        keys_[i] = key, values_[i] = v;
+        return;
+      }
+    }
+  }
+  template <typename F>
+  void ForEach(F f) const {
+    for (size_t i = 0; i < keys_.size(); ++i)
+      if (keys_[i] != kEmpty && values_[i]) f(keys_[i], values_[i]);
+  }
+
+ private:
+  static constexpr uint32_t kEmpty = 0xffffffffu;
+  size_t Hash(uint32_t key) const { return (key * 0x9e3779b1u) & mask_; }
+  std::vector<uint32_t> keys_;
+  std::vector<int32_t> values_;
+  size_t mask_ = 0;
+};
+
 struct Rng {
   uint32_t state;
   uint32_t Next() {  // xorshift32
@@ -128,20 +171,38 @@ struct Rng {
 
 class Level {
  public:
-  Level(const FeatureImage& source, const std::vector<uint8_t>& valid, FeatureImage* target,
+  // `keys` (one per source pixel, below `key_count`) names what a pixel's occupancy is counted
+  // as: itself, or the pixel of the picture it shows when the source holds turned copies.
+  Level(const FeatureImage& source, const std::vector<uint8_t>& valid,
+        const std::vector<uint32_t>& keys, size_t key_count, FeatureImage* target,
         NearestField* field, int r, float uniformity, uint32_t seed)
       : s_(source),
         valid_(valid),
+        keys_(keys),
+        key_count_(key_count),
         t_(*target),
         f_(*field),
         r_(r),
         uniformity_(uniformity),
         seed_(seed) {
+    std::vector<uint8_t> seen(key_count, 0);
+    size_t distinct = 0;
     for (size_t i = 0; i < valid.size(); ++i)
-      if (valid[i]) centres_.push_back(int32_t(i));
+      if (valid[i]) {
+        centres_.push_back(int32_t(i));
+        distinct += !seen[keys[i]], seen[keys[i]] = 1;
+      }
     if (centres_.empty()) throw InputError("the exemplar has no region a patch fits in");
-    expected_ = double(t_.width) * t_.height / centres_.size();
+    expected_ = double(t_.width) * t_.height / distinct;
   }
+
+  // Target pixels whose centre maps to each key.
+  std::vector<uint32_t> Occupancy() const {
+    std::vector<uint32_t> counts(key_count_, 0);
+    for (size_t i = 0; i < f_.x.size(); ++i) ++counts[Key(f_.x[i], f_.y[i])];
+    return counts;
+  }
+  uint32_t Key(int sx, int sy) const { return keys_[size_t(sy) * s_.width + sx]; }
 
   const std::vector<int32_t>& Centres() const { return centres_; }
 
@@ -172,18 +233,19 @@ class Level {
     const float per_use = uniformity_ * unit / float(std::max(1.0, expected_));
     const bool forward = iteration % 2 == 0;
     const int rows_per_stripe = (t_.height + kStripes - 1) / kStripes;
-    std::vector<std::vector<int32_t>> deltas(kStripes);
+    std::vector<SparseDelta> deltas;
+    for (int stripe = 0; stripe < kStripes; ++stripe)
+      deltas.emplace_back(2 * size_t(rows_per_stripe) * t_.width);
     tbb::parallel_for(0, kStripes, [&](int stripe) {
       const int y_begin = stripe * rows_per_stripe;
       const int y_end = std::min(t_.height, y_begin + rows_per_stripe);
       if (y_begin >= y_end) return;
-      std::vector<int32_t>& delta = deltas[stripe];
-      delta.assign(counts.size(), 0);
+      SparseDelta& delta = deltas[stripe];
       // The other stripes choose at the same time from the same frozen counts; each stripe's own
       // changes stand for all of theirs, so that they do not all pile onto one free patch.
       auto occupancy = [&](int sx, int sy) {
-        const size_t j = size_t(sy) * s_.width + sx;
-        return std::max(0.0f, float(int64_t(counts[j]) + int64_t(kStripes) * delta[j]));
+        const uint32_t j = Key(sx, sy);
+        return std::max(0.0f, float(int64_t(counts[j]) + int64_t(kStripes) * delta.Get(j)));
       };
       auto field_at = [&](int x, int y, int32_t* fx, int32_t* fy) {
         const NearestField& from = (y >= y_begin && y < y_end) ? f_ : frozen;
@@ -225,23 +287,23 @@ class Level {
             consider(std::clamp(bx + rng.Uniform(-radius, radius), 0, s_.width - 1),
                      std::clamp(by + rng.Uniform(-radius, radius), 0, s_.height - 1));
           if (bx != ox || by != oy) {
-            --delta[size_t(oy) * s_.width + ox];
-            ++delta[size_t(by) * s_.width + bx];
+            delta.Add(Key(ox, oy), -1);
+            delta.Add(Key(bx, by), 1);
             f_.x[i] = bx, f_.y[i] = by;
           }
         }
       }
     });
-    for (const std::vector<int32_t>& delta : deltas) {
-      if (delta.empty()) continue;
-      for (size_t j = 0; j < delta.size(); ++j)
-        (*usage)[j] = uint32_t(int64_t((*usage)[j]) + delta[j]);
-    }
+    for (const SparseDelta& delta : deltas)
+      delta.ForEach(
+          [&](uint32_t j, int32_t v) { (*usage)[j] = uint32_t(int64_t((*usage)[j]) + v); });
   }
 
  private:
   const FeatureImage& s_;
   const std::vector<uint8_t>& valid_;
+  const std::vector<uint32_t>& keys_;
+  size_t key_count_;
   FeatureImage& t_;
   NearestField& f_;
   int r_;
@@ -250,6 +312,35 @@ class Level {
   std::vector<int32_t> centres_;
   double expected_ = 1;
 };
+
+// What each source pixel's occupancy counts as, at a level whose pixels are 2^level of the
+// finest: the picture pixel it shows, at this level's resolution, or itself.
+std::vector<uint32_t> OccupancyKeys(const std::vector<int32_t>* shown, int finest_width, int width,
+                                    int height, int level, size_t* key_count) {
+  const size_t n = size_t(width) * height;
+  std::vector<uint32_t> keys(n);
+  if (!shown) {
+    std::iota(keys.begin(), keys.end(), 0u);
+    *key_count = n;
+    return keys;
+  }
+  std::vector<int32_t> sx(n, -1), sy(n, -1);
+  int32_t stride = 0, rows = 0;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const size_t fine = size_t(y << level) * finest_width + size_t(x << level);
+      const int32_t ox = (*shown)[2 * fine], oy = (*shown)[2 * fine + 1];
+      if (ox < 0 || oy < 0) continue;
+      const size_t i = size_t(y) * width + x;
+      sx[i] = ox >> level, sy[i] = oy >> level;
+      stride = std::max(stride, sx[i] + 1), rows = std::max(rows, sy[i] + 1);
+    }
+  const size_t shown_keys = size_t(stride) * rows;
+  for (size_t i = 0; i < n; ++i)
+    keys[i] = sx[i] >= 0 ? uint32_t(size_t(sy[i]) * stride + sx[i]) : uint32_t(shown_keys + i);
+  *key_count = shown_keys + n;
+  return keys;
+}
 
 std::vector<uint32_t> Usage(const NearestField& field, int source_width, int source_height) {
   std::vector<uint32_t> usage(size_t(source_width) * source_height, 0);
@@ -291,6 +382,8 @@ PatchSynthesisResult SynthesizePatches(const FeatureImage& source,
                                        const PatchSynthesisOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError(why);
+  if (options.shown && options.shown->size() != 2 * source.data.size() / kFeatureChannels)
+    throw InputError("patch synthesis: `shown` must hold two entries per source pixel");
   const int r = options.patch_px / 2;
   int levels = options.initial ? 1 : options.levels;
   if (levels == 0) {
@@ -318,9 +411,12 @@ PatchSynthesisResult SynthesizePatches(const FeatureImage& source,
     const FeatureImage& s = sources[l];
     FeatureImage& t = targets[l];
     const std::vector<uint8_t> valid = ValidCentres(labels[l], s.width, s.height, r);
+    size_t key_count = 0;
+    const std::vector<uint32_t> keys =
+        OccupancyKeys(options.shown, source.width, s.width, s.height, l, &key_count);
     NearestField next;
     next.Reset(t.width, t.height);
-    Level level(s, valid, &t, &next, r, options.uniformity,
+    Level level(s, valid, keys, key_count, &t, &next, r, options.uniformity,
                 HashWords(options.seed, uint32_t(l), 0x51ed27u));
     const std::vector<int32_t>& centres = level.Centres();
     for (int y = 0; y < t.height; ++y)
@@ -344,7 +440,7 @@ PatchSynthesisResult SynthesizePatches(const FeatureImage& source,
         next.x[i] = sx, next.y[i] = sy;
       }
     VoteStyle(s, next, options.patch_px, &t);
-    std::vector<uint32_t> usage = Usage(next, s.width, s.height);
+    std::vector<uint32_t> usage = level.Occupancy();
     const int rounds =
         l == 0 && options.finest_iterations ? options.finest_iterations : options.iterations;
     for (int it = 0; it < rounds; ++it) {
@@ -352,7 +448,7 @@ PatchSynthesisResult SynthesizePatches(const FeatureImage& source,
       VoteStyle(s, next, options.patch_px, &t);
     }
     field = std::move(next);
-    if (l == 0) result.usage = std::move(usage);
+    if (l == 0) result.usage = Usage(field, s.width, s.height);
   }
   result.target = std::move(targets[0]);
   result.field = std::move(field);

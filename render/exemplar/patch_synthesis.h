@@ -8,9 +8,15 @@
 // iterations.
 //
 // Both images are feature images of kFeatureChannels floats a pixel: channels [0, 3) the style
-// (the marks: RGB), the rest the guides, every channel already multiplied by the square root of
-// its weight so that the patch distance is a plain sum of squares. The target's style channels
-// are unknown; the synthesis writes them.
+// (the marks: RGB), the rest the guides (five scalar guides and a two-channel orientation), every
+// channel already multiplied by the square root of its weight so that the patch distance is a
+// plain sum of squares. The orientation takes three channels: (c·cos 2θ, c·sin 2θ) on both sides
+// (c the coherence) and, on the source's only, √(f² − c²) with f its figure guide (the
+// target's is 0). Inside the source's figure the two then sum to one whatever the coherence, so
+// the term is −2·c_s·c_t·cos 2Δθ plus constants: aligned strokes are preferred as strongly as
+// the target is sure of its direction, and where it has none (a flat, strokeless part of a
+// render) hatched and directionless patches cost alike. The target's style
+// channels are unknown; the synthesis writes them.
 //
 // Deterministic for a seed whatever the thread count: rows are processed in a fixed number of
 // stripes, each reading the other stripes' field and the source's occupancy as they were when
@@ -23,7 +29,7 @@
 
 namespace campelo {
 
-inline constexpr int kFeatureChannels = 8;
+inline constexpr int kFeatureChannels = 11;
 inline constexpr int kStyleChannels = 3;
 
 struct FeatureImage {
@@ -58,6 +64,11 @@ struct PatchSynthesisOptions {
   // none): then only the finest level runs, `finest_iterations` rounds (a turntable's next frame
   // seeded by the previous one's field; Jamriška et al., "Stylizing video by example", 2019).
   const NearestField* initial = nullptr;
+  // When the source holds several views of one picture (its turned copies): per source pixel,
+  // the picture's pixel it shows (x, y interleaved; −1, −1 for none). Pixels that show one
+  // pixel share one occupancy count, so that turning the picture does not multiply its patches'
+  // share. Null: each source pixel counts for itself.
+  const std::vector<int32_t>* shown = nullptr;
   bool IsValid(std::string* why) const;
 };
 

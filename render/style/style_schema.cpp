@@ -424,6 +424,14 @@ const std::vector<StyleKey> kKeys = {
     {"exemplar.tone_weight", K::kNumber, 0, 100, 0, 20,
      "weight of the guides' agreement in the wide-blurred value (where a patch sits in the whole)",
      CAMPELO_FIELD(exemplar.tone_weight)},
+    {"exemplar.orientation_weight", K::kNumber, 0, 100, 0, 20,
+     "weight of the marks' direction agreeing (structure tensor of both pictures): the "
+     "drawing's hatching turned to run where the render's strokes run, around the form",
+     CAMPELO_FIELD(exemplar.orientation_weight)},
+    {"exemplar.rotations", K::kInteger, 1, 12, 1, 12,
+     "copies of the exemplar turned in equal steps over 180 degrees, so that its hatching can "
+     "be laid at any angle; 1 = only as drawn",
+     CAMPELO_FIELD(exemplar.rotations)},
     {"exemplar.mark_scale", K::kNumber, 0.25, 4, 0.25, 4,
      "size of the marks relative to the figure: 1 as in the exemplar, 2 twice as coarse",
      CAMPELO_FIELD(exemplar.mark_scale)},

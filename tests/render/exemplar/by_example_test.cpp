@@ -3,7 +3,8 @@
 // hatching in the shade, on a mid-toned sheet) onto a torus seen from above whose "render" is
 // only its two tones. The torus must come out hatched at the exemplar's spacing in its light,
 // cross-hatched in its shade, on the exemplar's paper, without any exemplar patch used far more
-// than its share; the same seed gives the same drawing. And the crop checks' messages.
+// than its share; the same seed gives the same drawing. Hatching drawn one way turned to run
+// the render's way by the orientation guide and turned copies. And the crop checks' messages.
 #include "render/exemplar/by_example.h"
 
 #include <gtest/gtest.h>
@@ -136,6 +137,7 @@ TEST(ByExample, TextureByNumbersHatchesATorusAsTheSphereWasHatched) {
   // Lit or shade, read from the drawing: lighter than the paper over a hatch interval or two.
   Image blurred = GaussianBlur(r.image, 4.0f);
   size_t right = 0, counted = 0;
+  std::vector<uint8_t> interior_at(size_t(320) * 320, 0);
   for (int y = 0; y < 320; ++y)
     for (int x = 0; x < 320; ++x) {
       const int lit = torus.lit[size_t(y) * 320 + x];
@@ -148,6 +150,7 @@ TEST(ByExample, TextureByNumbersHatchesATorusAsTheSphereWasHatched) {
           interior = torus.lit[size_t(yy) * 320 + xx] == lit;
         }
       if (!interior) continue;
+      interior_at[size_t(y) * 320 + x] = 1;
       ++counted;
       right += (LumaAt(blurred, x, y) > kPaper) == (lit == 1);
     }
@@ -178,6 +181,24 @@ TEST(ByExample, TextureByNumbersHatchesATorusAsTheSphereWasHatched) {
   EXPECT_LE(r.max_usage_ratio, 4.0);
   EXPECT_LT(r.largest_copy_share, 0.04);
 
+  // With turned copies of the sphere (exemplar.rotations 4) and the torus's two tones saying no
+  // direction, the tones still decide and the turned copies share their pixels' occupancy.
+  ExemplarStyle turned = style;
+  turned.rotations = 4;
+  const ByExampleResult t =
+      RenderByExample(torus.picture, torus.gbuffer, sphere, turned, glm::vec3(kPaper), 7);
+  const Image turned_blurred = GaussianBlur(t.image, 4.0f);
+  size_t turned_right = 0;
+  for (int y = 0; y < 320; ++y)
+    for (int x = 0; x < 320; ++x) {
+      const int lit = torus.lit[size_t(y) * 320 + x];
+      if (lit >= 0 && interior_at[size_t(y) * 320 + x])
+        turned_right += (LumaAt(turned_blurred, x, y) > kPaper) == (lit == 1);
+    }
+  EXPECT_GE(double(turned_right) / counted, 0.95) << turned_right << " of " << counted;
+  EXPECT_LE(t.max_usage_ratio, 4.0);
+  EXPECT_LT(t.largest_copy_share, 0.04);
+
   // Deterministic for the seed; another seed, another drawing.
   const ByExampleResult again =
       RenderByExample(torus.picture, torus.gbuffer, sphere, style, glm::vec3(kPaper), 7);
@@ -187,9 +208,86 @@ TEST(ByExample, TextureByNumbersHatchesATorusAsTheSphereWasHatched) {
   EXPECT_NE(other.image.pixels, r.image.pixels);
 }
 
+// The stroke direction of a square window, degrees in [0, 180) in image coordinates: across the
+// strongest non-zero frequency of its spectrum.
+float DominantStrokeAngle(const Image& image, int x0, int y0, int n) {
+  cv::Mat window(n, n, CV_32FC1);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) window.at<float>(y, x) = LumaAt(image, x0 + x, y0 + y);
+  window -= cv::mean(window)[0];
+  cv::Mat spectrum;
+  cv::dft(window, spectrum, cv::DFT_COMPLEX_OUTPUT);
+  float best = 0, angle = 0;
+  for (int v = 0; v < n; ++v)
+    for (int u = 0; u < n; ++u) {
+      const int fu = u <= n / 2 ? u : u - n, fv = v <= n / 2 ? v : v - n;
+      if (std::hypot(float(fu), float(fv)) < 2) continue;
+      const cv::Vec2f z = spectrum.at<cv::Vec2f>(v, u);
+      const float power = z[0] * z[0] + z[1] * z[1];
+      if (power > best) best = power, angle = std::atan2(float(fv), float(fu)) * 57.2957795f + 90;
+    }
+  return std::fmod(angle + 360.0f, 180.0f);
+}
+
+float AngleApart(float a, float b) {
+  const float d = std::fmod(std::abs(a - b), 180.0f);
+  return std::min(d, 180 - d);
+}
+
+// Orientation: an exemplar hatched one way only (horizontal strokes) onto a square whose render
+// hatches its left half vertically and its right half at 45°. With turned copies and the
+// orientation guide the drawing's strokes run the render's way in each half; with the exemplar
+// only as it lies they cannot turn (the control: the measure sees the difference), and are at
+// least 30° off wherever the render's direction is not the drawing's.
+TEST(ByExample, HatchingTurnsToRunWhereTheRendersStrokesRun) {
+  constexpr int kSize = 240;
+  Exemplar e;
+  e.source = "horizontal hatching";
+  e.rgb = Image(kSize, kSize, 3);
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      const bool inside = x >= 30 && y >= 30 && x < kSize - 30 && y < kSize - 30;
+      const float v = kPaper + 0.01f * std::sin(0.7f * x + 1.3f * y) -
+                      (inside ? 0.35f * Lines(x, y, 0, kSpacing, 1.5f) : 0.0f);
+      SetGrey(&e.rgb, x, y, v);
+    }
+  e.figure = {{30, 30}, {kSize - 30.0f, 30}, {kSize - 30.0f, kSize - 30.0f}, {30, kSize - 30.0f}};
+  CheckExemplar(&e);
+
+  Torus square;  // a figure with its procedural strokes
+  square.picture = Image(kSize, kSize, 3);
+  square.gbuffer.width = square.gbuffer.height = kSize;
+  square.gbuffer.prim.assign(size_t(kSize) * kSize, kNoFace);
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      float v = kPaper;
+      if (x >= 20 && y >= 20 && x < kSize - 20 && y < kSize - 20) {
+        square.gbuffer.prim[size_t(y) * kSize + x] = 0;
+        v -= 0.2f * Lines(x, y, x < kSize / 2 ? 90 : 45, 8.0f, 1.5f);
+      }
+      SetGrey(&square.picture, x, y, v);
+    }
+  ExemplarStyle style;
+  style.line_weight = 0;  // the render's strokes reach the synthesis only as their direction
+  style.rotations = 4, style.orientation_weight = 4;
+  const ByExampleResult turned =
+      RenderByExample(square.picture, square.gbuffer, e, style, glm::vec3(kPaper), 5);
+  style.rotations = 1;
+  const ByExampleResult as_drawn =
+      RenderByExample(square.picture, square.gbuffer, e, style, glm::vec3(kPaper), 5);
+  // Windows inside each half, clear of the figure's edge and the halves' seam.
+  for (auto [x0, want] : {std::pair{40, 90.0f}, std::pair{150, 45.0f}})
+    for (int y0 : {50, 110, 160}) {
+      EXPECT_LE(AngleApart(DominantStrokeAngle(turned.image, x0, y0, 32), want), 12.0f)
+          << "turned copies, window at " << x0 << "," << y0;
+      EXPECT_GE(AngleApart(DominantStrokeAngle(as_drawn.image, x0, y0, 32), want), 30.0f)
+          << "as drawn, window at " << x0 << "," << y0;
+    }
+}
+
 // A turntable's next frame starts from the last one's field, reprojected through the surface:
-// seeded by a frame of the same view, the drawing keeps half its patches or more through the
-// seeded rounds (a cold frame with another seed keeps almost none).
+// seeded by a frame of the same view, the drawing keeps a third of its patches or more through
+// the seeded rounds (a cold frame with another seed keeps almost none).
 TEST(ByExample, ATurntableFrameStartsFromTheLastFramesPatches) {
   const Exemplar sphere = HatchedSphere(200, 80);
   const Mesh mesh = MakeSphere(glm::vec3(0.0f), 1.0f, 48, 96);
@@ -214,8 +312,12 @@ TEST(ByExample, ATurntableFrameStartsFromTheLastFramesPatches) {
     for (size_t i = 0; i < a.x.size(); ++i) same += a.x[i] == b.x[i] && a.y[i] == b.y[i];
     return double(same) / a.x.size();
   };
-  EXPECT_GT(kept(first.coherence.field, next.coherence.field), 0.4);   // measured 0.55
-  EXPECT_LT(kept(first.coherence.field, other.coherence.field), 0.2);  // measured 0.11
+  // Measured 0.47 and 0.09 (0.55 and 0.11 before the orientation guide).
+  const double seeded = kept(first.coherence.field, next.coherence.field);
+  const double cold = kept(first.coherence.field, other.coherence.field);
+  EXPECT_GT(seeded, 0.3);
+  EXPECT_LT(cold, 0.2);
+  EXPECT_GT(seeded, 2.5 * cold);
 }
 
 void ExpectBadExemplar(Exemplar e, const std::string& says) {
