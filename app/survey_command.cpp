@@ -19,7 +19,7 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
   struct Flags {
     SurveyOptions options;
     std::string thresholds = "4.5,6", format = "md", out_dir, output, control = "5,11",
-                layout = "auto", scale = "0..10";
+                layout = "auto", scale;
     std::vector<std::string> columns;
   };
   auto f = std::make_shared<Flags>();
@@ -42,7 +42,9 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
                   "(long), or question N (qN=HEADER, wide); HEADER may be #K, the K-th column")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  sub->add_option("--scale", f->scale, "the vote scale LO..HI (integers)")->capture_default_str();
+  sub->add_option("--scale", f->scale,
+                  "the vote scale LO..HI (integers, e.g. 1..7); without it the votes are read on "
+                  "the paper's 0..10 only if they reach 10, else refused with their range");
   sub->add_option("--published", f->options.published_path,
                   "the paper's Tables 4 and 6 (CSV), for the audit");
   sub->add_option("--published-subjects", f->options.published_subjects_path,
@@ -71,11 +73,15 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
     SurveyOptions o = f->options;
     o.read.layout = ParseVoteLayout(f->layout);
     for (const std::string& c : f->columns) o.read.columns.insert(ParseColumnMapping(c));
-    const size_t dots = f->scale.find("..");
-    if (dots == std::string::npos)
-      throw InputError("--scale: '" + f->scale + "' is not LO..HI (e.g. 1..7)");
-    o.read.scale.lo = int(ParseInteger("--scale", f->scale.substr(0, dots), -1000, 1000));
-    o.read.scale.hi = int(ParseInteger("--scale", f->scale.substr(dots + 2), -1000, 1000));
+    if (f->scale.empty()) {
+      o.read.scale_assumed = true;
+    } else {
+      const size_t dots = f->scale.find("..");
+      if (dots == std::string::npos)
+        throw InputError("--scale: '" + f->scale + "' is not LO..HI (e.g. 1..7)");
+      o.read.scale.lo = int(ParseInteger("--scale", f->scale.substr(0, dots), -1000, 1000));
+      o.read.scale.hi = int(ParseInteger("--scale", f->scale.substr(dots + 2), -1000, 1000));
+    }
     if (thresholds->count()) {
       const std::vector<double> t = ParseNumberList("--thresholds", f->thresholds, 2);
       o.low = t[0], o.high = t[1];

@@ -397,16 +397,24 @@ PYBIND11_MODULE(_campelo, m) {
 
   m.def(
       "survey_report",
-      [](const std::string& votes, const std::string& questions, int bootstrap, uint64_t seed) {
+      [](const std::string& votes, const std::string& questions, int bootstrap, uint64_t seed,
+         std::optional<std::pair<int, int>> scale, std::optional<std::pair<int, int>> control,
+         std::optional<std::pair<double, double>> thresholds) {
         nlohmann::json report;
         {
           py::gil_scoped_release release;
-          SurveyRequest request = ReadSurvey(votes, questions);
+          std::optional<VoteScale> declared;
+          if (scale) declared = VoteScale{scale->first, scale->second};
+          SurveyRequest request = ReadSurvey(votes, questions, declared);
           request.bootstrap_resamples = bootstrap, request.seed = seed;
+          request.control_pair = control;
+          if (thresholds) request.low = thresholds->first, request.high = thresholds->second;
           report = AnalyzeSurvey(request);
         }
         return ToPython(report);
       },
       py::arg("votes"), py::arg("questions") = "", py::arg("bootstrap") = 10000,
-      py::arg("seed") = 2011, "Tables 4–6 of the paper from a votes file, as `campelo survey`.");
+      py::arg("seed") = 2011, py::arg("scale") = py::none(),
+      py::arg("control") = std::pair<int, int>{5, 11}, py::arg("thresholds") = py::none(),
+      "Tables 4–6 of the paper from a votes file, as `campelo survey`.");
 }

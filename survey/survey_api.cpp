@@ -52,11 +52,12 @@ void CheckRequest(const SurveyRequest& r) {
 }  // namespace
 
 SurveyRequest ReadSurvey(const std::string& votes_path, const std::string& questions_path,
-                         const VoteScale& scale) {
+                         const std::optional<VoteScale>& scale) {
   const std::map<int, QuestionInfo> table =
       questions_path.empty() ? std::map<int, QuestionInfo>{} : LoadQuestionTable(questions_path);
   VoteReadOptions read;
-  read.scale = scale;
+  read.scale = scale.value_or(VoteScale{});
+  read.scale_assumed = !scale;
   for (const auto& [q, info] : table) read.question_texts[q] = info.text;
   SurveyRequest request;
   request.votes = LoadVotes(votes_path, read);
@@ -78,7 +79,11 @@ nlohmann::json AnalyzeSurvey(const SurveyRequest& request) {
   inputs.votes = request.votes;
   inputs.questions = request.questions;
   if (inputs.questions.empty())
-    for (int q : request.votes.questions) inputs.questions.push_back({.question = q});
+    for (int q : request.votes.questions) {
+      QuestionInfo info;
+      info.question = q;
+      inputs.questions.push_back(info);
+    }
   return ReportToJson(AnalyzeSurvey(inputs, options));
 }
 

@@ -27,6 +27,10 @@ struct VoteReadOptions {
   // "q7" (wide: that column holds question 7). A header "#3" means the third column.
   std::map<std::string, std::string> columns;
   VoteScale scale;
+  // No scale was said (`survey report` without --scale, Python without scale=): the votes are
+  // read on the paper's 0..10 only if they reach its top, else refused with their range, so
+  // that a 1..7 export is never analysed on 0..10 without a word.
+  bool scale_assumed = false;
   std::map<int, std::string> question_texts;  // question → its text (the questions file's)
 };
 

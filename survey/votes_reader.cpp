@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <limits>
 #include <set>
 
 #include "core/csv.h"
@@ -74,18 +75,23 @@ int RoleColumn(const CsvTable& t, const VoteReadOptions& o, const std::string& r
   return -1;
 }
 
-std::optional<int> ParseVote(const CsvTable& t, size_t r, int c, const VoteScale& scale) {
+std::optional<int> ParseVote(const CsvTable& t, size_t r, int c, const VoteReadOptions& o) {
+  const VoteScale& scale = o.scale;
   const std::string s = Trimmed(t.rows[r][size_t(c)]);
   if (s.empty()) return std::nullopt;
   int vote = 0;
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), vote);
   if (ec != std::errc() || ptr != s.data() + s.size()) {
     throw FileError(t.path, t.Where(r, t.header[size_t(c)]) + ": vote '" + s +
-                                "' is not an integer " + scale.Text());
+                                "' is not an integer" +
+                                (o.scale_assumed ? std::string() : " " + scale.Text()));
   }
   if (vote < scale.lo || vote > scale.hi) {
-    throw FileError(
-        t.path, t.Where(r, t.header[size_t(c)]) + ": vote " + s + " is outside " + scale.Text());
+    throw FileError(t.path, t.Where(r, t.header[size_t(c)]) + ": vote " + s + " is outside " +
+                                scale.Text() +
+                                (o.scale_assumed ? " (no --scale was given and the paper's " +
+                                                       scale.Text() + " was assumed; give --scale)"
+                                                 : std::string()));
   }
   return vote;
 }
@@ -152,7 +158,7 @@ VoteTable ReadWide(const CsvTable& t, const VoteReadOptions& o) {
                                   ": duplicate subject '" + subject + "'");
     v.subjects.push_back(subject);
     std::vector<std::optional<int>> row;
-    for (int c : question_columns) row.push_back(ParseVote(t, r, c, o.scale));
+    for (int c : question_columns) row.push_back(ParseVote(t, r, c, o));
     v.votes.push_back(std::move(row));
   }
   return v;
@@ -184,7 +190,7 @@ VoteTable ReadLong(const CsvTable& t, const VoteReadOptions& o) {
     if (votes.count({subject, *q}))
       throw FileError(t.path, t.Where(r, t.header[size_t(cq)]) + ": subject '" + subject +
                                   "' already voted on question " + std::to_string(*q));
-    votes[{subject, *q}] = ParseVote(t, r, cv, o.scale);
+    votes[{subject, *q}] = ParseVote(t, r, cv, o);
     questions.insert(*q);
     if (subject_index.emplace(subject, v.subjects.size()).second) v.subjects.push_back(subject);
   }
@@ -230,6 +236,23 @@ VoteTable LoadVotes(const std::string& path, const VoteReadOptions& options) {
   }
   VoteTable v = layout == VoteLayout::kLong ? ReadLong(t, options) : ReadWide(t, options);
   if (v.subjects.empty()) throw FileError(path, "has no subjects");
+  if (options.scale_assumed) {
+    // The paper's scale only when the votes reach its top (a Likert study's answers reach the
+    // top of their own scale; the paper's votes lie in 2..10); ParseVote refused any outside it.
+    int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
+    for (const auto& row : v.votes)
+      for (const std::optional<int>& vote : row)
+        if (vote) lo = std::min(lo, *vote), hi = std::max(hi, *vote);
+    const VoteScale& assumed = options.scale;
+    if (lo <= hi && hi < assumed.hi) {
+      const std::string range = std::to_string(lo) + ".." + std::to_string(hi);
+      throw FileError(path, "the votes lie in " + range + " and no scale was given: give --scale " +
+                                (lo < hi ? range : std::string("LO..HI")) +
+                                ", or the scale the study asked (--scale " + assumed.Text() +
+                                " if it was the paper's)");
+    }
+    v.scale = assumed;
+  }
   return v;
 }
 

@@ -116,7 +116,7 @@ expect "calibration report: string for a number" "result.json: key 'lines.bright
 # A questionnaire folder with a broken report.json.
 printf 'subject,q1,q2\nA,5,7\nB,6,8\nC,4,9\n' >"$tmp/votes.csv"
 printf 'question,characteristic,scope,render,drawing,expected\n1,lines,part,a,b,H\n2,lines,part,c,d,M\n' >"$tmp/questions.csv"
-"$campelo" survey report "$tmp/votes.csv" --questions "$tmp/questions.csv" --control 1,2 --out "$tmp/svdir" >/dev/null ||
+"$campelo" survey report "$tmp/votes.csv" --scale 0..10 --questions "$tmp/questions.csv" --control 1,2 --out "$tmp/svdir" >/dev/null ||
   { echo "survey failed"; exit 1; }
 sed -i 's/"low": [0-9.]*/"low": "four"/' "$tmp/svdir/report.json"
 expect "survey report: string for a number" "report.json: key 'thresholds.low' must be a number" \

@@ -103,7 +103,7 @@ def main():
     votes_csv = os.path.join(work, "votes.csv")
     open(votes_csv, "w").write(out)
     report = json.loads(subprocess.run(
-        [CAMPELO, "survey", "report", votes_csv, "--questions", os.path.join(study, "questions.csv"),
+        [CAMPELO, "survey", "report", votes_csv, "--scale", "0..10", "--questions", os.path.join(study, "questions.csv"),
          "--format", "json", "--bootstrap", "100", "--control", "none"],
         check=True, capture_output=True, text=True).stdout)
     assert {q["question"]: q["mean"] for q in report["questions"]} == {q: float(v) for q, v in votes.items()}

@@ -155,7 +155,7 @@ def main():
         subprocess.run([CAMPELO, "survey", "export", "--db", db, "--study", study, "-o", csv_path],
                        check=True, capture_output=True)
         report = json.loads(subprocess.run(
-            [CAMPELO, "survey", "report", csv_path, "--questions", os.path.join(study, "questions.csv"),
+            [CAMPELO, "survey", "report", csv_path, "--scale", "0..10", "--questions", os.path.join(study, "questions.csv"),
              "--format", "json", "--bootstrap", "100", "--control", "none"],
             check=True, capture_output=True, text=True).stdout)
         means = {q["question"]: q["mean"] for q in report["questions"]}

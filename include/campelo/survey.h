@@ -48,11 +48,12 @@ struct SurveyRequest {
   uint64_t seed = 2011;
 };
 
-// The votes file (wide or long CSV, any integer scale declared in votes.scale) and the
-// questions file, read as `campelo survey report` reads them. Throws InputError naming the file
+// The votes file (wide or long CSV) and the questions file, read as `campelo survey report`
+// reads them. `scale` none: the paper's 0..10 when the votes reach 10, else InputError giving the
+// votes' range (a 1..7 export is never read on 0..10 unsaid). Throws InputError naming the file
 // and the row.
 SurveyRequest ReadSurvey(const std::string& votes_path, const std::string& questions_path = "",
-                         const VoteScale& scale = {});
+                         const std::optional<VoteScale>& scale = std::nullopt);
 
 // The report as `campelo survey report --format json` prints it: "questions", "subjects",
 // "reliability", "counts", …

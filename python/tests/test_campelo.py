@@ -237,6 +237,24 @@ def test_survey_report_is_the_command_lines(tmp_path):
         campelo.survey.report(str(tmp_path / "nope.csv"))
 
 
+def test_survey_report_takes_the_scale_control_and_thresholds(tmp_path):
+    votes = tmp_path / "likert7.csv"
+    votes.write_text("subject,q1,q2,q3\nana,7,4,1\nrui,6,4,2\nze,7,5,1\n")
+    with pytest.raises(campelo.InputError, match=r"the votes lie in 1\.\.7 .*--scale 1\.\.7"):
+        campelo.survey.report(votes, bootstrap=200, control=None)
+    report = campelo.survey.report(votes, bootstrap=200, scale=(1, 7), control=None)
+    assert report["scale"] == [1, 7]
+    assert report["thresholds"] == {"low": pytest.approx(3.7), "high": pytest.approx(4.6)}
+    assert [q["class"] for q in report["questions"]] == ["H", "M", "L"]
+    cli = subprocess.run([CLI, "survey", "report", str(votes), "--scale", "1..7", "--control",
+                          "none", "--bootstrap", "200", "--format", "json"], check=True,
+                         capture_output=True, text=True)
+    assert [q["class"] for q in json.loads(cli.stdout)["questions"]] == ["H", "M", "L"]
+    strict = campelo.survey.report(votes, bootstrap=200, scale=(1, 7), control=None,
+                                   thresholds=(2, 6.8))
+    assert [q["class"] for q in strict["questions"]] == ["M", "M", "L"]
+
+
 def test_survey_frames_with_pandas():
     pandas = pytest.importorskip("pandas")
     report = campelo.survey.report(shared("data/survey/votes.csv"),

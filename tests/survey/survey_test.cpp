@@ -280,6 +280,68 @@ TEST_F(SurveyLayouts, AnotherScaleNoQuestionsFileAndNoExpectedLevels) {
   EXPECT_TRUE(partial.questions[1].code.empty());
 }
 
+// Thresholds and codes on four scales against a table worked by hand: the paper's 4.5 and 6
+// on 0..10 are 45% and 60% of the way up any scale; a question whose votes are all the top is
+// H, all the bottom L, the middle value M; expected M, MH, H give xx, x, n.
+TEST_F(SurveyLayouts, ThresholdsAndCodesOnEveryScale) {
+  struct Case {
+    VoteScale scale;
+    double low, high;  // worked by hand
+    int middle;        // a vote between them
+  };
+  for (const Case& c : {Case{{0, 10}, 4.5, 6.0, 5}, Case{{1, 5}, 2.8, 3.4, 3},
+                        Case{{1, 7}, 3.7, 4.6, 4}, Case{{-3, 3}, -0.3, 0.6, 0}}) {
+    SCOPED_TRACE(c.scale.Text());
+    SurveyOptions o;
+    o.read.scale = c.scale;
+    std::tie(o.low, o.high) = DefaultThresholds(c.scale);
+    EXPECT_NEAR(o.low, c.low, 1e-12);
+    EXPECT_NEAR(o.high, c.high, 1e-12);
+    const std::string hi = std::to_string(c.scale.hi), lo = std::to_string(c.scale.lo),
+                      mid = std::to_string(c.middle);
+    const SurveyReport r = Run("subject,q1,q2,q3\nana," + hi + "," + mid + "," + lo + "\nrui," +
+                                   hi + "," + mid + "," + lo + "\n",
+                               o, "question,expected\n1,M\n2,MH\n3,H\n");
+    ASSERT_EQ(r.questions.size(), 3u);
+    EXPECT_EQ(r.questions[0].cls, "H");
+    EXPECT_EQ(r.questions[1].cls, "M");
+    EXPECT_EQ(r.questions[2].cls, "L");
+    EXPECT_EQ(r.questions[0].code, "xx");
+    EXPECT_EQ(r.questions[1].code, "x");
+    EXPECT_EQ(r.questions[2].code, "n");
+    EXPECT_NE(ReportToMarkdown(r).find("Votes " + c.scale.Text()), std::string::npos);
+  }
+}
+
+// No scale said: a 1..7 export is refused with its range, never read on 0..10; votes that reach
+// 10 (the paper's lie in 2..10) are read on 0..10.
+TEST_F(SurveyLayouts, WithoutAScaleNothingIsInferredSilently) {
+  SurveyOptions o;
+  o.read.scale_assumed = true;
+  try {
+    Run("subject,q1,q2\nana,7,1\nrui,6,2\nze,5,3\n", o);
+    ADD_FAILURE() << "a 1..7 export was read on 0..10";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("v.csv"), std::string::npos) << what;
+    EXPECT_NE(what.find("the votes lie in 1..7 and no scale was given: give --scale 1..7"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("--scale 0..10"), std::string::npos) << what;
+  }
+  try {
+    Run("subject,q1\nana,-3\nrui,3\n", o);
+    ADD_FAILURE() << "votes below 0 were read on 0..10";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("vote -3 is outside 0..10 (no --scale was given"),
+              std::string::npos)
+        << e.what();
+  }
+  const SurveyReport r = Run("subject,q1,q2\nana,10,2\nrui,8,4\n", o);
+  EXPECT_EQ(r.votes.scale, (VoteScale{0, 10}));
+  EXPECT_EQ(r.questions[0].cls, "H");
+}
+
 TEST_F(SurveyLayouts, AControlPairTheSurveyDoesNotHaveIsLeftOutWithANote) {
   const SurveyReport r =
       Run("subject,q1,q2,q3,q4,q5\nana,7,1,3,4,5\nrui,6,2,3,4,5\n", SurveyOptions{});
