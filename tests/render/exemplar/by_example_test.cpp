@@ -104,14 +104,20 @@ float LumaAt(const Image& image, int x, int y) {
   return Luma(image.At(x, y, 0), image.At(x, y, 1), image.At(x, y, 2));
 }
 
-// The hatch period of a square window by the strongest non-zero frequency of its spectrum.
-float DominantPeriod(const Image& image, int x0, int y0, int n) {
+// The spectrum of a square window's luma, its mean removed.
+cv::Mat WindowSpectrum(const Image& image, int x0, int y0, int n) {
   cv::Mat window(n, n, CV_32FC1);
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x) window.at<float>(y, x) = LumaAt(image, x0 + x, y0 + y);
   window -= cv::mean(window)[0];
   cv::Mat spectrum;
   cv::dft(window, spectrum, cv::DFT_COMPLEX_OUTPUT);
+  return spectrum;
+}
+
+// The hatch period of a square window by the strongest non-zero frequency of its spectrum.
+float DominantPeriod(const Image& image, int x0, int y0, int n) {
+  const cv::Mat spectrum = WindowSpectrum(image, x0, y0, n);
   float best = 0, period = 0;
   for (int v = 0; v < n; ++v)
     for (int u = 0; u < n; ++u) {
@@ -211,12 +217,7 @@ TEST(ByExample, TextureByNumbersHatchesATorusAsTheSphereWasHatched) {
 // The stroke direction of a square window, degrees in [0, 180) in image coordinates: across the
 // strongest non-zero frequency of its spectrum.
 float DominantStrokeAngle(const Image& image, int x0, int y0, int n) {
-  cv::Mat window(n, n, CV_32FC1);
-  for (int y = 0; y < n; ++y)
-    for (int x = 0; x < n; ++x) window.at<float>(y, x) = LumaAt(image, x0 + x, y0 + y);
-  window -= cv::mean(window)[0];
-  cv::Mat spectrum;
-  cv::dft(window, spectrum, cv::DFT_COMPLEX_OUTPUT);
+  const cv::Mat spectrum = WindowSpectrum(image, x0, y0, n);
   float best = 0, angle = 0;
   for (int v = 0; v < n; ++v)
     for (int u = 0; u < n; ++u) {
