@@ -23,11 +23,32 @@ int CsvTable::RequireColumn(const std::string& name) const {
   return c;
 }
 
+namespace {
+
+// The delimiter the header row uses outside quotes: ',' unless it has none and has ';' (a
+// spreadsheet set to a language whose decimal mark is the comma) or tabs (a TSV).
+char HeaderDelimiter(const std::string& text) {
+  size_t commas = 0, semicolons = 0, tabs = 0;
+  bool quoted = false;
+  for (char c : text) {
+    if (c == '"') quoted = !quoted;
+    if (quoted) continue;
+    if (c == '\n') break;
+    commas += c == ',', semicolons += c == ';', tabs += c == '\t';
+  }
+  if (commas) return ',';
+  if (semicolons >= tabs && semicolons) return ';';
+  return tabs ? '\t' : ',';
+}
+
+}  // namespace
+
 CsvTable ReadCsv(const std::string& path) {
   std::string text = ReadWholeFile(path);
   // A spreadsheet's UTF-8 byte-order mark is not part of the first header.
   if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
   CheckUtf8(text, path);
+  const char delimiter = HeaderDelimiter(text);
   CsvTable table;
   table.path = path;
   std::vector<std::vector<std::string>> records;
@@ -68,7 +89,7 @@ CsvTable ReadCsv(const std::string& path) {
     }
     if (c == '"' && !field_started) {
       quoted = field_started = true;
-    } else if (c == ',') {
+    } else if (c == delimiter) {
       end_field();
     } else if (c == '\n') {
       end_record();

@@ -1,5 +1,7 @@
 // A small RFC 4180 CSV reader (quoted fields, doubled quotes, CRLF) that keeps line numbers for
-// error messages. Used for votes, questions, rules, published tables and light guides.
+// error messages. Used for votes, questions, rules, published tables and light guides. The
+// dialects spreadsheets export are read too: a UTF-8 byte-order mark, and ';' or tab as the
+// delimiter when the header row has no comma.
 #pragma once
 
 #include <string>

@@ -189,6 +189,11 @@ check "survey reads long format" grep -q "^1,2,6.5000" "$tmp/long.csv"
 printf 'subject,q1,q2\nana,7,1\nrui,6,2\n' >"$tmp/votes_7.csv"
 "$campelo" survey report "$tmp/votes_7.csv" --scale 1..7 --control none --bootstrap 100 --format md >"$tmp/seven.md"
 check "survey on a 1..7 scale without a questions file" grep -q 'Votes 1..7' "$tmp/seven.md"
+expect_error "survey without --scale on 1..7 votes" "the votes lie in 1..7 and no scale was given: give --scale 1..7" "$tmp/survey_unsaid" -- survey report "$tmp/votes_7.csv" --control none --report "$tmp/survey_unsaid"
+# European Excel: ';' between fields and a byte-order mark.
+printf '\xEF\xBB\xBFsubject;q1;q2\r\nana;7;1\r\nrui;6;2\r\n' >"$tmp/votes_7_excel.csv"
+"$campelo" survey report "$tmp/votes_7_excel.csv" --scale 1..7 --control none --bootstrap 100 --format md >"$tmp/seven_excel.md"
+check "survey reads a ';' export with a byte-order mark as the comma one" cmp -s "$tmp/seven.md" "$tmp/seven_excel.md"
 expect_error "survey vote outside --scale" "vote 11 is outside 1..7" "$tmp/survey_bad7" -- survey report "$tmp/votes_bad.csv" --scale 1..7 --report "$tmp/survey_bad7"
 expect_error "survey --columns of an absent header" "no column has that header" "$tmp/survey_badcol" -- survey report "$tmp/votes_long.csv" --columns vote=score --report "$tmp/survey_badcol"
 if [ -f "$shared/data/survey/votes.csv" ]; then

@@ -358,5 +358,22 @@ TEST(Utf8, CsvFilesMustBeUtf8AndMayStartWithAByteOrderMark) {
   }
 }
 
+// The dialects spreadsheets write: European Excel's ';' with a byte-order mark, a TSV, and a
+// ';' inside a quoted field of a comma file.
+TEST(Csv, SemicolonAndTabDelimitersAreReadFromTheHeader) {
+  TempDir dir;
+  testing::WriteFile(dir.File("excel.csv"), "\xEF\xBB\xBFsubject;q1;q2\r\nana;5;7\r\nrui;6;\r\n");
+  const CsvTable excel = ReadCsv(dir.File("excel.csv"));
+  EXPECT_EQ(excel.header, (std::vector<std::string>{"subject", "q1", "q2"}));
+  ASSERT_EQ(excel.rows.size(), 2u);
+  EXPECT_EQ(excel.rows[1], (std::vector<std::string>{"rui", "6", ""}));
+  testing::WriteFile(dir.File("votes.tsv"), "subject\tq1\nana\t5\n");
+  EXPECT_EQ(ReadCsv(dir.File("votes.tsv")).rows[0], (std::vector<std::string>{"ana", "5"}));
+  testing::WriteFile(dir.File("comma.csv"), "\"a;b\",c\n\"x;y\",1\n");
+  const CsvTable comma = ReadCsv(dir.File("comma.csv"));
+  EXPECT_EQ(comma.header, (std::vector<std::string>{"a;b", "c"}));
+  EXPECT_EQ(comma.rows[0], (std::vector<std::string>{"x;y", "1"}));
+}
+
 }  // namespace
 }  // namespace campelo
