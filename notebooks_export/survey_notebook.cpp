@@ -6,6 +6,21 @@
 #include "notebooks_export/report_notebooks.h"
 
 namespace campelo::notebook {
+namespace {
+
+// A report number to the precision it carries: `digits` decimals, "n/a" when absent or null.
+std::string Figure(const nlohmann::json& value, int digits) {
+  return value.is_number() ? FormatFixed(value.get<double>(), digits) : std::string("n/a");
+}
+
+// A p value as a report prints one: four decimals, "< 0.0001" below that.
+std::string PValue(const nlohmann::json& value) {
+  if (!value.is_number()) return "n/a";
+  const double p = value.get<double>();
+  return p < 1e-4 ? std::string("< 0.0001") : FormatFixed(p, 4);
+}
+
+}  // namespace
 
 void BuildSurveyNotebook(Builder* nb, const std::string& setup, const std::string& provenance) {
   const std::string path = nb->Path("report.json");
@@ -23,10 +38,14 @@ void BuildSurveyNotebook(Builder* nb, const std::string& setup, const std::strin
   }
   const std::map<std::string, std::string> scale_values = {{"SCALE_LO", ShortestDecimal(scale_lo)},
                                                            {"SCALE_HI", ShortestDecimal(scale_hi)}};
-  nb->Markdown(
-      "# Questionnaire analysis (paper §4)\n\nThe votes of the paper's Table 3 analysed by "
-      "`campelo survey report`: per question (Table 4), per subject (Table 5), against "
-      "expectations (Table 6), reliability, and an audit of the published tables.");
+  // The paper's own data only when the report audited the paper's published tables.
+  const bool audited = root.contains("audit") && root.at("audit").is_object();
+  nb->Markdown(std::string("# Questionnaire analysis (paper §4)\n\n") +
+               (audited ? "The votes of the paper's Table 3" : "The votes of this study") +
+               " (scale " + ShortestDecimal(scale_lo) + ".." + ShortestDecimal(scale_hi) +
+               ") analysed by `campelo survey report`: per question (as the paper's Table 4), "
+               "per subject (Table 5), against expectations (Table 6) and reliability" +
+               (audited ? ", and an audit of the published tables." : "."));
   nb->Markdown(provenance);
   nb->Code(setup);
   nb->Markdown(
@@ -50,7 +69,7 @@ void BuildSurveyNotebook(Builder* nb, const std::string& setup, const std::strin
       "The same table recomputed from the votes with campelo's Python module, where the kernel "
       "can import it.");
   nb->Code(Snippet("survey_recompute"));
-  nb->Markdown("The votes themselves (Table 3); blank cells were not answered.");
+  nb->Markdown("The votes themselves; blank cells were not answered.");
   nb->Figure(Snippet("survey_votes_heatmap", scale_values), "votes_heatmap.png");
 
   std::ostringstream found;
@@ -58,8 +77,13 @@ void BuildSurveyNotebook(Builder* nb, const std::string& setup, const std::strin
   if (!root.contains("counts") || !root.at("counts").is_object())
     report.Fail("counts", "must be an object");
   const nlohmann::json& counts = root.at("counts");
-  for (auto it = counts.begin(); it != counts.end(); ++it)
-    found << it.key() << " " << it.value() << ", ";
+  std::string listed;
+  int coded = 0;
+  for (auto it = counts.begin(); it != counts.end(); ++it) {
+    listed += (listed.empty() ? "" : ", ") + it.key() + " " + it.value().dump();
+    coded += it.value().is_number_integer() ? it.value().get<int>() : 0;
+  }
+  found << (coded ? listed + "." : std::string("none (no question has an expected level)."));
   if (!root.contains("reliability") || !root.at("reliability").is_object())
     report.Fail("reliability", "must be an object");
   JsonReader rel = report.Object("reliability");
@@ -67,14 +91,16 @@ void BuildSurveyNotebook(Builder* nb, const std::string& setup, const std::strin
   if (!r.contains("icc") || !r.at("icc").is_object() || !r.contains("friedman") ||
       !r.at("friedman").is_object())
     rel.FailHere("needs \"icc\" and \"friedman\" objects");
+  auto icc = [&](const char* kind) {
+    const nlohmann::json& v = r.at("icc").value(kind, nlohmann::json());
+    return Figure(v.is_object() ? v.value("icc", nlohmann::json()) : v, 3);
+  };
   found << "\n\nReliability over the " << r.value("complete_subjects", nlohmann::json())
         << " subjects who answered every question: Cronbach's alpha "
-        << r.value("cronbach_alpha", nlohmann::json()) << "; ICC1 "
-        << r.at("icc").value("ICC1", nlohmann::json()) << ", ICC3k "
-        << r.at("icc").value("ICC3k", nlohmann::json()) << "; Friedman chi-squared "
-        << r.at("friedman").value("statistic", nlohmann::json()) << " (p "
-        << r.at("friedman").value("p", nlohmann::json()) << ").\n";
-  const bool audited = root.contains("audit") && root.at("audit").is_object();
+        << Figure(r.value("cronbach_alpha", nlohmann::json()), 3) << "; ICC1 " << icc("ICC1")
+        << ", ICC3k " << icc("ICC3k") << "; Friedman chi-squared "
+        << Figure(r.at("friedman").value("statistic", nlohmann::json()), 2) << " (p "
+        << PValue(r.at("friedman").value("p", nlohmann::json())) << ").\n";
   if (audited) {
     const nlohmann::json& a = root.at("audit");
     auto size = [&](const char* key) { return a.contains(key) ? a.at(key).size() : 0; };

@@ -26,6 +26,11 @@ if [ -f "$shared/data/survey/votes.csv" ]; then
     --guides "$source_dir/docs/calibration/veronese_guides.svg" -o style.json --report cal >/dev/null
   kinds="ev match survey cal"
 fi
+# A study's own votes (1..7, no published tables): the prose says so and prints numbers to the
+# precision they carry.
+printf 'subject,q1,q2\nana,7,1\nrui,6,2\n' >seven.csv
+"$campelo" survey report seven.csv --scale 1..7 --control none --bootstrap 200 --out seven >/dev/null
+kinds="$kinds seven"
 mkdir nb
 for k in $kinds; do
   "$campelo" export notebook "$k" -o "nb/$k.ipynb" >/dev/null
@@ -38,6 +43,13 @@ assert any('image/png' in o.get('data', {}) for c in nb.cells if c.cell_type == 
   (cd nb && PYTHONPATH="$(dirname "$campelo")/python" $py -m nbconvert --to notebook --execute "$k.ipynb" --output "$k.executed.ipynb" >/dev/null 2>"$k.log")
   check "$k: re-executes cleanly" test -s "nb/$k.executed.ipynb"
 done
+$py -c "
+import nbformat, sys; nb = nbformat.read(sys.argv[1], as_version=4)
+print('\n'.join(c.source for c in nb.cells if c.cell_type == 'markdown'))" nb/seven.ipynb >seven_prose.md
+check "a study's notebook has its prose" grep -q "What was found" seven_prose.md
+check "a study's notebook does not call its votes the paper's" test -z "$(grep "paper's Table 3" seven_prose.md)"
+check "a study's notebook names its scale" grep -q "scale 1\.\.7" seven_prose.md
+check "the notebook prints numbers to the precision they carry" test -z "$(grep -E '[0-9]\.[0-9]{6,}' seven_prose.md)"
 check "evaluation figure redrawn in its own folder" test -s nb/ev_figures/scores.png
 check "no figures beside the notebooks" test -z "$(ls nb/*.png 2>/dev/null)"
 check "match convergence redrawn" test -s nb/match_figures/match_convergence.png

@@ -12,8 +12,11 @@ if campelo is not None:
         print('the report\'s inputs are not found from here:', inputs[:2])
     else:
         try:
-            again = campelo.survey.report(inputs[0], inputs[1] if len(inputs) > 1 else '', bootstrap=200)
-        except campelo.InputError as e:  # a layout or scale given on the command line
+            report = json.load(open(REPORT + 'report.json'))
+            again = campelo.survey.report(inputs[0], inputs[1] if len(inputs) > 1 else '', bootstrap=200,
+                                          scale=report.get('scale'), control=None,
+                                          thresholds=(report['thresholds']['low'], report['thresholds']['high']))
+        except campelo.InputError as e:  # a layout or columns given on the command line
             print('not recomputed:', e)
         else:
             ours = campelo.survey.questions_frame(again)['mean']
