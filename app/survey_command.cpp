@@ -43,8 +43,9 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   sub->add_option("--scale", f->scale,
-                  "the vote scale LO..HI (integers, e.g. 1..7); without it the votes are read on "
-                  "the paper's 0..10 only if they reach 10, else refused with their range");
+                  "the vote scale LO..HI (integers, e.g. 1..7); without it the scale the "
+                  "questions file declares (a study's), else the paper's 0..10 only if the votes "
+                  "reach 10 (otherwise refused with their range)");
   sub->add_option("--published", f->options.published_path,
                   "the paper's Tables 4 and 6 (CSV), for the audit");
   sub->add_option("--published-subjects", f->options.published_subjects_path,
@@ -54,8 +55,11 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
       sub->add_option("--thresholds", f->thresholds,
                       "LOW,HIGH class thresholds (default 4.5,6 on 0..10, the same fractions of "
                       "another --scale)");
-  sub->add_option("--control", f->control, "the control question pair A,B (asked twice), or none")
-      ->capture_default_str();
+  CLI::Option* control =
+      sub->add_option("--control", f->control,
+                      "the control question pair A,B (asked twice), or none; default: the one "
+                      "the questions file declares (repeats column), else the paper's 5,11")
+          ->capture_default_str();
   sub->add_option("--bootstrap", f->options.bootstrap_resamples, "bootstrap resamples")
       ->check(CLI::Range(0, CurrentLimits().max_bootstrap))
       ->capture_default_str();
@@ -68,7 +72,7 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
                   "the extension: .md .csv .json .tex)");
   AddReportOption(sub, &f->out_dir, "every table (CSV, Markdown), the JSON and the plots");
   const Action study = AddStudyCommands(survey);
-  return [f, command_line, format, thresholds, sub, study]() {
+  return [f, command_line, format, thresholds, control, sub, study]() {
     if (!sub->parsed()) return study();  // serve or export
     SurveyOptions o = f->options;
     o.read.layout = ParseVoteLayout(f->layout);
@@ -87,7 +91,9 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
       o.low = t[0], o.high = t[1];
     } else {
       std::tie(o.low, o.high) = DefaultThresholds(o.read.scale);
+      o.thresholds_given = false;
     }
+    o.control_given = control->count() > 0;
     if (f->control == "none") {
       o.control_pair.reset();
     } else {

@@ -108,6 +108,11 @@ StudyDefinition LoadStudyFolder(const std::string& dir) {
     }
     study.questions.push_back(info);
     study.numbers.push_back(number);
+    if (info.scale) {
+      study.scale = info.scale;
+      if (!info.low_label.empty()) study.low_label = info.low_label;
+      if (!info.high_label.empty()) study.high_label = info.high_label;
+    }
   }
   if (study.numbers.empty()) throw FileError(questions, "the study has no questions");
   return study;
@@ -118,6 +123,7 @@ void ServeStudy(const StudyServerOptions& options,
   std::string why;
   if (!options.IsValid(&why)) throw InputError(why);
   const StudyDefinition study = LoadStudyFolder(options.study_dir);
+  const VoteScale scale = study.scale.value_or(VoteScale{options.scale_lo, options.scale_hi});
   StudyDatabase db(options.db_path);
   const std::string admin = options.admin_token.empty() ? RandomToken() : options.admin_token;
   std::map<int, const QuestionInfo*> by_number;
@@ -151,9 +157,9 @@ void ServeStudy(const StudyServerOptions& options,
              "<h1>Comparing drawings</h1><p>You will see " + std::to_string(study.numbers.size()) +
                  " pairs of images: on the left a computer rendering, on the right a detail of an "
                  "old drawing. For each pair you give one mark from " +
-                 std::to_string(options.scale_lo) + " (not alike at all) to " +
-                 std::to_string(options.scale_hi) +
-                 " (alike in every way). There are no right answers.</p>"
+                 std::to_string(scale.lo) + " (" + Html(study.low_label) + ") to " +
+                 std::to_string(scale.hi) + " (" + Html(study.high_label) +
+                 "). There are no right answers.</p>"
                  "<form method=\"post\" action=\"/start\"><label>Your participant code "
                  "<input name=\"subject\" required pattern=\"[A-Za-z0-9_-]{1,40}\" autofocus>"
                  "</label> <button>Start</button></form>"),
@@ -187,7 +193,7 @@ void ServeStudy(const StudyServerOptions& options,
     }
     const QuestionInfo& q = *by_number.at(*next);
     std::string buttons;
-    for (int v = options.scale_lo; v <= options.scale_hi; ++v)
+    for (int v = scale.lo; v <= scale.hi; ++v)
       buttons += "<button name=\"vote\" value=\"" + std::to_string(v) + "\">" + std::to_string(v) +
                  "</button>";
     const std::string n = std::to_string(q.question);
@@ -206,12 +212,11 @@ void ServeStudy(const StudyServerOptions& options,
                  "name=\"s\" value=\"" +
                  s->id + "\"><input type=\"hidden\" name=\"t\" value=\"" + s->token +
                  "\"><input type=\"hidden\" name=\"q\" value=\"" + n + "\"><div class=\"scale\">" +
-                 buttons +
-                 "</div><div class=\"ends\"><span>not alike at all</span><span>alike in every "
-                 "way</span>"
-                 "</div></form><p>Keys: the digits " +
-                 std::to_string(options.scale_lo) + "–" +
-                 std::to_string(std::min(9, options.scale_hi)) +
+                 buttons + "</div><div class=\"ends\"><span>" + Html(study.low_label) +
+                 "</span><span>" + Html(study.high_label) +
+                 "</span></div></form><p>Keys: the digits " +
+                 std::to_string(std::max(0, scale.lo)) + "–" +
+                 std::to_string(std::min(9, scale.hi)) +
                  " answer at once; Tab moves between the marks and Enter gives the one chosen. "
                  "Your link resumes where you stop: <a href=\"" +
                  link(s->id, s->token) +
@@ -226,11 +231,10 @@ void ServeStudy(const StudyServerOptions& options,
     int question = 0, vote = 0;
     if (!ParseInt(req.get_param_value("q"), &question) || !by_number.count(question))
       return Fail(res, 400, "no such question in this study");
-    if (!ParseInt(req.get_param_value("vote"), &vote) || vote < options.scale_lo ||
-        vote > options.scale_hi)
+    if (!ParseInt(req.get_param_value("vote"), &vote) || vote < scale.lo || vote > scale.hi)
       return Fail(res, 400,
-                  "a mark is a whole number from " + std::to_string(options.scale_lo) + " to " +
-                      std::to_string(options.scale_hi));
+                  "a mark is a whole number from " + std::to_string(scale.lo) + " to " +
+                      std::to_string(scale.hi));
     const std::string id = req.get_param_value("s"), token = req.get_param_value("t");
     if (!StudyDatabase::IsValidSubjectId(id)) return Fail(res, 400, "not a participant code");
     if (!db.Vote(id, token, question, vote))

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,10 @@ struct StudyServerOptions {
 struct StudyDefinition {
   std::vector<QuestionInfo> questions;  // by question number
   std::vector<int> numbers;
+  // The scale questions.csv declares (`study build` writes the study file's); none: the
+  // server's options (the paper's 0..10).
+  std::optional<VoteScale> scale;
+  std::string low_label = "not alike at all", high_label = "alike in every way";
 };
 // The study folder checked: questions.csv read, every pair image present. InputError naming the
 // missing file otherwise.

@@ -33,6 +33,11 @@ int ParseQuestionNumber(const CsvTable& t, size_t row, int col) {
   return int(number);
 }
 
+std::string Stripped(const std::string& s) {
+  const size_t b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
+  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
 int Level(const std::string& obtained) { return obtained == "L" ? 0 : obtained == "M" ? 1 : 2; }
 
 }  // namespace
@@ -46,6 +51,8 @@ std::map<int, QuestionInfo> LoadQuestionTable(const std::string& path) {
   const int cq = t.RequireColumn("question"), ce = t.Column("expected");
   const int cc = t.Column("characteristic"), cs = t.Column("scope"), cr = t.Column("render"),
             cd = t.Column("drawing"), ct = t.Column("text");
+  const int crep = t.Column("repeats"), csc = t.Column("scale"), cl = t.Column("low_label"),
+            ch = t.Column("high_label");
   std::map<int, QuestionInfo> by_number;
   for (size_t r = 0; r < t.rows.size(); ++r) {
     QuestionInfo q;
@@ -60,10 +67,43 @@ std::map<int, QuestionInfo> LoadQuestionTable(const std::string& path) {
     if (cr >= 0) q.render = t.rows[r][cr];
     if (cd >= 0) q.drawing = t.rows[r][cd];
     if (ct >= 0) q.text = t.rows[r][ct];
+    if (crep >= 0 && !Stripped(t.rows[r][crep]).empty())
+      q.repeats = ParseQuestionNumber(t, r, crep);
+    if (csc >= 0 && !Stripped(t.rows[r][csc]).empty()) {
+      const std::string text = Stripped(t.rows[r][csc]);
+      const size_t dots = text.find("..");
+      int lo = 0, hi = 0;
+      const bool ok =
+          dots != std::string::npos &&
+          std::from_chars(text.data(), text.data() + dots, lo).ptr == text.data() + dots &&
+          std::from_chars(text.data() + dots + 2, text.data() + text.size(), hi).ptr ==
+              text.data() + text.size() &&
+          lo < hi && lo >= -1000 && hi <= 1000;
+      if (!ok)
+        throw FileError(path, t.Where(r, "scale") + ": '" + text +
+                                  "' is not LO..HI with LO < HI (integers, e.g. 1..7)");
+      q.scale = VoteScale{lo, hi};
+    }
+    if (cl >= 0) q.low_label = t.rows[r][cl];
+    if (ch >= 0) q.high_label = t.rows[r][ch];
     if (!by_number.emplace(q.question, q).second) {
       throw FileError(path, t.Where(r, "question") + ": question " + std::to_string(q.question) +
                                 " is described twice");
     }
+  }
+  // A study is asked on one scale, and a control repeats a question the study has.
+  std::optional<VoteScale> scale;
+  for (const auto& [number, q] : by_number) {
+    if (q.repeats &&
+        (q.repeats == number || !by_number.count(q.repeats) || by_number.at(q.repeats).repeats))
+      throw FileError(path, "question " + std::to_string(number) + " repeats question " +
+                                std::to_string(q.repeats) +
+                                ", which is not an original question of this file");
+    if (q.scale && scale && !(*q.scale == *scale))
+      throw FileError(path, "question " + std::to_string(number) + " is on the scale " +
+                                q.scale->Text() + ", another question on " + scale->Text() +
+                                ": a study has one scale");
+    if (q.scale) scale = q.scale;
   }
   return by_number;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "core/error.h"
 #include "core/stats.h"
@@ -290,13 +291,23 @@ SurveyReport AnalyzeSurvey(const SurveyInputs& in, const SurveyOptions& o) {
   return report;
 }
 
-SurveyReport AnalyzeSurvey(const SurveyOptions& o) {
+SurveyReport AnalyzeSurvey(const SurveyOptions& given) {
   std::string why;
-  if (!o.IsValid(&why)) throw InputError(why);
+  if (!given.IsValid(&why)) throw InputError(why);
   SurveyInputs in;
-  const std::map<int, QuestionInfo> table = o.questions_path.empty()
+  const std::map<int, QuestionInfo> table = given.questions_path.empty()
                                                 ? std::map<int, QuestionInfo>{}
-                                                : LoadQuestionTable(o.questions_path);
+                                                : LoadQuestionTable(given.questions_path);
+  // What the study knows and the command line did not say: its scale (and the thresholds at
+  // the same fractions of it) and its control.
+  SurveyOptions o = given;
+  for (const auto& [number, q] : table) {
+    if (q.scale && o.read.scale_assumed) {
+      o.read.scale = *q.scale, o.read.scale_assumed = false;
+      if (!o.thresholds_given) std::tie(o.low, o.high) = DefaultThresholds(*q.scale);
+    }
+    if (q.repeats && !o.control_given) o.control_pair = std::pair{q.repeats, number};
+  }
   VoteReadOptions read = o.read;
   for (const auto& [q, info] : table) read.question_texts[q] = info.text;
   in.votes = LoadVotes(o.votes_path, read);

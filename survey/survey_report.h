@@ -25,11 +25,16 @@ struct SurveyOptions {
   // L: mean < low; H: mean > high; M otherwise (Table 6, on the 0..10 scale). For another
   // scale, DefaultThresholds places them at the same fractions of it.
   double low = 4.5, high = 6.0;
+  // False: low and high are the defaults, moved to the scale the questions file declares.
+  bool thresholds_given = true;
   int bootstrap_resamples = 10000;
   uint64_t seed = 2011;
   // The paper's control questions (one pair asked twice); none: no control pair. A pair whose
   // questions are not in the survey is left out of the report, with a note.
   std::optional<std::pair<int, int>> control_pair = std::pair{5, 11};
+  // False: a control the questions file declares (its repeats column, as `study build` writes
+  // it) replaces control_pair.
+  bool control_given = true;
   // need_paths: the votes file must be named (false for in-memory inputs).
   bool IsValid(std::string* why, bool need_paths = true) const;
 };

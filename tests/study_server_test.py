@@ -155,7 +155,7 @@ def main():
         subprocess.run([CAMPELO, "survey", "export", "--db", db, "--study", study, "-o", csv_path],
                        check=True, capture_output=True)
         report = json.loads(subprocess.run(
-            [CAMPELO, "survey", "report", csv_path, "--scale", "0..10", "--questions", os.path.join(study, "questions.csv"),
+            [CAMPELO, "survey", "report", csv_path, "--questions", os.path.join(study, "questions.csv"),
              "--format", "json", "--bootstrap", "100", "--control", "none"],
             check=True, capture_output=True, text=True).stdout)
         means = {q["question"]: q["mean"] for q in report["questions"]}
@@ -240,11 +240,60 @@ def main():
                 assert m and int(m.group(1)) >= mine + 1, (i, mine, page[:300])
         print(f"SIGKILL after {len(acked2)} acknowledged votes: none lost after the restart; "
               f"{len(links)} subjects resume")
+        seven_point_study()
     finally:
         proc.kill()
         proc.wait()
         shutil.rmtree(work, ignore_errors=True)
     print("study server test: passed")
+
+
+def seven_point_study():
+    """A study of the researcher's own scale: 1..7 with their words at its ends (one with markup,
+    which the page must show as text), and a control. The page offers 1..7, a vote of 0 or 8 is
+    refused, and the report of the export takes the study's scale, thresholds and control with
+    no flags."""
+    folder, db = os.path.join(work, "seven"), os.path.join(work, "seven.sqlite")
+    scan = os.path.join(work, "seven_scan.png")
+    subprocess.run([CAMPELO, "render", "--size", "300x300", "-o", scan, "--quiet"], check=True)
+    questions = [{"question": q, "characteristic": "both", "expected": "M",
+                  "render": {"azimuth": 30 * q, "crop": [10, 10, 96, 120]},
+                  "drawing": {"scan": scan, "crop": [40 + 10 * q, 40, 100, 125]}} for q in (1, 2, 3)]
+    spec = os.path.join(work, "seven.json")
+    json.dump({"size": 160, "questions": questions, "controls": [{"question": 4, "repeats": 1}],
+               "scale": {"lo": 1, "hi": 7, "low_label": "not <b>alike</b>", "high_label": "the same"}},
+              open(spec, "w"))
+    subprocess.run([CAMPELO, "study", "build", spec, "-o", folder], check=True, capture_output=True)
+    proc, base, _ = start(folder, db)
+    try:
+        link = begin(base, "likert")
+        status, _, page = request(link)
+        assert status == 200
+        marks = re.findall(r'name="vote" value="(-?\d+)"', page)
+        assert marks == [str(v) for v in range(1, 8)], marks
+        assert "not &lt;b&gt;alike&lt;/b&gt;" in page and "<b>alike" not in page and "the same" in page
+        query = urllib.parse.parse_qs(urllib.parse.urlparse(link).query)
+        q = int(re.search(r'name="q" value="(\d+)"', page).group(1))
+        for bad in (0, 8):
+            status, _, _ = request(base + "vote", {"s": query["s"][0], "t": query["t"][0], "q": q, "vote": bad})
+            assert status == 400, (bad, status)
+        votes = {1: 7, 2: 4, 3: 1, 4: 6}
+        answer_all(base, link, votes.get)
+    finally:
+        proc.kill()
+        proc.wait()
+    csv_path = os.path.join(work, "seven.csv")
+    subprocess.run([CAMPELO, "survey", "export", "--db", db, "--study", folder, "-o", csv_path],
+                   check=True, capture_output=True)
+    report = json.loads(subprocess.run(
+        [CAMPELO, "survey", "report", csv_path, "--questions", os.path.join(folder, "questions.csv"),
+         "--format", "json", "--bootstrap", "100"], check=True, capture_output=True, text=True).stdout)
+    assert report["scale"] == [1, 7], report["scale"]
+    assert abs(report["thresholds"]["low"] - 3.7) < 1e-9 and abs(report["thresholds"]["high"] - 4.6) < 1e-9
+    assert [q["class"] for q in report["questions"]] == ["H", "M", "L", "H"]
+    assert report["reliability"]["control_pair"]["questions"] == [1, 4], report["reliability"]["control_pair"]
+    print("a 1..7 study: the page offers 1..7 with the study's words (escaped), 0 and 8 refused; "
+          "the report takes the study's scale, thresholds 3.7/4.6 and control Q1 vs Q4 unasked")
 
 
 if __name__ == "__main__":

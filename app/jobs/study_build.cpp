@@ -140,6 +140,19 @@ StudyBuildSummary BuildStudy(const std::string& path, const std::string& out_dir
   r.Skip("comment");
   int width = 512, height = 512;
   r.ReadSize("size", 16, 4096, &width, &height);
+  // The rating scale: any integer range up to 101 marks, with the words at its ends (the
+  // paper's 0..10 from "not alike at all" to "alike in every way" when absent).
+  int scale_lo = 0, scale_hi = 10;
+  std::string low_label = "not alike at all", high_label = "alike in every way";
+  if (r.Has("scale")) {
+    JsonReader s = r.Object("scale");
+    scale_lo = s.Integer("lo", -100, 100), scale_hi = s.Integer("hi", -100, 100);
+    if (scale_hi <= scale_lo || scale_hi - scale_lo > 100)
+      s.Fail("hi", "must lie above lo, at most 100 marks apart");
+    s.Read("low_label", &low_label);
+    s.Read("high_label", &high_label);
+    s.Finish();
+  }
   std::vector<StudyQuestion> questions;
   std::set<int> numbers;
   for (JsonReader q : r.Objects("questions", true)) {
@@ -213,7 +226,11 @@ StudyBuildSummary BuildStudy(const std::string& path, const std::string& out_dir
 
   WriteFolderAtomically(out_dir, "study build", [&](const std::string& out) {
     fs::create_directories(fs::path(out) / "pairs");
-    std::string csv = "question,characteristic,scope,render,drawing,expected,text\n";
+    std::string csv =
+        "question,characteristic,scope,render,drawing,expected,text,repeats,scale,low_label,"
+        "high_label\n";
+    const std::string scale_cells = std::to_string(scale_lo) + ".." + std::to_string(scale_hi) +
+                                    "," + CsvField(low_label) + "," + CsvField(high_label);
     std::vector<cv::Mat> rows;
     int sheet_width = 0;
     for (const StudyQuestion& q : questions) {
@@ -228,7 +245,8 @@ StudyBuildSummary BuildStudy(const std::string& path, const std::string& out_dir
                                   : fs::path(q.render.mesh).stem().string();
       csv += n + "," + q.characteristic + "," + CsvField(q.scope) + "," + CsvField(render_name) +
              "," + CsvField(fs::path(q.drawing.image).stem().string()) + "," + q.expected + "," +
-             CsvField(q.text) + "\n";
+             CsvField(q.text) + "," + (q.repeats ? std::to_string(q.repeats) : std::string()) +
+             "," + scale_cells + "\n";
       rows.push_back(SheetRow(q, render_crops.at(q.number), drawing_crops.at(q.number)));
       sheet_width = std::max(sheet_width, rows.back().cols);
     }

@@ -34,6 +34,12 @@ struct QuestionInfo {
   std::string characteristic, scope, render, drawing;
   std::string expected;   // H, MH, M, ML or L (Tables 1–2); empty: no expected level
   std::string text = "";  // the question as asked (matches a form export's header)
+  // What a study built by `campelo study build` knows (questions.csv's repeats, scale,
+  // low_label and high_label columns): the question this one repeats (a control; 0 none), and
+  // the rating scale it was asked on with the words at its ends.
+  int repeats = 0;
+  std::optional<VoteScale> scale = std::nullopt;
+  std::string low_label = "", high_label = "";
 };
 
 struct SurveyRequest {

@@ -342,6 +342,42 @@ TEST_F(SurveyLayouts, WithoutAScaleNothingIsInferredSilently) {
   EXPECT_EQ(r.questions[0].cls, "H");
 }
 
+// A study's questions.csv (as `study build` writes it) carries its scale, the words at its ends
+// and its control; the report takes them when the command line did not say, and a questions
+// file that contradicts itself is refused naming the cell.
+TEST_F(SurveyLayouts, AStudysQuestionsFileCarriesItsScaleAndControl) {
+  const std::string questions =
+      "question,expected,repeats,scale,low_label,high_label\n1,M,,1..7,no,yes\n2,M,,1..7,no,"
+      "yes\n3,M,1,1..7,no,yes\n";
+  SurveyOptions o;
+  o.read.scale_assumed = true, o.thresholds_given = false, o.control_given = false;
+  const SurveyReport r = Run("subject,q1,q2,q3\nana,7,4,6\nrui,6,4,7\n", o, questions);
+  EXPECT_EQ(r.votes.scale, (VoteScale{1, 7}));
+  EXPECT_NEAR(r.options.low, 3.7, 1e-12);
+  EXPECT_NEAR(r.options.high, 4.6, 1e-12);
+  ASSERT_TRUE(r.options.control_pair);
+  EXPECT_EQ(*r.options.control_pair, (std::pair{1, 3}));
+  EXPECT_EQ(r.reliability.control_pairs, 2u);
+  // Said on the command line, the scale and control win.
+  SurveyOptions said;
+  said.read.scale = {0, 10}, said.control_pair.reset();
+  const SurveyReport s = Run("subject,q1,q2,q3\nana,7,4,6\nrui,6,4,7\n", said, questions);
+  EXPECT_EQ(s.votes.scale, (VoteScale{0, 10}));
+  EXPECT_FALSE(s.options.control_pair);
+  auto refused = [&](const std::string& bad, const std::string& says) {
+    testing::WriteFile(dir_.File("bad_q.csv"), bad);
+    try {
+      LoadQuestionTable(dir_.File("bad_q.csv"));
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  };
+  refused("question,scale\n1,7..1\n", "column 'scale': '7..1' is not LO..HI");
+  refused("question,scale\n1,1..7\n2,0..10\n", "a study has one scale");
+  refused("question,repeats\n1,\n2,9\n", "question 2 repeats question 9");
+}
+
 TEST_F(SurveyLayouts, AControlPairTheSurveyDoesNotHaveIsLeftOutWithANote) {
   const SurveyReport r =
       Run("subject,q1,q2,q3,q4,q5\nana,7,1,3,4,5\nrui,6,2,3,4,5\n", SurveyOptions{});
