@@ -26,6 +26,10 @@ Action AddStudyCommands(CLI::App* survey) {
   s->add_option("--host", serve->host, "address to listen on (127.0.0.1: this machine only)")
       ->capture_default_str();
   s->add_option("--port", serve->port, "port (0: any free one)")->capture_default_str();
+  s->add_option("--control-gap", serve->control_gap,
+                "a control question is shown at least this many questions away from the pair it "
+                "repeats (less when the study is too small)")
+      ->capture_default_str();
   s->add_option("--admin-token", serve->admin_token,
                 "the admin page's token (default: a random one, printed)");
 

@@ -116,7 +116,7 @@ void StudyDatabase::Exec(const char* sql) {
   }
 }
 
-StudySubject StudyDatabase::StartSubject(const std::string& id, const std::vector<int>& questions) {
+StudySubject StudyDatabase::StartSubject(const std::string& id, const std::vector<int>& order) {
   if (!IsValidSubjectId(id)) throw InputError("a subject id is 1–40 letters, digits, '_' or '-'");
   std::lock_guard lock(mutex_);
   {
@@ -129,10 +129,7 @@ StudySubject StudyDatabase::StartSubject(const std::string& id, const std::vecto
     }
   }
   StudySubject s;
-  s.id = id, s.token = RandomToken(), s.order = questions, s.created = true;
-  std::random_device device;
-  std::mt19937 rng(device());
-  std::shuffle(s.order.begin(), s.order.end(), rng);
+  s.id = id, s.token = RandomToken(), s.order = order, s.created = true;
   Statement insert(db_, "INSERT INTO subjects (id, token, question_order) VALUES (?, ?, ?)", path_);
   insert.Bind(1, id).Bind(2, s.token).Bind(3, JoinOrder(s.order));
   insert.Step();

@@ -33,10 +33,10 @@ class StudyDatabase {
   StudyDatabase(const StudyDatabase&) = delete;
   StudyDatabase& operator=(const StudyDatabase&) = delete;
 
-  // A subject id is 1–40 characters of [A-Za-z0-9_-]. A new subject gets a random token and a
-  // random order of `questions`; an existing one is returned as it is (their token is checked
-  // by the caller: the id alone does not open another subject's votes).
-  StudySubject StartSubject(const std::string& id, const std::vector<int>& questions);
+  // A subject id is 1–40 characters of [A-Za-z0-9_-]. A new subject gets a random token and
+  // `order` (the caller draws it: study_order.h); an existing one is returned as it is (their
+  // token is checked by the caller: the id alone does not open another subject's votes).
+  StudySubject StartSubject(const std::string& id, const std::vector<int>& order);
   // The subject, when the token is theirs.
   std::optional<StudySubject> Subject(const std::string& id, const std::string& token);
   // Records (or replaces) a vote in one transaction. False when the token is not the subject's.

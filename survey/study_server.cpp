@@ -4,12 +4,16 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <filesystem>
+#include <map>
+#include <random>
 #include <set>
 
 #include "core/error.h"
 #include "core/file_util.h"
 #include "survey/study_db.h"
+#include "survey/study_order.h"
 
 namespace campelo {
 namespace fs = std::filesystem;
@@ -89,6 +93,7 @@ bool StudyServerOptions::IsValid(std::string* why) const {
   if (db_path.empty()) return *why = "--db: the votes database is missing", false;
   if (port < 0 || port > 65535) return *why = "--port must be 0..65535", false;
   if (scale_lo >= scale_hi) return *why = "the vote scale must run from low to high", false;
+  if (control_gap < 0 || control_gap > 1000) return *why = "--control-gap must be 0..1000", false;
   return true;
 }
 
@@ -127,11 +132,24 @@ void ServeStudy(const StudyServerOptions& options,
   StudyDatabase db(options.db_path);
   const std::string admin = options.admin_token.empty() ? RandomToken() : options.admin_token;
   std::map<int, const QuestionInfo*> by_number;
-  std::set<std::string> images;  // the only names /img/ serves
+  // Images go by names that say nothing of the question (a subject reading q7_render.png in the
+  // page would know the order and which pair a control repeats): a hash of the file name and a
+  // salt drawn when the server starts.
+  const std::string salt = RandomToken();
+  std::map<std::string, std::string> images;  // served name → file in pairs/; nothing else
+  std::map<std::pair<int, std::string>, std::string> image_name;
+  std::vector<std::pair<int, int>> controls;  // (original, control)
   for (const QuestionInfo& q : study.questions) {
     by_number[q.question] = &q;
-    images.insert("q" + std::to_string(q.question) + "_render.png");
-    images.insert("q" + std::to_string(q.question) + "_drawing.png");
+    for (const char* side : {"render", "drawing"}) {
+      const std::string file = "q" + std::to_string(q.question) + "_" + side + ".png";
+      uint64_t h = 1469598103934665603ull;  // FNV-1a
+      for (char c : salt + "/" + file) h = (h ^ uint8_t(c)) * 1099511628211ull;
+      char name[24];
+      std::snprintf(name, sizeof name, "%016llx.png", static_cast<unsigned long long>(h));
+      images[name] = file, image_name[{q.question, side}] = name;
+    }
+    if (q.repeats) controls.emplace_back(q.repeats, q.question);
   }
   const fs::path pairs = fs::path(options.study_dir) / "pairs";
 
@@ -170,7 +188,9 @@ void ServeStudy(const StudyServerOptions& options,
     const std::string id = req.get_param_value("subject");
     if (!StudyDatabase::IsValidSubjectId(id))
       return Fail(res, 400, "a participant code is 1–40 letters, digits, '_' or '-'");
-    const StudySubject s = db.StartSubject(id, study.numbers);
+    std::mt19937 rng(std::random_device{}());
+    const StudySubject s =
+        db.StartSubject(id, ConstrainedOrder(study.numbers, controls, options.control_gap, rng));
     if (s.created) return res.set_redirect(link(id, s.token), 303);
     // An existing code: only its own link resumes it.
     if (req.get_param_value("token") == s.token) return res.set_redirect(link(id, s.token), 303);
@@ -203,11 +223,12 @@ void ServeStudy(const StudyServerOptions& options,
                  " <progress value=\"" + std::to_string(answered) + "\" max=\"" +
                  std::to_string(total) + "\"></progress></p><h2>" + Judge(q.characteristic) +
                  "</h2>" + (q.text.empty() ? "" : "<p>" + Html(q.text) + "</p>") +
-                 "<div class=\"pair\"><figure><img src=\"/img/q" + n +
-                 "_render.png\" alt=\"rendering\">"
-                 "<figcaption>rendering</figcaption></figure><figure><img src=\"/img/q" +
-                 n +
-                 "_drawing.png\" alt=\"drawing\"><figcaption>drawing</figcaption></figure></div>"
+                 "<div class=\"pair\"><figure><img src=\"/img/" +
+                 image_name.at({q.question, "render"}) +
+                 "\" alt=\"rendering\">"
+                 "<figcaption>rendering</figcaption></figure><figure><img src=\"/img/" +
+                 image_name.at({q.question, "drawing"}) +
+                 "\" alt=\"drawing\"><figcaption>drawing</figcaption></figure></div>"
                  "<form method=\"post\" action=\"/vote\" id=\"vote\"><input type=\"hidden\" "
                  "name=\"s\" value=\"" +
                  s->id + "\"><input type=\"hidden\" name=\"t\" value=\"" + s->token +
@@ -243,9 +264,9 @@ void ServeStudy(const StudyServerOptions& options,
   });
 
   server.Get(R"(/img/([^/]+))", [&](const httplib::Request& req, httplib::Response& res) {
-    const std::string name = req.matches[1];
-    if (!images.count(name)) return Fail(res, 404, "no such image in this study");
-    res.set_content(ReadWholeFile((pairs / name).string()), "image/png");
+    const auto it = images.find(req.matches[1]);
+    if (it == images.end()) return Fail(res, 404, "no such image in this study");
+    res.set_content(ReadWholeFile((pairs / it->second).string()), "image/png");
   });
 
   server.Get("/admin", [&](const httplib::Request& req, httplib::Response& res) {

@@ -27,6 +27,9 @@ struct StudyServerOptions {
   int port = 8080;          // 0: any free port (the ready callback says which)
   std::string admin_token;  // empty: a random one, reported by the ready callback
   int scale_lo = 0, scale_hi = 10;
+  // A control is shown at least this many other questions away from the pair it repeats
+  // (lowered for a study too small to allow it).
+  int control_gap = 3;
   bool IsValid(std::string* why) const;
 };
 

@@ -144,7 +144,12 @@ def main():
         # One subject, every question.
         link = begin(base, "first")
         status, _, page = request(link)
-        assert status == 200 and "Pair 1 of 6" in page and "/img/q" in page
+        assert status == 200 and "Pair 1 of 6" in page and "/img/" in page
+        # Image names say nothing of the question (a hash with a salt of this server's).
+        names = re.findall(r'src="/img/([^"]+)"', page)
+        assert len(names) == 2 and all(re.fullmatch(r"[0-9a-f]{16}\.png", n) for n in names), names
+        assert request(base + "img/q1_render.png")[0] == 404
+        assert request(base + "img/" + names[0])[0] == 200
         open(os.path.join(work, "question_page.html"), "w").write(page)
         votes = {q: (q * 3) % 11 for q in range(1, 7)}
         answer_all(base, link, votes.get)
