@@ -35,6 +35,7 @@ Action AddStudyCommands(CLI::App* survey) {
 
   struct ExportFlags {
     std::string db, study, output;
+    bool long_layout = false;
   };
   auto ex = std::make_shared<ExportFlags>();
   CLI::App* e = survey->add_subcommand(
@@ -42,6 +43,9 @@ Action AddStudyCommands(CLI::App* survey) {
   e->add_option("--db", ex->db, "the votes database")->required();
   e->add_option("--study", ex->study, "the study folder: every question a column, answered or not");
   e->add_option("-o,--output", ex->output, "the CSV (default: printed)");
+  e->add_flag("--long", ex->long_layout,
+              "one row per vote: subject, question, vote, position in the subject's order, "
+              "started, answered, response_ms, scale (the tidy layout for R or pandas)");
 
   return [s, serve, ex]() {
     if (s->parsed()) {
@@ -53,7 +57,8 @@ Action AddStudyCommands(CLI::App* survey) {
       return 0;
     }
     if (!ex->output.empty()) CheckMainOutputFile(ex->output);
-    const std::string csv = ExportStudyVotes(ex->db, ex->study);
+    const std::string csv = ex->long_layout ? ExportStudyVotesLong(ex->db, ex->study)
+                                            : ExportStudyVotes(ex->db, ex->study);
     if (ex->output.empty()) {
       std::cout << csv;
     } else {

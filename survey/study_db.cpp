@@ -3,7 +3,9 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -29,6 +31,10 @@ class Statement {
     sqlite3_bind_int(stmt_, i, value);
     return *this;
   }
+  Statement& Bind(int i, int64_t value) {
+    sqlite3_bind_int64(stmt_, i, value);
+    return *this;
+  }
   bool Step() {  // true: a row
     const int rc = sqlite3_step(stmt_);
     if (rc == SQLITE_ROW) return true;
@@ -40,11 +46,23 @@ class Statement {
     return t ? reinterpret_cast<const char*>(t) : "";
   }
   int Int(int column) const { return sqlite3_column_int(stmt_, column); }
+  std::optional<int64_t> Int64(int column) const {
+    if (sqlite3_column_type(stmt_, column) == SQLITE_NULL) return std::nullopt;
+    return sqlite3_column_int64(stmt_, column);
+  }
 
  private:
   sqlite3_stmt* stmt_ = nullptr;
   std::string path_;
 };
+
+// Milliseconds since the epoch: CURRENT_TIMESTAMP keeps whole seconds, too coarse for the
+// time a subject took over one pair.
+int64_t NowMs() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
 
 std::string JoinOrder(const std::vector<int>& order) {
   std::string s;
@@ -99,6 +117,14 @@ StudyDatabase::StudyDatabase(const std::string& path) : path_(path) {
         "CREATE TABLE IF NOT EXISTS votes (subject TEXT NOT NULL REFERENCES subjects(id), "
         "question INTEGER NOT NULL, vote INTEGER NOT NULL, at TEXT DEFAULT CURRENT_TIMESTAMP, "
         "PRIMARY KEY (subject, question))");
+    // Millisecond times, added to databases made before they were kept (their rows stay NULL).
+    for (const auto& [table, column] : {std::pair{"subjects", "started_ms"}, {"votes", "at_ms"}}) {
+      bool has = false;
+      Statement info(db_, (std::string("PRAGMA table_info(") + table + ")").c_str(), path_);
+      while (info.Step()) has = has || info.Text(1) == column;
+      if (!has)
+        Exec((std::string("ALTER TABLE ") + table + " ADD COLUMN " + column + " INTEGER").c_str());
+    }
   } catch (...) {
     sqlite3_close(db_);
     throw;
@@ -130,8 +156,10 @@ StudySubject StudyDatabase::StartSubject(const std::string& id, const std::vecto
   }
   StudySubject s;
   s.id = id, s.token = RandomToken(), s.order = order, s.created = true;
-  Statement insert(db_, "INSERT INTO subjects (id, token, question_order) VALUES (?, ?, ?)", path_);
-  insert.Bind(1, id).Bind(2, s.token).Bind(3, JoinOrder(s.order));
+  Statement insert(
+      db_, "INSERT INTO subjects (id, token, question_order, started_ms) VALUES (?, ?, ?, ?)",
+      path_);
+  insert.Bind(1, id).Bind(2, s.token).Bind(3, JoinOrder(s.order)).Bind(4, NowMs());
   insert.Step();
   return s;
 }
@@ -161,11 +189,11 @@ bool StudyDatabase::Vote(const std::string& id, const std::string& token, int qu
       return false;
     }
     Statement put(db_,
-                  "INSERT INTO votes (subject, question, vote) VALUES (?, ?, ?) "
+                  "INSERT INTO votes (subject, question, vote, at_ms) VALUES (?, ?, ?, ?) "
                   "ON CONFLICT (subject, question) DO UPDATE SET vote = excluded.vote, "
-                  "at = CURRENT_TIMESTAMP",
+                  "at = CURRENT_TIMESTAMP, at_ms = excluded.at_ms",
                   path_);
-    put.Bind(1, id).Bind(2, question).Bind(3, vote);
+    put.Bind(1, id).Bind(2, question).Bind(3, vote).Bind(4, NowMs());
     put.Step();
     Exec("COMMIT");
     return true;
@@ -198,6 +226,27 @@ std::map<std::string, std::map<int, int>> StudyDatabase::AllVotes() {
   Statement votes(db_, "SELECT subject, question, vote FROM votes", path_);
   while (votes.Step()) all[votes.Text(0)][votes.Int(1)] = votes.Int(2);
   return all;
+}
+
+std::vector<StudyDatabase::StoredVote> StudyDatabase::LongVotes() {
+  std::lock_guard lock(mutex_);
+  std::vector<StoredVote> out;
+  Statement rows(db_,
+                 "SELECT v.subject, v.question, v.vote, v.at, v.at_ms, s.started, s.started_ms, "
+                 "s.question_order FROM votes v JOIN subjects s ON s.id = v.subject "
+                 "ORDER BY v.subject, v.question",
+                 path_);
+  while (rows.Step()) {
+    StoredVote v;
+    v.subject = rows.Text(0), v.question = rows.Int(1), v.vote = rows.Int(2);
+    v.answered = rows.Text(3), v.answered_ms = rows.Int64(4);
+    v.started = rows.Text(5), v.started_ms = rows.Int64(6);
+    const std::vector<int> order = SplitOrder(rows.Text(7));
+    const auto at = std::find(order.begin(), order.end(), v.question);
+    v.position = at == order.end() ? 0 : int(at - order.begin()) + 1;
+    out.push_back(std::move(v));
+  }
+  return out;
 }
 
 std::string VotesToWideCsv(const std::map<std::string, std::map<int, int>>& votes,

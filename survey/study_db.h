@@ -48,6 +48,16 @@ class StudyDatabase {
   Progress Count(size_t questions);
   // Every subject's votes, by subject id (sorted).
   std::map<std::string, std::map<int, int>> AllVotes();
+  // Every vote with what the database knows of it: where the question stood in the subject's
+  // order (1-based; 0 unknown), when the subject started and when the vote was given (UTC text,
+  // and milliseconds since the epoch where kept). By subject, then question.
+  struct StoredVote {
+    std::string subject;
+    int question = 0, vote = 0, position = 0;
+    std::string started, answered;
+    std::optional<int64_t> started_ms, answered_ms;
+  };
+  std::vector<StoredVote> LongVotes();
 
   static bool IsValidSubjectId(const std::string& id);
 

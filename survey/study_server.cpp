@@ -10,6 +10,7 @@
 #include <random>
 #include <set>
 
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/file_util.h"
 #include "survey/study_db.h"
@@ -306,6 +307,40 @@ std::string ExportStudyVotes(const std::string& db_path, const std::string& stud
     questions.assign(seen.begin(), seen.end());
   }
   return VotesToWideCsv(votes, questions);
+}
+
+std::string ExportStudyVotesLong(const std::string& db_path, const std::string& study_dir) {
+  std::error_code ec;
+  if (!fs::is_regular_file(db_path, ec)) throw FileError(db_path, "no such study database");
+  std::string scale;
+  if (!study_dir.empty()) {
+    const StudyDefinition study = LoadStudyFolder(study_dir);
+    scale = study.scale.value_or(VoteScale{}).Text();
+  }
+  StudyDatabase db(db_path);
+  std::vector<StudyDatabase::StoredVote> votes = db.LongVotes();
+  // The time a subject took over a pair: since their previous vote, or since they started.
+  std::map<std::pair<std::string, int>, std::string> response;
+  std::map<std::string, std::vector<const StudyDatabase::StoredVote*>> by_subject;
+  for (const auto& v : votes) by_subject[v.subject].push_back(&v);
+  for (auto& [subject, mine] : by_subject) {
+    std::sort(mine.begin(), mine.end(), [](const auto* a, const auto* b) {
+      return a->answered_ms.value_or(0) < b->answered_ms.value_or(0);
+    });
+    std::optional<int64_t> before = mine.front()->started_ms;
+    for (const auto* v : mine) {
+      if (before && v->answered_ms)
+        response[{subject, v->question}] = std::to_string(*v->answered_ms - *before);
+      before = v->answered_ms;
+    }
+  }
+  std::string out = "subject,question,vote,position,started,answered,response_ms,scale\n";
+  for (const auto& v : votes)
+    out += CsvField(v.subject) + "," + std::to_string(v.question) + "," + std::to_string(v.vote) +
+           "," + (v.position ? std::to_string(v.position) : std::string()) + "," +
+           CsvField(v.started) + "," + CsvField(v.answered) + "," +
+           response[{v.subject, v.question}] + "," + scale + "\n";
+  return out;
 }
 
 }  // namespace campelo

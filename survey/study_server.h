@@ -52,5 +52,10 @@ void ServeStudy(const StudyServerOptions& options,
 // `campelo survey export`: the database's votes as the wide CSV survey report reads; the study's
 // questions give the columns (every question, answered or not), else the questions voted on.
 std::string ExportStudyVotes(const std::string& db_path, const std::string& study_dir);
+// The tidy long CSV: one row per vote with subject, question, vote, its position in the
+// subject's order, when they started and answered (UTC), the milliseconds they took over the pair
+// (since their previous vote or their start; blank where not kept) and the study's scale.
+// `survey report` reads it as a long layout.
+std::string ExportStudyVotesLong(const std::string& db_path, const std::string& study_dir);
 
 }  // namespace campelo

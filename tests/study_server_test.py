@@ -166,6 +166,23 @@ def main():
         means = {q["question"]: q["mean"] for q in report["questions"]}
         assert means == {q: float(v) for q, v in votes.items()}, means
         print("one subject: 6 votes exported, report means equal the votes")
+        # The tidy long export: what the database knows of each vote, and the same report.
+        long_path = os.path.join(work, "votes_long.csv")
+        subprocess.run([CAMPELO, "survey", "export", "--db", db, "--study", study, "--long", "-o", long_path],
+                       check=True, capture_output=True)
+        tidy = list(csv.DictReader(open(long_path)))
+        assert list(tidy[0]) == ["subject", "question", "vote", "position", "started", "answered",
+                                 "response_ms", "scale"], list(tidy[0])
+        assert sorted(int(r["position"]) for r in tidy) == list(range(1, 7))
+        assert {int(r["question"]): int(r["vote"]) for r in tidy} == votes
+        assert all(r["scale"] == "0..10" and r["started"] and r["answered"] for r in tidy)
+        assert all(0 <= int(r["response_ms"]) < 60000 for r in tidy), [r["response_ms"] for r in tidy]
+        long_report = json.loads(subprocess.run(
+            [CAMPELO, "survey", "report", long_path, "--questions", os.path.join(study, "questions.csv"),
+             "--format", "json", "--bootstrap", "100", "--control", "none"],
+            check=True, capture_output=True, text=True).stdout)
+        assert {q["question"]: q["mean"] for q in long_report["questions"]} == means
+        print("the long export: position, times and response ms per vote; the same report")
 
         # 20 subjects at once.
         acked, latencies = [], []
