@@ -118,7 +118,8 @@ StudyDatabase::StudyDatabase(const std::string& path) : path_(path) {
         "question INTEGER NOT NULL, vote INTEGER NOT NULL, at TEXT DEFAULT CURRENT_TIMESTAMP, "
         "PRIMARY KEY (subject, question))");
     // Millisecond times, added to databases made before they were kept (their rows stay NULL).
-    for (const auto& [table, column] : {std::pair{"subjects", "started_ms"}, {"votes", "at_ms"}}) {
+    for (const auto& [table, column] :
+         {std::pair{"subjects", "started_ms"}, {"subjects", "consent_ms"}, {"votes", "at_ms"}}) {
       bool has = false;
       Statement info(db_, (std::string("PRAGMA table_info(") + table + ")").c_str(), path_);
       while (info.Step()) has = has || info.Text(1) == column;
@@ -142,7 +143,8 @@ void StudyDatabase::Exec(const char* sql) {
   }
 }
 
-StudySubject StudyDatabase::StartSubject(const std::string& id, const std::vector<int>& order) {
+StudySubject StudyDatabase::StartSubject(const std::string& id, const std::vector<int>& order,
+                                         bool consented) {
   if (!IsValidSubjectId(id)) throw InputError("a subject id is 1–40 letters, digits, '_' or '-'");
   std::lock_guard lock(mutex_);
   {
@@ -156,10 +158,15 @@ StudySubject StudyDatabase::StartSubject(const std::string& id, const std::vecto
   }
   StudySubject s;
   s.id = id, s.token = RandomToken(), s.order = order, s.created = true;
-  Statement insert(
-      db_, "INSERT INTO subjects (id, token, question_order, started_ms) VALUES (?, ?, ?, ?)",
-      path_);
-  insert.Bind(1, id).Bind(2, s.token).Bind(3, JoinOrder(s.order)).Bind(4, NowMs());
+  const int64_t now = NowMs();
+  Statement insert(db_,
+                   consented ? "INSERT INTO subjects (id, token, question_order, started_ms, "
+                               "consent_ms) VALUES (?, ?, ?, ?, ?)"
+                             : "INSERT INTO subjects (id, token, question_order, started_ms) "
+                               "VALUES (?, ?, ?, ?)",
+                   path_);
+  insert.Bind(1, id).Bind(2, s.token).Bind(3, JoinOrder(s.order)).Bind(4, now);
+  if (consented) insert.Bind(5, now);
   insert.Step();
   return s;
 }
@@ -233,7 +240,7 @@ std::vector<StudyDatabase::StoredVote> StudyDatabase::LongVotes() {
   std::vector<StoredVote> out;
   Statement rows(db_,
                  "SELECT v.subject, v.question, v.vote, v.at, v.at_ms, s.started, s.started_ms, "
-                 "s.question_order FROM votes v JOIN subjects s ON s.id = v.subject "
+                 "s.question_order, s.consent_ms FROM votes v JOIN subjects s ON s.id = v.subject "
                  "ORDER BY v.subject, v.question",
                  path_);
   while (rows.Step()) {
@@ -244,6 +251,7 @@ std::vector<StudyDatabase::StoredVote> StudyDatabase::LongVotes() {
     const std::vector<int> order = SplitOrder(rows.Text(7));
     const auto at = std::find(order.begin(), order.end(), v.question);
     v.position = at == order.end() ? 0 : int(at - order.begin()) + 1;
+    v.consent_ms = rows.Int64(8);
     out.push_back(std::move(v));
   }
   return out;

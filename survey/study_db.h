@@ -36,7 +36,9 @@ class StudyDatabase {
   // A subject id is 1–40 characters of [A-Za-z0-9_-]. A new subject gets a random token and
   // `order` (the caller draws it: study_order.h); an existing one is returned as it is (their
   // token is checked by the caller: the id alone does not open another subject's votes).
-  StudySubject StartSubject(const std::string& id, const std::vector<int>& order);
+  // `consented`: the subject agreed to the study's consent text now (its time is recorded).
+  StudySubject StartSubject(const std::string& id, const std::vector<int>& order,
+                            bool consented = false);
   // The subject, when the token is theirs.
   std::optional<StudySubject> Subject(const std::string& id, const std::string& token);
   // Records (or replaces) a vote in one transaction. False when the token is not the subject's.
@@ -55,7 +57,7 @@ class StudyDatabase {
     std::string subject;
     int question = 0, vote = 0, position = 0;
     std::string started, answered;
-    std::optional<int64_t> started_ms, answered_ms;
+    std::optional<int64_t> started_ms, answered_ms, consent_ms;
   };
   std::vector<StoredVote> LongVotes();
 

@@ -9,10 +9,12 @@
 #include <map>
 #include <random>
 #include <set>
+#include <sstream>
 
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/file_util.h"
+#include "core/json_reader.h"
 #include "survey/study_db.h"
 #include "survey/study_order.h"
 
@@ -46,6 +48,24 @@ std::string Html(std::string text) {  // escapes text for an HTML page
         out += c;
     }
   }
+  return out;
+}
+
+// A researcher's text as paragraphs (a blank line between two), every character escaped.
+std::string Paragraphs(const std::string& text) {
+  std::string out, paragraph;
+  std::istringstream lines(text);
+  auto flush = [&] {
+    if (!paragraph.empty()) out += "<p>" + Html(paragraph) + "</p>";
+    paragraph.clear();
+  };
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos)
+      flush();
+    else
+      paragraph += (paragraph.empty() ? "" : " ") + line;
+  }
+  flush();
   return out;
 }
 
@@ -121,6 +141,16 @@ StudyDefinition LoadStudyFolder(const std::string& dir) {
     }
   }
   if (study.numbers.empty()) throw FileError(questions, "the study has no questions");
+  const std::string texts = (fs::path(dir) / "texts.json").string();
+  if (fs::is_regular_file(texts, ec)) {
+    const nlohmann::json doc = ReadJsonFile(texts);  // the reader holds a reference
+    JsonReader t(doc, texts);
+    t.Read("intro", &study.intro);
+    t.Read("instructions", &study.instructions);
+    t.Read("consent", &study.consent);
+    t.Read("thanks", &study.thanks);
+    t.Finish();
+  }
   return study;
 }
 
@@ -173,25 +203,51 @@ void ServeStudy(const StudyServerOptions& options,
   server.Get("/", [&](const httplib::Request&, httplib::Response& res) {
     res.set_content(
         Page("A drawing study",
-             "<h1>Comparing drawings</h1><p>You will see " + std::to_string(study.numbers.size()) +
-                 " pairs of images: on the left a computer rendering, on the right a detail of an "
-                 "old drawing. For each pair you give one mark from " +
-                 std::to_string(scale.lo) + " (" + Html(study.low_label) + ") to " +
-                 std::to_string(scale.hi) + " (" + Html(study.high_label) +
-                 "). There are no right answers.</p>"
+             "<h1>Comparing drawings</h1>" +
+                 (study.intro.empty()
+                      ? "<p>You will see " + std::to_string(study.numbers.size()) +
+                            " pairs of images: on the left a computer rendering, on the right a "
+                            "detail of an old drawing. There are no right answers.</p>"
+                      : Paragraphs(study.intro)) +
+                 "<p>For each of the " + std::to_string(study.numbers.size()) +
+                 " pairs you give one mark from " + std::to_string(scale.lo) + " (" +
+                 Html(study.low_label) + ") to " + std::to_string(scale.hi) + " (" +
+                 Html(study.high_label) + ").</p>" +
+                 (study.consent.empty() ? std::string()
+                                        : "<section class=\"consent\"><h2>Consent</h2>" +
+                                              Paragraphs(study.consent) + "</section>") +
                  "<form method=\"post\" action=\"/start\"><label>Your participant code "
                  "<input name=\"subject\" required pattern=\"[A-Za-z0-9_-]{1,40}\" autofocus>"
-                 "</label> <button>Start</button></form>"),
+                 "</label> " +
+                 (study.consent.empty()
+                      ? std::string()
+                      : "<label><input type=\"checkbox\" name=\"consent\" value=\"yes\" "
+                        "required> I have read the above and agree to take part</label> ") +
+                 "<button>Start</button></form>" +
+                 (study.consent.empty() ? std::string()
+                                        : "<p><a href=\"/declined\">I do not agree</a></p>")),
         "text/html; charset=utf-8");
+  });
+
+  server.Get("/declined", [&](const httplib::Request&, httplib::Response& res) {
+    res.set_content(Page("Thank you",
+                         "<h1>Thank you</h1><p>You chose not to take part. Nothing "
+                         "was recorded; you can close this page.</p>"),
+                    "text/html; charset=utf-8");
   });
 
   server.Post("/start", [&](const httplib::Request& req, httplib::Response& res) {
     const std::string id = req.get_param_value("subject");
     if (!StudyDatabase::IsValidSubjectId(id))
       return Fail(res, 400, "a participant code is 1–40 letters, digits, '_' or '-'");
+    // No question and no record without consent, when the study asks for it.
+    const bool consented = req.get_param_value("consent") == "yes";
+    if (!study.consent.empty() && !consented)
+      return Fail(res, 400, "this study starts only with your consent; nothing was recorded");
     std::mt19937 rng(std::random_device{}());
     const StudySubject s =
-        db.StartSubject(id, ConstrainedOrder(study.numbers, controls, options.control_gap, rng));
+        db.StartSubject(id, ConstrainedOrder(study.numbers, controls, options.control_gap, rng),
+                        !study.consent.empty() && consented);
     if (s.created) return res.set_redirect(link(id, s.token), 303);
     // An existing code: only its own link resumes it.
     if (req.get_param_value("token") == s.token) return res.set_redirect(link(id, s.token), 303);
@@ -208,7 +264,7 @@ void ServeStudy(const StudyServerOptions& options,
     if (next == s->order.end()) {
       res.set_content(
           Page("Thank you", "<h1>Thank you</h1><p>You have answered all " + std::to_string(total) +
-                                " pairs. You can close this page.</p>"),
+                                " pairs. You can close this page.</p>" + Paragraphs(study.thanks)),
           "text/html; charset=utf-8");
       return;
     }
@@ -223,7 +279,8 @@ void ServeStudy(const StudyServerOptions& options,
              "<p>Pair " + std::to_string(answered + 1) + " of " + std::to_string(total) +
                  " <progress value=\"" + std::to_string(answered) + "\" max=\"" +
                  std::to_string(total) + "\"></progress></p><h2>" + Judge(q.characteristic) +
-                 "</h2>" + (q.text.empty() ? "" : "<p>" + Html(q.text) + "</p>") +
+                 "</h2>" + Paragraphs(study.instructions) +
+                 (q.text.empty() ? "" : "<p>" + Html(q.text) + "</p>") +
                  "<div class=\"pair\"><figure><img src=\"/img/" +
                  image_name.at({q.question, "render"}) +
                  "\" alt=\"rendering\">"
@@ -334,12 +391,14 @@ std::string ExportStudyVotesLong(const std::string& db_path, const std::string& 
       before = v->answered_ms;
     }
   }
-  std::string out = "subject,question,vote,position,started,answered,response_ms,scale\n";
+  std::string out =
+      "subject,question,vote,position,started,answered,response_ms,scale,consent_ms\n";
   for (const auto& v : votes)
     out += CsvField(v.subject) + "," + std::to_string(v.question) + "," + std::to_string(v.vote) +
            "," + (v.position ? std::to_string(v.position) : std::string()) + "," +
            CsvField(v.started) + "," + CsvField(v.answered) + "," +
-           response[{v.subject, v.question}] + "," + scale + "\n";
+           response[{v.subject, v.question}] + "," + scale + "," +
+           (v.consent_ms ? std::to_string(*v.consent_ms) : std::string()) + "\n";
   return out;
 }
 

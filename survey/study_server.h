@@ -40,6 +40,10 @@ struct StudyDefinition {
   // server's options (the paper's 0..10).
   std::optional<VoteScale> scale;
   std::string low_label = "not alike at all", high_label = "alike in every way";
+  // The researcher's words (texts.json, written by `study build`; empty: the defaults): the
+  // start page's introduction, instructions above every pair, a consent text the subject must
+  // agree to before any question (none: no consent page), and the closing page's thanks.
+  std::string intro, instructions, consent, thanks;
 };
 // The study folder checked: questions.csv read, every pair image present. InputError naming the
 // missing file otherwise.

@@ -172,7 +172,7 @@ def main():
                        check=True, capture_output=True)
         tidy = list(csv.DictReader(open(long_path)))
         assert list(tidy[0]) == ["subject", "question", "vote", "position", "started", "answered",
-                                 "response_ms", "scale"], list(tidy[0])
+                                 "response_ms", "scale", "consent_ms"], list(tidy[0])
         assert sorted(int(r["position"]) for r in tidy) == list(range(1, 7))
         assert {int(r["question"]): int(r["vote"]) for r in tidy} == votes
         assert all(r["scale"] == "0..10" and r["started"] and r["answered"] for r in tidy)
@@ -283,14 +283,30 @@ def seven_point_study():
                   "drawing": {"scan": scan, "crop": [40 + 10 * q, 40, 100, 125]}} for q in (1, 2, 3)]
     spec = os.path.join(work, "seven.json")
     json.dump({"size": 160, "questions": questions, "controls": [{"question": 4, "repeats": 1}],
-               "scale": {"lo": 1, "hi": 7, "low_label": "not <b>alike</b>", "high_label": "the same"}},
+               "scale": {"lo": 1, "hi": 7, "low_label": "not <b>alike</b>", "high_label": "the same"},
+               "intro": "A study of <i>drawing</i>.\n\nIt takes five minutes.",
+               "instructions": "Look at the hatching first.",
+               "consent": "Your marks are kept without your name & may be published.",
+               "thanks": "Write to us at <study@example.org>."},
               open(spec, "w"))
     subprocess.run([CAMPELO, "study", "build", spec, "-o", folder], check=True, capture_output=True)
-    proc, base, _ = start(folder, db)
+    proc, base, admin = start(folder, db)
     try:
-        link = begin(base, "likert")
+        # The researcher's words, escaped; no question and no record without consent.
+        status, _, home = request(base)
+        assert status == 200 and "<p>A study of &lt;i&gt;drawing&lt;/i&gt;.</p><p>It takes five minutes.</p>" in home, home
+        assert "without your name &amp; may be published" in home and 'name="consent"' in home
+        status, _, declined = request(base + "declined")
+        assert status == 200 and "Nothing was recorded" in declined
+        status, _, _ = request(base + "start", {"subject": "refuser"})
+        assert status == 400
+        status, _, progress = request(base + f"admin?t={admin}")
+        assert "0 participants started" in progress, progress
+        status, location, _ = request(base + "start", {"subject": "likert", "consent": "yes"})
+        assert status == 303, status
+        link = urllib.parse.urljoin(base, location)
         status, _, page = request(link)
-        assert status == 200
+        assert status == 200 and "<p>Look at the hatching first.</p>" in page
         marks = re.findall(r'name="vote" value="(-?\d+)"', page)
         assert marks == [str(v) for v in range(1, 8)], marks
         assert "not &lt;b&gt;alike&lt;/b&gt;" in page and "<b>alike" not in page and "the same" in page
@@ -301,6 +317,8 @@ def seven_point_study():
             assert status == 400, (bad, status)
         votes = {1: 7, 2: 4, 3: 1, 4: 6}
         answer_all(base, link, votes.get)
+        status, _, done = request(link)
+        assert "Write to us at &lt;study@example.org&gt;." in done, done
     finally:
         proc.kill()
         proc.wait()
@@ -314,8 +332,14 @@ def seven_point_study():
     assert abs(report["thresholds"]["low"] - 3.7) < 1e-9 and abs(report["thresholds"]["high"] - 4.6) < 1e-9
     assert [q["class"] for q in report["questions"]] == ["H", "M", "L", "H"]
     assert report["reliability"]["control_pair"]["questions"] == [1, 4], report["reliability"]["control_pair"]
-    print("a 1..7 study: the page offers 1..7 with the study's words (escaped), 0 and 8 refused; "
-          "the report takes the study's scale, thresholds 3.7/4.6 and control Q1 vs Q4 unasked")
+    tidy = list(csv.DictReader(io.StringIO(subprocess.run(
+        [CAMPELO, "survey", "export", "--db", db, "--study", folder, "--long"],
+        check=True, capture_output=True, text=True).stdout)))
+    assert {r["subject"] for r in tidy} == {"likert"} and all(int(r["consent_ms"]) > 0 for r in tidy)
+    assert all(r["scale"] == "1..7" for r in tidy)
+    print("a 1..7 study with consent: the researcher's words escaped, no subject without consent, "
+          "the page offers 1..7, 0 and 8 refused; the report takes the study's scale, thresholds "
+          "3.7/4.6 and control Q1 vs Q4 unasked; the long export holds the consent time")
 
 
 if __name__ == "__main__":

@@ -144,6 +144,14 @@ StudyBuildSummary BuildStudy(const std::string& path, const std::string& out_dir
   // paper's 0..10 from "not alike at all" to "alike in every way" when absent).
   int scale_lo = 0, scale_hi = 10;
   std::string low_label = "not alike at all", high_label = "alike in every way";
+  // The researcher's words, shown escaped (survey/study_server.h): texts.json in the folder.
+  nlohmann::json texts = nlohmann::json::object();
+  for (const char* key : {"intro", "instructions", "consent", "thanks"}) {
+    std::string text;
+    if (!r.Read(key, &text)) continue;
+    if (text.size() > 20000) r.Fail(key, "is over 20,000 characters");
+    texts[key] = text;
+  }
   if (r.Has("scale")) {
     JsonReader s = r.Object("scale");
     scale_lo = s.Integer("lo", -100, 100), scale_hi = s.Integer("hi", -100, 100);
@@ -257,6 +265,8 @@ StudyBuildSummary BuildStudy(const std::string& path, const std::string& out_dir
     cv::vconcat(rows, sheet);
     WriteMat(sheet, (fs::path(out) / "contact_sheet.png").string());
     WriteTextAtomically((fs::path(out) / "questions.csv").string(), csv);
+    if (!texts.empty())
+      WriteTextAtomically((fs::path(out) / "texts.json").string(), texts.dump(2) + "\n");
     WriteProvenance(out, "study build", "campelo study build " + path + " -o " + out_dir, {path});
   });
   summary.questions = int(questions.size());
