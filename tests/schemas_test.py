@@ -76,6 +76,7 @@ shipped = {
     "guides": [f"{examples}/guides.json"],
     "regions": [f"{examples}/regions.json"],
     "pairs": [f"{examples}/pairs.json", f"{source}/docs/evaluation/igea_vs_veronese.json"],
+    "study": [f"{examples}/study.json"],
     "style": [f"{examples}/style.json", f"{source}/docs/calibration/veronese_style.json",
               f"{source}/docs/match/parmigianino_nefertiti_style.json"],
 }
@@ -143,6 +144,28 @@ try:
         r = run(*[a.replace("{file}", path) for a in command], cwd=tmp)
         check(f"campelo refuses bad {kind} #{i} with exit 2", r.returncode == 2, r.stderr)
     check("no output from a refused style", not os.path.exists(f"{tmp}/never.png"))
+
+    # 5. Study files: a worked example of every key is accepted by both; broken ones by neither.
+    r = run("render", "--size", "128", "-o", f"{tmp}/scan.png", "-q")
+    question = {"question": 1, "characteristic": "lines", "expected": "M", "text": "Alike?",
+                "render": {"azimuth": 20, "elevation": 10, "style": "campelo", "crop": [8, 8, 64, 64]},
+                "drawing": {"scan": "scan.png", "crop": [10, 10, 64, 64]}}
+    full = {"size": 96, "questions": [question], "controls": [{"question": 2, "repeats": 1}],
+            "scale": {"lo": 1, "hi": 7, "low_label": "not alike", "high_label": "the same"},
+            "intro": "A study.", "instructions": "Look.", "consent": "I agree.", "thanks": "Thanks."}
+    studies = [(full, True), ({**full, "scale": {"lo": 1, "hi": 7, "labels": []}}, False),
+               ({**full, "controls": [{"question": 2, "original": 1}]}, False),
+               ({**full, "questions": [{**question, "expected": "high"}]}, False),
+               ({**full, "consent": 5}, False)]
+    for i, (document, good) in enumerate(studies):
+        path = f"{tmp}/study{i}.json"
+        with open(path, "w") as f:
+            json.dump(document, f)
+        ok, why = valid("study", document)
+        check(f"schema {'accepts' if good else 'refuses'} study #{i}", ok == good, why)
+        r = run("study", "build", path, "-o", f"{tmp}/study{i}")
+        check(f"campelo {'accepts' if good else 'refuses with exit 2'} study #{i}",
+              r.returncode == (0 if good else 2), r.stderr)
 finally:
     shutil.rmtree(tmp)
 
