@@ -11,6 +11,7 @@
 #include "core/limits.h"
 #include "core/parse.h"
 #include "core/provenance.h"
+#include "survey/forced_choice.h"
 #include "survey/survey_report.h"
 
 namespace campelo::cli {
@@ -71,8 +72,45 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
                   "write the report to this file instead of printing it (format: --format, else "
                   "the extension: .md .csv .json .tex)");
   AddReportOption(sub, &f->out_dir, "every table (CSV, Markdown), the JSON and the plots");
+
+  struct ChoiceFlags {
+    std::string votes, questions, format = "md", output;
+  };
+  auto c = std::make_shared<ChoiceFlags>();
+  CLI::App* choice = survey->add_subcommand(
+      "choice",
+      "Forced-choice questions: shares with Wilson intervals, binomial tests, and a "
+      "Bradley–Terry ranking of the conditions");
+  choice->add_option("VOTES", c->votes, "votes CSV: subject,question,choice (a, b or a condition)")
+      ->required();
+  choice->add_option("--questions", c->questions, "questions CSV: question,condition_a,condition_b")
+      ->required();
+  CLI::Option* choice_format = choice->add_option("--format", c->format, "output format")
+                                   ->check(CLI::IsMember({"md", "json"}))
+                                   ->capture_default_str();
+  choice->add_option("-o,--output", c->output, "write the result to this file (.md or .json)");
+
   const Action study = AddStudyCommands(survey);
-  return [f, command_line, format, thresholds, control, sub, study]() {
+  return [f, c, command_line, format, thresholds, control, sub, choice, choice_format, study]() {
+    if (choice->parsed()) {
+      std::string fmt = c->format;
+      if (!c->output.empty()) {
+        CheckMainOutputFile(c->output);
+        if (!choice_format->count() && LowerExtension(c->output) == ".json") fmt = "json";
+      }
+      const std::vector<ChoiceQuestion> questions = LoadChoiceQuestions(c->questions);
+      const ForcedChoiceReport report =
+          AnalyzeForcedChoice(questions, LoadChoiceVotes(c->votes, questions));
+      const std::string text = fmt == "json" ? ForcedChoiceToJson(report).dump(2) + "\n"
+                                             : ForcedChoiceToMarkdown(report);
+      if (c->output.empty()) {
+        std::cout << text;
+      } else {
+        WriteTextAtomically(c->output, text);
+        std::cout << "wrote " << c->output << " (" << fmt << ")\n";
+      }
+      return 0;
+    }
     if (!sub->parsed()) return study();  // serve or export
     SurveyOptions o = f->options;
     o.read.layout = ParseVoteLayout(f->layout);

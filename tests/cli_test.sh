@@ -190,6 +190,16 @@ printf 'subject,q1,q2\nana,7,1\nrui,6,2\n' >"$tmp/votes_7.csv"
 "$campelo" survey report "$tmp/votes_7.csv" --scale 1..7 --control none --bootstrap 100 --format md >"$tmp/seven.md"
 check "survey on a 1..7 scale without a questions file" grep -q 'Votes 1..7' "$tmp/seven.md"
 expect_error "survey without --scale on 1..7 votes" "the votes lie in 1..7 and no scale was given: give --scale 1..7" "$tmp/survey_unsaid" -- survey report "$tmp/votes_7.csv" --control none --report "$tmp/survey_unsaid"
+# Forced choice: shares, Wilson intervals, the binomial test and the Bradley–Terry ranking.
+printf 'question,condition_a,condition_b\n1,by example,procedural\n2,procedural,drawing\n' >"$tmp/choice_q.csv"
+printf 'subject,question,choice\nana,1,a\nrui,1,A\nze,1,procedural\nana,2,drawing\nrui,2,b\nze,2,a\n' >"$tmp/choice_v.csv"
+"$campelo" survey choice "$tmp/choice_v.csv" --questions "$tmp/choice_q.csv" --format json >"$tmp/choice.json"
+check "survey choice: 2 of 3 chose by example, Wilson 0.208-0.939" python3 -c "
+import json; r = json.load(open('$tmp/choice.json')); q = r['questions'][0]
+assert (q['n'], q['chose_a']) == (3, 2) and abs(q['wilson95'][0] - 0.2077) < 1e-3 and abs(q['wilson95'][1] - 0.9385) < 1e-3, q
+assert r['bradley_terry']['ranking'][-1]['condition'] == 'procedural'"
+printf 'subject,question,choice\nana,1,c\n' >"$tmp/choice_bad.csv"
+expect_error "survey choice of neither" "'c' is neither a, b, 'by example' nor 'procedural'" "$tmp/choice_bad.md" -- survey choice "$tmp/choice_bad.csv" --questions "$tmp/choice_q.csv" -o "$tmp/choice_bad.md"
 # European Excel: ';' between fields and a byte-order mark.
 printf '\xEF\xBB\xBFsubject;q1;q2\r\nana;7;1\r\nrui;6;2\r\n' >"$tmp/votes_7_excel.csv"
 "$campelo" survey report "$tmp/votes_7_excel.csv" --scale 1..7 --control none --bootstrap 100 --format md >"$tmp/seven_excel.md"
