@@ -9,10 +9,17 @@ void BuildCalibrationNotebook(Builder* nb, const std::string& setup,
   const std::string path = nb->Path("result.json");
   const nlohmann::json result = ReadJsonFile(path);
   JsonReader top(result, path);  // checks that it is an object
-  nb->Markdown(
-      "# Style calibration (paper §3.3.1, §3.4.1, §3.5.1)\n\nWhat `campelo calibrate` fitted "
-      "from the drawing: line tones and widths, the light from guide lines, the tones of paper, "
-      "shadow and light.");
+  // A closed-loop match writes its convergence; a fit does not. Each is titled for what it did.
+  if (nb->Has("convergence.csv"))
+    nb->Markdown(
+        "# Closed-loop style match (paper §5)\n\nWhat `campelo calibrate match` changed in the "
+        "style so that renders of the mesh profile like the drawing's crop: render, profile, "
+        "compare, adjust, until the distance stopped falling.");
+  else
+    nb->Markdown(
+        "# Style calibration (paper §3.3.1, §3.4.1, §3.5.1)\n\nWhat `campelo calibrate` fitted "
+        "from the drawing: line tones and widths, the light from guide lines, the tones of "
+        "paper, shadow and light.");
   nb->Markdown(provenance);
   nb->Code(setup);
   nlohmann::json shown = result;

@@ -47,6 +47,10 @@ $py -c "
 import nbformat, sys; nb = nbformat.read(sys.argv[1], as_version=4)
 print('\n'.join(c.source for c in nb.cells if c.cell_type == 'markdown'))" nb/seven.ipynb >seven_prose.md
 check "a study's notebook has its prose" grep -q "What was found" seven_prose.md
+$py -c "
+import nbformat, sys; nb = nbformat.read(sys.argv[1], as_version=4)
+print(next(c.source for c in nb.cells if c.cell_type == 'markdown'))" nb/match.ipynb >match_title.md
+check "the match notebook is titled for the match, not the fit" grep -q "^# Closed-loop style match" match_title.md
 check "a study's notebook does not call its votes the paper's" test -z "$(grep "paper's Table 3" seven_prose.md)"
 check "a study's notebook names its scale" grep -q "scale 1\.\.7" seven_prose.md
 check "the notebook prints numbers to the precision they carry" test -z "$(grep -E '[0-9]\.[0-9]{6,}' seven_prose.md)"
