@@ -17,7 +17,14 @@ void WriteProvenance(const std::string& dir, const std::string& report_kind,
   nlohmann::json files = nlohmann::json::array();
   for (const std::string& input : inputs) {
     if (input.empty()) continue;
-    files.push_back({{"path", input}, {"sha256", FileSha256Hex(input)}});
+    // Also the path from the report folder (its temporary twin is a sibling, so the relative
+    // path is the same): a notebook beside the report finds its inputs from wherever it runs.
+    std::error_code ec;
+    const std::filesystem::path from_report = std::filesystem::relative(
+        std::filesystem::absolute(input, ec), std::filesystem::absolute(dir, ec), ec);
+    nlohmann::json entry{{"path", input}, {"sha256", FileSha256Hex(input)}};
+    if (!ec && !from_report.empty()) entry["from_report"] = from_report.generic_string();
+    files.push_back(entry);
   }
   const nlohmann::json j{{"campelo_version", kCampeloVersion},
                          {"report", report_kind},

@@ -51,6 +51,8 @@ $py -c "
 import nbformat, sys; nb = nbformat.read(sys.argv[1], as_version=4)
 print(next(c.source for c in nb.cells if c.cell_type == 'markdown'))" nb/match.ipynb >match_title.md
 check "the match notebook is titled for the match, not the fit" grep -q "^# Closed-loop style match" match_title.md
+# The report's inputs were named relative to this folder; the notebook runs from nb/.
+check "the study's notebook recomputes from where it lies" grep -q "recomputed with campelo" nb/seven.executed.ipynb
 check "a study's notebook does not call its votes the paper's" test -z "$(grep "paper's Table 3" seven_prose.md)"
 check "a study's notebook names its scale" grep -q "scale 1\.\.7" seven_prose.md
 check "the notebook prints numbers to the precision they carry" test -z "$(grep -E '[0-9]\.[0-9]{6,}' seven_prose.md)"

@@ -7,7 +7,9 @@ except ImportError:
     campelo = None
     print("campelo's Python module is not importable here; the tables above are the report's own.")
 if campelo is not None:
-    inputs = [i['path'] for i in json.load(open(REPORT + 'provenance.json'))['inputs']]
+    # Each input by its path from the report folder where recorded, else as the command gave it.
+    inputs = [os.path.join(REPORT, i['from_report']) if 'from_report' in i else i['path']
+              for i in json.load(open(REPORT + 'provenance.json'))['inputs']]
     if not inputs or not all(os.path.exists(p) for p in inputs[:2]):
         print('the report\'s inputs are not found from here:', inputs[:2])
     else:
