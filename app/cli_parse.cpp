@@ -3,6 +3,7 @@
 #include <campelo/style.h>
 
 #include <filesystem>
+#include <iostream>
 #include <utility>
 
 #include "core/error.h"
@@ -35,6 +36,15 @@ void CheckMainOutputFile(const std::string& path) {
     throw InputError("-o: '" + path +
                      "' is a folder; -o names a file (a report folder is --report DIR)");
   CheckOutputFile(path);
+}
+
+void PrintOrWrite(const std::string& output, const std::string& text, const std::string& format) {
+  if (output.empty()) {
+    std::cout << text;
+    return;
+  }
+  WriteTextAtomically(output, text);
+  std::cout << "wrote " << output << " (" << format << ")\n";
 }
 
 std::optional<glm::vec3> ParseOptionalVec3(const std::string& flag, const std::string& text) {

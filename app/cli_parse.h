@@ -38,6 +38,9 @@ CLI::Option* AddPresetOption(CLI::App* sub, std::string* preset, const std::stri
 CLI::Option* AddReportOption(CLI::App* sub, std::string* dir, const std::string& what);
 // -o's path checked before any work: a file, not a folder (that is --report).
 void CheckMainOutputFile(const std::string& path);
+// A command's text result: printed when `output` is empty, else written whole to it and the
+// summary says "wrote OUTPUT (FORMAT)".
+void PrintOrWrite(const std::string& output, const std::string& text, const std::string& format);
 
 // Every repeatable option of `app` and its subcommands takes one value per use, so that
 // `--rect 1,2,3,4 mesh.ply` leaves the mesh to its positional (CLI11's vector options otherwise

@@ -103,12 +103,7 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
           AnalyzeForcedChoice(questions, LoadChoiceVotes(c->votes, questions));
       const std::string text = fmt == "json" ? ForcedChoiceToJson(report).dump(2) + "\n"
                                              : ForcedChoiceToMarkdown(report);
-      if (c->output.empty()) {
-        std::cout << text;
-      } else {
-        WriteTextAtomically(c->output, text);
-        std::cout << "wrote " << c->output << " (" << fmt << ")\n";
-      }
+      PrintOrWrite(c->output, text, fmt);
       return 0;
     }
     if (!sub->parsed()) return study();  // serve or export
@@ -163,12 +158,7 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
                              : fmt == "csv"   ? QuestionsCsv(report)
                              : fmt == "latex" ? ReportToLatex(report)
                                               : ReportToMarkdown(report);
-    if (f->output.empty()) {
-      std::cout << text;
-    } else {
-      WriteTextAtomically(f->output, text);
-      std::cout << "wrote " << f->output << " (" << fmt << ")\n";
-    }
+    PrintOrWrite(f->output, text, fmt);
     return 0;
   };
 }

@@ -104,31 +104,31 @@ float LumaAt(const Image& image, int x, int y) {
   return Luma(image.At(x, y, 0), image.At(x, y, 1), image.At(x, y, 2));
 }
 
-// The spectrum of a square window's luma, its mean removed.
-cv::Mat WindowSpectrum(const Image& image, int x0, int y0, int n) {
+// The strongest frequency of a square window's luma (its mean removed) at least 2 cycles across
+// (below that, the window's own slope): (fu, fv) in cycles per window.
+glm::vec2 StrongestFrequency(const Image& image, int x0, int y0, int n) {
   cv::Mat window(n, n, CV_32FC1);
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x) window.at<float>(y, x) = LumaAt(image, x0 + x, y0 + y);
   window -= cv::mean(window)[0];
   cv::Mat spectrum;
   cv::dft(window, spectrum, cv::DFT_COMPLEX_OUTPUT);
-  return spectrum;
-}
-
-// The hatch period of a square window by the strongest non-zero frequency of its spectrum.
-float DominantPeriod(const Image& image, int x0, int y0, int n) {
-  const cv::Mat spectrum = WindowSpectrum(image, x0, y0, n);
-  float best = 0, period = 0;
+  float best = 0;
+  glm::vec2 strongest(0.0f);
   for (int v = 0; v < n; ++v)
     for (int u = 0; u < n; ++u) {
       const int fu = u <= n / 2 ? u : u - n, fv = v <= n / 2 ? v : v - n;
-      const float k = std::hypot(float(fu), float(fv));
-      if (k < 2) continue;  // the window's own slope
+      if (std::hypot(float(fu), float(fv)) < 2) continue;
       const cv::Vec2f z = spectrum.at<cv::Vec2f>(v, u);
       const float power = z[0] * z[0] + z[1] * z[1];
-      if (power > best) best = power, period = n / k;
+      if (power > best) best = power, strongest = glm::vec2(fu, fv);
     }
-  return period;
+  return strongest;
+}
+
+// The hatch period of a square window, pixels.
+float DominantPeriod(const Image& image, int x0, int y0, int n) {
+  return n / glm::length(StrongestFrequency(image, x0, y0, n));
 }
 
 TEST(ByExample, TextureByNumbersHatchesATorusAsTheSphereWasHatched) {
@@ -214,20 +214,11 @@ TEST(ByExample, TextureByNumbersHatchesATorusAsTheSphereWasHatched) {
   EXPECT_NE(other.image.pixels, r.image.pixels);
 }
 
-// The stroke direction of a square window, degrees in [0, 180) in image coordinates: across the
-// strongest non-zero frequency of its spectrum.
+// The stroke direction of a square window, degrees in [0, 180) in image coordinates: across its
+// strongest frequency.
 float DominantStrokeAngle(const Image& image, int x0, int y0, int n) {
-  const cv::Mat spectrum = WindowSpectrum(image, x0, y0, n);
-  float best = 0, angle = 0;
-  for (int v = 0; v < n; ++v)
-    for (int u = 0; u < n; ++u) {
-      const int fu = u <= n / 2 ? u : u - n, fv = v <= n / 2 ? v : v - n;
-      if (std::hypot(float(fu), float(fv)) < 2) continue;
-      const cv::Vec2f z = spectrum.at<cv::Vec2f>(v, u);
-      const float power = z[0] * z[0] + z[1] * z[1];
-      if (power > best) best = power, angle = std::atan2(float(fv), float(fu)) * 57.2957795f + 90;
-    }
-  return std::fmod(angle + 360.0f, 180.0f);
+  const glm::vec2 f = StrongestFrequency(image, x0, y0, n);
+  return std::fmod(std::atan2(f.y, f.x) * 57.2957795f + 90 + 360.0f, 180.0f);
 }
 
 float AngleApart(float a, float b) {
