@@ -11,7 +11,7 @@
 #include "core/limits.h"
 #include "core/parse.h"
 #include "core/provenance.h"
-#include "survey/forced_choice.h"
+#include "survey/choice_analysis.h"
 #include "survey/survey_report.h"
 
 namespace campelo::cli {

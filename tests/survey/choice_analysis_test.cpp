@@ -1,8 +1,8 @@
-// Forced choice (survey/forced_choice.h): the exact binomial test and the Wilson interval
+// Forced choice (survey/choice_analysis.h): the exact binomial test and the Wilson interval
 // against values worked independently (Python's math.comb over 2^n, and the interval's formula),
 // Bradley–Terry recovering known worths from simulated choices, and a simulated study of 12
 // subjects who prefer one condition 75% of the time.
-#include "survey/forced_choice.h"
+#include "survey/choice_analysis.h"
 
 #include <gtest/gtest.h>
 

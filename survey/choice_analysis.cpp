@@ -1,4 +1,4 @@
-#include "survey/forced_choice.h"
+#include "survey/choice_analysis.h"
 
 #include <algorithm>
 #include <cctype>
