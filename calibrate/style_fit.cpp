@@ -7,6 +7,7 @@
 
 #include "calibrate/calibrate_report.h"
 #include "core/error.h"
+#include "core/format.h"
 #include "render/frame/renderer.h"
 #include "render/style/style_schema.h"
 
@@ -49,6 +50,35 @@ StyleFitResult FitStyle(const Scan& scan, const StyleFitInputs& in) {
   s.heightening.density = r.media.heightening_density;
   std::string why;
   if (!s.IsValid(&why)) throw InputError(scan.path + ": the fitted style is invalid: " + why);
+  // The keys set above; the rest are the preset's, and the summary says so.
+  std::vector<std::string> fitted = {"lines.brightness_dark",
+                                     "lines.brightness_light",
+                                     "lines.width_px",
+                                     "paper.color",
+                                     "paper.background",
+                                     "paper.age",
+                                     "shading.ambient_brightness",
+                                     "shading.diffuse",
+                                     "shading.specular",
+                                     "shading.shininess",
+                                     "wash.color",
+                                     "wash.depth",
+                                     "paper.grain",
+                                     "paper.mottle",
+                                     "heightening.density"};
+  if (r.light) fitted.push_back("light.direction");
+  for (const StyleKey& key : StyleKeys())
+    if (std::find(fitted.begin(), fitted.end(), key.key) == fitted.end())
+      r.kept_at_preset.push_back(key.key);
+  if (!r.light) {
+    const glm::vec3 d = s.light.direction;
+    r.notes.push_back("light not fitted: no guides; kept light.direction (" + FormatFixed(d.x, 2) +
+                      ", " + FormatFixed(d.y, 2) + ", " + FormatFixed(d.z, 2) + ") of the " +
+                      in.base_preset + " preset (give --guides to fit it)");
+  }
+  r.notes.push_back(std::to_string(r.kept_at_preset.size()) + " of " +
+                    std::to_string(StyleKeys().size()) + " style keys kept at the " +
+                    in.base_preset + " preset's values (listed in the report)");
   return r;
 }
 
@@ -79,6 +109,8 @@ nlohmann::json StyleFitResult::ToJson() const {
                      {"white_stroke_share_of_lit", media.white_stroke_share}}},
                    {"style", StyleToJson(style)}};
   if (light) j["light"] = LightToJson(*light);
+  j["notes"] = notes;
+  j["kept_at_preset"] = kept_at_preset;
   return j;
 }
 
@@ -99,6 +131,12 @@ void WriteStyleFitReport(const StyleFitResult& r, const StyleFitOptions& o,
   md +=
       "## Preview\n\nThe built-in scene in the fitted style "
       "(`style.json`):\n\n![preview](preview.png)\n";
+  md += "\n## What the fit did not measure\n\n";
+  for (const std::string& note : r.notes) md += "- " + note + "\n";
+  md += "\nKept at the " + o.base_preset + " preset: ";
+  for (size_t i = 0; i < r.kept_at_preset.size(); ++i)
+    md += (i ? ", `" : "`") + r.kept_at_preset[i] + "`";
+  md += ".\n";
   WriteCalibrationSummary(
       dir, "Calibration of " + std::filesystem::path(o.scan_path).filename().string(), md,
       r.ToJson());

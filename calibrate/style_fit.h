@@ -42,6 +42,10 @@ struct StyleFitResult {
   std::optional<LightFit> light;
   ToneCalibration tones;
   MediaCalibration media;  // fills the wash, paper-texture and heightening keys
+  // What the fit left as the base preset has it: every other style key, and a note for each
+  // measurement it could not make ("light not fitted: no guides; kept light.direction …").
+  std::vector<std::string> kept_at_preset;
+  std::vector<std::string> notes;
   nlohmann::json ToJson() const;
 };
 

@@ -324,6 +324,10 @@ mkdir -p "$tmp/adir.png"
 : >"$tmp/afile"
 expect_error "render -o a folder with passes" "is a folder; an output file was expected" "$tmp/never_passes" -- render --size 32x32 --passes "$tmp/never_passes" -o "$tmp/adir.png"
 expect_error "render --passes a file" "is a file; an output folder was expected" "$tmp/never.png" -- render --size 32x32 --passes "$tmp/afile" -o "$tmp/never.png"
+# Without guides the fit says it kept the light, and which keys it did not measure.
+"$campelo" calibrate fit "$tmp/default.png" -o "$tmp/fit_noguides.json" --report "$tmp/fit_noguides" >"$tmp/fit_noguides.txt"
+check "calibrate fit without guides says the light was kept" grep -q "light not fitted: no guides; kept light.direction" "$tmp/fit_noguides.txt"
+check "calibrate fit's summary lists the keys kept at the preset" grep -q "Kept at the campelo preset: .*hatching" "$tmp/fit_noguides/summary.md"
 expect_error "fit with --report a file" "is a file; an output folder was expected" "$tmp/never_fit.json" -- calibrate fit "$tmp/default.png" -o "$tmp/never_fit.json" --report "$tmp/afile"
 expect_error "evaluate --out inside a file" "afile is a file, not a folder" "$tmp/never_ev" -- evaluate "$tmp/pairs_bad.json" --out "$tmp/afile/x"
 
