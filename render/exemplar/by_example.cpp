@@ -139,13 +139,12 @@ void PackFeatures(const cv::Mat& rgb, const MarkGuides& g, const Weights& w, int
 }
 
 // A piece of the source canvas: a picture, its guides, where a patch may lie, and for each pixel
-// the exemplar pixel it shows (an index into the first piece, the exemplar as it lies; −1 none).
+// the position of the exemplar (as it lies) that it shows.
 struct SourcePiece {
   cv::Mat rgb;  // CV_32FC3
   MarkGuides guides;
   cv::Mat usable;  // CV_8UC1
-  cv::Mat origin;  // CV_32SC1, y × exemplar width + x of the exemplar pixel shown, or −1
-  cv::Mat shows;   // CV_32FC2, the exemplar position shown (sub-pixel when turned), or (−1, −1)
+  cv::Mat shows;   // CV_64FC2, sub-pixel when turned; (−1, −1) for none (the blank paper patch)
 };
 
 // The exemplar turned by `degrees` about its centre onto a canvas that holds it whole. Its guides
@@ -170,8 +169,7 @@ SourcePiece TurnedExemplar(const cv::Mat& rgb, const cv::Mat& figure, double deg
   cv::Mat back;
   cv::invertAffineTransform(turn, back);
   piece.usable = cv::Mat(size, CV_8UC1, cv::Scalar(0));
-  piece.origin = cv::Mat(size, CV_32SC1, cv::Scalar(-1));
-  piece.shows = cv::Mat(size, CV_32FC2, cv::Scalar(-1, -1));
+  piece.shows = cv::Mat(size, CV_64FC2, cv::Scalar(-1, -1));
   for (int y = 0; y < size.height; ++y)
     for (int x = 0; x < size.width; ++x) {
       const double u =
@@ -180,8 +178,7 @@ SourcePiece TurnedExemplar(const cv::Mat& rgb, const cv::Mat& figure, double deg
           back.at<double>(1, 0) * x + back.at<double>(1, 1) * y + back.at<double>(1, 2);
       if (u < 0.5 || v < 0.5 || u > rgb.cols - 1.5 || v > rgb.rows - 1.5) continue;
       piece.usable.at<uint8_t>(y, x) = 1;
-      piece.shows.at<cv::Vec2f>(y, x) = cv::Vec2f(float(u), float(v));
-      piece.origin.at<int32_t>(y, x) = int32_t(std::lround(v)) * rgb.cols + int32_t(std::lround(u));
+      piece.shows.at<cv::Vec2d>(y, x) = cv::Vec2d(u, v);
     }
   return piece;
 }
@@ -366,8 +363,8 @@ ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
   cv::Mat ef, tf;
   exemplar_figure.convertTo(ef, CV_32FC1, 1 / 255.0);
   work_figure.convertTo(tf, CV_32FC1, 1 / 255.0);
-  MarkGuides eg =
-      EstimateMarkGuides(exemplar_rgb, ef, float(MaskHeight(exemplar_figure)), exemplar_paper);
+  const float exemplar_figure_px = float(MaskHeight(exemplar_figure));
+  MarkGuides eg = EstimateMarkGuides(exemplar_rgb, ef, exemplar_figure_px, exemplar_paper);
   MarkGuides tg = EstimateMarkGuides(work_rgb, tf, figure_px, target_paper);
   // The render's values take the drawing's distribution inside the figure.
   for (auto [from, to] : {std::pair{&eg.wash, &tg.wash}, std::pair{&eg.white, &tg.white},
@@ -379,29 +376,21 @@ ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
   std::vector<SourcePiece> pieces(1);
   pieces[0].rgb = exemplar_rgb, pieces[0].guides = eg;
   pieces[0].usable = cv::Mat(exemplar_rgb.size(), CV_8UC1, cv::Scalar(1));
-  pieces[0].origin = cv::Mat(exemplar_rgb.size(), CV_32SC1);
-  pieces[0].shows = cv::Mat(exemplar_rgb.size(), CV_32FC2);
+  pieces[0].shows = cv::Mat(exemplar_rgb.size(), CV_64FC2);
   for (int y = 0; y < exemplar_rgb.rows; ++y)
-    for (int x = 0; x < exemplar_rgb.cols; ++x) {
-      pieces[0].origin.at<int32_t>(y, x) = y * exemplar_rgb.cols + x;
-      pieces[0].shows.at<cv::Vec2f>(y, x) = cv::Vec2f(float(x), float(y));
-    }
+    for (int x = 0; x < exemplar_rgb.cols; ++x)
+      pieces[0].shows.at<cv::Vec2d>(y, x) = cv::Vec2d(x, y);
   const int rotations = std::clamp(style.rotations, 1, 12);  // a style built in memory
   for (int k = 1; k < rotations; ++k)
-    pieces.push_back(TurnedExemplar(exemplar_rgb, ef, 180.0 * k / rotations,
-                                    float(MaskHeight(exemplar_figure)), exemplar_paper));
-  const int exemplar_pixels = exemplar_rgb.cols * exemplar_rgb.rows;
+    pieces.push_back(TurnedExemplar(exemplar_rgb, ef, 180.0 * k / rotations, exemplar_figure_px,
+                                    exemplar_paper));
   if (!paper_rgb.empty()) {
     SourcePiece paper;
     paper.rgb = paper_rgb;
     paper.guides = EstimateMarkGuides(paper_rgb, cv::Mat(paper_rgb.size(), CV_32FC1, cv::Scalar(0)),
                                       figure_px, exemplar_paper);
     paper.usable = cv::Mat(paper_rgb.size(), CV_8UC1, cv::Scalar(1));
-    paper.origin = cv::Mat(paper_rgb.size(), CV_32SC1);
-    paper.shows = cv::Mat(paper_rgb.size(), CV_32FC2, cv::Scalar(-1, -1));
-    for (int y = 0; y < paper_rgb.rows; ++y)
-      for (int x = 0; x < paper_rgb.cols; ++x)
-        paper.origin.at<int32_t>(y, x) = exemplar_pixels + y * paper_rgb.cols + x;
+    paper.shows = cv::Mat(paper_rgb.size(), CV_64FC2, cv::Scalar(-1, -1));
     pieces.push_back(std::move(paper));
   }
   const int gap = style.patch_px + 1;
@@ -416,8 +405,10 @@ ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
                         style.orientation_weight};
   FeatureImage source(canvas_w, canvas_h);
   std::vector<uint8_t> labels(size_t(canvas_w) * canvas_h, 0);
-  std::vector<int32_t> origin(labels.size(), -1);
-  std::vector<cv::Vec2f> shows(labels.size(), cv::Vec2f(-1, -1));
+  std::vector<cv::Vec2d> shows(labels.size(), cv::Vec2d(-1, -1));
+  // The turned copies share the occupancy of the exemplar pixels they show (the nearest); the
+  // paper counts for itself.
+  std::vector<int32_t> shown(2 * labels.size(), -1);
   cv::Mat canvas_rgb(canvas_h, canvas_w, CV_32FC3, cv::Scalar(0, 0, 0));
   for (size_t k = 0; k < pieces.size(); ++k) {
     const SourcePiece& p = pieces[k];
@@ -428,17 +419,12 @@ ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
       for (int x = 0; x < p.rgb.cols; ++x) {
         if (!p.usable.at<uint8_t>(y, x)) continue;
         const size_t j = size_t(y) * canvas_w + x0 + x;
-        labels[j] = uint8_t(k + 1), origin[j] = p.origin.at<int32_t>(y, x);
-        shows[j] = p.shows.at<cv::Vec2f>(y, x);
+        labels[j] = uint8_t(k + 1), shows[j] = p.shows.at<cv::Vec2d>(y, x);
+        if (shows[j][0] >= 0)
+          shown[2 * j] = int32_t(std::lround(shows[j][0])),
+                    shown[2 * j + 1] = int32_t(std::lround(shows[j][1]));
       }
   }
-  const int exemplar_and_paper = exemplar_pixels + paper_rgb.cols * paper_rgb.rows;
-  // The turned copies share their exemplar pixels' occupancy; the paper counts for itself.
-  std::vector<int32_t> shown(2 * labels.size(), -1);
-  for (size_t j = 0; j < labels.size(); ++j)
-    if (origin[j] >= 0 && origin[j] < exemplar_pixels)
-      shown[2 * j] = origin[j] % exemplar_rgb.cols,
-                shown[2 * j + 1] = origin[j] / exemplar_rgb.cols;
   synth.shown = &shown;
   FeatureImage target(work_rgb.cols, work_rgb.rows);
   PackFeatures(work_rgb, tg, weights, 0, 0, false, &target);
@@ -549,22 +535,23 @@ ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
   // Use as the occupancy of StyLit and Ebsynth counts it: how many target patches cover each
   // exemplar pixel, against the mean over the exemplar's usable pixels (the uniform share).
   // A turned copy's pixel counts for the exemplar pixels it shows, bilinearly (it is their blend;
-  // rounding would count some twice and others never).
-  std::vector<double> coverage(size_t(exemplar_and_paper), 0.0);
+  // rounding would count some twice and others never); a paper pixel for itself.
+  const size_t exemplar_pixels = size_t(exemplar_rgb.cols) * exemplar_rgb.rows;
+  std::vector<double> coverage(exemplar_pixels + labels.size(), 0.0);  // the paper after
   for (size_t i = 0; i < field.x.size(); ++i)
     for (int dy = -r; dy <= r; ++dy)
       for (int dx = -r; dx <= r; ++dx) {
         const size_t j = size_t(field.y[i] + dy) * canvas_w + field.x[i] + dx;
-        const cv::Vec2f at = shows[j];
+        const cv::Vec2d at = shows[j];
         if (at[0] < 0) {
-          if (origin[j] >= 0) coverage[size_t(origin[j])] += 1;
+          coverage[exemplar_pixels + j] += 1;
           continue;
         }
         const int x0 = std::min(int(at[0]), exemplar_rgb.cols - 1);
         const int y0 = std::min(int(at[1]), exemplar_rgb.rows - 1);
         const int x1 = std::min(x0 + 1, exemplar_rgb.cols - 1);
         const int y1 = std::min(y0 + 1, exemplar_rgb.rows - 1);
-        const float tx = at[0] - x0, ty = at[1] - y0;
+        const float tx = float(at[0] - x0), ty = float(at[1] - y0);
         coverage[size_t(y0) * exemplar_rgb.cols + x0] += (1 - tx) * (1 - ty);
         coverage[size_t(y0) * exemplar_rgb.cols + x1] += tx * (1 - ty);
         coverage[size_t(y1) * exemplar_rgb.cols + x0] += (1 - tx) * ty;
@@ -572,7 +559,8 @@ ByExampleResult RenderByExample(const Image& drawn, const GBuffer& gbuffer,
       }
   double covered = 0, busiest = 0;
   for (double c : coverage) covered += c, busiest = std::max(busiest, c);
-  result.max_usage_ratio = busiest / std::max(1e-9, covered / std::max<size_t>(coverage.size(), 1));
+  const size_t usable = exemplar_pixels + size_t(paper_rgb.cols) * paper_rgb.rows;
+  result.max_usage_ratio = busiest / std::max(1e-9, covered / std::max<size_t>(usable, 1));
   result.mean_distance = synthesis.mean_distance;
   result.levels = synthesis.levels;
   result.synthesis_scale = synthesis_scale;

@@ -342,13 +342,6 @@ std::vector<uint32_t> OccupancyKeys(const std::vector<int32_t>* shown, int fines
   return keys;
 }
 
-std::vector<uint32_t> Usage(const NearestField& field, int source_width, int source_height) {
-  std::vector<uint32_t> usage(size_t(source_width) * source_height, 0);
-  for (size_t i = 0; i < field.x.size(); ++i)
-    ++usage[size_t(field.y[i]) * source_width + field.x[i]];
-  return usage;
-}
-
 }  // namespace
 
 void VoteStyle(const FeatureImage& source, const NearestField& field, int patch_px,
@@ -448,7 +441,6 @@ PatchSynthesisResult SynthesizePatches(const FeatureImage& source,
       VoteStyle(s, next, options.patch_px, &t);
     }
     field = std::move(next);
-    if (l == 0) result.usage = Usage(field, s.width, s.height);
   }
   result.target = std::move(targets[0]);
   result.field = std::move(field);

@@ -75,8 +75,7 @@ struct PatchSynthesisOptions {
 struct PatchSynthesisResult {
   FeatureImage target;  // the target with its style channels synthesised (weighted as given)
   NearestField field;
-  std::vector<uint32_t> usage;  // per source pixel: target pixels whose centre maps there
-  double mean_distance = 0;     // the final field's mean patch distance per pixel and channel
+  double mean_distance = 0;  // the final field's mean patch distance per pixel and channel
   int levels = 0;
 };
 
