@@ -113,11 +113,10 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
     if (f->scale.empty()) {
       o.read.scale_assumed = true;
     } else {
-      const size_t dots = f->scale.find("..");
-      if (dots == std::string::npos)
-        throw InputError("--scale: '" + f->scale + "' is not LO..HI (e.g. 1..7)");
-      o.read.scale.lo = int(ParseInteger("--scale", f->scale.substr(0, dots), -1000, 1000));
-      o.read.scale.hi = int(ParseInteger("--scale", f->scale.substr(dots + 2), -1000, 1000));
+      const std::optional<VoteScale> scale = ParseVoteScale(f->scale);
+      if (!scale)
+        throw InputError("--scale: '" + f->scale + "' is not LO..HI (integers, e.g. 1..7)");
+      o.read.scale = *scale;  // LO < HI: SurveyOptions::IsValid
     }
     if (thresholds->count()) {
       const std::vector<double> t = ParseNumberList("--thresholds", f->thresholds, 2);

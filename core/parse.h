@@ -17,6 +17,11 @@ glm::vec3 ParseVec3(const std::string& what, const std::string& text);
 // "a,b,…" with exactly `count` numbers (count 0: any number of them, at least one).
 std::vector<double> ParseNumberList(const std::string& what, const std::string& text, size_t count);
 
+// The text without the white space (std::isspace) at its ends.
+std::string Trimmed(std::string text);
+// ASCII letters lowered (headers, keywords; other bytes kept).
+std::string Lowercase(std::string text);
+
 // "a,b,…" as words, spaces around each trimmed; an empty word is an InputError.
 std::vector<std::string> SplitList(const std::string& what, const std::string& text);
 

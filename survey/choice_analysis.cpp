@@ -10,6 +10,7 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/format.h"
+#include "core/parse.h"
 
 namespace campelo {
 
@@ -132,15 +133,8 @@ ForcedChoiceReport AnalyzeForcedChoice(const std::vector<ChoiceQuestion>& questi
 
 namespace {
 
-std::string LowerTrimmed(std::string s) {
-  const size_t b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
-  s = b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
-  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 int QuestionCell(const CsvTable& t, size_t r, int c) {
-  const std::string s = LowerTrimmed(t.rows[r][size_t(c)]);
+  const std::string s = Lowercase(Trimmed(t.rows[r][size_t(c)]));
   const std::string digits = s.size() > 1 && s[0] == 'q' ? s.substr(1) : s;
   int q = 0;
   const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), q);
@@ -159,9 +153,9 @@ std::vector<ChoiceQuestion> LoadChoiceQuestions(const std::string& path) {
   std::vector<ChoiceQuestion> out;
   for (size_t r = 0; r < t.rows.size(); ++r) {
     ChoiceQuestion q{QuestionCell(t, r, cq), t.rows[r][size_t(ca)], t.rows[r][size_t(cb)]};
-    if (LowerTrimmed(q.a).empty() || LowerTrimmed(q.b).empty())
+    if (Trimmed(q.a).empty() || Trimmed(q.b).empty())
       throw FileError(path, t.Where(r, "condition_a") + ": both conditions must be named");
-    if (LowerTrimmed(q.a) == LowerTrimmed(q.b))
+    if (Lowercase(Trimmed(q.a)) == Lowercase(Trimmed(q.b)))
       throw FileError(path, t.Where(r, "condition_b") + ": '" + q.b + "' is compared with itself");
     out.push_back(q);
   }
@@ -185,11 +179,11 @@ std::vector<ChoiceVote> LoadChoiceVotes(const std::string& path,
     if (q == by_number.end())
       throw FileError(path, t.Where(r, "question") + ": question " + std::to_string(v.question) +
                                 " is not a choice question of the questions file");
-    const std::string choice = LowerTrimmed(t.rows[r][size_t(cc)]);
+    const std::string choice = Lowercase(Trimmed(t.rows[r][size_t(cc)]));
     if (choice.empty()) continue;  // not answered
-    if (choice == "a" || choice == LowerTrimmed(q->second->a))
+    if (choice == "a" || choice == Lowercase(Trimmed(q->second->a)))
       v.chose_a = true;
-    else if (choice == "b" || choice == LowerTrimmed(q->second->b))
+    else if (choice == "b" || choice == Lowercase(Trimmed(q->second->b)))
       v.chose_a = false;
     else
       throw FileError(path, t.Where(r, "choice") + ": '" + t.rows[r][size_t(cc)] +

@@ -6,6 +6,7 @@
 
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/parse.h"
 
 namespace campelo {
 namespace {
@@ -33,14 +34,23 @@ int ParseQuestionNumber(const CsvTable& t, size_t row, int col) {
   return int(number);
 }
 
-std::string Stripped(const std::string& s) {
-  const size_t b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
-  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
-}
-
 int Level(const std::string& obtained) { return obtained == "L" ? 0 : obtained == "M" ? 1 : 2; }
 
 }  // namespace
+
+std::optional<VoteScale> ParseVoteScale(const std::string& text) {
+  const size_t dots = text.find("..");
+  if (dots == std::string::npos) return std::nullopt;
+  auto whole = [](const char* begin, const char* end, int* v) {
+    const auto [ptr, ec] = std::from_chars(begin, end, *v);
+    return ec == std::errc() && ptr == end && begin != end && *v >= -1000 && *v <= 1000;
+  };
+  VoteScale s;
+  if (!whole(text.data(), text.data() + dots, &s.lo) ||
+      !whole(text.data() + dots + 2, text.data() + text.size(), &s.hi))
+    return std::nullopt;
+  return s;
+}
 
 bool IsExpectedClass(const std::string& s) {
   return s == "H" || s == "MH" || s == "M" || s == "ML" || s == "L";
@@ -67,22 +77,13 @@ std::map<int, QuestionInfo> LoadQuestionTable(const std::string& path) {
     if (cr >= 0) q.render = t.rows[r][cr];
     if (cd >= 0) q.drawing = t.rows[r][cd];
     if (ct >= 0) q.text = t.rows[r][ct];
-    if (crep >= 0 && !Stripped(t.rows[r][crep]).empty())
-      q.repeats = ParseQuestionNumber(t, r, crep);
-    if (csc >= 0 && !Stripped(t.rows[r][csc]).empty()) {
-      const std::string text = Stripped(t.rows[r][csc]);
-      const size_t dots = text.find("..");
-      int lo = 0, hi = 0;
-      const bool ok =
-          dots != std::string::npos &&
-          std::from_chars(text.data(), text.data() + dots, lo).ptr == text.data() + dots &&
-          std::from_chars(text.data() + dots + 2, text.data() + text.size(), hi).ptr ==
-              text.data() + text.size() &&
-          lo < hi && lo >= -1000 && hi <= 1000;
-      if (!ok)
+    if (crep >= 0 && !Trimmed(t.rows[r][crep]).empty()) q.repeats = ParseQuestionNumber(t, r, crep);
+    if (csc >= 0 && !Trimmed(t.rows[r][csc]).empty()) {
+      const std::string text = Trimmed(t.rows[r][csc]);
+      q.scale = ParseVoteScale(text);
+      if (!q.scale || q.scale->lo >= q.scale->hi)
         throw FileError(path, t.Where(r, "scale") + ": '" + text +
                                   "' is not LO..HI with LO < HI (integers, e.g. 1..7)");
-      q.scale = VoteScale{lo, hi};
     }
     if (cl >= 0) q.low_label = t.rows[r][cl];
     if (ch >= 0) q.high_label = t.rows[r][ch];

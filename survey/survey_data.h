@@ -34,6 +34,9 @@ struct VoteReadOptions {
   std::map<int, std::string> question_texts;  // question → its text (the questions file's)
 };
 
+// "LO..HI", two integers within ±1000 (the order is the caller's to check); none otherwise.
+std::optional<VoteScale> ParseVoteScale(const std::string& text);
+
 // "ROLE=HEADER" → (role, header); InputError naming --columns otherwise.
 std::pair<std::string, std::string> ParseColumnMapping(const std::string& text);
 

@@ -9,26 +9,15 @@
 
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/parse.h"
 #include "survey/survey_data.h"
 
 namespace campelo {
 namespace {
 
-std::string Trimmed(std::string s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
-  size_t i = 0;
-  while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
-  return s.substr(i);
-}
-
-std::string Lower(std::string s) {
-  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 // "q7", "Q7", "7", "Question 7", and a form's "Q7. How well…" / "7) …": the number in front.
 std::optional<int> QuestionNumberIn(const std::string& header) {
-  std::string h = Lower(Trimmed(header));
+  std::string h = Lowercase(Trimmed(header));
   if (h.rfind("question", 0) == 0)
     h = Trimmed(h.substr(8));
   else if (!h.empty() && h[0] == 'q')
@@ -49,7 +38,7 @@ struct QuestionMatcher {
   std::optional<int> Match(const std::string& header) const {
     if (auto it = mapped.find(header); it != mapped.end()) return it->second;
     if (auto q = QuestionNumberIn(header)) return q;
-    if (auto it = by_text.find(Lower(Trimmed(header))); it != by_text.end()) return it->second;
+    if (auto it = by_text.find(Lowercase(Trimmed(header))); it != by_text.end()) return it->second;
     return std::nullopt;
   }
 };
@@ -71,7 +60,7 @@ int RoleColumn(const CsvTable& t, const VoteReadOptions& o, const std::string& r
     throw FileError(t.path, "--columns " + role + "=" + h + ": no column has that header");
   }
   for (size_t c = 0; c < t.header.size(); ++c)
-    if (Lower(Trimmed(t.header[c])) == role) return int(c);
+    if (Lowercase(Trimmed(t.header[c])) == role) return int(c);
   return -1;
 }
 
@@ -99,7 +88,7 @@ std::optional<int> ParseVote(const CsvTable& t, size_t r, int c, const VoteReadO
 QuestionMatcher MakeMatcher(const VoteReadOptions& o, const std::string& path) {
   QuestionMatcher m;
   for (const auto& [q, text] : o.question_texts)
-    if (!Trimmed(text).empty()) m.by_text[Lower(Trimmed(text))] = q;
+    if (!Trimmed(text).empty()) m.by_text[Lowercase(Trimmed(text))] = q;
   for (const auto& [role, header] : o.columns) {
     if (role == "subject" || role == "question" || role == "vote") continue;
     const auto q = QuestionNumberIn(role);
@@ -219,7 +208,7 @@ std::pair<std::string, std::string> ParseColumnMapping(const std::string& text) 
   const size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
     throw InputError("--columns: '" + text + "' is not ROLE=HEADER (subject, question, vote, qN)");
-  return {Lower(Trimmed(text.substr(0, eq))), text.substr(eq + 1)};
+  return {Lowercase(Trimmed(text.substr(0, eq))), text.substr(eq + 1)};
 }
 
 VoteTable LoadVotes(const std::string& path, const VoteReadOptions& options) {
