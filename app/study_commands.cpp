@@ -35,7 +35,7 @@ Action AddStudyCommands(CLI::App* survey) {
 
   struct ExportFlags {
     std::string db, study, output;
-    bool long_layout = false;
+    bool long_layout = false, subjects = false;
   };
   auto ex = std::make_shared<ExportFlags>();
   CLI::App* e = survey->add_subcommand(
@@ -46,6 +46,9 @@ Action AddStudyCommands(CLI::App* survey) {
   e->add_flag("--long", ex->long_layout,
               "one row per vote: subject, question, vote, position in the subject's order, "
               "started, answered, response_ms, scale (the tidy layout for R or pandas)");
+  e->add_flag("--subjects", ex->subjects,
+              "one row per subject: started, consent time, votes given and their answers to the "
+              "study's questions about themselves");
 
   return [s, serve, ex]() {
     if (s->parsed()) {
@@ -57,8 +60,11 @@ Action AddStudyCommands(CLI::App* survey) {
       return 0;
     }
     if (!ex->output.empty()) CheckMainOutputFile(ex->output);
-    const std::string csv = ex->long_layout ? ExportStudyVotesLong(ex->db, ex->study)
-                                            : ExportStudyVotes(ex->db, ex->study);
+    if (ex->long_layout && ex->subjects)
+      throw InputError("survey export: --long and --subjects are two exports: give one");
+    const std::string csv = ex->subjects      ? ExportStudySubjects(ex->db, ex->study)
+                            : ex->long_layout ? ExportStudyVotesLong(ex->db, ex->study)
+                                              : ExportStudyVotes(ex->db, ex->study);
     if (ex->output.empty()) {
       std::cout << csv;
     } else {
@@ -72,6 +78,7 @@ Action AddStudyCommands(CLI::App* survey) {
 Action AddStudyBuildCommand(CLI::App& app) {
   struct Flags {
     std::string study, out;
+    bool force = false;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* study = app.add_subcommand("study", "Make a questionnaire's material (paper §4)");
@@ -80,8 +87,11 @@ Action AddStudyBuildCommand(CLI::App& app) {
       "build", "Render and crop every pair of a study file into the folder `survey serve` runs");
   build->add_option("STUDY", f->study, "study file (JSON; README \"Running a study\")")->required();
   build->add_option("-o,--out", f->out, "the study folder to write")->required();
+  build->add_flag("--force", f->force,
+                  "replace an existing study folder (refused while a database served with it "
+                  "holds votes)");
   return [f]() {
-    const StudyBuildSummary s = BuildStudy(f->study, f->out);
+    const StudyBuildSummary s = BuildStudy(f->study, f->out, f->force);
     std::printf("study build: %d questions (%d controls), %d renders, %d mesh(es) loaded -> %s\n",
                 s.questions, s.controls, s.renders, s.meshes_loaded, f->out.c_str());
     return 0;

@@ -123,10 +123,16 @@ CsvTable ReadCsv(const std::string& path) {
 }
 
 std::string CsvField(const std::string& value) {
-  if (value.find_first_of(",\"\n") == std::string::npos) return value;
+  if (value.find_first_of(",\"\n\r") == std::string::npos) return value;
   std::string out = "\"";
   for (char c : value) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
+}
+
+std::string CsvTextField(const std::string& value) {
+  const bool formula =
+      !value.empty() && std::string("=+-@\t\r").find(value[0]) != std::string::npos;
+  return CsvField(formula ? "'" + value : value);
 }
 
 }  // namespace campelo

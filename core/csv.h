@@ -28,5 +28,8 @@ CsvTable ReadCsv(const std::string& path);
 
 // Quotes a field when needed.
 std::string CsvField(const std::string& value);
+// A field of free text (a name, a subject's answer) as CsvField, with a ' before text a
+// spreadsheet would run as a formula (=, +, -, @, tab or CR first: OWASP's CSV injection rule).
+std::string CsvTextField(const std::string& value);
 
 }  // namespace campelo

@@ -1,5 +1,6 @@
 #include "core/json_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -287,6 +288,20 @@ std::vector<double> JsonReader::Numbers(const char* key, size_t count) {
     const double d = x.get<double>();
     if (!std::isfinite(d)) Fail(key, "has a non-finite number");
     out.push_back(d);
+  }
+  return out;
+}
+
+std::vector<std::string> JsonReader::Strings(const char* key) {
+  const json& v = Require(key);
+  if (!v.is_array() || v.empty()) Fail(key, "must be a non-empty array of strings");
+  std::vector<std::string> out;
+  for (const json& x : v) {
+    if (!x.is_string() || x.get<std::string>().empty())
+      Fail(key, "must be an array of non-empty strings, not " + Quote(v));
+    if (std::find(out.begin(), out.end(), x.get<std::string>()) != out.end())
+      Fail(key, "lists '" + x.get<std::string>() + "' twice");
+    out.push_back(x.get<std::string>());
   }
   return out;
 }

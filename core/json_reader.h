@@ -53,6 +53,8 @@ class JsonReader {
   glm::dvec2 Point(const char* key);
   // An array of numbers of this length (0: any length ≥ 1), each finite.
   std::vector<double> Numbers(const char* key, size_t count);
+  // A non-empty array of non-empty, distinct strings.
+  std::vector<std::string> Strings(const char* key);
   // [x, y, w, h] with w and h positive (pixels).
   std::array<double, 4> Rect(const char* key);
   // An array of [x, y] points, at least min_count of them.

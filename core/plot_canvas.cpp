@@ -100,9 +100,92 @@ std::string PlotCanvas::ToSvg() const {
 
 void PlotCanvas::WriteSvg(const std::string& path) const { WriteTextAtomically(path, ToSvg()); }
 
-void PlotCanvas::WritePng(const std::string& path) const {
-  cv::Mat canvas(height_, width_, CV_8UC3, cv::Scalar(255, 255, 255));
+namespace {
+
+double TextScale(float size) { return size / 22.0; }  // Hershey simplex is ~22 px tall at 1
+
+}  // namespace
+
+PlotBounds PlotCanvas::LayoutBounds() const {
+  PlotBounds b{1e30f, 1e30f, -1e30f, -1e30f};
+  auto cover = [&](float x0, float y0, float x1, float y1) {
+    b.x0 = std::min(b.x0, std::min(x0, x1)), b.y0 = std::min(b.y0, std::min(y0, y1));
+    b.x1 = std::max(b.x1, std::max(x0, x1)), b.y1 = std::max(b.y1, std::max(y0, y1));
+  };
   for (const Item& it : items_) {
+    switch (it.kind) {
+      case Item::kLine: {
+        const float h = it.width * 0.5f + 1.0f;  // anti-aliasing spills a pixel
+        cover(std::min(it.a.x, it.b.x) - h, std::min(it.a.y, it.b.y) - h,
+              std::max(it.a.x, it.b.x) + h, std::max(it.a.y, it.b.y) + h);
+        break;
+      }
+      case Item::kRect:
+        cover(it.a.x, it.a.y, it.a.x + it.b.x, it.a.y + it.b.y);
+        break;
+      case Item::kCircle:
+        cover(it.a.x - it.b.x - 1, it.a.y - it.b.x - 1, it.a.x + it.b.x + 1, it.a.y + it.b.x + 1);
+        break;
+      case Item::kText: {
+        int baseline = 0;
+        const cv::Size size =
+            cv::getTextSize(it.text, cv::FONT_HERSHEY_SIMPLEX, TextScale(it.b.x), 1, &baseline);
+        if (it.vertical) {
+          const float cols = float(size.height + baseline + 2), rows = float(size.width + 2);
+          const float x = std::floor(it.a.x) - cols + 2, y = std::floor(it.a.y - it.anchor * rows);
+          cover(x, y, x + cols, y + rows);
+        } else {
+          const float x = it.a.x - it.anchor * float(size.width);
+          cover(x - 1, it.a.y - float(size.height) - 1, x + float(size.width) + 1,
+                it.a.y + float(baseline) + 1);
+        }
+        break;
+      }
+    }
+  }
+  return b;
+}
+
+void PlotCanvas::FitToContent(float margin) {
+  if (items_.empty()) return;
+  const PlotBounds b = LayoutBounds();
+  const glm::vec2 shift(std::ceil(std::max(0.0f, margin - b.x0)),
+                        std::ceil(std::max(0.0f, margin - b.y0)));
+  for (Item& it : items_) {
+    it.a += shift;
+    if (it.kind == Item::kLine) it.b += shift;  // the other end; for the rest b is a size
+  }
+  width_ = std::max(width_ + int(shift.x), int(std::ceil(b.x1 + shift.x + margin)));
+  height_ = std::max(height_ + int(shift.y), int(std::ceil(b.y1 + shift.y + margin)));
+}
+
+PlotBounds PlotCanvas::RenderedInkBounds(int pad) const {
+  const cv::Mat pixels = Rasterize(pad);
+  cv::Mat gray, ink;
+  cv::cvtColor(pixels, gray, cv::COLOR_BGR2GRAY);
+  cv::compare(gray, 250, ink, cv::CMP_LT);
+  const cv::Rect box = cv::boundingRect(ink);
+  return {float(box.x - pad), float(box.y - pad), float(box.x + box.width - pad),
+          float(box.y + box.height - pad)};
+}
+
+void PlotCanvas::WritePng(const std::string& path) const {
+  const cv::Mat canvas = Rasterize(0);
+  Image image(width_, height_, 3);
+  for (int y = 0; y < height_; ++y)
+    for (int x = 0; x < width_; ++x) {
+      const cv::Vec3b p = canvas.at<cv::Vec3b>(y, x);
+      image.SetRgb(x, y, glm::vec3(p[2], p[1], p[0]) / 255.0f);
+    }
+  WriteImage(image, path);
+}
+
+cv::Mat PlotCanvas::Rasterize(int pad) const {
+  const int width = width_ + 2 * pad, height = height_ + 2 * pad;
+  cv::Mat canvas(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
+  for (Item it : items_) {
+    it.a += glm::vec2(float(pad));
+    if (it.kind == Item::kLine) it.b += glm::vec2(float(pad));
     switch (it.kind) {
       case Item::kLine: {
         const int thickness = std::max(1, int(std::lround(it.width)));
@@ -130,7 +213,7 @@ void PlotCanvas::WritePng(const std::string& path) const {
                    cv::FILLED, cv::LINE_AA);
         break;
       case Item::kText: {
-        const double scale = it.b.x / 22.0;  // Hershey simplex is ~22 px tall at scale 1
+        const double scale = TextScale(it.b.x);
         int baseline = 0;
         const cv::Size size =
             cv::getTextSize(it.text, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);
@@ -143,7 +226,7 @@ void PlotCanvas::WritePng(const std::string& path) const {
           cv::rotate(label, rotated, cv::ROTATE_90_COUNTERCLOCKWISE);
           const int x = int(it.a.x) - rotated.cols + 2, y = int(it.a.y - it.anchor * rotated.rows);
           const cv::Rect roi =
-              cv::Rect(x, y, rotated.cols, rotated.rows) & cv::Rect(0, 0, width_, height_);
+              cv::Rect(x, y, rotated.cols, rotated.rows) & cv::Rect(0, 0, width, height);
           if (roi.area() > 0)
             rotated(cv::Rect(roi.x - x, roi.y - y, roi.width, roi.height)).copyTo(canvas(roi));
           break;
@@ -154,13 +237,7 @@ void PlotCanvas::WritePng(const std::string& path) const {
       }
     }
   }
-  Image image(width_, height_, 3);
-  for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) {
-      const cv::Vec3b p = canvas.at<cv::Vec3b>(y, x);
-      image.SetRgb(x, y, glm::vec3(p[2], p[1], p[0]) / 255.0f);
-    }
-  WriteImage(image, path);
+  return canvas;
 }
 
 }  // namespace campelo

@@ -124,8 +124,13 @@ ForcedChoiceReport AnalyzeForcedChoice(const std::vector<ChoiceQuestion>& questi
       for (size_t j = 0; j < m; ++j)
         if (i != j && wins[i][j] + wins[j][i] > 0) fitted[i][j] += 0.5;
   const std::vector<double> worth = BradleyTerry(fitted, &report.iterations, &report.converged);
-  for (size_t i = 0; i < m; ++i)
-    report.ranking.push_back({conditions[i], worth[i], size_t(won[i]), size_t(won[i] + lost[i])});
+  for (size_t i = 0; i < m; ++i) {
+    ConditionStrength c{conditions[i], worth[i], size_t(won[i]), size_t(won[i] + lost[i])};
+    c.share = c.comparisons ? double(c.wins) / c.comparisons : 0;
+    std::tie(c.wilson_low, c.wilson_high) = WilsonInterval(c.wins, c.comparisons);
+    c.p_binomial = BinomialTwoSidedP(c.wins, c.comparisons);
+    report.ranking.push_back(c);
+  }
   std::stable_sort(report.ranking.begin(), report.ranking.end(),
                    [](const auto& x, const auto& y) { return x.strength > y.strength; });
   return report;
@@ -149,9 +154,11 @@ int QuestionCell(const CsvTable& t, size_t r, int c) {
 std::vector<ChoiceQuestion> LoadChoiceQuestions(const std::string& path) {
   const CsvTable t = ReadCsv(path);
   const int cq = t.RequireColumn("question"), ca = t.RequireColumn("condition_a"),
-            cb = t.RequireColumn("condition_b");
+            cb = t.RequireColumn("condition_b"), ck = t.Column("kind");
   std::vector<ChoiceQuestion> out;
   for (size_t r = 0; r < t.rows.size(); ++r) {
+    // A study's questions.csv may mix kinds: its rating questions go to `survey report`.
+    if (ck >= 0 && Lowercase(Trimmed(t.rows[r][size_t(ck)])) != "choice") continue;
     ChoiceQuestion q{QuestionCell(t, r, cq), t.rows[r][size_t(ca)], t.rows[r][size_t(cb)]};
     if (Trimmed(q.a).empty() || Trimmed(q.b).empty())
       throw FileError(path, t.Where(r, "condition_a") + ": both conditions must be named");
@@ -159,7 +166,9 @@ std::vector<ChoiceQuestion> LoadChoiceQuestions(const std::string& path) {
       throw FileError(path, t.Where(r, "condition_b") + ": '" + q.b + "' is compared with itself");
     out.push_back(q);
   }
-  if (out.empty()) throw FileError(path, "has no questions");
+  if (out.empty())
+    throw FileError(path, ck >= 0 ? "has no choice questions (kind column: none is 'choice')"
+                                  : "has no questions");
   return out;
 }
 
@@ -167,12 +176,14 @@ std::vector<ChoiceVote> LoadChoiceVotes(const std::string& path,
                                         const std::vector<ChoiceQuestion>& questions) {
   const CsvTable t = ReadCsv(path);
   const int cs = t.RequireColumn("subject"), cq = t.RequireColumn("question"),
-            cc = t.RequireColumn("choice");
+            cc = t.RequireColumn("choice"), ck = t.Column("kind");
   std::map<int, const ChoiceQuestion*> by_number;
   for (const ChoiceQuestion& q : questions) by_number[q.question] = &q;
   std::vector<ChoiceVote> out;
   std::map<std::pair<std::string, int>, size_t> seen;
   for (size_t r = 0; r < t.rows.size(); ++r) {
+    // The long export of a mixed study: its ratings are `survey report`'s.
+    if (ck >= 0 && Lowercase(Trimmed(t.rows[r][size_t(ck)])) == "rating") continue;
     ChoiceVote v;
     v.subject = t.rows[r][size_t(cs)], v.question = QuestionCell(t, r, cq);
     const auto q = by_number.find(v.question);
@@ -212,7 +223,10 @@ nlohmann::json ForcedChoiceToJson(const ForcedChoiceReport& r) {
     ranking.push_back({{"condition", c.condition},
                        {"strength", c.strength},
                        {"wins", c.wins},
-                       {"comparisons", c.comparisons}});
+                       {"comparisons", c.comparisons},
+                       {"share", c.share},
+                       {"wilson95", {c.wilson_low, c.wilson_high}},
+                       {"p_binomial", c.p_binomial}});
   return {{"questions", questions},
           {"bradley_terry",
            {{"ranking", ranking},
@@ -233,12 +247,15 @@ std::string ForcedChoiceToMarkdown(const ForcedChoiceReport& r) {
           FormatFixed(q.wilson_high, 3) + " | " + p_text(q.p_binomial) + " |\n";
   md +=
       "\n## Bradley–Terry ranking of the conditions\n\n| condition | worth | wins | "
-      "comparisons |\n|---|---|---|---|\n";
+      "comparisons | share won | Wilson 95% | p (binomial) |\n|---|---|---|---|---|---|---|\n";
   for (const ConditionStrength& c : r.ranking)
     md += "| " + c.condition + " | " + FormatFixed(c.strength, 3) + " | " + std::to_string(c.wins) +
-          " | " + std::to_string(c.comparisons) + " |\n";
+          " | " + std::to_string(c.comparisons) + " | " + FormatFixed(c.share, 3) + " | " +
+          FormatFixed(c.wilson_low, 3) + "–" + FormatFixed(c.wilson_high, 3) + " | " +
+          p_text(c.p_binomial) + " |\n";
   md += std::string("\nWorths have geometric mean 1; the odds that A is chosen over B are ") +
-        "worth(A) / worth(B)." +
+        "worth(A) / worth(B). The pooled shares take every choice as independent; a subject's "
+        "are not, so read them beside the per-question tests." +
         (r.smoothed ? " A condition won or lost every comparison, so each compared pair got half "
                       "a win each way (the unsmoothed worths would be infinite)."
                     : "") +

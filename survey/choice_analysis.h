@@ -39,6 +39,10 @@ struct ConditionStrength {
   std::string condition;
   double strength = 0;  // Bradley–Terry worth, geometric mean 1 over the conditions
   size_t wins = 0, comparisons = 0;
+  // Pooled over every question it was in: the share of its comparisons it won, with the Wilson
+  // 95% interval and the exact binomial test against chance (each choice taken as independent;
+  // a subject's choices are not, so read it beside the per-question tests).
+  double share = 0, wilson_low = 0, wilson_high = 1, p_binomial = 1;
 };
 
 struct ForcedChoiceReport {

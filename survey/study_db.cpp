@@ -70,6 +70,18 @@ std::string JoinOrder(const std::vector<int>& order) {
   return s;
 }
 
+std::string JoinSides(const std::vector<bool>& swapped) {
+  std::string s;
+  for (bool b : swapped) s += b ? '1' : '0';
+  return s;
+}
+
+std::vector<bool> SplitSides(const std::string& s) {
+  std::vector<bool> swapped;
+  for (char c : s) swapped.push_back(c == '1');
+  return swapped;
+}
+
 std::vector<int> SplitOrder(const std::string& s) {
   std::vector<int> order;
   std::istringstream in(s);
@@ -118,14 +130,18 @@ StudyDatabase::StudyDatabase(const std::string& path) : path_(path) {
         "question INTEGER NOT NULL, vote INTEGER NOT NULL, at TEXT DEFAULT CURRENT_TIMESTAMP, "
         "PRIMARY KEY (subject, question))");
     // Millisecond times, added to databases made before they were kept (their rows stay NULL).
-    for (const auto& [table, column] :
-         {std::pair{"subjects", "started_ms"}, {"subjects", "consent_ms"}, {"votes", "at_ms"}}) {
+    for (const auto& [table, column] : {std::pair{"subjects", "started_ms INTEGER"},
+                                        {"subjects", "consent_ms INTEGER"},
+                                        {"votes", "at_ms INTEGER"},
+                                        {"subjects", "sides TEXT"},
+                                        {"subjects", "answers TEXT"}}) {
+      const std::string name = std::string(column).substr(0, std::string(column).find(' '));
       bool has = false;
       Statement info(db_, (std::string("PRAGMA table_info(") + table + ")").c_str(), path_);
-      while (info.Step()) has = has || info.Text(1) == column;
-      if (!has)
-        Exec((std::string("ALTER TABLE ") + table + " ADD COLUMN " + column + " INTEGER").c_str());
+      while (info.Step()) has = has || info.Text(1) == name;
+      if (!has) Exec((std::string("ALTER TABLE ") + table + " ADD COLUMN " + column).c_str());
     }
+    Exec("CREATE TABLE IF NOT EXISTS study (key TEXT PRIMARY KEY, value TEXT NOT NULL)");
   } catch (...) {
     sqlite3_close(db_);
     throw;
@@ -143,8 +159,29 @@ void StudyDatabase::Exec(const char* sql) {
   }
 }
 
-StudySubject StudyDatabase::StartSubject(const std::string& id, const std::vector<int>& order,
-                                         bool consented) {
+void StudyDatabase::BindStudy(const std::string& fingerprint) {
+  std::lock_guard lock(mutex_);
+  Statement find(db_, "SELECT value FROM study WHERE key = 'fingerprint'", path_);
+  if (find.Step()) {
+    if (find.Text(0) != fingerprint)
+      throw FileError(path_,
+                      "holds the votes of another study (its questions or images differ from "
+                      "this study folder's): give this study a new --db");
+    return;
+  }
+  Statement put(db_, "INSERT INTO study (key, value) VALUES ('fingerprint', ?)", path_);
+  put.Bind(1, fingerprint).Step();
+}
+
+int StudyDatabase::VoteCount() {
+  std::lock_guard lock(mutex_);
+  Statement count(db_, "SELECT COUNT(*) FROM votes", path_);
+  return count.Step() ? count.Int(0) : 0;
+}
+
+StudySubject StudyDatabase::StartSubject(const std::string& id,
+                                         const std::function<SubjectPlan(int)>& plan,
+                                         bool consented, const std::string& answers) {
   if (!IsValidSubjectId(id)) throw InputError("a subject id is 1–40 letters, digits, '_' or '-'");
   std::lock_guard lock(mutex_);
   {
@@ -156,17 +193,24 @@ StudySubject StudyDatabase::StartSubject(const std::string& id, const std::vecto
       return s;  // the caller checks the token it was given; votes come with Subject()
     }
   }
+  int before = 0;
+  {
+    Statement count(db_, "SELECT COUNT(*) FROM subjects", path_);
+    if (count.Step()) before = count.Int(0);
+  }
+  SubjectPlan p = plan(before);
   StudySubject s;
-  s.id = id, s.token = RandomToken(), s.order = order, s.created = true;
+  s.id = id, s.token = RandomToken(), s.order = std::move(p.order), s.created = true;
+  s.swapped = std::move(p.swapped);
   const int64_t now = NowMs();
   Statement insert(db_,
-                   consented ? "INSERT INTO subjects (id, token, question_order, started_ms, "
-                               "consent_ms) VALUES (?, ?, ?, ?, ?)"
-                             : "INSERT INTO subjects (id, token, question_order, started_ms) "
-                               "VALUES (?, ?, ?, ?)",
+                   "INSERT INTO subjects (id, token, question_order, started_ms, consent_ms, "
+                   "sides, answers) VALUES (?, ?, ?, ?, ?, ?, ?)",
                    path_);
   insert.Bind(1, id).Bind(2, s.token).Bind(3, JoinOrder(s.order)).Bind(4, now);
-  if (consented) insert.Bind(5, now);
+  if (consented) insert.Bind(5, now);  // unbound: NULL
+  insert.Bind(6, JoinSides(s.swapped));
+  if (!answers.empty()) insert.Bind(7, answers);
   insert.Step();
   return s;
 }
@@ -174,11 +218,13 @@ StudySubject StudyDatabase::StartSubject(const std::string& id, const std::vecto
 std::optional<StudySubject> StudyDatabase::Subject(const std::string& id,
                                                    const std::string& token) {
   std::lock_guard lock(mutex_);
-  Statement find(db_, "SELECT token, question_order FROM subjects WHERE id = ?", path_);
+  Statement find(db_, "SELECT token, question_order, sides FROM subjects WHERE id = ?", path_);
   find.Bind(1, id);
   if (!find.Step() || find.Text(0) != token || token.empty()) return std::nullopt;
   StudySubject s;
   s.id = id, s.token = token, s.order = SplitOrder(find.Text(1));
+  s.swapped = SplitSides(find.Text(2));
+  if (s.swapped.size() != s.order.size()) s.swapped.clear();
   Statement votes(db_, "SELECT question, vote FROM votes WHERE subject = ?", path_);
   votes.Bind(1, id);
   while (votes.Step()) s.votes[votes.Int(0)] = votes.Int(1);
@@ -240,7 +286,8 @@ std::vector<StudyDatabase::StoredVote> StudyDatabase::LongVotes() {
   std::vector<StoredVote> out;
   Statement rows(db_,
                  "SELECT v.subject, v.question, v.vote, v.at, v.at_ms, s.started, s.started_ms, "
-                 "s.question_order, s.consent_ms FROM votes v JOIN subjects s ON s.id = v.subject "
+                 "s.question_order, s.consent_ms, s.sides FROM votes v JOIN subjects s ON s.id = "
+                 "v.subject "
                  "ORDER BY v.subject, v.question",
                  path_);
   while (rows.Step()) {
@@ -252,7 +299,25 @@ std::vector<StudyDatabase::StoredVote> StudyDatabase::LongVotes() {
     const auto at = std::find(order.begin(), order.end(), v.question);
     v.position = at == order.end() ? 0 : int(at - order.begin()) + 1;
     v.consent_ms = rows.Int64(8);
+    const std::vector<bool> swapped = SplitSides(rows.Text(9));
+    if (v.position && swapped.size() == order.size()) v.swapped = swapped[size_t(v.position - 1)];
     out.push_back(std::move(v));
+  }
+  return out;
+}
+
+std::vector<StudyDatabase::StoredSubject> StudyDatabase::Subjects() {
+  std::lock_guard lock(mutex_);
+  std::vector<StoredSubject> out;
+  Statement rows(db_,
+                 "SELECT s.id, s.started, s.consent_ms, s.answers, (SELECT COUNT(*) FROM votes v "
+                 "WHERE v.subject = s.id) FROM subjects s ORDER BY s.id",
+                 path_);
+  while (rows.Step()) {
+    StoredSubject s;
+    s.id = rows.Text(0), s.started = rows.Text(1), s.consent_ms = rows.Int64(2);
+    s.answers = rows.Text(3), s.votes = rows.Int(4);
+    out.push_back(std::move(s));
   }
   return out;
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -19,9 +20,18 @@ namespace campelo {
 
 struct StudySubject {
   std::string id, token;
-  bool created = false;      // StartSubject made this subject now
-  std::vector<int> order;    // the questions in this subject's order
-  std::map<int, int> votes;  // question → vote
+  bool created = false;    // StartSubject made this subject now
+  std::vector<int> order;  // the questions in this subject's order
+  // Beside `order`: true where the pair is shown the other way round (the drawing, or a choice
+  // question's B, on the left). Empty for subjects of databases made before sides were kept.
+  std::vector<bool> swapped;
+  std::map<int, int> votes;  // question → vote (a choice question: 0 chose A, 1 chose B)
+};
+
+// What a new subject is given: the order of their questions and the side of each pair.
+struct SubjectPlan {
+  std::vector<int> order;
+  std::vector<bool> swapped;
 };
 
 class StudyDatabase {
@@ -33,12 +43,17 @@ class StudyDatabase {
   StudyDatabase(const StudyDatabase&) = delete;
   StudyDatabase& operator=(const StudyDatabase&) = delete;
 
+  // The study a database's votes were cast against (a fingerprint of its questions and images):
+  // set on first use; InputError naming the database when it holds another study's votes.
+  void BindStudy(const std::string& fingerprint);
   // A subject id is 1–40 characters of [A-Za-z0-9_-]. A new subject gets a random token and
-  // `order` (the caller draws it: study_order.h); an existing one is returned as it is (their
-  // token is checked by the caller: the id alone does not open another subject's votes).
-  // `consented`: the subject agreed to the study's consent text now (its time is recorded).
-  StudySubject StartSubject(const std::string& id, const std::vector<int>& order,
-                            bool consented = false);
+  // plan(k), k the number of subjects who started before (the caller draws it: study_order.h
+  // counterbalances the sides by k); an existing one is returned as it is (their token is
+  // checked by the caller: the id alone does not open another subject's votes). `consented`:
+  // the subject agreed to the study's consent text now (its time is recorded); `answers`: their
+  // answers to the study's questions about themselves, as a JSON object.
+  StudySubject StartSubject(const std::string& id, const std::function<SubjectPlan(int)>& plan,
+                            bool consented = false, const std::string& answers = "");
   // The subject, when the token is theirs.
   std::optional<StudySubject> Subject(const std::string& id, const std::string& token);
   // Records (or replaces) a vote in one transaction. False when the token is not the subject's.
@@ -56,10 +71,21 @@ class StudyDatabase {
   struct StoredVote {
     std::string subject;
     int question = 0, vote = 0, position = 0;
+    std::optional<bool> swapped;  // the pair's sides for this subject, where kept
     std::string started, answered;
     std::optional<int64_t> started_ms, answered_ms, consent_ms;
   };
   std::vector<StoredVote> LongVotes();
+  // Every subject: when they started and consented, how many votes they gave, and their answers
+  // about themselves (a JSON object's text; empty where none).
+  struct StoredSubject {
+    std::string id, started, answers;
+    std::optional<int64_t> consent_ms;
+    int votes = 0;
+  };
+  std::vector<StoredSubject> Subjects();
+  // All votes given, for a refusal to rebuild the study they were cast against.
+  int VoteCount();
 
   static bool IsValidSubjectId(const std::string& id);
 

@@ -1,6 +1,7 @@
 #include "survey/study_order.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <map>
 
@@ -14,6 +15,20 @@ int SmallestControlGap(const std::vector<int>& order,
   for (const auto& [a, b] : pairs)
     if (at.count(a) && at.count(b)) smallest = std::min(smallest, std::abs(at[a] - at[b]) - 1);
   return smallest;
+}
+
+std::vector<bool> CounterbalancedSides(const std::vector<int>& questions, int subject) {
+  std::vector<bool> swapped;
+  for (int q : questions) {
+    // SplitMix64's finaliser over (couple, question): well-mixed bits from consecutive inputs.
+    uint64_t z = (uint64_t(subject / 2) << 32) ^ uint32_t(q);
+    z += 0x9e3779b97f4a7c15ull;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    z ^= z >> 31;
+    swapped.push_back(bool(z & 1) != bool(subject & 1));
+  }
+  return swapped;
 }
 
 std::vector<int> ConstrainedOrder(const std::vector<int>& questions,

@@ -18,6 +18,14 @@ std::vector<int> ConstrainedOrder(const std::vector<int>& questions,
                                   const std::vector<std::pair<int, int>>& pairs, int min_gap,
                                   std::mt19937& rng);
 
+// Which pairs subject number `subject` (0 for the first to start) sees the other way round,
+// one flag per question of `questions` (a question number's flag does not depend on where it
+// stands in the subject's order). Subjects 2k and 2k+1 get complementary sides, drawn afresh for
+// every such couple from a hash of (k, question): every image is on the left for exactly half
+// of any even number of subjects, so a preference for one side cannot pass for a preference
+// for a condition, and no subject can tell the rule from the pattern.
+std::vector<bool> CounterbalancedSides(const std::vector<int>& questions, int subject);
+
 // The fewest questions between the two of any pair in `order` (the order's size when none).
 int SmallestControlGap(const std::vector<int>& order,
                        const std::vector<std::pair<int, int>>& pairs);

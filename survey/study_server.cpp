@@ -14,7 +14,9 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/file_util.h"
+#include "core/format.h"
 #include "core/json_reader.h"
+#include "core/sha256.h"
 #include "survey/study_db.h"
 #include "survey/study_order.h"
 
@@ -118,6 +120,12 @@ bool StudyServerOptions::IsValid(std::string* why) const {
   return true;
 }
 
+// The two images of a question, as pairs/ names them: (left-by-default, right-by-default).
+std::pair<std::string, std::string> PairSides(const QuestionInfo& q) {
+  return q.kind == "choice" ? std::pair{std::string("a"), std::string("b")}
+                            : std::pair{std::string("render"), std::string("drawing")};
+}
+
 StudyDefinition LoadStudyFolder(const std::string& dir) {
   const std::string questions = (fs::path(dir) / "questions.csv").string();
   std::error_code ec;
@@ -125,12 +133,15 @@ StudyDefinition LoadStudyFolder(const std::string& dir) {
   if (!fs::is_regular_file(questions, ec))
     throw FileError(dir, "a study folder needs questions.csv (the format survey report reads)");
   StudyDefinition study;
+  std::string fingerprint = FileSha256Hex(questions);
   for (const auto& [number, info] : LoadQuestionTable(questions)) {
-    for (const char* side : {"render", "drawing"}) {
+    const auto [first, second] = PairSides(info);
+    for (const std::string& side : {first, second}) {
       const fs::path image =
           fs::path(dir) / "pairs" / ("q" + std::to_string(number) + "_" + side + ".png");
       if (!fs::is_regular_file(image, ec))
         throw FileError(image.string(), "missing: each question needs its pair's images");
+      fingerprint += FileSha256Hex(image.string());
     }
     study.questions.push_back(info);
     study.numbers.push_back(number);
@@ -141,6 +152,7 @@ StudyDefinition LoadStudyFolder(const std::string& dir) {
     }
   }
   if (study.numbers.empty()) throw FileError(questions, "the study has no questions");
+  study.fingerprint = Sha256Hex(fingerprint);
   const std::string texts = (fs::path(dir) / "texts.json").string();
   if (fs::is_regular_file(texts, ec)) {
     const nlohmann::json doc = ReadJsonFile(texts);  // the reader holds a reference
@@ -149,10 +161,38 @@ StudyDefinition LoadStudyFolder(const std::string& dir) {
     t.Read("instructions", &study.instructions);
     t.Read("consent", &study.consent);
     t.Read("thanks", &study.thanks);
+    study.fields = ReadStudyFields(t, "demographics");
     t.Finish();
   }
   return study;
 }
+
+namespace {
+
+// The start page's questions about the subject, as form inputs named f_<name>.
+std::string FieldsForm(const std::vector<StudyField>& fields) {
+  std::string html;
+  for (const StudyField& f : fields) {
+    const std::string name = "f_" + f.name, req = f.required ? " required" : "";
+    html += "<p><label>" + Html(f.label) + (f.required ? "" : " (optional)") + " ";
+    if (f.type == "choice") {
+      html += "<select name=\"" + name + "\"" + req + "><option value=\"\"></option>";
+      for (const std::string& o : f.options)
+        html += "<option value=\"" + Html(o) + "\">" + Html(o) + "</option>";
+      html += "</select>";
+    } else if (f.type == "number") {
+      html += "<input type=\"number\" step=\"any\" name=\"" + name + "\" min=\"" +
+              ShortestDecimal(f.min) + "\" max=\"" + ShortestDecimal(f.max) + "\"" + req + ">";
+    } else {
+      html += "<input type=\"text\" name=\"" + name + "\" maxlength=\"" +
+              std::to_string(f.max_length) + "\"" + req + ">";
+    }
+    html += "</label></p>";
+  }
+  return html;
+}
+
+}  // namespace
 
 void ServeStudy(const StudyServerOptions& options,
                 const std::function<void(const std::string&, const std::string&)>& ready) {
@@ -161,6 +201,22 @@ void ServeStudy(const StudyServerOptions& options,
   const StudyDefinition study = LoadStudyFolder(options.study_dir);
   const VoteScale scale = study.scale.value_or(VoteScale{options.scale_lo, options.scale_hi});
   StudyDatabase db(options.db_path);
+  db.BindStudy(study.fingerprint);
+  {
+    // The study folder remembers where its votes are, so that `study build` never replaces
+    // pairs that votes were cast against (best effort: a read-only study folder is served too).
+    const std::string list = (fs::path(options.study_dir) / "databases.txt").string();
+    const std::string db_path = fs::absolute(options.db_path).lexically_normal().string();
+    std::string known;
+    std::error_code ec;
+    if (fs::is_regular_file(list, ec)) known = ReadWholeFile(list);
+    if (("\n" + known).find("\n" + db_path + "\n") == std::string::npos) {
+      try {
+        WriteTextAtomically(list, known + db_path + "\n");
+      } catch (const std::exception&) {
+      }
+    }
+  }
   const std::string admin = options.admin_token.empty() ? RandomToken() : options.admin_token;
   std::map<int, const QuestionInfo*> by_number;
   // Images go by names that say nothing of the question (a subject reading q7_render.png in the
@@ -172,7 +228,8 @@ void ServeStudy(const StudyServerOptions& options,
   std::vector<std::pair<int, int>> controls;  // (original, control)
   for (const QuestionInfo& q : study.questions) {
     by_number[q.question] = &q;
-    for (const char* side : {"render", "drawing"}) {
+    const auto [first, second] = PairSides(q);
+    for (const std::string& side : {first, second}) {
       const std::string file = "q" + std::to_string(q.question) + "_" + side + ".png";
       uint64_t h = 1469598103934665603ull;  // FNV-1a
       for (char c : salt + "/" + file) h = (h ^ uint8_t(c)) * 1099511628211ull;
@@ -183,6 +240,10 @@ void ServeStudy(const StudyServerOptions& options,
     if (q.repeats) controls.emplace_back(q.repeats, q.question);
   }
   const fs::path pairs = fs::path(options.study_dir) / "pairs";
+  const bool any_rating = std::any_of(study.questions.begin(), study.questions.end(),
+                                      [](const QuestionInfo& q) { return q.kind != "choice"; });
+  const bool any_choice = std::any_of(study.questions.begin(), study.questions.end(),
+                                      [](const QuestionInfo& q) { return q.kind == "choice"; });
 
   httplib::Server server;
   server.set_payload_max_length(kMaxBody);
@@ -201,28 +262,36 @@ void ServeStudy(const StudyServerOptions& options,
   };
 
   server.Get("/", [&](const httplib::Request&, httplib::Response& res) {
+    const std::string n = std::to_string(study.numbers.size());
+    std::string how;
+    if (any_rating)
+      how += "<p>For each pair you give one mark from " + std::to_string(scale.lo) + " (" +
+             Html(study.low_label) + ") to " + std::to_string(scale.hi) + " (" +
+             Html(study.high_label) + ").</p>";
+    if (any_choice)
+      how +=
+          "<p>Where you are asked which of two images, choose one of them: there is no "
+          "\"both\" or \"neither\"; when unsure, go with your first impression.</p>";
     res.set_content(
         Page("A drawing study",
              "<h1>Comparing drawings</h1>" +
                  (study.intro.empty()
-                      ? "<p>You will see " + std::to_string(study.numbers.size()) +
-                            " pairs of images: on the left a computer rendering, on the right a "
-                            "detail of an old drawing. There are no right answers.</p>"
+                      ? "<p>You will see " + n +
+                            " pairs of images: computer renderings and details of old "
+                            "drawings. There are no right answers.</p>"
                       : Paragraphs(study.intro)) +
-                 "<p>For each of the " + std::to_string(study.numbers.size()) +
-                 " pairs you give one mark from " + std::to_string(scale.lo) + " (" +
-                 Html(study.low_label) + ") to " + std::to_string(scale.hi) + " (" +
-                 Html(study.high_label) + ").</p>" +
+                 how +
                  (study.consent.empty() ? std::string()
                                         : "<section class=\"consent\"><h2>Consent</h2>" +
                                               Paragraphs(study.consent) + "</section>") +
-                 "<form method=\"post\" action=\"/start\"><label>Your participant code "
+                 "<form method=\"post\" action=\"/start\"><p><label>Your participant code "
                  "<input name=\"subject\" required pattern=\"[A-Za-z0-9_-]{1,40}\" autofocus>"
-                 "</label> " +
+                 "</label></p>" +
+                 FieldsForm(study.fields) +
                  (study.consent.empty()
                       ? std::string()
-                      : "<label><input type=\"checkbox\" name=\"consent\" value=\"yes\" "
-                        "required> I have read the above and agree to take part</label> ") +
+                      : "<p><label><input type=\"checkbox\" name=\"consent\" value=\"yes\" "
+                        "required> I have read the above and agree to take part</label></p>") +
                  "<button>Start</button></form>" +
                  (study.consent.empty() ? std::string()
                                         : "<p><a href=\"/declined\">I do not agree</a></p>")),
@@ -244,10 +313,20 @@ void ServeStudy(const StudyServerOptions& options,
     const bool consented = req.get_param_value("consent") == "yes";
     if (!study.consent.empty() && !consented)
       return Fail(res, 400, "this study starts only with your consent; nothing was recorded");
+    std::map<std::string, std::string> answers;
+    for (const StudyField& f : study.fields)
+      if (req.has_param("f_" + f.name)) answers[f.name] = req.get_param_value("f_" + f.name);
+    const nlohmann::json kept = CheckFieldAnswers(study.fields, answers);  // 400 with its words
     std::mt19937 rng(std::random_device{}());
-    const StudySubject s =
-        db.StartSubject(id, ConstrainedOrder(study.numbers, controls, options.control_gap, rng),
-                        !study.consent.empty() && consented);
+    const StudySubject s = db.StartSubject(
+        id,
+        [&](int subjects_before) {
+          SubjectPlan plan;
+          plan.order = ConstrainedOrder(study.numbers, controls, options.control_gap, rng);
+          plan.swapped = CounterbalancedSides(plan.order, subjects_before);
+          return plan;
+        },
+        !study.consent.empty() && consented, study.fields.empty() ? "" : kept.dump());
     if (s.created) return res.set_redirect(link(id, s.token), 303);
     // An existing code: only its own link resumes it.
     if (req.get_param_value("token") == s.token) return res.set_redirect(link(id, s.token), 303);
@@ -268,54 +347,97 @@ void ServeStudy(const StudyServerOptions& options,
           "text/html; charset=utf-8");
       return;
     }
+    const size_t position = size_t(next - s->order.begin());
     const QuestionInfo& q = *by_number.at(*next);
-    std::string buttons;
-    for (int v = scale.lo; v <= scale.hi; ++v)
-      buttons += "<button name=\"vote\" value=\"" + std::to_string(v) + "\">" + std::to_string(v) +
-                 "</button>";
-    const std::string n = std::to_string(q.question);
+    const bool choice = q.kind == "choice";
+    // The sides this subject sees this pair on (older databases: the default sides).
+    const bool swapped = position < s->swapped.size() && s->swapped[position];
+    auto [left, right] = PairSides(q);
+    if (swapped) std::swap(left, right);
+    auto caption = [&](const std::string& side) {
+      return side == "render"    ? std::string("rendering")
+             : side == "drawing" ? std::string("drawing")
+                                 : std::string();  // a choice names no condition
+    };
+    auto figure = [&](const std::string& side, const char* where) {
+      const std::string alt = choice ? std::string("the ") + where + " image" : caption(side);
+      return "<figure><img src=\"/img/" + image_name.at({q.question, side}) + "\" alt=\"" + alt +
+             "\">" + (choice ? "" : "<figcaption>" + caption(side) + "</figcaption>") + "</figure>";
+    };
+    // The form names the pair by its place in this subject's order, not by question number.
+    std::string form =
+        "<form method=\"post\" action=\"/vote\" id=\"vote\"><input type=\"hidden\" "
+        "name=\"s\" value=\"" +
+        s->id + "\"><input type=\"hidden\" name=\"t\" value=\"" + s->token +
+        "\"><input type=\"hidden\" name=\"p\" value=\"" + std::to_string(position + 1) + "\">";
+    std::string keys;
+    if (choice) {
+      form +=
+          "<div class=\"scale\"><button name=\"choice\" value=\"left\">the left one</button>"
+          "<button name=\"choice\" value=\"right\">the right one</button></div></form>";
+      keys = "Keys: ← chooses the left image, → the right one";
+    } else {
+      form += "<div class=\"scale\">";
+      for (int v = scale.lo; v <= scale.hi; ++v)
+        form += "<button name=\"vote\" value=\"" + std::to_string(v) + "\">" + std::to_string(v) +
+                "</button>";
+      form += "</div><div class=\"ends\"><span>" + Html(study.low_label) + "</span><span>" +
+              Html(study.high_label) + "</span></div></form>";
+      keys = "Keys: the digits " + std::to_string(std::max(0, scale.lo)) + "–" +
+             std::to_string(std::min(9, scale.hi)) + " answer at once";
+    }
+    const std::string prompt =
+        choice ? "<h2>" +
+                     Html(q.text.empty() ? "Which of the two is closer to a drawing by hand?"
+                                         : q.text) +
+                     "</h2>"
+               : "<h2>" + Judge(q.characteristic) + "</h2>" +
+                     (q.text.empty() ? "" : "<p>" + Html(q.text) + "</p>");
     res.set_content(
         Page("Pair " + std::to_string(answered + 1) + " of " + std::to_string(total),
              "<p>Pair " + std::to_string(answered + 1) + " of " + std::to_string(total) +
                  " <progress value=\"" + std::to_string(answered) + "\" max=\"" +
-                 std::to_string(total) + "\"></progress></p><h2>" + Judge(q.characteristic) +
-                 "</h2>" + Paragraphs(study.instructions) +
-                 (q.text.empty() ? "" : "<p>" + Html(q.text) + "</p>") +
-                 "<div class=\"pair\"><figure><img src=\"/img/" +
-                 image_name.at({q.question, "render"}) +
-                 "\" alt=\"rendering\">"
-                 "<figcaption>rendering</figcaption></figure><figure><img src=\"/img/" +
-                 image_name.at({q.question, "drawing"}) +
-                 "\" alt=\"drawing\"><figcaption>drawing</figcaption></figure></div>"
-                 "<form method=\"post\" action=\"/vote\" id=\"vote\"><input type=\"hidden\" "
-                 "name=\"s\" value=\"" +
-                 s->id + "\"><input type=\"hidden\" name=\"t\" value=\"" + s->token +
-                 "\"><input type=\"hidden\" name=\"q\" value=\"" + n + "\"><div class=\"scale\">" +
-                 buttons + "</div><div class=\"ends\"><span>" + Html(study.low_label) +
-                 "</span><span>" + Html(study.high_label) +
-                 "</span></div></form><p>Keys: the digits " +
-                 std::to_string(std::max(0, scale.lo)) + "–" +
-                 std::to_string(std::min(9, scale.hi)) +
-                 " answer at once; Tab moves between the marks and Enter gives the one chosen. "
-                 "Your link resumes where you stop: <a href=\"" +
+                 std::to_string(total) + "\"></progress></p>" + prompt +
+                 Paragraphs(study.instructions) + "<div class=\"pair\">" + figure(left, "left") +
+                 figure(right, "right") + "</div>" + form + "<p>" + keys +
+                 "; Tab moves between the buttons and Enter gives the one chosen. Your link "
+                 "resumes where you stop: <a href=\"" +
                  link(s->id, s->token) +
                  "\">keep it</a>.</p><script>document.addEventListener('keydown',function(e){"
-                 "if(e.key>='0'&&e.key<='9'){var "
-                 "b=document.querySelector('button[value=\"'+e.key+'\"]');"
-                 "if(b){e.preventDefault();b.click();}}});</script>"),
+                 "var k=e.key,v=k=='ArrowLeft'?'left':k=='ArrowRight'?'right':"
+                 "(k.length==1&&k>='0'&&k<='9')?k:'';if(!v)return;"
+                 "var b=document.querySelector('button[value=\"'+v+'\"]');"
+                 "if(b){e.preventDefault();b.click();}});"
+                 "</script>"),
         "text/html; charset=utf-8");
   });
 
   server.Post("/vote", [&](const httplib::Request& req, httplib::Response& res) {
-    int question = 0, vote = 0;
-    if (!ParseInt(req.get_param_value("q"), &question) || !by_number.count(question))
-      return Fail(res, 400, "no such question in this study");
-    if (!ParseInt(req.get_param_value("vote"), &vote) || vote < scale.lo || vote > scale.hi)
+    const std::string id = req.get_param_value("s"), token = req.get_param_value("t");
+    if (!StudyDatabase::IsValidSubjectId(id)) return Fail(res, 400, "not a participant code");
+    const auto s = db.Subject(id, token);
+    if (!s)
+      return Fail(res, 403, "this link is not valid (participant code and token do not match)");
+    int position = 0;
+    if (!ParseInt(req.get_param_value("p"), &position) || position < 1 ||
+        size_t(position) > s->order.size() || !by_number.count(s->order[size_t(position - 1)]))
+      return Fail(res, 400, "no such pair in this study");
+    const int question = s->order[size_t(position - 1)];
+    const QuestionInfo& q = *by_number.at(question);
+    int vote = 0;
+    if (q.kind == "choice") {
+      const std::string side = req.get_param_value("choice");
+      if (side != "left" && side != "right")
+        return Fail(res, 400, "choose the left or the right image");
+      const bool swapped =
+          size_t(position - 1) < s->swapped.size() && s->swapped[size_t(position - 1)];
+      vote = (side == "right") != swapped ? 1 : 0;  // 0: A chosen, 1: B
+    } else if (!ParseInt(req.get_param_value("vote"), &vote) || vote < scale.lo ||
+               vote > scale.hi) {
       return Fail(res, 400,
                   "a mark is a whole number from " + std::to_string(scale.lo) + " to " +
                       std::to_string(scale.hi));
-    const std::string id = req.get_param_value("s"), token = req.get_param_value("t");
-    if (!StudyDatabase::IsValidSubjectId(id)) return Fail(res, 400, "not a participant code");
+    }
     if (!db.Vote(id, token, question, vote))
       return Fail(res, 403, "this link is not valid (participant code and token do not match)");
     res.set_redirect(link(id, token), 303);  // the vote is committed: now the next page
@@ -353,10 +475,15 @@ std::string ExportStudyVotes(const std::string& db_path, const std::string& stud
   std::error_code ec;
   if (!fs::is_regular_file(db_path, ec)) throw FileError(db_path, "no such study database");
   StudyDatabase db(db_path);
-  const auto votes = db.AllVotes();
+  auto votes = db.AllVotes();
   std::vector<int> questions;
   if (!study_dir.empty()) {
-    questions = LoadStudyFolder(study_dir).numbers;
+    // The wide layout is the ratings' (`survey report`); choices go in the long export.
+    for (const QuestionInfo& q : LoadStudyFolder(study_dir).questions)
+      if (q.kind == "choice")
+        for (auto& [subject, answers] : votes) answers.erase(q.question);
+      else
+        questions.push_back(q.question);
   } else {
     std::set<int> seen;
     for (const auto& [subject, answers] : votes)
@@ -370,9 +497,11 @@ std::string ExportStudyVotesLong(const std::string& db_path, const std::string& 
   std::error_code ec;
   if (!fs::is_regular_file(db_path, ec)) throw FileError(db_path, "no such study database");
   std::string scale;
+  std::map<int, QuestionInfo> questions;
   if (!study_dir.empty()) {
     const StudyDefinition study = LoadStudyFolder(study_dir);
     scale = study.scale.value_or(VoteScale{}).Text();
+    for (const QuestionInfo& q : study.questions) questions[q.question] = q;
   }
   StudyDatabase db(db_path);
   std::vector<StudyDatabase::StoredVote> votes = db.LongVotes();
@@ -392,13 +521,67 @@ std::string ExportStudyVotesLong(const std::string& db_path, const std::string& 
     }
   }
   std::string out =
-      "subject,question,vote,position,started,answered,response_ms,scale,consent_ms\n";
-  for (const auto& v : votes)
-    out += CsvField(v.subject) + "," + std::to_string(v.question) + "," + std::to_string(v.vote) +
-           "," + (v.position ? std::to_string(v.position) : std::string()) + "," +
+      "subject,question,kind,vote,choice,left,position,started,answered,response_ms,scale,"
+      "consent_ms\n";
+  for (const auto& v : votes) {
+    const auto info = questions.find(v.question);
+    // Without the study folder a vote's kind is unknown: taken as a rating, as before.
+    const bool choice = info != questions.end() && info->second.kind == "choice";
+    std::string left;
+    if (v.swapped) {
+      const auto [first, second] = choice ? std::pair{"a", "b"} : std::pair{"render", "drawing"};
+      left = *v.swapped ? second : first;
+    }
+    out += CsvField(v.subject) + "," + std::to_string(v.question) + "," +
+           (choice ? "choice," : "rating,") +
+           (choice ? std::string(",") + (v.vote ? "b" : "a") : std::to_string(v.vote) + ",") + "," +
+           left + "," + (v.position ? std::to_string(v.position) : std::string()) + "," +
            CsvField(v.started) + "," + CsvField(v.answered) + "," +
-           response[{v.subject, v.question}] + "," + scale + "," +
+           response[{v.subject, v.question}] + "," + (choice ? std::string() : scale) + "," +
            (v.consent_ms ? std::to_string(*v.consent_ms) : std::string()) + "\n";
+  }
+  return out;
+}
+
+std::string ExportStudySubjects(const std::string& db_path, const std::string& study_dir) {
+  std::error_code ec;
+  if (!fs::is_regular_file(db_path, ec)) throw FileError(db_path, "no such study database");
+  std::vector<StudyField> fields;
+  if (!study_dir.empty()) fields = LoadStudyFolder(study_dir).fields;
+  StudyDatabase db(db_path);
+  const std::vector<StudyDatabase::StoredSubject> subjects = db.Subjects();
+  // Without the study folder, the fields any subject answered (by name).
+  if (study_dir.empty()) {
+    std::set<std::string> names;
+    for (const auto& s : subjects)
+      if (const auto a = nlohmann::json::parse(s.answers, nullptr, false); a.is_object())
+        for (const auto& [name, value] : a.items()) names.insert(name);
+    for (const std::string& name : names) {
+      StudyField f;
+      f.name = f.label = name;
+      fields.push_back(f);
+    }
+  }
+  std::string out = "subject,started,consent_ms,votes";
+  for (const StudyField& f : fields) out += "," + f.name;
+  out += "\n";
+  for (const auto& s : subjects) {
+    const nlohmann::json answers = s.answers.empty()
+                                       ? nlohmann::json::object()
+                                       : nlohmann::json::parse(s.answers, nullptr, false);
+    out += CsvTextField(s.id) + "," + CsvField(s.started) + "," +
+           (s.consent_ms ? std::to_string(*s.consent_ms) : std::string()) + "," +
+           std::to_string(s.votes);
+    for (const StudyField& f : fields) {
+      out += ",";
+      if (!answers.is_object() || !answers.contains(f.name)) continue;
+      const nlohmann::json& a = answers.at(f.name);
+      out += a.is_string()   ? CsvTextField(a.get<std::string>())
+             : a.is_number() ? ShortestDecimal(a.get<double>())
+                             : std::string();
+    }
+    out += "\n";
+  }
   return out;
 }
 

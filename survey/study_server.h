@@ -5,10 +5,14 @@
 // is committed (survey/study_db.h) before the next page is served.
 //
 // The study folder: questions.csv (the format `survey report` reads: question, characteristic,
-// scope, render, drawing, expected, text) and pairs/q<N>_render.png, pairs/q<N>_drawing.png for
-// every question. Requests are checked: a vote is an integer on the scale, a subject id from
-// [A-Za-z0-9_-], a token that is that subject's, images only by their exact names in the study,
-// bodies at most 16 kB. Binds to 127.0.0.1 unless told otherwise.
+// scope, render, drawing, expected, text; kind, condition_a, condition_b for forced-choice
+// questions) and pairs/q<N>_render.png, pairs/q<N>_drawing.png for every rating question,
+// pairs/q<N>_a.png, pairs/q<N>_b.png for every choice question ("which of the two …?", answered
+// by choosing one image). Each subject sees each pair's two images on sides counterbalanced
+// across subjects (study_order.h), and the export records the side. Requests are checked: a vote is
+// an integer on the scale, a subject id from [A-Za-z0-9_-], a token that is that subject's, images
+// only by their exact names in the study, bodies at most 16 kB. Binds to 127.0.0.1 unless told
+// otherwise.
 #pragma once
 
 #include <functional>
@@ -16,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "survey/study_fields.h"
 #include "survey/survey_data.h"
 
 namespace campelo {
@@ -44,6 +49,10 @@ struct StudyDefinition {
   // start page's introduction, instructions above every pair, a consent text the subject must
   // agree to before any question (none: no consent page), and the closing page's thanks.
   std::string intro, instructions, consent, thanks;
+  std::vector<StudyField> fields;  // asked of each subject on the start page (texts.json)
+  // SHA-256 over questions.csv and every pair image: the votes database is bound to it, so votes
+  // are never mixed across two versions of a study's pairs.
+  std::string fingerprint;
 };
 // The study folder checked: questions.csv read, every pair image present. InputError naming the
 // missing file otherwise.
@@ -54,12 +63,16 @@ void ServeStudy(const StudyServerOptions& options,
                 const std::function<void(const std::string&, const std::string&)>& ready);
 
 // `campelo survey export`: the database's votes as the wide CSV survey report reads; the study's
-// questions give the columns (every question, answered or not), else the questions voted on.
+// rating questions give the columns (every one, answered or not), else the questions voted on.
 std::string ExportStudyVotes(const std::string& db_path, const std::string& study_dir);
-// The tidy long CSV: one row per vote with subject, question, vote, its position in the
-// subject's order, when they started and answered (UTC), the milliseconds they took over the pair
-// (since their previous vote or their start; blank where not kept) and the study's scale.
-// `survey report` reads it as a long layout.
+// The tidy long CSV: one row per vote with subject, question, kind, vote (rating) or choice (a
+// or b), the image on the left (render, drawing, a or b), its position in the subject's order,
+// when they started and answered (UTC), the milliseconds they took over the pair (since their
+// previous vote or their start; blank where not kept), the study's scale and the consent time.
+// `survey report` reads its ratings as a long layout, `survey choice` its choices.
 std::string ExportStudyVotesLong(const std::string& db_path, const std::string& study_dir);
+// One row per subject: subject, started, consent_ms, votes, and a column per field the study
+// asks (study_fields.h). Text a spreadsheet would run as a formula is quoted with a '.
+std::string ExportStudySubjects(const std::string& db_path, const std::string& study_dir);
 
 }  // namespace campelo

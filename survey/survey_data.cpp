@@ -63,6 +63,7 @@ std::map<int, QuestionInfo> LoadQuestionTable(const std::string& path) {
             cd = t.Column("drawing"), ct = t.Column("text");
   const int crep = t.Column("repeats"), csc = t.Column("scale"), cl = t.Column("low_label"),
             ch = t.Column("high_label");
+  const int ck = t.Column("kind"), ca = t.Column("condition_a"), cb = t.Column("condition_b");
   std::map<int, QuestionInfo> by_number;
   for (size_t r = 0; r < t.rows.size(); ++r) {
     QuestionInfo q;
@@ -87,6 +88,15 @@ std::map<int, QuestionInfo> LoadQuestionTable(const std::string& path) {
     }
     if (cl >= 0) q.low_label = t.rows[r][cl];
     if (ch >= 0) q.high_label = t.rows[r][ch];
+    if (ck >= 0 && !Trimmed(t.rows[r][ck]).empty()) q.kind = Lowercase(Trimmed(t.rows[r][ck]));
+    if (q.kind != "rating" && q.kind != "choice")
+      throw FileError(
+          path, t.Where(r, "kind") + ": '" + t.rows[r][ck] + "' is neither rating nor choice");
+    if (ca >= 0) q.condition_a = Trimmed(t.rows[r][ca]);
+    if (cb >= 0) q.condition_b = Trimmed(t.rows[r][cb]);
+    if (q.kind == "choice" && (q.condition_a.empty() || q.condition_b.empty()))
+      throw FileError(
+          path, t.Where(r, "condition_a") + ": a choice question names the conditions of A and B");
     if (!by_number.emplace(q.question, q).second) {
       throw FileError(path, t.Where(r, "question") + ": question " + std::to_string(q.question) +
                                 " is described twice");

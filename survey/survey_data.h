@@ -45,7 +45,9 @@ std::pair<std::string, std::string> ParseColumnMapping(const std::string& text);
 VoteTable LoadVotes(const std::string& path, const VoteReadOptions& options = {});
 
 // The questions file by question number. Columns: question (required), expected, characteristic,
-// scope, render, drawing, text (each optional; a blank expected means none).
+// scope, render, drawing, text (each optional; a blank expected means none); as `study build`
+// writes it also repeats, scale, low_label, high_label, kind (rating or choice) and
+// condition_a, condition_b (a choice question's two conditions).
 std::map<int, QuestionInfo> LoadQuestionTable(const std::string& path);
 // One per voted question. Every voted question must be in the table, unless questions_path is
 // empty (no questions file: numbers only).

@@ -278,12 +278,29 @@ nlohmann::json AuditPublished(const SurveyOptions& o, const std::vector<Publishe
 SurveyReport AnalyzeSurvey(const SurveyInputs& in, const SurveyOptions& o) {
   std::string why;
   if (!o.IsValid(&why, /*need_paths=*/false)) throw InputError(why);
+  // In-memory inputs are checked as files are: a ragged table is refused, not read past.
+  const VoteTable& v = in.votes;
+  if (v.votes.size() != v.subjects.size())
+    throw InputError("survey: " + std::to_string(v.votes.size()) + " rows of votes for " +
+                     std::to_string(v.subjects.size()) + " subjects");
+  for (size_t i = 0; i < v.votes.size(); ++i)
+    if (v.votes[i].size() != v.questions.size())
+      throw InputError("survey: subject '" + v.subjects[i] + "' has " +
+                       std::to_string(v.votes[i].size()) + " votes for " +
+                       std::to_string(v.questions.size()) + " questions");
+  if (!in.questions.empty() && in.questions.size() != v.questions.size())
+    throw InputError("survey: " + std::to_string(in.questions.size()) +
+                     " question descriptions for " + std::to_string(v.questions.size()) +
+                     " questions (give one per question, or none)");
+  std::vector<QuestionInfo> questions = in.questions;
+  if (questions.empty())  // numbers only: no expected levels
+    for (int q : v.questions) questions.emplace_back().question = q;
   SurveyReport report;
   report.options = o;
   report.votes = in.votes;
   report.rules_csv = in.rules.ToCsv();
   for (const char* code : {"x", "x-", "xx", "n"}) report.counts[code] = 0;
-  AnalyzeQuestions(o, in.questions, in.rules, &report);
+  AnalyzeQuestions(o, questions, in.rules, &report);
   AnalyzeSubjects(o, &report);
   AnalyzeReliability(&report);
   if (!in.published.empty())

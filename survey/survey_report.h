@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/plot_canvas.h"
 #include "survey/reliability.h"
 #include "survey/survey_data.h"
 
@@ -112,6 +113,10 @@ std::string SubjectsCsv(const SurveyReport& report);
 // Writes every table as CSV and Markdown, the JSON, and the plots (PNG and SVG), atomically
 // each, into dir (created if missing).
 void WriteSurveyReportDir(const SurveyReport& report, const std::string& dir);
+// The report's figures: per-question means with intervals and the class thresholds, and the
+// votes as a subjects × questions heatmap with its legend; each sized to its content.
+PlotCanvas QuestionMeansPlot(const SurveyReport& report);
+PlotCanvas VotesHeatmap(const SurveyReport& report);
 
 std::string Classify(double mean, double low, double high);
 

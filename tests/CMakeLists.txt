@@ -22,6 +22,7 @@ add_executable(campelo_tests
   evaluate/evaluate_test.cpp evaluate/profile_test.cpp evaluate/style_match_test.cpp
   evaluate/drawing_judge_test.cpp evaluate/evaluate_acceptance_test.cpp
   survey/survey_test.cpp survey/study_order_test.cpp survey/choice_analysis_test.cpp
+  survey/study_fields_test.cpp
   ${PROJECT_SOURCE_DIR}/core/large_pages.cpp)
 target_link_libraries(campelo_tests PRIVATE campelo_warnings campelo_jobs campelo_render campelo_survey
   campelo_calibrate campelo_evaluate GTest::gtest GTest::gtest_main
@@ -147,6 +148,10 @@ add_test(NAME study_in_a_browser
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_browser_test.py $<TARGET_FILE:campelo>
     ${PROJECT_SOURCE_DIR}/../shared)
 set_tests_properties(study_in_a_browser PROPERTIES SKIP_RETURN_CODE 77 LABELS "e2e;slow" TIMEOUT 300)
+# A forced-choice study with consent and demographics, 12 simulated subjects in headless chromium.
+add_test(NAME choice_study_in_a_browser
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_choice_browser_test.py $<TARGET_FILE:campelo>)
+set_tests_properties(choice_study_in_a_browser PROPERTIES SKIP_RETURN_CODE 77 LABELS "e2e;slow" TIMEOUT 300)
 
 # Every number the README quotes: the evaluate example and the gallery's counts as the commands
 # print them today, the benchmark tables from bench/results/; and the README stays ≤ 400 lines.

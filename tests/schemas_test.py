@@ -77,6 +77,7 @@ shipped = {
     "regions": [f"{examples}/regions.json"],
     "pairs": [f"{examples}/pairs.json", f"{source}/docs/evaluation/igea_vs_veronese.json"],
     "study": [f"{examples}/study.json"],
+    "batch": [f"{examples}/batch.json"],
     "style": [f"{examples}/style.json", f"{source}/docs/calibration/veronese_style.json",
               f"{source}/docs/match/parmigianino_nefertiti_style.json"],
 }
@@ -150,13 +151,28 @@ try:
     question = {"question": 1, "characteristic": "lines", "expected": "M", "text": "Alike?",
                 "render": {"azimuth": 20, "elevation": 10, "style": "campelo", "crop": [8, 8, 64, 64]},
                 "drawing": {"scan": "scan.png", "crop": [10, 10, 64, 64]}}
-    full = {"size": 96, "questions": [question], "controls": [{"question": 2, "repeats": 1}],
+    choice = {"question": 3, "kind": "choice", "scope": "face", "prompt": "Which is drawn?",
+              "a": {"condition": "drawing", "image": "scan.png", "crop": [10, 10, 64, 64]},
+              "b": {"condition": "procedural", "azimuth": 30, "style": "campelo", "crop": [8, 8, 64, 64]}}
+    fields = [{"name": "age", "label": "Your age", "type": "number", "min": 16, "max": 110, "required": True},
+              {"name": "training", "label": "Training", "type": "choice", "options": ["none", "some"]},
+              {"name": "note", "label": "Anything else?", "type": "text", "max_length": 80}]
+    full = {"size": 96, "questions": [{**question, "kind": "rating"}, choice],
+            "controls": [{"question": 2, "repeats": 1}],
             "scale": {"lo": 1, "hi": 7, "low_label": "not alike", "high_label": "the same"},
-            "intro": "A study.", "instructions": "Look.", "consent": "I agree.", "thanks": "Thanks."}
+            "intro": "A study.", "instructions": "Look.", "consent": "I agree.", "thanks": "Thanks.",
+            "demographics": fields}
     studies = [(full, True), ({**full, "scale": {"lo": 1, "hi": 7, "labels": []}}, False),
                ({**full, "controls": [{"question": 2, "original": 1}]}, False),
                ({**full, "questions": [{**question, "expected": "high"}]}, False),
-               ({**full, "consent": 5}, False)]
+               ({**full, "consent": 5}, False),
+               ({**full, "questions": [{**choice, "a": {"image": "scan.png"}}]}, False),
+               ({**full, "questions": [{**choice, "characteristic": "lines"}]}, False),
+               ({**full, "questions": [{k: v for k, v in choice.items() if k != "b"}]}, False),
+               ({**full, "demographics": [{"name": "votes", "label": "x"}]}, False),
+               ({**full, "demographics": [{"name": "a", "label": "x", "type": "choice"}]}, False),
+               ({**full, "demographics": [{"name": "a", "label": "x", "min": 3}]}, False),
+               ({**full, "demographics": [{"name": "a", "label": "x", "type": "number", "max_length": 3}]}, False)]
     for i, (document, good) in enumerate(studies):
         path = f"{tmp}/study{i}.json"
         with open(path, "w") as f:
@@ -166,6 +182,36 @@ try:
         r = run("study", "build", path, "-o", f"{tmp}/study{i}")
         check(f"campelo {'accepts' if good else 'refuses with exit 2'} study #{i}",
               r.returncode == (0 if good else 2), r.stderr)
+
+    # 6. Batch manifests: the worked example renders its 2 styles × (1 + 4 frames) jobs; broken
+    # ones are refused by the schema and by campelo, which writes nothing for them.
+    shutil.copy(f"{examples}/batch.json", f"{tmp}/batch.json")
+    r = run("batch", f"{tmp}/batch.json", "-q")
+    check("campelo runs docs/examples/batch.json", r.returncode == 0, r.stderr)
+    index = load(f"{tmp}/batch_out/index.json") if r.returncode == 0 else {"jobs": []}
+    check("the example's 10 jobs are in its index", len(index.get("jobs", [])) == 10, str(index)[:200])
+    manifest = load(f"{examples}/batch.json")
+    manifests = [
+        {**manifest, "output": "out/{mesh}.gif"},
+        {**manifest, "sizes": 64},
+        {**manifest, "meshes": []},
+        {**manifest, "styles": [{"preset": "campelo", "file": "style.json"}]},
+        {**manifest, "views": [{"name": "a/b"}]},
+        {**manifest, "views": [{"name": "spin", "azimuth": 10, "turntable": {"frames": 3}}]},
+        {**manifest, "views": [{"name": "still", "video": "mp4"}]},
+        {**manifest, "views": [{"name": "x", "light": "sun"}]},
+        {**manifest, "meshes": [{"name": "scene", "weld": 0.5}]},
+    ]
+    for i, document in enumerate(manifests):
+        path = f"{tmp}/bad_batch{i}.json"
+        with open(path, "w") as f:
+            json.dump({**document, "output": document["output"].replace("batch_out", f"bad_out{i}"),
+                       "index": f"bad_out{i}/index.json"}, f)
+        ok, _ = valid("batch", load(path))
+        check(f"schema refuses bad batch #{i}: {json.dumps(document)[:90]}", not ok)
+        r = run("batch", path, "-q")
+        check(f"campelo refuses bad batch #{i} with exit 2", r.returncode == 2, r.stderr)
+        check(f"nothing written for bad batch #{i}", not os.path.exists(f"{tmp}/bad_out{i}"))
 finally:
     shutil.rmtree(tmp)
 

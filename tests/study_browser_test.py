@@ -13,6 +13,7 @@ import json
 import os
 import re
 import shutil
+import sqlite3
 import subprocess
 import sys
 import tempfile
@@ -72,13 +73,17 @@ def main():
         box = wait.until(expected_conditions.presence_of_element_located((By.NAME, "subject")))
         box.send_keys("browser_subject", Keys.ENTER)
         for answered in range(6):
-            wait.until(expected_conditions.presence_of_element_located((By.NAME, "q")))
+            wait.until(expected_conditions.presence_of_element_located((By.NAME, "p")))
             assert f"Pair {answered + 1} of 6" in driver.page_source
             images = driver.find_elements(By.CSS_SELECTOR, ".pair img")
             assert len(images) == 2 and all(
                 driver.execute_script("return arguments[0].naturalWidth", i) > 0 for i in images), \
                 "the pair's images did not load"
-            q = int(driver.find_element(By.NAME, "q").get_attribute("value"))
+            # The page names the pair only by its place in the order; the test asks the database.
+            p = int(driver.find_element(By.NAME, "p").get_attribute("value"))
+            with sqlite3.connect(db) as c:
+                order = c.execute("SELECT question_order FROM subjects").fetchone()[0]
+            q = int(order.split(",")[p - 1])
             if answered == 0:
                 path = SAVE_TO or os.path.join(work, "question.png")
                 driver.save_screenshot(path)

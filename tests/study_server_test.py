@@ -19,6 +19,7 @@ import os
 import re
 import shutil
 import signal
+import sqlite3
 import subprocess
 import sys
 import tempfile
@@ -115,20 +116,30 @@ def begin(base, subject):
     return urllib.parse.urljoin(base, location)
 
 
-def answer_all(base, link, vote_of, acked=None, latencies=None):
+def question_at(db, subject, position):
+    """The question at a place in a subject's order: the page names the pair only by its place
+    (a subject cannot tell a control from its original), so the test asks the database."""
+    with sqlite3.connect(db) as c:
+        order = c.execute("SELECT question_order FROM subjects WHERE id = ?", (subject,)).fetchone()[0]
+    return int(order.split(",")[position - 1])
+
+
+def answer_all(base, link, vote_of, acked=None, latencies=None, db=None):
     """Answers until done; vote_of(question) → vote. Records acknowledged votes."""
     query = urllib.parse.parse_qs(urllib.parse.urlparse(link).query)
     s, t = query["s"][0], query["t"][0]
     while True:
         status, _, page = request(link)
         assert status == 200, status
-        m = re.search(r'name="q" value="(\d+)"', page)
+        m = re.search(r'name="p" value="(\d+)"', page)
         if not m:
             assert "Thank you" in page
             return
-        q = int(m.group(1))
+        assert 'name="q"' not in page, "the page names the question"
+        p = int(m.group(1))
+        q = question_at(db or DB[0], s, p)
         start_time = time.perf_counter()
-        status, location, _ = request(base + "vote", {"s": s, "t": t, "q": q, "vote": vote_of(q)})
+        status, location, _ = request(base + "vote", {"s": s, "t": t, "p": p, "vote": vote_of(q)})
         if latencies is not None:
             latencies.append(time.perf_counter() - start_time)
         assert status == 303, (status, s, q)
@@ -136,8 +147,12 @@ def answer_all(base, link, vote_of, acked=None, latencies=None):
             acked.append((s, q, vote_of(q)))
 
 
+DB = [""]  # the database answer_all reads the orders from, unless told another
+
+
 def main():
     study, db = os.path.join(work, "study"), os.path.join(work, "votes.sqlite")
+    DB[0] = db
     make_study(study)
     proc, base, admin = start(study, db)
     try:
@@ -171,8 +186,9 @@ def main():
         subprocess.run([CAMPELO, "survey", "export", "--db", db, "--study", study, "--long", "-o", long_path],
                        check=True, capture_output=True)
         tidy = list(csv.DictReader(open(long_path)))
-        assert list(tidy[0]) == ["subject", "question", "vote", "position", "started", "answered",
-                                 "response_ms", "scale", "consent_ms"], list(tidy[0])
+        assert list(tidy[0]) == ["subject", "question", "kind", "vote", "choice", "left", "position",
+                                 "started", "answered", "response_ms", "scale", "consent_ms"], list(tidy[0])
+        assert all(r["kind"] == "rating" and r["left"] in ("render", "drawing") for r in tidy)
         assert sorted(int(r["position"]) for r in tidy) == list(range(1, 7))
         assert {int(r["question"]): int(r["vote"]) for r in tidy} == votes
         assert all(r["scale"] == "0..10" and r["started"] and r["answered"] for r in tidy)
@@ -211,11 +227,12 @@ def main():
         before = export(db, study)
         s_token = urllib.parse.parse_qs(urllib.parse.urlparse(link).query)["t"][0]
         bad = [
-            ("vote 11", base + "vote", {"s": "first", "t": s_token, "q": 1, "vote": 11}, 400),
-            ("vote x", base + "vote", {"s": "first", "t": s_token, "q": 1, "vote": "x"}, 400),
-            ("vote 5.5", base + "vote", {"s": "first", "t": s_token, "q": 1, "vote": "5.5"}, 400),
-            ("another's token", base + "vote", {"s": "s01", "t": s_token, "q": 1, "vote": 0}, 403),
-            ("no such question", base + "vote", {"s": "first", "t": s_token, "q": 99, "vote": 1}, 400),
+            ("vote 11", base + "vote", {"s": "first", "t": s_token, "p": 1, "vote": 11}, 400),
+            ("vote x", base + "vote", {"s": "first", "t": s_token, "p": 1, "vote": "x"}, 400),
+            ("vote 5.5", base + "vote", {"s": "first", "t": s_token, "p": 1, "vote": "5.5"}, 400),
+            ("another's token", base + "vote", {"s": "s01", "t": s_token, "p": 1, "vote": 0}, 403),
+            ("no such pair", base + "vote", {"s": "first", "t": s_token, "p": 99, "vote": 1}, 400),
+            ("pair 0", base + "vote", {"s": "first", "t": s_token, "p": 0, "vote": 1}, 400),
             ("bad subject id", base + "start", {"subject": "../etc"}, 400),
             ("taken id", base + "start", {"subject": "s01"}, 403),
             ("traversal", base + "img/..%2Fquestions.csv", None, 404),
@@ -263,11 +280,32 @@ def main():
         print(f"SIGKILL after {len(acked2)} acknowledged votes: none lost after the restart; "
               f"{len(links)} subjects resume")
         seven_point_study()
+        rebuilding(study, db)
     finally:
         proc.kill()
         proc.wait()
         shutil.rmtree(work, ignore_errors=True)
     print("study server test: passed")
+
+
+def rebuilding(study, db):
+    """Votes stay tied to the pairs they were cast against: a study whose database holds votes
+    is never rebuilt, a served database is never reused for another study, and an existing
+    study without votes is replaced only with --force."""
+    spec = os.path.join(work, "study.json")
+    for force in ([], ["--force"]):
+        r = subprocess.run([CAMPELO, "study", "build", spec, "-o", study] + force, capture_output=True, text=True)
+        assert r.returncode == 2 and "votes cast against these pairs" in r.stderr and db in r.stderr, r.stderr
+    r = subprocess.run([CAMPELO, "survey", "serve", os.path.join(work, "seven"), "--db", db, "--port", "0"],
+                       capture_output=True, text=True, timeout=30)
+    assert r.returncode == 2 and "another study" in r.stderr, r.stderr
+    fresh = os.path.join(work, "fresh")
+    subprocess.run([CAMPELO, "study", "build", spec, "-o", fresh], check=True, capture_output=True)
+    r = subprocess.run([CAMPELO, "study", "build", spec, "-o", fresh], capture_output=True, text=True)
+    assert r.returncode == 2 and "--force" in r.stderr, r.stderr
+    subprocess.run([CAMPELO, "study", "build", spec, "-o", fresh, "--force"], check=True, capture_output=True)
+    print("a study with votes is not rebuilt (even with --force), its database serves no other "
+          "study, and a study without votes is replaced only with --force")
 
 
 def seven_point_study():
@@ -311,12 +349,12 @@ def seven_point_study():
         assert marks == [str(v) for v in range(1, 8)], marks
         assert "not &lt;b&gt;alike&lt;/b&gt;" in page and "<b>alike" not in page and "the same" in page
         query = urllib.parse.parse_qs(urllib.parse.urlparse(link).query)
-        q = int(re.search(r'name="q" value="(\d+)"', page).group(1))
+        p = int(re.search(r'name="p" value="(\d+)"', page).group(1))
         for bad in (0, 8):
-            status, _, _ = request(base + "vote", {"s": query["s"][0], "t": query["t"][0], "q": q, "vote": bad})
+            status, _, _ = request(base + "vote", {"s": query["s"][0], "t": query["t"][0], "p": p, "vote": bad})
             assert status == 400, (bad, status)
         votes = {1: 7, 2: 4, 3: 1, 4: 6}
-        answer_all(base, link, votes.get)
+        answer_all(base, link, votes.get, db=db)
         status, _, done = request(link)
         assert "Write to us at &lt;study@example.org&gt;." in done, done
     finally:

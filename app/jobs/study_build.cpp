@@ -7,16 +7,20 @@
 #include <map>
 #include <opencv2/imgproc.hpp>
 #include <set>
+#include <sstream>
 
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/file_util.h"
 #include "core/json_reader.h"
 #include "core/mat_image.h"
+#include "core/parse.h"
 #include "core/provenance.h"
 #include "render/frame/renderer.h"
 #include "render/view/camera.h"
 #include "render/view/view.h"
+#include "survey/study_db.h"
+#include "survey/study_fields.h"
 
 namespace campelo {
 namespace fs = std::filesystem;
@@ -25,6 +29,7 @@ namespace {
 
 struct Side {
   std::string mesh, image, style = "campelo";  // render side: mesh (may be empty) or image
+  std::string condition;                       // a choice question's side: the condition it shows
   glm::vec3 model_up{0, 1, 0};
   float azimuth = 0, elevation = 0;
   bool has_elevation = false;
@@ -34,9 +39,9 @@ struct Side {
 
 struct StudyQuestion {
   int number = 0;
-  std::string characteristic = "both", scope, expected, text;
-  Side render, drawing;
-  int repeats = 0;  // > 0: a control showing that question's pair again
+  std::string kind = "rating", characteristic = "both", scope, expected, text;
+  Side render, drawing;  // a choice question: A and B
+  int repeats = 0;       // > 0: a control showing that question's pair again
 };
 
 void RequireFile(JsonReader& r, const char* key, const std::string& path) {
@@ -44,9 +49,13 @@ void RequireFile(JsonReader& r, const char* key, const std::string& path) {
   if (!fs::is_regular_file(path, ec)) r.Fail(key, "names '" + path + "', which does not exist");
 }
 
-Side ReadRender(JsonReader r, const std::string& dir) {
+Side ReadRender(JsonReader r, const std::string& dir, bool choice = false) {
   Side s;
   s.where = r.Where("crop");
+  if (choice) {
+    s.condition = r.String("condition");
+    if (s.condition.size() > 200) r.Fail("condition", "is over 200 characters");
+  }
   if (r.Read("image", &s.image)) {
     s.image = ResolveBeside(dir, s.image);
     RequireFile(r, "image", s.image);
@@ -115,7 +124,10 @@ cv::Mat SheetRow(const StudyQuestion& q, const Image& render, const Image& drawi
   cv::Mat a = scaled(render), b = scaled(drawing), pair;
   cv::hconcat(std::vector<cv::Mat>{a, cv::Mat(160, 8, CV_8UC3, cv::Scalar(255, 255, 255)), b},
               pair);
-  std::string label = "q" + std::to_string(q.number) + "  " + q.characteristic;
+  std::string label =
+      "q" + std::to_string(q.number) + "  " +
+      (q.kind == "choice" ? "choice: A " + q.render.condition + ", B " + q.drawing.condition
+                          : q.characteristic);
   if (q.repeats) label += "  (control: repeats q" + std::to_string(q.repeats) + ")";
   int baseline = 0;
   const int text_width = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.5, 1, &baseline).width;
@@ -127,11 +139,44 @@ cv::Mat SheetRow(const StudyQuestion& q, const Image& render, const Image& drawi
   return row;
 }
 
+// An existing study is replaced only when asked (--force), and never once votes were cast
+// against its pairs: those votes would then describe pictures no longer there. Its databases
+// are the ones `survey serve` listed in databases.txt and any *.sqlite inside the folder.
+void CheckReplaceableStudy(const std::string& out_dir, bool force) {
+  std::error_code ec;
+  if (!fs::exists(out_dir, ec) || fs::is_empty(out_dir, ec)) return;
+  std::vector<std::string> databases;
+  const fs::path list = fs::path(out_dir) / "databases.txt";
+  if (fs::is_regular_file(list, ec)) {
+    std::istringstream lines(ReadWholeFile(list.string()));
+    for (std::string line; std::getline(lines, line);)
+      if (!line.empty()) databases.push_back(line);
+  }
+  for (const auto& entry : fs::directory_iterator(out_dir, ec))
+    if (entry.path().extension() == ".sqlite") databases.push_back(entry.path().string());
+  for (const std::string& db : databases) {
+    if (!fs::is_regular_file(db, ec)) continue;  // moved or removed since
+    int votes = 0;
+    try {
+      votes = StudyDatabase(db).VoteCount();
+    } catch (const InputError& e) {
+      throw FileError(out_dir, std::string("was served with a database campelo cannot read (") +
+                                   e.what() + "): build the new study into another folder");
+    }
+    if (votes > 0)
+      throw FileError(out_dir, "was served with " + db + ", which holds " + std::to_string(votes) +
+                                   " votes cast against these pairs: build the changed study "
+                                   "into another folder (or move that database away first)");
+  }
+  if (!force) throw FileError(out_dir, "is a study already: --force replaces it (it has no votes)");
+}
+
 }  // namespace
 
-StudyBuildSummary BuildStudy(const std::string& path, const std::string& out_dir) {
+StudyBuildSummary BuildStudy(const std::string& path, const std::string& out_dir, bool force) {
   CheckOutputDir(out_dir);
   CheckReplaceableReportDir(out_dir, "study build");
+  CheckReplaceableStudy(out_dir, force);
   const std::string dir = fs::path(path).parent_path().string();
   const nlohmann::json doc = ReadJsonFile(path);
   if (!doc.is_object()) throw FileError(path, "a study file is a JSON object");
@@ -163,18 +208,34 @@ StudyBuildSummary BuildStudy(const std::string& path, const std::string& out_dir
   }
   std::vector<StudyQuestion> questions;
   std::set<int> numbers;
+  const std::vector<StudyField> fields = ReadStudyFields(r, "demographics");
+  if (!fields.empty()) texts["demographics"] = StudyFieldsToJson(fields);
   for (JsonReader q : r.Objects("questions", true)) {
     StudyQuestion s;
     s.number = q.Integer("question", 1, 100000);
     if (!numbers.insert(s.number).second)
       q.Fail("question", "repeats question " + std::to_string(s.number));
-    q.ReadChoice("characteristic", &s.characteristic, {"lines", "illumination", "both"});
+    q.ReadChoice("kind", &s.kind, {"rating", "choice"});
     q.Read("scope", &s.scope);
-    q.ReadChoice("expected", &s.expected, {"H", "MH", "M", "ML", "L"});
-    q.Read("text", &s.text);
-    s.render = ReadRender(q.Object("render"), dir);
-    if (!q.Has("render")) q.Fail("render", "is missing");
-    s.drawing = ReadDrawing(q.Object("drawing"), dir);
+    if (s.kind == "choice") {
+      // Two-alternative forced choice: A and B are pictures (a scan's crop, a render) of two
+      // conditions; the prompt asks which.
+      q.Read("prompt", &s.text);
+      if (s.text.size() > 2000) q.Fail("prompt", "is over 2,000 characters");
+      for (const char* side : {"a", "b"})
+        if (!q.Has(side)) q.Fail(side, "is missing: a choice question shows A and B");
+      s.render = ReadRender(q.Object("a"), dir, true);
+      s.drawing = ReadRender(q.Object("b"), dir, true);
+      if (Lowercase(s.render.condition) == Lowercase(s.drawing.condition))
+        q.Fail("b", "shows the condition '" + s.drawing.condition + "' of A: compare two");
+    } else {
+      q.ReadChoice("characteristic", &s.characteristic, {"lines", "illumination", "both"});
+      q.ReadChoice("expected", &s.expected, {"H", "MH", "M", "ML", "L"});
+      q.Read("text", &s.text);
+      s.render = ReadRender(q.Object("render"), dir);
+      if (!q.Has("render")) q.Fail("render", "is missing");
+      s.drawing = ReadDrawing(q.Object("drawing"), dir);
+    }
     q.Finish();
     questions.push_back(std::move(s));
   }
@@ -182,11 +243,18 @@ StudyBuildSummary BuildStudy(const std::string& path, const std::string& out_dir
   StudyBuildSummary summary;
   for (JsonReader c : r.Objects("controls", false)) {
     const int number = c.Integer("question", 1, 100000), repeats = c.Integer("repeats", 1, 100000);
-    if (!numbers.insert(number).second) c.Fail("question", "is already a question of the study");
+    // 'question' is the control's own new number, 'repeats' the original's: the two are easy
+    // to swap, so the messages say which is which.
+    if (!numbers.insert(number).second)
+      c.Fail("question", "is already a question of the study (" + std::to_string(number) +
+                             ": 'question' is the control's new number, 'repeats' the number "
+                             "of the question it shows again)");
     const auto it = std::find_if(questions.begin(), questions.end(), [&](const StudyQuestion& q) {
       return q.number == repeats && !q.repeats;
     });
-    if (it == questions.end()) c.Fail("repeats", "names no question of the study");
+    if (it == questions.end())
+      c.Fail("repeats", "names no question of the study (" + std::to_string(repeats) +
+                            ": 'repeats' is the number of the question shown again)");
     StudyQuestion copy = *it;
     copy.number = number, copy.repeats = repeats;
     questions.push_back(std::move(copy));
@@ -196,32 +264,37 @@ StudyBuildSummary BuildStudy(const std::string& path, const std::string& out_dir
   r.Finish();
 
   // Every crop, the renders grouped by mesh so that each is loaded and traced once.
+  // The first image of each question (a rating's render, a choice's A) and the second (the
+  // drawing, B); either side of a choice question may be a render.
   std::map<int, Image> render_crops, drawing_crops;
   std::map<std::pair<std::string, std::tuple<float, float, float>>,
-           std::vector<const StudyQuestion*>>
+           std::vector<std::pair<const Side*, Image*>>>
       by_mesh;
   for (const StudyQuestion& q : questions) {
     if (q.repeats) continue;
-    drawing_crops[q.number] = Crop(ReadImage(q.drawing.image), q.drawing, path);
-    if (!q.render.image.empty())
-      render_crops[q.number] = Crop(ReadImage(q.render.image), q.render, path);
-    else
-      by_mesh[{q.render.mesh, {q.render.model_up.x, q.render.model_up.y, q.render.model_up.z}}]
-          .push_back(&q);
+    for (const auto& [side, crops] :
+         {std::pair{&q.render, &render_crops}, std::pair{&q.drawing, &drawing_crops}}) {
+      Image& target = (*crops)[q.number];
+      if (!side->image.empty())
+        target = Crop(ReadImage(side->image), *side, path);
+      else
+        by_mesh[{side->mesh, {side->model_up.x, side->model_up.y, side->model_up.z}}].push_back(
+            {side, &target});
+    }
   }
   for (const auto& [key, group] : by_mesh) {
     View base;
-    base.width = width, base.height = height, base.model_up = group.front()->render.model_up;
+    base.width = width, base.height = height, base.model_up = group.front().first->model_up;
     const Mesh mesh = LoadMeshForView(key.first, &base);
     Renderer renderer(mesh);
     ++summary.meshes_loaded;
-    for (const StudyQuestion* q : group) {
+    for (const auto& [side, target] : group) {
       View view = base;
-      view.azimuth_deg = q->render.azimuth;
-      if (q->render.has_elevation) view.elevation_deg = q->render.elevation;
-      const Style style = LowerExtension(q->render.style) == ".json" ? LoadStyle(q->render.style)
-                                                                     : PresetStyle(q->render.style);
-      render_crops[q->number] = Crop(renderer.Render(view, style).final_image, q->render, path);
+      view.azimuth_deg = side->azimuth;
+      if (side->has_elevation) view.elevation_deg = side->elevation;
+      const Style style = LowerExtension(side->style) == ".json" ? LoadStyle(side->style)
+                                                                 : PresetStyle(side->style);
+      *target = Crop(renderer.Render(view, style).final_image, *side, path);
       ++summary.renders;
     }
   }
@@ -236,25 +309,31 @@ StudyBuildSummary BuildStudy(const std::string& path, const std::string& out_dir
     fs::create_directories(fs::path(out) / "pairs");
     std::string csv =
         "question,characteristic,scope,render,drawing,expected,text,repeats,scale,low_label,"
-        "high_label\n";
+        "high_label,kind,condition_a,condition_b\n";
     const std::string scale_cells = std::to_string(scale_lo) + ".." + std::to_string(scale_hi) +
                                     "," + CsvField(low_label) + "," + CsvField(high_label);
     std::vector<cv::Mat> rows;
     int sheet_width = 0;
     for (const StudyQuestion& q : questions) {
       const std::string n = std::to_string(q.number);
-      WriteImage(render_crops.at(q.number),
-                 (fs::path(out) / "pairs" / ("q" + n + "_render.png")).string());
-      WriteImage(drawing_crops.at(q.number),
-                 (fs::path(out) / "pairs" / ("q" + n + "_drawing.png")).string());
-      const std::string render_name =
-          !q.render.image.empty() ? fs::path(q.render.image).stem().string()
-          : q.render.mesh.empty() ? "default"
-                                  : fs::path(q.render.mesh).stem().string();
-      csv += n + "," + q.characteristic + "," + CsvField(q.scope) + "," + CsvField(render_name) +
-             "," + CsvField(fs::path(q.drawing.image).stem().string()) + "," + q.expected + "," +
-             CsvField(q.text) + "," + (q.repeats ? std::to_string(q.repeats) : std::string()) +
-             "," + scale_cells + "\n";
+      const bool choice = q.kind == "choice";
+      WriteImage(
+          render_crops.at(q.number),
+          (fs::path(out) / "pairs" / ("q" + n + (choice ? "_a" : "_render") + ".png")).string());
+      WriteImage(
+          drawing_crops.at(q.number),
+          (fs::path(out) / "pairs" / ("q" + n + (choice ? "_b" : "_drawing") + ".png")).string());
+      auto source_name = [](const Side& side) {
+        return !side.image.empty() ? fs::path(side.image).stem().string()
+               : side.mesh.empty() ? std::string("default")
+                                   : fs::path(side.mesh).stem().string();
+      };
+      csv += n + "," + (choice ? "" : q.characteristic) + "," + CsvField(q.scope) + "," +
+             CsvField(source_name(q.render)) + "," + CsvField(source_name(q.drawing)) + "," +
+             q.expected + "," + CsvField(q.text) + "," +
+             (q.repeats ? std::to_string(q.repeats) : std::string()) + "," + scale_cells + "," +
+             q.kind + "," + CsvField(q.render.condition) + "," + CsvField(q.drawing.condition) +
+             "\n";
       rows.push_back(SheetRow(q, render_crops.at(q.number), drawing_crops.at(q.number)));
       sheet_width = std::max(sheet_width, rows.back().cols);
     }

@@ -10,9 +10,15 @@
 //                           "elevation", "style" (preset or .json), "crop": [x, y, w, h]}
 //                        | {"image", "crop"},
 //                "drawing": {"scan", "crop"}}]
+//              or, for a forced choice, {"question", "kind": "choice", "prompt", "scope",
+//                "a": {"condition", then as render}, "b": {"condition", then as render}}
 //   controls   [{"question": N, "repeats": M}]: question N shows question M's pair again (the
 //              paper's control pair Q5/Q11, for consistency)
-// DIR gets pairs/qN_render.png, pairs/qN_drawing.png, questions.csv and contact_sheet.png,
+//   scale      {"lo", "hi", "low_label", "high_label"} (default 0..10)
+//   intro, instructions, consent, thanks: the researcher's words (texts.json)
+//   demographics [{"name", "label", "type": "text"|"number"|"choice", …}] (study_fields.h)
+// DIR gets pairs/qN_render.png, pairs/qN_drawing.png (qN_a.png, qN_b.png for a choice),
+// questions.csv, texts.json and contact_sheet.png,
 // written whole or not at all. Each mesh is loaded, and its BVH built, once.
 #pragma once
 
@@ -24,6 +30,9 @@ struct StudyBuildSummary {
   int questions = 0, controls = 0, renders = 0, meshes_loaded = 0;
 };
 
-StudyBuildSummary BuildStudy(const std::string& study_path, const std::string& out_dir);
+// An existing study folder is replaced only with `force`, and never when a database it was
+// served with holds votes (InputError naming the folder and the database).
+StudyBuildSummary BuildStudy(const std::string& study_path, const std::string& out_dir,
+                             bool force = false);
 
 }  // namespace campelo

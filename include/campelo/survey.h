@@ -40,6 +40,10 @@ struct QuestionInfo {
   int repeats = 0;
   std::optional<VoteScale> scale = std::nullopt;
   std::string low_label = "", high_label = "";
+  // "rating" (a mark on the scale, the paper's kind) or "choice" (two-alternative forced
+  // choice between the images of two conditions, analysed by `survey choice`).
+  std::string kind = "rating";
+  std::string condition_a = "", condition_b = "";  // choice questions: what A and B show
 };
 
 struct SurveyRequest {

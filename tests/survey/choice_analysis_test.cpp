@@ -9,9 +9,12 @@
 #include <random>
 
 #include "core/error.h"
+#include "tests/test_util.h"
 
 namespace campelo {
 namespace {
+using testing::TempDir;
+using testing::WriteFile;
 
 TEST(ForcedChoice, BinomialTestAndWilsonIntervalKnownValues) {
   EXPECT_NEAR(BinomialTwoSidedP(9, 12), 0.14599609375, 1e-12);  // 2·299/4096
@@ -98,6 +101,41 @@ TEST(ForcedChoice, AConditionThatAlwaysWinsIsSmoothedAndBadVotesRefused) {
   EXPECT_TRUE(std::isfinite(r.ranking[0].strength));
   EXPECT_THROW(AnalyzeForcedChoice(questions, {{"x", 2, true}}), InputError);
   EXPECT_THROW(AnalyzeForcedChoice({{1, "a", "a"}}, {}), InputError);
+}
+
+// A study's own files: questions.csv mixing ratings and choices, and the long export whose
+// rating rows `survey choice` leaves to `survey report`. The pooled share of a condition is its
+// wins over its comparisons, with the Wilson interval of that count.
+TEST(ForcedChoice, AMixedStudysFilesGiveItsChoicesOnly) {
+  const TempDir temp;
+  WriteFile(temp.File("questions.csv"),
+            "question,characteristic,kind,condition_a,condition_b\n"
+            "1,lines,rating,,\n2,,choice,drawing,render\n3,,choice,render,drawing\n");
+  WriteFile(temp.File("long.csv"),
+            "subject,question,kind,vote,choice\ns1,1,rating,7,\ns1,2,choice,,a\n"
+            "s1,3,choice,,b\ns2,1,rating,3,\ns2,2,choice,,b\ns2,3,choice,,b\n");
+  const std::vector<ChoiceQuestion> questions = LoadChoiceQuestions(temp.File("questions.csv"));
+  ASSERT_EQ(questions.size(), 2u);
+  EXPECT_EQ(questions[0].question, 2);
+  const ForcedChoiceReport r =
+      AnalyzeForcedChoice(questions, LoadChoiceVotes(temp.File("long.csv"), questions));
+  ASSERT_EQ(r.ranking.size(), 2u);
+  EXPECT_EQ(r.ranking[0].condition, "drawing");
+  EXPECT_EQ(r.ranking[0].wins, 3u);
+  EXPECT_EQ(r.ranking[0].comparisons, 4u);
+  EXPECT_DOUBLE_EQ(r.ranking[0].share, 0.75);
+  const auto [lo, hi] = WilsonInterval(3, 4);
+  EXPECT_DOUBLE_EQ(r.ranking[0].wilson_low, lo);
+  EXPECT_DOUBLE_EQ(r.ranking[0].wilson_high, hi);
+  EXPECT_DOUBLE_EQ(r.ranking[0].p_binomial, BinomialTwoSidedP(3, 4));
+  // A questions file whose kind column names no choice says so.
+  WriteFile(temp.File("ratings.csv"), "question,kind,condition_a,condition_b\n1,rating,,\n");
+  try {
+    LoadChoiceQuestions(temp.File("ratings.csv"));
+    ADD_FAILURE() << "no choice question was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no choice questions"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -4,7 +4,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/stats.h"
@@ -436,6 +439,49 @@ TEST(SurveyReliability, KnownSmallCase) {
   const Matrix y = {{1, 1}, {2, 2}, {3, 3}, {5, 5}};
   for (const auto& [name, v] : IntraclassCorrelations(y)) EXPECT_NEAR(v.value, 1.0, 1e-12) << name;
   EXPECT_NEAR(CronbachAlpha(y), 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace campelo
+
+namespace campelo {
+namespace {
+
+// The report's figures size themselves to what they show: at 3, 7, 28 and 80 questions, with 4
+// and 12 subjects, every pixel the PNG inks (read back from a canvas padded all round, so a
+// title or legend running off the figure would be seen) lies inside it, 2 px from its edges.
+TEST(SurveyPlots, NoTextOrLegendOutsideTheCanvasAt3To80Questions) {
+  for (const int questions : {3, 7, 28, 80})
+    for (const int subjects : {4, 12}) {
+      SurveyInputs in;
+      in.votes.scale = VoteScale{1, 7};
+      std::mt19937 rng(uint32_t(questions * 100 + subjects));
+      for (int q = 1; q <= questions; ++q) in.votes.questions.push_back(q);
+      for (int s = 0; s < subjects; ++s) {
+        in.votes.subjects.push_back("subject_" + std::to_string(s));
+        std::vector<std::optional<int>> row;
+        for (int q = 0; q < questions; ++q) row.push_back(1 + int(rng() % 7));
+        in.votes.votes.push_back(row);
+      }
+      SurveyOptions o;
+      o.control_pair.reset();
+      o.bootstrap_resamples = 100;
+      std::tie(o.low, o.high) = DefaultThresholds(in.votes.scale);
+      const SurveyReport r = AnalyzeSurvey(in, o);
+      for (const auto& [name, plot] :
+           {std::pair{"question means", QuestionMeansPlot(r)}, {"heatmap", VotesHeatmap(r)}}) {
+        const PlotBounds ink = plot.RenderedInkBounds();
+        SCOPED_TRACE(std::string(name) + " of " + std::to_string(questions) + " questions, " +
+                     std::to_string(subjects) + " subjects: canvas " +
+                     std::to_string(plot.width()) + "×" + std::to_string(plot.height()));
+        EXPECT_GE(ink.x0, 2);
+        EXPECT_GE(ink.y0, 2);
+        EXPECT_LE(ink.x1, plot.width() - 2);
+        EXPECT_LE(ink.y1, plot.height() - 2);
+        // Something was drawn, across most of the figure.
+        EXPECT_GT(ink.x1 - ink.x0, 0.8f * plot.width() - 20);
+      }
+    }
 }
 
 }  // namespace
