@@ -112,6 +112,7 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
                     "within 64..512)");
   match->add_option("--method", f->method, "subplex | neldermead | bobyqa")->capture_default_str();
   match->add_option("--seed", f->job.match.seed, "paper.seed of every render")
+      ->check(SeedRange(UINT32_MAX))
       ->capture_default_str();
   match->add_option("-o,--output", f->job.output_path, "the matched style .json")->required();
   common(match);
@@ -122,7 +123,9 @@ Action AddCalibrateCommand(CLI::App& app, CommandLine command_line) {
   accuracy->add_option("--guides", f->accuracy.guides, "guides per trial")->capture_default_str();
   accuracy->add_option("--noise", f->accuracy.noise_px, "endpoint noise σ, pixels")
       ->capture_default_str();
-  accuracy->add_option("--seed", f->accuracy.seed, "random seed")->capture_default_str();
+  accuracy->add_option("--seed", f->accuracy.seed, "random seed")
+      ->check(SeedRange(UINT64_MAX))
+      ->capture_default_str();
   accuracy->add_flag("--json", f->json, "print JSON");
 
   return [f, cal, command_line, match_az, match_el]() {

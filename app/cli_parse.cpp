@@ -2,6 +2,7 @@
 
 #include <campelo/style.h>
 
+#include <charconv>
 #include <filesystem>
 #include <iostream>
 #include <utility>
@@ -136,6 +137,19 @@ void OneValuePerUse(CLI::App* app) {
     if (!option->get_positional() && option->get_items_expected_max() > 1)
       option->allow_extra_args(false);
   for (CLI::App* sub : app->get_subcommands([](CLI::App*) { return true; })) OneValuePerUse(sub);
+}
+
+CLI::Validator SeedRange(uint64_t max) {
+  return CLI::Validator(
+      [max](std::string& text) -> std::string {
+        uint64_t value = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || ec != std::errc() || end != text.data() + text.size() || value > max)
+          return "a seed is a whole number from 0 to " + std::to_string(max) + ", not '" + text +
+                 "'";
+        return "";
+      },
+      "0.." + std::to_string(max));
 }
 
 std::string NameFlags(const std::string& message) {

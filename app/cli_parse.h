@@ -47,6 +47,10 @@ void PrintOrWrite(const std::string& output, const std::string& text, const std:
 // swallow every argument up to the next flag). Positionals keep taking many.
 void OneValuePerUse(CLI::App* app);
 
+// A random seed: a whole number 0..max written as digits (CLI11 alone wraps "-5" and saturates
+// 2^64 into an unsigned seed without a word).
+CLI::Validator SeedRange(uint64_t max);
+
 // A library message that starts with a field name, rewritten to start with its flag.
 std::string NameFlags(const std::string& message);
 

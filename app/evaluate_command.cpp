@@ -75,7 +75,9 @@ Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
                     "\"manner\"}]} (manner campelo, phong, toon, lines, paper)");
   bench->add_option("--height", b->height, "profile scale: crop height in pixels")
       ->capture_default_str();
-  bench->add_option("--seed", b->seed, "the noise controls' seed")->capture_default_str();
+  bench->add_option("--seed", b->seed, "the noise controls' seed")
+      ->check(SeedRange(UINT32_MAX))
+      ->capture_default_str();
   bench->add_option("--format", b->format, "md (the table) or json (every score, every reason)")
       ->check(CLI::IsMember({"md", "json"}))
       ->capture_default_str();
@@ -86,7 +88,9 @@ Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
       "evaluate/drawing_judge_model.json)");
   train->add_option("--drawings", b->drawings, "the drawing crops")->required();
   train->add_option("--height", b->height, "profile scale")->capture_default_str();
-  train->add_option("--seed", b->seed, "the noise controls' seed")->capture_default_str();
+  train->add_option("--seed", b->seed, "the noise controls' seed")
+      ->check(SeedRange(UINT32_MAX))
+      ->capture_default_str();
   train->add_option("-o,--output", b->output, "the model .json")->required();
   auto d = std::make_shared<DeceptionOptions>();
   auto d_json = std::make_shared<bool>(false);
@@ -99,7 +103,9 @@ Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
   deception->add_option("--mask", d->masks, "their figure masks, one per --render (mask.png)");
   deception->add_option("--patch", d->patch_px, "patch side at the profile scale, pixels")
       ->capture_default_str();
-  deception->add_option("--seed", d->seed, "the noise controls' seed")->capture_default_str();
+  deception->add_option("--seed", d->seed, "the noise controls' seed")
+      ->check(SeedRange(UINT32_MAX))
+      ->capture_default_str();
   deception->add_flag("--json", *d_json, "print JSON");
   return [f, b, d, d_json, command_line, profile, bench, train, deception]() {
     if (deception->parsed()) {

@@ -64,7 +64,9 @@ Action AddSurveyCommand(CLI::App& app, CommandLine command_line) {
   sub->add_option("--bootstrap", f->options.bootstrap_resamples, "bootstrap resamples")
       ->check(CLI::Range(0, CurrentLimits().max_bootstrap))
       ->capture_default_str();
-  sub->add_option("--seed", f->options.seed, "bootstrap seed")->capture_default_str();
+  sub->add_option("--seed", f->options.seed, "bootstrap seed")
+      ->check(SeedRange(UINT64_MAX))
+      ->capture_default_str();
   CLI::Option* format = sub->add_option("--format", f->format, "output format")
                             ->check(CLI::IsMember({"md", "csv", "json", "latex"}))
                             ->capture_default_str();

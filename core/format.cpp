@@ -77,4 +77,17 @@ std::string JsonAsText(const nlohmann::json& value, int significant) {
   return out;
 }
 
+std::string MarkdownCell(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|')
+      out += "\\|";
+    else if (c == '\n' || c == '\r')
+      out += ' ';
+    else
+      out += c;
+  }
+  return out;
+}
+
 }  // namespace campelo

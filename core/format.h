@@ -14,6 +14,10 @@ std::string FormatFixed(double value, int digits);
 std::string ShortestDecimal(float value);
 std::string ShortestDecimal(double value);
 
+// Text for one cell of a Markdown table: '|' escaped, line breaks as spaces, so a name from a
+// user's file (a subject "a|b") cannot split or end the table.
+std::string MarkdownCell(const std::string& text);
+
 // A JSON result for a person to read on a terminal: one "key: value" per line, nested objects
 // indented, numbers to `significant` digits, short arrays of numbers inline, longer arrays
 // shortened to their first items and a count. (--json prints the exact JSON.)

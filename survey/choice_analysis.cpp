@@ -241,18 +241,18 @@ std::string ForcedChoiceToMarkdown(const ForcedChoiceReport& r) {
       "(binomial) |\n|---|---|---|---|---|---|---|---|\n";
   auto p_text = [](double p) { return p < 1e-4 ? std::string("< 0.0001") : FormatFixed(p, 4); };
   for (const ChoiceQuestionResult& q : r.questions)
-    md += "| " + std::to_string(q.question) + " | " + q.a + " | " + q.b + " | " +
-          std::to_string(q.n) + " | " + std::to_string(q.chose_a) + " | " +
-          FormatFixed(q.share_a, 3) + " | " + FormatFixed(q.wilson_low, 3) + "–" +
+    md += "| " + std::to_string(q.question) + " | " + MarkdownCell(q.a) + " | " +
+          MarkdownCell(q.b) + " | " + std::to_string(q.n) + " | " + std::to_string(q.chose_a) +
+          " | " + FormatFixed(q.share_a, 3) + " | " + FormatFixed(q.wilson_low, 3) + "–" +
           FormatFixed(q.wilson_high, 3) + " | " + p_text(q.p_binomial) + " |\n";
   md +=
       "\n## Bradley–Terry ranking of the conditions\n\n| condition | worth | wins | "
       "comparisons | share won | Wilson 95% | p (binomial) |\n|---|---|---|---|---|---|---|\n";
   for (const ConditionStrength& c : r.ranking)
-    md += "| " + c.condition + " | " + FormatFixed(c.strength, 3) + " | " + std::to_string(c.wins) +
-          " | " + std::to_string(c.comparisons) + " | " + FormatFixed(c.share, 3) + " | " +
-          FormatFixed(c.wilson_low, 3) + "–" + FormatFixed(c.wilson_high, 3) + " | " +
-          p_text(c.p_binomial) + " |\n";
+    md += "| " + MarkdownCell(c.condition) + " | " + FormatFixed(c.strength, 3) + " | " +
+          std::to_string(c.wins) + " | " + std::to_string(c.comparisons) + " | " +
+          FormatFixed(c.share, 3) + " | " + FormatFixed(c.wilson_low, 3) + "–" +
+          FormatFixed(c.wilson_high, 3) + " | " + p_text(c.p_binomial) + " |\n";
   md += std::string("\nWorths have geometric mean 1; the odds that A is chosen over B are ") +
         "worth(A) / worth(B). The pooled shares take every choice as independent; a subject's "
         "are not, so read them beside the per-question tests." +

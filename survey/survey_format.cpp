@@ -118,7 +118,7 @@ std::string SubjectsCsv(const SurveyReport& r) {
   out << "subject,n,mean,sd,agreement,straight_lining,outlier,control_difference,inconsistent_"
          "control,published_mean\n";
   for (const SubjectResult& s : r.subjects) {
-    out << CsvField(s.subject) << "," << s.n << "," << Fixed(s.mean, 4) << "," << Fixed(s.sd, 4)
+    out << CsvTextField(s.subject) << "," << s.n << "," << Fixed(s.mean, 4) << "," << Fixed(s.sd, 4)
         << "," << Fixed(s.agreement, 4) << "," << (s.straight_lining ? "true" : "false") << ","
         << (s.outlier ? "true" : "false") << ","
         << (s.control_difference ? Fixed(*s.control_difference, 0) : "") << ","
@@ -160,7 +160,7 @@ std::string ReportToMarkdown(const SurveyReport& r) {
     if (s.straight_lining) flags += "straight-lining ";
     if (s.outlier) flags += "outlier ";
     if (s.inconsistent) flags += "inconsistent-control ";
-    md << "| " << s.subject << " | " << s.n << " | " << Fixed(s.mean) << " | " << Fixed(s.sd)
+    md << "| " << MarkdownCell(s.subject) << " | " << s.n << " | " << Fixed(s.mean) << " | " << Fixed(s.sd)
        << " | " << Fixed(s.agreement) << " | " << flags << "|\n";
   }
   const ReliabilityResult& rel = r.reliability;

@@ -125,7 +125,7 @@ void WriteSurveyReportDir(const SurveyReport& r, const std::string& dir) {
   for (int q : r.votes.questions) votes += ",q" + std::to_string(q);
   votes += "\n";
   for (size_t i = 0; i < r.votes.subjects.size(); ++i) {
-    votes += CsvField(r.votes.subjects[i]);
+    votes += CsvTextField(r.votes.subjects[i]);
     for (const auto& v : r.votes.votes[i]) votes += "," + (v ? std::to_string(*v) : std::string());
     votes += "\n";
   }

@@ -35,6 +35,11 @@ bool SurveyOptions::IsValid(std::string* why, bool need_paths) const {
            " <= LOW < HIGH <= " + std::to_string(s.hi) + " (the vote scale)";
     return false;
   }
+  if (control_pair && control_pair->first == control_pair->second) {
+    *why = "--control: a control pair is two different questions, not Q" +
+           std::to_string(control_pair->first) + " twice";
+    return false;
+  }
   if (bootstrap_resamples < 100) {
     *why = "survey.bootstrap_resamples must be at least 100";
     return false;

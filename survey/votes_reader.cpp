@@ -26,6 +26,9 @@ std::optional<int> QuestionNumberIn(const std::string& header) {
   const auto [ptr, ec] = std::from_chars(h.data(), h.data() + h.size(), q);
   if (ec != std::errc() || ptr == h.data() || q <= 0) return std::nullopt;
   const std::string rest(ptr, static_cast<const char*>(h.data() + h.size()));
+  // "5.9" and "q5.2" are decimals, not question 5 followed by a full stop.
+  if (rest.size() > 1 && rest[0] == '.' && std::isdigit(static_cast<unsigned char>(rest[1])))
+    return std::nullopt;
   if (rest.empty() || rest[0] == '.' || rest[0] == ')' || rest[0] == ':' || rest[0] == ' ')
     return q;
   return std::nullopt;  // "q7b", "2nd": not a question number
@@ -105,7 +108,30 @@ VoteTable ReadWide(const CsvTable& t, const VoteReadOptions& o) {
   VoteTable v;
   v.path = t.path;
   v.scale = o.scale;
-  const QuestionMatcher matcher = MakeMatcher(o, t.path);
+  QuestionMatcher matcher = MakeMatcher(o, t.path);
+  // --columns qN=HEADER (or #K) names a column of this file; one that is not there is an error,
+  // not a question silently left out.
+  {
+    std::map<std::string, int> resolved;
+    for (const auto& [header, q] : matcher.mapped) {
+      const std::string role = "q" + std::to_string(q);
+      if (header.size() > 1 && header[0] == '#') {
+        int k = 0;
+        const auto [ptr, ec] = std::from_chars(header.data() + 1, header.data() + header.size(), k);
+        if (ec != std::errc() || ptr != header.data() + header.size() || k < 1 ||
+            k > int(t.header.size()))
+          throw FileError(t.path, "--columns " + role + "=" + header +
+                                      ": the file has columns #1..#" +
+                                      std::to_string(t.header.size()));
+        resolved[t.header[size_t(k - 1)]] = q;
+      } else if (std::find(t.header.begin(), t.header.end(), header) == t.header.end()) {
+        throw FileError(t.path, "--columns " + role + "=" + header + ": no column has that header");
+      } else {
+        resolved[header] = q;
+      }
+    }
+    matcher.mapped = std::move(resolved);
+  }
   const int subject_column = RoleColumn(t, o, "subject");
   std::vector<int> question_columns;
   std::set<int> seen;

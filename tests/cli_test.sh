@@ -206,6 +206,22 @@ printf '\xEF\xBB\xBFsubject;q1;q2\r\nana;7;1\r\nrui;6;2\r\n' >"$tmp/votes_7_exce
 check "survey reads a ';' export with a byte-order mark as the comma one" cmp -s "$tmp/seven.md" "$tmp/seven_excel.md"
 expect_error "survey vote outside --scale" "vote 11 is outside 1..7" "$tmp/survey_bad7" -- survey report "$tmp/votes_bad.csv" --scale 1..7 --report "$tmp/survey_bad7"
 expect_error "survey --columns of an absent header" "no column has that header" "$tmp/survey_badcol" -- survey report "$tmp/votes_long.csv" --columns vote=score --report "$tmp/survey_badcol"
+# Decimals are not question numbers, a mapped column must exist, a control pair is two
+# questions, and a seed is a whole number that fits.
+printf 'subject,q1,5.9\nana,7,1\nrui,6,2\n' >"$tmp/votes_decimal.csv"
+"$campelo" survey report "$tmp/votes_decimal.csv" --scale 1..7 --control none --bootstrap 100 --format json >"$tmp/decimal.json" 2>"$tmp/decimal.err"
+check "survey: a '5.9' header is no question (only q1 read)" python3 -c "
+import json; r = json.load(open('$tmp/decimal.json')); assert [q['question'] for q in r['questions']] == [1], r['questions']"
+check "survey: the '5.9' column is named as ignored" grep -qF "ignored column '5.9'" "$tmp/decimal.err"
+printf 'subject,question,vote\nana,q5.2,6\n' >"$tmp/votes_long_decimal.csv"
+expect_error "survey long question q5.2" "'q5.2' is not a question" "$tmp/survey_q52" -- survey report "$tmp/votes_long_decimal.csv" --scale 0..10 --report "$tmp/survey_q52"
+expect_error "survey --columns q3=#999" "--columns q3=#999: the file has columns #1..#3" "$tmp/survey_c999" -- survey report "$tmp/votes_7.csv" --scale 1..7 --columns 'q3=#999' --report "$tmp/survey_c999"
+expect_error "survey --columns q3=absent" "--columns q3=absent: no column has that header" "$tmp/survey_cabs" -- survey report "$tmp/votes_7.csv" --scale 1..7 --columns q3=absent --report "$tmp/survey_cabs"
+expect_error "survey --control 2,2" "not Q2 twice" "$tmp/survey_c22" -- survey report "$tmp/votes_7.csv" --scale 1..7 --control 2,2 --report "$tmp/survey_c22"
+for seed in -5 18446744073709551616 1e3; do
+  expect_error "survey --seed $seed" "a seed is a whole number from 0 to 18446744073709551615, not '$seed'" "$tmp/survey_seed" -- survey report "$tmp/votes_7.csv" --scale 1..7 --seed "$seed" --report "$tmp/survey_seed"
+done
+expect_error "calibrate light-accuracy --seed -1" "a seed is a whole number" "$tmp/never_accuracy" -- calibrate light-accuracy --seed -1
 if [ -f "$shared/data/survey/votes.csv" ]; then
   s="$shared/data/survey"
   "$campelo" survey report "$s/votes.csv" --questions "$s/questions.csv" --published "$s/published_tables.csv" \

@@ -486,3 +486,48 @@ TEST(SurveyPlots, NoTextOrLegendOutsideTheCanvasAt3To80Questions) {
 
 }  // namespace
 }  // namespace campelo
+
+namespace campelo {
+namespace {
+
+// A subject's name comes from the user's file: in the report's CSVs it cannot run as a
+// spreadsheet formula, and in report.md it cannot split a table row.
+TEST(SurveyReportFolder, ASubjectNamedLikeAFormulaOrWithABarIsWrittenSafely) {
+  SurveyInputs in;
+  in.votes.scale = VoteScale{0, 10};
+  in.votes.questions = {1, 2};
+  in.votes.subjects = {"=cmd|calc", "plain", "@SUM(A1)"};
+  in.votes.votes = {{7, 5}, {6, 4}, {3, 8}};
+  SurveyOptions o;
+  o.control_pair.reset();
+  o.bootstrap_resamples = 100;
+  const SurveyReport r = AnalyzeSurvey(in, o);
+  const testing::TempDir dir;
+  WriteSurveyReportDir(r, dir.File("report"));
+  auto read = [&](const char* name) {
+    std::ifstream f(dir.File("report") + "/" + name);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  const std::string subjects = read("subjects.csv"), votes = read("votes.csv");
+  EXPECT_NE(subjects.find("\n'=cmd|calc,"), std::string::npos) << subjects;
+  EXPECT_NE(subjects.find("\n'@SUM(A1),"), std::string::npos) << subjects;
+  EXPECT_NE(subjects.find("\nplain,"), std::string::npos) << subjects;
+  EXPECT_NE(votes.find("\n'=cmd|calc,7,5\n"), std::string::npos) << votes;
+  const std::string md = read("report.md");
+  std::istringstream lines(md);
+  int rows = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("calc") == std::string::npos) continue;
+    ++rows;
+    EXPECT_NE(line.find("=cmd\\|calc"), std::string::npos) << line;
+    // Six columns: seven bars that are not escaped.
+    int bars = 0;
+    for (size_t i = 0; i < line.size(); ++i)
+      bars += line[i] == '|' && (i == 0 || line[i - 1] != '\\');
+    EXPECT_EQ(bars, 7) << line;
+  }
+  EXPECT_EQ(rows, 1);
+}
+
+}  // namespace
+}  // namespace campelo
