@@ -4,7 +4,7 @@
 configure_file(${PROJECT_SOURCE_DIR}/include/campelo/version.h.in
   ${PROJECT_BINARY_DIR}/generated/campelo/version.h @ONLY)
 add_library(campelo_core
-  csv.cpp error.cpp file_util.cpp temp_cleanup.cpp format.cpp image.cpp image_codec.cpp json_reader.cpp light_angles.cpp
+  csv.cpp error.cpp file_util.cpp temp_cleanup.cpp format.cpp image.cpp image_codec.cpp jpeg_markers.cpp json_reader.cpp light_angles.cpp
   mapped_file.cpp module_loader.cpp
   limits.cpp mat_image.cpp memory_stats.cpp parse.cpp plot_canvas.cpp provenance.cpp sha256.cpp stats.cpp thinning.cpp utf8.cpp)
 # In the tree every library sees the internal headers ("core/error.h") and the public tier

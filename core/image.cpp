@@ -4,12 +4,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
 #include "core/file_util.h"
 #include "core/image_codec.h"
+#include "core/jpeg_markers.h"
 #include "core/limits.h"
+#include "core/mapped_file.h"
 
 namespace campelo {
 
@@ -102,6 +105,17 @@ Image ReadImage(const std::string& path) {
   CheckImageSize(path, spec.width, spec.height);
   if (spec.channels < 1 || spec.channels > 16)
     throw FileError(path, "the image claims " + std::to_string(spec.channels) + " channels");
+  std::error_code ec;
+  const bool regular = std::filesystem::is_regular_file(path, ec);
+  const std::uintmax_t file_bytes = regular ? std::filesystem::file_size(path, ec) : 0;
+  CheckImageBytes(path, spec.width, spec.height, spec.channels, ec ? 0 : file_bytes);
+  if (regular) {
+    const MappedFile file(path);
+    if (LooksLikeJpeg(file.bytes()) && !JpegReachesItsEnd(file.bytes()))
+      throw FileError(path,
+                      "the JPEG stops before its end-of-image marker: the file is cut short "
+                      "(its missing rows would be read as grey)");
+  }
   Image image(spec.width, spec.height, spec.channels);
   if (!in->ReadFloats(image.pixels.data(), &error))
     throw FileError(path, "cannot decode the image: " + error);

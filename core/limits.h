@@ -28,5 +28,11 @@ void SetLimits(const Limits& limits);
 // Throws InputError naming `source` when width × height exceeds max_image_mpx (or a side is
 // not positive).
 void CheckImageSize(const std::string& source, long long width, long long height);
+// What a header claims in bytes, before anything is allocated: the decoded floats within the
+// pixel limit's worth of RGBA (so 16 channels do not pass as 1), and no more raw bytes than
+// 4096 times the file's size: past any real compression (deflate stops at 1032:1, LZW at about
+// 2730:1), so only a cut or forged file claims it. file_bytes 0: unknown, not checked.
+void CheckImageBytes(const std::string& source, long long width, long long height, int channels,
+                     unsigned long long file_bytes);
 
 }  // namespace campelo

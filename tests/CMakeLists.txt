@@ -22,7 +22,7 @@ add_executable(campelo_tests
   evaluate/evaluate_test.cpp evaluate/profile_test.cpp evaluate/style_match_test.cpp
   evaluate/drawing_judge_test.cpp evaluate/evaluate_acceptance_test.cpp
   survey/survey_test.cpp survey/study_order_test.cpp survey/choice_analysis_test.cpp
-  survey/study_fields_test.cpp
+  survey/study_fields_test.cpp core/jpeg_markers_test.cpp
   ${PROJECT_SOURCE_DIR}/core/large_pages.cpp)
 target_link_libraries(campelo_tests PRIVATE campelo_warnings campelo_jobs campelo_render campelo_survey
   campelo_calibrate campelo_evaluate GTest::gtest GTest::gtest_main

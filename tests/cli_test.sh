@@ -304,6 +304,31 @@ png += chunk(b'IDAT', zlib.compress(b'\x00' * 100)) + chunk(b'IEND', b'')
 open(sys.argv[1] + '/bomb.png', 'wb').write(png)
 PY
 hostile "a 69-byte PNG claiming 20000x20000" "more than the limit of 150.0 Mpx (raise it with --max-image-mpx)" evaluate profile "$tmp/bomb.png"
+# Header bombs inside the pixel limit, and a JPEG cut short: refused before any pixel is
+# allocated (the 12000² PNG took 1.8 GB before "not enough image data"; the TIFF asked 9.2 GB;
+# the cut JPEG was read with grey for its missing rows).
+python3 - "$tmp" <<'PY'
+import struct, sys, zlib
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d) & 0xffffffff)
+png = b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', 12000, 12000, 8, 2, 0, 0, 0))
+open(sys.argv[1] + '/bomb12k.png', 'wb').write(png + chunk(b'IDAT', zlib.compress(b'\x00' * 10)) + chunk(b'IEND', b''))
+tags = [(256, 3, 12000), (257, 3, 12000), (258, 3, 8), (259, 3, 1), (262, 3, 1), (273, 4, 8),
+        (277, 3, 16), (278, 3, 12000), (279, 4, 100), (284, 3, 1)]
+ifd = struct.pack('<H', len(tags)) + b''.join(
+    struct.pack('<HHI', t, k, 1) + (struct.pack('<HH', v, 0) if k == 3 else struct.pack('<I', v)) for t, k, v in tags)
+open(sys.argv[1] + '/bomb16.tif', 'wb').write(b'II*\x00' + struct.pack('<I', 8) + ifd + struct.pack('<I', 0))
+PY
+hostile "a 68-byte PNG claiming 12000x12000" "the file holds 68 bytes, more than any compression packs into it" evaluate profile "$tmp/bomb12k.png"
+hostile "a 134-byte TIFF claiming 12000² × 16 channels" "with 16 channels = 9.2 GB as floats, more than the limit of 2.4 GB" evaluate profile "$tmp/bomb16.tif"
+"$campelo" render --size 160x120 -o "$tmp/whole.jpg" -q
+size=$(stat -c %s "$tmp/whole.jpg")
+head -c $((size / 3)) "$tmp/whole.jpg" >"$tmp/cut.jpg"
+hostile "a JPEG cut to a third" "the JPEG stops before its end-of-image marker" evaluate profile "$tmp/cut.jpg"
+head -c $((size - 2)) "$tmp/whole.jpg" >"$tmp/cut2.jpg"
+hostile "a JPEG without its last two bytes" "the JPEG stops before its end-of-image marker" evaluate profile "$tmp/cut2.jpg"
+{ cat "$tmp/whole.jpg"; printf 'trailing data a camera appended'; } >"$tmp/appended.jpg"
+"$campelo" evaluate profile "$tmp/appended.jpg" --json >/dev/null 2>&1
+check "a whole JPEG with data after its end marker is read" test $? -eq 0
 printf 'v 2 2 2\nv 2 2 2\nv 2 2 2\nf 1 2 3\n' >"$tmp/point.obj"
 hostile "all vertices at one point" "the mesh has no extent" render "$tmp/point.obj" -o "$tmp/none.png"
 printf 'v 0 0 0\nv 1e19 0 0\nv 0 1 0\nf 1 2 3\n' >"$tmp/huge.obj"
