@@ -136,6 +136,9 @@ set_tests_properties(batch_manifest_shards_resume PROPERTIES LABELS e2e)
 add_test(NAME slurm_job_array
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:campelo> ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 LABELS "e2e;slow" TIMEOUT 600)
+# The Slurm script's task command quoted word by word, SHARDS a number (no Slurm needed).
+add_test(NAME sbatch_quoting COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sbatch_quoting_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(sbatch_quoting PROPERTIES LABELS e2e TIMEOUT 60)
 # survey serve + export over HTTP: a subject, 20 at once, bad requests, a SIGKILL and restart.
 add_test(NAME study_server
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_server_test.py $<TARGET_FILE:campelo>
