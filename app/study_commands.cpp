@@ -30,6 +30,18 @@ Action AddStudyCommands(CLI::App* survey) {
                 "a control question is shown at least this many questions away from the pair it "
                 "repeats (less when the study is too small)")
       ->capture_default_str();
+  s->add_option("--max-subjects", serve->max_subjects,
+                "the most subjects the study takes (then it says it is full)")
+      ->capture_default_str();
+  s->add_option("--starts-per-minute", serve->starts_per_minute,
+                "the most subjects one address may start in a minute")
+      ->capture_default_str();
+  s->add_option("--threads", serve->threads,
+                "connections served at once (each slow client holds one for at most 5 s a read)")
+      ->capture_default_str();
+  s->add_option("--connection-deadline", serve->connection_seconds,
+                "seconds a connection may stay open, whatever it does (slow clients are cut)")
+      ->capture_default_str();
   s->add_option("--admin-token", serve->admin_token,
                 "the admin page's token (default: a random one, printed)");
 

@@ -1,5 +1,6 @@
 #include "core/sha256.h"
 
+#include <openssl/crypto.h>
 #include <openssl/evp.h>
 
 #include <filesystem>
@@ -53,6 +54,10 @@ std::string FileSha256Hex(const std::string& path) {
     d.Add(block.data(), size_t(in.gcount()));
   }
   return d.Hex();
+}
+
+bool SecretsEqual(const std::string& a, const std::string& b) {
+  return a.size() == b.size() && CRYPTO_memcmp(a.data(), b.data(), a.size()) == 0;
 }
 
 }  // namespace campelo

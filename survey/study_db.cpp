@@ -1,6 +1,8 @@
 #include "survey/study_db.h"
 
+#include <fcntl.h>
 #include <sqlite3.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -11,6 +13,7 @@
 
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/sha256.h"
 
 namespace campelo {
 namespace {
@@ -90,6 +93,16 @@ std::vector<int> SplitOrder(const std::string& s) {
   return order;
 }
 
+// A token is kept as its SHA-256 ("sha256:" + hex): the database file then opens no subject's
+// link. Databases made before keep clear tokens, still compared in constant time.
+std::string StoredToken(const std::string& token) { return "sha256:" + Sha256Hex(token); }
+
+bool TokenMatches(const std::string& stored, const std::string& given) {
+  if (given.empty() || stored.empty()) return false;
+  if (stored.rfind("sha256:", 0) == 0) return SecretsEqual(stored.substr(7), Sha256Hex(given));
+  return SecretsEqual(stored, given);
+}
+
 }  // namespace
 
 std::string RandomToken() {
@@ -111,6 +124,10 @@ bool StudyDatabase::IsValidSubjectId(const std::string& id) {
 }
 
 StudyDatabase::StudyDatabase(const std::string& path) : path_(path) {
+  // Created readable by its owner only (it holds who took part and when); SQLite gives its
+  // -wal and -shm files the database's mode.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd >= 0) ::close(fd);
   if (sqlite3_open_v2(path.c_str(), &db_,
                       SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
                       nullptr) != SQLITE_OK) {
@@ -189,8 +206,8 @@ StudySubject StudyDatabase::StartSubject(const std::string& id,
     find.Bind(1, id);
     if (find.Step()) {
       StudySubject s;
-      s.id = id, s.token = find.Text(0);
-      return s;  // the caller checks the token it was given; votes come with Subject()
+      s.id = id;
+      return s;  // not created: only Subject() with the subject's own token opens it
     }
   }
   int before = 0;
@@ -207,7 +224,7 @@ StudySubject StudyDatabase::StartSubject(const std::string& id,
                    "INSERT INTO subjects (id, token, question_order, started_ms, consent_ms, "
                    "sides, answers) VALUES (?, ?, ?, ?, ?, ?, ?)",
                    path_);
-  insert.Bind(1, id).Bind(2, s.token).Bind(3, JoinOrder(s.order)).Bind(4, now);
+  insert.Bind(1, id).Bind(2, StoredToken(s.token)).Bind(3, JoinOrder(s.order)).Bind(4, now);
   if (consented) insert.Bind(5, now);  // unbound: NULL
   insert.Bind(6, JoinSides(s.swapped));
   if (!answers.empty()) insert.Bind(7, answers);
@@ -220,7 +237,7 @@ std::optional<StudySubject> StudyDatabase::Subject(const std::string& id,
   std::lock_guard lock(mutex_);
   Statement find(db_, "SELECT token, question_order, sides FROM subjects WHERE id = ?", path_);
   find.Bind(1, id);
-  if (!find.Step() || find.Text(0) != token || token.empty()) return std::nullopt;
+  if (!find.Step() || !TokenMatches(find.Text(0), token)) return std::nullopt;
   StudySubject s;
   s.id = id, s.token = token, s.order = SplitOrder(find.Text(1));
   s.swapped = SplitSides(find.Text(2));
@@ -237,7 +254,7 @@ bool StudyDatabase::Vote(const std::string& id, const std::string& token, int qu
   try {
     Statement find(db_, "SELECT token FROM subjects WHERE id = ?", path_);
     find.Bind(1, id);
-    if (!find.Step() || find.Text(0) != token) {
+    if (!find.Step() || !TokenMatches(find.Text(0), token)) {
       Exec("ROLLBACK");
       return false;
     }

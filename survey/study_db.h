@@ -1,8 +1,9 @@
-// The votes of a running study (paper §4: each subject judges every pair 0–10), kept in SQLite:
-// one row per subject (an id the subject chose, a token only they hold, the order their
-// questions come in) and one per vote. WAL journal, and each vote its own transaction, committed
-// before the server answers, so a crash loses no acknowledged vote; the vote's primary key
-// (subject, question) makes a second answer replace the first, never duplicate it.
+// The votes of a running study (paper §4: each subject judges every pair 0–10), kept in SQLite
+// (created 0600): one row per subject (an id the subject chose, the SHA-256 of a token only they
+// hold, the order their questions come in) and one per vote. WAL journal, and each vote its own
+// transaction, committed before the server answers, so a crash loses no acknowledged vote; the
+// vote's primary key (subject, question) makes a second answer replace the first, never duplicate
+// it.
 #pragma once
 
 #include <cstdint>
@@ -46,10 +47,11 @@ class StudyDatabase {
   // The study a database's votes were cast against (a fingerprint of its questions and images):
   // set on first use; InputError naming the database when it holds another study's votes.
   void BindStudy(const std::string& fingerprint);
-  // A subject id is 1–40 characters of [A-Za-z0-9_-]. A new subject gets a random token and
+  // A subject id is 1–40 characters of [A-Za-z0-9_-]. A new subject gets a random token (kept
+  // only as its SHA-256; the returned subject holds it in clear, once) and
   // plan(k), k the number of subjects who started before (the caller draws it: study_order.h
-  // counterbalances the sides by k); an existing one is returned as it is (their token is
-  // checked by the caller: the id alone does not open another subject's votes). `consented`:
+  // counterbalances the sides by k); for an existing one `created` is false and nothing else is
+  // filled in (only Subject() with their token opens them). `consented`:
   // the subject agreed to the study's consent text now (its time is recorded); `answers`: their
   // answers to the study's questions about themselves, as a JSON object.
   StudySubject StartSubject(const std::string& id, const std::function<SubjectPlan(int)>& plan,

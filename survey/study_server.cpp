@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <mutex>
 #include <random>
 #include <set>
 #include <sstream>
@@ -17,6 +19,7 @@
 #include "core/format.h"
 #include "core/json_reader.h"
 #include "core/sha256.h"
+#include "survey/connection_deadline.h"
 #include "survey/study_db.h"
 #include "survey/study_order.h"
 
@@ -25,7 +28,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr size_t kMaxBody = 16 * 1024;
+// cpp-httplib refuses a form body over 8 kB (CPPHTTPLIB_FORM_URL_ENCODED_PAYLOAD_MAX_LENGTH)
+// whatever the payload limit: one limit, the one that holds.
+constexpr size_t kMaxBody = 8 * 1024;
 
 std::string Html(std::string text) {  // escapes text for an HTML page
   std::string out;
@@ -117,6 +122,13 @@ bool StudyServerOptions::IsValid(std::string* why) const {
   if (port < 0 || port > 65535) return *why = "--port must be 0..65535", false;
   if (scale_lo >= scale_hi) return *why = "the vote scale must run from low to high", false;
   if (control_gap < 0 || control_gap > 1000) return *why = "--control-gap must be 0..1000", false;
+  if (max_subjects < 1 || max_subjects > 1000000)
+    return *why = "--max-subjects must be 1..1000000", false;
+  if (starts_per_minute < 1 || starts_per_minute > 100000)
+    return *why = "--starts-per-minute must be 1..100000", false;
+  if (threads < 2 || threads > 1024) return *why = "--threads must be 2..1024", false;
+  if (!(connection_seconds >= 1 && connection_seconds <= 3600))
+    return *why = "--connection-deadline must be 1..3600 seconds", false;
   return true;
 }
 
@@ -246,7 +258,24 @@ void ServeStudy(const StudyServerOptions& options,
                                       [](const QuestionInfo& q) { return q.kind == "choice"; });
 
   httplib::Server server;
+  server.new_task_queue = [threads = options.threads] { return new httplib::ThreadPool(threads); };
   server.set_payload_max_length(kMaxBody);
+  server.set_read_timeout(5, 0);
+  server.set_write_timeout(5, 0);
+  server.set_keep_alive_timeout(2);
+  // One range at a time: cpp-httplib answers a Range of 1,000 parts with the image 1,000 times
+  // over in a multipart body.
+  server.set_pre_routing_handler([](const httplib::Request& req, httplib::Response& res) {
+    if (req.has_header("Range") && req.get_header_value("Range").find(',') != std::string::npos) {
+      res.status = 416;
+      res.set_content("one byte range at a time\n", "text/plain");
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
+  // Starts per address in the last minute (times in seconds), and the study's subject count.
+  std::mutex starts_mutex;
+  std::map<std::string, std::vector<double>> recent_starts;
   server.set_exception_handler(
       [](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
         try {
@@ -306,6 +335,19 @@ void ServeStudy(const StudyServerOptions& options,
   });
 
   server.Post("/start", [&](const httplib::Request& req, httplib::Response& res) {
+    {
+      const double now =
+          std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+              .count();
+      std::lock_guard lock(starts_mutex);
+      if (recent_starts.size() > 100000) recent_starts.clear();  // a flood of addresses
+      std::vector<double>& mine = recent_starts[req.remote_addr];
+      mine.erase(std::remove_if(mine.begin(), mine.end(), [&](double t) { return t < now - 60; }),
+                 mine.end());
+      if (int(mine.size()) >= options.starts_per_minute)
+        return Fail(res, 429, "too many starts from this address; wait a minute");
+      mine.push_back(now);
+    }
     const std::string id = req.get_param_value("subject");
     if (!StudyDatabase::IsValidSubjectId(id))
       return Fail(res, 400, "a participant code is 1–40 letters, digits, '_' or '-'");
@@ -317,6 +359,9 @@ void ServeStudy(const StudyServerOptions& options,
     for (const StudyField& f : study.fields)
       if (req.has_param("f_" + f.name)) answers[f.name] = req.get_param_value("f_" + f.name);
     const nlohmann::json kept = CheckFieldAnswers(study.fields, answers);  // 400 with its words
+    if (!db.Subject(id, req.get_param_value("token")) &&
+        db.Count(study.numbers.size()).subjects >= options.max_subjects)
+      return Fail(res, 503, "this study has all the participants it needs; thank you");
     std::mt19937 rng(std::random_device{}());
     const StudySubject s = db.StartSubject(
         id,
@@ -329,7 +374,8 @@ void ServeStudy(const StudyServerOptions& options,
         !study.consent.empty() && consented, study.fields.empty() ? "" : kept.dump());
     if (s.created) return res.set_redirect(link(id, s.token), 303);
     // An existing code: only its own link resumes it.
-    if (req.get_param_value("token") == s.token) return res.set_redirect(link(id, s.token), 303);
+    const std::string given = req.get_param_value("token");
+    if (db.Subject(id, given)) return res.set_redirect(link(id, given), 303);
     Fail(res, 403, "this participant code is taken; to continue, use the link you were given");
   });
 
@@ -450,7 +496,8 @@ void ServeStudy(const StudyServerOptions& options,
   });
 
   server.Get("/admin", [&](const httplib::Request& req, httplib::Response& res) {
-    if (req.get_param_value("t") != admin) return Fail(res, 403, "the admin page needs its token");
+    if (!SecretsEqual(req.get_param_value("t"), admin))
+      return Fail(res, 403, "the admin page needs its token");
     const StudyDatabase::Progress p = db.Count(study.numbers.size());
     res.set_content(
         Page("Study progress", "<h1>Study progress</h1><p>" + std::to_string(p.subjects) +
@@ -467,6 +514,7 @@ void ServeStudy(const StudyServerOptions& options,
     throw EnvironmentError("survey serve: cannot listen on " + options.host + ":" +
                            std::to_string(port) + " (in use? try another --port)");
   }
+  const ConnectionDeadline deadline(port, options.connection_seconds);
   ready("http://" + options.host + ":" + std::to_string(port) + "/", admin);
   server.listen_after_bind();
 }

@@ -11,7 +11,7 @@
 // by choosing one image). Each subject sees each pair's two images on sides counterbalanced
 // across subjects (study_order.h), and the export records the side. Requests are checked: a vote is
 // an integer on the scale, a subject id from [A-Za-z0-9_-], a token that is that subject's, images
-// only by their exact names in the study, bodies at most 16 kB. Binds to 127.0.0.1 unless told
+// only by their exact names in the study, bodies at most 8 kB. Binds to 127.0.0.1 unless told
 // otherwise.
 #pragma once
 
@@ -35,6 +35,18 @@ struct StudyServerOptions {
   // A control is shown at least this many other questions away from the pair it repeats
   // (lowered for a study too small to allow it).
   int control_gap = 3;
+  // A study takes at most this many subjects (then 503), and one address may start at most
+  // `starts_per_minute` of them (then 429): no client can fill the report with subjects or try
+  // participant codes by the thousand.
+  int max_subjects = 1000;
+  int starts_per_minute = 120;
+  // Worker threads: each open connection holds one while it is read (cpp-httplib's default of
+  // 8 let 8 slow clients stop the study).
+  int threads = 64;
+  // A connection is closed this many seconds after it opened, whatever it is doing: a client
+  // dripping a header line every few seconds holds a worker no longer (survey/
+  // connection_deadline.h). Browsers reopen one as needed; keep-alive lasts 2 s of quiet.
+  double connection_seconds = 60;
   bool IsValid(std::string* why) const;
 };
 

@@ -160,8 +160,8 @@ std::string ReportToMarkdown(const SurveyReport& r) {
     if (s.straight_lining) flags += "straight-lining ";
     if (s.outlier) flags += "outlier ";
     if (s.inconsistent) flags += "inconsistent-control ";
-    md << "| " << MarkdownCell(s.subject) << " | " << s.n << " | " << Fixed(s.mean) << " | " << Fixed(s.sd)
-       << " | " << Fixed(s.agreement) << " | " << flags << "|\n";
+    md << "| " << MarkdownCell(s.subject) << " | " << s.n << " | " << Fixed(s.mean) << " | "
+       << Fixed(s.sd) << " | " << Fixed(s.agreement) << " | " << flags << "|\n";
   }
   const ReliabilityResult& rel = r.reliability;
   md << "\n## Reliability\n\nOver the " << rel.complete_subjects

@@ -95,8 +95,8 @@ def make_study(folder):
     print("study build: 6 questions, 5 renders from one mesh load, the control a copy of q2")
 
 
-def start(study, db):
-    proc = subprocess.Popen([CAMPELO, "survey", "serve", study, "--db", db, "--port", "0"],
+def start(study, db, *flags):
+    proc = subprocess.Popen([CAMPELO, "survey", "serve", study, "--db", db, "--port", "0", *flags],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     line = proc.stdout.readline()
     m = re.search(r"(http://127\.0\.0\.1:\d+/) \(admin: \S+t=([0-9a-f]+)\)", line)
@@ -154,7 +154,7 @@ def main():
     study, db = os.path.join(work, "study"), os.path.join(work, "votes.sqlite")
     DB[0] = db
     make_study(study)
-    proc, base, admin = start(study, db)
+    proc, base, admin = start(study, db, "--starts-per-minute", "1000")
     try:
         # One subject, every question.
         link = begin(base, "first")
@@ -265,7 +265,7 @@ def main():
         proc.wait()
         for t in threads:
             t.join()
-        proc, base2, _ = start(study, db)
+        proc, base2, _ = start(study, db, "--starts-per-minute", "1000")
         stored = {(r["subject"], int(k[1:])) for r in export(db, study) for k, v in r.items()
                   if k != "subject" and v != ""}
         lost = [a for a in acked2 if (a[0], a[1]) not in stored]
@@ -281,11 +281,115 @@ def main():
               f"{len(links)} subjects resume")
         seven_point_study()
         rebuilding(study, db)
+        limits(study)
+        slow_clients(study)
     finally:
         proc.kill()
         proc.wait()
         shutil.rmtree(work, ignore_errors=True)
     print("study server test: passed")
+
+
+def slow_clients(study):
+    """Slow and idle connections do not stop the study: 8 clients dripping a header line every
+    second and 20 idle ones (before: cpp-httplib's 8 workers, a 5 s timeout per read and no
+    total deadline kept every other client waiting indefinitely) leave a page fast, and every
+    connection is closed at the deadline whatever it does."""
+    import socket
+    db = os.path.join(work, "slow.sqlite")
+    proc, base, _ = start(study, db, "--connection-deadline", "4")
+    port = int(base.rsplit(":", 1)[1].strip("/"))
+    stop = threading.Event()
+    closed_after = []
+
+    def drip():
+        s = socket.create_connection(("127.0.0.1", port))
+        opened = time.monotonic()
+        s.sendall(b"GET / HTTP/1.1\r\nHost: x\r\n")
+        s.settimeout(0.2)
+        while not stop.is_set():
+            try:
+                s.sendall(b"X-Slow: 1\r\n")
+                if s.recv(1) == b"":
+                    break
+            except socket.timeout:
+                continue
+            except OSError:
+                break
+            time.sleep(0.8)
+        else:
+            s.close()
+            return
+        closed_after.append(time.monotonic() - opened)
+        s.close()
+    try:
+        drippers = [threading.Thread(target=drip) for _ in range(8)]
+        for t in drippers:
+            t.start()
+        idle = [socket.create_connection(("127.0.0.1", port)) for _ in range(20)]
+        time.sleep(1.5)
+        began = time.monotonic()
+        status, _, page = request(base)
+        took = time.monotonic() - began
+        assert status == 200 and "participant code" in page, status
+        assert took < 1.0, f"a page took {took:.2f} s beside 8 slow and 20 idle clients"
+        for t in drippers:
+            t.join(timeout=15)
+        stop.set()
+        assert len(closed_after) == 8 and all(3 < t < 8 for t in closed_after), closed_after
+        for s in idle:
+            s.close()
+    finally:
+        stop.set()
+        proc.kill()
+        proc.wait()
+    print(f"8 dripping and 20 idle connections: a page in {took * 1000:.0f} ms; every dripping "
+          f"connection cut at the 4 s deadline ({min(closed_after):.1f}–{max(closed_after):.1f} s)")
+
+
+def limits(study):
+    """What one client cannot do: start subjects by the thousand (2,000 from one client took 10 s
+    and all counted), read a token from the database file, ask an image 1,000 times over in one
+    Range, or post a body over the stated 8 kB."""
+    db = os.path.join(work, "limits.sqlite")
+    proc, base, admin = start(study, db, "--starts-per-minute", "25", "--max-subjects", "40")
+    try:
+        answers = [request(base + "start", {"subject": f"flood{i}"}) for i in range(60)]
+        statuses = [a[0] for a in answers]
+        assert statuses[:25] == [303] * 25 and set(statuses[25:]) == {429}, statuses
+        with sqlite3.connect(db) as c:
+            assert c.execute("SELECT COUNT(*) FROM subjects").fetchone()[0] == 25
+            tokens = [t for (t,) in c.execute("SELECT token FROM subjects")]
+        assert all(t.startswith("sha256:") and len(t) == 71 for t in tokens), tokens[:2]
+        assert oct(os.stat(db).st_mode & 0o777) == "0o600", oct(os.stat(db).st_mode)
+        status, _, page = request(base + f"admin?t={admin}")
+        assert status == 200 and "25 participants started" in page
+        assert request(base + f"admin?t={admin[:-1]}0")[0] == 403
+        # The link still opens its subject (the token is checked against its digest).
+        token = urllib.parse.parse_qs(urllib.parse.urlparse(answers[0][1]).query)["t"][0]
+        assert request(urllib.parse.urljoin(base, answers[0][1]))[0] == 200
+        assert request(base + f"q?s=flood0&t={token[:-1]}{'0' if token[-1] != '0' else '1'}")[0] == 403
+        ranges = urllib.request.Request(base + "img/x.png", headers={"Range": "bytes=" + ",".join(["0-10"] * 1000)})
+        try:
+            opener.open(ranges, timeout=10)
+            assert False, "a 1000-part Range was served"
+        except urllib.error.HTTPError as e:
+            assert e.code == 416, e.code
+        assert request(base + "vote", b"s=a&t=b&p=1&vote=" + b"5" * 9000)[0] == 413
+    finally:
+        proc.kill()
+        proc.wait()
+    # The subject cap: 40, from addresses the limit per minute does not stop.
+    db2 = os.path.join(work, "cap.sqlite")
+    proc, base, _ = start(study, db2, "--starts-per-minute", "1000", "--max-subjects", "40")
+    try:
+        statuses = [request(base + "start", {"subject": f"cap{i}"})[0] for i in range(45)]
+        assert statuses[:40] == [303] * 40 and set(statuses[40:]) == {503}, statuses
+    finally:
+        proc.kill()
+        proc.wait()
+    print("one address: 25 starts a minute then 429; 40 subjects then 503; tokens kept as "
+          "SHA-256, the database 0600; a 1000-part Range 416; a 9 kB body 413")
 
 
 def rebuilding(study, db):
