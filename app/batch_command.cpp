@@ -15,7 +15,7 @@ Action AddBatchCommand(CLI::App& app) {
   struct Flags {
     std::string manifest, shard = "1/1", part;
     int jobs = 1;
-    bool resume = false, merge = false, quiet = false;
+    bool resume = false, merge = false, quiet = false, allow_outside = false;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* sub = app.add_subcommand(
@@ -38,6 +38,8 @@ Action AddBatchCommand(CLI::App& app) {
   sub->add_flag("--merge", f->merge,
                 "join the N shards' indexes into index.json (and make the turntable videos)");
   sub->add_flag("-q,--quiet", f->quiet, "no line per job");
+  sub->add_flag("--allow-outside", f->allow_outside,
+                "let the manifest's outputs and index lie outside its folder (absolute or ../)");
   return [f]() {
     BatchOptions options;
     std::tie(options.shard, options.shards) = ParseShard(f->shard);
@@ -46,7 +48,7 @@ Action AddBatchCommand(CLI::App& app) {
     options.progress_bar = !f->quiet && isatty(fileno(stderr)) && isatty(fileno(stdout));
     std::string why;
     if (!options.IsValid(&why)) throw InputError(why);
-    const BatchManifest manifest = LoadBatchManifest(f->manifest);
+    const BatchManifest manifest = LoadBatchManifest(f->manifest, f->allow_outside);
     options.quiet = f->quiet;
     const BatchSummary s = RunBatch(manifest, options);
     if (options.merge) {

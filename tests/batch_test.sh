@@ -115,6 +115,14 @@ expect_error "is missing" '{"output": "o.png"}'
 expect_error "index is missing" "{$ok}" --shard 1/3 --merge
 expect_error "--jobs must be" "{$ok}" --jobs 0
 expect_error "render limit" "{$ok, \"size\": 16384}"
+# Outputs and the index stay under the manifest's folder unless --allow-outside says otherwise.
+expect_error "outside the manifest's folder" '{"output": "../escaped_{mesh}.png", "meshes": ["tetra.glb"]}'
+expect_error "outside the manifest's folder" '{"output": "/tmp/escaped_{mesh}.png", "meshes": ["tetra.glb"]}'
+expect_error "outside the manifest's folder" "{$ok, \"index\": \"../../escaped_index.json\"}"
+[[ ! -e escaped_tetra.png && ! -e /tmp/escaped_tetra.png ]] || fail "an output escaped the manifest's folder"
+rm -rf out_ok && mkdir out_ok && cp tetra.glb out_ok/ && printf '{"output": "../outside_{mesh}.png", "size": 32, "meshes": ["tetra.glb"]}' >out_ok/m.json
+"$campelo" batch out_ok/m.json --allow-outside -q >/dev/null || fail "--allow-outside refused"
+[[ -s outside_tetra.png ]] || fail "--allow-outside wrote nothing outside"
 # A style drawn by example (a render stands in for the drawing's scan): a 3-frame turntable, each
 # frame an image, the exemplar's crop in the style's hash; a crop leaving the scan fails first.
 "$campelo" render --size 200x150 -o scan.png --quiet

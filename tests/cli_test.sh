@@ -329,6 +329,12 @@ hostile "a JPEG without its last two bytes" "the JPEG stops before its end-of-im
 { cat "$tmp/whole.jpg"; printf 'trailing data a camera appended'; } >"$tmp/appended.jpg"
 "$campelo" evaluate profile "$tmp/appended.jpg" --json >/dev/null 2>&1
 check "a whole JPEG with data after its end marker is read" test $? -eq 0
+# A glTF's external buffers come only from beside it (/etc/passwd was read and its size shown).
+mkdir -p "$tmp/gltf_dir" && printf 'x%.0s' $(seq 64) >"$tmp/outside.bin"
+for uri in ../../../../../../../../etc/passwd ../outside.bin; do
+  printf '{"asset": {"version": "2.0"}, "buffers": [{"uri": "%s", "byteLength": 36}], "meshes": [], "nodes": [], "scenes": [{"nodes": []}]}' "$uri" >"$tmp/gltf_dir/escape.gltf"
+  hostile "a glTF buffer at $uri" "lies outside the glTF file's folder" info "$tmp/gltf_dir/escape.gltf"
+done
 printf 'v 2 2 2\nv 2 2 2\nv 2 2 2\nf 1 2 3\n' >"$tmp/point.obj"
 hostile "all vertices at one point" "the mesh has no extent" render "$tmp/point.obj" -o "$tmp/none.png"
 printf 'v 0 0 0\nv 1e19 0 0\nv 0 1 0\nf 1 2 3\n' >"$tmp/huge.obj"

@@ -193,9 +193,10 @@ json ViewJson(const BatchManifest& m, const BatchJob& job) {
 
 }  // namespace
 
-BatchManifest LoadBatchManifest(const std::string& path) {
+BatchManifest LoadBatchManifest(const std::string& path, bool allow_outside) {
   BatchManifest m;
   m.path = path;
+  m.allow_outside = allow_outside;
   m.dir = fs::path(path).parent_path().string();
   const json doc = ReadJsonFile(path);
   if (!doc.is_object()) throw FileError(path, "a batch manifest is a JSON object");
@@ -209,6 +210,17 @@ BatchManifest LoadBatchManifest(const std::string& path) {
   r.Read("index", &m.index_path);
   if (LowerExtension(m.index_path) != ".json") r.Fail("index", "must name a .json file");
   m.index_path = ResolveBeside(m.dir, m.index_path);
+  // Outputs stay under the manifest's folder unless the user says otherwise.
+  const fs::path root = fs::absolute(m.dir.empty() ? "." : m.dir).lexically_normal();
+  auto check_inside = [&](const char* key, const std::string& file) {
+    if (allow_outside) return;
+    const fs::path p = fs::absolute(file).lexically_normal();
+    const fs::path rel = p.lexically_relative(root);
+    if (rel.empty() || *rel.begin() == "..")
+      r.Fail(key, "would write '" + p.string() + "', outside the manifest's folder " +
+                      root.string() + " (give --allow-outside to let it)");
+  };
+  check_inside("index", m.index_path);
   r.ReadSize("size", 8, 16384, &m.width, &m.height);
   {
     View size_check;
@@ -250,6 +262,7 @@ BatchManifest LoadBatchManifest(const std::string& path) {
         for (int si = 0; si < int(m.styles.size()); ++si) {
           BatchJob job{int(m.jobs.size()), mi, si, vi, f, ""};
           job.output = Expand(m, m.output_template, job);
+          check_inside("output", job.output);
           const auto [it, fresh] =
               owner.emplace(fs::path(job.output).lexically_normal().string(), job.number);
           if (!fresh)
@@ -436,6 +449,7 @@ BatchSummary RunWorkers(const BatchManifest& m, const BatchOptions& options) {
         "--part",
         std::to_string(k) + "/" + std::to_string(options.jobs)};
     if (options.resume) args.push_back("--resume");
+    if (m.allow_outside) args.push_back("--allow-outside");
     if (options.quiet || options.progress_bar) args.push_back("-q");  // no bars over each other
     const pid_t pid = Spawn(args, false);
     if (pid < 0) throw EnvironmentError("--jobs: cannot start a worker process");

@@ -74,11 +74,14 @@ struct BatchManifest {
   std::vector<BatchStyle> styles;
   std::vector<BatchView> views;
   std::vector<BatchJob> jobs;  // meshes × views (× frames) × styles, mesh-major
+  bool allow_outside = false;  // outputs may lie outside the manifest's folder (--allow-outside)
 };
 
 // Reads, checks and expands a manifest; InputError naming the file and the key otherwise (a
-// missing mesh or style file, two jobs writing one output, an unknown key).
-BatchManifest LoadBatchManifest(const std::string& path);
+// missing mesh or style file, two jobs writing one output, an unknown key). Every output and
+// the index must lie under the manifest's folder (a manifest from elsewhere must not write
+// over ~/.bashrc through "../../" or an absolute path) unless `allow_outside`.
+BatchManifest LoadBatchManifest(const std::string& path, bool allow_outside = false);
 
 struct BatchOptions {
   int shard = 1, shards = 1;  // --shard I/N

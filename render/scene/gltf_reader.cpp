@@ -6,7 +6,7 @@
 // tinygltf parses the JSON and loads the buffers; it does not check that an accessor's bytes lie
 // inside its buffer, nor that the node graph is a forest, so both are checked here before a byte
 // is read. Images are not decoded (the renderer uses no textures), and external files are read
-// only when they are regular files.
+// only when they are regular files inside the glTF file's folder.
 #include <tiny_gltf.h>
 
 #include <array>
@@ -37,10 +37,29 @@ bool IsRegularFile(const std::string& path, void*) {
 
 std::string SamePath(const std::string& path, void*) { return path; }  // no "~" expansion
 
+// The glTF's own folder: external buffers are read only from inside it (its subfolders too),
+// links followed, so a file from elsewhere cannot make campelo read /etc/passwd or ../secret.
+struct GltfFolder {
+  std::filesystem::path root;
+  bool Holds(const std::string& path) const {
+    std::error_code ec;
+    const std::filesystem::path real = std::filesystem::canonical(path, ec);
+    if (ec) return false;
+    const std::filesystem::path rel = real.lexically_relative(root);
+    return !rel.empty() && *rel.begin() != "..";
+  }
+};
+
 bool ReadRegularFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
-                     void*) {
+                     void* user) {
   if (!IsRegularFile(path, nullptr)) {
     *err = "'" + path + "' is not a regular file";
+    return false;
+  }
+  if (!static_cast<const GltfFolder*>(user)->Holds(path)) {
+    *err = "'" + path +
+           "' lies outside the glTF file's folder (external buffers are read only "
+           "from beside the file)";
     return false;
   }
   try {
@@ -274,10 +293,12 @@ Mesh ReadGltf(const std::string& path) {
   if (data.size() >= 0xffffffffu) throw FileError(path, "a glTF file must be under 4 GiB");
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(SkipImage, nullptr);
-  loader.SetFsCallbacks({IsRegularFile, SamePath, ReadRegularFile, RefuseWrite, nullptr});
   tinygltf::Model model;
   std::string err, warn;
   const std::string base = std::filesystem::path(path).parent_path().string();
+  std::error_code ec;
+  GltfFolder folder{std::filesystem::canonical(base.empty() ? "." : base, ec)};
+  loader.SetFsCallbacks({IsRegularFile, SamePath, ReadRegularFile, RefuseWrite, &folder});
   const bool binary = data.size() >= 4 && data.compare(0, 4, "glTF") == 0;
   bool ok = false;
   try {
