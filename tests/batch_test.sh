@@ -115,6 +115,40 @@ expect_error "is missing" '{"output": "o.png"}'
 expect_error "index is missing" "{$ok}" --shard 1/3 --merge
 expect_error "--jobs must be" "{$ok}" --jobs 0
 expect_error "render limit" "{$ok, \"size\": 16384}"
+# --merge checks what the shards' indexes say: an output deleted or changed since, or an entry
+# pointing elsewhere (/etc/passwd was copied into the index), is refused; and a second manifest
+# in the folder does not take the first one's index.json.
+rm -rf mg && mkdir mg && cp tetra.glb mg/ && printf '{"output": "o_{style}.png", "size": 32, "meshes": ["tetra.glb"], "styles": ["paper", "toon"]}' >mg/m.json
+"$campelo" batch mg/m.json --shard 1/2 -q >/dev/null && "$campelo" batch mg/m.json --shard 2/2 -q >/dev/null || fail "shards of mg"
+cp mg/o_paper.png mg/keep.png
+printf 'x' >>mg/o_paper.png
+rc=0; "$campelo" batch mg/m.json --shard 1/2 --merge >mg.out 2>&1 || rc=$?
+[[ $rc == 2 ]] && grep -q "changed since its shard wrote it" mg.out || fail "a changed output merged: rc $rc $(cat mg.out)"
+rm mg/o_paper.png
+rc=0; "$campelo" batch mg/m.json --shard 1/2 --merge >mg.out 2>&1 || rc=$?
+[[ $rc == 2 ]] && grep -q "output is missing" mg.out || fail "a deleted output merged: rc $rc $(cat mg.out)"
+cp mg/keep.png mg/o_paper.png
+python3 - mg/index.shard-1-of-2.json <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1])); d["jobs"][0]["output"] = "/etc/passwd"; json.dump(d, open(sys.argv[1], "w"))
+PY
+rc=0; "$campelo" batch mg/m.json --shard 1/2 --merge >mg.out 2>&1 || rc=$?
+[[ $rc == 2 ]] && grep -q "not the manifest's" mg.out || fail "an entry at /etc/passwd merged: rc $rc $(cat mg.out)"
+[[ ! -e mg/index.json ]] || fail "a refused merge wrote index.json"
+"$campelo" batch mg/m.json --shard 1/2 -q >/dev/null && "$campelo" batch mg/m.json --shard 1/2 --merge -q >/dev/null || fail "a good merge"
+python3 -c "import json,sys; assert json.load(open('mg/index.json'))['campelo_version']" || fail "no campelo_version in index.json"
+cp mg/m.json mg/other.json
+rc=0; "$campelo" batch mg/other.json -q >mg.out 2>&1 || rc=$?
+[[ $rc == 2 ]] && grep -q "is the index of manifest 'm.json'" mg.out || fail "a second manifest took index.json: rc $rc $(cat mg.out)"
+# An index of another campelo version: --resume renders again.
+python3 - mg/index.json <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+for j in d["jobs"]: j["inputs"]["campelo_version"] = "0.0.1"
+json.dump(d, open(sys.argv[1], "w"))
+PY
+"$campelo" batch mg/m.json --resume >mg.out 2>&1 || fail "resume after a version change: $(cat mg.out)"
+grep -q "2 rendered, 0 unchanged" mg.out || fail "renders of another version were kept: $(cat mg.out)"
 # Outputs and the index stay under the manifest's folder unless --allow-outside says otherwise.
 expect_error "outside the manifest's folder" '{"output": "../escaped_{mesh}.png", "meshes": ["tetra.glb"]}'
 expect_error "outside the manifest's folder" '{"output": "/tmp/escaped_{mesh}.png", "meshes": ["tetra.glb"]}'
@@ -127,7 +161,7 @@ rm -rf out_ok && mkdir out_ok && cp tetra.glb out_ok/ && printf '{"output": "../
 # frame an image, the exemplar's crop in the style's hash; a crop leaving the scan fails first.
 "$campelo" render --size 200x150 -o scan.png --quiet
 cat >ex.json <<'JSON'
-{"output": "ex/{view}_{frame}.png", "size": 96, "meshes": [{"name": "scene"}],
+{"output": "ex/{view}_{frame}.png", "index": "ex/index.json", "size": 96, "meshes": [{"name": "scene"}],
  "styles": [{"name": "by_example", "preset": "campelo",
              "exemplar": {"scan": "scan.png", "rect": [0, 0, 200, 150],
                           "polygon": [[40, 15], [160, 15], [160, 135], [40, 135]]}}],

@@ -1,5 +1,6 @@
 #include "app/jobs/batch_job.h"
 
+#include <campelo/version.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -336,11 +337,25 @@ std::map<int, json> IndexEntries(const json& doc, const std::string& path) {
   return entries;
 }
 
+// An index names the manifest it indexes: two manifests in one folder would otherwise share
+// index.json, each run's --resume and --merge reading the other's jobs. Compared by file name,
+// so that a batch folder moved whole still resumes.
+void CheckIndexBelongs(const json& doc, const std::string& path, const BatchManifest& m) {
+  if (!doc.is_object() || !doc.contains("manifest") || !doc["manifest"].is_string()) return;
+  const std::string theirs = fs::path(doc["manifest"].get<std::string>()).filename().string();
+  if (theirs != fs::path(m.path).filename().string())
+    throw FileError(path, "is the index of manifest '" + theirs + "', not of '" +
+                              fs::path(m.path).filename().string() +
+                              "': give each manifest its own \"index\"");
+}
+
 // The entries of an index file by job number; empty when there is none.
-std::map<int, json> ReadIndex(const std::string& path) {
+std::map<int, json> ReadIndex(const std::string& path, const BatchManifest& m) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return {};
-  return IndexEntries(ReadJsonFile(path), path);
+  const json doc = ReadJsonFile(path);
+  CheckIndexBelongs(doc, path, m);
+  return IndexEntries(doc, path);
 }
 
 void WriteIndex(const BatchManifest& m, const std::string& path, const std::map<int, json>& entries,
@@ -348,6 +363,7 @@ void WriteIndex(const BatchManifest& m, const std::string& path, const std::map<
   json jobs = json::array();
   for (const auto& [number, e] : entries) jobs.push_back(e);
   json doc = {{"manifest", m.path},
+              {"campelo_version", kCampeloVersion},
               {"shard", {shard, shards}},
               {"jobs_in_manifest", m.jobs.size()},
               {"jobs", jobs}};
@@ -491,6 +507,11 @@ BatchSummary RunBatch(const BatchManifest& m, const BatchOptions& options) {
   if (!options.IsValid(&why)) throw InputError(why);
   BatchSummary summary;
   Stopwatch total;
+  // Another manifest's index is never overwritten, before any job runs.
+  for (const std::string& path : {m.index_path, ShardIndexPath(m, options.shard, options.shards)}) {
+    std::error_code ec;
+    if (fs::is_regular_file(path, ec)) CheckIndexBelongs(ReadJsonFile(path), path, m);
+  }
   if (options.merge) {
     std::map<int, json> all;
     for (int s = 1; s <= options.shards; ++s) {
@@ -499,16 +520,37 @@ BatchSummary RunBatch(const BatchManifest& m, const BatchOptions& options) {
       if (!fs::exists(path, ec))
         throw FileError(path,
                         "shard " + std::to_string(s) + "'s index is missing (did the shard run?)");
-      for (auto& [number, e] : ReadIndex(path)) {
+      for (auto& [number, e] : ReadIndex(path, m)) {
         if (all.count(number))
           throw FileError(path, "job " + std::to_string(number) + " is in two shards' indexes");
         all[number] = e;
+        all[number]["_from"] = path;
       }
     }
     for (const BatchJob& j : m.jobs)
       if (!all.count(j.number))
         throw InputError("--merge: job " + std::to_string(j.number) + " (" + j.output +
                          ") is in no shard's index");
+    // What the merged index says is checked, not taken on trust: each entry's output is the
+    // manifest's own for that job, and the file there is the one its shard wrote.
+    for (const BatchJob& j : m.jobs) {
+      json& e = all.at(j.number);
+      const std::string from = e["_from"].get<std::string>();
+      e.erase("_from");
+      if (!e.contains("output") || !e["output"].is_string() || e["output"] != j.output)
+        throw FileError(from, "job " + std::to_string(j.number) + " lists output '" +
+                                  (e.contains("output") ? e["output"].dump() : "none") +
+                                  "', not the manifest's '" + j.output + "'");
+      std::error_code ec;
+      if (!fs::is_regular_file(j.output, ec))
+        throw FileError(j.output, "job " + std::to_string(j.number) +
+                                      "'s output is missing (its shard indexed it)");
+      if (!e.contains("output_sha256") || e["output_sha256"] != FileSha256Hex(j.output))
+        throw FileError(j.output, "job " + std::to_string(j.number) +
+                                      "'s output changed since its shard wrote it (SHA-256 "
+                                      "differs from " +
+                                      from + "); run that shard again");
+    }
     if (all.size() != m.jobs.size())
       throw InputError("--merge: the indexes list jobs the manifest does not have");
     WriteIndex(m, m.index_path, all, 1, 1);
@@ -523,13 +565,13 @@ BatchSummary RunBatch(const BatchManifest& m, const BatchOptions& options) {
   if (options.jobs > 1) return RunWorkers(m, options);
   const std::string index_path =
       PartIndexPath(m, options.shard, options.shards, options.part, options.parts);
-  std::map<int, json> previous = options.resume ? ReadIndex(index_path) : std::map<int, json>{};
+  std::map<int, json> previous = options.resume ? ReadIndex(index_path, m) : std::map<int, json>{};
   // A worker's part counts the shard's index (its earlier run), a shard the merged index.
   if (options.resume && options.parts > 1)
-    for (auto& [number, e] : ReadIndex(ShardIndexPath(m, options.shard, options.shards)))
+    for (auto& [number, e] : ReadIndex(ShardIndexPath(m, options.shard, options.shards), m))
       previous.emplace(number, e);
   if (options.resume && options.shards > 1)
-    for (auto& [number, e] : ReadIndex(m.index_path)) previous.emplace(number, e);
+    for (auto& [number, e] : ReadIndex(m.index_path, m)) previous.emplace(number, e);
   std::vector<const BatchJob*> mine;
   for (const BatchJob& j : m.jobs)
     if (j.number % options.shards == options.shard - 1 &&
@@ -557,7 +599,9 @@ BatchSummary RunBatch(const BatchManifest& m, const BatchOptions& options) {
            e.value("output_sha256", "") == FileSha256Hex(j.output) && e.contains("inputs") &&
            e["inputs"].value("mesh_sha256", "") == mesh_sha[j.mesh] &&
            e["inputs"].value("style_sha256", "") == m.styles[j.style].sha256 &&
-           e["inputs"].value("view", json()) == ViewJson(m, j);
+           e["inputs"].value("view", json()) == ViewJson(m, j) &&
+           // A render of another campelo (or of one that did not say) is redone.
+           e["inputs"].value("campelo_version", "") == kCampeloVersion;
   };
   int done = 0;
   auto report = [&](const BatchJob& j, const char* what, double ms) {
@@ -657,7 +701,8 @@ BatchSummary RunBatch(const BatchManifest& m, const BatchOptions& options) {
                              {{"mesh", bm.path.empty() ? "built-in" : bm.path},
                               {"mesh_sha256", mesh_sha[mi]},
                               {"style_sha256", m.styles[j->style].sha256},
-                              {"view", ViewJson(m, *j)}}},
+                              {"view", ViewJson(m, *j)},
+                              {"campelo_version", kCampeloVersion}}},
                             {"timings_ms", {{"render", render_ms}, {"write", write_ms}}}};
       report(*j, "rendered", render_ms + write_ms);
       if (summary.rendered % 16 == 0)
