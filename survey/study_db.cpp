@@ -18,12 +18,38 @@
 namespace campelo {
 namespace {
 
+// The database's trouble that is the machine's, not the file's: a full or read-only disk, an
+// I/O error, a lock held too long, no memory. Exit 1 (the server: 503), with SQLite's reason.
+bool IsEnvironmentFailure(int rc) {
+  switch (rc & 0xff) {  // the primary code of an extended one
+    case SQLITE_FULL:
+    case SQLITE_IOERR:
+    case SQLITE_READONLY:
+    case SQLITE_CANTOPEN:
+    case SQLITE_BUSY:
+    case SQLITE_LOCKED:
+    case SQLITE_NOMEM:
+    case SQLITE_PERM:
+      return true;
+    default:
+      return false;
+  }
+}
+
+[[noreturn]] void ThrowDatabaseError(sqlite3* db, int rc, const std::string& path,
+                                     const std::string& doing) {
+  const std::string why = sqlite3_errmsg(db);
+  if (IsEnvironmentFailure(rc))
+    throw EnvironmentError(path + ": the study database cannot be " + doing + " (" + why + ")");
+  throw FileError(path, "database: " + why);
+}
+
 // A prepared statement, finalised when it goes out of scope.
 class Statement {
  public:
   Statement(sqlite3* db, const char* sql, const std::string& path) : path_(path) {
-    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK)
-      throw FileError(path, std::string("database: ") + sqlite3_errmsg(db));
+    if (const int rc = sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr); rc != SQLITE_OK)
+      ThrowDatabaseError(db, rc, path, "read");
   }
   ~Statement() { sqlite3_finalize(stmt_); }
   Statement& Bind(int i, const std::string& text) {
@@ -42,7 +68,7 @@ class Statement {
     const int rc = sqlite3_step(stmt_);
     if (rc == SQLITE_ROW) return true;
     if (rc == SQLITE_DONE) return false;
-    throw FileError(path_, std::string("database: ") + sqlite3_errmsg(sqlite3_db_handle(stmt_)));
+    ThrowDatabaseError(sqlite3_db_handle(stmt_), rc, path_, "written");
   }
   std::string Text(int column) const {
     const auto* t = sqlite3_column_text(stmt_, column);
@@ -169,9 +195,11 @@ StudyDatabase::~StudyDatabase() { sqlite3_close(db_); }
 
 void StudyDatabase::Exec(const char* sql) {
   char* error = nullptr;
-  if (sqlite3_exec(db_, sql, nullptr, nullptr, &error) != SQLITE_OK) {
+  if (const int rc = sqlite3_exec(db_, sql, nullptr, nullptr, &error); rc != SQLITE_OK) {
     const std::string why = error ? error : "error";
     sqlite3_free(error);
+    if (IsEnvironmentFailure(rc))
+      throw EnvironmentError(path_ + ": the study database cannot be written (" + why + ")");
     throw FileError(path_, "not a campelo study database (" + why + ")");
   }
 }

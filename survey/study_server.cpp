@@ -282,6 +282,11 @@ void ServeStudy(const StudyServerOptions& options,
           std::rethrow_exception(ep);
         } catch (const InputError& e) {
           Fail(res, 400, e.what());
+        } catch (const EnvironmentError& e) {
+          // The machine's trouble (a full disk): the subject may try again; the path and the
+          // reason are the researcher's, on the server's terminal.
+          std::fprintf(stderr, "campelo: survey serve: %s\n", e.what());
+          Fail(res, 503, "the study cannot record answers just now; please try again in a while");
         } catch (const std::exception& e) {
           Fail(res, 500, std::string("the server failed: ") + e.what());
         }

@@ -283,11 +283,58 @@ def main():
         rebuilding(study, db)
         limits(study)
         slow_clients(study)
+        full_disk(study)
     finally:
         proc.kill()
         proc.wait()
         shutil.rmtree(work, ignore_errors=True)
     print("study server test: passed")
+
+
+def full_disk(study):
+    """A database on a full disk (a 256 kB tmpfs the test mounts; skipped without root): a vote
+    gets 503 with no path in the page (it was 400 "…/votes.sqlite: not a campelo study
+    database (database or disk is full)"), the reason goes to the server's terminal, and once
+    there is room the same vote is taken."""
+    mnt = os.path.join(work, "full")
+    os.makedirs(mnt)
+    if os.geteuid() != 0 or subprocess.run(["mount", "-t", "tmpfs", "-o", "size=256k", "campelo-full", mnt],
+                                           capture_output=True).returncode != 0:
+        print("skip: the full-disk case needs root and a tmpfs mount")
+        return
+    proc = None
+    try:
+        db = os.path.join(mnt, "votes.sqlite")
+        proc, base, _ = start(study, db)
+        link = begin(base, "filler")
+        s, t = (urllib.parse.parse_qs(urllib.parse.urlparse(link).query)[k][0] for k in ("s", "t"))
+        fd = os.open(os.path.join(mnt, "ballast"), os.O_WRONLY | os.O_CREAT)
+        try:
+            while True:
+                os.write(fd, b"\0" * 4096)
+        except OSError:
+            pass
+        os.close(fd)
+        statuses = []
+        for p in range(1, 7):
+            status, _, page = request(base + "vote", {"s": s, "t": t, "p": p, "vote": 5})
+            statuses.append(status)
+            if status == 503:
+                assert mnt not in page and "try again" in page, page
+        assert 503 in statuses, statuses
+        os.remove(os.path.join(mnt, "ballast"))
+        status, _, _ = request(base + "vote", {"s": s, "t": t, "p": 6, "vote": 5})
+        assert status == 303, status
+        proc.kill()
+        out = proc.stdout.read()
+        assert "cannot be written" in out and "full" in out, out[-300:]
+    finally:
+        if proc:
+            proc.kill()
+            proc.wait()
+        subprocess.run(["umount", mnt])
+    print(f"a full disk: votes answered {sorted(set(statuses))} (503 with no path, the reason on the "
+          "server's terminal), taken again once there is room")
 
 
 def slow_clients(study):
