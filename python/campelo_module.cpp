@@ -10,6 +10,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -22,9 +23,29 @@ namespace {
 py::object ToPython(const nlohmann::json& j) {
   return py::module_::import("json").attr("loads")(j.dump());
 }
+// allow_nan=False: Python's json writes NaN, Infinity and 1e400 (as inf) as tokens JSON does
+// not have, which nlohmann then refused in its own words; a style dict must say which key.
 nlohmann::json FromPython(const py::handle& o) {
-  const std::string text = py::module_::import("json").attr("dumps")(o).cast<std::string>();
+  std::string text;
+  try {
+    text = py::module_::import("json")
+               .attr("dumps")(o, py::arg("allow_nan") = false)
+               .cast<std::string>();
+  } catch (const py::error_already_set& e) {
+    throw InputError("a style dict must hold finite numbers, strings, lists and dicts only (" +
+                     std::string(e.what()).substr(0, 200) + ")");
+  }
   return nlohmann::json::parse(text);
+}
+
+// An angle given from Python: a number (None is handled by the caller), else InputError.
+float AngleArgument(const py::object& value, const char* name) {
+  if (!py::isinstance<py::float_>(value) && !py::isinstance<py::int_>(value))
+    throw InputError(std::string(name) + ": a number of degrees, not " +
+                     py::repr(value).cast<std::string>());
+  const double d = value.cast<double>();
+  if (!std::isfinite(d)) throw InputError(std::string(name) + ": a finite number of degrees");
+  return float(d);
 }
 
 // An array that views `owner`'s floats; the capsule keeps the owner alive.
@@ -101,8 +122,8 @@ View MakeView(int width, int height, py::object azimuth, py::object elevation,
               const std::string& model_up) {
   View view;
   view.width = width, view.height = height;
-  if (!azimuth.is_none()) view.azimuth_deg = azimuth.cast<float>();
-  if (!elevation.is_none()) view.elevation_deg = elevation.cast<float>();
+  if (!azimuth.is_none()) view.azimuth_deg = AngleArgument(azimuth, "azimuth");
+  if (!elevation.is_none()) view.elevation_deg = AngleArgument(elevation, "elevation");
   if (!ParseAxis(model_up, &view.model_up))
     throw InputError("model_up: an axis (+x, -y, +z, ...), not '" + model_up + "'");
   std::string why;

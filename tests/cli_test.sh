@@ -335,6 +335,35 @@ for uri in ../../../../../../../../etc/passwd ../outside.bin; do
   printf '{"asset": {"version": "2.0"}, "buffers": [{"uri": "%s", "byteLength": 36}], "meshes": [], "nodes": [], "scenes": [{"nodes": []}]}' "$uri" >"$tmp/gltf_dir/escape.gltf"
   hostile "a glTF buffer at $uri" "lies outside the glTF file's folder" info "$tmp/gltf_dir/escape.gltf"
 done
+# Bad input or environment is never an internal error (exit 3): a file name that is not UTF-8
+# in JSON output, a batch output crossing a file, a folder where a notebook goes; a read-only
+# mount is the machine's (exit 1).
+"$campelo" render --size 32 -o "$tmp/plain.png" -q
+cp "$tmp/plain.png" "$tmp/$(printf 'name\xfe.png')"
+hostile "profile --json of a non-UTF-8 file name" "is not UTF-8 cannot go into JSON output" evaluate profile "$tmp/$(printf 'name\xfe.png')" --json
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$tmp/$(printf 'tri\xff.obj')"
+hostile "info --json of a non-UTF-8 file name" "is not UTF-8 cannot go into JSON output" info "$tmp/$(printf 'tri\xff.obj')" --json
+mkdir -p "$tmp/cross" && touch "$tmp/cross/afile" && cp "$tmp/$(printf 'tri\xff.obj')" "$tmp/cross/"
+printf '{"output": "afile/{mesh}.png", "size": 16, "meshes": [{"name": "s"}]}' >"$tmp/cross/m.json"
+hostile "a batch output crossing a file" "afile: Not a directory" batch "$tmp/cross/m.json" -q
+odd="$tmp/$(printf 'folder\xff')" && mkdir -p "$odd" && printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$odd/tri.obj"
+printf '{"output": "o_{mesh}.png", "size": 16, "meshes": ["tri.obj"]}' >"$odd/u.json"
+hostile "a batch in a non-UTF-8 folder" "is not UTF-8 (the index, JSON, cannot name it)" batch "$odd/u.json" -q
+check "the non-UTF-8 batch rendered nothing" test ! -e "$odd/o_tri.png"
+mkdir -p "$tmp/ro"
+if [ "$(id -u)" = 0 ] && mount -t tmpfs -o ro,size=64k campelo-ro "$tmp/ro" 2>/dev/null; then
+  timeout 20 "$campelo" render --size 32 --passes "$tmp/ro/passes" -o "$tmp/plain2.png" -q 2>"$tmp/ro_err"
+  rc=$?
+  check "--passes on a read-only mount: exit 1, got $rc" test $rc -eq 1
+  check "--passes on a read-only mount: the reason" grep -q "Read-only file system" "$tmp/ro_err"
+  umount "$tmp/ro"
+fi
+# Messages say what is wrong with the number (a PLY index 1.5 was "index 1 out of range", an STL
+# 1e39 "not a number").
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar float vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1.5 2\n' >"$tmp/half.ply"
+hostile "a PLY index of 1.5" "vertex index 1.5 is not a whole number" info "$tmp/half.ply"
+printf 'solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1e39 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid s\n' >"$tmp/big.stl"
+hostile "an STL coordinate of 1e39" "'1e39' is beyond a float's range" info "$tmp/big.stl"
 printf 'v 2 2 2\nv 2 2 2\nv 2 2 2\nf 1 2 3\n' >"$tmp/point.obj"
 hostile "all vertices at one point" "the mesh has no extent" render "$tmp/point.obj" -o "$tmp/none.png"
 printf 'v 0 0 0\nv 1e19 0 0\nv 0 1 0\nf 1 2 3\n' >"$tmp/huge.obj"

@@ -18,6 +18,7 @@
 #include "core/json_reader.h"
 #include "core/sha256.h"
 #include "core/timer.h"
+#include "core/utf8.h"
 #include "render/frame/renderer.h"
 #include "render/frame/view_choice.h"
 #include "render/view/camera.h"
@@ -222,6 +223,13 @@ BatchManifest LoadBatchManifest(const std::string& path, bool allow_outside) {
                       root.string() + " (give --allow-outside to let it)");
   };
   check_inside("index", m.index_path);
+  // The index is JSON, which carries UTF-8 only: a name that is not is refused before any job
+  // (it failed after every render, when index.json could not be written).
+  auto check_utf8 = [&](const char* key, const std::string& text) {
+    if (FirstInvalidUtf8(text) != std::string::npos)
+      r.Fail(key, "'" + text + "' is not UTF-8 (the index, JSON, cannot name it): rename it");
+  };
+  check_utf8("index", m.index_path);
   r.ReadSize("size", 8, 16384, &m.width, &m.height);
   {
     View size_check;
@@ -253,7 +261,11 @@ BatchManifest LoadBatchManifest(const std::string& path, bool allow_outside) {
   CheckUnique(m.meshes, r, "meshes");
   CheckUnique(m.styles, r, "styles");
   CheckUnique(m.views, r, "views");
-  for (const BatchMesh& mesh : m.meshes) CheckName(r, "meshes", mesh.name);
+  for (const BatchMesh& mesh : m.meshes) {
+    CheckName(r, "meshes", mesh.name);
+    check_utf8("meshes", mesh.path);
+    check_utf8("meshes", mesh.name);
+  }
   for (const BatchStyle& style : m.styles) CheckName(r, "styles", style.name);
 
   std::map<std::string, int> owner;
@@ -264,6 +276,7 @@ BatchManifest LoadBatchManifest(const std::string& path, bool allow_outside) {
           BatchJob job{int(m.jobs.size()), mi, si, vi, f, ""};
           job.output = Expand(m, m.output_template, job);
           check_inside("output", job.output);
+          if (job.number == 0) check_utf8("output", job.output);  // the folder is every job's
           const auto [it, fresh] =
               owner.emplace(fs::path(job.output).lexically_normal().string(), job.number);
           if (!fresh)

@@ -141,6 +141,11 @@ def test_styles_round_trip_and_name_bad_keys():
         campelo.Style.from_dict({"wash": {"no_such_key": 1}})
     with pytest.raises(ValueError):  # InputError is a ValueError
         campelo.Style.defaults("no-such-preset")
+    # Not-a-numbers and numbers past a double: InputError in campelo's words, not the JSON
+    # library's.
+    for bad in (float("nan"), float("inf"), 1e400):
+        with pytest.raises(campelo.InputError, match="finite numbers"):
+            campelo.Style.from_dict({"wash": {"depth": bad}})
 
 
 def test_presets_and_style_dicts_change_the_picture():
@@ -173,6 +178,11 @@ def test_bad_views_are_input_errors():
         campelo.render(None, "section3", width=2, height=64)
     with pytest.raises(campelo.InputError, match="model_up"):
         campelo.render(None, "section3", width=64, height=64, model_up="sideways")
+    # pybind11 said "Unable to cast Python instance…" for these.
+    with pytest.raises(campelo.InputError, match="azimuth: a number of degrees, not 'x'"):
+        campelo.render(None, "section3", width=64, height=64, azimuth="x")
+    with pytest.raises(campelo.InputError, match="elevation: a finite number"):
+        campelo.render(None, "section3", width=64, height=64, elevation=float("nan"))
 
 
 def test_the_gil_is_released_while_rendering():

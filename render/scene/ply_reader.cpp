@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <bit>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -12,6 +13,7 @@
 
 #include "core/error.h"
 #include "core/file_util.h"
+#include "core/format.h"
 #include "core/mapped_file.h"
 #include "render/scene/mesh_builder.h"
 #include "render/scene/mesh_readers.h"
@@ -292,7 +294,14 @@ void AddStrips(const std::vector<uint32_t>& list, MeshBuilder* builder) {
 // A face's vertex index past the vertices the header declares.
 InputError IndexOutOfRange(const std::string& path, const PlyRow& row, double index,
                            size_t declared_vertices) {
-  return FileError(path, row.Name() + ": vertex index " + std::to_string((long long)index) +
+  // A float-typed list can hold 1.5: that is no index, whatever its range.
+  if (std::isfinite(index) && index != std::floor(index))
+    return FileError(
+        path, row.Name() + ": vertex index " + ShortestDecimal(index) + " is not a whole number");
+  if (!std::isfinite(index))
+    return FileError(path, row.Name() + ": vertex index " + ShortestDecimal(index) +
+                               " is not a number of a vertex");
+  return FileError(path, row.Name() + ": vertex index " + ShortestDecimal(index) +
                              " is out of range (the file declares " +
                              std::to_string(declared_vertices) + " vertices)");
 }
@@ -369,7 +378,7 @@ bool ReadPlyFacesFast(const std::string& path, const PlyElement& element, size_t
     polygon.resize(size_t(n));
     for (size_t k = 0; k < polygon.size(); ++k, at += index_size) {
       const double v = LoadAs(vt, rest.data() + at, swap);
-      if (v < 0 || v >= double(declared_vertices))
+      if (v < 0 || v >= double(declared_vertices) || v != std::floor(v))
         throw IndexOutOfRange(path, PlyRow{element.name, row}, v, declared_vertices);
       polygon[k] = uint32_t(v);
     }

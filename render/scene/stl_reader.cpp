@@ -97,6 +97,9 @@ Mesh ReadStl(const std::string& path) {
         const std::string& t = token[k];
         const size_t start = !t.empty() && t[0] == '+' ? 1 : 0;
         const auto [end, ec] = std::from_chars(t.data() + start, t.data() + t.size(), p[k]);
+        if (ec == std::errc::result_out_of_range && end == t.data() + t.size())
+          throw FileError(path, "line " + std::to_string(line_no) + ": '" + t +
+                                    "' is beyond a float's range (±3.4e38)");
         if (t.empty() || ec != std::errc() || end != t.data() + t.size())
           throw FileError(path,
                           "line " + std::to_string(line_no) + ": '" + t + "' is not a number");
