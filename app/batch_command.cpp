@@ -14,7 +14,7 @@ namespace campelo::cli {
 Action AddBatchCommand(CLI::App& app) {
   struct Flags {
     std::string manifest, shard = "1/1", part;
-    int jobs = 1;
+    int jobs = 1, parent = 0;
     bool resume = false, merge = false, quiet = false, allow_outside = false;
   };
   auto f = std::make_shared<Flags>();
@@ -32,6 +32,7 @@ Action AddBatchCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--part", f->part, "k/K: a worker's part of the shard (set by --jobs)")
       ->group("");
+  sub->add_option("--parent", f->parent, "the worker's parent process (set by --jobs)")->group("");
   sub->add_flag("--resume", f->resume,
                 "skip jobs whose output exists and whose inputs (mesh, style, view) and output "
                 "match the index");
@@ -45,6 +46,7 @@ Action AddBatchCommand(CLI::App& app) {
     std::tie(options.shard, options.shards) = ParseShard(f->shard);
     options.resume = f->resume, options.merge = f->merge, options.jobs = f->jobs;
     if (!f->part.empty()) std::tie(options.part, options.parts) = ParseShard(f->part, "--part");
+    options.parent_pid = f->parent;
     options.progress_bar = !f->quiet && isatty(fileno(stderr)) && isatty(fileno(stdout));
     std::string why;
     if (!options.IsValid(&why)) throw InputError(why);

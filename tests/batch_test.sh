@@ -149,6 +149,21 @@ json.dump(d, open(sys.argv[1], "w"))
 PY
 "$campelo" batch mg/m.json --resume >mg.out 2>&1 || fail "resume after a version change: $(cat mg.out)"
 grep -q "2 rendered, 0 unchanged" mg.out || fail "renders of another version were kept: $(cat mg.out)"
+# One run per index at a time, and workers end with their batch: a second run of a running
+# manifest is refused (the two collided: exit 3, "key 'summary' not found"), and killing the
+# parent of --jobs 2 with SIGKILL leaves no worker rendering on.
+rm -rf lk && mkdir lk && cp tetra.glb lk/ && printf '{"output": "o_{view}_{frame}.png", "size": 640, "meshes": ["tetra.glb"], "views": [{"name": "t", "turntable": {"frames": 40}}]}' >lk/m.json
+"$campelo" batch lk/m.json --jobs 2 -q >/dev/null 2>&1 &
+parent=$!
+for _ in $(seq 100); do pgrep -f -- "--parent $parent" >/dev/null && break; sleep 0.05; done
+pgrep -f -- "--parent $parent" >/dev/null || fail "no worker of --jobs 2 started"
+rc=0; "$campelo" batch lk/m.json -q >lk.out 2>&1 || rc=$?
+[[ $rc == 1 ]] && grep -q "another campelo batch is running on this index" lk.out || fail "a second run on a running index: rc $rc $(cat lk.out)"
+kill -9 "$parent"; wait "$parent" 2>/dev/null || true
+for _ in $(seq 100); do pgrep -f -- "--parent $parent" >/dev/null || break; sleep 0.05; done
+pgrep -f -- "--parent $parent" >/dev/null && fail "workers outlived their killed batch"
+sleep 0.2
+[[ -z $(ls -a lk | grep '\.tmp') ]] || fail "killed workers left temporaries: $(ls -a lk)"
 # Outputs and the index stay under the manifest's folder unless --allow-outside says otherwise.
 expect_error "outside the manifest's folder" '{"output": "../escaped_{mesh}.png", "meshes": ["tetra.glb"]}'
 expect_error "outside the manifest's folder" '{"output": "/tmp/escaped_{mesh}.png", "meshes": ["tetra.glb"]}'

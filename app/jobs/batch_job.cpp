@@ -1,16 +1,21 @@
 #include "app/jobs/batch_job.h"
 
 #include <campelo/version.h>
+#include <fcntl.h>
 #include <spawn.h>
+#include <sys/file.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "core/error.h"
@@ -479,6 +484,8 @@ BatchSummary RunWorkers(const BatchManifest& m, const BatchOptions& options) {
         std::to_string(k) + "/" + std::to_string(options.jobs)};
     if (options.resume) args.push_back("--resume");
     if (m.allow_outside) args.push_back("--allow-outside");
+    args.push_back("--parent");
+    args.push_back(std::to_string(getpid()));
     if (options.quiet || options.progress_bar) args.push_back("-q");  // no bars over each other
     const pid_t pid = Spawn(args, false);
     if (pid < 0) throw EnvironmentError("--jobs: cannot start a worker process");
@@ -515,9 +522,54 @@ BatchSummary RunWorkers(const BatchManifest& m, const BatchOptions& options) {
 
 }  // namespace
 
+namespace {
+
+// One run at a time per index: an exclusive flock on a hidden file beside it, held for the
+// run (the kernel drops it when the process ends, however it ends). Two runs of one manifest's
+// shard wrote each other's part indexes (one ended with exit 3, "key 'summary' not found").
+class IndexLock {
+ public:
+  explicit IndexLock(const std::string& index) {
+    const fs::path p(index);
+    path_ = (p.parent_path() / ("." + p.filename().string() + ".lock")).string();
+    fs::create_directories(p.parent_path().empty() ? "." : p.parent_path());
+    fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw EnvironmentError(path_ + ": cannot open the batch's lock file");
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw EnvironmentError(index +
+                             ": another campelo batch is running on this index (wait for "
+                             "it, or give this run another shard or manifest)");
+    }
+  }
+  ~IndexLock() {
+    ::unlink(path_.c_str());  // still held: a run waiting on it gets a fresh file
+    ::close(fd_);
+  }
+  IndexLock(const IndexLock&) = delete;
+  IndexLock& operator=(const IndexLock&) = delete;
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
+
+}  // namespace
+
 BatchSummary RunBatch(const BatchManifest& m, const BatchOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError(why);
+  if (options.parent_pid > 0) {
+    // A worker ends with the batch that started it (SIGTERM, whose handler removes its
+    // temporaries); and if that batch ended before this line, now.
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != options.parent_pid)
+      throw EnvironmentError("batch: the run that started this worker has ended");
+  }
+  // Workers run under their parent's lock.
+  std::optional<IndexLock> lock;
+  if (options.parts == 1)
+    lock.emplace(options.merge ? m.index_path : ShardIndexPath(m, options.shard, options.shards));
   BatchSummary summary;
   Stopwatch total;
   // Another manifest's index is never overwritten, before any job runs.

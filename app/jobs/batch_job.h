@@ -93,6 +93,9 @@ struct BatchOptions {
   // indexes joined into the shard's. part/parts: which split a worker is (internal).
   int jobs = 1;
   int part = 1, parts = 1;
+  // A worker's parent (internal): the worker ends with it (PR_SET_PDEATHSIG), so killing
+  // `batch --jobs K` leaves no worker rendering on.
+  int parent_pid = 0;
   bool IsValid(std::string* why) const;
 };
 // "I/N" → (I, N); InputError naming `flag` unless 1 ≤ I ≤ N.
