@@ -33,6 +33,10 @@ int main(int argc, char** argv) {
                  "bytes a pixel)")
       ->check(CLI::Range(0.001, 268.5))
       ->capture_default_str();
+  app.add_option("--max-mesh-mtri", limits.max_mesh_mtri,
+                 "the most triangles a mesh may hold, in millions (a glTF's instances counted)")
+      ->check(CLI::Range(0.001, 4000.0))
+      ->capture_default_str();
   auto command_line = std::make_shared<std::string>();
   for (int i = 0; i < argc; ++i) *command_line += (i ? " " : "") + std::string(argv[i]);
   std::map<std::string, campelo::cli::Action> actions;
@@ -61,9 +65,10 @@ int main(int argc, char** argv) {
   // CLI11's Range lets NaN through (every comparison with it is false): a NaN limit would
   // switch the limit off.
   for (const auto& [flag, value] : {std::pair{"--max-image-mpx", limits.max_image_mpx},
-                                    std::pair{"--max-render-mpx", limits.max_render_mpx}})
+                                    std::pair{"--max-render-mpx", limits.max_render_mpx},
+                                    std::pair{"--max-mesh-mtri", limits.max_mesh_mtri}})
     if (!std::isfinite(value)) {
-      std::cerr << "campelo: error: " << flag << ": must be a finite number of megapixels\n";
+      std::cerr << "campelo: error: " << flag << ": must be a finite number\n";
       return 2;
     }
   campelo::SetLimits(limits);

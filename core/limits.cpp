@@ -46,4 +46,12 @@ void CheckImageBytes(const std::string& source, long long width, long long heigh
                                 "cut short or its header is wrong");
 }
 
+void CheckTriangleCount(const std::string& source, double triangles) {
+  if (triangles > CurrentLimits().max_mesh_mtri * 1e6)
+    throw FileError(source, "the mesh would hold " + FormatFixed(triangles / 1e6, 1) +
+                                " million triangles, more than the limit of " +
+                                FormatFixed(CurrentLimits().max_mesh_mtri, 1) +
+                                " million (raise it with --max-mesh-mtri)");
+}
+
 }  // namespace campelo

@@ -16,6 +16,10 @@ struct Limits {
   // A render's width × height, in millions of pixels. An untiled frame holds about 180 bytes a
   // pixel of passes (G-buffer, shading, lines, media, the sheet): 36 Mpx (6000²) is about 6.5 GB.
   double max_render_mpx = 36.0;
+  // A mesh's triangles, in millions, counted before they are built (a glTF scene graph can
+  // instance a 12-triangle cube 10^9 times from 765 bytes): 100 M triangles hold about 10 GB
+  // with their BVH.
+  double max_mesh_mtri = 100.0;
   // A report figure's width and height in pixels.
   int max_plot_px = 8192;
   // Resamplings of a bootstrap.
@@ -28,6 +32,8 @@ void SetLimits(const Limits& limits);
 // Throws InputError naming `source` when width × height exceeds max_image_mpx (or a side is
 // not positive).
 void CheckImageSize(const std::string& source, long long width, long long height);
+// Throws InputError naming `source` when `triangles` exceeds max_mesh_mtri million.
+void CheckTriangleCount(const std::string& source, double triangles);
 // What a header claims in bytes, before anything is allocated: the decoded floats within the
 // pixel limit's worth of RGBA (so 16 channels do not pass as 1), and no more raw bytes than
 // 4096 times the file's size: past any real compression (deflate stops at 1032:1, LZW at about

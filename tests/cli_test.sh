@@ -364,6 +364,29 @@ printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty floa
 hostile "a PLY index of 1.5" "vertex index 1.5 is not a whole number" info "$tmp/half.ply"
 printf 'solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1e39 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid s\n' >"$tmp/big.stl"
 hostile "an STL coordinate of 1e39" "'1e39' is beyond a float's range" info "$tmp/big.stl"
+# Instancing bombs: a glTF whose node DAG instances one cube 10^5 times (under 1 kB; info took
+# over 60 s, the weld quadratic in coincident copies) now loads in seconds; 10^9 instances are
+# refused by the triangle limit before anything is built (it was bad_alloc, exit 3).
+python3 - "$tmp" <<'PY'
+import base64, json, struct, sys
+cube = [(x, y, z) for x in (0, 1) for y in (0, 1) for z in (0, 1)]
+tris = [(0, 1, 3), (0, 3, 2), (4, 6, 7), (4, 7, 5), (0, 4, 5), (0, 5, 1), (2, 3, 7), (2, 7, 6), (0, 2, 6), (0, 6, 4), (1, 5, 7), (1, 7, 3)]
+data = b"".join(struct.pack("<3f", *v) for v in cube) + b"".join(struct.pack("<3H", *t) for t in tris)
+for levels in (5, 9):
+    nodes = [{"mesh": 0}] + [{"children": [k] * 10} for k in range(levels)]
+    doc = {"asset": {"version": "2.0"}, "scenes": [{"nodes": [levels]}], "nodes": nodes,
+           "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+           "buffers": [{"byteLength": len(data), "uri": "data:application/octet-stream;base64," + base64.b64encode(data).decode()}],
+           "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 96}, {"buffer": 0, "byteOffset": 96, "byteLength": 72}],
+           "accessors": [{"bufferView": 0, "componentType": 5126, "count": 8, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 1]},
+                         {"bufferView": 1, "componentType": 5123, "count": 36, "type": "SCALAR"}]}
+    json.dump(doc, open(f"{sys.argv[1]}/dag{levels}.gltf", "w"))
+PY
+start=$(date +%s)
+timeout 60 "$campelo" info "$tmp/dag5.gltf" >"$tmp/dag5.txt" 2>&1
+rc=$?
+check "a glTF instancing a cube 10^5 times loads (rc $rc, $(( $(date +%s) - start )) s)" test $rc -eq 0 -a $(( $(date +%s) - start )) -lt 20
+hostile "a glTF instancing a cube 10^9 times" "12000.0 million triangles, more than the limit of 100.0 million" info "$tmp/dag9.gltf"
 printf 'v 2 2 2\nv 2 2 2\nv 2 2 2\nf 1 2 3\n' >"$tmp/point.obj"
 hostile "all vertices at one point" "the mesh has no extent" render "$tmp/point.obj" -o "$tmp/none.png"
 printf 'v 0 0 0\nv 1e19 0 0\nv 0 1 0\nf 1 2 3\n' >"$tmp/huge.obj"
@@ -379,6 +402,8 @@ check "a PLY element of 2^40 rows without properties reads at once" grep -q "tri
 hostile "tune with an empty script" "the script has no commands" tune --script "$tmp/empty_script.txt" --size 32
 hostile "tune with a folder as script" "is a directory" tune --script "$tmp" --size 32
 hostile "tune --size 100000" "--size" tune --size 100000
+printf 'size 8192x8192\nscreenshot %s\nquit\n' "$tmp/never_tune.png" >"$tmp/big_tune.txt"
+expect_error "a tune script's size past the render limit" "more than the render limit of 4.0 Mpx" "$tmp/never_tune.png" -- --max-render-mpx 4 tune --script "$tmp/big_tune.txt" --size 32
 printf 'orbit 10 0\nsize axb\n' >"$tmp/bad_script.txt"
 hostile "a bad tune script fails before the window" "tune command 'size axb'" tune --script "$tmp/bad_script.txt" --size 32
 hostile "mesh subdivide into a folder" "is a folder; an output file was expected" mesh subdivide "$match_mesh" "$tmp"

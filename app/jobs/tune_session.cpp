@@ -102,7 +102,12 @@ void TuneSession::Execute(const std::string& line) {
     SetKey(w[0], ParseNumber(what, w[1], -1e300, 1e300));
   } else if (verb == "size") {
     const ImageSize size = ParseSize(what, words(1, "WxH")[0], 16, 8192);
-    view_.width = size.width, view_.height = size.height;
+    View sized = view_;
+    sized.width = size.width, sized.height = size.height;
+    // The render limit holds for a script's size as for --size (8192² ran past it).
+    std::string why;
+    if (!sized.IsValid(&why)) throw InputError(what + ": " + why);
+    view_ = sized;
   } else if (verb == "save") {
     const std::string file = words(1, "a file name")[0];
     CheckOutputFile(file);

@@ -21,6 +21,7 @@
 
 #include "core/error.h"
 #include "core/file_util.h"
+#include "core/limits.h"
 #include "render/scene/mesh_builder.h"
 #include "render/scene/mesh_readers.h"
 
@@ -114,6 +115,12 @@ class GltfFlattener {
       if (size_t(scene) >= model_.scenes.size())
         Fail("'scene' " + std::to_string(scene) + " does not exist");
       std::vector<uint8_t> on_path(model_.nodes.size(), 0);
+      // Counted first: a DAG of nodes instancing each other multiplies its triangles (10^5
+      // cubes from 765 bytes) before a single one is built.
+      std::vector<double> subtree(model_.nodes.size(), -1.0);
+      double total = 0;
+      for (int node : model_.scenes[scene].nodes) total += TrianglesUnder(node, 0, &subtree);
+      CheckTriangleCount(path_, total);
       for (int node : model_.scenes[scene].nodes) AddNode(node, glm::dmat4(1.0), 0, &on_path);
     }
     if (triangle_primitives_ == 0)
@@ -146,6 +153,28 @@ class GltfFlattener {
     if (node.scale.size() == 3)
       m = glm::scale(m, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
     return m;
+  }
+
+  // The triangles a node's subtree instances (memoised: a node shared by many parents is
+  // counted once per parent, not walked once per path). Saturates far above any limit.
+  double TrianglesUnder(int index, int depth, std::vector<double>* memo) const {
+    if (index < 0 || size_t(index) >= model_.nodes.size() || depth > kMaxNodeDepth)
+      return 0;  // AddNode names the problem
+    double& known = (*memo)[size_t(index)];
+    if (known >= 0) return known;
+    known = 0;  // a cycle counts nothing here; AddNode refuses it
+    const tinygltf::Node& node = model_.nodes[size_t(index)];
+    double count = 0;
+    if (node.mesh >= 0 && size_t(node.mesh) < model_.meshes.size())
+      for (const tinygltf::Primitive& primitive : model_.meshes[size_t(node.mesh)].primitives) {
+        const int a = primitive.indices >= 0                   ? primitive.indices
+                      : primitive.attributes.count("POSITION") ? primitive.attributes.at("POSITION")
+                                                               : -1;
+        if (a >= 0 && size_t(a) < model_.accessors.size())
+          count += double(model_.accessors[size_t(a)].count) / 3.0;
+      }
+    for (int child : node.children) count += TrianglesUnder(child, depth + 1, memo);
+    return known = std::min(count, 1e30);
   }
 
   void AddNode(int index, const glm::dmat4& parent, int depth, std::vector<uint8_t>* on_path) {

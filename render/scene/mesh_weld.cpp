@@ -114,8 +114,27 @@ WeldResult WeldVertices(Mesh* mesh, float tolerance) {
     tbb::parallel_for(size_t(0), n, [&](size_t i) {
       neighbours(uint32_t(i), [&](uint32_t) { return has_earlier[i] = 1, false; });
     });
+    // Exact copies (a scene graph instancing one cube 10^5 times puts 10^5 vertices on each
+    // corner) take their first copy's keeper: the keeper a scan would find, since every vertex
+    // within reach of one copy is within reach of all, without scanning the copies before it
+    // (that scan made the weld quadratic in the copies: 3·10^4 of them took 6.7 s).
+    std::vector<uint32_t> first_copy(n);
+    {
+      std::vector<uint32_t> order(n);
+      std::iota(order.begin(), order.end(), 0u);
+      tbb::parallel_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+        return std::tie(p[a].x, p[a].y, p[a].z, a) < std::tie(p[b].x, p[b].y, p[b].z, b);
+      });
+      for (size_t k = 0; k < n; ++k)
+        first_copy[order[k]] =
+            k > 0 && p[order[k]] == p[order[k - 1]] ? first_copy[order[k - 1]] : order[k];
+    }
     for (uint32_t i = 0; i < n; ++i) {
       if (!has_earlier[i]) continue;
+      if (first_copy[i] != i) {
+        keep[i] = keep[first_copy[i]];
+        continue;
+      }
       uint32_t best = i;
       neighbours(i, [&](uint32_t j) {
         if (keep[j] == j && j < best) best = j;  // merged already: its keeper is in reach too

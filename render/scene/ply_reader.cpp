@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/file_util.h"
 #include "core/format.h"
+#include "core/limits.h"
 #include "core/mapped_file.h"
 #include "render/scene/mesh_builder.h"
 #include "render/scene/mesh_readers.h"
@@ -460,6 +461,17 @@ Mesh ReadPly(const std::string& path) {
   PlyBody body(path, data, header.body_start, header.format);
   body.SetLine(header.lines + 2);
   size_t declared_vertices = 0;
+  // An honest but huge file: refused by its header's counts, not by running out of memory
+  // (a 100 M-vertex PLY under a 2.5 GB limit ended in bad_alloc).
+  for (const PlyElement& element : header.elements) {
+    if (element.properties.empty()) continue;
+    if (element.name == "face") CheckTriangleCount(path, double(element.count));
+    if (element.name == "vertex" && double(element.count) > CurrentLimits().max_mesh_mtri * 1e6)
+      throw FileError(path, "the header declares " + FormatFixed(element.count / 1e6, 1) +
+                                " million vertices, more than the mesh limit of " +
+                                FormatFixed(CurrentLimits().max_mesh_mtri, 1) +
+                                " million (raise it with --max-mesh-mtri)");
+  }
   for (const PlyElement& element : header.elements) {
     if (element.name == "vertex") declared_vertices = element.count;
     // Rows without properties hold no data: nothing to read, however many are declared.
