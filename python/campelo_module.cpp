@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -67,22 +68,46 @@ py::array_t<T> ReadOnly(py::array_t<T> array) {
   return array;
 }
 
-// A NumPy image (H×W×3 RGB, H×W×4 RGBA or H×W grey, float in [0, 1] or uint8) as an Image.
-// Copies: the array's buffer belongs to Python.
+// A NumPy image (H×W×3 RGB, H×W×4 RGBA or H×W grey) as an Image: uint8 over 255, uint16 over
+// 65535 (a 16-bit scan), floats as they are, which must then lie in [0, 1] and be finite (a
+// float array in 0..255 was clamped to white, an all-NaN one gave NaN statistics). Copies: the
+// array's buffer belongs to Python.
 Image ImageFromArray(const py::array& array, const std::string& what) {
   if (array.ndim() != 2 && !(array.ndim() == 3 && (array.shape(2) == 3 || array.shape(2) == 4)))
     throw InputError(what + ": an image is an H×W or H×W×3 array, not shape " +
                      py::str(py::tuple(py::cast(std::vector<py::ssize_t>(
                                  array.shape(), array.shape() + array.ndim()))))
                          .cast<std::string>());
-  const bool bytes = array.dtype().is(py::dtype::of<uint8_t>());
+  const char kind = array.dtype().kind();
+  float scale = 1.0f;
+  if (array.dtype().is(py::dtype::of<uint8_t>()))
+    scale = 1.0f / 255.0f;
+  else if (array.dtype().is(py::dtype::of<uint16_t>()))
+    scale = 1.0f / 65535.0f;
+  else if (kind != 'f')
+    throw InputError(what + ": an image array is uint8, uint16 or float in [0, 1], not " +
+                     py::str(array.dtype()).cast<std::string>());
   auto floats = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(array);
   if (!floats) throw InputError(what + ": the array is not numeric");
   Image image(int(floats.shape(1)), int(floats.shape(0)),
               floats.ndim() == 3 ? int(floats.shape(2)) : 1);
-  const float scale = bytes ? 1.0f / 255.0f : 1.0f;
   std::transform(floats.data(), floats.data() + floats.size(), image.pixels.begin(),
                  [scale](float v) { return v * scale; });
+  if (kind == 'f') {
+    float lo = 0, hi = 0;
+    bool finite = true;
+    for (float v : image.pixels) {
+      finite = finite && std::isfinite(v);
+      lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+    if (!finite) throw InputError(what + ": the array holds NaN or infinite values");
+    if (lo < -1e-3f || hi > 1.0f + 1e-3f) {
+      char span[64];
+      std::snprintf(span, sizeof span, "%g to %g", double(lo), double(hi));
+      throw InputError(what + ": a float image lies in [0, 1]; this one spans " + span +
+                       (hi > 1.5f ? " (divide by 255, or pass the uint8 array)" : ""));
+    }
+  }
   return image;
 }
 

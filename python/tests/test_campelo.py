@@ -221,6 +221,27 @@ def test_profile_sees_a_drawing_and_not_blank_paper():
         campelo.profile(np.zeros((4, 4, 3), np.float32))
 
 
+def test_profile_reads_every_image_dtype_on_one_scale():
+    """uint8 over 255, uint16 over 65535, floats as given: one picture in each gives one
+    profile (a uint16 render gave paper 0.9975 against 0.6175 as float). Floats outside [0, 1]
+    or not finite are refused, not clamped."""
+    final = campelo.render(None, "campelo", width=160, height=160)["final"]
+    rgb = np.ascontiguousarray(final[:, :, :3])
+    reference = campelo.profile(rgb)
+    for array in ((rgb * 255).round().astype(np.uint8), (rgb * 65535).round().astype(np.uint16)):
+        p = campelo.profile(array)
+        assert abs(p["paper"]["luma"] - reference["paper"]["luma"]) < 0.01, (array.dtype, p["paper"])
+        for key in ("dark_fraction", "dark_stroke_density"):
+            # uint8's quantisation moves a few pixels across the statistics' thresholds.
+            assert abs(p["stats"][key] - reference["stats"][key]) < 0.03, (array.dtype, key)
+    with pytest.raises(campelo.InputError, match=r"lies in \[0, 1\].*divide by 255"):
+        campelo.profile(rgb * 255)
+    with pytest.raises(campelo.InputError, match="NaN or infinite"):
+        campelo.profile(np.full((64, 64, 3), np.nan, np.float32))
+    with pytest.raises(campelo.InputError, match="uint8, uint16 or float"):
+        campelo.profile(np.zeros((64, 64, 3), np.int32))
+
+
 def test_evaluate_scores_like_the_command_line(tmp_path):
     passes = campelo.render(None, "campelo", width=128, height=128)
     result = campelo.evaluate(passes["final"], passes["final"])
