@@ -386,6 +386,11 @@ start=$(date +%s)
 timeout 60 "$campelo" info "$tmp/dag5.gltf" >"$tmp/dag5.txt" 2>&1
 rc=$?
 check "a glTF instancing a cube 10^5 times loads (rc $rc, $(( $(date +%s) - start )) s)" test $rc -eq 0 -a $(( $(date +%s) - start )) -lt 20
+start=$(date +%s)
+timeout 60 "$campelo" render "$tmp/dag5.gltf" --size 64 -o "$tmp/dag5.png" -q
+rc=$?
+check "the 10^5 coincident cubes render at 64² (rc $rc, $(( $(date +%s) - start )) s)" test $rc -eq 0 -a $(( $(date +%s) - start )) -lt 20
+check "the 10^5 coincident cubes weld to one cube" grep -q "triangles *12$" "$tmp/dag5.txt"
 hostile "a glTF instancing a cube 10^9 times" "12000.0 million triangles, more than the limit of 100.0 million" info "$tmp/dag9.gltf"
 printf 'v 2 2 2\nv 2 2 2\nv 2 2 2\nf 1 2 3\n' >"$tmp/point.obj"
 hostile "all vertices at one point" "the mesh has no extent" render "$tmp/point.obj" -o "$tmp/none.png"

@@ -55,7 +55,9 @@ class Mesh {
  public:
   std::vector<glm::vec3> positions;   // world units, as stored in the file
   std::vector<glm::uvec3> triangles;  // counter-clockwise = front (right-handed)
-  size_t degenerate_dropped = 0;      // triangles with a repeated vertex, dropped on load
+  // Triangles with a repeated vertex, or repeating an earlier triangle (the same three vertices
+  // in the same turn), dropped on load.
+  size_t degenerate_dropped = 0;
   size_t welded_vertices = 0;  // coincident vertices merged on load (render/scene/mesh_weld.h)
   // Vertices no triangle uses, dropped on load: a stray one far away would otherwise frame the
   // view on nothing (and reach past the ray tracer's range).

@@ -32,6 +32,7 @@ Mesh LoadMesh(const std::string& path, const MeshLoadOptions& options) {
     // The size of what is drawn (an unreferenced stray vertex does not count).
     const float size = glm::compMax(TriangleBounds(mesh).Extent());
     WeldVertices(&mesh, options.weld_tolerance * size);
+    RemoveRepeatedTriangles(&mesh);
     if (mesh.triangles.empty())
       throw FileError(path, "welding at " + ShortestDecimal(options.weld_tolerance) +
                                 " of its size collapsed every triangle (use a smaller --weld)");

@@ -184,4 +184,33 @@ WeldResult WeldVertices(Mesh* mesh, float tolerance) {
   return result;
 }
 
+size_t RemoveRepeatedTriangles(Mesh* mesh) {
+  std::vector<glm::uvec3>& t = mesh->triangles;
+  // Each triangle turned to start at its smallest vertex: repeats become equal keys.
+  auto key = [&](uint32_t i) {
+    const glm::uvec3 v = t[i];
+    if (v.y < v.x && v.y < v.z) return std::tuple(v.y, v.z, v.x);
+    if (v.z < v.x && v.z < v.y) return std::tuple(v.z, v.x, v.y);
+    return std::tuple(v.x, v.y, v.z);
+  };
+  std::vector<uint32_t> order(t.size());
+  std::iota(order.begin(), order.end(), 0u);
+  tbb::parallel_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    return std::tuple(key(a), a) < std::tuple(key(b), b);
+  });
+  std::vector<uint8_t> repeat(t.size(), 0);
+  size_t dropped = 0;
+  for (size_t k = 1; k < order.size(); ++k)
+    if (key(order[k]) == key(order[k - 1])) repeat[order[k]] = 1, ++dropped;
+  if (dropped == 0) return 0;
+  std::vector<glm::uvec3> kept;
+  kept.reserve(t.size() - dropped);
+  for (size_t i = 0; i < t.size(); ++i)
+    if (!repeat[i]) kept.push_back(t[i]);
+  t = std::move(kept);
+  mesh->degenerate_dropped += dropped;
+  mesh->InvalidateDerived();
+  return dropped;
+}
+
 }  // namespace campelo

@@ -19,4 +19,10 @@ struct WeldResult {
 // of an earlier kept vertex into it. O(n log n); exact duplicates always merge.
 WeldResult WeldVertices(Mesh* mesh, float tolerance);
 
+// Drops every triangle that repeats an earlier one: the same three vertices in the same turn
+// (its mirror, the back of a two-sided sheet, stays). Coincident copies (a scene graph's 10^5
+// instances of one cube, welded) add nothing to a drawing and made every ray test them all.
+// Returns how many were dropped (counted in degenerate_dropped). O(n log n).
+size_t RemoveRepeatedTriangles(Mesh* mesh);
+
 }  // namespace campelo

@@ -175,10 +175,20 @@ TEST(MeshIo, ObjFormsNegativeIndicesAndPolygons) {
   WriteFile(path,
             "# comment\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n"
             "f 1/1/1 2/1/1 3/1/1\nf -4//1 -2//1 -1//1\nf 1/1 3/1 4/1 2/1\n");
-  const Mesh mesh = LoadMesh(path);
+  // As parsed (no weld, no clean-up): the quad's fan repeats the second triangle.
+  MeshLoadOptions raw;
+  raw.weld_tolerance = -1;
+  const Mesh mesh = LoadMesh(path, raw);
   EXPECT_EQ(mesh.positions.size(), 4u);
   ASSERT_EQ(mesh.triangles.size(), 4u);
   EXPECT_EQ(mesh.triangles[1], glm::uvec3(0, 2, 3));
+  // Loaded as usual, the repeat is dropped and counted; its mirror would stay.
+  const Mesh cleaned = LoadMesh(path);
+  EXPECT_EQ(cleaned.triangles.size(), 3u);
+  EXPECT_EQ(cleaned.degenerate_dropped, 1u);
+  WriteFile(path, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 2 3 1\nf 1 3 2\n");
+  const Mesh sheet = LoadMesh(path);
+  EXPECT_EQ(sheet.triangles.size(), 2u);  // 2 3 1 repeats 1 2 3; 1 3 2 is its back
 }
 
 // A vertex no face uses, however far, is dropped and counted: it used to frame the view on
