@@ -18,20 +18,15 @@ import subprocess
 import sys
 import tempfile
 
+from browser_support import headless_chromium, require_browser
+
 CAMPELO, SHARED = sys.argv[1], sys.argv[2]
 SAVE_TO = sys.argv[3] if len(sys.argv) > 3 else ""
-try:
-    from selenium import webdriver
-    from selenium.webdriver.common.by import By
-    from selenium.webdriver.common.keys import Keys
-    from selenium.webdriver.support import expected_conditions
-    from selenium.webdriver.support.ui import WebDriverWait
-except ImportError:
-    print("browser test skipped: python3-selenium is not installed")
-    sys.exit(77)
-if not shutil.which("chromedriver") or not (shutil.which("chromium") or shutil.which("chromium-browser")):
-    print("browser test skipped: chromium and chromium-driver are not installed")
-    sys.exit(77)
+require_browser("browser test")
+from selenium.webdriver.common.by import By  # noqa: E402
+from selenium.webdriver.common.keys import Keys  # noqa: E402
+from selenium.webdriver.support import expected_conditions  # noqa: E402
+from selenium.webdriver.support.ui import WebDriverWait  # noqa: E402
 
 work = tempfile.mkdtemp()
 
@@ -57,15 +52,7 @@ def main():
     server = subprocess.Popen([CAMPELO, "survey", "serve", study, "--db", db, "--port", "0"],
                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     url = re.search(r"(http://127\.0\.0\.1:\d+/)", server.stdout.readline()).group(1)
-    options = webdriver.ChromeOptions()
-    for flag in ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                 "--window-size=1200,900"]:
-        options.add_argument(flag)
-    binary = shutil.which("chromium") or shutil.which("chromium-browser")
-    options.binary_location = binary
-    from selenium.webdriver.chrome.service import Service
-    driver = webdriver.Chrome(service=Service(executable_path=shutil.which("chromedriver")),
-                              options=options)
+    driver = headless_chromium()
     votes = {}
     try:
         wait = WebDriverWait(driver, 20)

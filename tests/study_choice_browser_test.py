@@ -31,20 +31,14 @@ import sys
 import tempfile
 import zlib
 
+from browser_support import headless_chromium, require_browser
+
 CAMPELO = sys.argv[1]
-try:
-    from selenium import webdriver
-    from selenium.webdriver.chrome.service import Service
-    from selenium.webdriver.common.by import By
-    from selenium.webdriver.common.keys import Keys
-    from selenium.webdriver.support import expected_conditions
-    from selenium.webdriver.support.ui import Select, WebDriverWait
-except ImportError:
-    print("choice browser test skipped: python3-selenium is not installed")
-    sys.exit(77)
-if not shutil.which("chromedriver") or not (shutil.which("chromium") or shutil.which("chromium-browser")):
-    print("choice browser test skipped: chromium and chromium-driver are not installed")
-    sys.exit(77)
+require_browser("choice browser test")
+from selenium.webdriver.common.by import By  # noqa: E402
+from selenium.webdriver.common.keys import Keys  # noqa: E402
+from selenium.webdriver.support import expected_conditions  # noqa: E402
+from selenium.webdriver.support.ui import Select, WebDriverWait  # noqa: E402
 
 work = tempfile.mkdtemp()
 SUBJECTS, QUESTIONS, PREFERENCE = 12, 12, 0.75
@@ -113,12 +107,7 @@ def main():
     server = subprocess.Popen([CAMPELO, "survey", "serve", study, "--db", db, "--port", "0"],
                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     url = re.search(r"(http://127\.0\.0\.1:\d+/)", server.stdout.readline()).group(1)
-    options = webdriver.ChromeOptions()
-    for flag in ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                 "--window-size=1200,900"]:
-        options.add_argument(flag)
-    options.binary_location = shutil.which("chromium") or shutil.which("chromium-browser")
-    driver = webdriver.Chrome(service=Service(executable_path=shutil.which("chromedriver")), options=options)
+    driver = headless_chromium()
     seen = {}  # (subject, position) → (darker image on the left, chose left)
     try:
         wait = WebDriverWait(driver, 20)
