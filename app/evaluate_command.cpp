@@ -1,6 +1,7 @@
 // `campelo evaluate PAIRS.json [--out DIR] [--json]` and
 // `campelo evaluate profile IMAGE [--rect x,y,w,h] [--polygon x,y,…] [--paper x,y,w,h|LUMA]`.
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -18,17 +19,37 @@ namespace campelo::cli {
 
 Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
   struct Flags {
-    std::string pairs, out, output, image, rect, polygon, polygon_frac, paper, mask, strokes;
+    std::string out, output, image, rect, polygon, polygon_frac, paper, mask, strokes;
     int height = 256, erode = 0;
     bool json = false;
+    // One render against one drawing, without a pairs file.
+    std::vector<std::string> inputs;
+    std::string drawing_rect, drawing_polygon, drawing_polygon_frac, drawing_paper, render_mask,
+        characteristic = "both";
   };
   auto f = std::make_shared<Flags>();
   CLI::App* sub = app.add_subcommand(
       "evaluate", "Score renders against crops of drawings by their style profiles (paper §3.2)");
-  sub->add_option("PAIRS", f->pairs,
+  sub->add_option("PAIRS", f->inputs,
                   "pairs .json: {\"pairs\": [{\"name\", \"characteristic\", \"render\": SIDE, "
                   "\"drawing\": SIDE}]}, SIDE {\"image\", \"rect\", \"polygon\", \"mask\", "
-                  "\"paper\"} (README: Input formats, docs/schemas/pairs.schema.json)");
+                  "\"paper\"} (README: Input formats, docs/schemas/pairs.schema.json); or "
+                  "RENDER DRAWING: one pair, the drawing's crop given by --rect etc.")
+      ->expected(1, 2);
+  sub->add_option("--rect", f->drawing_rect,
+                  "RENDER DRAWING: the drawing's crop x,y,w,h (default: the whole image)");
+  sub->add_option("--polygon", f->drawing_polygon,
+                  "RENDER DRAWING: the drawing's figure x1,y1,x2,y2,... in image pixels");
+  sub->add_option("--polygon-frac", f->drawing_polygon_frac,
+                  "RENDER DRAWING: the figure as fractions of the crop (heads.json's convention)");
+  sub->add_option("--paper", f->drawing_paper,
+                  "RENDER DRAWING: blank paper x,y,w,h on the drawing's sheet, or its luma");
+  sub->add_option("--render-mask", f->render_mask,
+                  "RENDER DRAWING: the render's figure as a mask (its mask.png pass); its paper "
+                  "is then the sheet outside it");
+  sub->add_option("--characteristic", f->characteristic, "RENDER DRAWING: what the pair judges")
+      ->check(CLI::IsMember({"lines", "illumination", "texture", "both"}))
+      ->capture_default_str();
   AddReportOption(sub, &f->out, "results.json, scores.csv/.md and contact_sheet.png");
   sub->add_option("-o,--output", f->output,
                   "write the scores to this file instead of printing them (.json: JSON, else "
@@ -156,15 +177,42 @@ Action AddEvaluateCommand(CLI::App& app, CommandLine command_line) {
         std::cout << ProfileToMarkdown(p);
       return 0;
     }
-    if (f->pairs.empty()) throw InputError("evaluate needs PAIRS.json (or: evaluate profile)");
+    if (f->inputs.empty())
+      throw InputError("evaluate needs PAIRS.json or RENDER DRAWING (or: evaluate profile)");
+    const bool one_pair = f->inputs.size() == 2;
+    if (!one_pair &&
+        (!f->drawing_rect.empty() || !f->drawing_polygon.empty() ||
+         !f->drawing_polygon_frac.empty() || !f->drawing_paper.empty() || !f->render_mask.empty()))
+      throw InputError(
+          "--rect, --polygon, --polygon-frac, --paper and --render-mask describe RENDER DRAWING; "
+          "a pairs file gives each pair's own");
+    // What messages and provenance name as the source: the pairs file, or the command itself.
+    const std::string source = one_pair ? std::string("evaluate") : f->inputs[0];
     if (!f->out.empty()) CheckOutputDir(f->out), CheckReplaceableReportDir(f->out, "evaluate");
     if (!f->output.empty()) CheckMainOutputFile(f->output);
-    const std::vector<EvaluationPair> pairs = LoadPairs(f->pairs);
-    const std::vector<PairResult> results = EvaluatePairs(pairs, f->pairs);
+    std::vector<EvaluationPair> pairs;
+    if (one_pair) {
+      EvaluationPair pair;
+      pair.name = std::filesystem::path(f->inputs[0]).stem().string() + " vs " +
+                  std::filesystem::path(f->inputs[1]).stem().string();
+      pair.characteristic = f->characteristic;
+      pair.render.image = f->inputs[0];
+      pair.render.mask = f->render_mask;
+      pair.render.region.paper_outside_figure = !f->render_mask.empty();
+      pair.drawing.image = f->inputs[1];
+      pair.drawing.region = ParseProfileRegion(f->drawing_rect, f->drawing_polygon,
+                                               f->drawing_polygon_frac, f->drawing_paper);
+      for (const std::string& image : f->inputs) CheckReadableFile(image);
+      pairs.push_back(pair);
+    } else {
+      pairs = LoadPairs(source);
+    }
+    const std::vector<PairResult> results = EvaluatePairs(pairs, source);
     if (!f->out.empty()) {
       FolderTransaction report(f->out, "evaluate");
       WriteEvaluationDir(results, report.path());
-      std::vector<std::string> inputs = {f->pairs};
+      std::vector<std::string> inputs;
+      if (!one_pair) inputs.push_back(source);
       for (const EvaluationPair& p : pairs)
         inputs.push_back(p.render.image), inputs.push_back(p.drawing.image);
       std::sort(inputs.begin(), inputs.end());

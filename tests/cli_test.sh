@@ -290,6 +290,22 @@ expect_error "match report on bad input" "budget must be at least 2" "$tmp/never
 expect_error "match two rects for one scan" "--rect: given 2 times for 1 scans" "$tmp/never_match.json" -- calibrate match "$tmp/match_drawing.png" "$match_mesh" --rect 0,0,10,10 --rect 0,0,10,10 -o "$tmp/never_match.json"
 expect_error "match bad method" "is not bobyqa, neldermead or subplex" "$tmp/never_match.json" -- calibrate match "$tmp/match_drawing.png" "$match_mesh" --method simplex -o "$tmp/never_match.json"
 
+# One render against one drawing, no pairs file: the same scores as the pairs file that says it.
+"$campelo" render --size 200x160 -o "$tmp/one_render.png" --passes "$tmp/one_passes" -q
+"$campelo" render --size 240x200 --azimuth 30 -o "$tmp/one_drawing.png" -q
+"$campelo" evaluate "$tmp/one_render.png" "$tmp/one_drawing.png" --rect 20,20,200,160 --render-mask "$tmp/one_passes/mask.png" --json >"$tmp/one.json"
+check "evaluate RENDER DRAWING exits 0" test $? -eq 0
+printf '{"pairs": [{"name": "p", "render": {"image": "one_render.png", "mask": "one_passes/mask.png", "paper": "outside"}, "drawing": {"image": "one_drawing.png", "rect": [20, 20, 200, 160]}}]}' >"$tmp/one_pairs.json"
+"$campelo" evaluate "$tmp/one_pairs.json" --json >"$tmp/one_file.json"
+check "evaluate RENDER DRAWING scores as its pairs file" python3 -c "
+import json
+a, b = json.load(open('$tmp/one.json')), json.load(open('$tmp/one_file.json'))
+sa, sb = a['pairs'][0], b['pairs'][0]
+assert all(abs(sa[k] - sb[k]) < 1e-9 for k in ('overall_score', 'lines_score', 'illumination_score', 'drawing_likeness')), (sa, sb)"
+"$campelo" evaluate --rect 20,20,200,160 "$tmp/one_render.png" "$tmp/one_drawing.png" --render-mask "$tmp/one_passes/mask.png" --json >"$tmp/one_before.json"
+check "evaluate RENDER DRAWING with --rect first" cmp -s "$tmp/one.json" "$tmp/one_before.json"
+expect_error "evaluate --rect with a pairs file" "describe RENDER DRAWING" "$tmp/never_eval.md" -- evaluate "$tmp/one_pairs.json" --rect 1,1,5,5 -o "$tmp/never_eval.md"
+expect_error "evaluate RENDER of a missing DRAWING" "no_such.png" "$tmp/never_eval.md" -- evaluate "$tmp/one_render.png" "$tmp/no_such.png" -o "$tmp/never_eval.md"
 # Hostile inputs (hardening): each exits 2 naming the file and the problem, within the timeout.
 hostile() {  # hostile NAME NEEDLE ARGS...: expect_error for a command with no output path
   local name=$1 needle=$2
