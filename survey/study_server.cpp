@@ -364,8 +364,11 @@ void ServeStudy(const StudyServerOptions& options,
     for (const StudyField& f : study.fields)
       if (req.has_param("f_" + f.name)) answers[f.name] = req.get_param_value("f_" + f.name);
     const nlohmann::json kept = CheckFieldAnswers(study.fields, answers);  // 400 with its words
-    if (!db.Subject(id, req.get_param_value("token")) &&
-        db.Count(study.numbers.size()).subjects >= options.max_subjects)
+    // An existing code: only its own link resumes it (and a resumed subject is not a new one
+    // for the study's cap).
+    const std::string given = req.get_param_value("token");
+    if (db.Subject(id, given)) return res.set_redirect(link(id, given), 303);
+    if (db.Count(study.numbers.size()).subjects >= options.max_subjects)
       return Fail(res, 503, "this study has all the participants it needs; thank you");
     std::mt19937 rng(std::random_device{}());
     const StudySubject s = db.StartSubject(
@@ -378,9 +381,6 @@ void ServeStudy(const StudyServerOptions& options,
         },
         !study.consent.empty() && consented, study.fields.empty() ? "" : kept.dump());
     if (s.created) return res.set_redirect(link(id, s.token), 303);
-    // An existing code: only its own link resumes it.
-    const std::string given = req.get_param_value("token");
-    if (db.Subject(id, given)) return res.set_redirect(link(id, given), 303);
     Fail(res, 403, "this participant code is taken; to continue, use the link you were given");
   });
 
@@ -576,15 +576,13 @@ std::string ExportStudyVotesLong(const std::string& db_path, const std::string& 
   std::string out =
       "subject,question,kind,vote,choice,left,position,started,answered,response_ms,scale,"
       "consent_ms\n";
+  const QuestionInfo unknown;  // without the study folder a vote is taken as a rating
   for (const auto& v : votes) {
     const auto info = questions.find(v.question);
-    // Without the study folder a vote's kind is unknown: taken as a rating, as before.
-    const bool choice = info != questions.end() && info->second.kind == "choice";
-    std::string left;
-    if (v.swapped) {
-      const auto [first, second] = choice ? std::pair{"a", "b"} : std::pair{"render", "drawing"};
-      left = *v.swapped ? second : first;
-    }
+    const QuestionInfo& q = info != questions.end() ? info->second : unknown;
+    const bool choice = q.kind == "choice";
+    const std::string left =
+        v.swapped ? (*v.swapped ? PairSides(q).second : PairSides(q).first) : "";
     out += CsvField(v.subject) + "," + std::to_string(v.question) + "," +
            (choice ? "choice," : "rating,") +
            (choice ? std::string(",") + (v.vote ? "b" : "a") : std::to_string(v.vote) + ",") + "," +
